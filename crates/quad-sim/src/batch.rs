@@ -1,0 +1,703 @@
+//! `QuadBatch`: N quadcopters as struct-of-arrays, stepped in parallel.
+//!
+//! Storage: one contiguous `Vec<f64>` per quantity (position, velocity, rotation, body rates,
+//! motor speeds, commands, external force, coefficients). Inside each buffer instances are
+//! grouped in blocks of [`LANES`]: component `c` of instance `i` lives at
+//! `((i / LANES) * dim + c) * LANES + i % LANES`, so one component of eight neighbouring
+//! instances is one contiguous SIMD vector. The tail of the last block is padding that holds a
+//! hovering quadcopter and is never reported.
+//!
+//! Determinism: every instance is computed by the same sequence of IEEE operations whatever
+//! its lane, block, chunk or thread (no FMA contraction, no reductions across instances), so
+//! trajectories are bitwise independent of N and of the thread count.
+
+use crate::dynamics::{Coeffs, Model, State, NUM_COEFFS};
+use crate::error::{Result, SimError};
+use crate::integrator::{step_euler, step_rk4, Integrator};
+use crate::lanes::LANES;
+use crate::params::QuadParams;
+use crate::pool::Pool;
+use crate::so3::{det, exp_exact, exp_series, orthonormality_error, SERIES_MAX_ANGLE2};
+use rayon::prelude::*;
+
+/// Blocks per rayon task: 16 blocks = 128 instances, large enough to amortise scheduling.
+const CHUNK_BLOCKS: usize = 16;
+
+/// Tolerance on `|R^T R - I|` for rotations given by users.
+pub const ROTATION_TOL: f64 = 1e-6;
+
+/// A state quantity and its number of components per instance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// Position, world frame, m (3).
+    Position,
+    /// Velocity, world frame, m/s (3).
+    Velocity,
+    /// Rotation body to world, row-major (9).
+    Rotation,
+    /// Body rates, body frame, rad/s (3).
+    BodyRates,
+    /// Signed motor speeds, rad/s (4).
+    MotorSpeeds,
+}
+
+impl Quantity {
+    /// Components per instance.
+    pub fn dim(self) -> usize {
+        match self {
+            Quantity::Position | Quantity::Velocity | Quantity::BodyRates => 3,
+            Quantity::Rotation => 9,
+            Quantity::MotorSpeeds => 4,
+        }
+    }
+    /// Argument name used in errors.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Position => "position",
+            Quantity::Velocity => "velocity",
+            Quantity::Rotation => "rotation",
+            Quantity::BodyRates => "body_rates",
+            Quantity::MotorSpeeds => "motor_speeds",
+        }
+    }
+}
+
+#[inline(always)]
+fn at(i: usize, c: usize, dim: usize) -> usize {
+    ((i / LANES) * dim + c) * LANES + i % LANES
+}
+
+/// N quadcopters stepped together.
+#[derive(Debug)]
+pub struct QuadBatch {
+    n: usize,
+    dt: f64,
+    model: Model,
+    integrator: Integrator,
+    params: Vec<QuadParams>,
+    any_drag: bool,
+    pos: Vec<f64>,
+    vel: Vec<f64>,
+    rot: Vec<f64>,
+    omega: Vec<f64>,
+    motor: Vec<f64>,
+    coef: Vec<f64>,
+    cmd: Vec<f64>,
+    force: Vec<f64>,
+    time: f64,
+    pool: Pool,
+}
+
+impl QuadBatch {
+    /// `n` copies of `params` hovering at the origin. `dt` is the physics step in s;
+    /// `num_threads = 0` uses one thread per core.
+    pub fn new(
+        params: &QuadParams,
+        n: usize,
+        dt: f64,
+        model: Model,
+        integrator: Integrator,
+        num_threads: usize,
+    ) -> Result<Self> {
+        params.validate()?;
+        if n == 0 {
+            return Err(SimError::InvalidValue {
+                arg: "n",
+                expected: "at least 1 quadcopter".into(),
+                got: "0".into(),
+            });
+        }
+        if !(dt.is_finite() && dt > 0.0 && dt <= 0.1) {
+            return Err(SimError::InvalidValue {
+                arg: "dt",
+                expected: "a physics step in (0, 0.1] s".into(),
+                got: format!("{dt}"),
+            });
+        }
+        let nb = n.div_ceil(LANES);
+        let len = |dim: usize| vec![0.0; nb * dim * LANES];
+        let mut b = Self {
+            n,
+            dt,
+            model,
+            integrator,
+            params: vec![params.clone(); n],
+            any_drag: params.drag.iter().any(|&d| d > 0.0),
+            pos: len(3),
+            vel: len(3),
+            rot: len(9),
+            omega: len(3),
+            motor: len(4),
+            coef: len(NUM_COEFFS),
+            cmd: len(4),
+            force: len(3),
+            time: 0.0,
+            pool: Pool::new(num_threads),
+        };
+        // Padding lanes are filled too, so they hover harmlessly.
+        for i in 0..nb * LANES {
+            b.write_coeffs(i, params);
+            b.put_state(i, &Self::hover_state(params));
+            b.put_cmd(i, params.hover_speeds());
+        }
+        Ok(b)
+    }
+
+    /// Number of quadcopters.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+    /// Always false: a batch holds at least one quadcopter.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+    /// Physics step, s.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+    /// Rotational model.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+    /// Integrator.
+    pub fn integrator(&self) -> Integrator {
+        self.integrator
+    }
+    /// Simulated time since construction, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// Worker threads used by [`QuadBatch::step`].
+    pub fn num_threads(&self) -> usize {
+        self.pool.num_threads()
+    }
+    /// Sets the worker threads (`0` = one per core). Results do not depend on it.
+    pub fn set_num_threads(&mut self, num_threads: usize) {
+        self.pool.set_num_threads(num_threads);
+    }
+    /// Parameters of instance `i`.
+    pub fn params(&self, i: usize) -> &QuadParams {
+        &self.params[i]
+    }
+
+    /// Resting state at the origin with level attitude and motors at hover speed.
+    pub fn hover_state(params: &QuadParams) -> State<f64> {
+        State {
+            p: [0.0; 3],
+            v: [0.0; 3],
+            r: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+            w: [0.0; 3],
+            m: params.hover_speeds(),
+        }
+    }
+
+    fn check_env(&self, i: usize) -> Result<()> {
+        if i < self.n {
+            Ok(())
+        } else {
+            Err(SimError::EnvIndex {
+                arg: "env_ids",
+                n: self.n,
+                got: i.to_string(),
+            })
+        }
+    }
+
+    /// Replaces the parameters of instance `i` (domain randomisation); state is kept.
+    pub fn set_params(&mut self, i: usize, params: &QuadParams) -> Result<()> {
+        self.check_env(i)?;
+        params.validate()?;
+        self.any_drag |= params.drag.iter().any(|&d| d > 0.0);
+        self.write_coeffs(i, params);
+        self.params[i] = params.clone();
+        Ok(())
+    }
+
+    fn write_coeffs(&mut self, i: usize, p: &QuadParams) {
+        let a = Coeffs::new(p, self.dt).to_array();
+        for (k, v) in a.iter().enumerate() {
+            self.coef[at(i, k, NUM_COEFFS)] = *v;
+        }
+    }
+
+    /// State of instance `i`.
+    pub fn state(&self, i: usize) -> State<f64> {
+        let g = |buf: &[f64], c: usize, dim: usize| buf[at(i, c, dim)];
+        State {
+            p: std::array::from_fn(|c| g(&self.pos, c, 3)),
+            v: std::array::from_fn(|c| g(&self.vel, c, 3)),
+            r: std::array::from_fn(|c| g(&self.rot, c, 9)),
+            w: std::array::from_fn(|c| g(&self.omega, c, 3)),
+            m: std::array::from_fn(|c| g(&self.motor, c, 4)),
+        }
+    }
+
+    fn put_state(&mut self, i: usize, s: &State<f64>) {
+        for c in 0..3 {
+            self.pos[at(i, c, 3)] = s.p[c];
+            self.vel[at(i, c, 3)] = s.v[c];
+            self.omega[at(i, c, 3)] = s.w[c];
+        }
+        for c in 0..9 {
+            self.rot[at(i, c, 9)] = s.r[c];
+        }
+        for c in 0..4 {
+            self.motor[at(i, c, 4)] = s.m[c];
+        }
+    }
+
+    /// Checks a state before it enters the batch: finite values, `R` in SO(3).
+    pub fn check_state(s: &State<f64>, env: usize) -> Result<()> {
+        let fields: [(&'static str, &[f64]); 5] = [
+            ("position", &s.p),
+            ("velocity", &s.v),
+            ("rotation", &s.r),
+            ("body_rates", &s.w),
+            ("motor_speeds", &s.m),
+        ];
+        for (arg, v) in fields {
+            check_finite(arg, v)?;
+        }
+        check_rotation("rotation", &s.r, env)
+    }
+
+    /// Sets the full state of instance `i` (validated first; nothing changes on error).
+    pub fn set_state(&mut self, i: usize, s: &State<f64>) -> Result<()> {
+        self.check_env(i)?;
+        Self::check_state(s, i)?;
+        self.put_state(i, s);
+        Ok(())
+    }
+
+    /// Puts instance `i` back to [`QuadBatch::hover_state`] with hover commands and no force.
+    pub fn reset_env(&mut self, i: usize) -> Result<()> {
+        self.check_env(i)?;
+        let p = self.params[i].clone();
+        self.put_state(i, &Self::hover_state(&p));
+        self.put_cmd(i, p.hover_speeds());
+        self.put_force(i, [0.0; 3]);
+        Ok(())
+    }
+
+    /// Copies quantity `q` of all instances, row-major `(n, dim)`, into `out`.
+    pub fn read(&self, q: Quantity, out: &mut [f64]) {
+        let (buf, dim) = (self.buffer(q), q.dim());
+        assert_eq!(out.len(), self.n * dim, "out: wrong length");
+        for i in 0..self.n {
+            for c in 0..dim {
+                out[i * dim + c] = buf[at(i, c, dim)];
+            }
+        }
+    }
+
+    /// Overwrites quantity `q` of the instances `envs` (all when `None`) from row-major
+    /// `values` of shape `(k, dim)`. Validates everything before writing anything.
+    pub fn write(&mut self, q: Quantity, envs: Option<&[usize]>, values: &[f64]) -> Result<()> {
+        let dim = q.dim();
+        let k = envs.map_or(self.n, <[usize]>::len);
+        if values.len() != k * dim {
+            return Err(SimError::Shape {
+                arg: q.name(),
+                expected: format!("{} values ({k}, {dim})", k * dim),
+                got: format!("{}", values.len()),
+            });
+        }
+        if let Some(e) = envs {
+            self.check_env_list(e)?;
+        }
+        check_finite(q.name(), values)?;
+        if q == Quantity::Rotation {
+            for j in 0..k {
+                let r: [f64; 9] = values[j * 9..j * 9 + 9].try_into().expect("length checked");
+                check_rotation("rotation", &r, envs.map_or(j, |e| e[j]))?;
+            }
+        }
+        let buf = self.buffer_mut(q);
+        for j in 0..k {
+            let i = envs.map_or(j, |e| e[j]);
+            for c in 0..dim {
+                buf[at(i, c, dim)] = values[j * dim + c];
+            }
+        }
+        Ok(())
+    }
+
+    /// Validates a list of env indices: in range, no repeats.
+    pub fn check_env_list(&self, envs: &[usize]) -> Result<()> {
+        let mut seen = vec![false; self.n];
+        for &i in envs {
+            self.check_env(i)?;
+            if std::mem::replace(&mut seen[i], true) {
+                return Err(SimError::EnvIndex {
+                    arg: "env_ids",
+                    n: self.n,
+                    got: format!("{i} twice"),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn buffer(&self, q: Quantity) -> &[f64] {
+        match q {
+            Quantity::Position => &self.pos,
+            Quantity::Velocity => &self.vel,
+            Quantity::Rotation => &self.rot,
+            Quantity::BodyRates => &self.omega,
+            Quantity::MotorSpeeds => &self.motor,
+        }
+    }
+
+    fn buffer_mut(&mut self, q: Quantity) -> &mut [f64] {
+        match q {
+            Quantity::Position => &mut self.pos,
+            Quantity::Velocity => &mut self.vel,
+            Quantity::Rotation => &mut self.rot,
+            Quantity::BodyRates => &mut self.omega,
+            Quantity::MotorSpeeds => &mut self.motor,
+        }
+    }
+
+    fn put_cmd(&mut self, i: usize, w: [f64; 4]) {
+        let lim = self.params[i.min(self.n - 1)].max_motor_speed;
+        for (c, v) in w.iter().enumerate() {
+            self.cmd[at(i, c, 4)] = v.clamp(-lim, lim);
+        }
+    }
+
+    fn put_force(&mut self, i: usize, f: [f64; 3]) {
+        for (c, v) in f.iter().enumerate() {
+            self.force[at(i, c, 3)] = *v;
+        }
+    }
+
+    /// Sets the motor command of instance `i` (signed rad/s, clipped to the speed limit).
+    /// Non-finite commands are rejected.
+    pub fn set_command(&mut self, i: usize, w: [f64; 4]) -> Result<()> {
+        self.check_env(i)?;
+        check_finite("motor_speeds", &w)?;
+        self.put_cmd(i, w);
+        Ok(())
+    }
+
+    /// Sets all motor commands from row-major `(n, 4)` signed rad/s (clipped to the limit).
+    pub fn set_commands(&mut self, w: &[f64]) -> Result<()> {
+        if w.len() != self.n * 4 {
+            return Err(SimError::Shape {
+                arg: "motor_speeds",
+                expected: format!("(n, 4) = ({}, 4)", self.n),
+                got: format!("{} values", w.len()),
+            });
+        }
+        check_finite("motor_speeds", w)?;
+        for i in 0..self.n {
+            self.put_cmd(i, w[4 * i..4 * i + 4].try_into().expect("length checked"));
+        }
+        Ok(())
+    }
+
+    /// Motor command of instance `i` after clipping, rad/s.
+    pub fn command(&self, i: usize) -> [f64; 4] {
+        std::array::from_fn(|c| self.cmd[at(i, c, 4)])
+    }
+
+    /// Sets the world-frame external force on instance `i` (N), held until changed.
+    pub fn set_external_force(&mut self, i: usize, f: [f64; 3]) -> Result<()> {
+        self.check_env(i)?;
+        check_finite("force", &f)?;
+        self.put_force(i, f);
+        Ok(())
+    }
+
+    /// External force on instance `i`, world frame, N.
+    pub fn external_force(&self, i: usize) -> [f64; 3] {
+        std::array::from_fn(|c| self.force[at(i, c, 3)])
+    }
+
+    /// Advances every instance by `substeps` physics steps of `dt` under the held commands.
+    pub fn step(&mut self, substeps: usize) {
+        let (dt, gyro, drag) = (self.dt, self.model == Model::Rigid, self.any_drag);
+        let kernel = select_kernel(self.integrator, gyro, drag);
+        let chunk = CHUNK_BLOCKS * LANES;
+        let nchunks = self.pos.len().div_ceil(chunk * 3);
+        let run = move |(p, v, r, w, m, c, u, f): ChunkRefs<'_>| {
+            for b in 0..p.len() / (3 * LANES) {
+                kernel(
+                    BlockRefs {
+                        p: &mut p[b * 3 * LANES..(b + 1) * 3 * LANES],
+                        v: &mut v[b * 3 * LANES..(b + 1) * 3 * LANES],
+                        r: &mut r[b * 9 * LANES..(b + 1) * 9 * LANES],
+                        w: &mut w[b * 3 * LANES..(b + 1) * 3 * LANES],
+                        m: &mut m[b * 4 * LANES..(b + 1) * 4 * LANES],
+                        c: &c[b * NUM_COEFFS * LANES..(b + 1) * NUM_COEFFS * LANES],
+                        u: &u[b * 4 * LANES..(b + 1) * 4 * LANES],
+                        f: &f[b * 3 * LANES..(b + 1) * 3 * LANES],
+                    },
+                    substeps,
+                    dt,
+                );
+            }
+        };
+        if nchunks == 1 || self.pool.num_threads() == 1 {
+            // Small batches: skip the pool handshake, which costs more than the work.
+            self.pos
+                .chunks_mut(chunk * 3)
+                .zip(self.vel.chunks_mut(chunk * 3))
+                .zip(self.rot.chunks_mut(chunk * 9))
+                .zip(self.omega.chunks_mut(chunk * 3))
+                .zip(self.motor.chunks_mut(chunk * 4))
+                .zip(self.coef.chunks(chunk * NUM_COEFFS))
+                .zip(self.cmd.chunks(chunk * 4))
+                .zip(self.force.chunks(chunk * 3))
+                .for_each(|(((((((a, b), c), d), e), f), g), h)| run((a, b, c, d, e, f, g, h)));
+        } else {
+            let bufs = (
+                self.pos.par_chunks_mut(chunk * 3),
+                self.vel.par_chunks_mut(chunk * 3),
+                self.rot.par_chunks_mut(chunk * 9),
+                self.omega.par_chunks_mut(chunk * 3),
+                self.motor.par_chunks_mut(chunk * 4),
+                self.coef.par_chunks(chunk * NUM_COEFFS),
+                self.cmd.par_chunks(chunk * 4),
+                self.force.par_chunks(chunk * 3),
+            );
+            self.pool.install(|| bufs.into_par_iter().for_each(run));
+        }
+        self.time += substeps as f64 * dt;
+    }
+}
+
+type ChunkRefs<'a> = (
+    &'a mut [f64],
+    &'a mut [f64],
+    &'a mut [f64],
+    &'a mut [f64],
+    &'a mut [f64],
+    &'a [f64],
+    &'a [f64],
+    &'a [f64],
+);
+
+/// One block of [`LANES`] instances in every buffer.
+pub struct BlockRefs<'a> {
+    p: &'a mut [f64],
+    v: &'a mut [f64],
+    r: &'a mut [f64],
+    w: &'a mut [f64],
+    m: &'a mut [f64],
+    c: &'a [f64],
+    u: &'a [f64],
+    f: &'a [f64],
+}
+
+type Kernel = fn(BlockRefs<'_>, usize, f64);
+
+fn select_kernel(integ: Integrator, gyro: bool, drag: bool) -> Kernel {
+    match (integ, gyro, drag) {
+        (Integrator::Euler, true, false) => block::<false, true, false>,
+        (Integrator::Euler, true, true) => block::<false, true, true>,
+        (Integrator::Euler, false, false) => block::<false, false, false>,
+        (Integrator::Euler, false, true) => block::<false, false, true>,
+        (Integrator::Rk4, true, false) => block::<true, true, false>,
+        (Integrator::Rk4, true, true) => block::<true, true, true>,
+        (Integrator::Rk4, false, false) => block::<true, false, false>,
+        (Integrator::Rk4, false, true) => block::<true, false, true>,
+    }
+}
+
+/// Steps one block: every lane with the series exponential in a loop over lanes that LLVM
+/// vectorises, then redoes in scalar form, with the trigonometric exponential, any lane whose
+/// rotation angle left the series range. Both paths run the same scalar code per instance.
+#[inline(always)]
+fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+    b: BlockRefs<'_>,
+    substeps: usize,
+    dt: f64,
+) {
+    // Local copies so the compiler sees no aliasing between lanes.
+    let mut p = [[0.0; LANES]; 3];
+    let mut v = [[0.0; LANES]; 3];
+    let mut r = [[0.0; LANES]; 9];
+    let mut w = [[0.0; LANES]; 3];
+    let mut m = [[0.0; LANES]; 4];
+    let mut c = [[0.0; LANES]; NUM_COEFFS];
+    let mut u = [[0.0; LANES]; 4];
+    let mut f = [[0.0; LANES]; 3];
+    fn load<const D: usize>(dst: &mut [[f64; LANES]; D], src: &[f64]) {
+        for (k, row) in dst.iter_mut().enumerate() {
+            row.copy_from_slice(&src[k * LANES..(k + 1) * LANES]);
+        }
+    }
+    load(&mut p, b.p);
+    load(&mut v, b.v);
+    load(&mut r, b.r);
+    load(&mut w, b.w);
+    load(&mut m, b.m);
+    load(&mut c, b.c);
+    load(&mut u, b.u);
+    load(&mut f, b.f);
+    let (p0, v0, r0, w0, m0) = (p, v, r, w, m);
+    let mut worst = [0.0f64; LANES];
+    for _ in 0..substeps {
+        for l in 0..LANES {
+            let cl = Coeffs::<f64>::from_fn(|k| c[k][l]);
+            let mut s = State {
+                p: [p[0][l], p[1][l], p[2][l]],
+                v: [v[0][l], v[1][l], v[2][l]],
+                r: std::array::from_fn(|k| r[k][l]),
+                w: [w[0][l], w[1][l], w[2][l]],
+                m: [m[0][l], m[1][l], m[2][l], m[3][l]],
+            };
+            let cmd = [u[0][l], u[1][l], u[2][l], u[3][l]];
+            let fe = [f[0][l], f[1][l], f[2][l]];
+            let g = if RK4 {
+                step_rk4::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exp_series)
+            } else {
+                step_euler::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exp_series)
+            };
+            worst[l] = worst[l].max(g);
+            for k in 0..3 {
+                p[k][l] = s.p[k];
+                v[k][l] = s.v[k];
+                w[k][l] = s.w[k];
+            }
+            for k in 0..9 {
+                r[k][l] = s.r[k];
+            }
+            for k in 0..4 {
+                m[k][l] = s.m[k];
+            }
+        }
+    }
+    for l in 0..LANES {
+        // `!(x < max)` also catches NaN.
+        if !(worst[l] < SERIES_MAX_ANGLE2) {
+            let exact = |x: [f64; 3]| (exp_exact(x), 0.0);
+            let cl = Coeffs::<f64>::from_fn(|k| c[k][l]);
+            let mut s = State {
+                p: std::array::from_fn(|k| p0[k][l]),
+                v: std::array::from_fn(|k| v0[k][l]),
+                r: std::array::from_fn(|k| r0[k][l]),
+                w: std::array::from_fn(|k| w0[k][l]),
+                m: std::array::from_fn(|k| m0[k][l]),
+            };
+            let cmd = std::array::from_fn(|k| u[k][l]);
+            let fe = std::array::from_fn(|k| f[k][l]);
+            for _ in 0..substeps {
+                if RK4 {
+                    step_rk4::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exact);
+                } else {
+                    step_euler::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exact);
+                }
+            }
+            for k in 0..3 {
+                p[k][l] = s.p[k];
+                v[k][l] = s.v[k];
+                w[k][l] = s.w[k];
+            }
+            for k in 0..9 {
+                r[k][l] = s.r[k];
+            }
+            for k in 0..4 {
+                m[k][l] = s.m[k];
+            }
+        }
+    }
+    fn store<const D: usize>(src: &[[f64; LANES]; D], dst: &mut [f64]) {
+        for (k, row) in src.iter().enumerate() {
+            dst[k * LANES..(k + 1) * LANES].copy_from_slice(row);
+        }
+    }
+    store(&p, b.p);
+    store(&v, b.v);
+    store(&r, b.r);
+    store(&w, b.w);
+    store(&m, b.m);
+}
+
+/// Portable build of [`block_body`] (SSE2 on x86-64).
+fn block<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+    b: BlockRefs<'_>,
+    substeps: usize,
+    dt: f64,
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            unsafe { block_avx2::<RK4, GYRO, DRAG>(b, substeps, dt) };
+            return;
+        }
+    }
+    block_body::<RK4, GYRO, DRAG>(b, substeps, dt)
+}
+
+/// [`block_body`] compiled for AVX2. FMA stays off, so results are bitwise those of the
+/// portable build.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn block_avx2<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+    b: BlockRefs<'_>,
+    substeps: usize,
+    dt: f64,
+) {
+    block_body::<RK4, GYRO, DRAG>(b, substeps, dt)
+}
+
+/// Steps one instance in scalar form (the reference the SIMD path must match bitwise).
+pub fn step_single(
+    params: &QuadParams,
+    state: &mut State<f64>,
+    cmd: [f64; 4],
+    fext: [f64; 3],
+    dt: f64,
+    model: Model,
+    integrator: Integrator,
+) {
+    let c = Coeffs::new(params, dt);
+    let cmd = cmd.map(|w| w.clamp(-params.max_motor_speed, params.max_motor_speed));
+    let exact = |w: [f64; 3]| (exp_exact(w), 0.0);
+    let drag = params.drag.iter().any(|&d| d > 0.0);
+    macro_rules! go {
+        ($f:ident, $g:literal) => {
+            if drag {
+                $f::<f64, $g, true>(&c, state, cmd, fext, dt, exact)
+            } else {
+                $f::<f64, $g, false>(&c, state, cmd, fext, dt, exact)
+            }
+        };
+    }
+    match (integrator, model) {
+        (Integrator::Euler, Model::Rigid) => go!(step_euler, true),
+        (Integrator::Euler, Model::Seed) => go!(step_euler, false),
+        (Integrator::Rk4, Model::Rigid) => go!(step_rk4, true),
+        (Integrator::Rk4, Model::Seed) => go!(step_rk4, false),
+    };
+}
+
+fn check_finite(arg: &'static str, v: &[f64]) -> Result<()> {
+    match v.iter().position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(index) => Err(SimError::NonFinite {
+            arg,
+            index,
+            got: v[index],
+        }),
+    }
+}
+
+fn check_rotation(arg: &'static str, r: &[f64; 9], env: usize) -> Result<()> {
+    let err = orthonormality_error(r);
+    let d = det(r);
+    if err <= ROTATION_TOL && d > 0.0 {
+        Ok(())
+    } else {
+        Err(SimError::NotRotation {
+            arg,
+            env,
+            err,
+            det: d,
+            tol: ROTATION_TOL,
+        })
+    }
+}

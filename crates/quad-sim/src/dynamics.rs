@@ -1,0 +1,298 @@
+//! The equations of motion of one quadcopter (or one SIMD block of them): a pure function of
+//! parameters, state and motor speeds. No RNG, no task logic.
+//!
+//! Model `rigid` (default): `I dOmega/dt = tau - Omega x I Omega` (Euler's equations).
+//! Model `seed`: the paper's eqs. 50-52 as printed, `I dOmega/dt = tau`.
+//! Both: `M dv/dt = T R e3 - M g e3 + F_ext - R D R^T v` (eqs. 47-49 plus optional drag and
+//! external force), `dR/dt = R hat(Omega)`, thrust and torques from `s_i = |w_i| w_i`
+//! (eqs. 3-14, 37-42; the paper's `|phi_i| phidot_i` is a typo for `|phidot_i| phidot_i`).
+
+use crate::lanes::Real;
+use crate::params::QuadParams;
+use crate::so3::{cross, matvec, matvec_t, M3, V3};
+use std::fmt;
+use std::str::FromStr;
+
+use crate::error::{Result, SimError};
+
+/// Which rotational equations to integrate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Model {
+    /// Euler's equations with the gyroscopic term.
+    #[default]
+    Rigid,
+    /// The paper's eqs. 50-52 as printed (no gyroscopic term).
+    Seed,
+}
+
+impl Model {
+    /// Name as used in Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Rigid => "rigid",
+            Model::Seed => "seed",
+        }
+    }
+}
+
+impl FromStr for Model {
+    type Err = SimError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "rigid" => Ok(Model::Rigid),
+            "seed" | "paper" => Ok(Model::Seed),
+            _ => Err(SimError::UnknownName {
+                arg: "model",
+                expected: "'rigid', 'seed'",
+                got: s.to_owned(),
+            }),
+        }
+    }
+}
+
+impl fmt::Display for Model {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Number of per-instance coefficients stored by the batch (see [`Coeffs::to_array`]).
+pub const NUM_COEFFS: usize = 30;
+
+/// Per-instance constants in the form the hot loop uses, derived from [`QuadParams`] and `dt`.
+#[derive(Clone, Copy, Debug)]
+pub struct Coeffs<T> {
+    /// 1 / M, 1/kg.
+    pub inv_mass: T,
+    /// g, m/s^2.
+    pub gravity: T,
+    /// Rows `(T, tau_x, tau_y, tau_z)` per unit `s_i`, see [`QuadParams::mixer`].
+    pub mix: [[T; 4]; 4],
+    /// Inertia diagonal, kg m^2.
+    pub inertia: V3<T>,
+    /// Inverse inertia diagonal, 1/(kg m^2).
+    pub inv_inertia: V3<T>,
+    /// Body drag, N s/m.
+    pub drag: V3<T>,
+    /// Motor lag factor over one physics step, `exp(-dt/tau_m)` (0 without lag).
+    pub lag: T,
+    /// Motor lag factor over half a physics step, `exp(-dt/(2 tau_m))`.
+    pub lag_half: T,
+    /// Motor speed limit, rad/s.
+    pub max_speed: T,
+}
+
+impl Coeffs<f64> {
+    /// Derives the coefficients of `p` for physics step `dt` (s).
+    pub fn new(p: &QuadParams, dt: f64) -> Self {
+        let (lag, lag_half) = if p.motor_time_constant > 0.0 {
+            (
+                (-dt / p.motor_time_constant).exp(),
+                (-0.5 * dt / p.motor_time_constant).exp(),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        Self {
+            inv_mass: 1.0 / p.mass,
+            gravity: p.gravity,
+            mix: p.mixer(),
+            inertia: p.inertia,
+            inv_inertia: p.inverse_inertia(),
+            drag: p.drag,
+            lag,
+            lag_half,
+            max_speed: p.max_motor_speed,
+        }
+    }
+
+    /// Flattens to the batch's storage order.
+    pub fn to_array(&self) -> [f64; NUM_COEFFS] {
+        let mut a = [0.0; NUM_COEFFS];
+        a[0] = self.inv_mass;
+        a[1] = self.gravity;
+        for r in 0..4 {
+            a[2 + 4 * r..6 + 4 * r].copy_from_slice(&self.mix[r]);
+        }
+        a[18..21].copy_from_slice(&self.inertia);
+        a[21..24].copy_from_slice(&self.inv_inertia);
+        a[24..27].copy_from_slice(&self.drag);
+        a[27] = self.lag;
+        a[28] = self.lag_half;
+        a[29] = self.max_speed;
+        a
+    }
+}
+
+impl<T: Real> Coeffs<T> {
+    /// Rebuilds from the storage order; `get(k)` returns coefficient `k`.
+    #[inline(always)]
+    pub fn from_fn(get: impl Fn(usize) -> T) -> Self {
+        let m = |r: usize| [get(2 + 4 * r), get(3 + 4 * r), get(4 + 4 * r), get(5 + 4 * r)];
+        Self {
+            inv_mass: get(0),
+            gravity: get(1),
+            mix: [m(0), m(1), m(2), m(3)],
+            inertia: [get(18), get(19), get(20)],
+            inv_inertia: [get(21), get(22), get(23)],
+            drag: [get(24), get(25), get(26)],
+            lag: get(27),
+            lag_half: get(28),
+            max_speed: get(29),
+        }
+    }
+}
+
+/// Full state of one quadcopter (or one block).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State<T> {
+    /// Position of the centre of mass, world frame, m.
+    pub p: V3<T>,
+    /// Velocity, world frame, m/s.
+    pub v: V3<T>,
+    /// Attitude `R = [b1 b2 b3]`, body to world, row-major.
+    pub r: M3<T>,
+    /// Body rates `Omega`, body frame, rad/s.
+    pub w: V3<T>,
+    /// Signed motor speeds, rad/s.
+    pub m: [T; 4],
+}
+
+/// `s_i = |w_i| w_i` (paper eqs. 3-10).
+#[inline(always)]
+pub fn signed_squares<T: Real>(m: [T; 4]) -> [T; 4] {
+    [m[0].abs() * m[0], m[1].abs() * m[1], m[2].abs() * m[2], m[3].abs() * m[3]]
+}
+
+#[inline(always)]
+fn row<T: Real>(r: [T; 4], s: [T; 4]) -> T {
+    r[0] * s[0] + r[1] * s[1] + r[2] * s[2] + r[3] * s[3]
+}
+
+/// Thrust (N) and body torque (N m) for signed squares `s`.
+#[inline(always)]
+pub fn thrust_torque<T: Real>(c: &Coeffs<T>, s: [T; 4]) -> (T, V3<T>) {
+    (
+        row(c.mix[0], s),
+        [row(c.mix[1], s), row(c.mix[2], s), row(c.mix[3], s)],
+    )
+}
+
+/// Linear acceleration in the world frame, m/s^2 (paper eqs. 47-49 with drag and `F_ext`).
+#[inline(always)]
+pub fn linear_acceleration<T: Real, const DRAG: bool>(
+    c: &Coeffs<T>,
+    r: &M3<T>,
+    v: V3<T>,
+    thrust: T,
+    fext: V3<T>,
+) -> V3<T> {
+    let tm = thrust * c.inv_mass;
+    let mut f = fext;
+    if DRAG {
+        let vb = matvec_t(r, v);
+        let d = matvec(r, [c.drag[0] * vb[0], c.drag[1] * vb[1], c.drag[2] * vb[2]]);
+        f = [f[0] - d[0], f[1] - d[1], f[2] - d[2]];
+    }
+    [
+        tm * r[2] + f[0] * c.inv_mass,
+        tm * r[5] + f[1] * c.inv_mass,
+        tm * r[8] + f[2] * c.inv_mass - c.gravity,
+    ]
+}
+
+/// Angular acceleration in the body frame, rad/s^2: `I^-1 (tau - Omega x I Omega)` when `GYRO`
+/// (model rigid), `I^-1 tau` otherwise (model seed, paper eqs. 50-52).
+#[inline(always)]
+pub fn angular_acceleration<T: Real, const GYRO: bool>(
+    c: &Coeffs<T>,
+    w: V3<T>,
+    tau: V3<T>,
+) -> V3<T> {
+    let t = if GYRO {
+        let iw = [c.inertia[0] * w[0], c.inertia[1] * w[1], c.inertia[2] * w[2]];
+        let g = cross(w, iw);
+        [tau[0] - g[0], tau[1] - g[1], tau[2] - g[2]]
+    } else {
+        tau
+    };
+    [
+        t[0] * c.inv_inertia[0],
+        t[1] * c.inv_inertia[1],
+        t[2] * c.inv_inertia[2],
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn coeffs() -> (QuadParams, Coeffs<f64>) {
+        let p = QuadParams::generic();
+        let c = Coeffs::new(&p, 0.002);
+        (p, c)
+    }
+
+    #[test]
+    fn coeffs_round_trip_through_storage() {
+        let (_, c) = coeffs();
+        let a = c.to_array();
+        let d = Coeffs::<f64>::from_fn(|k| a[k]);
+        assert_eq!(d.to_array(), a);
+    }
+
+    #[test]
+    fn hover_speeds_balance_weight_and_torque() {
+        let (p, c) = coeffs();
+        let (t, tau) = thrust_torque(&c, signed_squares(p.hover_speeds()));
+        assert!((t - p.hover_thrust()).abs() < 1e-12);
+        assert_eq!(tau, [0.0; 3]);
+        let id = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let a = linear_acceleration::<f64, false>(&c, &id, [0.0; 3], t, [0.0; 3]);
+        assert!(a.iter().all(|x| x.abs() < 1e-12), "{a:?}");
+    }
+
+    /// Pins the sign of each motor's thrust and torque (plus layout, paper eqs. 3-14): a
+    /// positive (counter-clockwise) speed on motor i gives these signs of (T, tau_x, tau_y, tau_z).
+    #[test]
+    fn each_motor_sign_plus_layout() {
+        let (_, c) = coeffs();
+        let expect: [[f64; 4]; 4] = [
+            [1.0, 0.0, -1.0, -1.0],  // motor 1 at +l b1: lifts, tips b1 down (tau_y < 0), yaws cw
+            [-1.0, -1.0, 0.0, -1.0], // motor 2 at +l b2: pushes along -b3 when ccw (eq. 4, 12)
+            [1.0, 0.0, 1.0, -1.0],   // motor 3 at -l b1 (eq. 5, 13)
+            [-1.0, 1.0, 0.0, -1.0],  // motor 4 at -l b2 (eq. 6, 14)
+        ];
+        let sign = |x: f64| if x.abs() < 1e-300 { 0.0 } else { x.signum() };
+        for (i, e) in expect.iter().enumerate() {
+            let mut s = [0.0; 4];
+            s[i] = 1.0;
+            let (t, tau) = thrust_torque(&c, s);
+            let got = [t, tau[0], tau[1], tau[2]].map(sign);
+            assert_eq!(&got, e, "motor {}", i + 1);
+        }
+    }
+
+    #[test]
+    fn x_layout_motor_one_front_left() {
+        let mut p = QuadParams::generic();
+        p.layout = crate::params::Layout::X;
+        let c = Coeffs::new(&p, 0.002);
+        let (_, tau) = thrust_torque(&c, [1.0, 0.0, 0.0, 0.0]);
+        // front-left lift rolls right (about +b1 positive? r = (+,+): tau_x = y f > 0) and
+        // pitches nose down (tau_y = -x f < 0).
+        assert!(tau[0] > 0.0 && tau[1] < 0.0 && tau[2] < 0.0, "{tau:?}");
+    }
+
+    #[test]
+    fn gyroscopic_term_only_in_rigid() {
+        let (_, c) = coeffs();
+        let w = [1.0, 2.0, 3.0];
+        let a_seed = angular_acceleration::<f64, false>(&c, w, [0.0; 3]);
+        let a_rigid = angular_acceleration::<f64, true>(&c, w, [0.0; 3]);
+        assert_eq!(a_seed, [0.0; 3]);
+        // Euler: I1 w1' = (I2 - I3) w2 w3
+        let e = (c.inertia[1] - c.inertia[2]) * w[1] * w[2] / c.inertia[0];
+        assert!((a_rigid[0] - e).abs() < 1e-12);
+    }
+}

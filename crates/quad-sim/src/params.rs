@@ -1,0 +1,301 @@
+//! Physical parameters of one airframe (`QuadParams`), its presets and derived values.
+//!
+//! Units are SI throughout; motor speeds are signed, in rad/s (see `docs/conventions.md`).
+
+use crate::error::{Result, SimError};
+use std::fmt;
+use std::str::FromStr;
+
+/// Where the four motors sit on the frame, seen from above (see `docs/conventions.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Layout {
+    /// The paper's layout: motor 1 at `+l b1`, 2 at `+l b2`, 3 at `-l b1`, 4 at `-l b2`.
+    #[default]
+    Plus,
+    /// The plus layout turned by +45 degrees about `b3` (motor 1 front-left, 2 rear-left,
+    /// 3 rear-right, 4 front-right), as on most real frames, the Crazyflie among them.
+    X,
+}
+
+impl Layout {
+    /// Motor positions in the body frame divided by the arm length, `(x, y)` per motor.
+    pub fn motor_positions(self) -> [[f64; 2]; 4] {
+        match self {
+            Layout::Plus => [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]],
+            Layout::X => {
+                let c = std::f64::consts::FRAC_1_SQRT_2;
+                [[c, c], [-c, c], [-c, -c], [c, -c]]
+            }
+        }
+    }
+
+    /// Name as used in Python (`"plus"` or `"x"`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Layout::Plus => "plus",
+            Layout::X => "x",
+        }
+    }
+}
+
+impl FromStr for Layout {
+    type Err = SimError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "plus" | "+" => Ok(Layout::Plus),
+            "x" | "X" => Ok(Layout::X),
+            _ => Err(SimError::UnknownName {
+                arg: "layout",
+                expected: "'plus', 'x'",
+                got: s.to_owned(),
+            }),
+        }
+    }
+}
+
+impl fmt::Display for Layout {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Sign of each motor's thrust for a positive (counter-clockwise) speed: rotors 1 and 3 push
+/// along `+b3` when spinning counter-clockwise, 2 and 4 along `-b3` (paper eqs. 3-6).
+pub const THRUST_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
+
+/// RPM to rad/s.
+pub const RPM: f64 = std::f64::consts::PI / 30.0;
+
+/// Physical parameters of one quadcopter. Plain data; derived values are methods.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QuadParams {
+    /// Total mass `M`, kg.
+    pub mass: f64,
+    /// Body-frame principal moments of inertia `(I11, I22, I33)`, kg m^2.
+    pub inertia: [f64; 3],
+    /// Distance from the centre of mass to each motor axis, `l`, m.
+    pub arm_length: f64,
+    /// Reaction torque coefficient `k1`: `|tau_i| = k1 w_i^2`, N m s^2 (paper eq. 1).
+    pub k1: f64,
+    /// Thrust coefficient `k2`: `|F_i| = k2 w_i^2`, N s^2 (paper eq. 2).
+    pub k2: f64,
+    /// Gravitational acceleration `g`, m/s^2, along `-e3`.
+    pub gravity: f64,
+    /// Largest motor speed magnitude, rad/s; commands are clipped to `[-max, max]`.
+    pub max_motor_speed: f64,
+    /// First-order motor time constant, s; `0` means motors follow commands instantly.
+    pub motor_time_constant: f64,
+    /// Linear body-frame drag coefficients `(d1, d2, d3)`, N s/m: `F = -R D R^T v`; `0` = none.
+    pub drag: [f64; 3],
+    /// Motor arrangement.
+    pub layout: Layout,
+}
+
+impl Default for QuadParams {
+    fn default() -> Self {
+        Self::generic()
+    }
+}
+
+impl QuadParams {
+    /// A generic 1 kg quadcopter with 0.23 m arms in the paper's plus layout: hover at about
+    /// 700 rad/s, thrust-to-weight about 2.9.
+    pub fn generic() -> Self {
+        Self {
+            mass: 1.0,
+            inertia: [0.0082, 0.0082, 0.0148],
+            arm_length: 0.23,
+            k1: 1.2e-7,
+            k2: 5.0e-6,
+            gravity: 9.81,
+            max_motor_speed: 1200.0,
+            motor_time_constant: 0.0,
+            drag: [0.0; 3],
+            layout: Layout::Plus,
+        }
+    }
+
+    /// The Bitcraze Crazyflie 2.x as published by its community (Foerster 2015; Landry 2015):
+    /// m = 0.027 kg, I = diag(1.4e-5, 1.4e-5, 2.17e-5) kg m^2, l = 0.0397 m,
+    /// kf = 3.16e-10 N/RPM^2, km = 7.94e-12 N m/RPM^2 (converted to rad/s), X layout,
+    /// 21,702 RPM top speed.
+    pub fn crazyflie() -> Self {
+        let per_rpm2 = 1.0 / (RPM * RPM);
+        Self {
+            mass: 0.027,
+            inertia: [1.4e-5, 1.4e-5, 2.17e-5],
+            arm_length: 0.0397,
+            k1: 7.94e-12 * per_rpm2,
+            k2: 3.16e-10 * per_rpm2,
+            gravity: 9.81,
+            max_motor_speed: 21_702.0 * RPM,
+            motor_time_constant: 0.0,
+            drag: [0.0; 3],
+            layout: Layout::X,
+        }
+    }
+
+    /// Names accepted by [`QuadParams::preset`].
+    pub const PRESETS: &'static [&'static str] = &["generic", "crazyflie"];
+
+    /// A preset by name (`"generic"` or `"crazyflie"`).
+    pub fn preset(name: &str) -> Result<Self> {
+        match name {
+            "generic" => Ok(Self::generic()),
+            "crazyflie" | "cf2" => Ok(Self::crazyflie()),
+            _ => Err(SimError::UnknownName {
+                arg: "preset",
+                expected: "'generic', 'crazyflie'",
+                got: name.to_owned(),
+            }),
+        }
+    }
+
+    /// Motor speed magnitude at which the four rotors carry the weight, rad/s:
+    /// `sqrt(M g / (4 k2))`.
+    pub fn hover_speed(&self) -> f64 {
+        (self.mass * self.gravity / (4.0 * self.k2)).sqrt()
+    }
+
+    /// Signed hover speeds `(+wh, -wh, +wh, -wh)`, rad/s.
+    pub fn hover_speeds(&self) -> [f64; 4] {
+        let w = self.hover_speed();
+        THRUST_SIGN.map(|s| s * w)
+    }
+
+    /// Thrust needed to hover, N.
+    pub fn hover_thrust(&self) -> f64 {
+        self.mass * self.gravity
+    }
+
+    /// Largest total thrust over weight, with all motors at `max_motor_speed`.
+    pub fn thrust_to_weight(&self) -> f64 {
+        4.0 * self.k2 * self.max_motor_speed * self.max_motor_speed / self.hover_thrust()
+    }
+
+    /// Inverse of the inertia diagonal, 1/(kg m^2).
+    pub fn inverse_inertia(&self) -> [f64; 3] {
+        self.inertia.map(|i| 1.0 / i)
+    }
+
+    /// Body torque and thrust per unit `s_i = |w_i| w_i` of each motor: rows
+    /// `(T, tau_x, tau_y, tau_z)`, columns motors 1..4 (paper eqs. 3-14 and 37-42).
+    pub fn mixer(&self) -> [[f64; 4]; 4] {
+        let pos = self.layout.motor_positions();
+        let mut m = [[0.0; 4]; 4];
+        for i in 0..4 {
+            let f = self.k2 * THRUST_SIGN[i];
+            let (x, y) = (self.arm_length * pos[i][0], self.arm_length * pos[i][1]);
+            m[0][i] = f;
+            // r x (f b3) = (y f, -x f, 0)
+            m[1][i] = y * f;
+            m[2][i] = -x * f;
+            m[3][i] = -self.k1;
+        }
+        m
+    }
+
+    /// Checks every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<()> {
+        fn positive(field: &'static str, v: f64) -> Result<()> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(SimError::InvalidParam {
+                    field,
+                    expected: "a finite value > 0",
+                    got: format!("{v}"),
+                })
+            }
+        }
+        fn non_negative(field: &'static str, v: f64) -> Result<()> {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(SimError::InvalidParam {
+                    field,
+                    expected: "a finite value >= 0",
+                    got: format!("{v}"),
+                })
+            }
+        }
+        positive("mass", self.mass)?;
+        for (i, &v) in self.inertia.iter().enumerate() {
+            positive(["inertia[0]", "inertia[1]", "inertia[2]"][i], v)?;
+        }
+        positive("arm_length", self.arm_length)?;
+        positive("k1", self.k1)?;
+        positive("k2", self.k2)?;
+        positive("gravity", self.gravity)?;
+        positive("max_motor_speed", self.max_motor_speed)?;
+        non_negative("motor_time_constant", self.motor_time_constant)?;
+        for (i, &v) in self.drag.iter().enumerate() {
+            non_negative(["drag[0]", "drag[1]", "drag[2]"][i], v)?;
+        }
+        let [a, b, c] = self.inertia;
+        if a + b < c || b + c < a || a + c < b {
+            return Err(SimError::InvalidParam {
+                field: "inertia",
+                expected: "principal moments satisfying the triangle inequality (I11 + I22 >= I33, ...)",
+                got: format!("{:?}", self.inertia),
+            });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crazyflie_hover_speed_matches_published_value() {
+        let p = QuadParams::crazyflie();
+        let rpm = p.hover_speed() / RPM;
+        // Community figure: about 14,468 RPM (g = 9.81 gives 14,476).
+        assert!((rpm - 14_468.0).abs() / 14_468.0 < 1e-3, "hover {rpm} RPM");
+    }
+
+    #[test]
+    fn presets_validate_and_can_lift_off() {
+        for name in QuadParams::PRESETS {
+            let p = QuadParams::preset(name).unwrap();
+            p.validate().unwrap();
+            assert!(p.thrust_to_weight() > 1.5, "{name}");
+        }
+        assert!(QuadParams::preset("nope").is_err());
+    }
+
+    #[test]
+    fn validate_names_the_field() {
+        let mut p = QuadParams::generic();
+        p.k2 = -1.0;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.starts_with("k2:"), "{e}");
+        let mut p = QuadParams::generic();
+        p.inertia[2] = f64::NAN;
+        assert!(p.validate().unwrap_err().to_string().starts_with("inertia[2]"));
+        let mut p = QuadParams::generic();
+        p.motor_time_constant = -0.1;
+        assert!(p.validate().is_err());
+    }
+
+    #[test]
+    fn plus_mixer_is_the_papers() {
+        // Paper eqs. 40-42: tau = (l k2 (s4 - s2), l k2 (s3 - s1), -k1 (s1 + s2 + s3 + s4)).
+        let p = QuadParams::generic();
+        let m = p.mixer();
+        let lk = p.arm_length * p.k2;
+        let expect = [
+            [p.k2, -p.k2, p.k2, -p.k2],
+            [0.0, -lk, 0.0, lk],
+            [-lk, 0.0, lk, 0.0],
+            [-p.k1; 4],
+        ];
+        for r in 0..4 {
+            for c in 0..4 {
+                assert!((m[r][c] - expect[r][c]).abs() < 1e-18, "row {r} col {c}");
+            }
+        }
+    }
+}

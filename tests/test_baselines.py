@@ -1,0 +1,498 @@
+"""Tests of the classical baselines: mixer, geometric controller, open-loop schedules.
+
+Closed- and open-loop flights run in ``quad_gym.Sim`` (rigid model, dt = 0.002 s,
+5 substeps per 100 Hz control step).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from quad_gym.baselines import (
+    MOTOR_SPINS,
+    PATTERNS,
+    GeometricController,
+    as_params,
+    corner_errors,
+    fit_open_loop_schedule,
+    flatness_schedule,
+    flatness_wrench,
+    motor_speeds_to_wrench,
+    sim_rollout,
+    wrench_to_motor_speeds,
+    wrench_to_rotor_thrusts,
+)
+from quad_gym.baselines.geometric import vee
+
+pytestmark = pytest.mark.filterwarnings("error")
+
+PRESETS = ("generic", "crazyflie")
+DT = 0.002
+SUBSTEPS = 5
+CONTROL_DT = DT * SUBSTEPS
+# The presets have no drag, so "2 m/s wind" is applied as the force an assumed linear
+# drag of 0.4 N s/m per kg of vehicle would give: 0.8 N/kg, a 4.7 deg equilibrium lean.
+WIND_SPEED = 2.0
+WIND_DRAG_PER_KG = 0.4
+
+
+def _sim_class():
+    try:
+        from quad_gym import Sim
+    except ImportError:
+        # quad_gym.Sim not built yet: the same equations in numpy (see the helper).
+        from _dev_numpy_quad import NumpySim as Sim
+    return Sim
+
+
+def make_sim(params, n=1):
+    """A nominal rigid-model simulator with dt = 0.002 s."""
+    p = as_params(params)
+    return _sim_class()(params=p.to_dict(), n=n, dt=DT, model="rigid")
+
+
+def rotation_about(axis, angle):
+    """Rodrigues' formula for a unit axis (3,) and an angle in rad."""
+    axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    k = np.array(
+        [[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]]
+    )
+    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)
+
+
+# --------------------------------------------------------------------------- mixer
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+def test_hover_speeds_give_weight_and_no_torque(preset):
+    p = as_params(preset)
+    thrust, torque = motor_speeds_to_wrench(p.hover_motor_speeds(), p)
+    assert thrust == pytest.approx(p.mass * p.gravity, rel=1e-12)
+    np.testing.assert_allclose(torque, 0.0, atol=1e-15)
+    np.testing.assert_allclose(
+        wrench_to_motor_speeds(p.mass * p.gravity, np.zeros(3), p),
+        p.hover_motor_speeds(),
+        rtol=1e-12,
+    )
+    np.testing.assert_array_equal(np.sign(p.hover_motor_speeds()), [1, -1, 1, -1])
+
+
+def test_forward_mixer_matches_paper_equations():
+    # Paper eqs. 3-14: T = k2 (s1 - s2 + s3 - s4), tau_x = l k2 (s4 - s2),
+    # tau_y = l k2 (s3 - s1), tau_z = -k1 (s1 + s2 + s3 + s4), s = |w| w.
+    p = as_params("generic")
+    w = np.array([[650.0, -720.0, 700.0, -690.0], [-100.0, 300.0, 50.0, 20.0]])
+    s = np.abs(w) * w
+    thrust, torque = motor_speeds_to_wrench(w, p)
+    k1, k2, arm = p.k1, p.k2, p.arm_length
+    np.testing.assert_allclose(thrust, k2 * (s[:, 0] - s[:, 1] + s[:, 2] - s[:, 3]))
+    np.testing.assert_allclose(torque[:, 0], arm * k2 * (s[:, 3] - s[:, 1]))
+    np.testing.assert_allclose(torque[:, 1], arm * k2 * (s[:, 2] - s[:, 0]))
+    np.testing.assert_allclose(torque[:, 2], -k1 * s.sum(axis=1))
+
+
+# Sign of (d tau_x, d tau_y, d tau_z) when motor i speeds up in its flight direction,
+# read off the motor positions in docs/conventions.md (torque = r x f b3 + reaction).
+MOTOR_TORQUE_SIGNS = {
+    "plus": [(0, -1, -1), (1, 0, 1), (0, 1, -1), (-1, 0, 1)],
+    "x": [(1, -1, -1), (1, 1, 1), (-1, 1, -1), (-1, -1, 1)],
+}
+
+
+@pytest.mark.parametrize("layout", ["plus", "x"])
+@pytest.mark.parametrize("motor", range(4))
+def test_each_motor_sign(layout, motor):
+    p = as_params({"preset": "generic", "layout": layout})
+    base = p.hover_motor_speeds()
+    faster = base.copy()
+    faster[motor] *= 1.1  # same sign: spins faster in its flight direction
+    thrust0, torque0 = motor_speeds_to_wrench(base, p)
+    thrust1, torque1 = motor_speeds_to_wrench(faster, p)
+    assert thrust1 > thrust0
+    signs = np.sign(np.round((torque1 - torque0) / np.abs(torque1 - torque0).max(), 9))
+    np.testing.assert_array_equal(signs, MOTOR_TORQUE_SIGNS[layout][motor])
+
+
+feasible_fractions = st.lists(
+    st.floats(0.0, 1.0, allow_nan=False), min_size=4, max_size=4
+).map(np.array)
+
+
+@pytest.mark.parametrize("layout", ["plus", "x"])
+@settings(max_examples=150, deadline=None)
+@given(fractions=feasible_fractions)
+def test_round_trip_feasible_speeds(layout, fractions):
+    p = as_params({"preset": "crazyflie", "layout": layout})
+    w = MOTOR_SPINS * fractions * p.max_motor_speed
+    thrust, torque = motor_speeds_to_wrench(w, p)
+    back = wrench_to_motor_speeds(thrust, torque, p)
+    # Compare rotor thrusts (the mixer's linear coordinates): sqrt is ill-conditioned
+    # near zero speed, the thrusts are not.
+    np.testing.assert_allclose(
+        np.abs(back) * back, np.abs(w) * w, atol=1e-9 * p.max_motor_speed**2
+    )
+
+
+@pytest.mark.parametrize("layout", ["plus", "x"])
+@settings(max_examples=100, deadline=None)
+@given(
+    thrust=st.floats(-50.0, 50.0),
+    torque=st.lists(st.floats(-5.0, 5.0), min_size=3, max_size=3).map(np.array),
+)
+def test_unsaturated_inverse_is_exact(layout, thrust, torque):
+    p = as_params({"preset": "generic", "layout": layout})
+    w = wrench_to_motor_speeds(thrust, torque, p, saturate=False)
+    thrust_back, torque_back = motor_speeds_to_wrench(w, p)
+    assert thrust_back == pytest.approx(thrust, abs=1e-9)
+    np.testing.assert_allclose(torque_back, torque, atol=1e-9)
+
+
+@pytest.mark.parametrize("layout", ["plus", "x"])
+def test_saturation_limits_and_priorities(layout):
+    p = as_params({"preset": "generic", "layout": layout})
+    rng = np.random.default_rng(1)
+    n = 20000
+    weight = p.mass * p.gravity
+    thrust = rng.uniform(-1.0, 5.0, n) * weight
+    torque = (
+        rng.normal(size=(n, 3)) * np.array([1.0, 1.0, 0.2]) * rng.uniform(0, 2, (n, 1))
+    )
+    w = wrench_to_motor_speeds(thrust, torque, p)
+    assert w.shape == (n, 4)
+    assert np.all(np.abs(w) <= p.max_motor_speed * (1 + 1e-12))
+    assert np.all(MOTOR_SPINS * w >= 0.0), "every motor keeps its flight direction"
+    _, torque_out = motor_speeds_to_wrench(w, p)
+    # Roll/pitch keep their direction; yaw is a fraction of the request in [0, 1].
+    rp_in, rp_out = torque[:, :2], torque_out[:, :2]
+    cos = np.sum(rp_in * rp_out, axis=1) / (
+        np.linalg.norm(rp_in, axis=1) * np.linalg.norm(rp_out, axis=1) + 1e-300
+    )
+    assert np.all((cos > 1 - 1e-9) | (np.linalg.norm(rp_out, axis=1) < 1e-12))
+    fraction = torque_out[:, 2] / torque[:, 2]
+    assert np.all((fraction > -1e-9) & (fraction < 1 + 1e-9))
+    # Roll/pitch torque is delivered in full whenever its rotor-thrust spread fits in
+    # the motor range (at some collective thrust).
+    u_max = p.k2 * p.max_motor_speed**2
+    no_yaw = np.c_[rp_in, np.zeros(n)]
+    spread = np.ptp(wrench_to_rotor_thrusts(0.0, no_yaw, p, saturate=False), axis=1)
+    fits = spread < 0.999 * u_max
+    np.testing.assert_allclose(rp_out[fits], rp_in[fits], rtol=1e-9, atol=1e-12)
+    # A thrust request inside the range is kept whenever roll/pitch fits around it
+    # without any yaw.
+    hover = np.full(n, weight)
+    w_hover = wrench_to_motor_speeds(hover, np.c_[rp_in * 0.05, torque[:, 2] * 50], p)
+    thrust_hover, torque_hover = motor_speeds_to_wrench(w_hover, p)
+    np.testing.assert_allclose(thrust_hover, weight, rtol=1e-9)
+    np.testing.assert_allclose(torque_hover[:, :2], rp_in * 0.05, rtol=1e-9, atol=1e-12)
+    yaw_fraction = torque_hover[:, 2] / (torque[:, 2] * 50)
+    assert np.all((yaw_fraction > -1e-9) & (yaw_fraction < 1 + 1e-9))
+    assert np.mean(yaw_fraction < 0.99) > 0.5, "the large yaw requests were cut"
+
+
+def test_zero_thrust_request_keeps_roll_authority():
+    p = as_params("generic")
+    w = wrench_to_motor_speeds(0.0, np.array([0.3, 0.0, 0.0]), p)
+    thrust, torque = motor_speeds_to_wrench(w, p)
+    np.testing.assert_allclose(torque, [0.3, 0.0, 0.0], atol=1e-12)
+    # The smallest collective that allows 0.3 N m: one rotor at zero, the other at
+    # 0.3 / l, the two remaining in between.
+    assert thrust == pytest.approx(2 * 0.3 / p.arm_length, rel=1e-9)
+
+
+def test_as_params_sources():
+    base = as_params("generic")
+    assert as_params(base.to_dict()).to_dict() == base.to_dict()
+    assert as_params({"preset": "generic", "mass": 2.0}).mass == 2.0
+
+    class Attrs:
+        mass, inertia, arm_length = 1.0, (0.01, 0.01, 0.02), 0.2
+        k1, k2, gravity, max_motor_speed, layout = 1e-7, 4e-6, 9.8, 1000.0, "x"
+
+    assert as_params(Attrs()).layout == "x"
+    with pytest.raises(ValueError, match="unknown keys"):
+        as_params({"preset": "generic", "massa": 1.0})
+    with pytest.raises(ValueError, match="preset"):
+        as_params("no-such-preset")
+    with pytest.raises(TypeError, match="params"):
+        as_params(object())
+
+
+# --------------------------------------------------------------------------- patterns
+
+
+@pytest.mark.parametrize("name", sorted(PATTERNS))
+def test_pattern_reference_visits_corners_at_rest(name):
+    pattern = PATTERNS[name]
+    ref = pattern.reference(pattern.corner_times)
+    np.testing.assert_allclose(ref.position, pattern.waypoints, atol=1e-12)
+    for field in (ref.velocity, ref.acceleration, ref.jerk, ref.snap):
+        np.testing.assert_allclose(field, 0.0, atol=1e-9)
+    start = pattern.reference(0.0)
+    np.testing.assert_allclose(start.position, pattern.start)
+    # Each derivative is the time derivative of the previous one (central differences).
+    t = np.linspace(0.0, pattern.duration, 4001)[1:-1]
+    h = 1e-5
+    pairs = [
+        ("position", "velocity"),
+        ("velocity", "acceleration"),
+        ("acceleration", "jerk"),
+        ("jerk", "snap"),
+    ]
+    plus, minus, mid = (
+        pattern.reference(t + h),
+        pattern.reference(t - h),
+        pattern.reference(t),
+    )
+    for low, high in pairs:
+        numeric = (getattr(plus, low) - getattr(minus, low)) / (2 * h)
+        scale = np.abs(getattr(mid, high)).max()
+        np.testing.assert_allclose(numeric, getattr(mid, high), atol=1e-4 * scale)
+
+
+def test_pattern_geometry():
+    square, takeoff = PATTERNS["square"], PATTERNS["takeoff-forward"]
+    np.testing.assert_array_equal(square.start, [0, 0, 1])
+    np.testing.assert_array_equal(
+        square.waypoints, [[1, 0, 1], [1, 1, 1], [0, 1, 1], [0, 0, 1]]
+    )
+    np.testing.assert_array_equal(takeoff.start, [0, 0, 0])
+    np.testing.assert_array_equal(takeoff.waypoints, [[0, 0, 1], [2, 0, 1]])
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+def test_flatness_is_consistent_with_its_own_attitude(preset):
+    # Omega must equal vee(R^T dR/dt), d(Omega)/dt the difference quotient of Omega,
+    # and T R e3 = M (a + g e3): checks the analytic differentiation of the frame.
+    p = as_params(preset)
+    pattern = PATTERNS["square"]
+    t = np.linspace(0.5, pattern.duration - 0.5, 500)
+    h = 1e-5
+
+    def flat(times):
+        ref = pattern.reference(times)
+        # A varying yaw exercises the yaw terms of the construction.
+        ref = type(ref)(
+            ref.position,
+            ref.velocity,
+            ref.acceleration,
+            ref.jerk,
+            ref.snap,
+            0.3 * np.sin(times),
+            0.3 * np.cos(times),
+            -0.3 * np.sin(times),
+        )
+        return ref, flatness_wrench(ref, p)
+
+    ref, mid = flat(t)
+    _, plus = flat(t + h)
+    _, minus = flat(t - h)
+    rdot = (plus["rotation"] - minus["rotation"]) / (2 * h)
+    np.testing.assert_allclose(
+        vee(np.swapaxes(mid["rotation"], -1, -2) @ rdot), mid["body_rates"], atol=1e-7
+    )
+    omega_dot = (plus["body_rates"] - minus["body_rates"]) / (2 * h)
+    np.testing.assert_allclose(omega_dot, mid["body_acc"], atol=1e-6)
+    thrust_vec = mid["thrust"][:, None] * mid["rotation"][:, :, 2]
+    np.testing.assert_allclose(
+        thrust_vec,
+        p.mass * (ref.acceleration + p.gravity * np.array([0, 0, 1])),
+        rtol=1e-12,
+    )
+    yaw = np.arctan2(-mid["rotation"][:, 0, 1], mid["rotation"][:, 1, 1])
+    np.testing.assert_allclose(yaw, ref.yaw, atol=1e-12)
+
+
+# --------------------------------------------------------------------------- geometric
+
+
+def fly(controller, sim, seconds, target=(0.0, 0.0, 0.0)):
+    """Fly closed loop at 100 Hz; positions (steps, n, 3) m, tilts (steps, n) rad."""
+    positions, tilts = [], []
+    for _ in range(round(seconds / CONTROL_DT)):
+        state = sim.get_state()
+        command = controller(
+            state["position"],
+            state["velocity"],
+            state["rotation"],
+            state["body_rates"],
+            target,
+        )
+        sim.step(command, substeps=SUBSTEPS)
+        positions.append(np.array(sim.position))
+        tilts.append(np.arccos(np.clip(np.array(sim.rotation)[:, 2, 2], -1.0, 1.0)))
+    return np.array(positions), np.array(tilts)
+
+
+def perturbed_starts():
+    """Eight starts 1 m from the target and tilted 30 deg about various axes."""
+    offsets = np.array(
+        [
+            [1, 0, 0],
+            [0, 1, 0],
+            [0, 0, 1],
+            [0, 0, -1],
+            [-1, 1, 0],
+            [1, 1, 1],
+            [0, -1, -1],
+            [-1, -1, 1],
+        ],
+        dtype=float,
+    )
+    offsets /= np.linalg.norm(offsets, axis=1, keepdims=True)
+    axes = [
+        [1, 0, 0],
+        [0, 1, 0],
+        [1, 1, 0],
+        [1, -1, 0],
+        [0, 1, 0.3],
+        [-1, 0, 0.3],
+        [1, 0, -0.2],
+        [-1, -1, 0],
+    ]
+    rotations = np.stack([rotation_about(a, np.deg2rad(30)) for a in axes])
+    return offsets, rotations
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+def test_geometric_holds_hover(preset):
+    p = as_params(preset)
+    sim = make_sim(p, n=2)
+    target = np.array([0.0, 0.0, 1.0])
+    sim.set_state(position=target, motor_speeds=p.hover_motor_speeds())
+    positions, tilts = fly(GeometricController(p), sim, 3.0, target)
+    assert np.abs(positions - target).max() < 1e-6
+    assert tilts.max() < 1e-6
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+@pytest.mark.parametrize("wind", [False, True])
+def test_geometric_recovers_from_offset_and_tilt(preset, wind):
+    p = as_params(preset)
+    offsets, rotations = perturbed_starts()
+    sim = make_sim(p, n=len(offsets))
+    sim.set_state(position=offsets, rotation=rotations)
+    force = np.array([WIND_DRAG_PER_KG * p.mass * WIND_SPEED, 0.0, 0.0]) * wind
+    sim.set_external_force(force)
+    controller = GeometricController(p)
+    positions, tilts = fly(controller, sim, 6.0)
+    errors = np.linalg.norm(positions, axis=-1)
+    t = np.arange(1, len(errors) + 1) * CONTROL_DT
+    # Without an integrator the wind leaves the offset F / (M kx) downwind.
+    expected = force / (p.mass * controller.kx)
+    assert np.all(errors[t <= 0.3].max(axis=0) > 0.5), "starts are really perturbed"
+    late = t >= 3.0
+    offset = np.linalg.norm(positions - expected, axis=-1)
+    assert offset[late].max() < 0.1, "within 10 cm of equilibrium after 3 s"
+    assert offset[-1].max() < 0.005
+    lean = np.arctan(np.linalg.norm(force) / (p.mass * p.gravity))
+    assert np.abs(tilts[late] - lean).max() < np.deg2rad(5)
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+def test_geometric_integral_term_removes_wind_offset(preset):
+    p = as_params(preset)
+    offsets, rotations = perturbed_starts()
+    sim = make_sim(p, n=len(offsets))
+    sim.set_state(position=offsets, rotation=rotations)
+    sim.set_external_force([WIND_DRAG_PER_KG * p.mass * WIND_SPEED, 0.0, 0.0])
+    positions, _ = fly(GeometricController(p, ki=2.0), sim, 8.0)
+    errors = np.linalg.norm(positions, axis=-1)
+    assert errors[-100:].max() < 0.02
+
+
+def test_geometric_single_and_batched_agree():
+    p = as_params("crazyflie")
+    controller = GeometricController(p)
+    rotation = rotation_about([1, 2, 3], 0.4)
+    single = controller(
+        [0.1, -0.2, 0.9], [0.3, 0, 0], rotation, [0.5, -1, 0.2], [0, 0, 1]
+    )
+    batched = controller(
+        np.array([[0.1, -0.2, 0.9]] * 3),
+        np.array([[0.3, 0, 0]] * 3),
+        rotation,
+        [0.5, -1, 0.2],
+        [0, 0, 1],
+    )
+    assert single.shape == (4,) and batched.shape == (3, 4)
+    np.testing.assert_allclose(batched, np.broadcast_to(single, (3, 4)))
+
+
+# --------------------------------------------------------------------------- open loop
+
+
+@pytest.fixture(scope="module")
+def schedules():
+    p = as_params("generic")
+    rollout = sim_rollout(p, dt=DT, sim_factory=_sim_class())
+    return {
+        name: fit_open_loop_schedule(
+            name, p, rollout=rollout, control_dt=CONTROL_DT, iterations=2
+        )
+        for name in sorted(PATTERNS)
+    }
+
+
+def fly_open_loop(schedule, params, force=None):
+    """Fly a schedule as a pure function of time; positions at the control instants."""
+    p = as_params(params)
+    sim = make_sim(p)
+    pattern = schedule.pattern
+    sim.set_state(position=pattern.start, motor_speeds=p.hover_motor_speeds())
+    if force is not None:
+        sim.set_external_force(force)
+    positions = [np.array(sim.position)[0]]
+    for k in range(round(pattern.duration / CONTROL_DT)):
+        sim.step(schedule(k * CONTROL_DT)[None], substeps=SUBSTEPS)
+        positions.append(np.array(sim.position)[0])
+    return np.array(positions)
+
+
+@pytest.mark.parametrize("name", sorted(PATTERNS))
+def test_open_loop_meets_corners_in_nominal_model(schedules, name):
+    schedule = schedules[name]
+    p = as_params("generic")
+    positions = fly_open_loop(schedule, p)
+    errors = corner_errors(positions, name, CONTROL_DT)
+    assert errors.max() < 0.10, f"corner errors {errors} m"
+    assert np.all(np.abs(schedule.motor_speeds) <= p.max_motor_speed)
+    assert np.all(MOTOR_SPINS * schedule.motor_speeds > 0)
+
+
+@pytest.mark.parametrize("name", sorted(PATTERNS))
+def test_flatness_alone_nearly_meets_corners(name):
+    # Without learning, only time discretisation separates the feed-forward from the
+    # model, so an error in the flatness derivation shows up here.
+    p = as_params("generic")
+    schedule = flatness_schedule(name, p, control_dt=CONTROL_DT)
+    errors = corner_errors(fly_open_loop(schedule, p), name, CONTROL_DT)
+    assert errors.max() < 0.02, f"corner errors {errors} m"
+
+
+@pytest.mark.parametrize("name", sorted(PATTERNS))
+def test_open_loop_misses_corners_with_heavier_vehicle(schedules, name):
+    p = as_params("generic")
+    heavy = p.replace(mass=1.2 * p.mass)
+    errors = corner_errors(fly_open_loop(schedules[name], heavy), name, CONTROL_DT)
+    assert errors.max() > 1.0, f"corner errors {errors} m"
+
+
+def test_open_loop_schedule_is_a_function_of_time():
+    schedule = fit_open_loop_schedule(
+        "takeoff-forward",
+        "generic",
+        rollout=sim_rollout("generic", sim_factory=_sim_class()),
+        iterations=0,
+    )
+    t = np.array([-1.0, 0.0, 0.004, 0.0099, 0.01, 5.0, 1e3])
+    table = schedule.table(t)
+    assert table.shape == (len(t), 4)
+    for ti, row in zip(t, table, strict=True):
+        np.testing.assert_array_equal(schedule(ti), row)
+    np.testing.assert_array_equal(table[1], table[3])
+    np.testing.assert_allclose(
+        table[-1], as_params("generic").hover_motor_speeds(), rtol=1e-6
+    )
