@@ -74,9 +74,7 @@ class NumpySim:
         self.velocity = np.zeros((self.n, 3))
         self.rotation = np.broadcast_to(np.eye(3), (self.n, 3, 3)).copy()
         self.body_rates = np.zeros((self.n, 3))
-        self.motor_speeds = np.broadcast_to(
-            self.params.hover_motor_speeds(), (self.n, 4)
-        ).copy()
+        self.motor_speeds = np.broadcast_to(self.params.hover_motor_speeds(), (self.n, 4)).copy()
 
     def get_state(self) -> dict[str, np.ndarray]:
         """Copies of position, velocity, rotation, body_rates and motor_speeds."""
@@ -111,9 +109,7 @@ class NumpySim:
         p = self.params
         v_body = np.einsum("nji,nj->ni", rotation, velocity)
         drag = np.einsum("nij,nj->ni", rotation, p.drag * v_body)
-        return (
-            thrust[:, None] * rotation[:, :, 2] + self._force - drag
-        ) / p.mass - p.gravity * _E3
+        return (thrust[:, None] * rotation[:, :, 2] + self._force - drag) / p.mass - p.gravity * _E3
 
     def step(self, motor_speeds: np.ndarray, substeps: int = 1) -> None:
         """Hold a command for ``substeps`` physics steps.

@@ -57,9 +57,7 @@ def make_sim(params, n=1):
 def rotation_about(axis, angle):
     """Rodrigues' formula for a unit axis (3,) and an angle in rad."""
     axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-    k = np.array(
-        [[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]]
-    )
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
     return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)
 
 
@@ -116,9 +114,9 @@ def test_each_motor_sign(layout, motor):
     np.testing.assert_array_equal(signs, MOTOR_TORQUE_SIGNS[layout][motor])
 
 
-feasible_fractions = st.lists(
-    st.floats(0.0, 1.0, allow_nan=False), min_size=4, max_size=4
-).map(np.array)
+feasible_fractions = st.lists(st.floats(0.0, 1.0, allow_nan=False), min_size=4, max_size=4).map(
+    np.array
+)
 
 
 @pytest.mark.parametrize("layout", ["plus", "x"])
@@ -131,9 +129,7 @@ def test_round_trip_feasible_speeds(layout, fractions):
     back = wrench_to_motor_speeds(thrust, torque, p)
     # Compare rotor thrusts (the mixer's linear coordinates): sqrt is ill-conditioned
     # near zero speed, the thrusts are not.
-    np.testing.assert_allclose(
-        np.abs(back) * back, np.abs(w) * w, atol=1e-9 * p.max_motor_speed**2
-    )
+    np.testing.assert_allclose(np.abs(back) * back, np.abs(w) * w, atol=1e-9 * p.max_motor_speed**2)
 
 
 @pytest.mark.parametrize("layout", ["plus", "x"])
@@ -157,9 +153,7 @@ def test_saturation_limits_and_priorities(layout):
     n = 20000
     weight = p.mass * p.gravity
     thrust = rng.uniform(-1.0, 5.0, n) * weight
-    torque = (
-        rng.normal(size=(n, 3)) * np.array([1.0, 1.0, 0.2]) * rng.uniform(0, 2, (n, 1))
-    )
+    torque = rng.normal(size=(n, 3)) * np.array([1.0, 1.0, 0.2]) * rng.uniform(0, 2, (n, 1))
     w = wrench_to_motor_speeds(thrust, torque, p)
     assert w.shape == (n, 4)
     assert np.all(np.abs(w) <= p.max_motor_speed * (1 + 1e-12))
@@ -255,9 +249,7 @@ def test_pattern_reference_visits_corners_at_rest(name):
 def test_pattern_geometry():
     square, takeoff = PATTERNS["square"], PATTERNS["takeoff-forward"]
     np.testing.assert_array_equal(square.start, [0, 0, 1])
-    np.testing.assert_array_equal(
-        square.waypoints, [[1, 0, 1], [1, 1, 1], [0, 1, 1], [0, 0, 1]]
-    )
+    np.testing.assert_array_equal(square.waypoints, [[1, 0, 1], [1, 1, 1], [0, 1, 1], [0, 0, 1]])
     np.testing.assert_array_equal(takeoff.start, [0, 0, 0])
     np.testing.assert_array_equal(takeoff.waypoints, [[0, 0, 1], [2, 0, 1]])
 
@@ -407,9 +399,7 @@ def test_geometric_single_and_batched_agree():
     p = as_params("crazyflie")
     controller = GeometricController(p)
     rotation = rotation_about([1, 2, 3], 0.4)
-    single = controller(
-        [0.1, -0.2, 0.9], [0.3, 0, 0], rotation, [0.5, -1, 0.2], [0, 0, 1]
-    )
+    single = controller([0.1, -0.2, 0.9], [0.3, 0, 0], rotation, [0.5, -1, 0.2], [0, 0, 1])
     batched = controller(
         np.array([[0.1, -0.2, 0.9]] * 3),
         np.array([[0.3, 0, 0]] * 3),
@@ -429,9 +419,7 @@ def schedules():
     p = as_params("generic")
     rollout = sim_rollout(p, dt=DT, sim_factory=_sim_class())
     return {
-        name: fit_open_loop_schedule(
-            name, p, rollout=rollout, control_dt=CONTROL_DT, iterations=2
-        )
+        name: fit_open_loop_schedule(name, p, rollout=rollout, control_dt=CONTROL_DT, iterations=2)
         for name in sorted(PATTERNS)
     }
 
@@ -493,6 +481,4 @@ def test_open_loop_schedule_is_a_function_of_time():
     for ti, row in zip(t, table, strict=True):
         np.testing.assert_array_equal(schedule(ti), row)
     np.testing.assert_array_equal(table[1], table[3])
-    np.testing.assert_allclose(
-        table[-1], as_params("generic").hover_motor_speeds(), rtol=1e-6
-    )
+    np.testing.assert_allclose(table[-1], as_params("generic").hover_motor_speeds(), rtol=1e-6)

@@ -11,8 +11,9 @@ import math
 
 import numpy as np
 import pytest
-import quad_gym
 import reference_model as ref
+
+import quad_gym
 
 PRESETS = ("generic", "crazyflie")
 MODELS = ("rigid", "seed")
@@ -25,16 +26,28 @@ I_DISTINCT = (0.010, 0.016, 0.025)
 R_TILTED = ref.exp_so3([0.4, -0.3, 0.8])
 
 
-def make_sim(params="generic", *, n=1, dt=0.002, model="rigid", integrator="euler", threads=1):
+def make_sim(
+    params="generic", *, n=1, dt=0.002, model="rigid", integrator="euler", threads=1
+):
     """A ``quad_gym.Sim`` with the test defaults (one thread unless asked)."""
     return quad_gym.Sim(
-        params=params, n=n, dt=dt, model=model, integrator=integrator, num_threads=threads
+        params=params,
+        n=n,
+        dt=dt,
+        model=model,
+        integrator=integrator,
+        num_threads=threads,
     )
 
 
 def ideal(preset, **overrides):
     """Params dict: ``preset`` without drag or motor lag, then ``overrides``."""
-    return {"preset": preset, "drag": (0.0, 0.0, 0.0), "motor_time_constant": 0.0, **overrides}
+    return {
+        "preset": preset,
+        "drag": (0.0, 0.0, 0.0),
+        "motor_time_constant": 0.0,
+        **overrides,
+    }
 
 
 def rows(sim, row):
@@ -108,7 +121,10 @@ def test_pure_yaw_matches_closed_form(preset, model, integrator):
     tau_z = -p.k1 * 2.0 * (wa * wa - wb * wb)  # eq. 42: negative (clockwise)
     alpha0 = 0.5
     sim.set_state(
-        position=np.zeros(3), body_rates=[0.0, 0.0, alpha0], motor_speeds=cmd, rotation=np.eye(3)
+        position=np.zeros(3),
+        body_rates=[0.0, 0.0, alpha0],
+        motor_speeds=cmd,
+        rotation=np.eye(3),
     )
     acc = tau_z / p.inertia[2]
     worst = 0.0
@@ -117,7 +133,9 @@ def test_pure_yaw_matches_closed_form(preset, model, integrator):
         t = k * 125 * sim.dt
         st = sim.get_state()
         yaw = alpha0 * t + 0.5 * acc * t * t
-        assert st["body_rates"][0, 2] == pytest.approx(alpha0 + acc * t, rel=1e-12, abs=1e-12)
+        assert st["body_rates"][0, 2] == pytest.approx(
+            alpha0 + acc * t, rel=1e-12, abs=1e-12
+        )
         # Roll and pitch torques cancel up to rounding (~1e-16 of l k2 wh^2 / I).
         np.testing.assert_allclose(st["body_rates"][0, :2], 0.0, atol=1e-10)
         worst = max(worst, np.abs(st["rotation"][0] - ref.rot_z(yaw)).max())
@@ -130,7 +148,9 @@ def test_pure_yaw_matches_closed_form(preset, model, integrator):
 
 @pytest.mark.parametrize("integrator", INTEGRATORS)
 def test_seed_model_without_torque_follows_exponential(integrator):
-    sim = make_sim(ideal("generic", inertia=I_DISTINCT), model="seed", integrator=integrator)
+    sim = make_sim(
+        ideal("generic", inertia=I_DISTINCT), model="seed", integrator=integrator
+    )
     omega0 = np.array([1.5, -2.0, 2.5])
     # Hover speeds: thrust, but zero torque exactly (s2 = -s1, s4 = -s3).
     sim.set_state(rotation=R_TILTED, body_rates=omega0, motor_speeds=hover_row(sim))
@@ -141,7 +161,9 @@ def test_seed_model_without_torque_follows_exponential(integrator):
         np.testing.assert_array_equal(sim.body_rates[0], omega0)
         expected = R_TILTED @ ref.exp_so3(omega0 * t)
         worst = max(worst, np.abs(sim.rotation[0] - expected).max())
-    print(f"seed zero torque {integrator}: max |R - R0 exp(hat(Omega0) t)| = {worst:.2e}")
+    print(
+        f"seed zero torque {integrator}: max |R - R0 exp(hat(Omega0) t)| = {worst:.2e}"
+    )
     # 500 exactly representable exponential steps: only rounding (~500 x 1e-16) remains.
     assert worst < 1e-12
 
@@ -184,12 +206,16 @@ def energy_and_momentum(rot, omega, inertia):
 def test_rigid_torque_free_conserves_energy_and_momentum(integrator):
     sim = make_sim(ideal("generic", inertia=I_DISTINCT), integrator=integrator)
     # Thrust only: equal speeds give zero torque; translation does not feed back.
-    sim.set_state(rotation=R_TILTED, body_rates=OMEGA_TUMBLE, motor_speeds=hover_row(sim))
+    sim.set_state(
+        rotation=R_TILTED, body_rates=OMEGA_TUMBLE, motor_speeds=hover_row(sim)
+    )
     e0, l0 = energy_and_momentum(R_TILTED, OMEGA_TUMBLE, I_DISTINCT)
     sim.step(rows(sim, hover_row(sim)), substeps=5000)
     e1, l1 = energy_and_momentum(sim.rotation[0], sim.body_rates[0], I_DISTINCT)
     de, dl = abs(e1 - e0) / e0, rel_err(l1, l0)
-    print(f"torque free {integrator}, 10 s: energy drift {de:.2e}, momentum drift {dl:.2e}")
+    print(
+        f"torque free {integrator}, 10 s: energy drift {de:.2e}, momentum drift {dl:.2e}"
+    )
     assert de < DRIFT_BOUNDS[integrator]["energy"]
     assert dl < DRIFT_BOUNDS[integrator]["momentum"]
 
@@ -204,7 +230,9 @@ def test_momentum_bound_catches_wrong_gyroscopic_sign():
         y = ref.simulate_reference(p, y0, np.zeros(4), 10.0, gyroscopic_sign=sign).final
         rot = y[ref.R].reshape(3, 3)
         drift[sign] = rel_err(energy_and_momentum(rot, y[ref.OMEGA], I_DISTINCT)[1], l0)
-    print(f"reference momentum drift: right sign {drift[-1.0]:.1e}, wrong {drift[1.0]:.1e}")
+    print(
+        f"reference momentum drift: right sign {drift[-1.0]:.1e}, wrong {drift[1.0]:.1e}"
+    )
     assert drift[-1.0] < 1e-10
     assert drift[1.0] > 100 * max(b["momentum"] for b in DRIFT_BOUNDS.values())
 
@@ -215,7 +243,12 @@ REFERENCE_CASES = {
     "generic-plus": ({"preset": "generic", "layout": "plus"}, (0.0, 0.0, 0.0), 0.02),
     "crazyflie-x": ({"preset": "crazyflie", "layout": "x"}, (0.0, 0.0, 0.0), 0.005),
     "generic-x-drag-lag-wind": (
-        {"preset": "generic", "layout": "x", "drag": (0.1, 0.15, 0.3), "motor_time_constant": 0.02},
+        {
+            "preset": "generic",
+            "layout": "x",
+            "drag": (0.1, 0.15, 0.3),
+            "motor_time_constant": 0.02,
+        },
         (0.3, -0.2, 0.1),
         0.02,
     ),
@@ -382,7 +415,9 @@ def test_rotation_stays_orthonormal_after_1e5_steps_at_high_spin(integrator):
         sim.step(off, substeps=1000)
     rot = sim.rotation[0]
     err = ref.orthonormality_error(rot)
-    print(f"orthonormality {integrator} after 1e5 steps: {err:.2e}, det - 1 {np.linalg.det(rot) - 1:.1e}")
+    print(
+        f"orthonormality {integrator} after 1e5 steps: {err:.2e}, det - 1 {np.linalg.det(rot) - 1:.1e}"
+    )
     assert err < 1e-10
     assert abs(np.linalg.det(rot) - 1.0) < 1e-10
 
@@ -403,7 +438,11 @@ def random_batch(params, n, seed):
     return states, wind, cmds
 
 
-DETERMINISM_PARAMS = {"preset": "generic", "drag": (0.1, 0.1, 0.2), "motor_time_constant": 0.02}
+DETERMINISM_PARAMS = {
+    "preset": "generic",
+    "drag": (0.1, 0.1, 0.2),
+    "motor_time_constant": 0.02,
+}
 
 
 def run_batch(sim, states, wind, cmds):
@@ -419,9 +458,13 @@ def run_batch(sim, states, wind, cmds):
 def test_batch_size_does_not_change_env_0(model, integrator):
     states, wind, cmds = random_batch(DETERMINISM_PARAMS, 1000, seed=3)
     kw = {"model": model, "integrator": integrator}
-    big = run_batch(make_sim(DETERMINISM_PARAMS, n=1000, threads=2, **kw), states, wind, cmds)
+    big = run_batch(
+        make_sim(DETERMINISM_PARAMS, n=1000, threads=2, **kw), states, wind, cmds
+    )
     one = {k: v[:1] for k, v in states.items()}
-    small = run_batch(make_sim(DETERMINISM_PARAMS, n=1, **kw), one, wind[:1], cmds[:, :1])
+    small = run_batch(
+        make_sim(DETERMINISM_PARAMS, n=1, **kw), one, wind[:1], cmds[:, :1]
+    )
     for key in KEYS:
         assert np.array_equal(big[key][0], small[key][0]), key
 
@@ -430,7 +473,12 @@ def test_batch_size_does_not_change_env_0(model, integrator):
 def test_thread_count_does_not_change_results(integrator):
     states, wind, cmds = random_batch(DETERMINISM_PARAMS, 1000, seed=4)
     a, b = (
-        run_batch(make_sim(DETERMINISM_PARAMS, n=1000, integrator=integrator, threads=t), states, wind, cmds)
+        run_batch(
+            make_sim(DETERMINISM_PARAMS, n=1000, integrator=integrator, threads=t),
+            states,
+            wind,
+            cmds,
+        )
         for t in (1, 2)
     )
     for key in KEYS:
@@ -446,7 +494,9 @@ def test_crazyflie_hover_speed_is_about_14468_rpm():
     rpm = p.hover_speed() * 60.0 / (2.0 * math.pi)
     print(f"crazyflie hover speed {rpm:.1f} RPM")
     assert rpm == pytest.approx(14468.0, rel=1e-3)
-    assert p.hover_speed() == pytest.approx(math.sqrt(p.mass * p.gravity / (4.0 * p.k2)), rel=1e-14)
+    assert p.hover_speed() == pytest.approx(
+        math.sqrt(p.mass * p.gravity / (4.0 * p.k2)), rel=1e-14
+    )
     assert p.hover_thrust() == pytest.approx(p.mass * p.gravity, rel=1e-14)
     sim = make_sim("crazyflie")
     sim.reset()

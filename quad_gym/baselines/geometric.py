@@ -54,9 +54,7 @@ def _as_batch(value: Any, name: str, shape: tuple[int, ...], n: int) -> np.ndarr
     if array.shape == shape:
         array = np.broadcast_to(array, (n, *shape))
     if array.shape != (n, *shape):
-        raise ValueError(
-            f"{name}: expected shape {(n, *shape)} or {shape}, got {array.shape}"
-        )
+        raise ValueError(f"{name}: expected shape {(n, *shape)} or {shape}, got {array.shape}")
     return array
 
 
@@ -156,9 +154,7 @@ class GeometricController:
             np.zeros(3) if target_acc is None else target_acc, "target_acc", (3,), n
         )
         yaw = np.broadcast_to(
-            np.asarray(
-                self.yaw if target_yaw is None else target_yaw, dtype=np.float64
-            ),
+            np.asarray(self.yaw if target_yaw is None else target_yaw, dtype=np.float64),
             (n,),
         )
 

@@ -116,8 +116,7 @@ class VehicleParams:
         drag = np.asarray(self.drag, dtype=np.float64).reshape(-1)
         if inertia.shape != (3,) or drag.shape != (3,):
             raise ValueError(
-                f"inertia, drag: expected 3 values each, got {inertia.shape}, "
-                f"{drag.shape}"
+                f"inertia, drag: expected 3 values each, got {inertia.shape}, {drag.shape}"
             )
         # Frozen dataclass: object.__setattr__ is the sanctioned way to normalise.
         object.__setattr__(self, "inertia", inertia)
@@ -129,9 +128,7 @@ class VehicleParams:
         for name in ("mass", "arm_length", "k1", "k2", "gravity", "max_motor_speed"):
             value = float(getattr(self, name))
             if not np.isfinite(value) or value <= 0.0:
-                raise ValueError(
-                    f"{name}: expected a positive finite number, got {value}"
-                )
+                raise ValueError(f"{name}: expected a positive finite number, got {value}")
             object.__setattr__(self, name, value)
         if not np.all(inertia > 0.0):
             raise ValueError(f"inertia: expected positive values, got {inertia}")
@@ -176,8 +173,7 @@ def _preset(name: str) -> VehicleParams:
         return as_params(QuadParams.preset(name))
     if name not in _FALLBACK_PRESETS:
         raise ValueError(
-            f"params: expected a preset name in {sorted(_FALLBACK_PRESETS)}, "
-            f"got {name!r}"
+            f"params: expected a preset name in {sorted(_FALLBACK_PRESETS)}, got {name!r}"
         )
     return VehicleParams(**_FALLBACK_PRESETS[name])
 
@@ -252,9 +248,7 @@ def allocation_matrix(params: Any) -> np.ndarray:
     return np.stack([np.ones(4), roll, pitch, yaw])
 
 
-def motor_speeds_to_wrench(
-    motor_speeds: np.ndarray, params: Any
-) -> tuple[np.ndarray, np.ndarray]:
+def motor_speeds_to_wrench(motor_speeds: np.ndarray, params: Any) -> tuple[np.ndarray, np.ndarray]:
     """Forward mixer: signed motor speeds to thrust and body torque.
 
     Args:

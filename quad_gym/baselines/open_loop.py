@@ -63,9 +63,7 @@ def _vee_skew(matrix: np.ndarray) -> np.ndarray:
     return np.stack([skew[..., 2, 1], skew[..., 0, 2], skew[..., 1, 0]], axis=-1)
 
 
-def flatness_wrench(
-    ref: Reference, params: Any, model: str = "rigid"
-) -> dict[str, np.ndarray]:
+def flatness_wrench(ref: Reference, params: Any, model: str = "rigid") -> dict[str, np.ndarray]:
     """Thrust, torque and attitude that make the vehicle fly a reference exactly.
 
     Args:
@@ -235,9 +233,7 @@ def _interval_commands(
     mean = np.clip(mean, 0.0, p.max_rotor_thrust())
     speeds = np.sqrt(mean / p.k2)
     if p.motor_time_constant > 0.0:
-        speeds = speeds + p.motor_time_constant * np.gradient(
-            speeds, control_dt, axis=0
-        )
+        speeds = speeds + p.motor_time_constant * np.gradient(speeds, control_dt, axis=0)
     speeds = np.clip(speeds, 0.0, p.max_motor_speed)
     return MOTOR_SPINS * speeds
 
@@ -300,9 +296,7 @@ def sim_rollout(
     ) -> dict[str, np.ndarray]:
         substeps = round(control_dt / dt)
         if abs(substeps * dt - control_dt) > 1e-9 * control_dt:
-            raise ValueError(
-                f"control_dt: expected a multiple of dt = {dt}, got {control_dt}"
-            )
+            raise ValueError(f"control_dt: expected a multiple of dt = {dt}, got {control_dt}")
         sim = sim_factory(params=p.to_dict(), n=1, dt=dt, model=model)
         sim.set_state(
             position=np.asarray(start, dtype=np.float64),
@@ -328,9 +322,7 @@ def _heading(rotation: np.ndarray) -> np.ndarray:
     return np.arctan2(-rotation[..., 0, 1], rotation[..., 1, 1])
 
 
-def corner_errors(
-    positions: np.ndarray, pattern: str | Pattern, control_dt: float
-) -> np.ndarray:
+def corner_errors(positions: np.ndarray, pattern: str | Pattern, control_dt: float) -> np.ndarray:
     """Largest distance from each waypoint while the reference rests there.
 
     Args:
@@ -406,9 +398,7 @@ def fit_open_loop_schedule(
     history = []
     for _ in range(iterations):
         flown = rollout(commands(correction), pattern.start, control_dt)
-        history.append(
-            float(corner_errors(flown["position"], pattern, control_dt).max())
-        )
+        history.append(float(corner_errors(flown["position"], pattern, control_dt).max()))
         error = np.concatenate(
             [
                 flown["position"] - target.position,
@@ -418,6 +408,4 @@ def fit_open_loop_schedule(
         )
         step = np.linalg.solve(gram, design.T @ error)
         correction = replace(correction, coefficients=correction.coefficients - step)
-    return OpenLoopSchedule(
-        commands(correction), float(control_dt), pattern, tuple(history)
-    )
+    return OpenLoopSchedule(commands(correction), float(control_dt), pattern, tuple(history))

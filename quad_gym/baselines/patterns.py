@@ -87,8 +87,7 @@ class Pattern:
             )
         if durations.shape != (len(waypoints),) or not np.all(durations > 0):
             raise ValueError(
-                f"segment_durations: expected {len(waypoints)} positive values, "
-                f"got {durations}"
+                f"segment_durations: expected {len(waypoints)} positive values, got {durations}"
             )
         for name, value in (
             ("start", start),
@@ -130,8 +129,7 @@ class Pattern:
         x = np.where(seg < 0, 0.0, x)
         delta = points[index + 1] - points[index]
         derivs = [
-            _SEGMENT_DERIVS[k](x)[..., None] * delta / duration[..., None] ** k
-            for k in range(5)
+            _SEGMENT_DERIVS[k](x)[..., None] * delta / duration[..., None] ** k for k in range(5)
         ]
         position = points[index] + derivs[0]
         # Inside a hold the polynomial sits at x = 1 (or 0), where all derivatives
@@ -152,9 +150,7 @@ PATTERNS: dict[str, Pattern] = {
     "square": Pattern(
         name="square",
         start=np.array([0.0, 0.0, 1.0]),
-        waypoints=np.array(
-            [[1.0, 0.0, 1.0], [1.0, 1.0, 1.0], [0.0, 1.0, 1.0], [0.0, 0.0, 1.0]]
-        ),
+        waypoints=np.array([[1.0, 0.0, 1.0], [1.0, 1.0, 1.0], [0.0, 1.0, 1.0], [0.0, 0.0, 1.0]]),
         segment_durations=np.array([3.0, 3.0, 3.0, 3.0]),
         dwell=1.0,
     ),
@@ -197,7 +193,5 @@ def get_pattern(pattern: str | Pattern) -> Pattern:
     if isinstance(pattern, Pattern):
         return pattern
     if pattern not in PATTERNS:
-        raise ValueError(
-            f"pattern: expected one of {sorted(PATTERNS)}, got {pattern!r}"
-        )
+        raise ValueError(f"pattern: expected one of {sorted(PATTERNS)}, got {pattern!r}")
     return PATTERNS[pattern]

@@ -1,1 +1,20 @@
-//! placeholder
+//! `quad_gym._native`: pyo3 bindings of the `quad-sim` crate. Each method checks and copies
+//! its inputs while holding the GIL, releases it around one core call, and returns fresh
+//! arrays; Rust panics are caught and raised as `QuadGymInternalError`.
+
+use pyo3::prelude::*;
+
+mod convert;
+mod errors;
+mod params;
+mod sim;
+
+/// Native core of quad_gym.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<params::PyQuadParams>()?;
+    m.add_class::<sim::PySim>()?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("LANES", quad_sim::lanes::LANES)?;
+    Ok(())
+}

@@ -2,7 +2,7 @@
 //! threads, each integrator (`cargo bench -p quad-sim --bench physics`). Throughput is reported
 //! in physics steps (instances x substeps) per second.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_main, BenchmarkId, Criterion, Throughput};
 use quad_sim::{Integrator, Model, QuadBatch, QuadParams};
 use std::time::Duration;
 
@@ -36,5 +36,9 @@ fn physics(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, physics);
+#[allow(missing_docs)]
+mod group {
+    criterion::criterion_group!(benches, super::physics);
+}
+use group::benches;
 criterion_main!(benches);

@@ -290,9 +290,8 @@ impl QuadBatch {
         }
     }
 
-    /// Overwrites quantity `q` of the instances `envs` (all when `None`) from row-major
-    /// `values` of shape `(k, dim)`. Validates everything before writing anything.
-    pub fn write(&mut self, q: Quantity, envs: Option<&[usize]>, values: &[f64]) -> Result<()> {
+    /// Checks what [`QuadBatch::write`] would be given, without writing anything.
+    pub fn check_write(&self, q: Quantity, envs: Option<&[usize]>, values: &[f64]) -> Result<()> {
         let dim = q.dim();
         let k = envs.map_or(self.n, <[usize]>::len);
         if values.len() != k * dim {
@@ -312,6 +311,15 @@ impl QuadBatch {
                 check_rotation("rotation", &r, envs.map_or(j, |e| e[j]))?;
             }
         }
+        Ok(())
+    }
+
+    /// Overwrites quantity `q` of the instances `envs` (all when `None`) from row-major
+    /// `values` of shape `(k, dim)`. Validates everything before writing anything.
+    pub fn write(&mut self, q: Quantity, envs: Option<&[usize]>, values: &[f64]) -> Result<()> {
+        self.check_write(q, envs, values)?;
+        let dim = q.dim();
+        let k = envs.map_or(self.n, <[usize]>::len);
         let buf = self.buffer_mut(q);
         for j in 0..k {
             let i = envs.map_or(j, |e| e[j]);
@@ -570,8 +578,9 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
         }
     }
     for l in 0..LANES {
-        // `!(x < max)` also catches NaN.
-        if !(worst[l] < SERIES_MAX_ANGLE2) {
+        // Written so that NaN also takes the exact path.
+        let in_series_range = worst[l] < SERIES_MAX_ANGLE2;
+        if !in_series_range {
             let exact = |x: [f64; 3]| (exp_exact(x), 0.0);
             let cl = Coeffs::<f64>::from_fn(|k| c[k][l]);
             let mut s = State {

@@ -128,7 +128,14 @@ impl<T: Real> Coeffs<T> {
     /// Rebuilds from the storage order; `get(k)` returns coefficient `k`.
     #[inline(always)]
     pub fn from_fn(get: impl Fn(usize) -> T) -> Self {
-        let m = |r: usize| [get(2 + 4 * r), get(3 + 4 * r), get(4 + 4 * r), get(5 + 4 * r)];
+        let m = |r: usize| {
+            [
+                get(2 + 4 * r),
+                get(3 + 4 * r),
+                get(4 + 4 * r),
+                get(5 + 4 * r),
+            ]
+        };
         Self {
             inv_mass: get(0),
             gravity: get(1),
@@ -161,7 +168,12 @@ pub struct State<T> {
 /// `s_i = |w_i| w_i` (paper eqs. 3-10).
 #[inline(always)]
 pub fn signed_squares<T: Real>(m: [T; 4]) -> [T; 4] {
-    [m[0].abs() * m[0], m[1].abs() * m[1], m[2].abs() * m[2], m[3].abs() * m[3]]
+    [
+        m[0].abs() * m[0],
+        m[1].abs() * m[1],
+        m[2].abs() * m[2],
+        m[3].abs() * m[3],
+    ]
 }
 
 #[inline(always)]
@@ -210,7 +222,11 @@ pub fn angular_acceleration<T: Real, const GYRO: bool>(
     tau: V3<T>,
 ) -> V3<T> {
     let t = if GYRO {
-        let iw = [c.inertia[0] * w[0], c.inertia[1] * w[1], c.inertia[2] * w[2]];
+        let iw = [
+            c.inertia[0] * w[0],
+            c.inertia[1] * w[1],
+            c.inertia[2] * w[2],
+        ];
         let g = cross(w, iw);
         [tau[0] - g[0], tau[1] - g[1], tau[2] - g[2]]
     } else {
@@ -258,10 +274,10 @@ mod tests {
     fn each_motor_sign_plus_layout() {
         let (_, c) = coeffs();
         let expect: [[f64; 4]; 4] = [
-            [1.0, 0.0, -1.0, -1.0],  // motor 1 at +l b1: lifts, tips b1 down (tau_y < 0), yaws cw
+            [1.0, 0.0, -1.0, -1.0], // motor 1 at +l b1: lifts, tips b1 down (tau_y < 0), yaws cw
             [-1.0, -1.0, 0.0, -1.0], // motor 2 at +l b2: pushes along -b3 when ccw (eq. 4, 12)
-            [1.0, 0.0, 1.0, -1.0],   // motor 3 at -l b1 (eq. 5, 13)
-            [-1.0, 1.0, 0.0, -1.0],  // motor 4 at -l b2 (eq. 6, 14)
+            [1.0, 0.0, 1.0, -1.0],  // motor 3 at -l b1 (eq. 5, 13)
+            [-1.0, 1.0, 0.0, -1.0], // motor 4 at -l b2 (eq. 6, 14)
         ];
         let sign = |x: f64| if x.abs() < 1e-300 { 0.0 } else { x.signum() };
         for (i, e) in expect.iter().enumerate() {

@@ -17,6 +17,8 @@
 //! assert!(batch.state(7).p[2].abs() < 1e-12);
 //! ```
 #![warn(missing_docs)]
+// Index loops over lanes and components are the form the vectoriser handles best here.
+#![allow(clippy::needless_range_loop)]
 
 pub mod batch;
 pub mod dynamics;
@@ -27,7 +29,7 @@ pub mod params;
 pub mod pool;
 pub mod so3;
 
-pub use batch::{step_single, Quantity, QuadBatch};
+pub use batch::{step_single, QuadBatch, Quantity};
 pub use dynamics::{Model, State};
 pub use error::{Result, SimError};
 pub use integrator::Integrator;

@@ -236,7 +236,8 @@ impl QuadParams {
         if a + b < c || b + c < a || a + c < b {
             return Err(SimError::InvalidParam {
                 field: "inertia",
-                expected: "principal moments satisfying the triangle inequality (I11 + I22 >= I33, ...)",
+                expected:
+                    "principal moments satisfying the triangle inequality (I11 + I22 >= I33, ...)",
                 got: format!("{:?}", self.inertia),
             });
         }
@@ -274,7 +275,11 @@ mod tests {
         assert!(e.starts_with("k2:"), "{e}");
         let mut p = QuadParams::generic();
         p.inertia[2] = f64::NAN;
-        assert!(p.validate().unwrap_err().to_string().starts_with("inertia[2]"));
+        assert!(p
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .starts_with("inertia[2]"));
         let mut p = QuadParams::generic();
         p.motor_time_constant = -0.1;
         assert!(p.validate().is_err());

@@ -158,11 +158,20 @@ mod tests {
 
     #[test]
     fn series_matches_nalgebra_exponential() {
-        for &w in &[[0.3, -0.2, 0.1], [0.0, 0.0, 0.49], [1e-9, 2e-9, -1e-9], [0.0; 3]] {
+        for &w in &[
+            [0.3, -0.2, 0.1],
+            [0.0, 0.0, 0.49],
+            [1e-9, 2e-9, -1e-9],
+            [0.0; 3],
+        ] {
             let ours = to_na(&exp_series(w).0);
             let v = Vector3::from(w);
             let theirs = nalgebra::Rotation3::new(v).into_inner();
-            assert!((ours - theirs).amax() < 4e-16, "{w:?}: {}", (ours - theirs).amax());
+            assert!(
+                (ours - theirs).amax() < 4e-16,
+                "{w:?}: {}",
+                (ours - theirs).amax()
+            );
         }
     }
 

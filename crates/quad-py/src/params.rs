@@ -1,0 +1,309 @@
+//! `quad_gym.QuadParams`: the airframe parameters, and parsing of the forms Python callers
+//! may pass (`"generic"`, a `QuadParams`, a dict).
+
+use crate::errors::{type_error, value_error, IntoPy};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyString};
+use quad_sim::{Layout, QuadParams};
+
+/// Keys a params dict may hold.
+pub const KEYS: &[&str] = &[
+    "preset",
+    "mass",
+    "inertia",
+    "arm_length",
+    "k1",
+    "k2",
+    "gravity",
+    "max_motor_speed",
+    "motor_time_constant",
+    "drag",
+    "layout",
+];
+
+/// Physical parameters of one quadcopter (SI units; see docs/conventions.md).
+///
+/// Construct from a preset and overrides: `QuadParams("crazyflie", mass=0.03)`, or with
+/// `QuadParams.preset(name)` / `QuadParams.from_dict(d)`.
+#[pyclass(name = "QuadParams", module = "quad_gym", eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyQuadParams {
+    pub inner: QuadParams,
+}
+
+fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
+    let f = |v: &Bound<'_, PyAny>| -> PyResult<f64> {
+        if v.is_instance_of::<pyo3::types::PyBool>() {
+            return Err(type_error(
+                py,
+                format!("{key}: expected a number, got bool"),
+            ));
+        }
+        v.extract::<f64>().map_err(|_| {
+            type_error(
+                py,
+                format!(
+                    "{key}: expected a number, got {}",
+                    v.get_type()
+                        .name()
+                        .map(|n| n.to_string())
+                        .unwrap_or_default()
+                ),
+            )
+        })
+    };
+    let f3 = |v: &Bound<'_, PyAny>| -> PyResult<[f64; 3]> {
+        if v.is_instance_of::<PyString>() {
+            return Err(type_error(
+                py,
+                format!("{key}: expected 3 numbers, got str"),
+            ));
+        }
+        let xs: Vec<f64> = v
+            .extract()
+            .or_else(|_| v.call_method0("tolist").and_then(|l| l.extract()))
+            .map_err(|_| type_error(py, format!("{key}: expected 3 numbers")))?;
+        xs.try_into().map_err(|xs: Vec<f64>| {
+            value_error(py, format!("{key}: expected 3 numbers, got {}", xs.len()))
+        })
+    };
+    match key {
+        "mass" => p.mass = f(v)?,
+        "inertia" => p.inertia = f3(v)?,
+        "arm_length" => p.arm_length = f(v)?,
+        "k1" => p.k1 = f(v)?,
+        "k2" => p.k2 = f(v)?,
+        "gravity" => p.gravity = f(v)?,
+        "max_motor_speed" => p.max_motor_speed = f(v)?,
+        "motor_time_constant" => p.motor_time_constant = f(v)?,
+        "drag" => p.drag = f3(v)?,
+        "layout" => {
+            let s: String = v
+                .extract()
+                .map_err(|_| type_error(py, "layout: expected 'plus' or 'x'"))?;
+            p.layout = s.parse::<Layout>().py_err(py)?;
+        }
+        _ => {
+            return Err(value_error(
+                py,
+                format!(
+                    "params: unknown key {key:?}; expected one of {}",
+                    KEYS.join(", ")
+                ),
+            ))
+        }
+    }
+    Ok(())
+}
+
+/// Builds parameters from a dict (`preset` plus field overrides) and validates them.
+pub fn from_dict(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<QuadParams> {
+    let mut p = match d.get_item("preset")? {
+        Some(name) => {
+            let name: String = name
+                .extract()
+                .map_err(|_| type_error(py, "preset: expected a preset name"))?;
+            QuadParams::preset(&name).py_err(py)?
+        }
+        None => QuadParams::generic(),
+    };
+    for (k, v) in d.iter() {
+        let key: String = k
+            .extract()
+            .map_err(|_| type_error(py, "params: dict keys must be strings"))?;
+        if key != "preset" {
+            set_key(py, &mut p, &key, &v)?;
+        }
+    }
+    p.validate().py_err(py)?;
+    Ok(p)
+}
+
+/// Accepts a preset name, a `QuadParams`, a dict or `None` (generic).
+pub fn parse(py: Python<'_>, obj: Option<&Bound<'_, PyAny>>) -> PyResult<QuadParams> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+        return Ok(QuadParams::generic());
+    };
+    if let Ok(name) = obj.extract::<String>() {
+        return QuadParams::preset(&name).py_err(py);
+    }
+    if let Ok(p) = obj.extract::<PyQuadParams>() {
+        p.inner.validate().py_err(py)?;
+        return Ok(p.inner);
+    }
+    if let Ok(d) = obj.cast::<PyDict>() {
+        return from_dict(py, d);
+    }
+    Err(type_error(
+        py,
+        format!(
+            "params: expected a preset name ({}), a QuadParams or a dict, got {}",
+            QuadParams::PRESETS.join(", "),
+            obj.get_type()
+                .name()
+                .map(|n| n.to_string())
+                .unwrap_or_default()
+        ),
+    ))
+}
+
+/// The dict form of `p` (round-trips through `from_dict`).
+pub fn to_dict<'py>(py: Python<'py>, p: &QuadParams) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("mass", p.mass)?;
+    d.set_item("inertia", p.inertia.to_vec())?;
+    d.set_item("arm_length", p.arm_length)?;
+    d.set_item("k1", p.k1)?;
+    d.set_item("k2", p.k2)?;
+    d.set_item("gravity", p.gravity)?;
+    d.set_item("max_motor_speed", p.max_motor_speed)?;
+    d.set_item("motor_time_constant", p.motor_time_constant)?;
+    d.set_item("drag", p.drag.to_vec())?;
+    d.set_item("layout", p.layout.name())?;
+    Ok(d)
+}
+
+#[pymethods]
+impl PyQuadParams {
+    #[new]
+    #[pyo3(signature = (preset = "generic", **overrides))]
+    fn new(py: Python<'_>, preset: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let mut p = QuadParams::preset(preset).py_err(py)?;
+        if let Some(d) = overrides {
+            for (k, v) in d.iter() {
+                let key: String = k.extract()?;
+                set_key(py, &mut p, &key, &v)?;
+            }
+        }
+        p.validate().py_err(py)?;
+        Ok(Self { inner: p })
+    }
+
+    /// A preset by name: "generic" (1 kg, 0.23 m arms, plus layout) or "crazyflie".
+    #[staticmethod]
+    fn preset(py: Python<'_>, name: &str) -> PyResult<Self> {
+        Ok(Self {
+            inner: QuadParams::preset(name).py_err(py)?,
+        })
+    }
+
+    /// Names of the presets.
+    #[staticmethod]
+    fn presets() -> Vec<&'static str> {
+        QuadParams::PRESETS.to_vec()
+    }
+
+    /// From a dict of fields, optionally with a base `"preset"`.
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Self> {
+        Ok(Self {
+            inner: from_dict(py, d)?,
+        })
+    }
+
+    /// The fields as a dict (inertia and drag as lists).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        to_dict(py, &self.inner)
+    }
+
+    /// Raises ValueError naming the first invalid field.
+    fn validate(&self, py: Python<'_>) -> PyResult<()> {
+        self.inner.validate().py_err(py)
+    }
+
+    /// Motor speed magnitude that carries the weight, rad/s.
+    fn hover_speed(&self) -> f64 {
+        self.inner.hover_speed()
+    }
+
+    /// Signed hover speeds (+wh, -wh, +wh, -wh), rad/s.
+    fn hover_speeds(&self) -> [f64; 4] {
+        self.inner.hover_speeds()
+    }
+
+    /// Thrust needed to hover, N.
+    fn hover_thrust(&self) -> f64 {
+        self.inner.hover_thrust()
+    }
+
+    /// Maximum total thrust over weight.
+    fn thrust_to_weight(&self) -> f64 {
+        self.inner.thrust_to_weight()
+    }
+
+    /// Rows (T, tau_x, tau_y, tau_z) per unit s_i = |w_i| w_i, columns motors 1..4.
+    fn mixer(&self) -> [[f64; 4]; 4] {
+        self.inner.mixer()
+    }
+
+    /// Mass, kg.
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass
+    }
+    /// Body inertia diagonal (I11, I22, I33), kg m^2.
+    #[getter]
+    fn inertia(&self) -> (f64, f64, f64) {
+        let [a, b, c] = self.inner.inertia;
+        (a, b, c)
+    }
+    /// Arm length l, m.
+    #[getter]
+    fn arm_length(&self) -> f64 {
+        self.inner.arm_length
+    }
+    /// Reaction torque coefficient k1, N m s^2.
+    #[getter]
+    fn k1(&self) -> f64 {
+        self.inner.k1
+    }
+    /// Thrust coefficient k2, N s^2.
+    #[getter]
+    fn k2(&self) -> f64 {
+        self.inner.k2
+    }
+    /// Gravity g, m/s^2.
+    #[getter]
+    fn gravity(&self) -> f64 {
+        self.inner.gravity
+    }
+    /// Motor speed limit, rad/s.
+    #[getter]
+    fn max_motor_speed(&self) -> f64 {
+        self.inner.max_motor_speed
+    }
+    /// First-order motor time constant, s (0 = none).
+    #[getter]
+    fn motor_time_constant(&self) -> f64 {
+        self.inner.motor_time_constant
+    }
+    /// Linear body drag (d1, d2, d3), N s/m.
+    #[getter]
+    fn drag(&self) -> (f64, f64, f64) {
+        let [a, b, c] = self.inner.drag;
+        (a, b, c)
+    }
+    /// Motor layout, "plus" or "x".
+    #[getter]
+    fn layout(&self) -> &'static str {
+        self.inner.layout.name()
+    }
+
+    fn __repr__(&self) -> String {
+        let p = &self.inner;
+        format!(
+            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={}, drag={:?}, layout='{}')",
+            p.mass, p.inertia, p.arm_length, p.k1, p.k2, p.gravity, p.max_motor_speed,
+            p.motor_time_constant, p.drag, p.layout
+        )
+    }
+
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        let py = slf.py();
+        let cls = py.get_type::<PyQuadParams>();
+        let d = to_dict(py, &slf.borrow().inner)?;
+        Ok((cls.getattr("from_dict")?, (d,)))
+    }
+}
