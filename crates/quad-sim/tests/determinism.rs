@@ -1,0 +1,157 @@
+//! Bitwise independence of batch size, neighbours and thread count.
+
+use quad_sim::{step_single, Integrator, Model, QuadBatch, QuadParams, State};
+
+fn cmd_for(i: usize, k: usize, wh: f64) -> [f64; 4] {
+    // Deterministic, instance- and step-dependent commands.
+    let f = |j: usize| 1.0 + 0.1 * (((i * 7 + k * 13 + j * 5) % 17) as f64 / 17.0 - 0.5);
+    [wh * f(0), -wh * f(1), wh * f(2), -wh * f(3)]
+}
+
+fn trajectory(n: usize, threads: usize, integ: Integrator, watch: usize) -> Vec<State<f64>> {
+    let p = QuadParams::generic();
+    let wh = p.hover_speed();
+    let mut b = QuadBatch::new(&p, n, 0.002, Model::Rigid, integ, threads).unwrap();
+    let mut out = Vec::new();
+    for k in 0..200 {
+        for i in 0..n {
+            b.set_command(i, cmd_for(if i == watch { 0 } else { i + 1 }, k, wh))
+                .unwrap();
+        }
+        b.step(5);
+        out.push(b.state(watch));
+    }
+    out
+}
+
+#[test]
+fn same_trajectory_whatever_n_position_and_threads() {
+    for integ in [Integrator::Euler, Integrator::Rk4] {
+        let base = trajectory(1, 1, integ, 0);
+        assert_eq!(base, trajectory(1000, 1, integ, 0), "{integ}: N=1000");
+        assert_eq!(
+            base,
+            trajectory(1000, 2, integ, 517),
+            "{integ}: N=1000, 2 threads, env 517"
+        );
+        assert_eq!(
+            base,
+            trajectory(13, 2, integ, 12),
+            "{integ}: N=13, last env"
+        );
+        assert!(
+            base.last().unwrap().p.iter().any(|x| x.abs() > 1e-3),
+            "nothing moved"
+        );
+    }
+}
+
+#[test]
+fn simd_path_matches_scalar_reference_bitwise() {
+    let p = QuadParams::generic();
+    let wh = p.hover_speed();
+    let mut b = QuadBatch::new(&p, 9, 0.002, Model::Rigid, Integrator::Euler, 1).unwrap();
+    let mut s = QuadBatch::hover_state(&p);
+    for k in 0..100 {
+        for i in 0..9 {
+            b.set_command(i, cmd_for(i, k, wh)).unwrap();
+        }
+        b.step(3);
+        for _ in 0..3 {
+            step_single(
+                &p,
+                &mut s,
+                cmd_for(8, k, wh),
+                [0.0; 3],
+                0.002,
+                Model::Rigid,
+                Integrator::Euler,
+            );
+        }
+        assert_eq!(b.state(8), s, "step {k}");
+    }
+}
+
+#[test]
+fn large_angle_lanes_take_the_exact_path_and_stay_deterministic() {
+    let p = QuadParams::generic();
+    // 300 rad/s * 2 ms = 0.6 rad per step: beyond the series range.
+    let fast = State {
+        w: [0.0, 0.0, 300.0],
+        ..QuadBatch::hover_state(&p)
+    };
+    let mut b = QuadBatch::new(&p, 8, 0.002, Model::Rigid, Integrator::Euler, 1).unwrap();
+    b.set_state(5, &fast).unwrap();
+    b.step(10);
+    let mut s = fast;
+    for _ in 0..10 {
+        step_single(
+            &p,
+            &mut s,
+            p.hover_speeds(),
+            [0.0; 3],
+            0.002,
+            Model::Rigid,
+            Integrator::Euler,
+        );
+    }
+    assert_eq!(b.state(5), s);
+    let yaw = s.r[3].atan2(s.r[0]);
+    let expect = (300.0f64 * 0.02).rem_euclid(2.0 * std::f64::consts::PI);
+    let expect = if expect > std::f64::consts::PI {
+        expect - 2.0 * std::f64::consts::PI
+    } else {
+        expect
+    };
+    assert!((yaw - expect).abs() < 1e-9, "yaw {yaw} vs {expect}");
+    // Neighbours are unaffected.
+    assert_eq!(b.state(4).r, QuadBatch::hover_state(&p).r);
+}
+
+#[test]
+fn per_instance_reset_and_set_state() {
+    let p = QuadParams::generic();
+    let mut b = QuadBatch::new(&p, 4, 0.002, Model::Rigid, Integrator::Euler, 1).unwrap();
+    for i in 0..4 {
+        b.set_command(i, [800.0, -700.0, 700.0, -700.0]).unwrap();
+    }
+    b.step(50);
+    assert_ne!(b.state(2), QuadBatch::hover_state(&p));
+    b.reset_env(2).unwrap();
+    assert_eq!(b.state(2), QuadBatch::hover_state(&p));
+    assert_ne!(b.state(1), QuadBatch::hover_state(&p));
+    let mut bad = QuadBatch::hover_state(&p);
+    bad.r[0] = 2.0;
+    let before = b.state(3);
+    assert!(b.set_state(3, &bad).is_err());
+    assert_eq!(b.state(3), before);
+    bad = QuadBatch::hover_state(&p);
+    bad.v[1] = f64::NAN;
+    assert!(b
+        .set_state(3, &bad)
+        .unwrap_err()
+        .to_string()
+        .starts_with("velocity"));
+    assert!(b.set_state(4, &before).is_err());
+}
+
+#[test]
+fn commands_are_clipped_and_nan_rejected() {
+    let p = QuadParams::generic();
+    let mut b = QuadBatch::new(&p, 1, 0.002, Model::Rigid, Integrator::Euler, 1).unwrap();
+    b.set_command(0, [1e9, -1e9, 0.0, 5.0]).unwrap();
+    assert_eq!(
+        b.command(0),
+        [p.max_motor_speed, -p.max_motor_speed, 0.0, 5.0]
+    );
+    assert!(b.set_command(0, [f64::NAN, 0.0, 0.0, 0.0]).is_err());
+    assert_eq!(b.command(0)[0], p.max_motor_speed);
+}
+
+#[test]
+fn one_million_instances() {
+    let p = QuadParams::generic();
+    let mut b = QuadBatch::new(&p, 1_000_000, 0.002, Model::Rigid, Integrator::Euler, 0).unwrap();
+    b.step(1);
+    assert!(b.state(999_999).p[2].abs() < 1e-12);
+}
