@@ -1,5 +1,7 @@
 //! Bitwise independence of batch size, neighbours and thread count.
 
+#![allow(clippy::needless_range_loop)]
+
 use quad_sim::{step_single, Integrator, Model, QuadBatch, QuadParams, State};
 
 fn cmd_for(i: usize, k: usize, wh: f64) -> [f64; 4] {

@@ -1,5 +1,7 @@
 //! Physics against closed forms, conservation laws and convergence order.
 
+#![allow(clippy::needless_range_loop)]
+
 use quad_sim::so3::{exp_exact, matmul, orthonormality_error};
 use quad_sim::{step_single, Integrator, Model, QuadBatch, QuadParams, State};
 

@@ -1,5 +1,7 @@
 //! Property tests of the SO(3) machinery (proptest).
 
+#![allow(clippy::needless_range_loop)]
+
 use proptest::prelude::*;
 use quad_sim::so3::{det, exp_exact, exp_series, matmul, orthonormality_error, SERIES_MAX_ANGLE2};
 use quad_sim::{step_single, Integrator, Model, QuadBatch, QuadParams, State};
