@@ -1,0 +1,124 @@
+"""Type stubs of the native module ``quad_gym._native`` (built from crates/quad-py)."""
+
+from collections.abc import Sequence
+from typing import Any, Literal
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+LANES: int
+
+_ArrayLike = npt.ArrayLike
+_EnvIds = int | Sequence[int] | npt.NDArray[np.integer[Any]] | npt.NDArray[np.bool_] | None
+
+class QuadParams:
+    """Physical parameters of one quadcopter (SI units; see docs/conventions.md)."""
+
+    def __init__(self, preset: str = "generic", **overrides: Any) -> None: ...
+    @staticmethod
+    def preset(name: str) -> QuadParams: ...
+    @staticmethod
+    def presets() -> list[str]: ...
+    @staticmethod
+    def from_dict(d: dict[str, Any]) -> QuadParams: ...
+    def to_dict(self) -> dict[str, Any]: ...
+    def validate(self) -> None: ...
+    def hover_speed(self) -> float:
+        """Motor speed magnitude that carries the weight, rad/s."""
+    def hover_speeds(self) -> list[float]:
+        """Signed hover speeds (+wh, -wh, +wh, -wh), rad/s."""
+    def hover_thrust(self) -> float:
+        """Thrust needed to hover, N."""
+    def thrust_to_weight(self) -> float: ...
+    def mixer(self) -> list[list[float]]:
+        """Rows (T, tau_x, tau_y, tau_z) per unit |w_i| w_i, columns motors 1..4."""
+    @property
+    def mass(self) -> float:
+        """kg."""
+    @property
+    def inertia(self) -> tuple[float, float, float]:
+        """Body diagonal (I11, I22, I33), kg m^2."""
+    @property
+    def arm_length(self) -> float:
+        """m."""
+    @property
+    def k1(self) -> float:
+        """Reaction torque coefficient, N m s^2."""
+    @property
+    def k2(self) -> float:
+        """Thrust coefficient, N s^2."""
+    @property
+    def gravity(self) -> float:
+        """m/s^2."""
+    @property
+    def max_motor_speed(self) -> float:
+        """rad/s."""
+    @property
+    def motor_time_constant(self) -> float:
+        """s (0 = motors follow commands instantly)."""
+    @property
+    def drag(self) -> tuple[float, float, float]:
+        """Linear body drag, N s/m."""
+    @property
+    def layout(self) -> Literal["plus", "x"]: ...
+
+class Sim:
+    """A batch of n quadcopters (see docs/sim-api.md)."""
+
+    def __init__(
+        self,
+        params: str | QuadParams | dict[str, Any] | None = None,
+        n: int = 1,
+        dt: float = 0.002,
+        model: Literal["rigid", "seed"] = "rigid",
+        integrator: Literal["euler", "rk4"] = "euler",
+        num_threads: int | None = None,
+    ) -> None: ...
+    @property
+    def n(self) -> int: ...
+    @property
+    def dt(self) -> float:
+        """Physics step, s."""
+    @property
+    def time(self) -> float:
+        """Simulated time since construction, s."""
+    @property
+    def model(self) -> str: ...
+    @property
+    def integrator(self) -> str: ...
+    @property
+    def params(self) -> QuadParams: ...
+    num_threads: int | None
+    def params_of(self, i: int) -> dict[str, Any]: ...
+    def set_params(
+        self, params: str | QuadParams | dict[str, Any], env_ids: _EnvIds = None
+    ) -> None: ...
+    def get_state(self) -> dict[str, npt.NDArray[np.float64]]:
+        """position (n,3) m, velocity (n,3) m/s, rotation (n,3,3), body_rates (n,3) rad/s,
+        motor_speeds (n,4) rad/s."""
+    @property
+    def position(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def velocity(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def rotation(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def body_rates(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def motor_speeds(self) -> npt.NDArray[np.float64]: ...
+    def set_state(
+        self,
+        position: _ArrayLike | None = None,
+        velocity: _ArrayLike | None = None,
+        rotation: _ArrayLike | None = None,
+        body_rates: _ArrayLike | None = None,
+        motor_speeds: _ArrayLike | None = None,
+        env_ids: _EnvIds = None,
+    ) -> None: ...
+    def reset(self, env_ids: _EnvIds = None) -> None: ...
+    def step(self, motor_speeds: _ArrayLike, substeps: int = 1) -> None:
+        """Hold signed motor commands (n,4) rad/s for `substeps` physics steps."""
+    def set_external_force(self, force: _ArrayLike) -> None:
+        """World-frame force (n,3) or (3,), N."""
+    def external_force(self) -> npt.NDArray[np.float64]: ...
