@@ -1,7 +1,7 @@
 """Tests of the classical baselines: mixer, geometric controller, open-loop schedules.
 
 Closed- and open-loop flights run in ``quad_gym.Sim`` (rigid model, dt = 0.002 s,
-5 substeps per 100 Hz control step).
+5 substeps per 100 Hz control step, no disturbances unless stated).
 """
 
 from __future__ import annotations
@@ -11,10 +11,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import quad_gym
 from quad_gym.baselines import (
     MOTOR_SPINS,
     PATTERNS,
     GeometricController,
+    Pattern,
     as_params,
     corner_errors,
     fit_open_loop_schedule,
@@ -39,19 +41,9 @@ WIND_SPEED = 2.0
 WIND_DRAG_PER_KG = 0.4
 
 
-def _sim_class():
-    try:
-        from quad_gym import Sim
-    except ImportError:
-        # quad_gym.Sim not built yet: the same equations in numpy (see the helper).
-        from _dev_numpy_quad import NumpySim as Sim
-    return Sim
-
-
 def make_sim(params, n=1):
-    """A nominal rigid-model simulator with dt = 0.002 s."""
-    p = as_params(params)
-    return _sim_class()(params=p.to_dict(), n=n, dt=DT, model="rigid")
+    """A nominal rigid-model ``quad_gym.Sim`` with dt = 0.002 s."""
+    return quad_gym.Sim(params=as_params(params).to_dict(), n=n, dt=DT, model="rigid")
 
 
 def rotation_about(axis, angle):
@@ -191,14 +183,18 @@ def test_zero_thrust_request_keeps_roll_authority():
     w = wrench_to_motor_speeds(0.0, np.array([0.3, 0.0, 0.0]), p)
     thrust, torque = motor_speeds_to_wrench(w, p)
     np.testing.assert_allclose(torque, [0.3, 0.0, 0.0], atol=1e-12)
-    # The smallest collective that allows 0.3 N m: one rotor at zero, the other at
-    # 0.3 / l, the two remaining in between.
+    # The smallest collective that allows 0.3 N m (plus layout): motor 4 at zero,
+    # motor 2 at 0.3 / l, motors 1 and 3 halfway.
     assert thrust == pytest.approx(2 * 0.3 / p.arm_length, rel=1e-9)
 
 
 def test_as_params_sources():
     base = as_params("generic")
     assert as_params(base.to_dict()).to_dict() == base.to_dict()
+    native = quad_gym.QuadParams.preset("crazyflie")
+    assert as_params(native).to_dict() == as_params(native.to_dict()).to_dict()
+    assert as_params(native).layout == "x"
+    assert as_params(quad_gym.Sim(params="crazyflie").params).mass == native.mass
     assert as_params({"preset": "generic", "mass": 2.0}).mass == 2.0
 
     class Attrs:
@@ -254,12 +250,17 @@ def test_pattern_geometry():
     np.testing.assert_array_equal(takeoff.waypoints, [[0, 0, 1], [2, 0, 1]])
 
 
-@pytest.mark.parametrize("preset", PRESETS)
-def test_flatness_is_consistent_with_its_own_attitude(preset):
+DRAGGY = {"preset": "generic", "drag": (0.1, 0.15, 0.4), "motor_time_constant": 0.03}
+
+
+@pytest.mark.parametrize("params", [*PRESETS, DRAGGY])
+def test_flatness_is_consistent_with_its_own_attitude(params):
     # Omega must equal vee(R^T dR/dt), d(Omega)/dt the difference quotient of Omega,
-    # and T R e3 = M (a + g e3): checks the analytic differentiation of the frame.
-    p = as_params(preset)
-    pattern = PATTERNS["square"]
+    # and T R e3 = M (a + g e3) + R D R^T v: checks the analytic differentiation of
+    # the frame and the drag fixed point, on a pattern flown 3 times faster.
+    p = as_params(params)
+    fast = PATTERNS["square"]
+    pattern = Pattern("fast", fast.start, fast.waypoints, fast.segment_durations / 3, fast.dwell)
     t = np.linspace(0.5, pattern.duration - 0.5, 500)
     h = 1e-5
 
@@ -287,11 +288,13 @@ def test_flatness_is_consistent_with_its_own_attitude(preset):
     )
     omega_dot = (plus["body_rates"] - minus["body_rates"]) / (2 * h)
     np.testing.assert_allclose(omega_dot, mid["body_acc"], atol=1e-6)
-    thrust_vec = mid["thrust"][:, None] * mid["rotation"][:, :, 2]
+    rotation = mid["rotation"]
+    drag = rotation @ (p.drag[:, None] * (np.swapaxes(rotation, -1, -2) @ ref.velocity[..., None]))
     np.testing.assert_allclose(
-        thrust_vec,
-        p.mass * (ref.acceleration + p.gravity * np.array([0, 0, 1])),
-        rtol=1e-12,
+        mid["thrust"][:, None] * rotation[:, :, 2],
+        p.mass * (ref.acceleration + p.gravity * np.array([0, 0, 1])) + drag[..., 0],
+        rtol=0,
+        atol=1e-12 * p.mass * p.gravity,
     )
     yaw = np.arctan2(-mid["rotation"][:, 0, 1], mid["rotation"][:, 1, 1])
     np.testing.assert_allclose(yaw, ref.yaw, atol=1e-12)
@@ -417,7 +420,7 @@ def test_geometric_single_and_batched_agree():
 @pytest.fixture(scope="module")
 def schedules():
     p = as_params("generic")
-    rollout = sim_rollout(p, dt=DT, sim_factory=_sim_class())
+    rollout = sim_rollout(p, dt=DT)
     return {
         name: fit_open_loop_schedule(name, p, rollout=rollout, control_dt=CONTROL_DT, iterations=2)
         for name in sorted(PATTERNS)
@@ -450,14 +453,27 @@ def test_open_loop_meets_corners_in_nominal_model(schedules, name):
     assert np.all(MOTOR_SPINS * schedule.motor_speeds > 0)
 
 
+@pytest.mark.parametrize("params", ["generic", "crazyflie", DRAGGY])
 @pytest.mark.parametrize("name", sorted(PATTERNS))
-def test_flatness_alone_nearly_meets_corners(name):
-    # Without learning, only time discretisation separates the feed-forward from the
-    # model, so an error in the flatness derivation shows up here.
-    p = as_params("generic")
+def test_flatness_alone_nearly_meets_corners(name, params):
+    # Without learning, only time discretisation (and, with motor lag, the approximate
+    # lag inversion) separates the feed-forward from the model, so an error in the
+    # flatness derivation shows up here.
+    p = as_params(params)
     schedule = flatness_schedule(name, p, control_dt=CONTROL_DT)
     errors = corner_errors(fly_open_loop(schedule, p), name, CONTROL_DT)
     assert errors.max() < 0.02, f"corner errors {errors} m"
+
+
+@pytest.mark.parametrize("name", sorted(PATTERNS))
+def test_learning_improves_on_flatness_with_drag_and_lag(name):
+    p = as_params(DRAGGY)
+    flat = flatness_schedule(name, p, control_dt=CONTROL_DT)
+    learned = fit_open_loop_schedule(name, p, rollout=sim_rollout(p, dt=DT), iterations=2)
+    flat_errors = corner_errors(fly_open_loop(flat, p), name, CONTROL_DT)
+    learned_errors = corner_errors(fly_open_loop(learned, p), name, CONTROL_DT)
+    assert learned_errors.max() < 0.1 * flat_errors.max()
+    assert learned.history[-1] < 0.1 * learned.history[0]
 
 
 @pytest.mark.parametrize("name", sorted(PATTERNS))
@@ -472,7 +488,7 @@ def test_open_loop_schedule_is_a_function_of_time():
     schedule = fit_open_loop_schedule(
         "takeoff-forward",
         "generic",
-        rollout=sim_rollout("generic", sim_factory=_sim_class()),
+        rollout=sim_rollout("generic", dt=DT),
         iterations=0,
     )
     t = np.array([-1.0, 0.0, 0.004, 0.0099, 0.01, 5.0, 1e3])

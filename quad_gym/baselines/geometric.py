@@ -13,7 +13,8 @@ here it is rewritten for ``docs/conventions.md`` (z up, thrust along +b3, gravit
 
 with ``ex = p - p_d``, ``ev = v - v_d`` and ``b1c = (cos yaw, sin yaw, 0)``. The
 desired body rate ``Omega_d`` is taken as zero (a set-point/slow-reference
-simplification; the feed-forward terms of the paper's eq. 16 are dropped).
+simplification: the ``Omega_d`` and ``dOmega_d/dt`` feed-forward terms of the
+paper's moment law are dropped).
 Thrust and torque go through the saturating inverse mixer
 (:func:`quad_gym.baselines.mixer.wrench_to_motor_speeds`).
 
@@ -77,9 +78,12 @@ class GeometricController:
         kOmega: Body-rate gain per unit inertia, 1/s.
         yaw: Default desired heading, rad (angle of b1 about e3).
         ki: Integral position gain per unit mass, 1/s^3; 0 (default) disables the
-            integrator and makes the controller stateless.
-        integral_limit: Clamp on each component of the integrated position error,
-            m s (anti-windup).
+            integrator and makes the controller stateless. With ``ki > 0`` every call
+            advances the integrator by ``dt`` (one call per control step), and
+            :meth:`reset` must be called between episodes.
+        integral_limit: Largest acceleration the integral term may command on each
+            world axis, m/s^2 (anti-windup: the integrated error is clamped to
+            ``integral_limit / ki``).
         dt: Control period used to integrate the position error, s (only with ki).
 
     Example:
@@ -164,9 +168,8 @@ class GeometricController:
         if self.ki > 0.0:
             if self._integral is None or self._integral.shape != ex.shape:
                 self._integral = np.zeros_like(ex)
-            self._integral = np.clip(
-                self._integral + ex * self.dt, -self.integral_limit, self.integral_limit
-            )
+            bound = self.integral_limit / self.ki
+            self._integral = np.clip(self._integral + ex * self.dt, -bound, bound)
             force -= p.mass * self.ki * self._integral
 
         b3d = _unit(force, _E3)

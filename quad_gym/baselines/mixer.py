@@ -53,33 +53,6 @@ _PARAM_KEYS = (
     "layout",
 )
 _OPTIONAL_KEYS = ("motor_time_constant", "drag")
-_RPM = 2.0 * np.pi / 60.0
-
-# Used only when the native extension (quad_gym.QuadParams) cannot be imported, so
-# that the baselines stay usable for pure-numpy work; values match the Rust presets.
-_FALLBACK_PRESETS: dict[str, dict[str, Any]] = {
-    "generic": {
-        "mass": 1.0,
-        "inertia": (0.0082, 0.0082, 0.0148),
-        "arm_length": 0.23,
-        "k1": 1.2e-7,
-        "k2": 5.0e-6,
-        "gravity": 9.81,
-        "max_motor_speed": 1200.0,
-        "layout": "plus",
-    },
-    "crazyflie": {
-        # Datasheet constants are per RPM^2; converted to per (rad/s)^2.
-        "mass": 0.027,
-        "inertia": (1.4e-5, 1.4e-5, 2.17e-5),
-        "arm_length": 0.0397,
-        "k1": 7.94e-12 / _RPM**2,
-        "k2": 3.16e-10 / _RPM**2,
-        "gravity": 9.81,
-        "max_motor_speed": 21702.0 * _RPM,
-        "layout": "x",
-    },
-}
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,17 +138,11 @@ class VehicleParams:
 
 
 def _preset(name: str) -> VehicleParams:
-    try:
-        from quad_gym import QuadParams
-    except ImportError:
-        pass
-    else:
-        return as_params(QuadParams.preset(name))
-    if name not in _FALLBACK_PRESETS:
-        raise ValueError(
-            f"params: expected a preset name in {sorted(_FALLBACK_PRESETS)}, got {name!r}"
-        )
-    return VehicleParams(**_FALLBACK_PRESETS[name])
+    # Imported here, not at module level, so that quad_gym/__init__.py may import the
+    # baselines without a cycle; presets live in the Rust core only.
+    from quad_gym import QuadParams
+
+    return as_params(QuadParams.preset(name))
 
 
 def as_params(params: Any) -> VehicleParams:
@@ -193,7 +160,9 @@ def as_params(params: Any) -> VehicleParams:
         The parameters as a frozen :class:`VehicleParams`.
 
     Raises:
-        ValueError: On unknown preset names, unknown or missing keys, or invalid values.
+        ValueError: On unknown preset names (``quad_gym.QuadGymInputError``), unknown or
+            missing keys, or invalid values.
+        TypeError: If ``params`` is none of the accepted kinds.
     """
     if isinstance(params, VehicleParams):
         return params

@@ -5,8 +5,8 @@ systematic steps.
 
 1. **Differential flatness** (:func:`flatness_wrench`). Position and yaw are flat
    outputs of the quadrotor. From the reference position derivatives up to snap:
-   the thrust vector ``f = M (a + g e3) + d v`` (``d``: mean of the drag diagonal)
-   gives ``T = |f|`` and ``b3 = f / T``; ``b1, b2`` follow from the yaw as in the
+   the thrust vector ``f = M (a + g e3) + R D R^T v`` (drag resolved by fixed-point
+   iteration) gives ``T = |f|`` and ``b3 = f / T``; ``b1, b2`` follow from the yaw as in the
    geometric controller; differentiating the frame twice (jerk and snap enter
    through ``f'`` and ``f''``) gives ``Omega = vee(R^T R')`` and
    ``Omega' = vee(skew(R^T R''))``; the rigid-body Euler equation gives
@@ -19,13 +19,14 @@ systematic steps.
    ``w_cmd = w + tau_m dw/dt``.
 2. **Iterative learning control** (:func:`fit_open_loop_schedule`). The nominal
    simulator flies the schedule open loop; the position and yaw tracking error is
-   projected by least squares onto smooth C4 bumps ``(1 - s^2)^5`` spaced
-   ``basis_spacing`` apart, and the *reference fed to the flatness map* is shifted by
-   minus that fit (``r_{j+1} = r_j - P e_j``). Because the flat inverse is exact up
-   to discretisation, integrator and unmodelled-drag effects, the map from
-   reference shift to flown path is close to the identity and a few iterations remove
-   the residual drift. Only the nominal model is used; at run time the schedule is a
-   pure function of time.
+   projected by least squares onto uniform quintic B-splines (C4, knots
+   ``basis_spacing`` apart), and the *reference fed to the flatness map* is shifted
+   by minus that fit (``r_{j+1} = r_j - P e_j``), with step halving if a rollout
+   gets worse. Because the flat inverse is exact up to time discretisation and the
+   remainder of the motor-lag inversion,
+   the map from reference shift to flown path is close to the identity and a few
+   iterations remove the residual drift. Only the nominal model is used; at run time
+   the schedule is a pure function of time.
 
 The result is open loop: with wind, a mass error or any other mismatch it drifts,
 which is the point of comparing it with feedback controllers.
@@ -50,8 +51,11 @@ _E3 = np.array([0.0, 0.0, 1.0])
 Rollout = Callable[[np.ndarray, np.ndarray, float], dict[str, np.ndarray]]
 
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(3)
-_BUMP = np.polynomial.Polynomial([1.0, 0.0, -1.0]) ** 5
-_BUMP_DERIVS = [_BUMP.deriv(k) for k in range(5)]
+# Cardinal quintic B-spline N(x) = 1/5! sum_k (-1)^k C(6, k) (x - k)_+^5 on [0, 6]:
+# C4 (its snap is continuous), a partition of unity that reproduces polynomials up to
+# degree 5, so smooth drifts are fitted without ripple in their fourth derivative.
+_SPLINE_SIGNS = np.array([1.0, -6.0, 15.0, -20.0, 15.0, -6.0, 1.0]) / 120.0
+_SPLINE_FACTORS = (1.0, 5.0, 20.0, 60.0, 120.0)  # 5! / (5 - r)!
 
 
 def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -63,27 +67,11 @@ def _vee_skew(matrix: np.ndarray) -> np.ndarray:
     return np.stack([skew[..., 2, 1], skew[..., 0, 2], skew[..., 1, 0]], axis=-1)
 
 
-def flatness_wrench(ref: Reference, params: Any, model: str = "rigid") -> dict[str, np.ndarray]:
-    """Thrust, torque and attitude that make the vehicle fly a reference exactly.
-
-    Args:
-        ref: Reference sample with position derivatives up to snap and yaw up to its
-            second derivative, fields of shape (..., 3) (yaw fields (...)).
-        params: Vehicle parameters in any form
-            :func:`quad_gym.baselines.mixer.as_params` accepts.
-        model: ``"rigid"`` (Euler's equations, gyroscopic term) or ``"seed"``.
-
-    Returns:
-        Dict with ``thrust`` (N, shape (...)), ``torque`` (N m, (..., 3)),
-        ``rotation`` ((..., 3, 3), body to world), ``body_rates`` (rad/s, (..., 3))
-        and ``body_acc`` (rad/s^2, (..., 3)).
-    """
-    p = as_params(params)
-    drag = float(np.mean(p.drag))
-    f0 = p.mass * (ref.acceleration + p.gravity * _E3) + drag * ref.velocity
-    f1 = p.mass * ref.jerk + drag * ref.acceleration
-    f2 = p.mass * ref.snap + drag * ref.jerk
-
+def _frame(
+    f0: np.ndarray, f1: np.ndarray, f2: np.ndarray, ref: Reference
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Thrust (..., 1) and R, R', R'' (..., 3, 3) from the thrust vector f = T b3 and
+    its first two time derivatives, with b1, b2 from the reference yaw."""
     thrust = np.linalg.norm(f0, axis=-1, keepdims=True)
     b3 = f0 / thrust
     t1 = _dot(f1, b3)
@@ -113,10 +101,63 @@ def flatness_wrench(ref: Reference, params: Any, model: str = "rigid") -> dict[s
     b1 = np.cross(b2, b3)
     b1_1 = np.cross(b2_1, b3) + np.cross(b2, b3_1)
     b1_2 = np.cross(b2_2, b3) + 2.0 * np.cross(b2_1, b3_1) + np.cross(b2, b3_2)
+    return (
+        thrust,
+        np.stack([b1, b2, b3], axis=-1),
+        np.stack([b1_1, b2_1, b3_1], axis=-1),
+        np.stack([b1_2, b2_2, b3_2], axis=-1),
+    )
 
-    rotation = np.stack([b1, b2, b3], axis=-1)
-    rotation_1 = np.stack([b1_1, b2_1, b3_1], axis=-1)
-    rotation_2 = np.stack([b1_2, b2_2, b3_2], axis=-1)
+
+def flatness_wrench(ref: Reference, params: Any, model: str = "rigid") -> dict[str, np.ndarray]:
+    """Thrust, torque and attitude that make the vehicle fly a reference exactly.
+
+    Inverts the equations of motion of ``docs/conventions.md`` without external force,
+    including the body drag ``R D R^T v``; because the drag depends on the attitude,
+    it is resolved by fixed-point iteration from its isotropic part (each pass shrinks
+    the error by about |D v| / (M g); iterated to rounding level).
+
+    Args:
+        ref: Reference sample with position derivatives up to snap and yaw up to its
+            second derivative, fields of shape (..., 3) (yaw fields (...)).
+        params: Vehicle parameters in any form
+            :func:`quad_gym.baselines.mixer.as_params` accepts.
+        model: ``"rigid"`` (Euler's equations, gyroscopic term) or ``"seed"``.
+
+    Returns:
+        Dict with ``thrust`` (N, shape (...)), ``torque`` (N m, (..., 3)),
+        ``rotation`` ((..., 3, 3), body to world), ``body_rates`` (rad/s, (..., 3))
+        and ``body_acc`` (rad/s^2, (..., 3)).
+    """
+    p = as_params(params)
+    if model not in ("rigid", "seed"):
+        raise ValueError(f"model: expected 'rigid' or 'seed', got {model!r}")
+    v, a, j = ref.velocity, ref.acceleration, ref.jerk
+    g0 = p.mass * (a + p.gravity * _E3)
+    g1 = p.mass * j
+    g2 = p.mass * ref.snap
+    mean_drag = float(np.mean(p.drag))
+    d0, d1, d2 = mean_drag * v, mean_drag * a, mean_drag * j
+    # Each pass shrinks the error by about |D v| / (M g); stop at rounding level.
+    for _ in range(20 if np.ptp(p.drag) > 0.0 else 0):
+        _, r0, r1, r2 = _frame(g0 + d0, g1 + d1, g2 + d2, ref)
+        # G = R D R^T and its derivatives by the product rule.
+        r0d, r1d = r0 * p.drag, r1 * p.drag
+        r0t, r1t, r2t = (np.swapaxes(m, -1, -2) for m in (r0, r1, r2))
+        m0 = r0d @ r0t
+        m1 = r1d @ r0t + r0d @ r1t
+        m2 = (r2 * p.drag) @ r0t + 2.0 * r1d @ r1t + r0d @ r2t
+        previous = d0
+        d0 = np.einsum("...ij,...j->...i", m0, v)
+        d1 = np.einsum("...ij,...j->...i", m1, v) + np.einsum("...ij,...j->...i", m0, a)
+        d2 = (
+            np.einsum("...ij,...j->...i", m2, v)
+            + 2.0 * np.einsum("...ij,...j->...i", m1, a)
+            + np.einsum("...ij,...j->...i", m0, j)
+        )
+        if np.all(np.abs(d0 - previous) <= 1e-13 * p.mass * p.gravity):
+            break
+    thrust, rotation, rotation_1, rotation_2 = _frame(g0 + d0, g1 + d1, g2 + d2, ref)
     rt = np.swapaxes(rotation, -1, -2)
     body_rates = _vee_skew(rt @ rotation_1)
     # d/dt(R^T R') = R'^T R' + R^T R''; the first term is symmetric, so only the
@@ -125,8 +166,6 @@ def flatness_wrench(ref: Reference, params: Any, model: str = "rigid") -> dict[s
     torque = p.inertia * body_acc
     if model == "rigid":
         torque = torque + np.cross(body_rates, p.inertia * body_rates)
-    elif model != "seed":
-        raise ValueError(f"model: expected 'rigid' or 'seed', got {model!r}")
     return {
         "thrust": thrust[..., 0],
         "torque": torque,
@@ -136,18 +175,25 @@ def flatness_wrench(ref: Reference, params: Any, model: str = "rigid") -> dict[s
     }
 
 
+def _spline(x: np.ndarray, order: int) -> np.ndarray:
+    """Derivative ``order`` (0..4) of the cardinal quintic B-spline at ``x``."""
+    ramps = np.clip(x[..., None] - np.arange(7.0), 0.0, None) ** (5 - order)
+    value = _SPLINE_FACTORS[order] * (ramps @ _SPLINE_SIGNS)
+    # Outside the support the sum cancels only to rounding; make it exactly zero.
+    return np.where((x > 0.0) & (x < 6.0), value, 0.0)
+
+
 @dataclass(frozen=True, eq=False)
 class _Correction:
-    """Smooth reference shift sum_j c_j phi((t - t_j) / width); c: (m, 4) xyz+yaw."""
+    """Reference shift sum_j c_j N((t - t_j) / spacing); c: (m, 4) for x, y, z, yaw."""
 
-    centers: np.ndarray
-    width: float
+    starts: np.ndarray
+    spacing: float
     coefficients: np.ndarray
 
     def design(self, t: np.ndarray, order: int = 0) -> np.ndarray:
-        s = (t[:, None] - self.centers[None, :]) / self.width
-        inside = np.abs(s) < 1.0
-        return np.where(inside, _BUMP_DERIVS[order](s), 0.0) / self.width**order
+        x = (t[:, None] - self.starts[None, :]) / self.spacing
+        return _spline(x, order) / self.spacing**order
 
     def apply(self, ref: Reference, t: np.ndarray) -> Reference:
         shifts = [self.design(t, k) @ self.coefficients for k in range(5)]
@@ -351,10 +397,17 @@ def fit_open_loop_schedule(
     rollout: Rollout | None = None,
     control_dt: float = 0.01,
     iterations: int = 4,
-    basis_spacing: float = 0.25,
+    basis_spacing: float = 0.5,
     model: str = "rigid",
 ) -> OpenLoopSchedule:
     """Flatness schedule refined by iterative learning control (steps 1 and 2 above).
+
+    Each iteration flies the current schedule in the nominal rollout. If it tracks the
+    reference better than the best schedule so far it becomes the best, and the next
+    candidate is the best one's reference shifted by minus its fitted error; if not,
+    the step from the best schedule is halved (a safeguard for large model
+    corrections, e.g. strongly anisotropic drag). The best schedule flown is returned,
+    so it is never worse than the flatness schedule alone.
 
     Args:
         pattern: A :class:`~quad_gym.baselines.patterns.Pattern` or a key of
@@ -364,48 +417,54 @@ def fit_open_loop_schedule(
         rollout: Nominal simulator, see :data:`Rollout`; default
             ``sim_rollout(params, model=model)`` (``quad_gym.Sim``, dt = 0.002 s).
         control_dt: Control period h, s.
-        iterations: Learning iterations (each costs one rollout); 0 gives
-            :func:`flatness_schedule`.
-        basis_spacing: Spacing of the correction bumps, s; each bump spans four
-            spacings, so corrections are smooth on that time scale.
+        iterations: Number of nominal rollouts (>= 1 to learn anything); 0 returns
+            :func:`flatness_schedule` without flying it.
+        basis_spacing: Knot spacing of the quintic B-splines that carry the
+            correction, s; each spline spans six spacings, so corrections are smooth
+            on that time scale.
         model: Dynamics model the flatness feed-forward inverts.
 
     Returns:
-        The refined schedule; ``history`` lists the largest corner error of each
-        rollout made during learning, m.
+        The best schedule flown; ``history`` lists, for each rollout, the largest
+        distance between flown and reference position over the whole flight, m
+        (an upper bound on :func:`corner_errors`).
     """
     pattern = get_pattern(pattern)
     p = as_params(params)
+    if iterations <= 0:
+        return flatness_schedule(pattern, p, control_dt, model)
     if rollout is None:
         rollout = sim_rollout(p, model=model)
     count = int(np.ceil(pattern.duration / control_dt - 1e-9))
     t_grid = np.arange(count + 1) * control_dt
-    width = 2.0 * basis_spacing
-    # Bumps lie wholly after t = 0, so the corrected reference still starts at rest
-    # in the state every rollout starts from.
-    centers = np.arange(width, t_grid[-1] + width, basis_spacing)
-    correction = _Correction(centers, width, np.zeros((len(centers), 4)))
-    design = correction.design(t_grid)
+    # Splines start at t >= 0, so the corrected reference still starts at rest in the
+    # state every rollout starts from; the last ones reach past the end of the table.
+    starts = np.arange(0.0, t_grid[-1], basis_spacing)
+    candidate = _Correction(starts, basis_spacing, np.zeros((len(starts), 4)))
+    design = candidate.design(t_grid)
     target = pattern.reference(t_grid)
-    # A light ridge keeps bumps that only touch the end of the window well posed.
-    gram = design.T @ design + 1e-6 * np.eye(len(centers))
+    # A light ridge keeps splines that barely overlap the window well posed.
+    gram = design.T @ design + 1e-9 * np.trace(design.T @ design) * np.eye(len(starts))
 
     def commands(corr: _Correction) -> np.ndarray:
         return _interval_commands(
             lambda t: corr.apply(pattern.reference(t), t), p, count, control_dt, model
         )
 
-    history = []
+    history: list[float] = []
+    best, best_table, best_error, step, gain = None, None, np.inf, None, 1.0
     for _ in range(iterations):
-        flown = rollout(commands(correction), pattern.start, control_dt)
-        history.append(float(corner_errors(flown["position"], pattern, control_dt).max()))
-        error = np.concatenate(
-            [
-                flown["position"] - target.position,
-                (_heading(flown["rotation"]) - target.yaw)[:, None],
-            ],
-            axis=-1,
-        )
-        step = np.linalg.solve(gram, design.T @ error)
-        correction = replace(correction, coefficients=correction.coefficients - step)
-    return OpenLoopSchedule(commands(correction), float(control_dt), pattern, tuple(history))
+        table = commands(candidate)
+        flown = rollout(table, pattern.start, control_dt)
+        deviation = flown["position"] - target.position
+        history.append(float(np.linalg.norm(deviation, axis=-1).max()))
+        if history[-1] < best_error:
+            best, best_table, best_error, gain = candidate, table, history[-1], 1.0
+            error = np.concatenate(
+                [deviation, (_heading(flown["rotation"]) - target.yaw)[:, None]], axis=-1
+            )
+            step = np.linalg.solve(gram, design.T @ error)
+        else:
+            gain *= 0.5
+        candidate = replace(best, coefficients=best.coefficients - gain * step)
+    return OpenLoopSchedule(best_table, float(control_dt), pattern, tuple(history))
