@@ -42,9 +42,7 @@ THRUST_SIGN = np.array([1.0, -1.0, 1.0, -1.0])
 _C = 1.0 / math.sqrt(2.0)
 #: Motor positions in body coordinates divided by the arm length (conventions.md, Motors).
 ARMS = {
-    "plus": np.array(
-        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]]
-    ),
+    "plus": np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]]),
     "x": np.array([[_C, _C, 0.0], [-_C, _C, 0.0], [-_C, -_C, 0.0], [_C, -_C, 0.0]]),
 }
 
@@ -107,9 +105,7 @@ def as_params(params: Any) -> RefParams:
         raise ValueError(f"params: missing {missing}")
     inertia = np.asarray(get("inertia"), dtype=np.float64).reshape(3)
     drag = get("drag")
-    drag = (
-        np.zeros(3) if drag is None else np.asarray(drag, dtype=np.float64).reshape(3)
-    )
+    drag = np.zeros(3) if drag is None else np.asarray(drag, dtype=np.float64).reshape(3)
     layout = str(get("layout") or "plus").lower()
     if layout not in ARMS:
         raise ValueError(f"layout: expected 'plus' or 'x', got {layout!r}")
@@ -141,9 +137,7 @@ def exp_so3(w: np.ndarray) -> np.ndarray:
     if th < 1e-8:
         # Taylor series; the dropped terms are below 1e-33.
         return np.eye(3) + K + 0.5 * (K @ K)
-    return (
-        np.eye(3) + (math.sin(th) / th) * K + ((1.0 - math.cos(th)) / th**2) * (K @ K)
-    )
+    return np.eye(3) + (math.sin(th) / th) * K + ((1.0 - math.cos(th)) / th**2) * (K @ K)
 
 
 def rot_z(yaw: float) -> np.ndarray:
@@ -212,9 +206,7 @@ def derivative(
     p = as_params(params)
     if model not in ("rigid", "seed"):
         raise ValueError(f"model: expected 'rigid' or 'seed', got {model!r}")
-    cmd = np.clip(
-        np.asarray(w_cmd, dtype=np.float64), -p.max_motor_speed, p.max_motor_speed
-    )
+    cmd = np.clip(np.asarray(w_cmd, dtype=np.float64), -p.max_motor_speed, p.max_motor_speed)
     dy = np.zeros(STATE_SIZE)
     if p.motor_time_constant > 0.0:
         w = y[W]
@@ -360,9 +352,7 @@ def simulate_reference(
         cmd_at = commands
     else:
         if not isinstance(commands, PiecewiseConstant):
-            commands = PiecewiseConstant(
-                np.array([0.0]), np.asarray(commands).reshape(1, 4)
-            )
+            commands = PiecewiseConstant(np.array([0.0]), np.asarray(commands).reshape(1, 4))
         if commands.times[0] != 0.0:
             raise ValueError("commands: times[0] must be 0")
         breaks = commands.times
@@ -383,9 +373,7 @@ def simulate_reference(
         t0, t1 = float(edges[k]), float(edges[k + 1])
         w_seg = None if callable(commands) else cmd_at(t0, k)
 
-        def rhs(
-            t: float, yy: np.ndarray, w_seg: np.ndarray | None = w_seg
-        ) -> np.ndarray:
+        def rhs(t: float, yy: np.ndarray, w_seg: np.ndarray | None = w_seg) -> np.ndarray:
             return derivative(
                 yy,
                 p,
@@ -397,9 +385,7 @@ def simulate_reference(
 
         inside = (t_out > t0) & (t_out <= t1)
         seg_eval = np.union1d(t_out[inside], [t1])
-        sol = solve_ivp(
-            rhs, (t0, t1), y, method="DOP853", t_eval=seg_eval, rtol=rtol, atol=atol
-        )
+        sol = solve_ivp(rhs, (t0, t1), y, method="DOP853", t_eval=seg_eval, rtol=rtol, atol=atol)
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed on [{t0}, {t1}]: {sol.message}")
         nfev += sol.nfev

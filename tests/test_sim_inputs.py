@@ -167,18 +167,16 @@ def test_step_clips_commands_without_touching_the_callers_array(sim):
 def bad_shapes(key):
     row = ROW_SHAPES[key]
     return [
-        (N,) + row[:-1] + (row[-1] + 1,),
-        (N - 1,) + row,
-        (N + 1,) + row,
-        row[:-1] + (row[-1] - 1,),
-        (N,) + row + (1,),
+        (N, *row[:-1], row[-1] + 1),
+        (N - 1, *row),
+        (N + 1, *row),
+        (*row[:-1], row[-1] - 1),
+        (N, *row, 1),
         (),
     ]
 
 
-@pytest.mark.parametrize(
-    ("key", "shape"), [(k, s) for k in KEYS for s in bad_shapes(k)], ids=str
-)
+@pytest.mark.parametrize(("key", "shape"), [(k, s) for k in KEYS for s in bad_shapes(k)], ids=str)
 def test_set_state_rejects_wrong_shape(sim, key, shape):
     value = np.ones(shape)
     if key == "rotation" and shape[-2:] == (3, 3):
@@ -352,9 +350,7 @@ def test_unknown_params_keys_are_rejected(key):
     with pytest.raises(ValueError, match=key):
         quad_gym.Sim(params={"preset": "generic", key: 1.0})
     with pytest.raises(ValueError, match=key):
-        quad_gym.QuadParams.from_dict(
-            {**quad_gym.QuadParams.preset("generic").to_dict(), key: 1.0}
-        )
+        quad_gym.QuadParams.from_dict({**quad_gym.QuadParams.preset("generic").to_dict(), key: 1.0})
 
 
 def test_unknown_preset_in_dict_is_rejected():
@@ -425,7 +421,7 @@ def test_sim_attributes_are_read_only(sim, attr):
 
 def variants(a):
     """The same values as float32, Fortran order, strided view, read-only and list."""
-    strided = np.zeros(a.shape + (2,))
+    strided = np.zeros((*a.shape, 2))
     strided[..., 1] = a
     readonly = a.copy()
     readonly.setflags(write=False)

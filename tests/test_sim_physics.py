@@ -26,9 +26,7 @@ I_DISTINCT = (0.010, 0.016, 0.025)
 R_TILTED = ref.exp_so3([0.4, -0.3, 0.8])
 
 
-def make_sim(
-    params="generic", *, n=1, dt=0.002, model="rigid", integrator="euler", threads=1
-):
+def make_sim(params="generic", *, n=1, dt=0.002, model="rigid", integrator="euler", threads=1):
     """A ``quad_gym.Sim`` with the test defaults (one thread unless asked)."""
     return quad_gym.Sim(
         params=params,
@@ -79,6 +77,7 @@ def test_hover_equilibrium_holds_for_10_s(preset, model, integrator):
     sim.step(rows(sim, wh * SIGN), substeps=5000)
     assert sim.time == pytest.approx(10.0, rel=1e-12)
     st = sim.get_state()
+    print(f"hover {preset}/{model}/{integrator}: drift {np.abs(st['position']).max():.1e} m")
     # The net force is zero up to rounding of wh^2 (~1e-16 g), i.e. ~1e-13 m over 10 s.
     assert np.abs(st["position"]).max() < 1e-9
     assert np.abs(st["velocity"]).max() < 1e-10
@@ -133,9 +132,7 @@ def test_pure_yaw_matches_closed_form(preset, model, integrator):
         t = k * 125 * sim.dt
         st = sim.get_state()
         yaw = alpha0 * t + 0.5 * acc * t * t
-        assert st["body_rates"][0, 2] == pytest.approx(
-            alpha0 + acc * t, rel=1e-12, abs=1e-12
-        )
+        assert st["body_rates"][0, 2] == pytest.approx(alpha0 + acc * t, rel=1e-12, abs=1e-12)
         # Roll and pitch torques cancel up to rounding (~1e-16 of l k2 wh^2 / I).
         np.testing.assert_allclose(st["body_rates"][0, :2], 0.0, atol=1e-10)
         worst = max(worst, np.abs(st["rotation"][0] - ref.rot_z(yaw)).max())
@@ -148,9 +145,7 @@ def test_pure_yaw_matches_closed_form(preset, model, integrator):
 
 @pytest.mark.parametrize("integrator", INTEGRATORS)
 def test_seed_model_without_torque_follows_exponential(integrator):
-    sim = make_sim(
-        ideal("generic", inertia=I_DISTINCT), model="seed", integrator=integrator
-    )
+    sim = make_sim(ideal("generic", inertia=I_DISTINCT), model="seed", integrator=integrator)
     omega0 = np.array([1.5, -2.0, 2.5])
     # Hover speeds: thrust, but zero torque exactly (s2 = -s1, s4 = -s3).
     sim.set_state(rotation=R_TILTED, body_rates=omega0, motor_speeds=hover_row(sim))
@@ -161,9 +156,7 @@ def test_seed_model_without_torque_follows_exponential(integrator):
         np.testing.assert_array_equal(sim.body_rates[0], omega0)
         expected = R_TILTED @ ref.exp_so3(omega0 * t)
         worst = max(worst, np.abs(sim.rotation[0] - expected).max())
-    print(
-        f"seed zero torque {integrator}: max |R - R0 exp(hat(Omega0) t)| = {worst:.2e}"
-    )
+    print(f"seed zero torque {integrator}: max |R - R0 exp(hat(Omega0) t)| = {worst:.2e}")
     # 500 exactly representable exponential steps: only rounding (~500 x 1e-16) remains.
     assert worst < 1e-12
 
@@ -186,12 +179,13 @@ def test_rigid_equals_seed_with_isotropic_inertia(integrator):
 
 # --- conservation laws --------------------------------------------------------------
 
-#: Bounds on the relative drift after 10 s at dt = 2 ms in the torque-free test below.
-#: Measured (see the printout) with a margin of about 10x; a wrong sign of the
-#: gyroscopic term changes the world angular momentum by O(1) (checked below).
+#: Bounds on the relative drift after 10 s at dt = 2 ms in the torque-free test below:
+#: measured 9.5e-8 / 7.9e-7 (euler) and 6.5e-13 / 6.3e-12 (rk4), times about 10. A wrong
+#: sign of the gyroscopic term conserves the energy but changes the world angular
+#: momentum by O(1) (0.7 here, checked below with the reference model).
 DRIFT_BOUNDS = {
-    "euler": {"energy": 1e-4, "momentum": 1e-4},
-    "rk4": {"energy": 1e-9, "momentum": 1e-9},
+    "euler": {"energy": 1e-6, "momentum": 1e-5},
+    "rk4": {"energy": 1e-11, "momentum": 1e-10},
 }
 OMEGA_TUMBLE = np.array([3.0, 0.5, -2.0])
 
@@ -206,16 +200,12 @@ def energy_and_momentum(rot, omega, inertia):
 def test_rigid_torque_free_conserves_energy_and_momentum(integrator):
     sim = make_sim(ideal("generic", inertia=I_DISTINCT), integrator=integrator)
     # Thrust only: equal speeds give zero torque; translation does not feed back.
-    sim.set_state(
-        rotation=R_TILTED, body_rates=OMEGA_TUMBLE, motor_speeds=hover_row(sim)
-    )
+    sim.set_state(rotation=R_TILTED, body_rates=OMEGA_TUMBLE, motor_speeds=hover_row(sim))
     e0, l0 = energy_and_momentum(R_TILTED, OMEGA_TUMBLE, I_DISTINCT)
     sim.step(rows(sim, hover_row(sim)), substeps=5000)
     e1, l1 = energy_and_momentum(sim.rotation[0], sim.body_rates[0], I_DISTINCT)
     de, dl = abs(e1 - e0) / e0, rel_err(l1, l0)
-    print(
-        f"torque free {integrator}, 10 s: energy drift {de:.2e}, momentum drift {dl:.2e}"
-    )
+    print(f"torque free {integrator}, 10 s: energy drift {de:.2e}, momentum drift {dl:.2e}")
     assert de < DRIFT_BOUNDS[integrator]["energy"]
     assert dl < DRIFT_BOUNDS[integrator]["momentum"]
 
@@ -230,9 +220,7 @@ def test_momentum_bound_catches_wrong_gyroscopic_sign():
         y = ref.simulate_reference(p, y0, np.zeros(4), 10.0, gyroscopic_sign=sign).final
         rot = y[ref.R].reshape(3, 3)
         drift[sign] = rel_err(energy_and_momentum(rot, y[ref.OMEGA], I_DISTINCT)[1], l0)
-    print(
-        f"reference momentum drift: right sign {drift[-1.0]:.1e}, wrong {drift[1.0]:.1e}"
-    )
+    print(f"reference momentum drift: right sign {drift[-1.0]:.1e}, wrong {drift[1.0]:.1e}")
     assert drift[-1.0] < 1e-10
     assert drift[1.0] > 100 * max(b["momentum"] for b in DRIFT_BOUNDS.values())
 
@@ -253,13 +241,15 @@ REFERENCE_CASES = {
         0.02,
     ),
 }
-#: Bounds on the position error (m) after 2 s at dt = 2 ms, and on the motor-speed error
-#: relative to hover: the measured figure (see the printout) times about 10.
+#: Bounds on the position error (m) after 2 s at dt = 2 ms: the measured figure (see the
+#: printout; euler 8e-6, 6e-6, 2.8e-4 m and rk4 2.2e-11, 4.6e-11, 3.3e-8 m) times about 10.
 REFERENCE_BOUNDS = {
-    "crazyflie-x": {"euler": 2e-4, "rk4": 3e-10},
-    "generic-plus": {"euler": 1e-4, "rk4": 3e-10},
-    "generic-x-drag-lag-wind": {"euler": 5e-4, "rk4": 1e-6},
+    "crazyflie-x": {"euler": 1e-4, "rk4": 3e-10},
+    "generic-plus": {"euler": 6e-5, "rk4": 5e-10},
+    "generic-x-drag-lag-wind": {"euler": 3e-3, "rk4": 3e-7},
 }
+#: Motor speeds relative to hover: the lag has a closed form over a step (measured 7e-14).
+MOTOR_BOUND = 1e-9
 
 
 @pytest.mark.parametrize("case", sorted(REFERENCE_CASES))
@@ -295,7 +285,7 @@ def test_matches_reference_under_random_commands(model, integrator, case):
         f"{r.orthonormality_error:.1e}"
     )
     assert err_p < REFERENCE_BOUNDS[case][integrator]
-    assert err_w < REFERENCE_BOUNDS[case][integrator]
+    assert err_w < MOTOR_BOUND
 
 
 # --- order of accuracy --------------------------------------------------------------
@@ -415,9 +405,8 @@ def test_rotation_stays_orthonormal_after_1e5_steps_at_high_spin(integrator):
         sim.step(off, substeps=1000)
     rot = sim.rotation[0]
     err = ref.orthonormality_error(rot)
-    print(
-        f"orthonormality {integrator} after 1e5 steps: {err:.2e}, det - 1 {np.linalg.det(rot) - 1:.1e}"
-    )
+    det_err = np.linalg.det(rot) - 1.0
+    print(f"orthonormality {integrator} after 1e5 steps: {err:.2e}, det - 1 {det_err:.1e}")
     assert err < 1e-10
     assert abs(np.linalg.det(rot) - 1.0) < 1e-10
 
@@ -458,13 +447,9 @@ def run_batch(sim, states, wind, cmds):
 def test_batch_size_does_not_change_env_0(model, integrator):
     states, wind, cmds = random_batch(DETERMINISM_PARAMS, 1000, seed=3)
     kw = {"model": model, "integrator": integrator}
-    big = run_batch(
-        make_sim(DETERMINISM_PARAMS, n=1000, threads=2, **kw), states, wind, cmds
-    )
+    big = run_batch(make_sim(DETERMINISM_PARAMS, n=1000, threads=2, **kw), states, wind, cmds)
     one = {k: v[:1] for k, v in states.items()}
-    small = run_batch(
-        make_sim(DETERMINISM_PARAMS, n=1, **kw), one, wind[:1], cmds[:, :1]
-    )
+    small = run_batch(make_sim(DETERMINISM_PARAMS, n=1, **kw), one, wind[:1], cmds[:, :1])
     for key in KEYS:
         assert np.array_equal(big[key][0], small[key][0]), key
 
@@ -494,9 +479,7 @@ def test_crazyflie_hover_speed_is_about_14468_rpm():
     rpm = p.hover_speed() * 60.0 / (2.0 * math.pi)
     print(f"crazyflie hover speed {rpm:.1f} RPM")
     assert rpm == pytest.approx(14468.0, rel=1e-3)
-    assert p.hover_speed() == pytest.approx(
-        math.sqrt(p.mass * p.gravity / (4.0 * p.k2)), rel=1e-14
-    )
+    assert p.hover_speed() == pytest.approx(math.sqrt(p.mass * p.gravity / (4.0 * p.k2)), rel=1e-14)
     assert p.hover_thrust() == pytest.approx(p.mass * p.gravity, rel=1e-14)
     sim = make_sim("crazyflie")
     sim.reset()
