@@ -148,6 +148,10 @@ pub fn env_ids(
         )
     })?;
     let arr = np.call_method1("atleast_1d", (arr,))?;
+    let size: usize = arr.getattr("size")?.extract()?;
+    if size == 0 {
+        return Ok(Some(Vec::new()));
+    }
     let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
     let ndim: usize = arr.getattr("ndim")?.extract()?;
     if ndim != 1 {

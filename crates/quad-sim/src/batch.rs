@@ -311,6 +311,18 @@ impl QuadBatch {
                 check_rotation("rotation", &r, envs.map_or(j, |e| e[j]))?;
             }
         }
+        if q == Quantity::MotorSpeeds {
+            for j in 0..k {
+                let lim = self.params[envs.map_or(j, |e| e[j])].max_motor_speed;
+                if let Some(w) = values[j * 4..j * 4 + 4].iter().find(|w| w.abs() > lim) {
+                    return Err(SimError::InvalidValue {
+                        arg: "motor_speeds",
+                        expected: format!("speeds within +-max_motor_speed = {lim} rad/s"),
+                        got: format!("{w}"),
+                    });
+                }
+            }
+        }
         Ok(())
     }
 

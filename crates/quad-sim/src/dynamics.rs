@@ -40,7 +40,7 @@ impl FromStr for Model {
     fn from_str(s: &str) -> Result<Self> {
         match s {
             "rigid" => Ok(Model::Rigid),
-            "seed" | "paper" => Ok(Model::Seed),
+            "seed" => Ok(Model::Seed),
             _ => Err(SimError::UnknownName {
                 arg: "model",
                 expected: "'rigid', 'seed'",

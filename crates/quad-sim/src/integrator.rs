@@ -44,7 +44,7 @@ impl FromStr for Integrator {
     type Err = SimError;
     fn from_str(s: &str) -> Result<Self> {
         match s {
-            "euler" | "heun" | "paper" => Ok(Integrator::Euler),
+            "euler" | "heun" => Ok(Integrator::Euler),
             "rk4" | "rkmk4" => Ok(Integrator::Rk4),
             _ => Err(SimError::UnknownName {
                 arg: "integrator",
