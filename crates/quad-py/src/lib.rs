@@ -5,6 +5,7 @@
 use pyo3::prelude::*;
 
 mod convert;
+mod env;
 mod errors;
 mod params;
 mod sim;
@@ -14,6 +15,7 @@ mod sim;
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<params::PyQuadParams>()?;
     m.add_class::<sim::PySim>()?;
+    m.add_class::<env::PyVecCore>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("LANES", quad_sim::lanes::LANES)?;
     Ok(())

@@ -29,27 +29,42 @@ fn main() {
         .map(|_| {
             (0..500)
                 .map(|_| {
-                    let f = |r: &mut rand_pcg::Pcg64Mcg| wh * (1.0 + 0.03 * (r.random::<f64>() - 0.5));
+                    let f =
+                        |r: &mut rand_pcg::Pcg64Mcg| wh * (1.0 + 0.03 * (r.random::<f64>() - 0.5));
                     [f(&mut rng), -f(&mut rng), f(&mut rng), -f(&mut rng)]
                 })
                 .collect()
         })
         .collect();
-    let refs: Vec<State<f64>> = runs.iter().map(|c| fly(&p, c, 1e-5, Integrator::Rk4)).collect();
-    println!("| integrator | dt (ms) | max position error (m) | max attitude error | max R^T R - I |");
+    let refs: Vec<State<f64>> = runs
+        .iter()
+        .map(|c| fly(&p, c, 1e-5, Integrator::Rk4))
+        .collect();
+    println!(
+        "| integrator | dt (ms) | max position error (m) | max attitude error | max R^T R - I |"
+    );
     println!("|---|---|---|---|---|");
     for integ in [Integrator::Euler, Integrator::Rk4] {
         for dt in [0.01, 0.005, 0.002, 0.001] {
             let (mut ep, mut er, mut eo) = (0.0f64, 0.0f64, 0.0f64);
             for (c, r) in runs.iter().zip(&refs) {
                 let s = fly(&p, c, dt, integ);
-                let dp = (0..3).map(|k| (s.p[k] - r.p[k]).powi(2)).sum::<f64>().sqrt();
-                let dr = (0..9).map(|k| (s.r[k] - r.r[k]).powi(2)).sum::<f64>().sqrt();
+                let dp = (0..3)
+                    .map(|k| (s.p[k] - r.p[k]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                let dr = (0..9)
+                    .map(|k| (s.r[k] - r.r[k]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
                 ep = ep.max(dp);
                 er = er.max(dr);
                 eo = eo.max(orthonormality_error(&s.r));
             }
-            println!("| {integ} | {} | {ep:.2e} | {er:.2e} | {eo:.1e} |", dt * 1e3);
+            println!(
+                "| {integ} | {} | {ep:.2e} | {er:.2e} | {eo:.1e} |",
+                dt * 1e3
+            );
         }
     }
 }

@@ -1,0 +1,356 @@
+//! Config dicts of `VecCore`: parsing a Python dict into an `EnvConfig` (every error names
+//! its key: unknown keys and bad values raise ValueError, wrong types TypeError) and the
+//! normalized dict `VecCore.config` returns (every key, defaults filled in).
+
+use crate::convert::{floats, shape_str};
+use crate::errors::{type_error, value_error, IntoPy};
+use crate::params::{parse as parse_params, to_dict};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString, PyTuple};
+use quad_sim::env::{
+    ActionMode, DomainRandomization, EnvConfig, ObsNoise, RewardWeights, TaskKind,
+};
+use quad_sim::{Integrator, Model};
+
+pub(super) fn type_name(v: &Bound<'_, PyAny>) -> String {
+    v.get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// A real number (int, float or numpy scalar; not bool or str).
+fn number(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
+    if v.is_instance_of::<PyBool>() || v.is_instance_of::<PyString>() || v.is_none() {
+        return Err(type_error(
+            py,
+            format!("{key}: expected a number, got {}", type_name(v)),
+        ));
+    }
+    v.extract::<f64>().map_err(|_| {
+        type_error(
+            py,
+            format!("{key}: expected a number, got {}", type_name(v)),
+        )
+    })
+}
+
+fn opt_number(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
+    if v.is_none() {
+        Ok(None)
+    } else {
+        number(py, key, v).map(Some)
+    }
+}
+
+/// An integer `>= min` (int or numpy integer; not bool or float).
+pub(super) fn integer(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>, min: i64) -> PyResult<u64> {
+    let bad_type = || type_error(py, format!("{key}: expected an int, got {}", type_name(v)));
+    if v.is_instance_of::<PyBool>() || v.is_instance_of::<PyFloat>() {
+        return Err(bad_type());
+    }
+    let i: i64 = v.extract().map_err(|_| {
+        if v.is_instance_of::<PyInt>() {
+            value_error(py, format!("{key}: expected an int >= {min}, got {v}"))
+        } else {
+            bad_type()
+        }
+    })?;
+    if i < min {
+        return Err(value_error(
+            py,
+            format!("{key}: expected an int >= {min}, got {i}"),
+        ));
+    }
+    Ok(i as u64)
+}
+
+fn boolean(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
+    if v.is_instance_of::<PyBool>() || type_name(v) == "bool" {
+        return v.is_truthy();
+    }
+    Err(type_error(
+        py,
+        format!("{key}: expected True or False, got {}", type_name(v)),
+    ))
+}
+
+fn name(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
+    v.extract::<String>()
+        .map_err(|_| type_error(py, format!("{key}: expected a str, got {}", type_name(v))))
+}
+
+fn vec3(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
+    let f = floats(py, v, key)?;
+    if f.shape != [3] {
+        return Err(value_error(
+            py,
+            format!(
+                "{key}: expected 3 numbers (x, y, z), got shape {}",
+                shape_str(&f.shape)
+            ),
+        ));
+    }
+    Ok([f.data[0], f.data[1], f.data[2]])
+}
+
+fn points(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 3]>> {
+    let f = floats(py, v, key)?;
+    if f.shape.len() != 2 || f.shape[1] != 3 || f.shape[0] == 0 {
+        return Err(value_error(
+            py,
+            format!(
+                "{key}: expected a (k, 3) list of positions with k >= 1, got shape {}",
+                shape_str(&f.shape)
+            ),
+        ));
+    }
+    Ok(f.data.chunks(3).map(|c| [c[0], c[1], c[2]]).collect())
+}
+
+/// Applies the `(key, value)` pairs of a nested dict through `set`, naming `outer.key`.
+fn nested(
+    py: Python<'_>,
+    outer: &str,
+    v: &Bound<'_, PyAny>,
+    keys: &[&str],
+    mut set: impl FnMut(&str, f64) -> quad_sim::Result<()>,
+) -> PyResult<()> {
+    let d = v.cast::<PyDict>().map_err(|_| {
+        type_error(
+            py,
+            format!("{outer}: expected a dict or a number, got {}", type_name(v)),
+        )
+    })?;
+    for (k, x) in d.iter() {
+        let k: String = k
+            .extract()
+            .map_err(|_| type_error(py, format!("{outer}: keys must be str")))?;
+        if !keys.contains(&k.as_str()) {
+            return Err(value_error(
+                py,
+                format!(
+                    "{outer}: unknown key {k:?}; expected any of {}",
+                    keys.join(", ")
+                ),
+            ));
+        }
+        let x = number(py, &format!("{outer}.{k}"), &x)?;
+        set(&k, x).py_err(py)?;
+    }
+    Ok(())
+}
+
+/// Builds an `EnvConfig` from a config dict; every error names its key.
+pub(super) fn parse_config(
+    py: Python<'_>,
+    config: Option<&Bound<'_, PyAny>>,
+) -> PyResult<EnvConfig> {
+    let mut cfg = EnvConfig::default();
+    let Some(obj) = config.filter(|c| !c.is_none()) else {
+        return Ok(cfg);
+    };
+    let d = obj.cast::<PyDict>().map_err(|_| {
+        type_error(
+            py,
+            format!("config: expected a dict, got {}", type_name(obj)),
+        )
+    })?;
+    // The task first: other keys' defaults depend on it.
+    if let Some(t) = d.get_item("task")? {
+        cfg.task = name(py, "task", &t)?.parse::<TaskKind>().py_err(py)?;
+    }
+    for (k, v) in d.iter() {
+        let key: String = k.extract().map_err(|_| {
+            type_error(
+                py,
+                format!("config: keys must be str, got {}", type_name(&k)),
+            )
+        })?;
+        let v = &v;
+        match key.as_str() {
+            "task" => {}
+            "params" => cfg.params = parse_params(py, Some(v))?,
+            "model" => cfg.model = name(py, "model", v)?.parse::<Model>().py_err(py)?,
+            "integrator" => {
+                cfg.integrator = name(py, "integrator", v)?
+                    .parse::<Integrator>()
+                    .py_err(py)?
+            }
+            "control_hz" => cfg.control_hz = number(py, "control_hz", v)?,
+            "substeps" => cfg.substeps = integer(py, "substeps", v, 1)? as usize,
+            "max_episode_steps" => {
+                cfg.max_episode_steps = Some(if v.is_none() {
+                    0
+                } else {
+                    integer(py, "max_episode_steps", v, 0)?
+                })
+            }
+            "action_mode" => {
+                cfg.action_mode = name(py, "action_mode", v)?
+                    .parse::<ActionMode>()
+                    .py_err(py)?
+            }
+            "target" => cfg.target = vec3(py, "target", v)?,
+            "init_pos_range" => cfg.init_pos_range = opt_number(py, "init_pos_range", v)?,
+            "init_vel_range" => cfg.init_vel_range = opt_number(py, "init_vel_range", v)?,
+            "init_tilt_deg" => cfg.init_tilt_deg = opt_number(py, "init_tilt_deg", v)?,
+            "init_rate_range" => cfg.init_rate_range = opt_number(py, "init_rate_range", v)?,
+            "waypoints" => {
+                cfg.waypoints = if v.is_none() {
+                    None
+                } else {
+                    Some(points(py, "waypoints", v)?)
+                }
+            }
+            "num_waypoints" => cfg.num_waypoints = integer(py, "num_waypoints", v, 1)? as usize,
+            "waypoint_range" => cfg.waypoint_range = number(py, "waypoint_range", v)?,
+            "waypoint_radius" => cfg.waypoint_radius = number(py, "waypoint_radius", v)?,
+            "success_radius" => cfg.success_radius = number(py, "success_radius", v)?,
+            "reward" => {
+                if !v.is_none() {
+                    let mut w = RewardWeights::default();
+                    nested(py, "reward", v, &RewardWeights::KEYS, |k, x| w.set(k, x))?;
+                    cfg.reward = w;
+                }
+            }
+            "max_tilt_deg" => cfg.max_tilt_deg = number(py, "max_tilt_deg", v)?,
+            "max_distance" => cfg.max_distance = number(py, "max_distance", v)?,
+            "ground" => cfg.ground = boolean(py, "ground", v)?,
+            "domain_randomization" => {
+                cfg.domain_randomization = if v.is_none() {
+                    DomainRandomization::default()
+                } else if v.is_instance_of::<PyDict>() {
+                    let mut dr = DomainRandomization::default();
+                    nested(
+                        py,
+                        "domain_randomization",
+                        v,
+                        &DomainRandomization::KEYS,
+                        |k, x| dr.set(k, x),
+                    )?;
+                    dr
+                } else {
+                    DomainRandomization::uniform(number(py, "domain_randomization", v)?)
+                }
+            }
+            "motor_time_constant" => {
+                cfg.motor_time_constant = opt_number(py, "motor_time_constant", v)?
+            }
+            "wind_speed" => {
+                let f = floats(py, v, "wind_speed")?;
+                cfg.wind_speed = match f.shape.as_slice() {
+                    [] => [f.data[0], f.data[0]],
+                    [2] => [f.data[0], f.data[1]],
+                    s => {
+                        return Err(value_error(
+                            py,
+                            format!(
+                                "wind_speed: expected a speed or a (lo, hi) range, got shape {}",
+                                shape_str(s)
+                            ),
+                        ))
+                    }
+                };
+            }
+            "gust_std" => cfg.gust_std = number(py, "gust_std", v)?,
+            "gust_tau" => cfg.gust_tau = number(py, "gust_tau", v)?,
+            "wind_coefficient" => cfg.wind_coefficient = number(py, "wind_coefficient", v)?,
+            "obs_noise" => {
+                cfg.obs_noise = if v.is_none() {
+                    ObsNoise::default()
+                } else if v.is_instance_of::<PyDict>() {
+                    let mut n = ObsNoise::default();
+                    nested(py, "obs_noise", v, &ObsNoise::KEYS, |k, x| n.set(k, x))?;
+                    n
+                } else {
+                    ObsNoise::uniform(number(py, "obs_noise", v)?)
+                }
+            }
+            "action_delay" => cfg.action_delay = integer(py, "action_delay", v, 0)? as usize,
+            _ => {
+                return Err(value_error(
+                    py,
+                    format!(
+                        "config: unknown key {key:?}; expected any of {}",
+                        EnvConfig::KEYS.join(", ")
+                    ),
+                ))
+            }
+        }
+    }
+    cfg.validate().py_err(py)?;
+    Ok(cfg)
+}
+
+/// The normalized config as a dict: every key, defaults filled in (round-trips through the
+/// constructor).
+pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("task", c.task.name())?;
+    d.set_item("params", to_dict(py, &c.params)?)?;
+    d.set_item("model", c.model.name())?;
+    d.set_item("integrator", c.integrator.name())?;
+    d.set_item("control_hz", c.control_hz)?;
+    d.set_item("substeps", c.substeps)?;
+    d.set_item("max_episode_steps", c.max_episode_steps_resolved())?;
+    d.set_item("action_mode", c.action_mode.name())?;
+    d.set_item("target", PyTuple::new(py, c.target)?)?;
+    d.set_item("init_pos_range", c.init_pos_range_resolved())?;
+    d.set_item("init_vel_range", c.init_vel_range_resolved())?;
+    d.set_item("init_tilt_deg", c.init_tilt_deg_resolved())?;
+    d.set_item("init_rate_range", c.init_rate_range_resolved())?;
+    match &c.waypoints {
+        Some(w) => d.set_item(
+            "waypoints",
+            w.iter().map(|p| p.to_vec()).collect::<Vec<_>>(),
+        )?,
+        None => d.set_item("waypoints", py.None())?,
+    }
+    d.set_item("num_waypoints", c.num_waypoints)?;
+    d.set_item("waypoint_range", c.waypoint_range)?;
+    d.set_item("waypoint_radius", c.waypoint_radius)?;
+    d.set_item("success_radius", c.success_radius)?;
+    let r = PyDict::new(py);
+    for (k, v) in RewardWeights::KEYS.iter().zip(c.reward.values()) {
+        r.set_item(k, v)?;
+    }
+    d.set_item("reward", r)?;
+    d.set_item("max_tilt_deg", c.max_tilt_deg)?;
+    d.set_item("max_distance", c.max_distance)?;
+    d.set_item("ground", c.ground)?;
+    if c.domain_randomization.enabled() {
+        let r = PyDict::new(py);
+        for (k, v) in DomainRandomization::KEYS
+            .iter()
+            .zip(c.domain_randomization.values())
+        {
+            r.set_item(k, v)?;
+        }
+        d.set_item("domain_randomization", r)?;
+    } else {
+        d.set_item("domain_randomization", py.None())?;
+    }
+    d.set_item("motor_time_constant", c.motor_time_constant)?;
+    let [lo, hi] = c.wind_speed;
+    if lo == hi {
+        d.set_item("wind_speed", lo)?;
+    } else {
+        d.set_item("wind_speed", PyTuple::new(py, [lo, hi])?)?;
+    }
+    d.set_item("gust_std", c.gust_std)?;
+    d.set_item("gust_tau", c.gust_tau)?;
+    d.set_item("wind_coefficient", c.wind_coefficient)?;
+    let n = c.obs_noise.values();
+    if n.iter().all(|&x| x == n[0]) {
+        d.set_item("obs_noise", n[0])?;
+    } else {
+        let r = PyDict::new(py);
+        for (k, v) in ObsNoise::KEYS.iter().zip(n) {
+            r.set_item(k, v)?;
+        }
+        d.set_item("obs_noise", r)?;
+    }
+    d.set_item("action_delay", c.action_delay)?;
+    Ok(d)
+}

@@ -1,0 +1,373 @@
+//! `quad_gym._native.VecCore`: the environment core (`quad_sim::env::VecEnvCore`) with the
+//! Python API of docs/env-core.md. Inputs are checked and copied while attached; the GIL is
+//! released around each core call; outputs are fresh arrays the core wrote in place (Rust
+//! buffers moved into numpy, no copy). Panics surface as `QuadGymInternalError`.
+//!
+//! Threading: `num_threads` (None = one per core) sizes the core's worker pools; results do
+//! not depend on it. After `fork` (SB3 subprocess envs) the pools are rebuilt on first use.
+
+mod config;
+
+use crate::convert::shape_str;
+use crate::errors::{guard, type_error, value_error, IntoPy};
+use crate::params::to_dict;
+use config::{config_dict, integer, parse_config, type_name};
+use numpy::ndarray::Array;
+use numpy::{
+    dtype, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDescrMethods, PyArrayMethods,
+    PyUntypedArray, PyUntypedArrayMethods,
+};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
+use quad_sim::env::{AutoReset, VecEnvCore};
+use quad_sim::Quantity;
+
+fn parse_seed(py: Python<'_>, seed: Option<&Bound<'_, PyAny>>) -> PyResult<Option<u64>> {
+    let Some(s) = seed.filter(|s| !s.is_none()) else {
+        return Ok(None);
+    };
+    let bad_type = || {
+        type_error(
+            py,
+            format!(
+                "seed: expected a non-negative int or None, got {}",
+                type_name(s)
+            ),
+        )
+    };
+    if s.is_instance_of::<PyBool>() || s.is_instance_of::<PyFloat>() {
+        return Err(bad_type());
+    }
+    if let Ok(v) = s.extract::<u64>() {
+        return Ok(Some(v));
+    }
+    match s.extract::<i64>() {
+        Ok(v) => Err(value_error(
+            py,
+            format!("seed: expected a non-negative int, got {v}"),
+        )),
+        Err(_) if s.is_instance_of::<PyInt>() => Err(value_error(
+            py,
+            format!("seed: expected an int in 0..2^64, got {s}"),
+        )),
+        Err(_) => Err(bad_type()),
+    }
+}
+
+fn parse_mask(
+    py: Python<'_>,
+    mask: Option<&Bound<'_, PyAny>>,
+    n: usize,
+) -> PyResult<Option<Vec<bool>>> {
+    let Some(m) = mask.filter(|m| !m.is_none()) else {
+        return Ok(None);
+    };
+    let np = py.import("numpy")?;
+    let arr = np.call_method1("asarray", (m,)).map_err(|_| {
+        type_error(
+            py,
+            format!(
+                "mask: expected a bool array of shape ({n},), got {}",
+                type_name(m)
+            ),
+        )
+    })?;
+    let arr = arr
+        .cast_into::<PyUntypedArray>()
+        .map_err(|_| type_error(py, format!("mask: expected a bool array of shape ({n},)")))?;
+    if arr.dtype().kind() != b'b' {
+        let dt: String = arr.dtype().str()?.extract()?;
+        return Err(type_error(
+            py,
+            format!("mask: expected a bool array of shape ({n},), got dtype {dt}"),
+        ));
+    }
+    if arr.shape() != [n] {
+        return Err(value_error(
+            py,
+            format!(
+                "mask: expected shape (num_envs,) = ({n},), got {}",
+                shape_str(arr.shape())
+            ),
+        ));
+    }
+    Ok(Some(arr.call_method0("tolist")?.extract()?))
+}
+
+fn rows_f32<'py>(py: Python<'py>, v: Vec<f32>, n: usize, d: usize) -> Bound<'py, PyArray2<f32>> {
+    Array::from_shape_vec((n, d), v)
+        .expect("the core fills n * d values")
+        .into_pyarray(py)
+}
+
+fn rows_f64<'py>(py: Python<'py>, v: Vec<f64>, n: usize, d: usize) -> Bound<'py, PyArray2<f64>> {
+    Array::from_shape_vec((n, d), v)
+        .expect("the core fills n * d values")
+        .into_pyarray(py)
+}
+
+/// N environment instances stepped together in Rust: tasks, rewards, terminations,
+/// autoreset and realism options (docs/env-core.md).
+///
+/// Args:
+///     num_envs: number of instances.
+///     config: dict of config keys (docs/env-core.md); unknown keys raise ValueError.
+///     autoreset: "next_step" (Gymnasium), "same_step" (SB3) or "disabled".
+///     num_threads: worker threads, None = one per core. Results do not depend on it;
+///         after fork the pools are rebuilt.
+#[pyclass(name = "VecCore", module = "quad_gym._native")]
+pub struct PyVecCore {
+    core: VecEnvCore,
+    actions: Vec<f32>,
+}
+
+#[pymethods]
+impl PyVecCore {
+    #[new]
+    #[pyo3(signature = (num_envs, config = None, autoreset = "next_step", num_threads = None))]
+    fn new(
+        py: Python<'_>,
+        num_envs: &Bound<'_, PyAny>,
+        config: Option<&Bound<'_, PyAny>>,
+        autoreset: &str,
+        num_threads: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let n = integer(py, "num_envs", num_envs, 1)? as usize;
+        let mode: AutoReset = autoreset.parse().py_err(py)?;
+        let threads = match num_threads.filter(|t| !t.is_none()) {
+            None => 0,
+            Some(t) => integer(py, "num_threads", t, 1)? as usize,
+        };
+        let cfg = parse_config(py, config)?;
+        let core = guard(py, || {
+            py.detach(|| VecEnvCore::new(cfg, n, mode, threads))
+                .py_err(py)
+        })?;
+        Ok(Self {
+            core,
+            actions: vec![0.0; n * 4],
+        })
+    }
+
+    /// Number of instances.
+    #[getter]
+    fn num_envs(&self) -> usize {
+        self.core.num_envs()
+    }
+
+    /// Observation length: 22 for hover, 25 for the waypoint tasks.
+    #[getter]
+    fn obs_dim(&self) -> usize {
+        self.core.obs_dim()
+    }
+
+    /// The full normalized config (every key, defaults filled in); a fresh dict.
+    #[getter]
+    fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        config_dict(py, self.core.config())
+    }
+
+    /// "next_step", "same_step" or "disabled".
+    #[getter]
+    fn autoreset(&self) -> &'static str {
+        self.core.autoreset().name()
+    }
+
+    /// Starts new episodes and returns the observation of every instance, fresh float32
+    /// (num_envs, obs_dim). `seed`: instance i is reseeded with seed + i (only the instances
+    /// reset); None continues each instance's stream (seeded from OS entropy at creation).
+    /// `mask`: bool (num_envs,), only those instances are reset.
+    #[pyo3(signature = (seed = None, mask = None))]
+    fn reset<'py>(
+        &mut self,
+        py: Python<'py>,
+        seed: Option<&Bound<'py, PyAny>>,
+        mask: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        let (n, d) = (self.core.num_envs(), self.core.obs_dim());
+        let seed = parse_seed(py, seed)?;
+        let mask = parse_mask(py, mask, n)?;
+        let mut obs = vec![0.0f32; n * d];
+        let core = &mut self.core;
+        guard(py, || {
+            py.detach(|| core.reset(seed, mask.as_deref(), &mut obs))
+                .py_err(py)
+        })?;
+        Ok(rows_f32(py, obs, n, d))
+    }
+
+    /// One env step under `actions` (float32, C-contiguous, (num_envs, 4); clipped, never
+    /// modified; NaN/inf raise ValueError and nothing is stepped). Returns fresh arrays
+    /// (obs float32 (n, obs_dim), reward float64 (n,), terminated bool (n,), truncated bool
+    /// (n,)). The GIL is released while stepping.
+    #[allow(clippy::type_complexity)]
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        actions: &Bound<'py, PyAny>,
+    ) -> PyResult<(
+        Bound<'py, PyArray2<f32>>,
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<bool>>,
+        Bound<'py, PyArray1<bool>>,
+    )> {
+        let (n, d) = (self.core.num_envs(), self.core.obs_dim());
+        let want = format!("a float32 C-contiguous array of shape (num_envs, 4) = ({n}, 4)");
+        let arr = actions.cast::<PyUntypedArray>().map_err(|_| {
+            type_error(
+                py,
+                format!("actions: expected {want}, got {}", type_name(actions)),
+            )
+        })?;
+        if !arr.dtype().is_equiv_to(&dtype::<f32>(py)) {
+            let dt: String = arr.dtype().str()?.extract()?;
+            return Err(type_error(
+                py,
+                format!("actions: expected {want}, got dtype {dt}"),
+            ));
+        }
+        if arr.shape() != [n, 4] {
+            return Err(value_error(
+                py,
+                format!(
+                    "actions: expected shape (num_envs, 4) = ({n}, 4), got {}",
+                    shape_str(arr.shape())
+                ),
+            ));
+        }
+        if !arr.is_c_contiguous() {
+            return Err(value_error(
+                py,
+                format!("actions: expected {want}, got a non-contiguous array"),
+            ));
+        }
+        {
+            let typed = actions
+                .cast::<PyArray2<f32>>()
+                .map_err(|_| type_error(py, format!("actions: expected {want}")))?;
+            let ro = typed.readonly();
+            let src = ro
+                .as_slice()
+                .map_err(|_| value_error(py, format!("actions: expected {want}")))?;
+            self.actions.copy_from_slice(src);
+        }
+        let mut obs = vec![0.0f32; n * d];
+        let mut reward = vec![0.0f64; n];
+        let mut terminated = vec![false; n];
+        let mut truncated = vec![false; n];
+        let (core, buf) = (&mut self.core, &self.actions);
+        guard(py, || {
+            py.detach(|| core.step(buf, &mut obs, &mut reward, &mut terminated, &mut truncated))
+                .py_err(py)
+        })?;
+        Ok((
+            rows_f32(py, obs, n, d),
+            reward.into_pyarray(py),
+            terminated.into_pyarray(py),
+            truncated.into_pyarray(py),
+        ))
+    }
+
+    /// Fresh (num_envs, obs_dim) float32: the terminal observation of the instances whose
+    /// episode ended on the last step (same_step autoreset), the current observation for the
+    /// others.
+    fn final_obs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        let (n, d) = (self.core.num_envs(), self.core.obs_dim());
+        let mut out = vec![0.0f32; n * d];
+        guard(py, || self.core.final_obs(&mut out).py_err(py))?;
+        Ok(rows_f32(py, out, n, d))
+    }
+
+    /// Fresh arrays describing the last step, shape (num_envs,): success (bool), crashed
+    /// (bool), distance (float32, m to the current target), waypoint_index (int32),
+    /// episode_step (int32, counted before any same-step reset), reset (bool, reset by
+    /// next_step autoreset on this step).
+    fn info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let i = self.core.info();
+        let d = PyDict::new(py);
+        d.set_item("success", i.success.into_pyarray(py))?;
+        d.set_item("crashed", i.crashed.into_pyarray(py))?;
+        d.set_item("distance", i.distance.into_pyarray(py))?;
+        d.set_item("waypoint_index", i.waypoint_index.into_pyarray(py))?;
+        d.set_item("episode_step", i.episode_step.into_pyarray(py))?;
+        d.set_item("reset", i.reset.into_pyarray(py))?;
+        Ok(d)
+    }
+
+    /// Full state as a dict of fresh float64 arrays: position (n,3) m world, velocity (n,3)
+    /// m/s world, rotation (n,3,3) body to world, body_rates (n,3) rad/s body,
+    /// motor_speeds (n,4) signed rad/s.
+    fn get_state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let b = self.core.batch();
+        let n = b.len();
+        let d = PyDict::new(py);
+        for q in [
+            Quantity::Position,
+            Quantity::Velocity,
+            Quantity::Rotation,
+            Quantity::BodyRates,
+            Quantity::MotorSpeeds,
+        ] {
+            let mut v = vec![0.0; n * q.dim()];
+            b.read(q, &mut v);
+            if q == Quantity::Rotation {
+                let a: Bound<'py, PyArray3<f64>> = Array::from_shape_vec((n, 3, 3), v)
+                    .expect("length matches")
+                    .into_pyarray(py);
+                d.set_item(q.name(), a)?;
+            } else {
+                d.set_item(q.name(), rows_f64(py, v, n, q.dim()))?;
+            }
+        }
+        Ok(d)
+    }
+
+    /// Current target per instance, fresh (num_envs, 3) float64, world frame, m.
+    fn targets<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.core.num_envs();
+        let mut out = vec![0.0; n * 3];
+        self.core.targets(&mut out).py_err(py)?;
+        Ok(rows_f64(py, out, n, 3))
+    }
+
+    /// Current wind velocity (mean plus gust) per instance, fresh (num_envs, 3) float64,
+    /// world frame, m/s.
+    fn wind<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.core.num_envs();
+        let mut out = vec![0.0; n * 3];
+        self.core.wind(&mut out).py_err(py)?;
+        Ok(rows_f64(py, out, n, 3))
+    }
+
+    /// The (possibly randomized) QuadParams of instance `i` as a dict.
+    fn params_of<'py>(
+        &self,
+        py: Python<'py>,
+        i: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let n = self.core.num_envs();
+        let i = integer(py, "i", i, 0)?;
+        if i >= n as u64 {
+            return Err(value_error(
+                py,
+                format!("i: expected an index in 0..{n}, got {i}"),
+            ));
+        }
+        to_dict(py, self.core.params_of(i as usize).py_err(py)?)
+    }
+
+    /// The (4,) float32 action that holds hover in the current action mode: zeros in
+    /// "normalized" mode, the airframe's signed hover speeds (rad/s) in "rad_s" mode.
+    fn hover_action<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
+        PyArray1::from_slice(py, &self.core.hover_action())
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "VecCore(num_envs={}, task='{}', autoreset='{}')",
+            self.core.num_envs(),
+            self.core.config().task,
+            self.core.autoreset()
+        )
+    }
+}

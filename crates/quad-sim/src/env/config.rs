@@ -1,0 +1,456 @@
+//! `EnvConfig`: every setting of the environment core (task, airframe, timing, action mode,
+//! reward weights, termination, realism options), its defaults and its validation.
+//!
+//! The keys and defaults are those of `docs/env-core.md`; the Python binding turns its config
+//! dict into this struct field by field. Settings whose default depends on the task are
+//! `Option`s resolved by the `*_resolved` methods.
+
+pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
+use super::task::TaskKind;
+use crate::dynamics::Model;
+use crate::error::{Result, SimError};
+use crate::integrator::Integrator;
+use crate::params::QuadParams;
+use std::fmt;
+
+/// Every setting of the environment core (see `docs/env-core.md`). Units are SI; angles in
+/// the config are degrees.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnvConfig {
+    /// Task: hover, waypoint, square or takeoff-forward.
+    pub task: TaskKind,
+    /// Nominal airframe (randomized per reset by `domain_randomization`).
+    pub params: QuadParams,
+    /// Rotational model.
+    pub model: Model,
+    /// Integrator.
+    pub integrator: Integrator,
+    /// Control (env step) rate, Hz.
+    pub control_hz: f64,
+    /// Physics steps per env step; physics dt = `1 / (control_hz * substeps)` s.
+    pub substeps: usize,
+    /// Truncation after this many env steps; `Some(0)` = never, `None` = the task's default
+    /// (500 for hover, 1500 for the waypoint tasks).
+    pub max_episode_steps: Option<u64>,
+    /// How actions map to motor commands.
+    pub action_mode: ActionMode,
+    /// Hover target, world frame, m (also the centre of the start ball of task `waypoint`).
+    pub target: [f64; 3],
+    /// Start position offset from the nominal start: uniform in a ball of this radius, m.
+    /// `None`: 1.0 for hover and waypoint, 0 for square and takeoff-forward.
+    pub init_pos_range: Option<f64>,
+    /// Start velocity: uniform in a ball of this radius, m/s. `None`: 0.5 / 0.
+    pub init_vel_range: Option<f64>,
+    /// Start tilt uniform in `[0, this]` degrees about a random horizontal axis. `None`:
+    /// 30 / 0. Yaw is uniform in `[-180, 180)` degrees for hover and waypoint, and for square
+    /// and takeoff-forward only when the resolved tilt range is positive.
+    pub init_tilt_deg: Option<f64>,
+    /// Start body rates: uniform in a ball of this radius, rad/s. `None`: 1.0 / 0.
+    pub init_rate_range: Option<f64>,
+    /// Waypoints of task `waypoint`, world frame, m; `None` draws `num_waypoints` per episode.
+    pub waypoints: Option<Vec<[f64; 3]>>,
+    /// Random waypoints per episode (task `waypoint` without `waypoints`).
+    pub num_waypoints: usize,
+    /// Random waypoints: uniform in a box of this half-width around `(0, 0, 2)`, with z kept
+    /// at or above 0.5, m.
+    pub waypoint_range: f64,
+    /// A waypoint counts as reached within this distance, m.
+    pub waypoint_radius: f64,
+    /// Hover success: within this distance of the target, m.
+    pub success_radius: f64,
+    /// Reward weights.
+    pub reward: RewardWeights,
+    /// Tilt (angle between `b3` and `e3`) beyond which the episode ends as a crash, degrees.
+    pub max_tilt_deg: f64,
+    /// Distance from the current target beyond which the episode ends as a crash, m.
+    pub max_distance: f64,
+    /// Whether `z < 0` ends the episode as a crash.
+    pub ground: bool,
+    /// Parameter randomization per reset (all zero = off).
+    pub domain_randomization: DomainRandomization,
+    /// Overrides the airframe's first-order motor time constant, s.
+    pub motor_time_constant: Option<f64>,
+    /// Constant wind speed `(lo, hi)`, m/s, drawn uniformly per episode with a uniform
+    /// horizontal direction; `lo == hi` for a fixed speed.
+    pub wind_speed: [f64; 2],
+    /// Gust standard deviation per axis, m/s (Ornstein-Uhlenbeck process).
+    pub gust_std: f64,
+    /// Gust correlation time, s.
+    pub gust_tau: f64,
+    /// Wind force `F = c M g (v_wind - v)`, `c` in 1/(m/s). Applied only when wind or gusts
+    /// are configured, so the default environment has no aerodynamic force.
+    pub wind_coefficient: f64,
+    /// Gaussian observation noise.
+    pub obs_noise: ObsNoise,
+    /// Actions take effect this many env steps later (hover commands before).
+    pub action_delay: usize,
+}
+
+impl Default for EnvConfig {
+    fn default() -> Self {
+        Self {
+            task: TaskKind::Hover,
+            params: QuadParams::generic(),
+            model: Model::Rigid,
+            integrator: Integrator::Euler,
+            control_hz: 100.0,
+            substeps: 5,
+            max_episode_steps: None,
+            action_mode: ActionMode::Normalized,
+            target: [0.0, 0.0, 2.0],
+            init_pos_range: None,
+            init_vel_range: None,
+            init_tilt_deg: None,
+            init_rate_range: None,
+            waypoints: None,
+            num_waypoints: 4,
+            waypoint_range: 2.0,
+            waypoint_radius: 0.1,
+            success_radius: 0.1,
+            reward: RewardWeights::default(),
+            max_tilt_deg: 90.0,
+            max_distance: 5.0,
+            ground: true,
+            domain_randomization: DomainRandomization::default(),
+            motor_time_constant: None,
+            wind_speed: [0.0, 0.0],
+            gust_std: 0.0,
+            gust_tau: 0.5,
+            wind_coefficient: 0.05,
+            obs_noise: ObsNoise::default(),
+            action_delay: 0,
+        }
+    }
+}
+
+/// Largest accepted `substeps`, `num_waypoints`, waypoint list length and `action_delay`.
+pub const MAX_COUNT: usize = 10_000;
+
+fn invalid(arg: &'static str, expected: &str, got: impl fmt::Display) -> SimError {
+    SimError::InvalidValue {
+        arg,
+        expected: expected.to_owned(),
+        got: got.to_string(),
+    }
+}
+
+fn finite(arg: &'static str, v: f64) -> Result<()> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid(arg, "a finite number", v))
+    }
+}
+
+fn non_negative(arg: &'static str, v: f64) -> Result<()> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(arg, "a finite number >= 0", v))
+    }
+}
+
+fn positive(arg: &'static str, v: f64) -> Result<()> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(arg, "a finite number > 0", v))
+    }
+}
+
+impl EnvConfig {
+    /// Every config key, as in the Python dict.
+    pub const KEYS: [&'static str; 30] = [
+        "task",
+        "params",
+        "model",
+        "integrator",
+        "control_hz",
+        "substeps",
+        "max_episode_steps",
+        "action_mode",
+        "target",
+        "init_pos_range",
+        "init_vel_range",
+        "init_tilt_deg",
+        "init_rate_range",
+        "waypoints",
+        "num_waypoints",
+        "waypoint_range",
+        "waypoint_radius",
+        "success_radius",
+        "reward",
+        "max_tilt_deg",
+        "max_distance",
+        "ground",
+        "domain_randomization",
+        "motor_time_constant",
+        "wind_speed",
+        "gust_std",
+        "gust_tau",
+        "wind_coefficient",
+        "obs_noise",
+        "action_delay",
+    ];
+
+    /// The default config of `task`.
+    pub fn for_task(task: TaskKind) -> Self {
+        Self {
+            task,
+            ..Self::default()
+        }
+    }
+
+    /// Env step, s.
+    pub fn control_dt(&self) -> f64 {
+        1.0 / self.control_hz
+    }
+
+    /// Physics step, s.
+    pub fn physics_dt(&self) -> f64 {
+        1.0 / (self.control_hz * self.substeps as f64)
+    }
+
+    /// Truncation limit in env steps, 0 = never.
+    pub fn max_episode_steps_resolved(&self) -> u64 {
+        self.max_episode_steps
+            .unwrap_or_else(|| self.task.default_max_episode_steps())
+    }
+
+    /// Start position range, m, with the task's default filled in.
+    pub fn init_pos_range_resolved(&self) -> f64 {
+        self.init_pos_range
+            .unwrap_or(if self.task.randomized_start() {
+                1.0
+            } else {
+                0.0
+            })
+    }
+
+    /// Start velocity range, m/s, with the task's default filled in.
+    pub fn init_vel_range_resolved(&self) -> f64 {
+        self.init_vel_range
+            .unwrap_or(if self.task.randomized_start() {
+                0.5
+            } else {
+                0.0
+            })
+    }
+
+    /// Start tilt range, degrees, with the task's default filled in.
+    pub fn init_tilt_deg_resolved(&self) -> f64 {
+        self.init_tilt_deg
+            .unwrap_or(if self.task.randomized_start() {
+                30.0
+            } else {
+                0.0
+            })
+    }
+
+    /// Start body-rate range, rad/s, with the task's default filled in.
+    pub fn init_rate_range_resolved(&self) -> f64 {
+        self.init_rate_range
+            .unwrap_or(if self.task.randomized_start() {
+                1.0
+            } else {
+                0.0
+            })
+    }
+
+    /// The nominal airframe with `motor_time_constant` applied.
+    pub fn effective_params(&self) -> QuadParams {
+        let mut p = self.params.clone();
+        if let Some(tau) = self.motor_time_constant {
+            p.motor_time_constant = tau;
+        }
+        p
+    }
+
+    /// True when a wind force acts (a wind speed or gusts are configured).
+    pub fn wind_enabled(&self) -> bool {
+        self.wind_speed[1] > 0.0 || self.gust_std > 0.0
+    }
+
+    /// Checks every setting; the error names the first bad key.
+    pub fn validate(&self) -> Result<()> {
+        self.params.validate()?;
+        positive("control_hz", self.control_hz)?;
+        if self.substeps == 0 || self.substeps > MAX_COUNT {
+            return Err(invalid(
+                "substeps",
+                "an integer in 1..=10000",
+                self.substeps,
+            ));
+        }
+        let dt = self.physics_dt();
+        if !(dt > 0.0 && dt <= 0.1) {
+            return Err(invalid(
+                "control_hz",
+                "a rate giving a physics step 1 / (control_hz * substeps) in (0, 0.1] s",
+                format!("{} (physics step {dt} s)", self.control_hz),
+            ));
+        }
+        if let Some(m) = self.max_episode_steps {
+            if m > u32::MAX as u64 {
+                return Err(invalid("max_episode_steps", "at most 2^32 - 1 steps", m));
+            }
+        }
+        for (c, &v) in self.target.iter().enumerate() {
+            finite(["target[0]", "target[1]", "target[2]"][c], v)?;
+        }
+        for (arg, v) in [
+            ("init_pos_range", self.init_pos_range),
+            ("init_vel_range", self.init_vel_range),
+            ("init_rate_range", self.init_rate_range),
+        ] {
+            if let Some(v) = v {
+                non_negative(arg, v)?;
+            }
+        }
+        if let Some(t) = self.init_tilt_deg {
+            if !(t.is_finite() && (0.0..=180.0).contains(&t)) {
+                return Err(invalid("init_tilt_deg", "an angle in [0, 180] degrees", t));
+            }
+        }
+        if let Some(w) = &self.waypoints {
+            if self.task != TaskKind::Waypoint {
+                return Err(invalid(
+                    "waypoints",
+                    "None unless task is 'waypoint' (square and takeoff-forward have fixed waypoints)",
+                    format!("{} waypoints with task '{}'", w.len(), self.task),
+                ));
+            }
+            if w.is_empty() || w.len() > MAX_COUNT {
+                return Err(invalid(
+                    "waypoints",
+                    "a (k, 3) list with 1 <= k <= 10000",
+                    format!("{} waypoints", w.len()),
+                ));
+            }
+            if let Some((k, p)) = w
+                .iter()
+                .enumerate()
+                .find(|(_, p)| p.iter().any(|c| !c.is_finite()))
+            {
+                return Err(invalid(
+                    "waypoints",
+                    "finite positions",
+                    format!("{p:?} at index {k}"),
+                ));
+            }
+        }
+        if self.num_waypoints == 0 || self.num_waypoints > MAX_COUNT {
+            return Err(invalid(
+                "num_waypoints",
+                "an integer in 1..=10000",
+                self.num_waypoints,
+            ));
+        }
+        non_negative("waypoint_range", self.waypoint_range)?;
+        positive("waypoint_radius", self.waypoint_radius)?;
+        positive("success_radius", self.success_radius)?;
+        for (arg, v) in RewardWeights::ARGS.iter().zip(self.reward.values()) {
+            finite(arg, v)?;
+        }
+        if !(self.max_tilt_deg > 0.0 && self.max_tilt_deg <= 180.0) {
+            return Err(invalid(
+                "max_tilt_deg",
+                "an angle in (0, 180] degrees",
+                self.max_tilt_deg,
+            ));
+        }
+        if self.max_distance.is_nan() || self.max_distance <= 0.0 {
+            return Err(invalid(
+                "max_distance",
+                "a distance > 0 m (inf = no limit)",
+                self.max_distance,
+            ));
+        }
+        for (arg, v) in DomainRandomization::ARGS
+            .iter()
+            .zip(self.domain_randomization.values())
+        {
+            if !(v.is_finite() && (0.0..1.0).contains(&v)) {
+                return Err(invalid(arg, "a relative half-range in [0, 1)", v));
+            }
+        }
+        if let Some(tau) = self.motor_time_constant {
+            non_negative("motor_time_constant", tau)?;
+        }
+        let [lo, hi] = self.wind_speed;
+        if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo <= hi) {
+            return Err(invalid(
+                "wind_speed",
+                "a speed >= 0 m/s or a range (lo, hi) with 0 <= lo <= hi",
+                format!("({lo}, {hi})"),
+            ));
+        }
+        non_negative("gust_std", self.gust_std)?;
+        positive("gust_tau", self.gust_tau)?;
+        non_negative("wind_coefficient", self.wind_coefficient)?;
+        for (arg, v) in ObsNoise::ARGS.iter().zip(self.obs_noise.values()) {
+            non_negative(arg, v)?;
+        }
+        if self.action_delay > MAX_COUNT {
+            return Err(invalid(
+                "action_delay",
+                "an integer in 0..=10000",
+                self.action_delay,
+            ));
+        }
+        // Randomized airframes must stay valid: check the extremes of every range.
+        let dr = self.domain_randomization;
+        if dr.enabled() {
+            for s in [-1.0, 1.0] {
+                let mut p = self.effective_params();
+                p.mass *= 1.0 + s * dr.mass;
+                p.inertia = p.inertia.map(|i| i * (1.0 + s * dr.inertia));
+                p.k1 *= 1.0 + s * dr.k1;
+                p.k2 *= 1.0 - s * dr.k2;
+                p.arm_length *= 1.0 + s * dr.arm_length;
+                if p.thrust_to_weight() <= 1.0 {
+                    return Err(invalid(
+                        "domain_randomization",
+                        "ranges that leave thrust-to-weight above 1 for every draw",
+                        format!(
+                            "thrust-to-weight {:.3} at the heaviest, weakest draw",
+                            p.thrust_to_weight()
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_validates_and_resolves_per_task() {
+        let c = EnvConfig::default();
+        c.validate().unwrap();
+        assert_eq!(c.max_episode_steps_resolved(), 500);
+        assert_eq!(c.init_pos_range_resolved(), 1.0);
+        let s = EnvConfig::for_task(TaskKind::Square);
+        assert_eq!(s.max_episode_steps_resolved(), 1500);
+        assert_eq!(s.init_pos_range_resolved(), 0.0);
+        assert_eq!(s.init_tilt_deg_resolved(), 0.0);
+        let s = EnvConfig {
+            init_pos_range: Some(0.3),
+            ..EnvConfig::for_task(TaskKind::TakeoffForward)
+        };
+        assert_eq!(s.init_pos_range_resolved(), 0.3);
+        assert!((c.physics_dt() - 0.002).abs() < 1e-15);
+    }
+
+    #[test]
+    fn keys_are_unique() {
+        let mut k: Vec<_> = EnvConfig::KEYS.to_vec();
+        k.sort_unstable();
+        k.dedup();
+        assert_eq!(k.len(), 30);
+    }
+}

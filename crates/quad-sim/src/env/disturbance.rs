@@ -1,0 +1,232 @@
+//! Realism options: domain randomization of the airframe per reset, wind with
+//! Ornstein-Uhlenbeck gusts applied as a world-frame force, Gaussian observation noise, and
+//! the action delay line. Every draw comes from the instance's own stream.
+
+use super::config::{DomainRandomization, EnvConfig, ObsNoise};
+use super::task::OBS_STATE_DIM;
+use crate::params::QuadParams;
+use crate::rng::{normal, symmetric, uniform, unit, EnvRng};
+use std::f64::consts::PI;
+
+/// Draws an airframe around `base`: each parameter scaled by `1 + u`, `u` uniform in
+/// `[-h, h)` with `h` its half-range; one factor for the whole inertia tensor so the principal
+/// moments keep their triangle inequality. Draw order: mass, inertia, k1, k2, arm length
+/// (each skipped when its half-range is zero).
+pub fn randomize_params(
+    base: &QuadParams,
+    dr: &DomainRandomization,
+    rng: &mut EnvRng,
+) -> QuadParams {
+    let mut scale = |h: f64| {
+        if h > 0.0 {
+            1.0 + symmetric(rng, h)
+        } else {
+            1.0
+        }
+    };
+    let mut p = base.clone();
+    p.mass *= scale(dr.mass);
+    let fi = scale(dr.inertia);
+    p.inertia = p.inertia.map(|i| i * fi);
+    p.k1 *= scale(dr.k1);
+    p.k2 *= scale(dr.k2);
+    p.arm_length *= scale(dr.arm_length);
+    p
+}
+
+/// Wind model: a constant horizontal wind per episode plus an Ornstein-Uhlenbeck gust per
+/// axis, pushing with `F = c M g (v_wind - v)` (world frame, N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Wind {
+    enabled: bool,
+    speed: [f64; 2],
+    gust_std: f64,
+    decay: f64,
+    kick: f64,
+    coefficient: f64,
+}
+
+impl Wind {
+    /// The wind of `cfg`, with the gust process discretized exactly at the env step:
+    /// `g <- a g + std sqrt(1 - a^2) n`, `a = exp(-dt / tau)`, `n` standard normal.
+    pub fn new(cfg: &EnvConfig) -> Self {
+        let a = (-cfg.control_dt() / cfg.gust_tau).exp();
+        Self {
+            enabled: cfg.wind_enabled(),
+            speed: cfg.wind_speed,
+            gust_std: cfg.gust_std,
+            decay: a,
+            kick: cfg.gust_std * (1.0 - a * a).sqrt(),
+            coefficient: cfg.wind_coefficient,
+        }
+    }
+
+    /// True when a wind force acts.
+    pub fn enabled(&self) -> bool {
+        self.enabled
+    }
+
+    /// Mean wind of a new episode, m/s: speed uniform in the configured range (drawn only
+    /// for a proper range), direction uniform in the horizontal plane (drawn only for a
+    /// positive speed).
+    pub fn sample_mean(&self, rng: &mut EnvRng) -> [f64; 3] {
+        let [lo, hi] = self.speed;
+        let speed = if lo < hi { uniform(rng, lo, hi) } else { lo };
+        if hi <= 0.0 {
+            return [0.0; 3];
+        }
+        let (s, c) = (2.0 * PI * unit(rng)).sin_cos();
+        [speed * c, speed * s, 0.0]
+    }
+
+    /// Gust at the start of an episode: drawn from the stationary distribution
+    /// `N(0, gust_std^2)` per axis (no draws without gusts).
+    pub fn initial_gust(&self, rng: &mut EnvRng) -> [f64; 3] {
+        if self.gust_std > 0.0 {
+            [
+                self.gust_std * normal(rng),
+                self.gust_std * normal(rng),
+                self.gust_std * normal(rng),
+            ]
+        } else {
+            [0.0; 3]
+        }
+    }
+
+    /// Advances the gust by one env step (no draws without gusts).
+    #[inline]
+    pub fn advance_gust(&self, gust: &mut [f64; 3], rng: &mut EnvRng) {
+        if self.gust_std > 0.0 {
+            for g in gust.iter_mut() {
+                *g = self.decay * *g + self.kick * normal(rng);
+            }
+        }
+    }
+
+    /// Force on a quadcopter of weight `weight = M g` (N) moving at `v` in wind `wind`
+    /// (world frame, m/s); zero where the result would not be finite.
+    #[inline]
+    pub fn force(&self, weight: f64, wind: [f64; 3], v: [f64; 3]) -> [f64; 3] {
+        let k = self.coefficient * weight;
+        let f = [
+            k * (wind[0] - v[0]),
+            k * (wind[1] - v[1]),
+            k * (wind[2] - v[2]),
+        ];
+        if f.iter().all(|x| x.is_finite()) {
+            f
+        } else {
+            [0.0; 3]
+        }
+    }
+}
+
+/// Gaussian observation noise on the state part of the observation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Noise {
+    std: [f64; 4],
+    enabled: bool,
+}
+
+impl Noise {
+    /// The noise of `cfg`.
+    pub fn new(cfg: &ObsNoise) -> Self {
+        Self {
+            std: cfg.values(),
+            enabled: cfg.enabled(),
+        }
+    }
+
+    /// Adds noise to position error (3), velocity (3), rotation (9) and body rates (3), in
+    /// that order; fields with zero deviation draw nothing.
+    #[inline]
+    pub fn apply(&self, obs: &mut [f64; OBS_STATE_DIM], rng: &mut EnvRng) {
+        if !self.enabled {
+            return;
+        }
+        const RANGES: [(usize, usize); 4] = [(0, 3), (3, 6), (6, 15), (15, 18)];
+        for (&(lo, hi), &sd) in RANGES.iter().zip(&self.std) {
+            if sd > 0.0 {
+                for x in &mut obs[lo..hi] {
+                    *x += sd * normal(rng);
+                }
+            }
+        }
+    }
+}
+
+/// Pushes `cmd` into the delay line `ring` (one slot per step of delay, oldest at `head`) and
+/// returns the command that takes effect now; an empty ring means no delay.
+#[inline]
+pub fn delay(ring: &mut [[f64; 4]], head: &mut usize, cmd: [f64; 4]) -> [f64; 4] {
+    if ring.is_empty() {
+        return cmd;
+    }
+    let out = std::mem::replace(&mut ring[*head], cmd);
+    *head += 1;
+    if *head == ring.len() {
+        *head = 0;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::stream;
+
+    #[test]
+    fn randomized_params_stay_in_range() {
+        let base = QuadParams::generic();
+        let dr = DomainRandomization::uniform(0.2);
+        let mut rng = stream(5, 0);
+        let mut seen_low = false;
+        for _ in 0..500 {
+            let p = randomize_params(&base, &dr, &mut rng);
+            p.validate().unwrap();
+            for (x, x0) in [
+                (p.mass, base.mass),
+                (p.inertia[0], base.inertia[0]),
+                (p.k1, base.k1),
+                (p.k2, base.k2),
+                (p.arm_length, base.arm_length),
+            ] {
+                assert!((x / x0 - 1.0).abs() <= 0.2 + 1e-12);
+            }
+            assert!(
+                (p.inertia[2] / p.inertia[0] - base.inertia[2] / base.inertia[0]).abs() < 1e-12
+            );
+            seen_low |= p.mass < 0.85;
+        }
+        assert!(seen_low);
+    }
+
+    #[test]
+    fn gusts_have_the_configured_spread() {
+        let cfg = EnvConfig {
+            gust_std: 0.7,
+            ..EnvConfig::default()
+        };
+        let w = Wind::new(&cfg);
+        let mut rng = stream(2, 0);
+        let mut g = w.initial_gust(&mut rng);
+        let (mut s2, n) = (0.0, 20_000);
+        for _ in 0..n {
+            w.advance_gust(&mut g, &mut rng);
+            s2 += g[0] * g[0];
+        }
+        let sd = (s2 / n as f64).sqrt();
+        assert!((sd - 0.7).abs() < 0.1, "gust std {sd}");
+    }
+
+    #[test]
+    fn delay_line_delays() {
+        let mut ring = [[0.0; 4]; 2];
+        let mut head = 0;
+        let out: Vec<f64> = (1..=5)
+            .map(|k| delay(&mut ring, &mut head, [k as f64; 4])[0])
+            .collect();
+        assert_eq!(out, [0.0, 0.0, 1.0, 2.0, 3.0]);
+        assert_eq!(delay(&mut [], &mut head, [9.0; 4]), [9.0; 4]);
+    }
+}

@@ -1,0 +1,482 @@
+//! Tasks: hover, waypoint, square and takeoff-forward. A [`Task`] samples the start state and
+//! the goal of an episode, writes one observation row, and scores one step (reward, crash,
+//! success, waypoint advancement). Step-limit truncation and autoreset live in the core.
+//!
+//! Every task is a list of waypoints the instance flies to in order: hover is the one-point
+//! list `[target]` (never advanced), square and takeoff-forward fixed lists, waypoint a
+//! configured list or one drawn per episode.
+
+use super::config::{EnvConfig, RewardWeights};
+use crate::dynamics::State;
+use crate::error::{Result, SimError};
+use crate::rng::{in_ball, symmetric, unit, EnvRng};
+use crate::so3::matmul;
+use std::f64::consts::PI;
+use std::fmt;
+use std::str::FromStr;
+
+/// Observation length of task hover.
+pub const OBS_DIM_HOVER: usize = 22;
+/// Observation length of the waypoint tasks (hover's plus the next-waypoint offset).
+pub const OBS_DIM_WAYPOINT: usize = 25;
+/// Length of the state part of an observation: position error, velocity, rotation, rates.
+pub const OBS_STATE_DIM: usize = 18;
+
+/// Start of task square: hovering here.
+pub const SQUARE_START: [f64; 3] = [0.0, 0.0, 1.0];
+/// Waypoints of task square.
+pub const SQUARE_WAYPOINTS: [[f64; 3]; 4] = [
+    [1.0, 0.0, 1.0],
+    [1.0, 1.0, 1.0],
+    [0.0, 1.0, 1.0],
+    [0.0, 0.0, 1.0],
+];
+/// Start of task takeoff-forward: at rest, level, on the ground (motors at hover speed, since
+/// the simulator has no ground contact to hold the frame while they spin up).
+pub const TAKEOFF_START: [f64; 3] = [0.0, 0.0, 0.0];
+/// Waypoints of task takeoff-forward: climb to 1 m, then 2 m forward.
+pub const TAKEOFF_WAYPOINTS: [[f64; 3]; 2] = [[0.0, 0.0, 1.0], [2.0, 0.0, 1.0]];
+/// Centre of the box random waypoints are drawn in, m.
+pub const WAYPOINT_BOX_CENTRE: [f64; 3] = [0.0, 0.0, 2.0];
+/// Lowest altitude of a random waypoint, m.
+pub const WAYPOINT_MIN_Z: f64 = 0.5;
+
+/// Which task an environment runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TaskKind {
+    /// Hold position at `target` from a random start near it.
+    #[default]
+    Hover,
+    /// Fly through a list of waypoints (configured, or drawn per episode).
+    Waypoint,
+    /// From hover at (0, 0, 1), fly the corners of a 1 m square and come back.
+    Square,
+    /// From rest on the ground, climb to 1 m and fly 2 m forward.
+    TakeoffForward,
+}
+
+impl TaskKind {
+    /// Name as used in Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            TaskKind::Hover => "hover",
+            TaskKind::Waypoint => "waypoint",
+            TaskKind::Square => "square",
+            TaskKind::TakeoffForward => "takeoff-forward",
+        }
+    }
+
+    /// True for the tasks with waypoints (observation length 25).
+    pub fn has_waypoints(self) -> bool {
+        self != TaskKind::Hover
+    }
+
+    /// Observation length.
+    pub fn obs_dim(self) -> usize {
+        if self.has_waypoints() {
+            OBS_DIM_WAYPOINT
+        } else {
+            OBS_DIM_HOVER
+        }
+    }
+
+    /// Truncation limit when `max_episode_steps` is not set.
+    pub fn default_max_episode_steps(self) -> u64 {
+        if self.has_waypoints() {
+            1500
+        } else {
+            500
+        }
+    }
+
+    /// True for tasks whose start is randomized by default (hover, waypoint); the presets
+    /// square and takeoff-forward start exactly at their nominal state unless init ranges are
+    /// given.
+    pub fn randomized_start(self) -> bool {
+        matches!(self, TaskKind::Hover | TaskKind::Waypoint)
+    }
+}
+
+impl FromStr for TaskKind {
+    type Err = SimError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "hover" => Ok(TaskKind::Hover),
+            "waypoint" => Ok(TaskKind::Waypoint),
+            "square" => Ok(TaskKind::Square),
+            "takeoff-forward" | "takeoff_forward" => Ok(TaskKind::TakeoffForward),
+            _ => Err(SimError::UnknownName {
+                arg: "task",
+                expected: "'hover', 'waypoint', 'square', 'takeoff-forward'",
+                got: s.to_owned(),
+            }),
+        }
+    }
+}
+
+impl fmt::Display for TaskKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Result of scoring one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outcome {
+    /// Reward of the step.
+    pub reward: f64,
+    /// The episode ends as a crash.
+    pub crashed: bool,
+    /// Hover: within `success_radius` of the target; waypoint tasks: all waypoints reached.
+    pub success: bool,
+}
+
+/// A task resolved from an [`EnvConfig`]: the constants every instance shares.
+#[derive(Debug, Clone)]
+pub struct Task {
+    kind: TaskKind,
+    start: [f64; 3],
+    fixed_waypoints: Option<Vec<[f64; 3]>>,
+    num_waypoints: usize,
+    waypoint_range: f64,
+    init_pos: f64,
+    init_vel: f64,
+    init_tilt: f64,
+    init_rate: f64,
+    random_yaw: bool,
+    cos_max_tilt: f64,
+    max_distance2: f64,
+    ground: bool,
+    waypoint_radius2: f64,
+    success_radius2: f64,
+    reward: RewardWeights,
+}
+
+impl Task {
+    /// Resolves the task of `cfg` (assumed validated).
+    pub fn new(cfg: &EnvConfig) -> Self {
+        let (start, fixed) = match cfg.task {
+            TaskKind::Hover => (cfg.target, Some(vec![cfg.target])),
+            TaskKind::Waypoint => (cfg.target, cfg.waypoints.clone()),
+            TaskKind::Square => (SQUARE_START, Some(SQUARE_WAYPOINTS.to_vec())),
+            TaskKind::TakeoffForward => (TAKEOFF_START, Some(TAKEOFF_WAYPOINTS.to_vec())),
+        };
+        let num_waypoints = fixed.as_ref().map_or(cfg.num_waypoints, Vec::len);
+        let tilt = cfg.init_tilt_deg_resolved().to_radians();
+        Self {
+            kind: cfg.task,
+            start,
+            fixed_waypoints: fixed,
+            num_waypoints,
+            waypoint_range: cfg.waypoint_range,
+            init_pos: cfg.init_pos_range_resolved(),
+            init_vel: cfg.init_vel_range_resolved(),
+            init_tilt: tilt,
+            init_rate: cfg.init_rate_range_resolved(),
+            random_yaw: cfg.task.randomized_start() || tilt > 0.0,
+            // acos(R22) > max_tilt  <=>  R22 < cos(max_tilt) on [0, pi].
+            cos_max_tilt: cfg.max_tilt_deg.to_radians().cos(),
+            max_distance2: cfg.max_distance * cfg.max_distance,
+            ground: cfg.ground,
+            waypoint_radius2: cfg.waypoint_radius * cfg.waypoint_radius,
+            success_radius2: cfg.success_radius * cfg.success_radius,
+            reward: cfg.reward,
+        }
+    }
+
+    /// Which task this is.
+    pub fn kind(&self) -> TaskKind {
+        self.kind
+    }
+
+    /// Observation length.
+    pub fn obs_dim(&self) -> usize {
+        self.kind.obs_dim()
+    }
+
+    /// Waypoints per episode (1 for hover).
+    pub fn num_waypoints(&self) -> usize {
+        self.num_waypoints
+    }
+
+    /// The waypoint list shared by every instance, or `None` when each episode draws its own.
+    pub fn fixed_waypoints(&self) -> Option<&[[f64; 3]]> {
+        self.fixed_waypoints.as_deref()
+    }
+
+    /// Draws one episode's waypoints into `out` (replacing its contents; no allocation once
+    /// `out` has capacity [`Task::num_waypoints`]). Does nothing for fixed lists.
+    pub fn sample_waypoints(&self, rng: &mut EnvRng, out: &mut Vec<[f64; 3]>) {
+        if self.fixed_waypoints.is_some() {
+            return;
+        }
+        out.clear();
+        let h = self.waypoint_range;
+        let c = WAYPOINT_BOX_CENTRE;
+        for _ in 0..self.num_waypoints {
+            let x = c[0] + symmetric(rng, h);
+            let y = c[1] + symmetric(rng, h);
+            let z = (c[2] + symmetric(rng, h)).max(WAYPOINT_MIN_Z);
+            out.push([x, y, z]);
+        }
+    }
+
+    /// Draws a start state: position in a ball about the nominal start, velocity and body
+    /// rates in balls, tilt uniform up to the configured angle about a uniform horizontal
+    /// axis, then yaw uniform in `[-pi, pi)`; motors at `hover_speeds`. Draw order: position,
+    /// velocity, yaw, tilt, tilt axis, rates (each skipped when its range is zero).
+    pub fn sample_start(&self, rng: &mut EnvRng, hover_speeds: [f64; 4]) -> State<f64> {
+        let dp = in_ball(rng, self.init_pos);
+        let v = in_ball(rng, self.init_vel);
+        let yaw = if self.random_yaw {
+            symmetric(rng, PI)
+        } else {
+            0.0
+        };
+        let (tilt, axis) = if self.init_tilt > 0.0 {
+            (self.init_tilt * unit(rng), 2.0 * PI * unit(rng))
+        } else {
+            (0.0, 0.0)
+        };
+        let w = in_ball(rng, self.init_rate);
+        State {
+            p: [
+                self.start[0] + dp[0],
+                self.start[1] + dp[1],
+                self.start[2] + dp[2],
+            ],
+            v,
+            r: attitude(yaw, tilt, axis),
+            w,
+            m: hover_speeds,
+        }
+    }
+
+    /// Current target: waypoint `reached`, or the last one once all are reached.
+    #[inline]
+    pub fn target(&self, waypoints: &[[f64; 3]], reached: usize) -> [f64; 3] {
+        waypoints[reached.min(waypoints.len() - 1)]
+    }
+
+    /// Scores one step ending in state `s`. `a` and `a_prev` are this and the previous
+    /// action in normalized units (0 = hover). On a waypoint task, reaching the current target
+    /// pays the bonus and advances `reached`; reward and crash distance use the target the
+    /// step was flying to, so reaching a waypoint never ends the episode by itself.
+    /// A non-finite state is a crash with reward `-crash` (the shaping terms are undefined).
+    #[inline]
+    pub fn evaluate(
+        &self,
+        s: &State<f64>,
+        waypoints: &[[f64; 3]],
+        reached: &mut usize,
+        a: &[f64; 4],
+        a_prev: &[f64; 4],
+    ) -> Outcome {
+        let finite =
+            s.p.iter()
+                .chain(&s.v)
+                .chain(&s.r)
+                .chain(&s.w)
+                .fold(true, |ok, x| ok & x.is_finite());
+        if !finite {
+            return Outcome {
+                reward: -self.reward.crash,
+                crashed: true,
+                success: false,
+            };
+        }
+        let t = self.target(waypoints, *reached);
+        let e = [s.p[0] - t[0], s.p[1] - t[1], s.p[2] - t[2]];
+        let e2 = norm2(e);
+        let crashed =
+            (self.ground && s.p[2] < 0.0) || s.r[8] < self.cos_max_tilt || e2 > self.max_distance2;
+        let w = &self.reward;
+        let mut reward =
+            w.alive - w.pos * e2.sqrt() - w.vel * norm2(s.v).sqrt() - w.rate * norm2(s.w).sqrt();
+        let (mut a2, mut d2) = (0.0, 0.0);
+        for k in 0..4 {
+            a2 += a[k] * a[k];
+            let d = a[k] - a_prev[k];
+            d2 += d * d;
+        }
+        reward -= w.action * a2 + w.smooth * d2;
+        let success = if self.kind.has_waypoints() {
+            if !crashed && *reached < waypoints.len() && e2 <= self.waypoint_radius2 {
+                *reached += 1;
+                reward += w.waypoint_bonus;
+            }
+            *reached >= waypoints.len()
+        } else {
+            !crashed && e2 <= self.success_radius2
+        };
+        if crashed {
+            reward -= w.crash;
+        }
+        Outcome {
+            reward,
+            crashed,
+            success,
+        }
+    }
+
+    /// The state part of an observation (before noise): position error to the current
+    /// target, velocity, rotation (row-major), body rates.
+    #[inline]
+    pub fn observe(
+        &self,
+        s: &State<f64>,
+        waypoints: &[[f64; 3]],
+        reached: usize,
+    ) -> [f64; OBS_STATE_DIM] {
+        let t = self.target(waypoints, reached);
+        let mut o = [0.0; OBS_STATE_DIM];
+        for c in 0..3 {
+            o[c] = s.p[c] - t[c];
+            o[3 + c] = s.v[c];
+            o[15 + c] = s.w[c];
+        }
+        o[6..15].copy_from_slice(&s.r);
+        o
+    }
+
+    /// Writes one observation row into both `row` and `copy` (the caller's output and the
+    /// core's record of it): the (possibly noisy) state part, the previous action and, on
+    /// waypoint tasks, the next waypoint minus the current target (zeros at the last).
+    /// Non-finite entries (only after a diverged state) are written as 0 so that running
+    /// normalization statistics stay finite.
+    #[inline]
+    pub fn write_obs(
+        &self,
+        row: &mut [f32],
+        copy: &mut [f32],
+        state_part: &[f64; OBS_STATE_DIM],
+        prev_action: [f32; 4],
+        waypoints: &[[f64; 3]],
+        reached: usize,
+    ) {
+        let mut o = [0.0f32; OBS_DIM_WAYPOINT];
+        for (o, &x) in o.iter_mut().zip(state_part) {
+            let y = x as f32;
+            *o = if y.is_finite() { y } else { 0.0 };
+        }
+        o[OBS_STATE_DIM..OBS_STATE_DIM + 4].copy_from_slice(&prev_action);
+        if self.kind.has_waypoints() {
+            let k = reached.min(waypoints.len() - 1);
+            if k + 1 < waypoints.len() {
+                let (a, b) = (waypoints[k + 1], waypoints[k]);
+                for c in 0..3 {
+                    o[OBS_STATE_DIM + 4 + c] = (a[c] - b[c]) as f32;
+                }
+            }
+            let (row, copy) = (&mut row[..OBS_DIM_WAYPOINT], &mut copy[..OBS_DIM_WAYPOINT]);
+            row.copy_from_slice(&o);
+            copy.copy_from_slice(&o);
+        } else {
+            let (row, copy) = (&mut row[..OBS_DIM_HOVER], &mut copy[..OBS_DIM_HOVER]);
+            row.copy_from_slice(&o[..OBS_DIM_HOVER]);
+            copy.copy_from_slice(&o[..OBS_DIM_HOVER]);
+        }
+    }
+}
+
+#[inline(always)]
+fn norm2(x: [f64; 3]) -> f64 {
+    x[0] * x[0] + x[1] * x[1] + x[2] * x[2]
+}
+
+/// `Rz(yaw) Rot(u, tilt)` with the horizontal axis `u = (cos axis, sin axis, 0)`, row-major
+/// (Rodrigues' formula, paper eq. 55).
+pub fn attitude(yaw: f64, tilt: f64, axis: f64) -> [f64; 9] {
+    let (s, c) = tilt.sin_cos();
+    let (b, a) = axis.sin_cos();
+    let k = 1.0 - c;
+    let tilt_m = [
+        1.0 + k * (a * a - 1.0),
+        k * a * b,
+        s * b,
+        k * a * b,
+        1.0 + k * (b * b - 1.0),
+        -s * a,
+        -s * b,
+        s * a,
+        c,
+    ];
+    let (sy, cy) = yaw.sin_cos();
+    let yaw_m = [cy, -sy, 0.0, sy, cy, 0.0, 0.0, 0.0, 1.0];
+    matmul(&yaw_m, &tilt_m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::stream;
+    use crate::so3::{det, orthonormality_error};
+
+    #[test]
+    fn attitude_is_a_rotation_with_the_requested_tilt() {
+        for (yaw, tilt, axis) in [(0.3, 0.5, 1.0), (-3.0, 1.4, 5.0), (2.0, 0.0, 0.0)] {
+            let r = attitude(yaw, tilt, axis);
+            assert!(orthonormality_error(&r) < 1e-14);
+            assert!((det(&r) - 1.0).abs() < 1e-14);
+            assert!((r[8] - tilt.cos()).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn start_state_respects_ranges() {
+        let cfg = EnvConfig::default();
+        let task = Task::new(&cfg);
+        let mut rng = stream(3, 0);
+        let cos30 = 30f64.to_radians().cos();
+        for _ in 0..500 {
+            let s = task.sample_start(&mut rng, [1.0; 4]);
+            let dp: f64 = (0..3).map(|c| (s.p[c] - cfg.target[c]).powi(2)).sum();
+            assert!(dp <= 1.0 + 1e-12);
+            assert!(norm2(s.v) <= 0.25 + 1e-12 && norm2(s.w) <= 1.0 + 1e-12);
+            assert!(s.r[8] >= cos30 - 1e-12);
+        }
+    }
+
+    #[test]
+    fn preset_starts_are_exact() {
+        let task = Task::new(&EnvConfig::for_task(TaskKind::Square));
+        let s = task.sample_start(&mut stream(1, 0), [5.0; 4]);
+        assert_eq!(s.p, SQUARE_START);
+        assert_eq!(s.v, [0.0; 3]);
+        assert_eq!(s.r, [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(s.m, [5.0; 4]);
+    }
+
+    #[test]
+    fn random_waypoints_stay_in_the_box() {
+        let cfg = EnvConfig::for_task(TaskKind::Waypoint);
+        let task = Task::new(&cfg);
+        let mut w = Vec::with_capacity(4);
+        let mut rng = stream(9, 0);
+        for _ in 0..200 {
+            task.sample_waypoints(&mut rng, &mut w);
+            assert_eq!(w.len(), 4);
+            for p in &w {
+                assert!(p[0].abs() <= 2.0 && p[1].abs() <= 2.0);
+                assert!((0.5..=4.0).contains(&p[2]));
+            }
+        }
+    }
+
+    #[test]
+    fn reaching_a_waypoint_pays_and_advances() {
+        let task = Task::new(&EnvConfig::for_task(TaskKind::Square));
+        let wps = SQUARE_WAYPOINTS;
+        let mut s = task.sample_start(&mut stream(1, 0), [0.0; 4]);
+        s.p = [1.0, 0.05, 1.0];
+        let mut reached = 0;
+        let o = task.evaluate(&s, &wps, &mut reached, &[0.0; 4], &[0.0; 4]);
+        assert_eq!(reached, 1);
+        assert!(!o.success && !o.crashed);
+        assert!((o.reward - (1.0 - 0.05 + 10.0)).abs() < 1e-12);
+        // Not yet at the second corner: no advancement.
+        let o = task.evaluate(&s, &wps, &mut reached, &[0.0; 4], &[0.0; 4]);
+        assert_eq!(reached, 1);
+        assert!(o.reward < 1.0);
+    }
+}

@@ -1,0 +1,159 @@
+"""``QuadVectorEnv``: N quadcopters as one ``gymnasium.vector.VectorEnv`` (one native call
+per step for all N).
+
+Made by ``gymnasium.make_vec("Quad-v0", num_envs=N)`` (the registered vector entry point);
+never a Sync/Async wrapper of single envs. Spaces, rewards and episode end are those of
+:class:`quad_gym.env.QuadEnv`.
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from quad_gym import _config
+from quad_gym._errors import QuadGymInputError, QuadGymTypeError
+
+
+class QuadVectorEnv(VectorEnv):
+    """N independent quadcopters stepped together by the native core.
+
+    Each instance behaves exactly like :class:`quad_gym.env.QuadEnv` (same spaces,
+    reward, termination and truncation; see its docs), with next-step autoreset
+    (``metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP``): an instance that
+    terminated or truncated on step t is reset on step t + 1, where its action is ignored
+    and it returns its first observation with reward 0 and terminated/truncated False.
+    The observation returned on step t is the final observation of the ended episode
+    (no ``final_obs`` key is needed in this mode).
+
+    Args:
+        num_envs: Number of instances N (>= 1).
+        **kwargs: The keyword arguments of :class:`quad_gym.env.QuadEnv`
+            (``render_mode`` here is None or ``"rgb_array"``).
+
+    Seeding: ``reset(seed=s)`` seeds instance i with ``s + i`` (only the instances it
+    resets), so it matches N ``QuadEnv`` reset with s, s + 1, ... The rollout is bitwise
+    independent of N and of the thread count.
+
+    Partial reset: ``reset(options={"reset_mask": mask})`` with a bool array of shape
+    (N,) and at least one True resets only those instances (and cancels their pending
+    autoreset); the returned observation still covers all N, the info only the reset
+    ones.
+
+    Info (``reset`` and ``step``): arrays of shape (N,) with a ``_key`` bool mask each,
+    Gymnasium's vector convention: ``success``, ``crashed``, ``distance`` (float32, m),
+    ``waypoint_index`` (int32), ``episode_step`` (int32) and ``reset`` (the instance was
+    autoreset on this step). Every returned array is new on every call.
+
+    ``render()`` returns a tuple of N RGB frames in ``"rgb_array"`` mode, which is what
+    ``gymnasium.wrappers.vector.RecordVideo`` expects (each frame takes tens of
+    milliseconds to draw, so record with small N).
+
+    Attributes:
+        core: The native ``quad_gym._native.VecCore`` (autoreset "next_step").
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {
+        "render_modes": ["rgb_array"],
+        "render_fps": 100,
+        "autoreset_mode": AutoresetMode.NEXT_STEP,
+    }
+
+    def __init__(self, num_envs: int = 1, **kwargs: Any) -> None:
+        s = _config.setup(
+            "QuadVectorEnv", num_envs, kwargs, self.metadata["render_modes"], "next_step"
+        )
+        self.core = s.core
+        self.num_envs = self.core.num_envs
+        self.render_mode = s.render_mode
+        self.single_observation_space = s.observation_space
+        self.single_action_space = s.action_space
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.metadata = {**type(self).metadata, "render_fps": s.render_fps}
+        self._shape = (self.num_envs, 4)
+        self._bound = s.action_bound
+        self._renderer = s.renderer
+        self._history = s.history
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        """Reset all instances, or those of ``options["reset_mask"]``; see the class docs."""
+        mask = self._reset_mask(options)
+        seed = _config.check_seed(seed)
+        super().reset(seed=seed)
+        obs = self.core.reset(seed=seed, mask=mask)
+        info = self.core.info()
+        if self._history is not None:
+            restart = np.ones(self.num_envs, dtype=bool) if mask is None else mask
+            self._history.append(self.core.get_state()["position"], restart)
+        return obs, _with_masks(info, mask)
+
+    def _reset_mask(self, options: dict[str, Any] | None) -> np.ndarray | None:
+        if not options:
+            return None
+        unknown = sorted(set(options) - {"reset_mask"})
+        if unknown:
+            raise QuadGymInputError(
+                f"options: expected only 'reset_mask', got unknown keys {unknown}"
+            )
+        mask = options["reset_mask"]
+        if not isinstance(mask, np.ndarray) or mask.dtype != np.bool_:
+            raise QuadGymTypeError(
+                "options['reset_mask']: expected a numpy bool array of shape "
+                f"(num_envs,) = ({self.num_envs},), got "
+                f"{getattr(mask, 'dtype', type(mask).__name__)}"
+            )
+        if mask.shape != (self.num_envs,):
+            raise QuadGymInputError(
+                f"options['reset_mask']: expected shape (num_envs,) = ({self.num_envs},), "
+                f"got {mask.shape}"
+            )
+        if not mask.any():
+            raise QuadGymInputError(
+                "options['reset_mask']: expected at least one True value, got all False"
+            )
+        return mask
+
+    def step(
+        self, actions: Any
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """Step all N instances with actions of shape (N, 4); see the class docs."""
+        a = _config.as_actions(actions, self._shape, self._bound)
+        obs, reward, terminated, truncated = self.core.step(a)
+        info = self.core.info()
+        if self._history is not None:
+            self._history.append(self.core.get_state()["position"], info["reset"])
+        return obs, reward, terminated, truncated, _with_masks(info, None)
+
+    def render(self) -> tuple[np.ndarray, ...] | None:
+        """A tuple of N (480, 480, 3) uint8 frames in ``"rgb_array"`` mode, else None."""
+        if self._renderer is None:
+            gym.logger.warn(
+                "render: called without a render_mode; pass render_mode='rgb_array' "
+                "when creating the environment"
+            )
+            return None
+        from quad_gym.render import scenes
+
+        return tuple(self._renderer.frame(s) for s in scenes(self.core, self._history))
+
+    def close_extras(self, **kwargs: Any) -> None:
+        """Release the renderer."""
+        if self._renderer is not None:
+            self._renderer.close()
+
+
+def _with_masks(info: dict[str, np.ndarray], present: np.ndarray | None) -> dict[str, Any]:
+    """Add Gymnasium's ``_key`` masks (fresh arrays; all True where ``present`` is None)."""
+    mask = np.ones(len(next(iter(info.values()))), dtype=bool) if present is None else present
+    out: dict[str, Any] = {}
+    for key, value in info.items():
+        out[key] = value
+        out["_" + key] = mask.copy()
+    return out

@@ -1,0 +1,236 @@
+"""Realism and task options change behaviour as documented (docs/environment.md): domain
+randomization, motor lag, wind, gusts, observation noise, action delay, reward weights."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import quad_gym
+from quad_gym.env import QuadEnv
+from quad_gym.vector_env import QuadVectorEnv
+
+CALM = {"init_pos_range": 0.0, "init_vel_range": 0.0, "init_tilt_deg": 0.0, "init_rate_range": 0.0}
+BASE = quad_gym.QuadParams.preset("generic").to_dict()
+F32_MAX = np.finfo(np.float32).max
+
+
+def clean_obs(core):
+    """The noise-free state part of the observation (indices 0-17) from the true state."""
+    st = core.get_state()
+    n = core.num_envs
+    return np.concatenate(
+        [
+            st["position"] - core.targets(),
+            st["velocity"],
+            st["rotation"].reshape(n, 9),
+            st["body_rates"],
+        ],
+        axis=1,
+    )
+
+
+# -- domain randomization -----------------------------------------------------------------
+
+
+def test_no_randomization_uses_the_preset():
+    env = QuadVectorEnv(4)
+    env.reset(seed=0)
+    for i in range(4):
+        p = env.core.params_of(i)
+        for key in ("mass", "k1", "k2", "arm_length"):
+            assert p[key] == BASE[key]
+
+
+def test_domain_randomization_float_scales_all_five_within_range():
+    env = QuadVectorEnv(64, domain_randomization=0.2)
+    env.reset(seed=1)
+    params = [env.core.params_of(i) for i in range(64)]
+    for key in ("mass", "k1", "k2", "arm_length"):
+        ratio = np.array([p[key] for p in params]) / BASE[key]
+        assert np.all(np.abs(ratio - 1) <= 0.2 + 1e-12), key
+        assert ratio.std() > 0.05, key  # spread over the range, not fixed
+    inertia = np.array([p["inertia"] for p in params]) / np.array(BASE["inertia"])
+    assert np.all(np.abs(inertia - 1) <= 0.2 + 1e-12) and inertia.std() > 0.05
+    np.testing.assert_allclose(inertia[:, 0], inertia[:, 2])  # one factor for the tensor
+    first = params[0]["mass"]
+    env.reset(seed=2)
+    assert env.core.params_of(0)["mass"] != first  # redrawn per reset
+
+
+def test_domain_randomization_dict_scales_only_named_fields():
+    env = QuadVectorEnv(16, domain_randomization={"mass": 0.3})
+    env.reset(seed=3)
+    masses = [env.core.params_of(i)["mass"] for i in range(16)]
+    assert len(set(masses)) == 16
+    assert all(env.core.params_of(i)["k2"] == BASE["k2"] for i in range(16))
+
+
+def test_domain_randomization_changes_the_flight():
+    def fall(dr):
+        env = QuadEnv(domain_randomization=dr, **CALM)
+        env.reset(seed=4)
+        for _ in range(30):
+            obs, *_ = env.step(np.full(4, 0.3, np.float32))
+        return obs
+
+    assert not np.allclose(fall(None), fall({"mass": 0.3}))
+
+
+# -- motor lag ----------------------------------------------------------------------------
+
+
+def test_motor_time_constant_lags_the_command():
+    def first_motor_after_full_throttle(tau):
+        env = QuadEnv(motor_time_constant=tau, **CALM)
+        env.reset(seed=0)
+        env.step(np.ones(4, np.float32))
+        return env.core.get_state()["motor_speeds"][0, 0]
+
+    wh = np.sqrt(BASE["mass"] * BASE["gravity"] / (4 * BASE["k2"]))
+    w_max = BASE["max_motor_speed"]
+    assert first_motor_after_full_throttle(None) == pytest.approx(w_max)
+    lagged = first_motor_after_full_throttle(0.05)
+    expected = w_max - (w_max - wh) * np.exp(-0.01 / 0.05)  # first order, 10 ms step
+    assert wh < lagged < w_max
+    assert lagged == pytest.approx(expected, rel=0.02)
+
+
+# -- wind and gusts -----------------------------------------------------------------------
+
+
+def test_constant_wind_pushes_downwind():
+    env = QuadVectorEnv(8, wind_speed=2.0, **CALM)
+    env.reset(seed=5)
+    wind = env.core.wind()
+    np.testing.assert_allclose(np.linalg.norm(wind[:, :2], axis=1), 2.0)
+    np.testing.assert_array_equal(wind[:, 2], 0.0)
+    assert len({tuple(w) for w in wind.round(6)}) == 8  # direction per instance
+    for _ in range(50):
+        env.step(np.zeros((8, 4), np.float32))
+    v = env.core.get_state()["velocity"]
+    cos = np.sum(v[:, :2] * wind[:, :2], axis=1) / (np.linalg.norm(v[:, :2], axis=1) * 2.0)
+    assert np.all(cos > 0.99)
+    # F = c M g (v_wind - v): about 0.98 N on the 1 kg airframe, 0.5 s of it
+    speed = np.linalg.norm(v[:, :2], axis=1)
+    assert np.all((speed > 0.3) & (speed < 0.6))
+
+
+def test_wind_speed_range_drawn_per_episode():
+    env = QuadVectorEnv(64, wind_speed=(1.0, 3.0))
+    env.reset(seed=6)
+    speed = np.linalg.norm(env.core.wind(), axis=1)
+    assert np.all((speed >= 1.0) & (speed <= 3.0)) and speed.std() > 0.3
+
+
+def test_no_wind_by_default():
+    env = QuadVectorEnv(4)
+    env.reset(seed=0)
+    env.step(np.zeros((4, 4)))
+    np.testing.assert_array_equal(env.core.wind(), 0.0)
+
+
+def test_gusts_have_the_configured_spread_and_correlation_time():
+    n = 512
+    env = QuadVectorEnv(
+        n, gust_std=0.5, gust_tau=0.5, max_distance=100.0, ground=False, max_tilt_deg=180.0, **CALM
+    )
+    env.reset(seed=7)
+    w0 = env.core.wind()
+    assert w0.std() == pytest.approx(0.5, rel=0.1)  # stationary from the start
+    env.step(np.zeros((n, 4), np.float32))
+    w1 = env.core.wind()
+    assert not np.array_equal(w0, w1)
+    assert np.corrcoef(w0.ravel(), w1.ravel())[0, 1] > 0.95  # exp(-0.01 / 0.5) = 0.98
+    for _ in range(99):
+        env.step(np.zeros((n, 4), np.float32))
+    w100 = env.core.wind()
+    assert w100.std() == pytest.approx(0.5, rel=0.1)
+    assert abs(np.corrcoef(w0.ravel(), w100.ravel())[0, 1] - np.exp(-2)) < 0.12
+
+
+# -- observation noise --------------------------------------------------------------------
+
+
+def test_observation_noise_float_applies_to_the_state_part_only():
+    env = QuadVectorEnv(256, obs_noise=0.1)
+    assert env.single_observation_space.high[6] == F32_MAX  # rotation noise: unbounded
+    obs, _ = env.reset(seed=8)
+    obs, *_ = env.step(np.full((256, 4), 0.25, np.float32))
+    err = obs[:, :18] - clean_obs(env.core)
+    assert err.std() == pytest.approx(0.1, rel=0.05)
+    assert abs(err.mean()) < 0.01
+    np.testing.assert_array_equal(obs[:, 18:22], 0.25)
+
+
+def test_observation_noise_dict_applies_to_named_fields():
+    env = QuadVectorEnv(256, obs_noise={"velocity": 0.2})
+    assert env.single_observation_space.high[6] == 1.0  # rotation exact: stays bounded
+    obs, _ = env.reset(seed=9)
+    err = obs[:, :18] - clean_obs(env.core)
+    assert err[:, 3:6].std() == pytest.approx(0.2, rel=0.05)
+    np.testing.assert_allclose(err[:, :3], 0.0, atol=1e-6)
+    np.testing.assert_allclose(err[:, 6:18], 0.0, atol=1e-5)
+
+
+def test_no_noise_observation_is_the_state():
+    env = QuadVectorEnv(8)
+    obs, _ = env.reset(seed=10)
+    np.testing.assert_allclose(obs[:, :18], clean_obs(env.core), atol=1e-5)
+
+
+# -- action delay -------------------------------------------------------------------------
+
+
+def test_action_delay_shifts_the_command():
+    def first_motor(delay):
+        env = QuadEnv(action_delay=delay, **CALM)
+        env.reset(seed=0)
+        speeds = []
+        for t in range(5):
+            env.step(np.full(4, 0.5 if t == 0 else 0.0, np.float32))
+            speeds.append(env.core.get_state()["motor_speeds"][0, 0])
+        return np.array(speeds)
+
+    now, late = first_motor(0), first_motor(2)
+    wh = now[1]
+    assert now[0] > wh and np.allclose(now[1:], wh)
+    assert np.allclose(late[[0, 1, 3, 4]], wh) and late[2] == pytest.approx(now[0])
+
+
+# -- reward -------------------------------------------------------------------------------
+
+
+def test_default_reward_formula():
+    env = QuadEnv()
+    env.reset(seed=11)
+    a = np.array([0.2, -0.1, 0.4, 0.0], np.float32)
+    _, reward, terminated, _, _ = env.step(a)
+    st = env.core.get_state()
+    e = st["position"][0] - env.core.targets()[0]
+    expected = (
+        1.0
+        - np.linalg.norm(e)
+        - 0.05 * np.linalg.norm(st["velocity"][0])
+        - 0.05 * np.linalg.norm(st["body_rates"][0])
+        - 0.01 * np.sum(a.astype(float) ** 2)
+    )
+    assert not terminated
+    assert reward == pytest.approx(expected, abs=1e-6)
+
+
+def test_reward_weights_override():
+    zero = {"pos": 0.0, "vel": 0.0, "rate": 0.0, "action": 0.0}
+    env = QuadEnv(reward={"alive": 2.5, **zero})
+    env.reset(seed=12)
+    assert env.step(np.full(4, 0.3))[1] == 2.5
+
+
+def test_crash_penalty():
+    env = QuadEnv(
+        max_distance=1e-3,
+        reward={"alive": 0.0, "pos": 0.0, "vel": 0.0, "rate": 0.0, "action": 0.0, "crash": 7.0},
+    )
+    env.reset(seed=13)
+    _, reward, terminated, _, info = env.step(np.zeros(4))
+    assert terminated and info["crashed"] and reward == -7.0

@@ -1,0 +1,383 @@
+"""``QuadVectorEnv`` (gymnasium VectorEnv over the native core): shapes, next-step
+autoreset, partial resets, seeding, actions and Gymnasium's vector wrappers."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.vector import AutoresetMode
+from gymnasium.wrappers import vector as vw
+
+from quad_gym.env import QuadEnv
+from quad_gym.registration import register_envs
+from quad_gym.vector_env import QuadVectorEnv
+
+register_envs()
+
+INFO_KEYS = ["crashed", "distance", "episode_step", "reset", "success", "waypoint_index"]
+CALM = {"init_pos_range": 0.0, "init_vel_range": 0.0, "init_tilt_deg": 0.0, "init_rate_range": 0.0}
+
+
+def make(n, **kwargs):
+    return gym.make_vec("Quad-v0", num_envs=n, vectorization_mode="vector_entry_point", **kwargs)
+
+
+def random_actions(n, steps, seed=0):
+    return np.random.default_rng(seed).uniform(-1, 1, (steps, n, 4)).astype(np.float32)
+
+
+def test_make_vec_returns_native_vector_env():
+    env = make(4)
+    assert type(env) is QuadVectorEnv
+    assert gym.make_vec("Quad-v0", num_envs=2).__class__ is QuadVectorEnv  # default mode
+    assert env.metadata["autoreset_mode"] is AutoresetMode.NEXT_STEP
+    assert env.core.autoreset == "next_step" and env.core.num_envs == 4
+    assert env.spec.id == "Quad-v0"
+
+
+def test_make_vec_passes_max_episode_steps_to_the_core():
+    env = make(2, max_episode_steps=9)
+    assert env.core.config["max_episode_steps"] == 9
+
+
+@pytest.mark.parametrize("n", [1, 7, 64])
+@pytest.mark.parametrize("task", ["hover", "waypoint"])
+def test_shapes_dtypes_bounds(n, task):
+    env = make(n, task=task)
+    dim = 22 if task == "hover" else 25
+    assert env.single_observation_space.shape == (dim,)
+    assert env.observation_space.shape == (n, dim)
+    assert env.single_action_space == gym.spaces.Box(-1, 1, (4,), np.float32)
+    assert env.action_space.shape == (n, 4)
+    obs, info = env.reset(seed=0)
+    assert obs.shape == (n, dim) and obs.dtype == np.float32 and obs in env.observation_space
+    assert sorted(k for k in info if not k.startswith("_")) == INFO_KEYS
+    env.action_space.seed(0)
+    for _ in range(10):
+        obs, rew, term, trunc, info = env.step(env.action_space.sample())
+        assert obs.shape == (n, dim) and obs.dtype == np.float32
+        assert obs in env.observation_space
+        assert rew.shape == (n,) and rew.dtype == np.float64
+        assert term.shape == trunc.shape == (n,) and term.dtype == trunc.dtype == np.bool_
+        for key in INFO_KEYS:
+            assert info[key].shape == (n,)
+            assert info[f"_{key}"].dtype == np.bool_ and info[f"_{key}"].all()
+        assert info["distance"].dtype == np.float32
+        assert info["episode_step"].dtype == info["waypoint_index"].dtype == np.int32
+
+
+def test_fresh_arrays_every_call():
+    env = make(3)
+    calls = [env.reset(seed=1)]
+    for a in random_actions(3, 3):
+        obs, rew, term, trunc, info = env.step(a)
+        calls.append((obs, info))
+        calls.append((rew, {"t": term, "u": trunc}))
+    calls.append(env.reset(seed=1))
+    arrays = []
+    for obs, info in calls:
+        arrays.append(obs)
+        arrays.extend(info.values())
+    for i, a in enumerate(arrays):
+        for b in arrays[i + 1 :]:
+            assert not np.shares_memory(a, b)
+
+
+# -- autoreset ----------------------------------------------------------------------------
+
+
+def test_next_step_autoreset_after_truncation():
+    n, steps = 3, 5
+    env = make(n, max_episode_steps=steps)
+    actions = random_actions(n, steps + 3, seed=2) * 0.1
+    env.reset(seed=10)
+    for t in range(steps):
+        obs, rew, term, trunc, info = env.step(actions[t])
+    assert trunc.all() and not term.any()
+    assert (info["episode_step"] == steps).all()
+    final = obs
+    obs, rew, term, trunc, info = env.step(actions[steps])
+    assert (rew == 0).all() and not term.any() and not trunc.any()
+    assert info["reset"].all() and (info["episode_step"] == 0).all()
+    # Each instance matches a single env with seed 10 + i: final obs after `steps`
+    # steps, then the unseeded reset that follows.
+    for i in range(n):
+        single = QuadEnv(max_episode_steps=steps)
+        single.reset(seed=10 + i)
+        for t in range(steps):
+            s_obs, *_, s_trunc, _ = single.step(actions[t, i])
+        assert s_trunc
+        np.testing.assert_array_equal(final[i], s_obs)
+        np.testing.assert_array_equal(obs[i], single.reset()[0])
+    _obs2, _, _, _, info = env.step(actions[steps + 1])
+    assert not info["reset"].any() and (info["episode_step"] == 1).all()
+
+
+def test_autoreset_step_ignores_the_action():
+    def after(action):
+        env = make(2, max_episode_steps=2)
+        env.reset(seed=3)
+        env.step(np.zeros((2, 4)))
+        env.step(np.zeros((2, 4)))
+        return env.step(action)[0]
+
+    np.testing.assert_array_equal(after(np.ones((2, 4))), after(-np.ones((2, 4))))
+
+
+def test_next_step_autoreset_after_termination():
+    env = make(4, max_distance=1e-3)  # every start is further than 1 mm: crash on step 1
+    env.reset(seed=0)
+    _, rew, term, trunc, info = env.step(np.zeros((4, 4)))
+    assert term.all() and not trunc.any() and info["crashed"].all()
+    assert (rew < 0).all()
+    _obs, rew, term, trunc, info = env.step(np.zeros((4, 4)))
+    assert info["reset"].all() and not term.any() and (rew == 0).all()
+
+
+def test_instances_end_independently():
+    env = make(2, max_episode_steps=0, **CALM)  # never truncate
+    env.reset(seed=0)
+    down = np.array([[-1.0] * 4, [0.0] * 4])  # instance 0 falls, instance 1 hovers
+    for _ in range(300):
+        _, rew, term, trunc, info = env.step(down)
+        if term[0]:
+            break
+    assert term[0] and not term[1] and not trunc.any()
+    _obs, rew, term, trunc, info = env.step(down)
+    assert info["reset"].tolist() == [True, False]
+    assert rew[0] == 0.0 and rew[1] != 0.0
+
+
+# -- partial reset ------------------------------------------------------------------------
+
+
+def test_reset_mask_resets_only_masked_instances():
+    env = make(4)
+    obs0, _ = env.reset(seed=5)
+    actions = random_actions(4, 4, seed=1)
+    for a in actions:
+        moved, *_ = env.step(a)
+    mask = np.array([True, False, True, False])
+    opts = {"reset_mask": mask}
+    obs, info = env.reset(seed=5, options=opts)
+    assert opts == {"reset_mask": mask}  # the caller's dict is not modified
+    np.testing.assert_array_equal(obs[mask], obs0[mask])  # reseeded with 5 + i
+    np.testing.assert_array_equal(obs[~mask], moved[~mask])
+    assert info["_distance"].tolist() == mask.tolist()
+
+
+def test_reset_mask_cancels_pending_autoreset():
+    env = make(2, max_episode_steps=1)
+    env.reset(seed=0)
+    env.step(np.zeros((2, 4)))  # both truncate
+    env.reset(options={"reset_mask": np.array([True, False])})
+    _obs, rew, _term, _trunc, info = env.step(np.zeros((2, 4)))
+    assert info["reset"].tolist() == [False, True]
+    assert rew[1] == 0 and rew[0] != 0 and info["episode_step"].tolist() == [1, 0]
+
+
+@pytest.mark.parametrize(
+    "mask, error, match",
+    [
+        ([True, False], TypeError, "reset_mask"),
+        (np.array([1, 0]), TypeError, "reset_mask"),
+        (np.array([True, False, True]), ValueError, r"shape \(num_envs,\) = \(2,\)"),
+        (np.array([False, False]), ValueError, "at least one True"),
+    ],
+)
+def test_bad_reset_mask(mask, error, match):
+    env = make(2)
+    env.reset(seed=0)
+    with pytest.raises(error, match=match):
+        env.reset(options={"reset_mask": mask})
+
+
+def test_unknown_reset_option():
+    env = make(2)
+    with pytest.raises(ValueError, match="options"):
+        env.reset(options={"reset_masks": np.ones(2, bool)})
+
+
+# -- seeding ------------------------------------------------------------------------------
+
+
+def test_vector_matches_single_envs_seeded_s_plus_i():
+    n, steps = 5, 15
+    actions = random_actions(n, steps, seed=4)
+    env = make(n)
+    obs, _ = env.reset(seed=100)
+    vec = [obs]
+    for a in actions:
+        vec.append(env.step(a)[0])
+    vec = np.array(vec)
+    for i in range(n):
+        single = QuadEnv()
+        ref = [single.reset(seed=100 + i)[0]]
+        for a in actions[:, i]:
+            ref.append(single.step(a)[0])
+        np.testing.assert_array_equal(vec[:, i], np.array(ref))
+
+
+def test_results_independent_of_n_and_threads():
+    actions = random_actions(8, 10, seed=5)
+
+    def run(n, threads):
+        env = make(n, num_threads=threads)
+        env.reset(seed=1)
+        return np.array([env.step(a[:n])[0] for a in actions])
+
+    big = run(8, 2)
+    np.testing.assert_array_equal(run(8, 1), big)
+    np.testing.assert_array_equal(run(3, 2), big[:, :3])
+
+
+@pytest.mark.parametrize(
+    "seed, error", [([1, 2], TypeError), (1.5, TypeError), ("1", TypeError), (-1, ValueError)]
+)
+def test_bad_seed(seed, error):
+    with pytest.raises(error, match="seed"):
+        make(2).reset(seed=seed)
+
+
+def test_numpy_integer_seed():
+    np.testing.assert_array_equal(make(2).reset(seed=np.int64(4))[0], make(2).reset(seed=4)[0])
+
+
+def test_same_seed_equal_different_seed_differs():
+    a, b, c = make(3), make(3), make(3)
+    oa, ob, oc = a.reset(seed=1)[0], b.reset(seed=1)[0], c.reset(seed=2)[0]
+    np.testing.assert_array_equal(oa, ob)
+    assert not np.array_equal(oa, oc)
+    np.testing.assert_array_equal(oa[1:], oc[:-1])  # instance i of seed 1 = i - 1 of seed 2
+
+
+# -- actions ------------------------------------------------------------------------------
+
+
+def _forms(a):
+    wide = np.zeros((a.shape[0], 8))
+    wide[:, ::2] = a
+    ro = a.copy()
+    ro.flags.writeable = False
+    yield "float64", a.astype(np.float64)
+    yield "fortran", np.asfortranarray(a)
+    yield "strided", wide[:, ::2]
+    yield "read-only", ro
+    yield "list", a.tolist()
+
+
+def test_action_forms_give_same_result():
+    a = random_actions(6, 1, seed=6)[0]
+    ref = make(6)
+    ref.reset(seed=0)
+    expected = ref.step(a)[0]
+    for name, form in _forms(a):
+        env = make(6)
+        env.reset(seed=0)
+        kept = np.array(form, copy=True)
+        np.testing.assert_array_equal(env.step(form)[0], expected, err_msg=name)
+        np.testing.assert_array_equal(np.asarray(form), kept, err_msg=name)
+
+
+def test_out_of_range_actions_clipped():
+    a, b = make(2), make(2)
+    a.reset(seed=0)
+    b.reset(seed=0)
+    np.testing.assert_array_equal(a.step(np.full((2, 4), 3.0))[0], b.step(np.ones((2, 4)))[0])
+
+
+@pytest.mark.parametrize(
+    "bad, error, match",
+    [
+        (
+            np.zeros((3, 3), np.float32),
+            ValueError,
+            r"actions: expected shape \(num_envs, 4\) = \(3, 4\), got \(3, 3\)",
+        ),
+        (np.zeros((2, 4), np.float32), ValueError, r"\(3, 4\), got \(2, 4\)"),
+        (np.zeros(12, np.float32), ValueError, "actions"),
+        (np.where(np.eye(3, 4) > 0, np.nan, 0.0).astype(np.float32), ValueError, "actions"),
+        (np.full((3, 4), np.inf), ValueError, "actions"),
+        (np.full((3, 4), "a"), TypeError, "actions"),
+        (None, TypeError, "actions"),
+        (np.zeros((3, 4), dtype=object), TypeError, "actions"),
+    ],
+)
+def test_bad_actions_raise_and_step_nothing(bad, error, match):
+    env = make(3)
+    env.reset(seed=0)
+    before = env.core.get_state()
+    with pytest.raises(error, match=match):
+        env.step(bad)
+    after = env.core.get_state()
+    for key in before:
+        np.testing.assert_array_equal(after[key], before[key])
+    assert (env.core.info()["episode_step"] == 0).all()
+
+
+# -- Gymnasium vector wrappers ------------------------------------------------------------
+
+
+def test_record_episode_statistics():
+    env = vw.RecordEpisodeStatistics(make(3, max_episode_steps=4))
+    env.reset(seed=0)
+    returns = np.zeros(3)
+    for t in range(5):
+        _obs, rew, _term, _trunc, _info = env.step(np.zeros((3, 4)))
+        if t < 4:
+            returns += rew
+    # episodes end on step 4 (truncation); step 5 is the autoreset step
+    assert len(env.return_queue) == 3
+    np.testing.assert_allclose(sorted(env.return_queue), sorted(returns), rtol=1e-6)
+    assert list(env.length_queue) == [4, 4, 4]
+
+
+def test_normalize_observation():
+    env = vw.NormalizeObservation(make(16))
+    obs, _ = env.reset(seed=0)
+    for a in random_actions(16, 30, seed=1) * 0.2:
+        obs, *_ = env.step(a)
+    assert obs.dtype == np.float32 and np.isfinite(obs).all()
+    assert env.obs_rms.count > 16 * 30
+
+
+def test_normalize_reward():
+    env = vw.NormalizeReward(make(8))
+    env.reset(seed=0)
+    for a in random_actions(8, 20, seed=2) * 0.2:
+        _, rew, *_ = env.step(a)
+    assert rew.shape == (8,) and np.isfinite(rew).all()
+
+
+def test_clip_action():
+    env = vw.ClipAction(make(2))
+    ref = make(2)
+    env.reset(seed=0)
+    ref.reset(seed=0)
+    np.testing.assert_array_equal(env.step(np.full((2, 4), 4.0))[0], ref.step(np.ones((2, 4)))[0])
+
+
+def test_rescale_action():
+    env = vw.RescaleAction(make(2), min_action=np.float32(0), max_action=np.float32(1))
+    ref = make(2)
+    env.reset(seed=0)
+    ref.reset(seed=0)
+    assert env.single_action_space == gym.spaces.Box(0.0, 1.0, (4,), np.float32)
+    np.testing.assert_allclose(
+        env.step(np.full((2, 4), 0.5, np.float32))[0], ref.step(np.zeros((2, 4)))[0], atol=1e-6
+    )
+
+
+def test_wrapper_stack():
+    env = make(4, max_episode_steps=10)
+    env = stats = vw.RecordEpisodeStatistics(env)
+    env = vw.ClipAction(env)
+    env = vw.NormalizeObservation(env)
+    env = vw.NormalizeReward(env)
+    env.reset(seed=0)
+    for a in random_actions(4, 25, seed=3):
+        obs, rew, _term, _trunc, _info = env.step(a * 2)
+    assert np.isfinite(obs).all() and np.isfinite(rew).all()
+    # every episode lasts at most 10 steps plus the autoreset step
+    assert len(stats.return_queue) >= 8
