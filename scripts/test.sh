@@ -12,8 +12,9 @@ cargo clippy --workspace --all-targets --release -- -D warnings
 echo "== cargo test"
 cargo test --release
 echo "== ruff"
-ruff check .
-ruff format --check .
+mapfile -t pyfiles < <(git ls-files '*.py' '*.pyi' 2>/dev/null || find . -name '*.py' -not -path './.venv/*')
+ruff check "${pyfiles[@]}"
+ruff format --check "${pyfiles[@]}"
 echo "== pytest"
 set +e
 python -m pytest "$@"
