@@ -1,0 +1,1 @@
+"""quad_gym's benchmark suite; run it with ``python -m benchmarks.run`` (see README.md)."""
