@@ -42,10 +42,14 @@ class QuadVecEnv(VecEnv):
             (``render_mode`` here is None or ``"rgb_array"``).
 
     ``step_wait`` returns ``(obs float32 (N, D), rewards float32 (N,), dones bool
-    (N,), infos)`` with one dict per instance: ``is_success`` (SB3's key for
-    success, read by its logger), ``crashed``, ``distance``, ``waypoint_index``,
-    ``episode_step`` (steps of the episode that just ran), ``TimeLimit.truncated``,
-    plus ``terminal_observation`` where done. Values are Python scalars.
+    (N,), infos)`` with one dict per instance holding ``TimeLimit.truncated``; where
+    an episode ended it also holds ``terminal_observation``, ``is_success`` (SB3's
+    key for success, read by its logger and by ``VecMonitor``), ``crashed``,
+    ``distance``, ``waypoint_index`` and ``episode_step`` (steps of the episode that
+    just ran). The per-step values of those keys for every instance are in
+    ``venv.core.info()``. Values are Python scalars. (Per-instance dicts are built
+    only where something ended because SB3's list-of-dicts interface otherwise
+    dominates the step time at large N.)
 
     Seeding follows SB3: ``seed(s)`` makes the next ``reset()`` seed instance i with
     ``s + i`` (the same as ``QuadEnv`` reset with ``s + i``); ``seed(None)`` draws
@@ -83,7 +87,7 @@ class QuadVecEnv(VecEnv):
             )
         obs = self.core.reset(seed=_config.check_seed(self._seeds[0]))
         info = self.core.info()
-        self.reset_infos = _infos(info, np.zeros(self.num_envs, dtype=bool))
+        self.reset_infos = _infos(info, np.arange(self.num_envs))
         self._reset_seeds()
         self._reset_options()
         if self._history is not None:
@@ -103,10 +107,12 @@ class QuadVecEnv(VecEnv):
             raise RuntimeError("step_wait: call step_async(actions) first")
         obs, reward, terminated, truncated = self.core.step(actions)
         dones = terminated | truncated
-        infos = _infos(self.core.info(), truncated & ~terminated)
+        infos = [{"TimeLimit.truncated": t} for t in (truncated & ~terminated).tolist()]
         if dones.any():
+            done_idx = np.flatnonzero(dones)
             final = self.core.final_obs()
-            for i in np.flatnonzero(dones).tolist():
+            for i, extra in zip(done_idx.tolist(), _infos(self.core.info(), done_idx), strict=True):
+                infos[i].update(extra)
                 infos[i]["terminal_observation"] = final[i]
         if self._history is not None:
             self._history.append(self.core.get_state()["position"], dones)
@@ -161,13 +167,14 @@ class QuadVecEnv(VecEnv):
         return [False for _ in self._get_indices(indices)]
 
 
-def _infos(info: dict[str, Any], time_limit_truncated: Any) -> list[dict[str, Any]]:
-    """One dict per instance from the core's per-instance info arrays."""
+def _infos(info: dict[str, Any], idx: np.ndarray) -> list[dict[str, Any]]:
+    """One dict per instance in ``idx`` from the core's per-instance info arrays."""
     # "reset" only concerns next-step autoreset; SB3's logger reads success as "is_success"
     columns = {
-        ("is_success" if k == "success" else k): v.tolist() for k, v in info.items() if k != "reset"
+        ("is_success" if k == "success" else k): v[idx].tolist()
+        for k, v in info.items()
+        if k != "reset"
     }
-    columns["TimeLimit.truncated"] = time_limit_truncated.tolist()
     keys = tuple(columns)
-    # All columns have num_envs entries; strict zips cost twice as much per instance.
+    # All columns have len(idx) entries; strict zips cost twice as much per instance.
     return [dict(zip(keys, row, strict=False)) for row in zip(*columns.values(), strict=False)]

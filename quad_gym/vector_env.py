@@ -151,9 +151,12 @@ class QuadVectorEnv(VectorEnv):
 
 def _with_masks(info: dict[str, np.ndarray], present: np.ndarray | None) -> dict[str, Any]:
     """Add Gymnasium's ``_key`` masks (fresh arrays; all True where ``present`` is None)."""
-    mask = np.ones(len(next(iter(info.values()))), dtype=bool) if present is None else present
+    n = len(next(iter(info.values())))
+    # One allocation for all masks; each key gets its own row, so none aliases another.
+    masks = np.empty((len(info), n), dtype=bool)
+    masks[:] = True if present is None else present
     out: dict[str, Any] = {}
-    for key, value in info.items():
+    for j, (key, value) in enumerate(info.items()):
         out[key] = value
-        out["_" + key] = mask.copy()
+        out["_" + key] = masks[j]
     return out

@@ -112,7 +112,10 @@ def test_l2f_cases_smoke():
 def test_crazyflow_cases_smoke():
     cores = peers._cores()
     for _, build in peers.crazyflow_cases(2, cores, 1):
-        case = build()
+        try:
+            case = build()
+        except peers.NotInstalled as e:  # e.g. scipy imported before jax set its flag
+            pytest.skip(str(e))
         assert case.run(2) >= 0.0
         case.close()
     if cores != 1:

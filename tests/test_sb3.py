@@ -57,10 +57,14 @@ def test_spaces_shapes_and_infos(n):
         assert done.shape == (n,) and done.dtype == np.bool_
         assert isinstance(infos, list) and len(infos) == n
         for info, d in zip(infos, done, strict=True):
-            keys = sorted(k for k in info if k != "terminal_observation")
-            assert keys == INFO_KEYS
-            assert type(info["is_success"]) is bool and type(info["distance"]) is float
+            assert type(info["TimeLimit.truncated"]) is bool
             assert ("terminal_observation" in info) == bool(d)
+            if d:
+                keys = sorted(k for k in info if k != "terminal_observation")
+                assert keys == INFO_KEYS
+                assert type(info["is_success"]) is bool and type(info["distance"]) is float
+            else:
+                assert list(info) == ["TimeLimit.truncated"]
 
 
 def test_truncation_fills_terminal_observation_and_time_limit():
@@ -87,7 +91,8 @@ def test_truncation_fills_terminal_observation_and_time_limit():
         np.testing.assert_array_equal(obs[i], single.reset()[0])
     obs, _rew, done, infos = venv.step(acts[0])
     assert not done.any() and all("terminal_observation" not in i for i in infos)
-    assert [i["episode_step"] for i in infos] == [1] * n
+    assert all(list(i) == ["TimeLimit.truncated"] for i in infos)
+    assert venv.core.info()["episode_step"].tolist() == [1] * n
 
 
 def test_termination_is_not_time_limit_truncation():

@@ -34,6 +34,16 @@ pub fn floats(py: Python<'_>, obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Flo
             ),
         ));
     }
+    // Fast path: a float64 C-contiguous array is copied in one go.
+    if let Ok(arr) = obj.cast::<PyArrayDyn<f64>>() {
+        let ro = arr.readonly();
+        // `as_slice` also accepts Fortran order, whose memory order is not row-major.
+        if ro.is_c_contiguous() {
+            if let Ok(slice) = ro.as_slice() {
+                return finite(py, arg, slice.to_vec(), ro.shape().to_vec());
+            }
+        }
+    }
     let np = py.import("numpy")?;
     let arr = np.call_method1("asarray", (obj,)).map_err(|e| {
         type_error(
@@ -60,6 +70,10 @@ pub fn floats(py: Python<'_>, obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Flo
     let view = ro.as_array();
     let shape = ro.shape().to_vec();
     let data: Vec<f64> = view.iter().copied().collect();
+    finite(py, arg, data, shape)
+}
+
+fn finite(py: Python<'_>, arg: &str, data: Vec<f64>, shape: Vec<usize>) -> PyResult<Floats> {
     if let Some(i) = data.iter().position(|v| !v.is_finite()) {
         return Err(value_error(
             py,
