@@ -111,11 +111,12 @@ def test_l2f_cases_smoke():
 @pytest.mark.skipif(not _has("crazyflow"), reason="crazyflow not installed (pip install .[bench])")
 def test_crazyflow_cases_smoke():
     cores = peers._cores()
-    for _, build in peers.crazyflow_cases(2, cores, 1):
-        try:
-            case = build()
-        except peers.NotInstalled as e:  # e.g. scipy imported before jax set its flag
-            pytest.skip(str(e))
+    try:
+        cases = peers.crazyflow_cases(2, cores, 1)
+    except peers.NotInstalled as e:  # e.g. scipy was imported before crazyflow set its flag
+        pytest.skip(str(e))
+    for _, build in cases:
+        case = build()
         assert case.run(2) >= 0.0
         case.close()
     if cores != 1:
