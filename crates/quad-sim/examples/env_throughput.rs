@@ -2,15 +2,15 @@
 //! 5 substeps, 1 and 2 threads, next to the physics alone (`QuadBatch::step`):
 //! `cargo run --release -p quad-sim --example env_throughput [N] [threads] [config]`.
 //!
-//! Each figure is the best of 15 runs of 200 steps, so that other load on the machine
+//! Each figure is the best of 30 runs of 100 steps, so that other load on the machine
 //! inflates it as little as possible.
 
 use quad_sim::env::{AutoReset, DomainRandomization, EnvConfig, ObsNoise, TaskKind, VecEnvCore};
 use quad_sim::{Integrator, Model, QuadBatch};
 use std::time::Instant;
 
-const RUNS: usize = 15;
-const STEPS: usize = 200;
+const RUNS: usize = 30;
+const STEPS: usize = 100;
 
 fn best(mut f: impl FnMut()) -> f64 {
     (0..RUNS)

@@ -450,15 +450,36 @@ fn actions_are_clipped() {
         b.step_all([lim, -lim, lim, -lim]);
         assert_eq!(a.obs, b.obs);
         assert_eq!(a.reward, b.reward);
-        assert_eq!(a.core.batch().command(0), b.core.batch().command(0));
+        assert_eq!(a.core.command(0), b.core.command(0));
     }
     // Normalized -1 stops the motors, +1 is full speed.
     let mut env = Env::new(EnvConfig::default(), 1, AutoReset::Disabled, 1);
     env.step_all([-1.0, 1.0, 0.0, 0.5]);
     let p = env.core.params_of(0).unwrap().clone();
     let (wh, wm) = (p.hover_speed(), p.max_motor_speed);
-    assert_eq!(
-        env.core.batch().command(0),
-        [0.0, -wm, wh, -(wh + 0.5 * (wm - wh))]
+    assert_eq!(env.core.command(0), [0.0, -wm, wh, -(wh + 0.5 * (wm - wh))]);
+}
+
+#[test]
+fn bulk_read_matches_per_instance_state_across_groups() {
+    let mut env = Env::new(EnvConfig::default(), 600, AutoReset::NextStep, 2);
+    env.reset(2);
+    env.step(
+        &(0..600)
+            .flat_map(|i| common::action(i, 0))
+            .collect::<Vec<_>>(),
     );
+    let mut p = vec![0.0; 600 * 3];
+    let mut r = vec![0.0; 600 * 9];
+    env.core.read(quad_sim::Quantity::Position, &mut p).unwrap();
+    env.core.read(quad_sim::Quantity::Rotation, &mut r).unwrap();
+    for i in [0, 255, 256, 511, 512, 599] {
+        let s = env.core.state(i);
+        assert_eq!(&p[3 * i..3 * i + 3], &s.p);
+        assert_eq!(&r[9 * i..9 * i + 9], &s.r);
+    }
+    assert!(env
+        .core
+        .read(quad_sim::Quantity::Velocity, &mut p[..3])
+        .is_err());
 }

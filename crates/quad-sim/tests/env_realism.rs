@@ -116,14 +116,14 @@ fn wind_pushes_the_quad_downwind() {
         assert!(along > 0.5, "env {i}: moved {along} m downwind");
         assert!(across.abs() < 1e-9 * along.max(1.0) + 1e-9);
         // The force is c M g (v_wind - v): with v = 0 at the start it is 0.05 * 9.81 * 3 N.
-        let f = env.core.batch().external_force(i);
+        let f = env.core.external_force(i);
         assert!((f[0] * f[0] + f[1] * f[1]).sqrt() < 0.05 * 9.81 * 3.0);
     }
     // No wind configured: no force at all.
     let mut env = Env::new(exact_start(EnvConfig::default()), 1, AutoReset::Disabled, 1);
     env.reset(0);
     env.step_all([0.0; 4]);
-    assert_eq!(env.core.batch().external_force(0), [0.0; 3]);
+    assert_eq!(env.core.external_force(0), [0.0; 3]);
     assert_eq!(env.wind(), vec![0.0; 3]);
 }
 
@@ -217,7 +217,7 @@ fn action_delay_delays() {
         let mut out = Vec::new();
         for t in 0..5 {
             env.step_all(if t == 0 { [1.0; 4] } else { [0.0; 4] });
-            out.push(env.core.batch().command(0)[0]);
+            out.push(env.core.command(0)[0]);
             // The observation reports the action given, not the one applied.
             assert_eq!(env.row(0)[18], if t == 0 { 1.0 } else { 0.0 });
         }

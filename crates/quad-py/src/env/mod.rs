@@ -298,8 +298,7 @@ impl PyVecCore {
     /// m/s world, rotation (n,3,3) body to world, body_rates (n,3) rad/s body,
     /// motor_speeds (n,4) signed rad/s.
     fn get_state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let b = self.core.batch();
-        let n = b.len();
+        let n = self.core.num_envs();
         let d = PyDict::new(py);
         for q in [
             Quantity::Position,
@@ -309,7 +308,7 @@ impl PyVecCore {
             Quantity::MotorSpeeds,
         ] {
             let mut v = vec![0.0; n * q.dim()];
-            b.read(q, &mut v);
+            self.core.read(q, &mut v).py_err(py)?;
             if q == Quantity::Rotation {
                 let a: Bound<'py, PyArray3<f64>> = Array::from_shape_vec((n, 3, 3), v)
                     .expect("length matches")

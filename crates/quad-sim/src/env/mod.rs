@@ -1,16 +1,15 @@
-//! The environment core: `VecEnvCore` runs N task instances on one [`QuadBatch`] with
-//! actions, rewards, terminations, autoreset and the realism options of `docs/env-core.md`.
+//! The environment core: `VecEnvCore` runs N task instances with actions, rewards,
+//! terminations, autoreset and the realism options of `docs/env-core.md`.
 //!
 //! One env step:
 //! 1. actions are checked (shape, finite) before anything changes;
-//! 2. per instance, in parallel: autoreset of instances that ended on the previous step
-//!    (next-step mode), action clipping and mapping to motor commands, the delay line, the
-//!    gust update and the wind force from the velocity at the start of the step;
-//! 3. commands and forces go into the batch, which advances `substeps` physics steps;
-//! 4. next-step resets are written into the batch;
-//! 5. per instance, in parallel: reward, crash, success, waypoint advancement, truncation,
-//!    the observation row; same-step resets are drawn and their first observation written;
-//! 6. same-step resets are written into the batch.
+//! 2. then, group by group (`group.rs`: 256 instances with their own [`QuadBatch`]), the
+//!    groups in parallel: per instance the next-step autoreset of instances that ended on the
+//!    previous step, action clipping and mapping to motor commands, the delay line, the gust
+//!    update and the wind force from the velocity at the start of the step; the group's
+//!    physics (`substeps` steps); per instance the reward, crash, success, waypoint
+//!    advancement, truncation, the observation row and same-step autoreset; new start states
+//!    written into the group's batch.
 //!
 //! Outputs go into caller-provided slices, so the binding hands in fresh numpy buffers.
 //! Nothing is allocated per step. Instance `i` draws only from its own stream, in an order
@@ -18,7 +17,7 @@
 
 pub mod config;
 pub mod disturbance;
-mod rows;
+mod group;
 pub mod settings;
 mod slot;
 pub mod task;
@@ -27,15 +26,14 @@ pub use config::{ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise
 pub use disturbance::{Noise, Wind};
 pub use task::{Outcome, Task, TaskKind, OBS_DIM_HOVER, OBS_DIM_WAYPOINT};
 
-use crate::batch::QuadBatch;
+use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::{Result, SimError};
 use crate::params::QuadParams;
 use crate::pool::Pool;
 use crate::rng::{entropy_seed, stream};
-use rows::{run_rows, PostRows, PreRows, ResetRows, CHUNK};
+use group::{ResetRows, StepRows, GROUP};
 use slot::{Cold, Ctx, Slot, SlotInfo};
-use std::sync::Mutex;
 
 /// Per-step diagnostics of every instance, shape `(n,)` each (see `docs/env-core.md`).
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -54,8 +52,26 @@ pub struct StepInfo {
     pub reset: Vec<bool>,
 }
 
-/// N instances of one task on one [`QuadBatch`]: reset, step, observations, rewards and
-/// autoreset, all in Rust.
+/// The shared context of the per-instance work, built from field borrows so that the slots,
+/// batches and pool can be borrowed mutably beside it.
+macro_rules! ctx {
+    ($s:ident) => {
+        Ctx {
+            cfg: &$s.cfg,
+            base: &$s.base,
+            task: &$s.task,
+            wind: &$s.wind,
+            noise: &$s.noise,
+            autoreset: $s.autoreset,
+            max_steps: $s.max_steps,
+            w_max: $s.base.max_motor_speed,
+            obs_dim: $s.task.obs_dim(),
+        }
+    };
+}
+
+/// N instances of one task: reset, step, observations, rewards and autoreset, all in Rust,
+/// on [`QuadBatch`]es of up to 256 instances stepped in parallel.
 ///
 /// ```
 /// use quad_sim::env::{AutoReset, EnvConfig, VecEnvCore};
@@ -76,14 +92,12 @@ pub struct VecEnvCore {
     wind: Wind,
     noise: Noise,
     autoreset: AutoReset,
-    batch: QuadBatch,
+    /// One single-threaded batch per group of `GROUP` instances (see `group.rs`).
+    batches: Vec<QuadBatch>,
     pool: Pool,
     slots: Vec<Slot>,
     last_obs: Vec<f32>,
-    cmd: Vec<f64>,
-    force: Vec<f64>,
     max_steps: u64,
-    pending: Mutex<Vec<usize>>,
 }
 
 impl VecEnvCore {
@@ -106,14 +120,19 @@ impl VecEnvCore {
         }
         let base = config.effective_params();
         base.validate()?;
-        let batch = QuadBatch::new(
-            &base,
-            num_envs,
-            config.physics_dt(),
-            config.model,
-            config.integrator,
-            num_threads,
-        )?;
+        let batches = (0..num_envs.div_ceil(GROUP))
+            .map(|g| {
+                let m = GROUP.min(num_envs - g * GROUP);
+                QuadBatch::new(
+                    &base,
+                    m,
+                    config.physics_dt(),
+                    config.model,
+                    config.integrator,
+                    1,
+                )
+            })
+            .collect::<Result<Vec<_>>>()?;
         let task = Task::new(&config);
         let obs_dim = task.obs_dim();
         let hover = base.hover_speeds();
@@ -156,13 +175,10 @@ impl VecEnvCore {
             base,
             task,
             autoreset,
-            batch,
+            batches,
             pool: Pool::new(num_threads),
             slots,
             last_obs: vec![0.0; num_envs * obs_dim],
-            cmd: vec![0.0; num_envs * 4],
-            force: vec![0.0; num_envs * 3],
-            pending: Mutex::new(Vec::with_capacity(num_envs)),
         };
         let mut obs = vec![0.0; num_envs * obs_dim];
         core.reset(None, None, &mut obs)?;
@@ -199,11 +215,6 @@ impl VecEnvCore {
         self.max_steps
     }
 
-    /// The physics batch (read-only: state and parameters of every instance).
-    pub fn batch(&self) -> &QuadBatch {
-        &self.batch
-    }
-
     /// Worker threads.
     pub fn num_threads(&self) -> usize {
         self.pool.num_threads()
@@ -212,31 +223,57 @@ impl VecEnvCore {
     /// Sets the worker threads (`0` = one per core). Results do not depend on it.
     pub fn set_num_threads(&mut self, num_threads: usize) {
         self.pool.set_num_threads(num_threads);
-        self.batch.set_num_threads(num_threads);
     }
 
-    /// State of instance `i`.
+    fn check_env(&self, arg: &'static str, i: usize) -> Result<()> {
+        if i < self.num_envs() {
+            Ok(())
+        } else {
+            Err(SimError::EnvIndex {
+                arg,
+                n: self.num_envs(),
+                got: i.to_string(),
+            })
+        }
+    }
+
+    /// State of instance `i` (panics when `i >= num_envs`).
     pub fn state(&self, i: usize) -> State<f64> {
-        self.batch.state(i)
+        self.batches[i / GROUP].state(i % GROUP)
     }
 
     /// Overwrites the state of instance `i` mid-episode (validated; for tests and scripted
     /// starts). Episode counters, target and wind are kept.
     pub fn set_state(&mut self, i: usize, s: &State<f64>) -> Result<()> {
-        self.batch.set_state(i, s)
+        self.check_env("i", i)?;
+        self.batches[i / GROUP].set_state(i % GROUP, s)
+    }
+
+    /// Copies quantity `q` of every instance, row-major `(n, dim)`, into `out`.
+    pub fn read(&self, q: Quantity, out: &mut [f64]) -> Result<()> {
+        let (n, d) = (self.num_envs(), q.dim());
+        Self::check_len("out", out, n * d, format!("({n}, {d})"))?;
+        for (b, rows) in self.batches.iter().zip(out.chunks_mut(GROUP * d)) {
+            b.read(q, rows);
+        }
+        Ok(())
+    }
+
+    /// Motor command in effect on instance `i` (after delay and clipping), rad/s (panics
+    /// when `i >= num_envs`).
+    pub fn command(&self, i: usize) -> [f64; 4] {
+        self.batches[i / GROUP].command(i % GROUP)
+    }
+
+    /// External (wind) force on instance `i`, world frame, N (panics when `i >= num_envs`).
+    pub fn external_force(&self, i: usize) -> [f64; 3] {
+        self.batches[i / GROUP].external_force(i % GROUP)
     }
 
     /// The (possibly randomized) airframe of instance `i`.
     pub fn params_of(&self, i: usize) -> Result<&QuadParams> {
-        if i < self.num_envs() {
-            Ok(self.batch.params(i))
-        } else {
-            Err(SimError::EnvIndex {
-                arg: "i",
-                n: self.num_envs(),
-                got: i.to_string(),
-            })
-        }
+        self.check_env("i", i)?;
+        Ok(self.batches[i / GROUP].params(i % GROUP))
     }
 
     /// The action that holds hover in the current action mode: zeros in normalized mode,
@@ -262,24 +299,7 @@ impl VecEnvCore {
     }
 
     fn parallel(&self) -> bool {
-        self.num_envs() > CHUNK && self.pool.num_threads() > 1
-    }
-
-    /// Writes the start state (and airframe) of every slot waiting for it into the batch.
-    fn apply_pending(&mut self) -> Result<()> {
-        let pending = self.pending.get_mut().unwrap_or_else(|e| e.into_inner());
-        let dr = self.cfg.domain_randomization.enabled();
-        for &i in pending.iter() {
-            let slot = &mut self.slots[i];
-            if dr {
-                self.batch.set_params(i, &slot.cold.params)?;
-            }
-            self.batch.set_state(i, &slot.cold.start)?;
-            self.batch.set_external_force(i, [0.0; 3])?;
-            slot.apply = false;
-        }
-        pending.clear();
-        Ok(())
+        self.num_envs() > GROUP && self.pool.num_threads() > 1
     }
 
     /// Starts new episodes for the instances in `mask` (all when `None`) and writes the
@@ -298,42 +318,20 @@ impl VecEnvCore {
         }
         Self::check_len("obs", obs, n * od, format!("({n}, {od})"))?;
         let parallel = self.parallel();
-        let Split {
-            ctx,
-            slots,
-            last,
-            pool,
-            ..
-        } = self.ctx_split();
-        let work = |start: usize, r: ResetRows<'_>| {
-            for (j, slot) in r.slots.iter_mut().enumerate() {
-                let row = &mut r.obs[j * od..(j + 1) * od];
-                let last = &mut r.last[j * od..(j + 1) * od];
-                slot.has_terminal = false;
-                if r.mask.map_or(true, |m| m[j]) {
-                    if let Some(s) = seed {
-                        slot.rng = stream(s, start + j);
-                    }
-                    ctx.begin_episode(start + j, slot);
-                    ctx.first_obs(slot, row, last, false);
-                } else {
-                    row.copy_from_slice(last);
-                }
-            }
-        };
+        let ctx = ctx!(self);
         let rows = ResetRows {
-            slots,
+            batches: &mut self.batches,
+            slots: &mut self.slots,
             obs,
-            last,
+            last: &mut self.last_obs,
             mask,
-            od,
         };
+        let work = |start: usize, r: ResetRows<'_>| group::reset(&ctx, start, seed, r);
         if parallel {
-            pool.install(|| run_rows(rows, 0, true, &work));
+            self.pool.install(|| group::run(rows, 0, od, true, &work))
         } else {
-            work(0, rows);
+            work(0, rows)
         }
-        self.apply_pending()
     }
 
     /// Advances every instance by one env step under `actions` (`(n, 4)` row-major; clipped,
@@ -366,111 +364,22 @@ impl VecEnvCore {
         Self::check_len("terminated", terminated, n, format!("({n},)"))?;
         Self::check_len("truncated", truncated, n, format!("({n},)"))?;
         let parallel = self.parallel();
-
-        // Before physics.
-        {
-            let Split {
-                ctx,
-                slots,
-                cmd,
-                force,
-                pool,
-                ..
-            } = self.ctx_split();
-            let work = |start: usize, r: PreRows<'_>| {
-                for (j, slot) in r.slots.iter_mut().enumerate() {
-                    ctx.pre(
-                        start + j,
-                        slot,
-                        &r.actions[4 * j..4 * j + 4],
-                        &mut r.cmd[4 * j..4 * j + 4],
-                        &mut r.force[3 * j..3 * j + 3],
-                    );
-                }
-            };
-            let rows = PreRows {
-                slots,
-                actions,
-                cmd,
-                force,
-            };
-            if parallel {
-                pool.install(|| run_rows(rows, 0, true, &work));
-            } else {
-                work(0, rows);
-            }
-        }
-        self.batch.set_commands(&self.cmd)?;
-        if self.wind.enabled() {
-            for i in 0..n {
-                let f = &self.force[3 * i..3 * i + 3];
-                self.batch.set_external_force(i, [f[0], f[1], f[2]])?;
-            }
-        }
-        self.batch.step(self.cfg.substeps);
-        self.apply_pending()?;
-
-        // After physics.
-        {
-            let Split {
-                ctx,
-                slots,
-                last,
-                pool,
-                ..
-            } = self.ctx_split();
-            let work = |start: usize, r: PostRows<'_>| {
-                for (j, slot) in r.slots.iter_mut().enumerate() {
-                    let (rw, te, tr) = ctx.post(
-                        start + j,
-                        slot,
-                        &mut r.obs[j * od..(j + 1) * od],
-                        &mut r.last[j * od..(j + 1) * od],
-                    );
-                    r.reward[j] = rw;
-                    r.terminated[j] = te;
-                    r.truncated[j] = tr;
-                }
-            };
-            let rows = PostRows {
-                slots,
-                obs,
-                last,
-                reward,
-                terminated,
-                truncated,
-                od,
-            };
-            if parallel {
-                pool.install(|| run_rows(rows, 0, true, &work));
-            } else {
-                work(0, rows);
-            }
-        }
-        self.apply_pending()
-    }
-
-    fn ctx_split(&mut self) -> Split<'_> {
-        let od = self.task.obs_dim();
-        Split {
-            ctx: Ctx {
-                cfg: &self.cfg,
-                base: &self.base,
-                task: &self.task,
-                wind: &self.wind,
-                noise: &self.noise,
-                batch: &self.batch,
-                autoreset: self.autoreset,
-                max_steps: self.max_steps,
-                w_max: self.base.max_motor_speed,
-                obs_dim: od,
-                pending: &self.pending,
-            },
+        let ctx = ctx!(self);
+        let rows = StepRows {
+            batches: &mut self.batches,
             slots: &mut self.slots,
+            actions,
+            obs,
             last: &mut self.last_obs,
-            cmd: &mut self.cmd,
-            force: &mut self.force,
-            pool: &mut self.pool,
+            reward,
+            terminated,
+            truncated,
+        };
+        let work = |_start: usize, r: StepRows<'_>| group::step(&ctx, r);
+        if parallel {
+            self.pool.install(|| group::run(rows, 0, od, true, &work))
+        } else {
+            work(0, rows)
         }
     }
 
@@ -507,7 +416,7 @@ impl VecEnvCore {
         let n = self.num_envs();
         Self::check_len("out", out, n * 3, format!("({n}, 3)"))?;
         for (i, slot) in self.slots.iter().enumerate() {
-            let wps = self.task.fixed_waypoints().unwrap_or(&slot.waypoints);
+            let wps = slot::waypoints(&self.task, &slot.waypoints);
             out[3 * i..3 * i + 3].copy_from_slice(&self.task.target(wps, slot.reached));
         }
         Ok(())
@@ -515,9 +424,7 @@ impl VecEnvCore {
 
     /// Waypoint list of instance `i` (the hover task's is `[target]`).
     pub fn waypoints_of(&self, i: usize) -> &[[f64; 3]] {
-        self.task
-            .fixed_waypoints()
-            .unwrap_or(&self.slots[i].waypoints)
+        slot::waypoints(&self.task, &self.slots[i].waypoints)
     }
 
     /// Current wind velocity (mean plus gust) of every instance, `(n, 3)` world frame, m/s.
@@ -531,13 +438,4 @@ impl VecEnvCore {
         }
         Ok(())
     }
-}
-
-struct Split<'a> {
-    ctx: Ctx<'a>,
-    slots: &'a mut [Slot],
-    last: &'a mut [f32],
-    cmd: &'a mut [f64],
-    force: &'a mut [f64],
-    pool: &'a mut Pool,
 }

@@ -5,11 +5,9 @@
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
 use super::task::{Task, OBS_DIM_WAYPOINT};
-use crate::batch::QuadBatch;
 use crate::dynamics::State;
 use crate::params::{QuadParams, THRUST_SIGN};
 use crate::rng::EnvRng;
-use std::sync::Mutex;
 
 /// What one instance did on the last step (see [`super::StepInfo`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -22,19 +20,21 @@ pub(super) struct SlotInfo {
     pub(super) reset: bool,
 }
 
-/// Episode state of one instance. The fields read every step come first and stay within a
-/// few cache lines; what only a reset touches lives behind `cold`.
+/// Episode state of one instance, aligned to a cache line. The fields every step reads
+/// (without wind, noise or delay) fill the first two lines; the rest follows, and what only a
+/// reset touches lives behind `cold`.
 #[derive(Debug, Clone)]
-#[repr(C)]
+#[repr(C, align(64))]
 pub(super) struct Slot {
-    pub(super) rng: EnvRng,
+    /// This step's action and the previous one, normalized units (0 = hover).
+    pub(super) a_cur: [f64; 4],
+    pub(super) a_prev: [f64; 4],
+    /// Hover speed of this instance's airframe, rad/s.
+    pub(super) hover_speed: f64,
     /// Env steps taken in the current episode.
     pub(super) step: u64,
     /// Waypoints reached so far.
     pub(super) reached: usize,
-    /// This step's action and the previous one, normalized units (0 = hover).
-    pub(super) a_cur: [f64; 4],
-    pub(super) a_prev: [f64; 4],
     /// Previous action in observation units.
     pub(super) obs_action: [f32; 4],
     pub(super) info: SlotInfo,
@@ -45,14 +45,31 @@ pub(super) struct Slot {
     /// `cold.terminal_obs` holds the last observation of an episode that ended on the last
     /// step.
     pub(super) has_terminal: bool,
-    pub(super) hover_speed: f64,
+    pub(super) rng: EnvRng,
+    /// Weight `M g` of this instance's airframe, N.
     pub(super) weight: f64,
+    /// Oldest entry of `ring`.
     pub(super) head: usize,
     pub(super) wind_mean: [f64; 3],
     pub(super) gust: [f64; 3],
+    /// Delay line of motor commands (`action_delay` entries).
     pub(super) ring: Vec<[f64; 4]>,
+    /// This episode's waypoints (task waypoint without a configured list).
     pub(super) waypoints: Vec<[f64; 3]>,
     pub(super) cold: Box<Cold>,
+}
+
+/// The waypoint list an instance flies: the task's fixed list, or its own `drawn` one (only
+/// then is `drawn` read).
+#[inline]
+// `&Vec`, not a slice: the coercion would read the Vec's pointer and length (on a cold cache
+// line of the slot) even when the fixed list is used.
+#[allow(clippy::ptr_arg)]
+pub(super) fn waypoints<'a>(task: &'a Task, drawn: &'a Vec<[f64; 3]>) -> &'a [[f64; 3]] {
+    match task.fixed_waypoints() {
+        Some(w) => w,
+        None => drawn,
+    }
 }
 
 /// The parts of a slot only resets touch.
@@ -70,19 +87,16 @@ pub(super) struct Ctx<'a> {
     pub(super) task: &'a Task,
     pub(super) wind: &'a Wind,
     pub(super) noise: &'a Noise,
-    pub(super) batch: &'a QuadBatch,
     pub(super) autoreset: AutoReset,
     pub(super) max_steps: u64,
     pub(super) w_max: f64,
     pub(super) obs_dim: usize,
-    /// Indices of the slots with `apply` set (capacity `n`, so pushing never allocates).
-    pub(super) pending: &'a Mutex<Vec<usize>>,
 }
 
 impl Ctx<'_> {
     /// Starts a new episode in `slot`: draws (in this order) the airframe, the waypoints,
     /// the start state, the mean wind and the initial gust. Leaves `slot.info` alone.
-    pub(super) fn begin_episode(&self, i: usize, slot: &mut Slot) {
+    pub(super) fn begin_episode(&self, slot: &mut Slot) {
         let dr = &self.cfg.domain_randomization;
         if dr.enabled() {
             slot.cold.params = randomize_params(self.base, dr, &mut slot.rng);
@@ -98,13 +112,7 @@ impl Ctx<'_> {
         slot.step = 0;
         slot.reached = 0;
         slot.ended = false;
-        if !slot.apply {
-            slot.apply = true;
-            self.pending
-                .lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .push(i);
-        }
+        slot.apply = true;
         slot.a_cur = [0.0; 4];
         slot.a_prev = [0.0; 4];
         slot.obs_action = match self.cfg.action_mode {
@@ -124,7 +132,7 @@ impl Ctx<'_> {
         last: &mut [f32],
         reset_flag: bool,
     ) {
-        let wps = self.task.fixed_waypoints().unwrap_or(&slot.waypoints);
+        let wps = waypoints(self.task, &slot.waypoints);
         let mut o = self.task.observe(&slot.cold.start, wps, 0);
         let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
         self.noise.apply(&mut o, &mut slot.rng);
@@ -139,11 +147,12 @@ impl Ctx<'_> {
         };
     }
 
-    /// Before physics: the motor command and external force of instance `i`.
+    /// Before physics: the motor command and external force of one instance moving at `v`
+    /// (world frame, m/s; read only when wind is on).
     #[inline]
     pub(super) fn pre(
         &self,
-        i: usize,
+        v: [f64; 3],
         slot: &mut Slot,
         action: &[f32],
         cmd: &mut [f64],
@@ -151,7 +160,7 @@ impl Ctx<'_> {
     ) {
         if self.autoreset == AutoReset::NextStep && slot.ended {
             // The action is ignored; the state is overwritten after the physics step.
-            self.begin_episode(i, slot);
+            self.begin_episode(slot);
             slot.info.reset = true;
             cmd.copy_from_slice(&slot.cold.start.m);
             force.fill(0.0);
@@ -181,8 +190,11 @@ impl Ctx<'_> {
                 }
             }
         }
-        let applied = delay(&mut slot.ring, &mut slot.head, c);
-        cmd.copy_from_slice(&applied);
+        if self.cfg.action_delay > 0 {
+            cmd.copy_from_slice(&delay(&mut slot.ring, &mut slot.head, c));
+        } else {
+            cmd.copy_from_slice(&c);
+        }
         if self.wind.enabled() {
             self.wind.advance_gust(&mut slot.gust, &mut slot.rng);
             let w = [
@@ -190,17 +202,17 @@ impl Ctx<'_> {
                 slot.wind_mean[1] + slot.gust[1],
                 slot.wind_mean[2] + slot.gust[2],
             ];
-            let v = self.batch.state(i).v;
             force.copy_from_slice(&self.wind.force(slot.weight, w, v));
         }
     }
 
-    /// After physics: scores instance `i`, writes its observation row (also into `last`),
-    /// and handles the end of its episode. Returns `(reward, terminated, truncated)`.
+    /// After physics: scores one instance in state `s` (motor speeds unused), writes its
+    /// observation row into `row` and `last`, and handles the end of its episode. Returns
+    /// `(reward, terminated, truncated)`.
     #[inline]
     pub(super) fn post(
         &self,
-        i: usize,
+        s: &State<f64>,
         slot: &mut Slot,
         row: &mut [f32],
         last: &mut [f32],
@@ -210,14 +222,13 @@ impl Ctx<'_> {
             self.first_obs(slot, row, last, true);
             return (0.0, false, false);
         }
-        let s = self.batch.state(i);
         slot.step += 1;
-        let wps = self.task.fixed_waypoints().unwrap_or(&slot.waypoints);
+        let wps = waypoints(self.task, &slot.waypoints);
         let out = self
             .task
-            .evaluate(&s, wps, &mut slot.reached, &slot.a_cur, &slot.a_prev);
+            .evaluate(s, wps, &mut slot.reached, &slot.a_cur, &slot.a_prev);
         slot.a_prev = slot.a_cur;
-        let mut o = self.task.observe(&s, wps, slot.reached);
+        let mut o = self.task.observe(s, wps, slot.reached);
         let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
         self.noise.apply(&mut o, &mut slot.rng);
         self.task
@@ -239,7 +250,7 @@ impl Ctx<'_> {
                     slot.cold.terminal_obs[..self.obs_dim].copy_from_slice(row);
                     slot.has_terminal = true;
                     let info = slot.info;
-                    self.begin_episode(i, slot);
+                    self.begin_episode(slot);
                     self.first_obs(slot, row, last, false);
                     slot.info = info;
                 }

@@ -1,0 +1,253 @@
+//! Instances in groups of [`GROUP`], each group with its own single-threaded [`QuadBatch`].
+//! A step runs group by group, in parallel across groups: commands, physics, observations
+//! and resets of one group happen together while its data is in cache, and the only thread
+//! pool is the core's (no hand-over between two pools per step).
+//!
+//! The grouping is fixed by `GROUP`, not by the thread count, and the physics of an instance
+//! does not depend on its batch or lane, so results are bitwise independent of N and threads.
+//! Buffers are split with `split_at_mut` along group boundaries: no locks, no unsafe code.
+
+use super::slot::{Ctx, Slot};
+use crate::batch::{QuadBatch, Quantity};
+use crate::dynamics::State;
+use crate::error::Result;
+
+/// Instances per group (a multiple of the batch's SIMD width).
+pub(super) const GROUP: usize = 256;
+
+/// Per-instance rows of consecutive whole groups, for one step.
+pub(super) struct StepRows<'a> {
+    pub(super) batches: &'a mut [QuadBatch],
+    pub(super) slots: &'a mut [Slot],
+    pub(super) actions: &'a [f32],
+    pub(super) obs: &'a mut [f32],
+    pub(super) last: &'a mut [f32],
+    pub(super) reward: &'a mut [f64],
+    pub(super) terminated: &'a mut [bool],
+    pub(super) truncated: &'a mut [bool],
+}
+
+/// Per-instance rows of consecutive whole groups, for one reset.
+pub(super) struct ResetRows<'a> {
+    pub(super) batches: &'a mut [QuadBatch],
+    pub(super) slots: &'a mut [Slot],
+    pub(super) obs: &'a mut [f32],
+    pub(super) last: &'a mut [f32],
+    pub(super) mask: Option<&'a [bool]>,
+}
+
+/// Rows that split into two runs of whole groups.
+pub(super) trait Rows: Sized + Send {
+    /// Number of instances.
+    fn len(&self) -> usize;
+    /// Splits after `mid` instances (a multiple of [`GROUP`]); `od` is the observation length.
+    fn split_at(self, mid: usize, od: usize) -> (Self, Self);
+}
+
+impl Rows for StepRows<'_> {
+    fn len(&self) -> usize {
+        self.slots.len()
+    }
+    fn split_at(self, mid: usize, od: usize) -> (Self, Self) {
+        let (b0, b1) = self.batches.split_at_mut(mid / GROUP);
+        let (s0, s1) = self.slots.split_at_mut(mid);
+        let (a0, a1) = self.actions.split_at(mid * 4);
+        let (o0, o1) = self.obs.split_at_mut(mid * od);
+        let (l0, l1) = self.last.split_at_mut(mid * od);
+        let (r0, r1) = self.reward.split_at_mut(mid);
+        let (t0, t1) = self.terminated.split_at_mut(mid);
+        let (u0, u1) = self.truncated.split_at_mut(mid);
+        (
+            StepRows {
+                batches: b0,
+                slots: s0,
+                actions: a0,
+                obs: o0,
+                last: l0,
+                reward: r0,
+                terminated: t0,
+                truncated: u0,
+            },
+            StepRows {
+                batches: b1,
+                slots: s1,
+                actions: a1,
+                obs: o1,
+                last: l1,
+                reward: r1,
+                terminated: t1,
+                truncated: u1,
+            },
+        )
+    }
+}
+
+impl Rows for ResetRows<'_> {
+    fn len(&self) -> usize {
+        self.slots.len()
+    }
+    fn split_at(self, mid: usize, od: usize) -> (Self, Self) {
+        let (b0, b1) = self.batches.split_at_mut(mid / GROUP);
+        let (s0, s1) = self.slots.split_at_mut(mid);
+        let (o0, o1) = self.obs.split_at_mut(mid * od);
+        let (l0, l1) = self.last.split_at_mut(mid * od);
+        let (m0, m1) = match self.mask {
+            Some(m) => {
+                let (a, b) = m.split_at(mid);
+                (Some(a), Some(b))
+            }
+            None => (None, None),
+        };
+        (
+            ResetRows {
+                batches: b0,
+                slots: s0,
+                obs: o0,
+                last: l0,
+                mask: m0,
+            },
+            ResetRows {
+                batches: b1,
+                slots: s1,
+                obs: o1,
+                last: l1,
+                mask: m1,
+            },
+        )
+    }
+}
+
+/// Runs `f(first_instance, rows)` on `rows`, halved along group boundaries and run with
+/// `rayon::join` when `parallel` (call it inside the pool); returns the first error.
+pub(super) fn run<R: Rows>(
+    rows: R,
+    start: usize,
+    od: usize,
+    parallel: bool,
+    f: &(impl Fn(usize, R) -> Result<()> + Sync),
+) -> Result<()> {
+    let n = rows.len();
+    if !parallel || n <= GROUP {
+        return f(start, rows);
+    }
+    let mid = (n / 2).div_ceil(GROUP) * GROUP;
+    let (a, b) = rows.split_at(mid, od);
+    let (ra, rb) = rayon::join(
+        || run(a, start, od, true, f),
+        || run(b, start + mid, od, true, f),
+    );
+    ra.and(rb)
+}
+
+/// Writes the start state (and airframe) of every slot of a group waiting for it into the
+/// group's batch.
+fn apply(ctx: &Ctx<'_>, batch: &mut QuadBatch, slots: &mut [Slot]) -> Result<()> {
+    let dr = ctx.cfg.domain_randomization.enabled();
+    for (j, slot) in slots.iter_mut().enumerate() {
+        if slot.apply {
+            if dr {
+                batch.set_params(j, &slot.cold.params)?;
+            }
+            batch.set_state(j, &slot.cold.start)?;
+            batch.set_external_force(j, [0.0; 3])?;
+            slot.apply = false;
+        }
+    }
+    Ok(())
+}
+
+/// One env step of the groups in `r`.
+pub(super) fn step(ctx: &Ctx<'_>, r: StepRows<'_>) -> Result<()> {
+    let od = ctx.obs_dim;
+    // The group's state, read in bulk: one call per quantity instead of one per instance.
+    let mut cmd = [0.0f64; 4 * GROUP];
+    let mut force = [0.0f64; 3 * GROUP];
+    let mut p = [0.0f64; 3 * GROUP];
+    let mut v = [0.0f64; 3 * GROUP];
+    let mut rot = [0.0f64; 9 * GROUP];
+    let mut w = [0.0f64; 3 * GROUP];
+    let v3 = |x: &[f64], j: usize| [x[3 * j], x[3 * j + 1], x[3 * j + 2]];
+    for (g, batch) in r.batches.iter_mut().enumerate() {
+        let lo = g * GROUP;
+        let m = batch.len();
+        let slots = &mut r.slots[lo..lo + m];
+        if ctx.wind.enabled() {
+            batch.read(Quantity::Velocity, &mut v[..3 * m]);
+        }
+        for (j, slot) in slots.iter_mut().enumerate() {
+            let k = lo + j;
+            ctx.pre(
+                v3(&v, j),
+                slot,
+                &r.actions[4 * k..4 * k + 4],
+                &mut cmd[4 * j..4 * j + 4],
+                &mut force[3 * j..3 * j + 3],
+            );
+        }
+        batch.set_commands(&cmd[..4 * m])?;
+        if ctx.wind.enabled() {
+            for j in 0..m {
+                batch.set_external_force(j, v3(&force, j))?;
+            }
+        }
+        batch.step(ctx.cfg.substeps);
+        apply(ctx, batch, slots)?;
+        batch.read(Quantity::Position, &mut p[..3 * m]);
+        batch.read(Quantity::Velocity, &mut v[..3 * m]);
+        batch.read(Quantity::Rotation, &mut rot[..9 * m]);
+        batch.read(Quantity::BodyRates, &mut w[..3 * m]);
+        for (j, slot) in slots.iter_mut().enumerate() {
+            let k = lo + j;
+            let s = State {
+                p: v3(&p, j),
+                v: v3(&v, j),
+                r: std::array::from_fn(|c| rot[9 * j + c]),
+                w: v3(&w, j),
+                m: [0.0; 4],
+            };
+            let (rw, te, tr) = ctx.post(
+                &s,
+                slot,
+                &mut r.obs[k * od..(k + 1) * od],
+                &mut r.last[k * od..(k + 1) * od],
+            );
+            r.reward[k] = rw;
+            r.terminated[k] = te;
+            r.truncated[k] = tr;
+        }
+        apply(ctx, batch, slots)?;
+    }
+    Ok(())
+}
+
+/// Resets the instances of `r` selected by its mask (all without one); instance `start + k`
+/// is reseeded with `seed + start + k` when `seed` is given.
+pub(super) fn reset(
+    ctx: &Ctx<'_>,
+    start: usize,
+    seed: Option<u64>,
+    r: ResetRows<'_>,
+) -> Result<()> {
+    let od = ctx.obs_dim;
+    for (g, batch) in r.batches.iter_mut().enumerate() {
+        let lo = g * GROUP;
+        let slots = &mut r.slots[lo..lo + batch.len()];
+        for (j, slot) in slots.iter_mut().enumerate() {
+            let k = lo + j;
+            let row = &mut r.obs[k * od..(k + 1) * od];
+            let last = &mut r.last[k * od..(k + 1) * od];
+            slot.has_terminal = false;
+            if r.mask.map_or(true, |m| m[k]) {
+                if let Some(s) = seed {
+                    slot.rng = crate::rng::stream(s, start + k);
+                }
+                ctx.begin_episode(slot);
+                ctx.first_obs(slot, row, last, false);
+            } else {
+                row.copy_from_slice(last);
+            }
+        }
+        apply(ctx, batch, slots)?;
+    }
+    Ok(())
+}
