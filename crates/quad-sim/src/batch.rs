@@ -379,7 +379,8 @@ impl QuadBatch {
     }
 
     fn put_cmd(&mut self, i: usize, w: [f64; 4]) {
-        let lim = self.params[i.min(self.n - 1)].max_motor_speed;
+        // Coefficient 29 is the speed limit (see `Coeffs::to_array`); padding lanes have it too.
+        let lim = self.coef[at(i, 29, NUM_COEFFS)];
         for (c, v) in w.iter().enumerate() {
             self.cmd[at(i, c, 4)] = v.clamp(-lim, lim);
         }

@@ -213,11 +213,33 @@ impl Task {
         out.clear();
         let h = self.waypoint_range;
         let c = WAYPOINT_BOX_CENTRE;
-        for _ in 0..self.num_waypoints {
-            let x = c[0] + symmetric(rng, h);
-            let y = c[1] + symmetric(rng, h);
-            let z = (c[2] + symmetric(rng, h)).max(WAYPOINT_MIN_Z);
-            out.push([x, y, z]);
+        // Consecutive waypoints stay within 80% of the crash distance of each other, or the
+        // quad would "crash" the step after reaching one whose successor is too far away.
+        let max_leg2 = 0.64 * self.max_distance2;
+        for k in 0..self.num_waypoints {
+            let mut p = [0.0; 3];
+            for _ in 0..64 {
+                p = [
+                    c[0] + symmetric(rng, h),
+                    c[1] + symmetric(rng, h),
+                    (c[2] + symmetric(rng, h)).max(WAYPOINT_MIN_Z),
+                ];
+                let leg2 = out.last().map_or(0.0, |q: &[f64; 3]| {
+                    (0..3).map(|j| (p[j] - q[j]) * (p[j] - q[j])).sum::<f64>()
+                });
+                if k == 0 || leg2 <= max_leg2 {
+                    break;
+                }
+            }
+            if let Some(q) = out.last().copied() {
+                // After 64 rejections (only with a tiny max_distance), pull the point in.
+                let leg2: f64 = (0..3).map(|j| (p[j] - q[j]) * (p[j] - q[j])).sum();
+                if leg2 > max_leg2 {
+                    let f = (max_leg2 / leg2).sqrt();
+                    p = std::array::from_fn(|j| q[j] + f * (p[j] - q[j]));
+                }
+            }
+            out.push(p);
         }
     }
 
@@ -459,6 +481,14 @@ mod tests {
             for p in &w {
                 assert!(p[0].abs() <= 2.0 && p[1].abs() <= 2.0);
                 assert!((0.5..=4.0).contains(&p[2]));
+            }
+            for leg in w.windows(2) {
+                let d2: f64 = (0..3).map(|j| (leg[1][j] - leg[0][j]).powi(2)).sum();
+                assert!(
+                    d2.sqrt() <= 0.8 * cfg.max_distance + 1e-12,
+                    "leg {}",
+                    d2.sqrt()
+                );
             }
         }
     }
