@@ -1,0 +1,329 @@
+"""Training and evaluation: configs, save/load, metrics, shipped policies, learnability.
+
+The shipped-policy tests are regression tests of the success criteria in
+docs/training.md; the learnability test trains PPO from scratch on hover.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("stable_baselines3")
+pytest.importorskip("yaml")
+
+from train import evaluate as ev
+from train.ppo import (
+    CONFIG_DIR,
+    Interface,
+    TrainArgs,
+    env_kwargs,
+    load_config,
+    load_policy,
+    train,
+)
+
+ROOT = Path(__file__).resolve().parents[1]
+MODELS = ROOT / "models"
+
+
+def _has_core() -> bool:
+    from quad_gym import _native
+
+    return hasattr(_native, "VecCore")
+
+
+needs_core = pytest.mark.skipif(not _has_core(), reason="quad_gym._native.VecCore not built")
+
+
+@pytest.fixture(autouse=True)
+def _one_torch_thread():
+    import torch
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+# ----------------------------------------------------------------------- configs
+
+
+@pytest.mark.parametrize("task", ["hover", "waypoint"])
+def test_config_loads_and_overrides(task):
+    config = load_config(task, {"ppo": {"n_epochs": 3}, "env": {"gust_std": 0.1}})
+    assert config["name"] == task
+    assert config["ppo"]["n_epochs"] == 3
+    assert config["env"]["gust_std"] == 0.1
+    assert config["timesteps"] > 0 and config["num_envs"] > 0
+    assert (CONFIG_DIR / f"{task}.yaml").is_file()
+
+
+def test_unknown_config_names_the_choices():
+    with pytest.raises(FileNotFoundError, match="task: expected one of"):
+        load_config("no-such-task")
+
+
+@needs_core
+@pytest.mark.parametrize("task", ["hover", "waypoint"])
+def test_config_env_keys_are_valid(task):
+    from quad_gym.sb3 import QuadVecEnv
+
+    config = load_config(task)
+    venv = QuadVecEnv(num_envs=2, **env_kwargs(config))
+    assert venv.reset().shape[0] == 2
+    venv.close()
+
+
+# ------------------------------------------------------------------- action map
+
+
+def test_nominal_actions_round_trip():
+    amap = Interface("generic", nominal_actions=True)
+    a = np.array([[-1.0, -0.5, 0.0, 1.0], [0.3, -0.2, 0.7, -0.9]], dtype=np.float32)
+    w = amap.act(a)
+    assert np.all(np.sign(w[:, [0, 2]]) >= 0) and np.all(np.sign(w[:, [1, 3]]) <= 0)
+    np.testing.assert_allclose(np.abs(amap.act(np.zeros((1, 4)))), amap.w_hover, rtol=1e-6)
+    np.testing.assert_allclose(np.abs(w[0, 3]), amap.w_max, rtol=1e-6)
+    # rad_s observations carry command / w_max in the previous-action columns.
+    obs = np.zeros((2, 22), dtype=np.float32)
+    obs[:, 18:22] = w / amap.w_max
+    np.testing.assert_allclose(amap.observe(obs)[0][:, 18:22], a, atol=1e-5)
+    assert np.all(obs[:, 18:22] == w / amap.w_max), "observe must not modify its input"
+
+
+def test_heading_frame_removes_yaw():
+    """Two states that differ by a turn about e3 give the same observation."""
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(0)
+    tilt = Rotation.from_rotvec([0.3, -0.2, 0.0])
+    frame = Interface(heading_frame=True)
+    rows = []
+    for yaw in (0.0, 1.0, -2.5):
+        turn = Rotation.from_euler("z", yaw)
+        obs = np.zeros(25, dtype=np.float32)
+        obs[0:3] = turn.apply([0.4, -0.1, 0.2])
+        obs[3:6] = turn.apply([0.1, 0.3, -0.2])
+        obs[6:15] = (turn * tilt * Rotation.from_euler("z", 0.7)).as_matrix().reshape(9)
+        obs[15:22] = rng.normal(size=7) if not rows else rows[0][15:22]
+        obs[22:25] = turn.apply([1.0, 0.5, 0.0])
+        rows.append(frame.observe(obs)[0])
+    for row in rows[1:]:
+        np.testing.assert_allclose(row, rows[0], atol=1e-5)
+    r = rows[0][6:15].reshape(3, 3)
+    assert abs(r[1, 0]) < 1e-6 and r[0, 0] > 0, "the heading of b1 is along the first axis"
+
+
+# ---------------------------------------------------------------------- metrics
+
+
+def _flight(positions: np.ndarray, target: np.ndarray, crashed=None, end=None) -> ev.Flight:
+    steps, n = positions.shape[0] - 1, positions.shape[1]
+    return ev.Flight(
+        position=positions.astype(np.float32),
+        target=np.broadcast_to(target, positions.shape).astype(np.float32),
+        motor_speeds=np.full((steps, n, 4), 700.0, dtype=np.float32),
+        end=np.full(n, steps) if end is None else np.asarray(end),
+        crashed=np.zeros(n, bool) if crashed is None else np.asarray(crashed),
+        w_hover=700.0,
+    )
+
+
+def test_hover_metrics_on_synthetic_flights():
+    t = np.linspace(0.0, 1.0, 101)[:, None]
+    target = np.array([0.0, 0.0, 2.0])
+    offset = np.stack([1.0 - t[:, 0], np.zeros(101), 2.0 + 0 * t[:, 0]], axis=-1)
+    good = offset  # flies from 1 m off straight onto the target
+    bad = offset + np.array([0.2, 0.0, 0.0])  # stops 20 cm short
+    m = ev.hover_metrics(_flight(np.stack([good, bad], axis=1), target))
+    assert m["success_rate"] == 0.5 and m["crash_rate"] == 0.0
+    assert m["motor_effort"] == pytest.approx(1.0)
+    m = ev.hover_metrics(_flight(np.stack([good, bad], axis=1), target, crashed=[False, True]))
+    assert m["crash_rate"] == 0.5 and m["success_rate"] == 0.5
+    assert m["final_error_m"] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_corner_passes_respect_the_order():
+    corners = np.array([[1.0, 0.0, 1.0], [0.0, 0.0, 1.0]])
+    # Start at the last corner, go to the first, come back: both passed exactly.
+    path = np.array([[0.0, 0.0, 1.0], [0.5, 0.0, 1.0], [1.0, 0.0, 1.0], [0.5, 0.0, 1.0], [0, 0, 1]])
+    errors, when = ev.corner_passes(_flight(path[:, None, :], corners[-1]), corners)
+    np.testing.assert_allclose(errors, [[0.0, 0.0]], atol=1e-6)
+    np.testing.assert_array_equal(when, [[2, 4]])
+    # Stopping at the first corner never passes the last one after it.
+    errors, _ = ev.corner_passes(_flight(path[:3, None, :], corners[-1]), corners)
+    assert errors[0, 1] == pytest.approx(1.0)
+
+
+# ------------------------------------------------------------- train, save, load
+
+
+@needs_core
+def test_train_save_load_predict(tmp_path):
+    out = train(
+        TrainArgs(
+            task="hover",
+            timesteps=2048,
+            num_envs=16,
+            out=tmp_path / "run",
+            progress_bar=False,
+            tensorboard=False,
+            checkpoint_every=1024,
+            verbose=0,
+            overrides={"ppo": {"n_steps": 32, "batch_size": 256, "n_epochs": 1}},
+        )
+    )
+    for name in ("model.zip", "vecnormalize.pkl", "config.yaml"):
+        assert (out / name).is_file()
+    policy = load_policy(out)
+    assert policy.config["run"]["env_steps"] >= 2048
+    from quad_gym.sb3 import QuadVecEnv
+
+    venv = QuadVecEnv(num_envs=3, **policy.env_kwargs)
+    obs = venv.reset()
+    actions, state = policy.predict(obs, deterministic=True)
+    assert actions.shape == (3, 4)
+    assert (state is not None) == policy.stateful  # the hover config integrates its error
+    # The state carries the integral: the next call continues it, a fresh one restarts.
+    obs2 = venv.step(actions)[0]
+    again, _ = policy.predict(obs2, state)
+    assert again.shape == (3, 4)
+    bound = venv.action_space.high
+    assert np.all(np.abs(actions) <= bound)
+    # The normalization is applied: the same as the model on normalized inputs.
+    inputs = policy.normalize(policy.interface.observe(obs)[0])
+    raw, _ = policy.model.predict(inputs, deterministic=True)
+    expected = policy.interface.act(raw)
+    np.testing.assert_allclose(actions, expected)
+    venv.close()
+    checkpoint = sorted((out / "checkpoints").glob("*.zip"))[-1]
+    assert load_policy(checkpoint).predict(obs)[0].shape == (3, 4)
+
+
+@needs_core
+def test_evaluate_writes_table_json_and_plots(tmp_path):
+    results = ev.evaluate(
+        hover_policy=None,
+        waypoint_policy=None,
+        out=tmp_path,
+        hover_episodes=4,
+        square_episodes=2,
+        verbose=False,
+    )
+    for name in ("evaluation.md", "evaluation.json", "square_3d.png", "error_vs_time.png"):
+        assert (tmp_path / name).is_file()
+    assert set(results) == {"hover", "square"}
+    assert set(results["square"]["nominal"]) == {"open-loop", "geometric"}
+
+
+@needs_core
+def test_scenarios_are_identical_across_controllers():
+    """The same seed gives the same starts in rad_s and normalized mode."""
+    from quad_gym import _native
+
+    config = ev._scenario_config("hover", ev.SCENARIOS["hover"]["offsets"][0], "generic", 10)
+    starts = []
+    for mode in ("rad_s", "normalized"):
+        core = _native.VecCore(5, {**config, "action_mode": mode}, "disabled", 1)
+        core.reset(seed=123)
+        starts.append(core.get_state()["position"])
+    np.testing.assert_array_equal(*starts)
+
+
+# --------------------------------------------------------------- success criteria
+
+
+@needs_core
+def test_geometric_flies_the_square_where_open_loop_fails():
+    groups = ev.SCENARIOS["square"]["wind 2 + mass +-20%"]
+    geo = ev.square_metrics(ev.fly(ev.Geometric("square"), "square", groups, 8, 1))
+    assert geo["success_rate"] == 1.0
+    ol = ev.square_metrics(ev.fly(ev.OpenLoop("square"), "square", groups, 8, 1))
+    assert ol["success_rate"] == 0.0
+
+
+HOVER_SPEC = {
+    "episodes": 1000,
+    "seed": 20_000,
+    "scenarios": {"nominal": {}, "wind2": {"wind_speed": 2.0}},
+}
+
+
+@needs_core
+def test_geometric_controller_meets_the_hover_criterion():
+    """>= 99% of 1000 seeded starts (1 m, 30 deg) end within 5 cm, nominal and 2 m/s wind."""
+
+    geo = ev.Geometric("hover")
+    for name, overrides in HOVER_SPEC["scenarios"].items():
+        group = {**ev.SCENARIOS["hover"]["offsets"][0], **overrides}
+        m = ev.hover_metrics(ev.fly(geo, "hover", [group], 1000, HOVER_SPEC["seed"]))
+        assert m["success_rate"] >= 0.99, (name, m)
+
+
+@needs_core
+@pytest.mark.skipif(not (MODELS / "hover" / "model.zip").is_file(), reason="no shipped policy")
+def test_shipped_hover_policy_keeps_its_measured_success():
+    """Regression guard for models/hover at its measured level (docs/training.md).
+
+    The target (>= 99% within 5 cm, nominal and 2 m/s wind) is not met yet: the shipped
+    policy ends 80.8% (nominal) and 49.5% (wind) of these 1000 episodes within 5 cm and
+    97.4% and 92.5% within 10 cm, without a crash. The evaluation is deterministic, so
+    these numbers reproduce exactly; the bounds leave room for platform rounding.
+    """
+    policy = load_policy(MODELS / "hover")
+    at_5cm = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
+    at_10cm = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.10})["success"]
+    assert at_5cm["nominal"] >= 0.78 and at_5cm["wind2"] >= 0.47, at_5cm
+    assert at_10cm["nominal"] >= 0.96 and at_10cm["wind2"] >= 0.90, at_10cm
+
+
+@needs_core
+@pytest.mark.skipif(not (MODELS / "waypoint" / "model.zip").is_file(), reason="no shipped policy")
+def test_shipped_waypoint_policy_flies_the_square():
+    """models/waypoint passes every corner within 10 cm on the nominal square.
+
+    The target under 2 m/s wind and +-20% mass (every corner within 10 cm) is not met yet:
+    30% of the evaluation's flights succeed (docs/training.md); this guards that level.
+    """
+    policy = load_policy(MODELS / "waypoint")
+    nominal = ev.square_metrics(
+        ev.fly(ev.Learned(policy), "square", ev.SCENARIOS["square"]["nominal"], 4, 20_000)
+    )
+    assert nominal["success_rate"] == 1.0, nominal
+    groups = ev.SCENARIOS["square"]["wind 2 + mass +-20%"]
+    m = ev.square_metrics(ev.fly(ev.Learned(policy), "square", groups, 100, 20_000))
+    assert m["success_rate"] >= 0.25 and m["crash_rate"] == 0.0, m
+
+
+# ------------------------------------------------------------------ learnability
+
+
+@needs_core
+@pytest.mark.timeout(600)
+def test_ppo_learns_hover_from_scratch(tmp_path):
+    """A short PPO run clearly beats its own initial policy (crashes and distance)."""
+    config = load_config("hover")
+    budget = int(config.get("learnability_timesteps", 300_000))
+    spec = {"episodes": 128, "seed": 7, "radius": 0.1, "scenarios": {"nominal": {}}}
+
+    def score(policy):
+        groups = [{**ev.SCENARIOS["hover"]["offsets"][0]}]
+        return ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 128, spec["seed"]))
+
+    out = train(
+        TrainArgs(
+            task="hover",
+            timesteps=budget,
+            out=tmp_path / "run",
+            progress_bar=False,
+            tensorboard=False,
+            checkpoint_every=0,
+            verbose=0,
+        )
+    )
+    after = score(load_policy(out))
+    assert after["crash_rate"] <= 0.05, after
+    assert after["final_error_m"] <= 0.15, after

@@ -1,0 +1,9 @@
+"""Training and evaluation for quad_gym: PPO (stable-baselines3) and baseline comparison.
+
+* :mod:`train.ppo`: configs, ``train(TrainArgs)``, ``load_policy(path)``.
+* :mod:`train.interface`: what the policy network sees and how its actions reach the env.
+* :mod:`train.evaluate`: open-loop vs geometric vs learned over seeded scenarios.
+* :mod:`train.report`: markdown tables and plots of the evaluation.
+
+Command line: ``python -m train --help`` (see docs/training.md).
+"""

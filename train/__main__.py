@@ -1,0 +1,207 @@
+"""Command line: ``python -m train {hover,waypoint,evaluate,demo,timing} ...``.
+
+Examples::
+
+    python -m train hover --timesteps 1000000 --seed 0 --out runs/hover
+    python -m train waypoint --set ppo.learning_rate=5e-4
+    python -m train evaluate --hover models/hover --waypoint models/waypoint --out results
+    python -m train demo                 # train hover from scratch, then evaluate it
+    python -m train timing --seeds 0 1 2 # time to the hover criterion, median of seeds
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from train.ppo import CONFIG_DIR, TrainArgs
+
+
+def _set(pairs: list[str]) -> dict[str, Any]:
+    """``["ppo.n_steps=32", "env.wind_speed=[0, 2]"]`` -> nested dict (YAML values)."""
+    out: dict[str, Any] = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep:
+            raise SystemExit(f"--set: expected KEY=VALUE, got {pair!r}")
+        node = out
+        *parents, leaf = key.split(".")
+        for part in parents:
+            node = node.setdefault(part, {})
+        node[leaf] = yaml.safe_load(value)
+    return out
+
+
+def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
+    p.add_argument("--timesteps", type=int, help="total env steps (default: the config's)")
+    p.add_argument("--seed", type=int, default=0, help="seed (default 0)")
+    p.add_argument("--num-envs", type=int, help="parallel envs (default: the config's)")
+    p.add_argument(
+        out, dest="train_out", type=Path, help="run directory (default runs/<task>/seed<S>)"
+    )
+    p.add_argument("--torch-threads", type=int, default=1, help="torch threads (default 1)")
+    p.add_argument("--env-threads", type=int, help="Rust env threads (default: all cores)")
+    p.add_argument("--checkpoint-every", type=int, help="env steps between checkpoints")
+    p.add_argument(
+        "--stop-on-criterion",
+        action="store_true",
+        help="evaluate periodically and stop once the config's criterion is met",
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--no-tensorboard", action="store_true", help="no TensorBoard logs")
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.add_argument(
+        "--set",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override config keys, e.g. ppo.n_epochs=3 env.gust_std=0.5",
+    )
+
+
+def _train_args(task: str, ns: argparse.Namespace, **changes: Any) -> TrainArgs:
+    args = TrainArgs(
+        task=task,
+        timesteps=ns.timesteps,
+        seed=ns.seed,
+        num_envs=ns.num_envs,
+        out=ns.train_out,
+        torch_threads=ns.torch_threads,
+        env_threads=ns.env_threads,
+        checkpoint_every=ns.checkpoint_every,
+        stop_on_criterion=ns.stop_on_criterion,
+        progress_bar=not ns.no_progress,
+        tensorboard=not ns.no_tensorboard,
+        verbose=0 if ns.quiet else 1,
+        overrides=_set(ns.set),
+    )
+    for key, value in changes.items():
+        setattr(args, key, value)
+    return args
+
+
+def _add_eval_args(p: argparse.ArgumentParser, out: str = "results", seed: str = "--seed") -> None:
+    p.add_argument("--out", type=Path, default=Path(out), help=f"results dir (default {out})")
+    p.add_argument("--episodes", type=int, default=1000, help="episodes per hover scenario")
+    p.add_argument("--square-episodes", type=int, default=100, help="flights per square scenario")
+    p.add_argument(
+        seed, dest="eval_seed", type=int, default=20_000, help="base seed of the scenarios"
+    )
+    p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Parse the command line and run the chosen command."""
+    tasks = sorted(p.stem for p in CONFIG_DIR.glob("*.yaml"))
+    parser = argparse.ArgumentParser(prog="python -m train", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    for task in tasks:
+        _add_train_args(sub.add_parser(task, help=f"train PPO on train/configs/{task}.yaml"))
+
+    ev = sub.add_parser("evaluate", help="open-loop vs geometric vs learned, table and plots")
+    ev.add_argument("--hover", type=Path, default=Path("models/hover"), help="hover policy dir")
+    ev.add_argument(
+        "--waypoint", type=Path, default=Path("models/waypoint"), help="waypoint policy dir"
+    )
+    ev.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
+    _add_eval_args(ev)
+
+    demo = sub.add_parser("demo", help="train hover from scratch, then evaluate it")
+    _add_train_args(demo, out="--train-out")
+    demo.add_argument(
+        "--square", action="store_true", help="also fly the square (shipped waypoint policy)"
+    )
+    _add_eval_args(demo, out="results/demo", seed="--eval-seed")
+
+    timing = sub.add_parser("timing", help="time to the hover criterion over seeds")
+    _add_train_args(timing)
+    timing.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    timing.add_argument("--task", default="hover")
+
+    ns = parser.parse_args(argv)
+    if ns.command in tasks:
+        from train.ppo import train
+
+        train(_train_args(ns.command, ns))
+        return 0
+    if ns.command == "evaluate":
+        from train.evaluate import evaluate
+
+        evaluate(
+            hover_policy=ns.hover,
+            waypoint_policy=ns.waypoint,
+            out=ns.out,
+            hover_episodes=ns.episodes,
+            square_episodes=ns.square_episodes,
+            seed=ns.eval_seed,
+            tasks=tuple(ns.tasks),
+            plots=not ns.no_plots,
+        )
+        return 0
+    if ns.command == "demo":
+        return _demo(ns)
+    return _timing(ns)
+
+
+def _demo(ns: argparse.Namespace) -> int:
+    from train.evaluate import evaluate
+    from train.ppo import load_config, train
+
+    start = time.perf_counter()
+    if ns.train_out is None:
+        ns.train_out = Path("runs/demo/hover")
+    if ns.timesteps is None:
+        ns.timesteps = int(load_config("hover").get("demo_timesteps", 1_500_000))
+    run = train(_train_args("hover", ns))
+    trained = time.perf_counter() - start
+    tasks = ("hover", "square") if ns.square else ("hover",)
+    # The criterion's best policy (selected on other seeds than the evaluation's).
+    best = run / "best"
+    evaluate(
+        hover_policy=best if (best / "model.zip").is_file() else run,
+        out=ns.out,
+        hover_episodes=ns.episodes,
+        square_episodes=ns.square_episodes,
+        seed=ns.eval_seed,
+        tasks=tasks,
+        plots=not ns.no_plots,
+    )
+    total = time.perf_counter() - start
+    print(f"demo: trained in {trained:.0f} s, {total:.0f} s in all")
+    return 0
+
+
+def _timing(ns: argparse.Namespace) -> int:
+    from train.ppo import train
+
+    rows = []
+    for seed in ns.seeds:
+        ns.seed = seed
+        out = ns.train_out or Path("runs/timing")
+        args = _train_args(ns.task, ns, stop_on_criterion=True, out=out / f"seed{seed}")
+        run = yaml.safe_load((train(args) / "config.yaml").read_text())["run"]
+        rows.append(run)
+        print(
+            f"seed {seed}: criterion met at {run.get('criterion_met_at_steps')} steps, "
+            f"{run['train_seconds_without_eval']:.1f} s training "
+            f"({run['wall_seconds']:.1f} s with evaluations)",
+            flush=True,
+        )
+    met = [r for r in rows if r.get("criterion_met_at_steps")]
+    if met:
+        print(
+            f"median over {len(rows)} seeds ({len(met)} met the criterion): "
+            f"{statistics.median(r['train_seconds_without_eval'] for r in met):.1f} s, "
+            f"{statistics.median(r['criterion_met_at_steps'] for r in met):,.0f} env steps"
+        )
+    return 0 if len(met) == len(rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

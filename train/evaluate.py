@@ -1,0 +1,598 @@
+"""Compare the open-loop schedule, the geometric controller and learned policies.
+
+Every controller flies the same seeded scenarios through the native env core
+(``quad_gym._native.VecCore``, autoreset off): the same seed gives every controller the
+same start states, airframes, wind and gusts, since the core draws them from per-instance
+streams that do not depend on the action mode. The baselines command rad/s motor speeds
+(``action_mode="rad_s"``) from the *nominal* airframe; a learned policy acts in the mode
+it was trained in (:class:`train.ppo.Policy`, rad/s through the nominal airframe with
+``nominal_actions``), so a mass or k2 error is a model error for all of them.
+
+Tasks and scenarios (:data:`SCENARIOS`):
+
+* ``hover`` (hold (0, 0, 2) for 5 s): ``nominal`` (start at rest at the target),
+  ``wind`` (1-3 m/s plus gusts of 0.3 m/s), ``mass/k2 +-20%`` (mass x0.8, x1.2, k2 x0.8,
+  x1.2, a quarter of the episodes each), ``offsets`` (starts within 1 m, 0.5 m/s, 30 deg,
+  1 rad/s) and ``offsets + wind 2`` (the same starts in a constant 2 m/s wind). The last
+  two are the hover success criterion.
+* ``square`` (the paper's 1 m square at 1 m altitude, 17 s): the same disturbances, with
+  offsets of up to 1 m and 30 deg from the start, plus ``wind 2 + mass +-20%``.
+
+Metrics per controller and scenario (:func:`hover_metrics`, :func:`square_metrics`):
+success rate, crash rate (the env's termination: ground or tilt beyond 90 deg), final
+and RMS position error, time to reach, and motor effort (mean of ``(w / w_hover)^2``
+over motors and time, 1 when hovering nominally).
+
+Run ``python -m train evaluate --help``; results go to ``results/`` as ``evaluation.md``,
+``evaluation.json``, ``square_3d.png`` and ``error_vs_time.png`` (:mod:`train.report`).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+#: Hover success: no crash and the final distance to the target below this, m.
+HOVER_RADIUS = 0.05
+#: Square success: no crash and every corner passed within this distance, m.
+CORNER_RADIUS = 0.10
+#: Control period of every scenario, s (the env's default 100 Hz).
+CONTROL_DT = 0.01
+#: Steps of one hover episode (5 s) and one square flight (the pattern's 17 s).
+HOVER_STEPS = 500
+SQUARE_STEPS = 1700
+
+_AT_REST = {
+    "init_pos_range": 0.0,
+    "init_vel_range": 0.0,
+    "init_tilt_deg": 0.0,
+    "init_rate_range": 0.0,
+}
+_HOVER_STARTS = {
+    "init_pos_range": 1.0,
+    "init_vel_range": 0.5,
+    "init_tilt_deg": 30.0,
+    "init_rate_range": 1.0,
+}
+_SQUARE_OFFSETS = {"init_pos_range": 1.0, "init_tilt_deg": 30.0}
+
+
+def _model_error(scale: dict[str, float]) -> dict[str, Any]:
+    return {"params_scale": scale}
+
+
+#: Scenario name -> list of config groups (episodes are split evenly over the groups).
+#: ``params_scale`` multiplies fields of the nominal airframe; other keys are env config.
+SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
+    "hover": {
+        "nominal": [_AT_REST],
+        "wind": [{**_AT_REST, "wind_speed": (1.0, 3.0), "gust_std": 0.3}],
+        "mass/k2 +-20%": [
+            {**_AT_REST, **_model_error({"mass": 0.8})},
+            {**_AT_REST, **_model_error({"mass": 1.2})},
+            {**_AT_REST, **_model_error({"k2": 0.8})},
+            {**_AT_REST, **_model_error({"k2": 1.2})},
+        ],
+        "offsets": [_HOVER_STARTS],
+        "offsets + wind 2": [{**_HOVER_STARTS, "wind_speed": 2.0}],
+    },
+    "square": {
+        "nominal": [{}],
+        "wind": [{"wind_speed": (1.0, 3.0), "gust_std": 0.3}],
+        "mass/k2 +-20%": [
+            _model_error({"mass": 0.8}),
+            _model_error({"mass": 1.2}),
+            _model_error({"k2": 0.8}),
+            _model_error({"k2": 1.2}),
+        ],
+        "offsets": [_SQUARE_OFFSETS],
+        "wind 2 + mass +-20%": [
+            {"wind_speed": 2.0, **_model_error({"mass": 0.8})},
+            {"wind_speed": 2.0, **_model_error({"mass": 1.2})},
+        ],
+    },
+}
+
+
+# ------------------------------------------------------------------------ controllers
+
+
+class Controller:
+    """A controller flying a batch of quadcopters through a ``VecCore``.
+
+    Attributes:
+        name: Label in tables and plots.
+        action_mode: The env action mode of the commands :meth:`act` returns.
+    """
+
+    name = "controller"
+    action_mode = "rad_s"
+
+    def reset(self, core: Any) -> None:
+        """Start of a batch of episodes (clears integrators and the like)."""
+
+    def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
+        """Commands for all instances at control step ``step``, float32 (n, 4)."""
+        raise NotImplementedError
+
+
+class OpenLoop(Controller):
+    """Open-loop motor speeds: the nominal hover speeds (hover), or the square's schedule.
+
+    The square's schedule is :func:`quad_gym.baselines.fit_open_loop_schedule` for the
+    nominal airframe: differential flatness refined by iterative learning control on the
+    nominal simulator.
+    """
+
+    name = "open-loop"
+
+    def __init__(self, task: str, params: Any = "generic") -> None:
+        """Build the schedule of ``task`` for the nominal airframe ``params``."""
+        from quad_gym.baselines import as_params, fit_open_loop_schedule
+
+        p = as_params(params)
+        self.schedule = None
+        self.hover = p.hover_motor_speeds().astype(np.float32)
+        if task != "hover":
+            self.schedule = fit_open_loop_schedule(task, p, control_dt=CONTROL_DT)
+
+    def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
+        """The schedule's row for this step, the same for every instance."""
+        row = self.hover if self.schedule is None else self.schedule(step * CONTROL_DT)
+        return np.ascontiguousarray(np.broadcast_to(row, (core.num_envs, 4)), dtype=np.float32)
+
+
+class Geometric(Controller):
+    """:class:`quad_gym.baselines.GeometricController` with an integral term (a PID).
+
+    Hover: set point at the env's target. Square: tracks the pattern's reference
+    trajectory (position, velocity and acceleration feed-forward) in time.
+
+    The default gains place the closed position loop ``s^3 + kv s^2 + kx s + ki`` at a
+    pair of poles with natural frequency 2.5 rad/s and damping 0.9 and a real pole at
+    1 rad/s (``kv = 2 zeta w + a``, ``kx = w^2 + 2 zeta w a``, ``ki = a w^2``), about six
+    times slower than the controller's 16 rad/s attitude loop. The integrator removes
+    the steady error that wind and a mass or k2 error otherwise leave (without it,
+    0.1 m per 1 m/s^2 of unmodelled acceleration); its limit of 5 m/s^2 covers a 20%
+    thrust deficit with margin. These gains beat the controller's defaults (kx = 4,
+    kv = 3.6, no integrator) in every scenario here.
+    """
+
+    name = "geometric"
+
+    def __init__(
+        self,
+        task: str,
+        params: Any = "generic",
+        kx: float = 10.75,
+        kv: float = 5.5,
+        ki: float = 6.25,
+        integral_limit: float = 5.0,
+        **gains: float,
+    ) -> None:
+        """Controller for the nominal airframe ``params``; ``gains`` go to the controller."""
+        from quad_gym.baselines import GeometricController, get_pattern
+
+        self.task = task
+        self.pattern = None if task == "hover" else get_pattern(task)
+        self.ctrl = GeometricController(
+            params, kx=kx, kv=kv, ki=ki, integral_limit=integral_limit, dt=CONTROL_DT, **gains
+        )
+
+    def reset(self, core: Any) -> None:
+        """Clear the integrator."""
+        self.ctrl.reset()
+
+    def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
+        """SE(3) control towards the target (hover) or the reference at ``step``."""
+        s = core.get_state()
+        if self.pattern is None:
+            ref_pos, ref_vel, ref_acc = core.targets(), None, None
+        else:
+            ref = self.pattern.reference(step * CONTROL_DT)
+            ref_pos, ref_vel, ref_acc = ref.position, ref.velocity, ref.acceleration
+        w = self.ctrl(
+            s["position"], s["velocity"], s["rotation"], s["body_rates"], ref_pos, ref_vel, ref_acc
+        )
+        return np.ascontiguousarray(w, dtype=np.float32)
+
+
+class Learned(Controller):
+    """A trained policy (:func:`train.ppo.load_policy`), deterministic.
+
+    Args:
+        policy: Anything with ``predict(obs, deterministic=True) -> (actions, state)``
+            and an ``action_mode`` attribute.
+        name: Label in tables and plots.
+    """
+
+    def __init__(self, policy: Any, name: str = "learned") -> None:
+        """Wrap ``policy``."""
+        self.policy = policy
+        self.name = name
+        self.state: Any = None
+        self.action_mode = getattr(policy, "action_mode", "normalized")
+
+    def reset(self, core: Any) -> None:
+        """Forget the policy's state (all episodes start together)."""
+        self.state = None
+
+    def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
+        """The policy's mean action."""
+        actions, self.state = self.policy.predict(obs, self.state, deterministic=True)
+        return np.ascontiguousarray(actions, dtype=np.float32)
+
+
+# -------------------------------------------------------------------------- rollouts
+
+
+@dataclass
+class Flight:
+    """Recorded flights of one controller in one scenario (n episodes, T steps).
+
+    Attributes:
+        position: World positions at steps 0..T, m, (T + 1, n, 3).
+        target: The env's current target at steps 0..T, m, (T + 1, n, 3).
+        motor_speeds: Commanded motor speeds actually applied, rad/s, (T, n, 4).
+        end: Number of steps each episode ran before it ended (T if it never ended).
+        crashed: The episode ended by the env's termination, (n,).
+        w_hover: Nominal hover speed, rad/s (for the effort metric).
+    """
+
+    position: np.ndarray
+    target: np.ndarray
+    motor_speeds: np.ndarray
+    end: np.ndarray
+    crashed: np.ndarray
+    w_hover: float
+    groups: list[str] = field(default_factory=list)
+
+
+def _scenario_config(task: str, group: dict[str, Any], params: Any, steps: int) -> dict:
+    """Env config of one scenario group; ``params_scale`` scales nominal airframe fields."""
+    from quad_gym.baselines import as_params
+
+    config = {k: v for k, v in group.items() if k != "params_scale"}
+    config["params"] = params
+    if "params_scale" in group:
+        nominal = as_params(params).to_dict()
+        for key, factor in group["params_scale"].items():
+            nominal[key] = nominal[key] * factor
+        config["params"] = nominal
+    config["task"] = task
+    config["max_episode_steps"] = steps
+    # Only a real crash (ground, tilt beyond 90 deg) ends a flight: drifting far away is
+    # measured as a position error rather than cut short by the env's 5 m limit.
+    config.setdefault("max_distance", 100.0)
+    return config
+
+
+def fly(
+    controller: Controller,
+    task: str,
+    groups: list[dict[str, Any]],
+    episodes: int,
+    seed: int,
+    params: Any = "generic",
+    steps: int | None = None,
+    num_threads: int | None = None,
+) -> Flight:
+    """Fly ``episodes`` seeded episodes of one scenario with one controller.
+
+    Args:
+        controller: The controller.
+        task: Env task (``"hover"``, ``"square"``, ...).
+        groups: The scenario's config groups (see :data:`SCENARIOS`); the episodes are
+            split evenly over them and group g is seeded with ``seed + g * episodes``.
+        episodes: Total episodes.
+        seed: Base seed; episode i of a group is instance i seeded with its seed + i.
+        params: Nominal airframe (preset name or dict).
+        steps: Steps per episode; default 500 (hover) or 1700 (others).
+        num_threads: Rust worker threads.
+
+    Returns:
+        The recorded :class:`Flight` (groups concatenated along the episode axis).
+    """
+    from quad_gym import _native
+    from quad_gym.baselines import as_params
+
+    steps = steps or (HOVER_STEPS if task == "hover" else SQUARE_STEPS)
+    counts = np.diff(np.linspace(0, episodes, len(groups) + 1).round().astype(int))
+    parts = []
+    for g, (group, count) in enumerate(zip(groups, counts, strict=True)):
+        if count == 0:
+            continue
+        config = _scenario_config(task, group, params, steps)
+        config["action_mode"] = controller.action_mode
+        core = _native.VecCore(int(count), config, "disabled", num_threads)
+        obs = core.reset(seed=seed + g * episodes)
+        controller.reset(core)
+        pos = np.empty((steps + 1, count, 3), dtype=np.float32)
+        tgt = np.empty((steps + 1, count, 3), dtype=np.float32)
+        cmd = np.empty((steps, count, 4), dtype=np.float32)
+        pos[0], tgt[0] = core.get_state()["position"], core.targets()
+        end = np.full(count, steps, dtype=np.int64)
+        crashed = np.zeros(count, dtype=bool)
+        live = np.ones(count, dtype=bool)
+        for k in range(steps):
+            actions = controller.act(obs, core, k)
+            obs, _, terminated, truncated = core.step(actions)
+            cmd[k] = core.get_state()["motor_speeds"]
+            pos[k + 1], tgt[k + 1] = core.get_state()["position"], core.targets()
+            ended = live & (terminated | truncated)
+            end[ended] = k + 1
+            crashed |= live & terminated
+            live &= ~ended
+        parts.append((pos, tgt, cmd, end, crashed))
+    return Flight(
+        position=np.concatenate([p[0] for p in parts], axis=1),
+        target=np.concatenate([p[1] for p in parts], axis=1),
+        motor_speeds=np.concatenate([p[2] for p in parts], axis=1),
+        end=np.concatenate([p[3] for p in parts]),
+        crashed=np.concatenate([p[4] for p in parts]),
+        w_hover=float(as_params(params).hover_speed()),
+    )
+
+
+# --------------------------------------------------------------------------- metrics
+
+
+def alive_mask(flight: Flight) -> np.ndarray:
+    """(T + 1, n) True while an episode is running (steps 0..end)."""
+    steps = np.arange(flight.position.shape[0])[:, None]
+    return steps <= flight.end[None, :]
+
+
+def _effort(flight: Flight) -> np.ndarray:
+    """Per episode: mean over motors and live steps of (w / w_hover)^2."""
+    alive = alive_mask(flight)[1:]
+    ratio = (flight.motor_speeds.astype(np.float64) / flight.w_hover) ** 2
+    per_step = ratio.mean(axis=-1)
+    return (per_step * alive).sum(axis=0) / np.maximum(alive.sum(axis=0), 1)
+
+
+def _summary(
+    success: np.ndarray,
+    crashed: np.ndarray,
+    final: np.ndarray,
+    rms: np.ndarray,
+    reach: np.ndarray,
+    effort: np.ndarray,
+    extra: dict[str, float] | None = None,
+) -> dict[str, float]:
+    ok = ~crashed
+
+    def mean(values: np.ndarray) -> float:
+        values = values[np.isfinite(values)]
+        return float(values.mean()) if values.size else float("nan")
+
+    def median(values: np.ndarray) -> float:
+        values = values[np.isfinite(values)]
+        return float(np.median(values)) if values.size else float("nan")
+
+    out = {
+        "episodes": int(success.size),
+        "success_rate": float(success.mean()),
+        "crash_rate": float(crashed.mean()),
+        "final_error_m": median(final[ok]),
+        "final_error_p95_m": float(np.percentile(final[ok], 95)) if ok.any() else float("nan"),
+        "rms_error_m": median(rms[ok]),
+        "time_to_reach_s": median(reach[ok]),
+        "reached_rate": float(np.isfinite(reach).mean()),
+        "motor_effort": mean(effort[ok]),
+    }
+    out.update(extra or {})
+    return out
+
+
+def hover_metrics(flight: Flight, radius: float = HOVER_RADIUS) -> dict[str, float]:
+    """Success (no crash, final distance < ``radius``), errors, time to reach 0.1 m.
+
+    Final error: distance at the last step; RMS error: over the whole episode; time to
+    reach: first time within 0.1 m of the target (medians over episodes without a crash).
+    """
+    dist = np.linalg.norm(flight.position - flight.target, axis=-1).astype(np.float64)
+    n = dist.shape[1]
+    final = dist[flight.end, np.arange(n)]
+    alive = alive_mask(flight)
+    rms = np.sqrt((dist**2 * alive).sum(axis=0) / alive.sum(axis=0))
+    within = (dist < CORNER_RADIUS) & alive
+    reach = np.where(within.any(axis=0), within.argmax(axis=0) * CONTROL_DT, np.inf)
+    success = ~flight.crashed & (final < radius)
+    return _summary(success, flight.crashed, final, rms, reach, _effort(flight))
+
+
+def path_distance(points: np.ndarray, path: np.ndarray) -> np.ndarray:
+    """Distance from points (..., 3) to the polyline ``path`` (k, 3)."""
+    a, b = path[:-1], path[1:]
+    ab = b - a
+    rel = points[..., None, :] - a
+    s = np.clip(np.sum(rel * ab, axis=-1) / np.sum(ab * ab, axis=-1), 0.0, 1.0)
+    nearest = a + s[..., None] * ab
+    return np.linalg.norm(points[..., None, :] - nearest, axis=-1).min(axis=-1)
+
+
+def corner_passes(flight: Flight, corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Closest approach to each corner, in order.
+
+    Corner j's window starts at the step of the closest approach to corner j - 1 (step
+    0 for the first), so the corners must be visited in order, and the last corner of
+    the square (the start) is not counted as passed at the start.
+
+    Returns:
+        ``(errors, steps)``: distance (m) and step of each closest approach, (n, k).
+    """
+    pos = flight.position.astype(np.float64)
+    alive = alive_mask(flight)
+    n = pos.shape[1]
+    errors = np.empty((n, len(corners)))
+    when = np.empty((n, len(corners)), dtype=np.int64)
+    start = np.zeros(n, dtype=np.int64)
+    steps = np.arange(pos.shape[0])[:, None]
+    for j, corner in enumerate(corners):
+        dist = np.linalg.norm(pos - corner, axis=-1)
+        dist = np.where(alive & (steps >= start[None, :]), dist, np.inf)
+        when[:, j] = dist.argmin(axis=0)
+        errors[:, j] = dist[when[:, j], np.arange(n)]
+        start = when[:, j]
+    return errors, when
+
+
+def square_metrics(flight: Flight, pattern: str = "square") -> dict[str, float]:
+    """Success (no crash, every corner within 10 cm, in order), errors, time to finish.
+
+    Final error: distance to the last corner at the end; RMS error: distance to the
+    square's path (start -> corners), over the flight; time to reach: first time within
+    10 cm of the last corner after passing the others (successful flights).
+    """
+    from quad_gym.baselines import get_pattern
+
+    pat = get_pattern(pattern)
+    corners = np.asarray(pat.waypoints)
+    errors, when = corner_passes(flight, corners)
+    n = errors.shape[0]
+    final = np.linalg.norm(flight.position[flight.end, np.arange(n)] - corners[-1], axis=-1)
+    path = np.vstack([pat.start, corners])
+    alive = alive_mask(flight)
+    cross = path_distance(flight.position.astype(np.float64), path)
+    rms = np.sqrt((cross**2 * alive).sum(axis=0) / alive.sum(axis=0))
+    worst = errors.max(axis=1)
+    success = ~flight.crashed & (worst <= CORNER_RADIUS)
+    # Time to reach: first step within the corner radius of the last corner, after the
+    # pass of the one before it.
+    dist_last = np.linalg.norm(flight.position.astype(np.float64) - corners[-1], axis=-1)
+    steps = np.arange(dist_last.shape[0])[:, None]
+    inside = (dist_last <= CORNER_RADIUS) & alive & (steps >= when[:, -2][None, :])
+    first = np.where(inside.any(axis=0), inside.argmax(axis=0), -1)
+    reach = np.where(success & (first >= 0), first * CONTROL_DT, np.inf)
+    # Corner errors count every flight: a crashed one by its approach before the crash.
+    worst = np.where(np.isfinite(worst), worst, np.nan)
+    extra = {
+        "max_corner_error_m": float(np.nanmedian(worst)) if np.isfinite(worst).any() else np.nan,
+        "max_corner_error_p95_m": float(np.nanpercentile(worst, 95))
+        if np.isfinite(worst).any()
+        else np.nan,
+    }
+    return _summary(success, flight.crashed, final, rms, reach, _effort(flight), extra)
+
+
+# ------------------------------------------------------------------------- criterion
+
+
+def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
+    """A success criterion for a policy (used during training).
+
+    Args:
+        policy: Anything :class:`Learned` accepts.
+        spec: ``task`` (``"hover"``, default, or ``"square"``), ``episodes`` (per
+            scenario), ``success_rate``, ``radius`` (hover success radius, m), ``seed``
+            (default 10_000) and ``scenarios``: name -> env config overrides, or a list
+            of them (config groups, as in :data:`SCENARIOS`). Hover overrides go on top
+            of the starts within 1 m, 0.5 m/s, 30 deg and 1 rad/s; square overrides on
+            top of the square's fixed start.
+
+    Returns:
+        ``{"success": {scenario: rate}, "passed": all rates >= success_rate}``.
+    """
+    task = spec.get("task", "hover")
+    base = _HOVER_STARTS if task == "hover" else {}
+    controller = Learned(policy)
+    rates = {}
+    for name, overrides in spec.get("scenarios", {"nominal": {}}).items():
+        groups = overrides if isinstance(overrides, list) else [overrides or {}]
+        flight = fly(
+            controller,
+            task,
+            [{**base, **group} for group in groups],
+            int(spec.get("episodes", 256)),
+            int(spec.get("seed", 10_000)),
+            params=getattr(policy, "env_kwargs", {}).get("params", "generic"),
+        )
+        if task == "hover":
+            metrics = hover_metrics(flight, float(spec.get("radius", HOVER_RADIUS)))
+        else:
+            metrics = square_metrics(flight, task)
+        rates[name] = metrics["success_rate"]
+    passed = all(r >= float(spec.get("success_rate", 0.99)) for r in rates.values())
+    return {"success": rates, "passed": bool(passed)}
+
+
+# ------------------------------------------------------------------------ evaluation
+
+
+def evaluate(
+    hover_policy: str | Path | None = "models/hover",
+    waypoint_policy: str | Path | None = "models/waypoint",
+    out: str | Path = "results",
+    hover_episodes: int = 1000,
+    square_episodes: int = 100,
+    seed: int = 20_000,
+    tasks: tuple[str, ...] = ("hover", "square"),
+    plots: bool = True,
+    num_threads: int | None = None,
+    verbose: bool = True,
+) -> dict[str, Any]:
+    """Run every controller over every scenario; write the table, JSON and plots.
+
+    Args:
+        hover_policy: Run directory of the learned hover policy (None or missing: skip).
+        waypoint_policy: Run directory of the learned waypoint policy, flown on the square.
+        out: Results directory.
+        hover_episodes: Episodes per hover scenario.
+        square_episodes: Flights per square scenario.
+        seed: Base seed of the scenarios (the same for every controller).
+        tasks: Which of ``"hover"``, ``"square"`` to run.
+        plots: Write the PNG plots.
+        num_threads: Rust worker threads.
+        verbose: Print the tables.
+
+    Returns:
+        ``{task: {scenario: {controller: metrics}}}`` (also in ``evaluation.json``).
+    """
+    from train.ppo import load_policy
+    from train.report import markdown, plot
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    results: dict[str, Any] = {}
+    flights: dict[str, dict[str, dict[str, Flight]]] = {}
+    started = time.perf_counter()
+    for task in tasks:
+        policy_path = hover_policy if task == "hover" else waypoint_policy
+        controllers: list[Controller] = [OpenLoop(task), Geometric(task)]
+        if policy_path is not None and (Path(policy_path) / "model.zip").is_file():
+            controllers.append(Learned(load_policy(policy_path)))
+        elif verbose:
+            print(f"{task}: no learned policy at {policy_path}, skipping it")
+        episodes = hover_episodes if task == "hover" else square_episodes
+        metric = hover_metrics if task == "hover" else square_metrics
+        results[task], flights[task] = {}, {}
+        for scenario, groups in SCENARIOS[task].items():
+            results[task][scenario], flights[task][scenario] = {}, {}
+            for ctrl in controllers:
+                flight = fly(ctrl, task, groups, episodes, seed, num_threads=num_threads)
+                results[task][scenario][ctrl.name] = metric(flight)
+                flights[task][scenario][ctrl.name] = flight
+    elapsed = time.perf_counter() - started
+    meta = {
+        "seed": seed,
+        "hover_episodes": hover_episodes,
+        "square_episodes": square_episodes,
+        "hover_radius_m": HOVER_RADIUS,
+        "corner_radius_m": CORNER_RADIUS,
+        "seconds": round(elapsed, 1),
+    }
+    (out / "evaluation.json").write_text(json.dumps({"meta": meta, **results}, indent=2))
+    table = markdown(results, meta)
+    (out / "evaluation.md").write_text(table)
+    if plots:
+        plot(flights, out)
+    if verbose:
+        print(table)
+        print(f"wrote {out / 'evaluation.md'}, evaluation.json and plots in {elapsed:.0f} s")
+    return results

@@ -1,0 +1,366 @@
+"""What the policy network sees of the env and how its actions reach the env.
+
+:class:`Interface` bundles optional transforms between ``quad_gym.sb3.QuadVecEnv`` and the
+network, switched on by top-level keys of a training config (docs/training.md):
+
+* ``nominal_actions``: actions are mapped to rad/s through the *nominal* airframe;
+* ``heading_frame``: the observation is expressed in the vehicle's heading frame;
+* ``acceleration``: the observation gains the finite-difference acceleration;
+* ``error_integral``: the observation gains the integral of the position error.
+
+The last two need the previous step, so the interface then carries a small state per
+instance (previous velocity, integrated error), reset at the start of each episode. The
+same object serves training (:func:`interface_wrapper`, an SB3 ``VecEnvWrapper``) and
+deployment (:class:`train.ppo.Policy`), so both compute identical network inputs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+#: Observation columns (docs/env-core.md, "Observation").
+POSITION, VELOCITY, ROTATION, PREV_ACTION, NEXT_WAYPOINT = (
+    slice(0, 3),
+    slice(3, 6),
+    slice(6, 15),
+    slice(18, 22),
+    slice(22, 25),
+)
+#: Gain of the first-order low-pass on the external-acceleration estimate, per step
+#: (time constant about 4 steps = 40 ms at 100 Hz).
+_DISTURBANCE_GAIN = 0.25
+#: Flight spin direction of motors 1-4 (docs/conventions.md).
+SPINS = np.array([1.0, -1.0, 1.0, -1.0], dtype=np.float32)
+
+
+@dataclass
+class Memory:
+    """Per-instance state of a stateful :class:`Interface`.
+
+    Attributes:
+        velocity: World-frame velocity of the latest observation, m/s, (n, 3).
+        integral: Integrated world-frame position error, m s, (n, 3).
+        acceleration: The acceleration input, world frame, m/s^2, (n, 3): measured, or
+            the filtered external-acceleration estimate.
+        b3: Thrust axis of the latest observation, world frame, (n, 3).
+    """
+
+    velocity: np.ndarray
+    integral: np.ndarray
+    acceleration: np.ndarray | None = None
+    b3: np.ndarray | None = None
+
+
+class Interface:
+    """Transforms between env and policy network (see the module docstring).
+
+    **Nominal actions.** The env's "normalized" action mode scales around each
+    instance's own (randomized) hover speed, which tells the policy the true mass and
+    thrust coefficient. With ``nominal_actions`` the env runs in "rad_s" mode and the
+    action ``a`` in [-1, 1]^4 is mapped through the *nominal* airframe, signs
+    (+, -, +, -), so a mass or k2 error is a model error the policy must correct, as it
+    is for the geometric controller:
+
+    * ``"speed"`` (or true): the env's own map, speed ``wh + a (w_max - wh)`` for a >= 0
+      and ``wh (1 + a)`` for a < 0;
+    * ``"thrust"``: linear in rotor thrust, ``w^2 = wh^2 + a (w_max^2 - wh^2)`` (clipped
+      at 0, so a below ``-wh^2 / (w_max^2 - wh^2)`` stops the motor). Thrust and torque
+      are linear in ``w^2``, so zero-mean exploration noise on ``a`` adds zero-mean
+      force and torque. Through the kinked, quadratic speed map it adds a mean thrust
+      and torque offset, which the policy learns to cancel during training and which
+      then reappears as a steady position error (a few cm) when it acts
+      deterministically.
+
+    The previous-action columns (rad_s mode: command / w_max) are mapped back to these
+    units.
+
+    **Heading frame.** The world-frame vectors (position error, velocity, next-waypoint
+    offset, and the added acceleration and error integral) and the rotation matrix are
+    expressed in the frame turned by the heading ``psi = atan2(R21, R11)`` about e3:
+    ``x -> Rz(psi)^T x``, ``R -> Rz(psi)^T R``. No task rewards a heading, so nothing is
+    lost, and the network need not learn one control law per yaw angle (starts have a
+    uniform random yaw). This was the largest single speed-up of hover training.
+
+    **Acceleration** ``(v_t - v_{t-1}) / dt`` (zero on an episode's first step) and the
+    **error integral** ``sum_k clip(e_k, +-error_clip) dt`` (clipped to
+    ``+-error_integral`` m s per axis)
+    are appended, in that order, after the env's columns. Without them a feed-forward
+    policy cannot tell a steady wind or mass error from its own manoeuvres and is left
+    with a steady position error; with either, it can cancel it.
+
+    Args:
+        params: The nominal airframe, in any form ``quad_gym.baselines.as_params`` takes.
+        nominal_actions: Map actions through the nominal airframe (env in rad_s mode).
+        heading_frame: Express the observation in the heading frame.
+        acceleration: Append an acceleration, m/s^2: true or ``"measured"``, the finite
+            difference of the velocity; ``"external"`` (needs ``nominal_actions``), the
+            low-passed difference between it and the acceleration the nominal model
+            predicts from the last command: an estimate of the wind and model-error
+            acceleration.
+        error_integral: Append the integrated position error, clipped to this, m s
+            (0 = off).
+        control_dt: Env step, s (for the acceleration and the integral).
+        error_clip: The integrand is the position error clipped to this per axis, m, so
+            that the large errors right after a start do not wind the integral up.
+        integral_radius: If positive, integrate only while the distance to the target
+            is below this, m (conditional integration, a second anti-windup measure).
+    """
+
+    def __init__(
+        self,
+        params: Any = "generic",
+        nominal_actions: bool | str = False,
+        heading_frame: bool = False,
+        acceleration: bool | str = False,
+        error_integral: float = 0.0,
+        control_dt: float = 0.01,
+        error_clip: float = 0.1,
+        integral_radius: float = 0.0,
+    ) -> None:
+        """Read the nominal hover and maximum motor speeds (rad/s)."""
+        from quad_gym.baselines import as_params
+
+        p = as_params(params)
+        self.w_max = float(p.max_motor_speed)
+        self.w_hover = float(np.sqrt(p.mass * p.gravity / (4.0 * p.k2)))
+        if nominal_actions not in (False, True, "speed", "thrust"):
+            raise ValueError(
+                f"nominal_actions: expected false, true, 'speed' or 'thrust', "
+                f"got {nominal_actions!r}"
+            )
+        self.nominal_actions = bool(nominal_actions)
+        self.thrust_actions = nominal_actions == "thrust"
+        # Rotor thrust over k2 (rad^2/s^2) at hover and at full speed.
+        self.u_hover, self.u_max = self.w_hover**2, self.w_max**2
+        self.heading_frame = bool(heading_frame)
+        if acceleration not in (False, True, "measured", "external"):
+            raise ValueError(
+                f"acceleration: expected false, true, 'measured' or 'external', "
+                f"got {acceleration!r}"
+            )
+        if acceleration == "external" and not nominal_actions:
+            raise ValueError("acceleration: 'external' needs nominal_actions (rad_s commands)")
+        self.acceleration = bool(acceleration)
+        self.external = acceleration == "external"
+        self.k2_over_mass = float(p.k2 / p.mass)
+        self.gravity = float(p.gravity)
+        self.error_integral = float(error_integral or 0.0)
+        self.control_dt = float(control_dt)
+        self.error_clip = float(error_clip)
+        self.integral_radius = float(integral_radius or 0.0)
+
+    @classmethod
+    def from_config(cls, config: dict[str, Any]) -> Interface:
+        """The interface a training config asks for."""
+        env = config.get("env", {})
+        return cls(
+            env.get("params", "generic"),
+            config.get("nominal_actions", False),
+            config.get("heading_frame", False),
+            config.get("acceleration", False),
+            config.get("error_integral", 0.0),
+            1.0 / float(env.get("control_hz", 100.0)),
+            config.get("error_clip", 0.1),
+            config.get("integral_radius", 0.0),
+        )
+
+    @property
+    def identity(self) -> bool:
+        """True when no transform is on."""
+        return not (self.nominal_actions or self.heading_frame or self.stateful)
+
+    @property
+    def stateful(self) -> bool:
+        """True when observations depend on earlier steps (acceleration, integral)."""
+        return self.acceleration or self.error_integral > 0.0
+
+    def extra_dims(self) -> int:
+        """Columns appended after the env's observation."""
+        return 3 * int(self.acceleration) + 3 * int(self.error_integral > 0.0)
+
+    def act(self, actions: np.ndarray) -> np.ndarray:
+        """Policy actions (n, 4) to env actions: rad/s with nominal actions, float32."""
+        if not self.nominal_actions:
+            return np.asarray(actions, dtype=np.float32)
+        a = np.clip(np.asarray(actions, dtype=np.float64), -1.0, 1.0)
+        if self.thrust_actions:
+            u = np.clip(self.u_hover + a * (self.u_max - self.u_hover), 0.0, self.u_max)
+            return (SPINS * np.sqrt(u)).astype(np.float32)
+        wh, wm = self.w_hover, self.w_max
+        speed = np.where(a >= 0.0, wh + a * (wm - wh), wh * (1.0 + a))
+        return (SPINS * speed).astype(np.float32)
+
+    def _normalized(self, speed: np.ndarray) -> np.ndarray:
+        """Inverse of :meth:`act` for unsigned motor speeds (rad/s), clipped to [-1, 1]."""
+        if self.thrust_actions:
+            u = np.sign(speed) * speed**2
+            a = (u - self.u_hover) / (self.u_max - self.u_hover)
+        else:
+            wh, wm = self.w_hover, self.w_max
+            a = np.where(speed >= wh, (speed - wh) / (wm - wh), speed / wh - 1.0)
+        return np.clip(a, -1.0, 1.0)
+
+    def observe(
+        self,
+        obs: np.ndarray,
+        memory: Memory | None = None,
+        starts: np.ndarray | None = None,
+    ) -> tuple[np.ndarray, Memory | None]:
+        """Env observations to policy observations.
+
+        Args:
+            obs: Env observations, (n, obs_dim) (or (obs_dim,)); not modified.
+            memory: The state after the previous observation; None = every instance
+                starts an episode here.
+            starts: Bool (n,): instances whose episode starts with this observation.
+
+        Returns:
+            ``(policy_obs, memory)``: float32 (n, obs_dim + extra_dims()) and the new
+            state (None for a stateless interface).
+        """
+        single = np.ndim(obs) == 1
+        obs = np.array(obs, dtype=np.float32, ndmin=2)
+        thrust_acc = None
+        if self.nominal_actions:
+            speed = SPINS * obs[:, PREV_ACTION].astype(np.float64) * self.w_max
+            # Nominal thrust per unit mass of the command applied during the last step.
+            thrust_acc = self.k2_over_mass * np.sum(speed * np.abs(speed), axis=1)
+            obs[:, PREV_ACTION] = self._normalized(speed)
+        extra = []
+        if self.stateful:
+            memory = self._advance(obs, memory, starts, thrust_acc)
+            if self.acceleration:
+                extra.append(memory.acceleration)
+            if self.error_integral > 0.0:
+                extra.append(memory.integral)
+        else:
+            memory = None
+        if extra:
+            obs = np.concatenate([obs, *extra], axis=1).astype(np.float32)
+        if self.heading_frame:
+            self._turn_obs(obs)
+        return (obs[0] if single else obs), memory
+
+    def _advance(
+        self, obs: np.ndarray, memory: Memory | None, starts: Any, thrust_acc: Any
+    ) -> Memory:
+        n = obs.shape[0]
+        velocity = obs[:, VELOCITY].astype(np.float64)
+        error = obs[:, POSITION].astype(np.float64)
+        b3 = obs[:, ROTATION].reshape(n, 3, 3)[:, :, 2].astype(np.float64)
+        if memory is None:
+            memory = Memory(velocity.copy(), np.zeros((n, 3)), np.zeros((n, 3)), b3.copy())
+            fresh = np.ones(n, dtype=bool)
+        else:
+            memory = Memory(
+                memory.velocity.copy(),
+                memory.integral.copy(),
+                memory.acceleration.copy(),
+                memory.b3.copy(),
+            )
+            fresh = np.zeros(n, dtype=bool) if starts is None else np.asarray(starts, bool)
+        memory.velocity[fresh] = velocity[fresh]
+        memory.integral[fresh] = 0.0
+        memory.acceleration[fresh] = 0.0
+        memory.b3[fresh] = b3[fresh]
+        accel = (velocity - memory.velocity) / self.control_dt
+        if self.external:
+            # External acceleration (wind, model error): measured minus what the nominal
+            # model predicts from the last command, m/s^2; low-passed against the noise
+            # of the finite difference. Zero on an episode's first step.
+            thrust_axis = 0.5 * (b3 + memory.b3)
+            predicted = thrust_acc[:, None] * thrust_axis
+            predicted[:, 2] -= self.gravity
+            estimate = np.where(fresh[:, None], 0.0, accel - predicted)
+            memory.acceleration += _DISTURBANCE_GAIN * (estimate - memory.acceleration)
+            memory.acceleration[fresh] = 0.0
+        else:
+            memory.acceleration = accel
+        limit = self.error_integral
+        step = np.clip(error, -self.error_clip, self.error_clip) * self.control_dt
+        if self.integral_radius > 0.0:
+            near = np.linalg.norm(error, axis=1) < self.integral_radius
+            step *= near[:, None]
+        memory.integral = np.clip(memory.integral + step, -limit, limit)
+        memory.velocity = velocity
+        memory.b3 = b3
+        return memory
+
+    def _turn_obs(self, obs: np.ndarray) -> None:
+        """Heading-frame transform, in place, of (n, d) observations."""
+        n, d = obs.shape
+        r = obs[:, ROTATION].reshape(n, 3, 3)
+        psi = np.arctan2(r[:, 1, 0], r[:, 0, 0])
+        c, s = np.cos(psi), np.sin(psi)
+        vectors = [POSITION, VELOCITY]
+        env_dim = d - self.extra_dims()
+        if env_dim >= NEXT_WAYPOINT.stop:
+            vectors.append(NEXT_WAYPOINT)
+        vectors += [slice(k, k + 3) for k in range(env_dim, d, 3)]
+        for cols in vectors:
+            obs[:, cols] = _turn(obs[:, cols], c, s)
+        # Rz^T R turns each column of R (the body axes in world coordinates).
+        columns = _turn(np.swapaxes(r, -1, -2), c[:, None], s[:, None])
+        obs[:, ROTATION] = np.swapaxes(columns, -1, -2).reshape(n, 9)
+
+
+def _turn(x: np.ndarray, c: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """``Rz(psi)^T x`` for vectors ``x`` (..., 3), with ``c, s = cos psi, sin psi`` (...)."""
+    return np.stack(
+        [c * x[..., 0] + s * x[..., 1], c * x[..., 1] - s * x[..., 0], x[..., 2]], axis=-1
+    )
+
+
+def interface_wrapper(venv: Any, interface: Interface) -> Any:
+    """Wrap a ``QuadVecEnv`` (or any SB3 VecEnv with its spaces) in ``interface``."""
+    from gymnasium import spaces
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    class InterfaceWrapper(VecEnvWrapper):
+        """A ``QuadVecEnv`` seen through an :class:`Interface` (terminal obs included)."""
+
+        def __init__(self) -> None:
+            action_space = venv.action_space
+            if interface.nominal_actions:
+                action_space = spaces.Box(-1.0, 1.0, (4,), np.float32)
+            high = venv.observation_space.high
+            if interface.extra_dims():
+                big = np.full(interface.extra_dims(), np.finfo(np.float32).max, np.float32)
+                high = np.concatenate([high, big])
+            super().__init__(
+                venv,
+                observation_space=spaces.Box(-high, high, dtype=np.float32),
+                action_space=action_space,
+            )
+            self.interface = interface
+            self.memory: Memory | None = None
+
+        def reset(self) -> np.ndarray:
+            obs, self.memory = self.interface.observe(self.venv.reset())
+            return obs
+
+        def step_async(self, actions: np.ndarray) -> None:
+            self.venv.step_async(self.interface.act(actions))
+
+        def step_wait(self) -> tuple:
+            obs, rewards, dones, infos = self.venv.step_wait()
+            done = np.flatnonzero(dones)
+            last = obs.copy()
+            for i in done:
+                last[i] = infos[i]["terminal_observation"]
+            out, self.memory = self.interface.observe(last, self.memory)
+            if done.size:
+                for i in done:
+                    infos[i]["terminal_observation"] = out[i]
+                # The returned rows of ended instances start new episodes.
+                fresh, memory = self.interface.observe(obs[done])
+                out[done] = fresh
+                if self.memory is not None and memory is not None:
+                    self.memory.velocity[done] = memory.velocity
+                    self.memory.integral[done] = memory.integral
+            return out, rewards, dones, infos
+
+    return InterfaceWrapper()
