@@ -25,15 +25,17 @@ pub mod dynamics;
 pub mod env;
 pub mod error;
 pub mod integrator;
+mod kernel;
 pub mod lanes;
 pub mod params;
 pub mod pool;
 pub mod rng;
 pub mod so3;
 
-pub use batch::{step_single, QuadBatch, Quantity};
+pub use batch::{QuadBatch, Quantity};
 pub use dynamics::{Model, State};
 pub use env::{AutoReset, EnvConfig, VecEnvCore};
 pub use error::{Result, SimError};
 pub use integrator::Integrator;
+pub use kernel::step_single;
 pub use params::{Layout, QuadParams};

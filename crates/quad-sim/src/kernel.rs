@@ -1,0 +1,207 @@
+//! The SIMD block kernel: one block of [`LANES`] instances stepped by the chosen integrator,
+//! and the scalar single-instance step it must match bitwise.
+
+use crate::dynamics::{Coeffs, Model, State, NUM_COEFFS};
+use crate::integrator::{step_euler, step_rk4, Integrator};
+use crate::lanes::LANES;
+use crate::params::QuadParams;
+use crate::so3::{exp_exact, exp_series, SERIES_MAX_ANGLE2};
+
+/// One block of [`LANES`] instances in every buffer.
+pub(crate) struct BlockRefs<'a> {
+    pub(crate) p: &'a mut [f64],
+    pub(crate) v: &'a mut [f64],
+    pub(crate) r: &'a mut [f64],
+    pub(crate) w: &'a mut [f64],
+    pub(crate) m: &'a mut [f64],
+    pub(crate) c: &'a [f64],
+    pub(crate) u: &'a [f64],
+    pub(crate) f: &'a [f64],
+}
+
+pub(crate) type Kernel = fn(BlockRefs<'_>, usize, f64);
+
+/// The block kernel for one integrator, model and drag setting.
+pub(crate) fn select_kernel(integ: Integrator, gyro: bool, drag: bool) -> Kernel {
+    match (integ, gyro, drag) {
+        (Integrator::Euler, true, false) => block::<false, true, false>,
+        (Integrator::Euler, true, true) => block::<false, true, true>,
+        (Integrator::Euler, false, false) => block::<false, false, false>,
+        (Integrator::Euler, false, true) => block::<false, false, true>,
+        (Integrator::Rk4, true, false) => block::<true, true, false>,
+        (Integrator::Rk4, true, true) => block::<true, true, true>,
+        (Integrator::Rk4, false, false) => block::<true, false, false>,
+        (Integrator::Rk4, false, true) => block::<true, false, true>,
+    }
+}
+
+/// Steps one block: every lane with the series exponential in a loop over lanes that LLVM
+/// vectorises, then redoes in scalar form, with the trigonometric exponential, any lane whose
+/// rotation angle left the series range. Both paths run the same scalar code per instance.
+#[inline(always)]
+fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+    b: BlockRefs<'_>,
+    substeps: usize,
+    dt: f64,
+) {
+    // Local copies so the compiler sees no aliasing between lanes.
+    let mut p = [[0.0; LANES]; 3];
+    let mut v = [[0.0; LANES]; 3];
+    let mut r = [[0.0; LANES]; 9];
+    let mut w = [[0.0; LANES]; 3];
+    let mut m = [[0.0; LANES]; 4];
+    let mut c = [[0.0; LANES]; NUM_COEFFS];
+    let mut u = [[0.0; LANES]; 4];
+    let mut f = [[0.0; LANES]; 3];
+    fn load<const D: usize>(dst: &mut [[f64; LANES]; D], src: &[f64]) {
+        for (k, row) in dst.iter_mut().enumerate() {
+            row.copy_from_slice(&src[k * LANES..(k + 1) * LANES]);
+        }
+    }
+    load(&mut p, b.p);
+    load(&mut v, b.v);
+    load(&mut r, b.r);
+    load(&mut w, b.w);
+    load(&mut m, b.m);
+    load(&mut c, b.c);
+    load(&mut u, b.u);
+    load(&mut f, b.f);
+    let (p0, v0, r0, w0, m0) = (p, v, r, w, m);
+    let mut worst = [0.0f64; LANES];
+    for _ in 0..substeps {
+        for l in 0..LANES {
+            let cl = Coeffs::<f64>::from_fn(|k| c[k][l]);
+            let mut s = State {
+                p: [p[0][l], p[1][l], p[2][l]],
+                v: [v[0][l], v[1][l], v[2][l]],
+                r: std::array::from_fn(|k| r[k][l]),
+                w: [w[0][l], w[1][l], w[2][l]],
+                m: [m[0][l], m[1][l], m[2][l], m[3][l]],
+            };
+            let cmd = [u[0][l], u[1][l], u[2][l], u[3][l]];
+            let fe = [f[0][l], f[1][l], f[2][l]];
+            let g = if RK4 {
+                step_rk4::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exp_series)
+            } else {
+                step_euler::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exp_series)
+            };
+            worst[l] = worst[l].max(g);
+            for k in 0..3 {
+                p[k][l] = s.p[k];
+                v[k][l] = s.v[k];
+                w[k][l] = s.w[k];
+            }
+            for k in 0..9 {
+                r[k][l] = s.r[k];
+            }
+            for k in 0..4 {
+                m[k][l] = s.m[k];
+            }
+        }
+    }
+    for l in 0..LANES {
+        // Written so that NaN also takes the exact path.
+        let in_series_range = worst[l] < SERIES_MAX_ANGLE2;
+        if !in_series_range {
+            let exact = |x: [f64; 3]| (exp_exact(x), 0.0);
+            let cl = Coeffs::<f64>::from_fn(|k| c[k][l]);
+            let mut s = State {
+                p: std::array::from_fn(|k| p0[k][l]),
+                v: std::array::from_fn(|k| v0[k][l]),
+                r: std::array::from_fn(|k| r0[k][l]),
+                w: std::array::from_fn(|k| w0[k][l]),
+                m: std::array::from_fn(|k| m0[k][l]),
+            };
+            let cmd = std::array::from_fn(|k| u[k][l]);
+            let fe = std::array::from_fn(|k| f[k][l]);
+            for _ in 0..substeps {
+                if RK4 {
+                    step_rk4::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exact);
+                } else {
+                    step_euler::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exact);
+                }
+            }
+            for k in 0..3 {
+                p[k][l] = s.p[k];
+                v[k][l] = s.v[k];
+                w[k][l] = s.w[k];
+            }
+            for k in 0..9 {
+                r[k][l] = s.r[k];
+            }
+            for k in 0..4 {
+                m[k][l] = s.m[k];
+            }
+        }
+    }
+    fn store<const D: usize>(src: &[[f64; LANES]; D], dst: &mut [f64]) {
+        for (k, row) in src.iter().enumerate() {
+            dst[k * LANES..(k + 1) * LANES].copy_from_slice(row);
+        }
+    }
+    store(&p, b.p);
+    store(&v, b.v);
+    store(&r, b.r);
+    store(&w, b.w);
+    store(&m, b.m);
+}
+
+/// Portable build of [`block_body`] (SSE2 on x86-64).
+fn block<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+    b: BlockRefs<'_>,
+    substeps: usize,
+    dt: f64,
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            unsafe { block_avx2::<RK4, GYRO, DRAG>(b, substeps, dt) };
+            return;
+        }
+    }
+    block_body::<RK4, GYRO, DRAG>(b, substeps, dt)
+}
+
+/// [`block_body`] compiled for AVX2. FMA stays off, so results are bitwise those of the
+/// portable build.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn block_avx2<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+    b: BlockRefs<'_>,
+    substeps: usize,
+    dt: f64,
+) {
+    block_body::<RK4, GYRO, DRAG>(b, substeps, dt)
+}
+
+/// Steps one instance in scalar form (the reference the SIMD path must match bitwise).
+pub fn step_single(
+    params: &QuadParams,
+    state: &mut State<f64>,
+    cmd: [f64; 4],
+    fext: [f64; 3],
+    dt: f64,
+    model: Model,
+    integrator: Integrator,
+) {
+    let c = Coeffs::new(params, dt);
+    let cmd = cmd.map(|w| w.clamp(-params.max_motor_speed, params.max_motor_speed));
+    let exact = |w: [f64; 3]| (exp_exact(w), 0.0);
+    let drag = params.drag.iter().any(|&d| d > 0.0);
+    macro_rules! go {
+        ($f:ident, $g:literal) => {
+            if drag {
+                $f::<f64, $g, true>(&c, state, cmd, fext, dt, exact)
+            } else {
+                $f::<f64, $g, false>(&c, state, cmd, fext, dt, exact)
+            }
+        };
+    }
+    match (integrator, model) {
+        (Integrator::Euler, Model::Rigid) => go!(step_euler, true),
+        (Integrator::Euler, Model::Seed) => go!(step_euler, false),
+        (Integrator::Rk4, Model::Rigid) => go!(step_rk4, true),
+        (Integrator::Rk4, Model::Seed) => go!(step_rk4, false),
+    };
+}
