@@ -67,6 +67,29 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
     load(&mut u, b.u);
     load(&mut f, b.f);
     let (p0, v0, r0, w0, m0) = (p, v, r, w, m);
+    // Writes lane `l` of the local arrays; shared by the vector pass and the exact redo.
+    #[inline(always)]
+    fn put_lane(
+        p: &mut [[f64; LANES]; 3],
+        v: &mut [[f64; LANES]; 3],
+        r: &mut [[f64; LANES]; 9],
+        w: &mut [[f64; LANES]; 3],
+        m: &mut [[f64; LANES]; 4],
+        l: usize,
+        s: &State<f64>,
+    ) {
+        for k in 0..3 {
+            p[k][l] = s.p[k];
+            v[k][l] = s.v[k];
+            w[k][l] = s.w[k];
+        }
+        for k in 0..9 {
+            r[k][l] = s.r[k];
+        }
+        for k in 0..4 {
+            m[k][l] = s.m[k];
+        }
+    }
     let mut worst = [0.0f64; LANES];
     for _ in 0..substeps {
         for l in 0..LANES {
@@ -86,17 +109,7 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
                 step_euler::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exp_series)
             };
             worst[l] = worst[l].max(g);
-            for k in 0..3 {
-                p[k][l] = s.p[k];
-                v[k][l] = s.v[k];
-                w[k][l] = s.w[k];
-            }
-            for k in 0..9 {
-                r[k][l] = s.r[k];
-            }
-            for k in 0..4 {
-                m[k][l] = s.m[k];
-            }
+            put_lane(&mut p, &mut v, &mut r, &mut w, &mut m, l, &s);
         }
     }
     for l in 0..LANES {
@@ -121,17 +134,7 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
                     step_euler::<f64, GYRO, DRAG>(&cl, &mut s, cmd, fe, dt, exact);
                 }
             }
-            for k in 0..3 {
-                p[k][l] = s.p[k];
-                v[k][l] = s.v[k];
-                w[k][l] = s.w[k];
-            }
-            for k in 0..9 {
-                r[k][l] = s.r[k];
-            }
-            for k in 0..4 {
-                m[k][l] = s.m[k];
-            }
+            put_lane(&mut p, &mut v, &mut r, &mut w, &mut m, l, &s);
         }
     }
     fn store<const D: usize>(src: &[[f64; LANES]; D], dst: &mut [f64]) {
