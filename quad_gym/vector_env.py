@@ -8,6 +8,7 @@ never a Sync/Async wrapper of single envs. Spaces, rewards and episode end are t
 
 from __future__ import annotations
 
+import copy
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -72,8 +73,8 @@ class QuadVectorEnv(VectorEnv):
         self.render_mode = s.render_mode
         self.single_observation_space = s.observation_space
         self.single_action_space = s.action_space
-        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
-        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.observation_space = batch_box(self.single_observation_space, self.num_envs)
+        self.action_space = batch_box(self.single_action_space, self.num_envs)
         self.metadata = {**type(self).metadata, "render_fps": s.render_fps}
         self._shape = (self.num_envs, 4)
         self._bound = s.action_bound
@@ -147,6 +148,25 @@ class QuadVectorEnv(VectorEnv):
         """Release the renderer."""
         if self._renderer is not None:
             self._renderer.close()
+
+
+def batch_box(space: gym.spaces.Box, n: int) -> gym.spaces.Box:
+    """``gymnasium.vector.utils.batch_space(space, n)`` with the bounds stored once.
+
+    The batched space equals Gymnasium's (same shape, dtype, bounds and RNG state), but
+    its ``low``, ``high``, ``bounded_below`` and ``bounded_above`` are read-only views of
+    the single space's arrays broadcast along the first axis (stride 0), instead of N
+    copies: those take 260 bytes per instance for the observation and action spaces
+    together, 260 MB at N = 1,000,000.
+    """
+    if not isinstance(space, gym.spaces.Box):
+        return batch_space(space, n)
+    out = copy.deepcopy(space)
+    shape = (n, *space.shape)
+    out._shape = shape
+    for name in ("low", "high", "bounded_below", "bounded_above"):
+        setattr(out, name, np.broadcast_to(getattr(space, name), shape))
+    return out
 
 
 def _with_masks(info: dict[str, np.ndarray], present: np.ndarray | None) -> dict[str, Any]:

@@ -41,6 +41,29 @@ def test_make_vec_passes_max_episode_steps_to_the_core():
     assert env.core.config["max_episode_steps"] == 9
 
 
+@pytest.mark.parametrize("task", ["hover", "waypoint"])
+def test_batched_spaces_equal_gymnasiums_and_store_bounds_once(task):
+    from gymnasium.vector.utils import batch_space
+
+    env = make(7, task=task)
+    for single, batched in [
+        (env.single_observation_space, env.observation_space),
+        (env.single_action_space, env.action_space),
+    ]:
+        reference = batch_space(single, 7)
+        assert batched == reference
+        assert batched.shape == reference.shape and batched.dtype == reference.dtype
+        for name in ("low", "high", "bounded_below", "bounded_above"):
+            view, full = getattr(batched, name), getattr(reference, name)
+            np.testing.assert_array_equal(view, full)
+            assert view.strides[0] == 0 and not view.flags.writeable, name
+        assert batched.is_bounded() == reference.is_bounded()
+        sample = batched.sample()
+        assert sample.shape == reference.shape and sample in batched and sample in reference
+        assert np.full(reference.shape, 2.0, reference.dtype) not in batched
+        assert repr(batched) == repr(reference)
+
+
 @pytest.mark.parametrize("n", [1, 7, 64])
 @pytest.mark.parametrize("task", ["hover", "waypoint"])
 def test_shapes_dtypes_bounds(n, task):

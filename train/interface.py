@@ -6,7 +6,8 @@ network, switched on by top-level keys of a training config (docs/training.md):
 * ``nominal_actions``: actions are mapped to rad/s through the *nominal* airframe;
 * ``heading_frame``: the observation is expressed in the vehicle's heading frame;
 * ``acceleration``: the observation gains the finite-difference acceleration;
-* ``error_integral``: the observation gains the integral of the position error.
+* ``error_integral``: the observation gains the integral of the position error;
+* ``precision_bonus``: training reward shaping, a bonus for being within a few cm.
 
 The last two need the previous step, so the interface then carries a small state per
 instance (previous velocity, integrated error), reset at the start of each episode. The
@@ -107,6 +108,11 @@ class Interface:
             that the large errors right after a start do not wind the integral up.
         integral_radius: If positive, integrate only while the distance to the target
             is below this, m (conditional integration, a second anti-windup measure).
+        precision_bonus: Training only: reward added per step,
+            ``precision_bonus * exp(-(d / precision_radius)^2)`` for distance ``d`` (m)
+            to the target. The env's linear distance penalty barely tells 1 cm from
+            5 cm once rewards are normalized; this makes the last centimetres pay.
+        precision_radius: Width of that bonus, m.
     """
 
     def __init__(
@@ -119,6 +125,8 @@ class Interface:
         control_dt: float = 0.01,
         error_clip: float = 0.1,
         integral_radius: float = 0.0,
+        precision_bonus: float = 0.0,
+        precision_radius: float = 0.05,
     ) -> None:
         """Read the nominal hover and maximum motor speeds (rad/s)."""
         from quad_gym.baselines import as_params
@@ -151,6 +159,10 @@ class Interface:
         self.control_dt = float(control_dt)
         self.error_clip = float(error_clip)
         self.integral_radius = float(integral_radius or 0.0)
+        self.precision_bonus = float(precision_bonus or 0.0)
+        self.precision_radius = float(precision_radius)
+        if self.precision_bonus and not self.precision_radius > 0.0:
+            raise ValueError(f"precision_radius: expected > 0 m, got {precision_radius!r}")
 
     @classmethod
     def from_config(cls, config: dict[str, Any]) -> Interface:
@@ -165,12 +177,16 @@ class Interface:
             1.0 / float(env.get("control_hz", 100.0)),
             config.get("error_clip", 0.1),
             config.get("integral_radius", 0.0),
+            config.get("precision_bonus", 0.0),
+            config.get("precision_radius", 0.05),
         )
 
     @property
     def identity(self) -> bool:
         """True when no transform is on."""
-        return not (self.nominal_actions or self.heading_frame or self.stateful)
+        return not (
+            self.nominal_actions or self.heading_frame or self.stateful or self.precision_bonus
+        )
 
     @property
     def stateful(self) -> bool:
@@ -202,6 +218,14 @@ class Interface:
             wh, wm = self.w_hover, self.w_max
             a = np.where(speed >= wh, (speed - wh) / (wm - wh), speed / wh - 1.0)
         return np.clip(a, -1.0, 1.0)
+
+    def shape_rewards(self, rewards: np.ndarray, obs: np.ndarray) -> np.ndarray:
+        """Rewards (n,) plus the precision bonus for env observations ``obs`` (n, d)."""
+        if not self.precision_bonus:
+            return rewards
+        d2 = np.sum(np.square(obs[:, POSITION], dtype=np.float64), axis=1)
+        bonus = self.precision_bonus * np.exp(-d2 / self.precision_radius**2)
+        return (rewards + bonus).astype(rewards.dtype)
 
     def observe(
         self,
@@ -351,6 +375,7 @@ def interface_wrapper(venv: Any, interface: Interface) -> Any:
             last = obs.copy()
             for i in done:
                 last[i] = infos[i]["terminal_observation"]
+            rewards = self.interface.shape_rewards(rewards, last)
             out, self.memory = self.interface.observe(last, self.memory)
             if done.size:
                 for i in done:

@@ -7,6 +7,12 @@
 //! instances is one contiguous SIMD vector. The tail of the last block is padding that holds a
 //! hovering quadcopter and is never reported.
 //!
+//! Shared parameters: while every instance has the same airframe (no domain randomisation),
+//! the batch keeps one copy of the parameters and one block of coefficients, read by every
+//! block: 352 bytes less per instance and coefficient loads that stay in L1. The first
+//! [`QuadBatch::set_params`] with different parameters gives every instance its own copy.
+//! Both layouts hold the same numbers, so trajectories do not depend on which is in use.
+//!
 //! Determinism: every instance is computed by the same sequence of IEEE operations whatever
 //! its lane, block, chunk or thread (no FMA contraction, no reductions across instances), so
 //! trajectories are bitwise independent of N and of the thread count.
@@ -75,13 +81,17 @@ pub struct QuadBatch {
     dt: f64,
     model: Model,
     integrator: Integrator,
+    /// One entry when `shared`, else one per instance.
     params: Vec<QuadParams>,
+    /// All instances have `params[0]`; `coef` is then a single block.
+    shared: bool,
     any_drag: bool,
     pos: Vec<f64>,
     vel: Vec<f64>,
     rot: Vec<f64>,
     omega: Vec<f64>,
     motor: Vec<f64>,
+    /// Coefficients: one block of `NUM_COEFFS * LANES` when `shared`, else per instance.
     coef: Vec<f64>,
     cmd: Vec<f64>,
     force: Vec<f64>,
@@ -122,22 +132,25 @@ impl QuadBatch {
             dt,
             model,
             integrator,
-            params: vec![params.clone(); n],
+            params: vec![params.clone()],
+            shared: true,
             any_drag: params.drag.iter().any(|&d| d > 0.0),
             pos: len(3),
             vel: len(3),
             rot: len(9),
             omega: len(3),
             motor: len(4),
-            coef: len(NUM_COEFFS),
+            coef: vec![0.0; NUM_COEFFS * LANES],
             cmd: len(4),
             force: len(3),
             time: 0.0,
             pool: Pool::new(num_threads),
         };
         // Padding lanes are filled too, so they hover harmlessly.
-        for i in 0..nb * LANES {
+        for i in 0..LANES {
             b.write_coeffs(i, params);
+        }
+        for i in 0..nb * LANES {
             b.put_state(i, &Self::hover_state(params));
             b.put_cmd(i, params.hover_speeds());
         }
@@ -178,7 +191,31 @@ impl QuadBatch {
     }
     /// Parameters of instance `i`.
     pub fn params(&self, i: usize) -> &QuadParams {
-        &self.params[i]
+        &self.params[if self.shared { 0 } else { i }]
+    }
+    /// True while all instances share one airframe (one copy of parameters and coefficients
+    /// is stored); see the module docs.
+    pub fn shares_params(&self) -> bool {
+        self.shared
+    }
+
+    /// Index of coefficient `k` of instance `i` in `coef`.
+    #[inline(always)]
+    fn coef_at(&self, i: usize, k: usize) -> usize {
+        if self.shared {
+            at(i % LANES, k, NUM_COEFFS)
+        } else {
+            at(i, k, NUM_COEFFS)
+        }
+    }
+
+    /// Gives every instance its own parameters and coefficients (a copy of the shared ones).
+    fn unshare(&mut self) {
+        if self.shared {
+            self.coef = self.coef.repeat(self.n.div_ceil(LANES));
+            self.params = vec![self.params[0].clone(); self.n];
+            self.shared = false;
+        }
     }
 
     /// Resting state at the origin with level attitude and motors at hover speed.
@@ -208,6 +245,12 @@ impl QuadBatch {
     pub fn set_params(&mut self, i: usize, params: &QuadParams) -> Result<()> {
         self.check_env(i)?;
         params.validate()?;
+        if self.shared {
+            if *params == self.params[0] {
+                return Ok(());
+            }
+            self.unshare();
+        }
         self.any_drag |= params.drag.iter().any(|&d| d > 0.0);
         self.write_coeffs(i, params);
         self.params[i] = params.clone();
@@ -217,7 +260,8 @@ impl QuadBatch {
     fn write_coeffs(&mut self, i: usize, p: &QuadParams) {
         let a = Coeffs::new(p, self.dt).to_array();
         for (k, v) in a.iter().enumerate() {
-            self.coef[at(i, k, NUM_COEFFS)] = *v;
+            let j = self.coef_at(i, k);
+            self.coef[j] = *v;
         }
     }
 
@@ -273,7 +317,7 @@ impl QuadBatch {
     /// Puts instance `i` back to [`QuadBatch::hover_state`] with hover commands and no force.
     pub fn reset_env(&mut self, i: usize) -> Result<()> {
         self.check_env(i)?;
-        let p = self.params[i].clone();
+        let p = self.params(i).clone();
         self.put_state(i, &Self::hover_state(&p));
         self.put_cmd(i, p.hover_speeds());
         self.put_force(i, [0.0; 3]);
@@ -314,7 +358,7 @@ impl QuadBatch {
         }
         if q == Quantity::MotorSpeeds {
             for j in 0..k {
-                let lim = self.params[envs.map_or(j, |e| e[j])].max_motor_speed;
+                let lim = self.params(envs.map_or(j, |e| e[j])).max_motor_speed;
                 if let Some(w) = values[j * 4..j * 4 + 4].iter().find(|w| w.abs() > lim) {
                     return Err(SimError::InvalidValue {
                         arg: "motor_speeds",
@@ -381,7 +425,7 @@ impl QuadBatch {
 
     fn put_cmd(&mut self, i: usize, w: [f64; 4]) {
         // Coefficient 29 is the speed limit (see `Coeffs::to_array`); padding lanes have it too.
-        let lim = self.coef[at(i, 29, NUM_COEFFS)];
+        let lim = self.coef[self.coef_at(i, 29)];
         for (c, v) in w.iter().enumerate() {
             self.cmd[at(i, c, 4)] = v.clamp(-lim, lim);
         }
@@ -442,8 +486,12 @@ impl QuadBatch {
         let kernel = select_kernel(self.integrator, gyro, drag);
         let chunk = CHUNK_BLOCKS * LANES;
         let nchunks = self.pos.len().div_ceil(chunk * 3);
-        let run = move |(p, v, r, w, m, c, u, f): ChunkRefs<'_>| {
+        let block = NUM_COEFFS * LANES;
+        let (coef, shared) = (&self.coef[..], self.shared);
+        let run = move |(ci, (p, v, r, w, m, u, f)): (usize, ChunkRefs<'_>)| {
             for b in 0..p.len() / (3 * LANES) {
+                // Shared parameters: every block reads the one coefficient block.
+                let cb = if shared { 0 } else { ci * CHUNK_BLOCKS + b };
                 kernel(
                     BlockRefs {
                         p: &mut p[b * 3 * LANES..(b + 1) * 3 * LANES],
@@ -451,7 +499,7 @@ impl QuadBatch {
                         r: &mut r[b * 9 * LANES..(b + 1) * 9 * LANES],
                         w: &mut w[b * 3 * LANES..(b + 1) * 3 * LANES],
                         m: &mut m[b * 4 * LANES..(b + 1) * 4 * LANES],
-                        c: &c[b * NUM_COEFFS * LANES..(b + 1) * NUM_COEFFS * LANES],
+                        c: &coef[cb * block..(cb + 1) * block],
                         u: &u[b * 4 * LANES..(b + 1) * 4 * LANES],
                         f: &f[b * 3 * LANES..(b + 1) * 3 * LANES],
                     },
@@ -468,10 +516,10 @@ impl QuadBatch {
                 .zip(self.rot.chunks_mut(chunk * 9))
                 .zip(self.omega.chunks_mut(chunk * 3))
                 .zip(self.motor.chunks_mut(chunk * 4))
-                .zip(self.coef.chunks(chunk * NUM_COEFFS))
                 .zip(self.cmd.chunks(chunk * 4))
                 .zip(self.force.chunks(chunk * 3))
-                .for_each(|(((((((a, b), c), d), e), f), g), h)| run((a, b, c, d, e, f, g, h)));
+                .enumerate()
+                .for_each(|(ci, ((((((a, b), c), d), e), g), h))| run((ci, (a, b, c, d, e, g, h))));
         } else {
             let bufs = (
                 self.pos.par_chunks_mut(chunk * 3),
@@ -479,11 +527,11 @@ impl QuadBatch {
                 self.rot.par_chunks_mut(chunk * 9),
                 self.omega.par_chunks_mut(chunk * 3),
                 self.motor.par_chunks_mut(chunk * 4),
-                self.coef.par_chunks(chunk * NUM_COEFFS),
                 self.cmd.par_chunks(chunk * 4),
                 self.force.par_chunks(chunk * 3),
             );
-            self.pool.install(|| bufs.into_par_iter().for_each(run));
+            self.pool
+                .install(|| bufs.into_par_iter().enumerate().for_each(run));
         }
         self.time += substeps as f64 * dt;
     }
@@ -495,7 +543,6 @@ type ChunkRefs<'a> = (
     &'a mut [f64],
     &'a mut [f64],
     &'a mut [f64],
-    &'a [f64],
     &'a [f64],
     &'a [f64],
 );

@@ -157,3 +157,52 @@ fn one_million_instances() {
     b.step(1);
     assert!(b.state(999_999).p[2].abs() < 1e-12);
 }
+
+/// Runs `n` instances of `p` for 100 steps (2 threads); `unshare` first gives instance 3
+/// other parameters and then `p` back, so the batch stores per-instance coefficients.
+fn all_states(p: &QuadParams, n: usize, unshare: bool) -> (bool, Vec<State<f64>>) {
+    let wh = p.hover_speed();
+    let mut b = QuadBatch::new(p, n, 0.002, Model::Rigid, Integrator::Euler, 2).unwrap();
+    if unshare {
+        let mut heavy = p.clone();
+        heavy.mass *= 1.2;
+        b.set_params(3, &heavy).unwrap();
+        assert_eq!(b.params(3).mass, heavy.mass);
+        assert_eq!(b.params(4).mass, p.mass);
+        b.set_params(3, p).unwrap();
+    }
+    for k in 0..100 {
+        for i in 0..n {
+            b.set_command(i, cmd_for(i, k, wh)).unwrap();
+        }
+        b.step(2);
+    }
+    (b.shares_params(), (0..n).map(|i| b.state(i)).collect())
+}
+
+#[test]
+fn shared_and_per_instance_parameters_give_the_same_bits() {
+    for p in [QuadParams::generic(), QuadParams::crazyflie()] {
+        let (shared, a) = all_states(&p, 300, false);
+        let (still_shared, b) = all_states(&p, 300, true);
+        assert!(shared, "a fresh batch shares one airframe");
+        assert!(
+            !still_shared,
+            "set_params with other parameters must unshare"
+        );
+        assert_eq!(a, b);
+        assert!(a[299].p.iter().any(|x| x.abs() > 1e-3), "nothing moved");
+    }
+}
+
+#[test]
+fn set_params_with_equal_parameters_keeps_sharing() {
+    let p = QuadParams::generic();
+    let mut b = QuadBatch::new(&p, 20, 0.002, Model::Rigid, Integrator::Euler, 1).unwrap();
+    b.set_params(7, &p).unwrap();
+    assert!(b.shares_params());
+    let mut bad = p.clone();
+    bad.mass = -1.0;
+    assert!(b.set_params(7, &bad).is_err());
+    assert!(b.shares_params(), "a rejected set_params changes nothing");
+}

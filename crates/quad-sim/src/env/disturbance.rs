@@ -158,13 +158,13 @@ impl Noise {
 /// Pushes `cmd` into the delay line `ring` (one slot per step of delay, oldest at `head`) and
 /// returns the command that takes effect now; an empty ring means no delay.
 #[inline]
-pub fn delay(ring: &mut [[f64; 4]], head: &mut usize, cmd: [f64; 4]) -> [f64; 4] {
+pub fn delay(ring: &mut [[f64; 4]], head: &mut u32, cmd: [f64; 4]) -> [f64; 4] {
     if ring.is_empty() {
         return cmd;
     }
-    let out = std::mem::replace(&mut ring[*head], cmd);
+    let out = std::mem::replace(&mut ring[*head as usize], cmd);
     *head += 1;
-    if *head == ring.len() {
+    if *head as usize == ring.len() {
         *head = 0;
     }
     out

@@ -22,6 +22,8 @@ pub(super) struct StepRows<'a> {
     pub(super) actions: &'a [f32],
     pub(super) obs: &'a mut [f32],
     pub(super) last: &'a mut [f32],
+    /// Terminal-observation rows (same-step mode; empty otherwise).
+    pub(super) terminal: &'a mut [f32],
     pub(super) reward: &'a mut [f64],
     pub(super) terminated: &'a mut [bool],
     pub(super) truncated: &'a mut [bool],
@@ -54,6 +56,12 @@ impl Rows for StepRows<'_> {
         let (a0, a1) = self.actions.split_at(mid * 4);
         let (o0, o1) = self.obs.split_at_mut(mid * od);
         let (l0, l1) = self.last.split_at_mut(mid * od);
+        let tmid = if self.terminal.is_empty() {
+            0
+        } else {
+            mid * od
+        };
+        let (x0, x1) = self.terminal.split_at_mut(tmid);
         let (r0, r1) = self.reward.split_at_mut(mid);
         let (t0, t1) = self.terminated.split_at_mut(mid);
         let (u0, u1) = self.truncated.split_at_mut(mid);
@@ -64,6 +72,7 @@ impl Rows for StepRows<'_> {
                 actions: a0,
                 obs: o0,
                 last: l0,
+                terminal: x0,
                 reward: r0,
                 terminated: t0,
                 truncated: u0,
@@ -74,6 +83,7 @@ impl Rows for StepRows<'_> {
                 actions: a1,
                 obs: o1,
                 last: l1,
+                terminal: x1,
                 reward: r1,
                 terminated: t1,
                 truncated: u1,
@@ -139,23 +149,6 @@ pub(super) fn run<R: Rows>(
     ra.and(rb)
 }
 
-/// Writes the start state (and airframe) of every slot of a group waiting for it into the
-/// group's batch.
-fn apply(ctx: &Ctx<'_>, batch: &mut QuadBatch, slots: &mut [Slot]) -> Result<()> {
-    let dr = ctx.cfg.domain_randomization.enabled();
-    for (j, slot) in slots.iter_mut().enumerate() {
-        if slot.apply {
-            if dr {
-                batch.set_params(j, &slot.cold.params)?;
-            }
-            batch.set_state(j, &slot.cold.start)?;
-            batch.set_external_force(j, [0.0; 3])?;
-            slot.apply = false;
-        }
-    }
-    Ok(())
-}
-
 /// One env step of the groups in `r`.
 pub(super) fn step(ctx: &Ctx<'_>, r: StepRows<'_>) -> Result<()> {
     let od = ctx.obs_dim;
@@ -191,7 +184,6 @@ pub(super) fn step(ctx: &Ctx<'_>, r: StepRows<'_>) -> Result<()> {
             }
         }
         batch.step(ctx.cfg.substeps);
-        apply(ctx, batch, slots)?;
         batch.read(Quantity::Position, &mut p[..3 * m]);
         batch.read(Quantity::Velocity, &mut v[..3 * m]);
         batch.read(Quantity::Rotation, &mut rot[..9 * m]);
@@ -205,17 +197,24 @@ pub(super) fn step(ctx: &Ctx<'_>, r: StepRows<'_>) -> Result<()> {
                 w: v3(&w, j),
                 m: [0.0; 4],
             };
+            let terminal = if r.terminal.is_empty() {
+                &mut []
+            } else {
+                &mut r.terminal[k * od..(k + 1) * od]
+            };
             let (rw, te, tr) = ctx.post(
                 &s,
+                batch,
+                j,
                 slot,
                 &mut r.obs[k * od..(k + 1) * od],
                 &mut r.last[k * od..(k + 1) * od],
-            );
+                terminal,
+            )?;
             r.reward[k] = rw;
             r.terminated[k] = te;
             r.truncated[k] = tr;
         }
-        apply(ctx, batch, slots)?;
     }
     Ok(())
 }
@@ -241,13 +240,13 @@ pub(super) fn reset(
                 if let Some(s) = seed {
                     slot.rng = crate::rng::stream(s, start + k);
                 }
-                ctx.begin_episode(slot);
-                ctx.first_obs(slot, row, last, false);
+                let start = ctx.begin_episode(slot);
+                ctx.first_obs(slot, &start, row, last, false);
+                ctx.install(batch, j, slot, &start)?;
             } else {
                 row.copy_from_slice(last);
             }
         }
-        apply(ctx, batch, slots)?;
     }
     Ok(())
 }

@@ -33,7 +33,7 @@ use crate::params::QuadParams;
 use crate::pool::Pool;
 use crate::rng::{entropy_seed, stream};
 use group::{ResetRows, StepRows, GROUP};
-use slot::{Cold, Ctx, Slot, SlotInfo};
+use slot::{Ctx, Slot, SlotInfo};
 
 /// Per-step diagnostics of every instance, shape `(n,)` each (see `docs/env-core.md`).
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -97,6 +97,8 @@ pub struct VecEnvCore {
     pool: Pool,
     slots: Vec<Slot>,
     last_obs: Vec<f32>,
+    /// Terminal observations, `(n, obs_dim)`, same-step mode only (else empty).
+    terminal_obs: Vec<f32>,
     max_steps: u64,
 }
 
@@ -143,7 +145,6 @@ impl VecEnvCore {
                 step: 0,
                 reached: 0,
                 ended: false,
-                apply: false,
                 has_terminal: false,
                 a_cur: [0.0; 4],
                 a_prev: [0.0; 4],
@@ -154,17 +155,13 @@ impl VecEnvCore {
                 gust: [0.0; 3],
                 head: 0,
                 info: SlotInfo::default(),
-                ring: vec![hover; config.action_delay],
+                ring: vec![hover; config.action_delay].into_boxed_slice(),
                 waypoints: if task.fixed_waypoints().is_some() {
                     Vec::new()
                 } else {
                     Vec::with_capacity(task.num_waypoints())
                 },
-                cold: Box::new(Cold {
-                    params: base.clone(),
-                    start: QuadBatch::hover_state(&base),
-                    terminal_obs: [0.0; OBS_DIM_WAYPOINT],
-                }),
+                params: None,
             })
             .collect();
         let mut core = Self {
@@ -179,6 +176,13 @@ impl VecEnvCore {
             pool: Pool::new(num_threads),
             slots,
             last_obs: vec![0.0; num_envs * obs_dim],
+            // Only same-step autoreset reports terminal observations apart from the returned
+            // ones; the other modes need no buffer for them.
+            terminal_obs: if autoreset == AutoReset::SameStep {
+                vec![0.0; num_envs * obs_dim]
+            } else {
+                Vec::new()
+            },
         };
         let mut obs = vec![0.0; num_envs * obs_dim];
         core.reset(None, None, &mut obs)?;
@@ -371,6 +375,7 @@ impl VecEnvCore {
             actions,
             obs,
             last: &mut self.last_obs,
+            terminal: &mut self.terminal_obs,
             reward,
             terminated,
             truncated,
@@ -392,7 +397,7 @@ impl VecEnvCore {
         out.copy_from_slice(&self.last_obs);
         for (i, slot) in self.slots.iter().enumerate() {
             if slot.has_terminal {
-                out[i * od..(i + 1) * od].copy_from_slice(&slot.cold.terminal_obs[..od]);
+                out[i * od..(i + 1) * od].copy_from_slice(&self.terminal_obs[i * od..(i + 1) * od]);
             }
         }
         Ok(())
@@ -417,7 +422,7 @@ impl VecEnvCore {
         Self::check_len("out", out, n * 3, format!("({n}, 3)"))?;
         for (i, slot) in self.slots.iter().enumerate() {
             let wps = slot::waypoints(&self.task, &slot.waypoints);
-            out[3 * i..3 * i + 3].copy_from_slice(&self.task.target(wps, slot.reached));
+            out[3 * i..3 * i + 3].copy_from_slice(&self.task.target(wps, slot.reached as usize));
         }
         Ok(())
     }

@@ -4,8 +4,10 @@
 
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
-use super::task::{Task, OBS_DIM_WAYPOINT};
+use super::task::Task;
+use crate::batch::QuadBatch;
 use crate::dynamics::State;
+use crate::error::Result;
 use crate::params::{QuadParams, THRUST_SIGN};
 use crate::rng::EnvRng;
 
@@ -20,9 +22,10 @@ pub(super) struct SlotInfo {
     pub(super) reset: bool,
 }
 
-/// Episode state of one instance, aligned to a cache line. The fields every step reads
-/// (without wind, noise or delay) fill the first two lines; the rest follows, and what only a
-/// reset touches lives behind `cold`.
+/// Episode state of one instance: four cache lines. The fields every step reads (without
+/// wind, noise or delay) fill the first two; the rest follows. What a reset computes (start
+/// state, airframe) goes straight into the group's batch, so the slot keeps no copy of it:
+/// at N = 1,000,000 every byte here is a megabyte.
 #[derive(Debug, Clone)]
 #[repr(C, align(64))]
 pub(super) struct Slot {
@@ -33,30 +36,29 @@ pub(super) struct Slot {
     pub(super) hover_speed: f64,
     /// Env steps taken in the current episode.
     pub(super) step: u64,
-    /// Waypoints reached so far.
-    pub(super) reached: usize,
     /// Previous action in observation units.
     pub(super) obs_action: [f32; 4],
     pub(super) info: SlotInfo,
+    /// Waypoints reached so far.
+    pub(super) reached: u32,
+    /// Oldest entry of `ring`.
+    pub(super) head: u32,
     /// Ended on the last step (next-step mode resets it on this one).
     pub(super) ended: bool,
-    /// `cold.start` (and `cold.params`) wait to be written into the batch.
-    pub(super) apply: bool,
-    /// `cold.terminal_obs` holds the last observation of an episode that ended on the last
-    /// step.
+    /// The core's terminal-observation row of this instance holds the last observation of
+    /// an episode that ended on the last step (same-step mode).
     pub(super) has_terminal: bool,
     pub(super) rng: EnvRng,
     /// Weight `M g` of this instance's airframe, N.
     pub(super) weight: f64,
-    /// Oldest entry of `ring`.
-    pub(super) head: usize,
     pub(super) wind_mean: [f64; 3],
     pub(super) gust: [f64; 3],
     /// Delay line of motor commands (`action_delay` entries).
-    pub(super) ring: Vec<[f64; 4]>,
+    pub(super) ring: Box<[[f64; 4]]>,
     /// This episode's waypoints (task waypoint without a configured list).
     pub(super) waypoints: Vec<[f64; 3]>,
-    pub(super) cold: Box<Cold>,
+    /// This episode's airframe under domain randomisation (None: the base airframe).
+    pub(super) params: Option<Box<QuadParams>>,
 }
 
 /// The waypoint list an instance flies: the task's fixed list, or its own `drawn` one (only
@@ -70,14 +72,6 @@ pub(super) fn waypoints<'a>(task: &'a Task, drawn: &'a Vec<[f64; 3]>) -> &'a [[f
         Some(w) => w,
         None => drawn,
     }
-}
-
-/// The parts of a slot only resets touch.
-#[derive(Debug, Clone)]
-pub(super) struct Cold {
-    pub(super) params: QuadParams,
-    pub(super) start: State<f64>,
-    pub(super) terminal_obs: [f32; OBS_DIM_WAYPOINT],
 }
 
 /// Everything the per-instance work reads: shared, immutable during a parallel phase.
@@ -95,24 +89,31 @@ pub(super) struct Ctx<'a> {
 
 impl Ctx<'_> {
     /// Starts a new episode in `slot`: draws (in this order) the airframe, the waypoints,
-    /// the start state, the mean wind and the initial gust. Leaves `slot.info` alone.
-    pub(super) fn begin_episode(&self, slot: &mut Slot) {
+    /// the start state, the mean wind and the initial gust, and returns the start state,
+    /// which the caller writes into the batch with [`Ctx::install`]. Leaves `slot.info`
+    /// alone.
+    pub(super) fn begin_episode(&self, slot: &mut Slot) -> State<f64> {
         let dr = &self.cfg.domain_randomization;
         if dr.enabled() {
-            slot.cold.params = randomize_params(self.base, dr, &mut slot.rng);
+            let p = randomize_params(self.base, dr, &mut slot.rng);
+            // Reuse the box: no allocation per reset after the first.
+            match slot.params.as_deref_mut() {
+                Some(b) => *b = p,
+                None => slot.params = Some(Box::new(p)),
+            }
         }
-        let hover = slot.cold.params.hover_speeds();
-        slot.hover_speed = slot.cold.params.hover_speed();
-        slot.weight = slot.cold.params.mass * slot.cold.params.gravity;
+        let params = slot.params.as_deref().unwrap_or(self.base);
+        let hover = params.hover_speeds();
+        slot.hover_speed = params.hover_speed();
+        slot.weight = params.mass * params.gravity;
         self.task
             .sample_waypoints(&mut slot.rng, &mut slot.waypoints);
-        slot.cold.start = self.task.sample_start(&mut slot.rng, hover);
+        let start = self.task.sample_start(&mut slot.rng, hover);
         slot.wind_mean = self.wind.sample_mean(&mut slot.rng);
         slot.gust = self.wind.initial_gust(&mut slot.rng);
         slot.step = 0;
         slot.reached = 0;
         slot.ended = false;
-        slot.apply = true;
         slot.a_cur = [0.0; 4];
         slot.a_prev = [0.0; 4];
         slot.obs_action = match self.cfg.action_mode {
@@ -121,19 +122,39 @@ impl Ctx<'_> {
         };
         slot.ring.fill(hover);
         slot.head = 0;
+        start
     }
 
-    /// Writes the first observation of the episode just begun in `slot` into `row` and
-    /// `last`, and its info.
+    /// Writes the start state `start` of the episode just begun in `slot` (instance `j` of
+    /// `batch`), its airframe under domain randomisation, its motor command and a zero
+    /// external force into the batch.
+    pub(super) fn install(
+        &self,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &Slot,
+        start: &State<f64>,
+    ) -> Result<()> {
+        if let Some(p) = slot.params.as_deref() {
+            batch.set_params(j, p)?;
+        }
+        batch.set_state(j, start)?;
+        batch.set_command(j, start.m)?;
+        batch.set_external_force(j, [0.0; 3])
+    }
+
+    /// Writes the first observation of the episode just begun in `slot` from `start` into
+    /// `row` and `last`, and its info.
     pub(super) fn first_obs(
         &self,
         slot: &mut Slot,
+        start: &State<f64>,
         row: &mut [f32],
         last: &mut [f32],
         reset_flag: bool,
     ) {
         let wps = waypoints(self.task, &slot.waypoints);
-        let mut o = self.task.observe(&slot.cold.start, wps, 0);
+        let mut o = self.task.observe(start, wps, 0);
         let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
         self.noise.apply(&mut o, &mut slot.rng);
         self.task.write_obs(row, last, &o, slot.obs_action, wps, 0);
@@ -159,10 +180,11 @@ impl Ctx<'_> {
         force: &mut [f64],
     ) {
         if self.autoreset == AutoReset::NextStep && slot.ended {
-            // The action is ignored; the state is overwritten after the physics step.
-            self.begin_episode(slot);
+            // The action is ignored: the episode begins in `post`, which overwrites whatever
+            // the physics step made of this instance.
             slot.info.reset = true;
-            cmd.copy_from_slice(&slot.cold.start.m);
+            let wh = slot.hover_speed;
+            cmd.copy_from_slice(&THRUST_SIGN.map(|s| s * wh));
             force.fill(0.0);
             return;
         }
@@ -206,40 +228,49 @@ impl Ctx<'_> {
         }
     }
 
-    /// After physics: scores one instance in state `s` (motor speeds unused), writes its
-    /// observation row into `row` and `last`, and handles the end of its episode. Returns
-    /// `(reward, terminated, truncated)`.
+    /// After physics: scores instance `j` of `batch`, in state `s` (motor speeds unused),
+    /// writes its observation row into `row` and `last`, and handles the end of its
+    /// episode (`terminal`: its terminal-observation row, empty unless same-step mode).
+    /// Returns `(reward, terminated, truncated)`.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn post(
         &self,
         s: &State<f64>,
+        batch: &mut QuadBatch,
+        j: usize,
         slot: &mut Slot,
         row: &mut [f32],
         last: &mut [f32],
-    ) -> (f64, bool, bool) {
+        terminal: &mut [f32],
+    ) -> Result<(f64, bool, bool)> {
         slot.has_terminal = false;
         if slot.info.reset {
-            self.first_obs(slot, row, last, true);
-            return (0.0, false, false);
+            let start = self.begin_episode(slot);
+            self.first_obs(slot, &start, row, last, true);
+            self.install(batch, j, slot, &start)?;
+            return Ok((0.0, false, false));
         }
         slot.step += 1;
         let wps = waypoints(self.task, &slot.waypoints);
+        let mut reached = slot.reached as usize;
         let out = self
             .task
-            .evaluate(s, wps, &mut slot.reached, &slot.a_cur, &slot.a_prev);
+            .evaluate(s, wps, &mut reached, &slot.a_cur, &slot.a_prev);
+        slot.reached = reached as u32;
         slot.a_prev = slot.a_cur;
-        let mut o = self.task.observe(s, wps, slot.reached);
+        let mut o = self.task.observe(s, wps, reached);
         let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
         self.noise.apply(&mut o, &mut slot.rng);
         self.task
-            .write_obs(row, last, &o, slot.obs_action, wps, slot.reached);
+            .write_obs(row, last, &o, slot.obs_action, wps, reached);
         let terminated = out.crashed;
         let truncated = !terminated && self.max_steps > 0 && slot.step >= self.max_steps;
         slot.info = SlotInfo {
             success: out.success,
             crashed: out.crashed,
             distance,
-            waypoint_index: slot.reached.min(wps.len() - 1) as i32,
+            waypoint_index: reached.min(wps.len() - 1) as i32,
             episode_step: slot.step.min(i32::MAX as u64) as i32,
             reset: false,
         };
@@ -247,16 +278,30 @@ impl Ctx<'_> {
             match self.autoreset {
                 AutoReset::NextStep => slot.ended = true,
                 AutoReset::SameStep => {
-                    slot.cold.terminal_obs[..self.obs_dim].copy_from_slice(row);
+                    terminal.copy_from_slice(row);
                     slot.has_terminal = true;
                     let info = slot.info;
-                    self.begin_episode(slot);
-                    self.first_obs(slot, row, last, false);
+                    let start = self.begin_episode(slot);
+                    self.first_obs(slot, &start, row, last, false);
+                    self.install(batch, j, slot, &start)?;
                     slot.info = info;
                 }
                 AutoReset::Disabled => {}
             }
         }
-        (out.reward, terminated, truncated)
+        Ok((out.reward, terminated, truncated))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Slot;
+
+    #[test]
+    fn slot_is_four_cache_lines() {
+        // Memory at N = 1e6 (issue 5's 1 GiB budget) depends on it; a new field that
+        // pushes it to five lines costs 64 MB there.
+        assert_eq!(std::mem::size_of::<Slot>(), 256);
+        assert_eq!(std::mem::align_of::<Slot>(), 64);
     }
 }
