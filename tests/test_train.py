@@ -51,7 +51,7 @@ def _one_torch_thread():
 # ----------------------------------------------------------------------- configs
 
 
-@pytest.mark.parametrize("task", ["hover", "waypoint"])
+@pytest.mark.parametrize("task", ["hover", "hover_residual", "waypoint"])
 def test_config_loads_and_overrides(task):
     config = load_config(task, {"ppo": {"n_epochs": 3}, "env": {"gust_std": 0.1}})
     assert config["name"] == task
@@ -67,7 +67,7 @@ def test_unknown_config_names_the_choices():
 
 
 @needs_core
-@pytest.mark.parametrize("task", ["hover", "waypoint"])
+@pytest.mark.parametrize("task", ["hover", "hover_residual", "waypoint"])
 def test_config_env_keys_are_valid(task):
     from quad_gym.sb3 import QuadVecEnv
 
@@ -92,6 +92,49 @@ def test_nominal_actions_round_trip():
     obs[:, 18:22] = w / amap.w_max
     np.testing.assert_allclose(amap.observe(obs)[0][:, 18:22], a, atol=1e-5)
     assert np.all(obs[:, 18:22] == w / amap.w_max), "observe must not modify its input"
+
+
+@needs_core
+def test_residual_with_zero_actions_flies_the_geometric_controller():
+    """Residual mode: a zero correction gives the geometric controller's commands, step
+    after step (its integrator included), and a correction moves rotor thrust by
+    ``residual_scale`` of the range above hover."""
+    from quad_gym.sb3 import QuadVecEnv
+
+    config = load_config("hover_residual")
+    interface = Interface.from_config(config)
+    venv = QuadVecEnv(num_envs=12, **{**env_kwargs(config), "domain_randomization": None})
+    venv.seed(3)
+    obs = venv.reset()
+    geo = ev.Geometric("hover")
+    _, memory = interface.observe(obs)
+    for step in range(60):
+        ours = interface.act(np.zeros((12, 4), np.float32), memory)
+        theirs = geo.act(obs, venv.core, step)
+        # float32 observations vs the float64 state: tiny differences, largest near 0 rad/s.
+        np.testing.assert_allclose(ours, theirs, rtol=1e-5, atol=0.05)
+        obs, _, dones, _ = venv.step(ours)
+        assert not dones.any()
+        _, memory = interface.observe(obs, memory)
+    assert np.abs(memory.base_integral).max() > 1e-3, "the base integrator never moved"
+    base = interface.act(np.zeros((12, 4)), memory.copy())
+    plus = interface.act(np.full((12, 4), 0.5), memory.copy())
+    gain = interface.residual_scale * 0.5 * (interface.u_max - interface.u_hover)
+    change = plus.astype(np.float64) ** 2 - base.astype(np.float64) ** 2
+    free = base.astype(np.float64) ** 2 + gain < 0.999 * interface.u_max  # not saturated
+    assert free.sum() >= 40
+    np.testing.assert_allclose(change[free], gain, rtol=1e-3)
+
+
+def test_residual_mode_needs_memory_and_thrust_actions():
+    interface = Interface("generic", nominal_actions="thrust", residual="geometric")
+    assert interface.stateful
+    with pytest.raises(ValueError, match="memory"):
+        interface.act(np.zeros((2, 4)))
+    with pytest.raises(ValueError, match="residual: needs nominal_actions: thrust"):
+        Interface("generic", nominal_actions="speed", residual="geometric")
+    with pytest.raises(ValueError, match="residual: expected"):
+        Interface("generic", nominal_actions="thrust", residual="pid")
 
 
 def test_heading_frame_removes_yaw():
@@ -278,6 +321,19 @@ def test_shipped_hover_policy_keeps_its_measured_success():
     at_10cm = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.10})["success"]
     assert at_5cm["nominal"] >= 0.78 and at_5cm["wind2"] >= 0.47, at_5cm
     assert at_10cm["nominal"] >= 0.96 and at_10cm["wind2"] >= 0.90, at_10cm
+
+
+@needs_core
+@pytest.mark.skipif(
+    not (MODELS / "hover_residual" / "model.zip").is_file(), reason="no shipped policy"
+)
+def test_shipped_residual_hover_policy_meets_the_hover_criterion():
+    """models/hover_residual: >= 99% of the 1000 seeded starts within 5 cm, nominal and
+    2 m/s wind (issue 4's hover target), with no crash."""
+    policy = load_policy(MODELS / "hover_residual")
+    assert policy.interface.residual == "geometric"
+    result = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05, "success_rate": 0.99})
+    assert result["passed"], result
 
 
 @needs_core

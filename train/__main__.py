@@ -109,6 +109,12 @@ def main(argv: list[str] | None = None) -> int:
     ev.add_argument(
         "--waypoint", type=Path, default=Path("models/waypoint"), help="waypoint policy dir"
     )
+    ev.add_argument(
+        "--hover-residual",
+        type=Path,
+        default=Path("models/hover_residual"),
+        help="residual hover policy dir (geometric controller + learned correction)",
+    )
     ev.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
     _add_eval_args(ev)
 
@@ -136,6 +142,7 @@ def main(argv: list[str] | None = None) -> int:
         evaluate(
             hover_policy=ns.hover,
             waypoint_policy=ns.waypoint,
+            hover_residual_policy=ns.hover_residual,
             out=ns.out,
             hover_episodes=ns.episodes,
             square_episodes=ns.square_episodes,
@@ -165,6 +172,7 @@ def _demo(ns: argparse.Namespace) -> int:
     best = run / "best"
     evaluate(
         hover_policy=best if (best / "model.zip").is_file() else run,
+        hover_residual_policy=None,
         out=ns.out,
         hover_episodes=ns.episodes,
         square_episodes=ns.square_episodes,

@@ -169,20 +169,15 @@ class Geometric(Controller):
         self,
         task: str,
         params: Any = "generic",
-        kx: float = 10.75,
-        kv: float = 5.5,
-        ki: float = 6.25,
-        integral_limit: float = 5.0,
         **gains: float,
     ) -> None:
-        """Controller for the nominal airframe ``params``; ``gains`` go to the controller."""
-        from quad_gym.baselines import GeometricController, get_pattern
+        """Controller for the nominal airframe ``params``; ``gains`` (kx, kv, ki,
+        integral_limit, kR, kOmega) override :data:`quad_gym.baselines.TUNED_GAINS`."""
+        from quad_gym.baselines import TUNED_GAINS, GeometricController, get_pattern
 
         self.task = task
         self.pattern = None if task == "hover" else get_pattern(task)
-        self.ctrl = GeometricController(
-            params, kx=kx, kv=kv, ki=ki, integral_limit=integral_limit, dt=CONTROL_DT, **gains
-        )
+        self.ctrl = GeometricController(params, dt=CONTROL_DT, **{**TUNED_GAINS, **gains})
 
     def reset(self, core: Any) -> None:
         """Clear the integrator."""
@@ -529,6 +524,7 @@ def evaluate(
     hover_policy: str | Path | None = "models/hover",
     waypoint_policy: str | Path | None = "models/waypoint",
     out: str | Path = "results",
+    hover_residual_policy: str | Path | None = "models/hover_residual",
     hover_episodes: int = 1000,
     square_episodes: int = 100,
     seed: int = 20_000,
@@ -542,6 +538,9 @@ def evaluate(
     Args:
         hover_policy: Run directory of the learned hover policy (None or missing: skip).
         waypoint_policy: Run directory of the learned waypoint policy, flown on the square.
+        hover_residual_policy: Run directory of a residual hover policy (the geometric
+            controller plus a learned correction; shown as "residual"; None or missing:
+            skip).
         out: Results directory.
         hover_episodes: Episodes per hover scenario.
         square_episodes: Flights per square scenario.
@@ -569,6 +568,9 @@ def evaluate(
             controllers.append(Learned(load_policy(policy_path)))
         elif verbose:
             print(f"{task}: no learned policy at {policy_path}, skipping it")
+        residual = hover_residual_policy if task == "hover" else None
+        if residual is not None and (Path(residual) / "model.zip").is_file():
+            controllers.append(Learned(load_policy(residual), name="residual"))
         episodes = hover_episodes if task == "hover" else square_episodes
         metric = hover_metrics if task == "hover" else square_metrics
         results[task], flights[task] = {}, {}

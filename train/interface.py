@@ -7,7 +7,8 @@ network, switched on by top-level keys of a training config (docs/training.md):
 * ``heading_frame``: the observation is expressed in the vehicle's heading frame;
 * ``acceleration``: the observation gains the finite-difference acceleration;
 * ``error_integral``: the observation gains the integral of the position error;
-* ``precision_bonus``: training reward shaping, a bonus for being within a few cm.
+* ``precision_bonus``: training reward shaping, a bonus for being within a few cm;
+* ``residual``: the policy's action corrects the geometric controller's command.
 
 The last two need the previous step, so the interface then carries a small state per
 instance (previous velocity, integrated error), reset at the start of each episode. The
@@ -23,10 +24,11 @@ from typing import Any
 import numpy as np
 
 #: Observation columns (docs/env-core.md, "Observation").
-POSITION, VELOCITY, ROTATION, PREV_ACTION, NEXT_WAYPOINT = (
+POSITION, VELOCITY, ROTATION, BODY_RATES, PREV_ACTION, NEXT_WAYPOINT = (
     slice(0, 3),
     slice(3, 6),
     slice(6, 15),
+    slice(15, 18),
     slice(18, 22),
     slice(22, 25),
 )
@@ -47,12 +49,37 @@ class Memory:
         acceleration: The acceleration input, world frame, m/s^2, (n, 3): measured, or
             the filtered external-acceleration estimate.
         b3: Thrust axis of the latest observation, world frame, (n, 3).
+        raw: The latest env observation (residual mode: the base controller's input),
+            (n, obs_dim), float64.
+        base_integral: The base controller's integrated position error, m s, (n, 3).
     """
 
     velocity: np.ndarray
     integral: np.ndarray
     acceleration: np.ndarray | None = None
     b3: np.ndarray | None = None
+    raw: np.ndarray | None = None
+    base_integral: np.ndarray | None = None
+
+    def copy(self) -> Memory:
+        """A deep copy."""
+        return Memory(*(None if x is None else x.copy() for x in self._fields()))
+
+    def _fields(self) -> tuple:
+        return (
+            self.velocity,
+            self.integral,
+            self.acceleration,
+            self.b3,
+            self.raw,
+            self.base_integral,
+        )
+
+    def set_rows(self, rows: np.ndarray, other: Memory) -> None:
+        """Overwrite the rows ``rows`` with ``other``'s (one row per selected instance)."""
+        for mine, theirs in zip(self._fields(), other._fields(), strict=True):
+            if mine is not None and theirs is not None:
+                mine[rows] = theirs
 
 
 class Interface:
@@ -113,6 +140,14 @@ class Interface:
             to the target. The env's linear distance penalty barely tells 1 cm from
             5 cm once rewards are normalized; this makes the last centimetres pay.
         precision_radius: Width of that bonus, m.
+        residual: ``"geometric"``: residual policy. The env command is the geometric
+            controller's (``quad_gym.baselines.GeometricController`` with
+            :data:`quad_gym.baselines.TUNED_GAINS`, set point = the env's target, run on
+            the observation and the nominal airframe) with the policy's action added in
+            rotor-thrust units: ``w^2 = w_geo^2 + residual_scale * a (w_max^2 - wh^2)``.
+            Needs ``nominal_actions: thrust``. None (default): the policy flies alone.
+        residual_scale: Authority of the residual, a fraction of the thrust range above
+            hover per motor.
     """
 
     def __init__(
@@ -127,6 +162,8 @@ class Interface:
         integral_radius: float = 0.0,
         precision_bonus: float = 0.0,
         precision_radius: float = 0.05,
+        residual: str | None = None,
+        residual_scale: float = 0.1,
     ) -> None:
         """Read the nominal hover and maximum motor speeds (rad/s)."""
         from quad_gym.baselines import as_params
@@ -163,6 +200,19 @@ class Interface:
         self.precision_radius = float(precision_radius)
         if self.precision_bonus and not self.precision_radius > 0.0:
             raise ValueError(f"precision_radius: expected > 0 m, got {precision_radius!r}")
+        if residual not in (None, False, "geometric"):
+            raise ValueError(f"residual: expected null or 'geometric', got {residual!r}")
+        self.residual = residual or None
+        self.residual_scale = float(residual_scale)
+        self.base = None
+        if self.residual:
+            if not self.thrust_actions:
+                raise ValueError("residual: needs nominal_actions: thrust")
+            if not 0.0 < self.residual_scale <= 1.0:
+                raise ValueError(f"residual_scale: expected in (0, 1], got {residual_scale!r}")
+            from quad_gym.baselines import TUNED_GAINS, GeometricController
+
+            self.base = GeometricController(p, dt=self.control_dt, **TUNED_GAINS)
 
     @classmethod
     def from_config(cls, config: dict[str, Any]) -> Interface:
@@ -179,6 +229,8 @@ class Interface:
             config.get("integral_radius", 0.0),
             config.get("precision_bonus", 0.0),
             config.get("precision_radius", 0.05),
+            config.get("residual"),
+            config.get("residual_scale", 0.1),
         )
 
     @property
@@ -190,24 +242,57 @@ class Interface:
 
     @property
     def stateful(self) -> bool:
-        """True when observations depend on earlier steps (acceleration, integral)."""
-        return self.acceleration or self.error_integral > 0.0
+        """True when observations or actions depend on earlier steps (acceleration,
+        integral, the residual's base controller)."""
+        return self.acceleration or self.error_integral > 0.0 or self.residual is not None
 
     def extra_dims(self) -> int:
         """Columns appended after the env's observation."""
         return 3 * int(self.acceleration) + 3 * int(self.error_integral > 0.0)
 
-    def act(self, actions: np.ndarray) -> np.ndarray:
-        """Policy actions (n, 4) to env actions: rad/s with nominal actions, float32."""
+    def act(self, actions: np.ndarray, memory: Memory | None = None) -> np.ndarray:
+        """Policy actions (n, 4) to env actions: rad/s with nominal actions, float32.
+
+        Residual mode needs ``memory``, the state :meth:`observe` returned for the
+        observations the actions answer; it advances the base controller's integrator
+        in it.
+        """
         if not self.nominal_actions:
             return np.asarray(actions, dtype=np.float32)
         a = np.clip(np.asarray(actions, dtype=np.float64), -1.0, 1.0)
+        if self.residual:
+            if memory is None or memory.raw is None:
+                raise ValueError(
+                    "memory: a residual policy's actions need the state observe() returned "
+                    "for the same observations"
+                )
+            base = self._base_thrust(memory)
+            span = self.residual_scale * (self.u_max - self.u_hover)
+            u = np.clip(base + np.reshape(a, base.shape) * span, 0.0, self.u_max)
+            single = np.ndim(actions) == 1
+            out = (SPINS * np.sqrt(u)).astype(np.float32)
+            return out[0] if single else out
         if self.thrust_actions:
             u = np.clip(self.u_hover + a * (self.u_max - self.u_hover), 0.0, self.u_max)
             return (SPINS * np.sqrt(u)).astype(np.float32)
         wh, wm = self.w_hover, self.w_max
         speed = np.where(a >= 0.0, wh + a * (wm - wh), wh * (1.0 + a))
         return (SPINS * speed).astype(np.float32)
+
+    def _base_thrust(self, memory: Memory) -> np.ndarray:
+        """Squared motor speeds (n, 4) the base controller commands for ``memory.raw``."""
+        raw = memory.raw
+        n = raw.shape[0]
+        self.base.integral = memory.base_integral
+        w = self.base(
+            raw[:, POSITION],
+            raw[:, VELOCITY],
+            raw[:, ROTATION].reshape(n, 3, 3),
+            raw[:, BODY_RATES],
+            target_pos=np.zeros(3),
+        )
+        memory.base_integral = self.base.integral
+        return np.square(w)
 
     def _normalized(self, speed: np.ndarray) -> np.ndarray:
         """Inverse of :meth:`act` for unsigned motor speeds (rad/s), clipped to [-1, 1]."""
@@ -277,15 +362,15 @@ class Interface:
         b3 = obs[:, ROTATION].reshape(n, 3, 3)[:, :, 2].astype(np.float64)
         if memory is None:
             memory = Memory(velocity.copy(), np.zeros((n, 3)), np.zeros((n, 3)), b3.copy())
+            if self.residual:
+                memory.base_integral = np.zeros((n, 3))
             fresh = np.ones(n, dtype=bool)
         else:
-            memory = Memory(
-                memory.velocity.copy(),
-                memory.integral.copy(),
-                memory.acceleration.copy(),
-                memory.b3.copy(),
-            )
+            memory = memory.copy()
             fresh = np.zeros(n, dtype=bool) if starts is None else np.asarray(starts, bool)
+        if self.residual:
+            memory.raw = obs.astype(np.float64)
+            memory.base_integral[fresh] = 0.0
         memory.velocity[fresh] = velocity[fresh]
         memory.integral[fresh] = 0.0
         memory.acceleration[fresh] = 0.0
@@ -367,7 +452,7 @@ def interface_wrapper(venv: Any, interface: Interface) -> Any:
             return obs
 
         def step_async(self, actions: np.ndarray) -> None:
-            self.venv.step_async(self.interface.act(actions))
+            self.venv.step_async(self.interface.act(actions, self.memory))
 
         def step_wait(self) -> tuple:
             obs, rewards, dones, infos = self.venv.step_wait()
@@ -384,8 +469,7 @@ def interface_wrapper(venv: Any, interface: Interface) -> Any:
                 fresh, memory = self.interface.observe(obs[done])
                 out[done] = fresh
                 if self.memory is not None and memory is not None:
-                    self.memory.velocity[done] = memory.velocity
-                    self.memory.integral[done] = memory.integral
+                    self.memory.set_rows(done, memory)
             return out, rewards, dones, infos
 
     return InterfaceWrapper()

@@ -292,7 +292,7 @@ class Policy:
         """
         inputs, state = self.interface.observe(obs, state, episode_start)
         actions, _ = self.model.predict(self.normalize(inputs), deterministic=deterministic)
-        return self.interface.act(actions), state
+        return self.interface.act(actions, state), state
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         """Deterministic actions for the first observations of episodes."""

@@ -11,7 +11,7 @@
 Conventions (frames, motor numbering, signs) are those of ``docs/conventions.md``.
 """
 
-from .geometric import GeometricController
+from .geometric import TUNED_GAINS, GeometricController
 from .mixer import (
     MOTOR_SPINS,
     VehicleParams,
@@ -34,6 +34,7 @@ from .patterns import PATTERNS, Pattern, Reference, get_pattern, reference
 __all__ = [
     "MOTOR_SPINS",
     "PATTERNS",
+    "TUNED_GAINS",
     "GeometricController",
     "OpenLoopSchedule",
     "Pattern",

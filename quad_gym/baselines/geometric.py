@@ -65,6 +65,12 @@ def _unit(vectors: np.ndarray, fallback: np.ndarray) -> np.ndarray:
     return np.where(ok, vectors / np.where(ok, norm, 1.0), fallback)
 
 
+#: Gains placed for this project's hover and square comparison (train/evaluate.py,
+#: docs/training.md): position poles at 2.5 rad/s with damping 0.9 and an integrator pole
+#: at 1 rad/s, per unit mass; the integral may command up to 5 m/s^2 per axis.
+TUNED_GAINS = {"kx": 10.75, "kv": 5.5, "ki": 6.25, "integral_limit": 5.0}
+
+
 class GeometricController:
     """Lee-Leok-McClamroch SE(3) tracking controller, batched and mixer-saturated.
 
@@ -122,6 +128,17 @@ class GeometricController:
     def reset(self) -> None:
         """Clear the integrated position error (no-op when ``ki == 0``)."""
         self._integral = None
+
+    @property
+    def integral(self) -> np.ndarray | None:
+        """Integrated world-frame position error, m s, (n, 3); None before the first call
+        with ``ki > 0`` or after :meth:`reset`. Settable (e.g. to zero the rows of
+        instances that start a new episode, or to swap per-batch states)."""
+        return self._integral
+
+    @integral.setter
+    def integral(self, value: np.ndarray | None) -> None:
+        self._integral = None if value is None else np.array(value, dtype=np.float64)
 
     def wrench(
         self,

@@ -1,0 +1,170 @@
+timesteps: 3000000
+num_envs: 128
+checkpoint_every: 500000
+demo_timesteps: 1500000
+learnability_timesteps: 600000
+env:
+  task: hover
+  domain_randomization:
+    mass: 0.2
+    k2: 0.2
+    inertia: 0.1
+    k1: 0.1
+    arm_length: 0.05
+  wind_speed:
+  - 0.0
+  - 3.0
+  gust_std: 0.4
+  reward:
+    alive: 2.0
+    rate: 0.25
+nominal_actions: thrust
+heading_frame: true
+error_integral: 0.3
+error_clip: 0.1
+residual: geometric
+residual_scale: 0.1
+normalize:
+  norm_obs: true
+  norm_reward: true
+  clip_obs: 10.0
+ppo:
+  n_steps: 64
+  batch_size: 1024
+  n_epochs: 10
+  learning_rate: 0.0005
+  lr_final: 0.0001
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  max_grad_norm: 0.5
+policy:
+  net_arch:
+  - 64
+  - 64
+  activation_fn: tanh
+  log_std_init: -1.5
+criterion:
+  always: true
+  every: 200000
+  episodes: 256
+  success_rate: 0.99
+  radius: 0.05
+  scenarios:
+    nominal: {}
+    wind2:
+      wind_speed: 2.0
+name: hover_residual
+run:
+  args:
+    task: hover_residual
+    timesteps: 3000000
+    seed: 0
+    num_envs: null
+    out: /tmp/exp/R2
+    torch_threads: 1
+    env_threads: null
+    checkpoint_every: null
+    stop_on_criterion: false
+    progress_bar: false
+    tensorboard: false
+    verbose: 1
+    overrides: {}
+  env_steps: 3006464
+  wall_seconds: 151.09
+  env_steps_per_second: 19898.9
+  criterion_met_at_steps: 600064
+  criterion_eval_seconds: 19.7
+  train_seconds_without_eval: 131.39
+  criterion_history:
+  - success:
+      nominal: 0.98828125
+      wind2: 0.984375
+    passed: false
+    train_seconds: 8.13
+    timesteps: 200064
+  - success:
+      nominal: 0.98828125
+      wind2: 0.984375
+    passed: false
+    train_seconds: 17.75
+    timesteps: 400000
+  - success:
+      nominal: 0.9921875
+      wind2: 0.9921875
+    passed: true
+    train_seconds: 27.95
+    timesteps: 600064
+  - success:
+      nominal: 0.99609375
+      wind2: 0.9921875
+    passed: true
+    train_seconds: 39.07
+    timesteps: 800000
+  - success:
+      nominal: 0.9921875
+      wind2: 0.9921875
+    passed: true
+    train_seconds: 49.04
+    timesteps: 1000064
+  - success:
+      nominal: 0.99609375
+      wind2: 0.9921875
+    passed: true
+    train_seconds: 57.39
+    timesteps: 1200000
+  - success:
+      nominal: 0.99609375
+      wind2: 0.98828125
+    passed: false
+    train_seconds: 65.91
+    timesteps: 1400064
+  - success:
+      nominal: 0.99609375
+      wind2: 0.9921875
+    passed: true
+    train_seconds: 74.49
+    timesteps: 1600000
+  - success:
+      nominal: 0.99609375
+      wind2: 0.99609375
+    passed: true
+    train_seconds: 82.56
+    timesteps: 1800064
+  - success:
+      nominal: 0.99609375
+      wind2: 0.99609375
+    passed: true
+    train_seconds: 90.87
+    timesteps: 2000000
+  - success:
+      nominal: 0.99609375
+      wind2: 0.99609375
+    passed: true
+    train_seconds: 98.89
+    timesteps: 2200064
+  - success:
+      nominal: 0.99609375
+      wind2: 0.9921875
+    passed: true
+    train_seconds: 106.96
+    timesteps: 2400000
+  - success:
+      nominal: 0.99609375
+      wind2: 0.99609375
+    passed: true
+    train_seconds: 115.13
+    timesteps: 2600064
+  - success:
+      nominal: 0.99609375
+      wind2: 0.99609375
+    passed: true
+    train_seconds: 123.03
+    timesteps: 2800000
+  - success:
+      nominal: 0.99609375
+      wind2: 0.99609375
+    passed: true
+    train_seconds: 131.08
+    timesteps: 3000064
