@@ -51,7 +51,7 @@ def _one_torch_thread():
 # ----------------------------------------------------------------------- configs
 
 
-@pytest.mark.parametrize("task", ["hover", "hover_residual", "waypoint"])
+@pytest.mark.parametrize("task", ["hover", "hover_residual", "waypoint", "waypoint_residual"])
 def test_config_loads_and_overrides(task):
     config = load_config(task, {"ppo": {"n_epochs": 3}, "env": {"gust_std": 0.1}})
     assert config["name"] == task
@@ -67,7 +67,7 @@ def test_unknown_config_names_the_choices():
 
 
 @needs_core
-@pytest.mark.parametrize("task", ["hover", "hover_residual", "waypoint"])
+@pytest.mark.parametrize("task", ["hover", "hover_residual", "waypoint", "waypoint_residual"])
 def test_config_env_keys_are_valid(task):
     from quad_gym.sb3 import QuadVecEnv
 
@@ -251,6 +251,8 @@ def test_evaluate_writes_table_json_and_plots(tmp_path):
     results = ev.evaluate(
         hover_policy=None,
         waypoint_policy=None,
+        hover_residual_policy=None,
+        waypoint_residual_policy=None,
         out=tmp_path,
         hover_episodes=4,
         square_episodes=2,
@@ -334,6 +336,20 @@ def test_shipped_residual_hover_policy_meets_the_hover_criterion():
     assert policy.interface.residual == "geometric"
     result = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05, "success_rate": 0.99})
     assert result["passed"], result
+
+
+@needs_core
+@pytest.mark.skipif(
+    not (MODELS / "waypoint_residual" / "model.zip").is_file(), reason="no shipped policy"
+)
+def test_shipped_residual_waypoint_policy_meets_the_square_criterion():
+    """models/waypoint_residual passes every corner of the square within 10 cm in 2 m/s
+    wind with the mass off by +-20% (issue 4's square target), in every seeded flight."""
+    policy = load_policy(MODELS / "waypoint_residual")
+    assert policy.interface.residual == "geometric"
+    groups = ev.SCENARIOS["square"]["wind 2 + mass +-20%"]
+    m = ev.square_metrics(ev.fly(ev.Learned(policy), "square", groups, 100, 20_000))
+    assert m["success_rate"] == 1.0 and m["crash_rate"] == 0.0, m
 
 
 @needs_core

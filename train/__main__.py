@@ -115,6 +115,12 @@ def main(argv: list[str] | None = None) -> int:
         default=Path("models/hover_residual"),
         help="residual hover policy dir (geometric controller + learned correction)",
     )
+    ev.add_argument(
+        "--waypoint-residual",
+        type=Path,
+        default=Path("models/waypoint_residual"),
+        help="residual waypoint policy dir, flown on the square",
+    )
     ev.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
     _add_eval_args(ev)
 
@@ -143,6 +149,7 @@ def main(argv: list[str] | None = None) -> int:
             hover_policy=ns.hover,
             waypoint_policy=ns.waypoint,
             hover_residual_policy=ns.hover_residual,
+            waypoint_residual_policy=ns.waypoint_residual,
             out=ns.out,
             hover_episodes=ns.episodes,
             square_episodes=ns.square_episodes,
@@ -173,6 +180,7 @@ def _demo(ns: argparse.Namespace) -> int:
     evaluate(
         hover_policy=best if (best / "model.zip").is_file() else run,
         hover_residual_policy=None,
+        waypoint_residual_policy=None,
         out=ns.out,
         hover_episodes=ns.episodes,
         square_episodes=ns.square_episodes,

@@ -525,6 +525,7 @@ def evaluate(
     waypoint_policy: str | Path | None = "models/waypoint",
     out: str | Path = "results",
     hover_residual_policy: str | Path | None = "models/hover_residual",
+    waypoint_residual_policy: str | Path | None = "models/waypoint_residual",
     hover_episodes: int = 1000,
     square_episodes: int = 100,
     seed: int = 20_000,
@@ -541,6 +542,7 @@ def evaluate(
         hover_residual_policy: Run directory of a residual hover policy (the geometric
             controller plus a learned correction; shown as "residual"; None or missing:
             skip).
+        waypoint_residual_policy: The same for the waypoint policy, flown on the square.
         out: Results directory.
         hover_episodes: Episodes per hover scenario.
         square_episodes: Flights per square scenario.
@@ -568,7 +570,7 @@ def evaluate(
             controllers.append(Learned(load_policy(policy_path)))
         elif verbose:
             print(f"{task}: no learned policy at {policy_path}, skipping it")
-        residual = hover_residual_policy if task == "hover" else None
+        residual = hover_residual_policy if task == "hover" else waypoint_residual_policy
         if residual is not None and (Path(residual) / "model.zip").is_file():
             controllers.append(Learned(load_policy(residual), name="residual"))
         episodes = hover_episodes if task == "hover" else square_episodes

@@ -328,9 +328,15 @@ impl QuadBatch {
     pub fn read(&self, q: Quantity, out: &mut [f64]) {
         let (buf, dim) = (self.buffer(q), q.dim());
         assert_eq!(out.len(), self.n * dim, "out: wrong length");
-        for i in 0..self.n {
-            for c in 0..dim {
-                out[i * dim + c] = buf[at(i, c, dim)];
+        // Block by block: the buffer is read in order, each block's rows written once.
+        for (block, rows) in buf
+            .chunks_exact(dim * LANES)
+            .zip(out.chunks_mut(dim * LANES))
+        {
+            for (l, row) in rows.chunks_exact_mut(dim).enumerate() {
+                for (c, x) in row.iter_mut().enumerate() {
+                    *x = block[c * LANES + l];
+                }
             }
         }
     }
@@ -456,8 +462,21 @@ impl QuadBatch {
             });
         }
         check_finite("motor_speeds", w)?;
-        for i in 0..self.n {
-            self.put_cmd(i, w[4 * i..4 * i + 4].try_into().expect("length checked"));
+        // Block by block (see `read`); the speed limit is coefficient 29.
+        let block = NUM_COEFFS * LANES;
+        for (b, (cmd, rows)) in self
+            .cmd
+            .chunks_exact_mut(4 * LANES)
+            .zip(w.chunks(4 * LANES))
+            .enumerate()
+        {
+            let cb = if self.shared { 0 } else { b };
+            let lim = &self.coef[cb * block + 29 * LANES..cb * block + 30 * LANES];
+            for (l, row) in rows.chunks_exact(4).enumerate() {
+                for (c, v) in row.iter().enumerate() {
+                    cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
+                }
+            }
         }
         Ok(())
     }

@@ -405,15 +405,26 @@ impl VecEnvCore {
 
     /// Diagnostics of the last step (or reset).
     pub fn info(&self) -> StepInfo {
-        let s = &self.slots;
-        StepInfo {
-            success: s.iter().map(|x| x.info.success).collect(),
-            crashed: s.iter().map(|x| x.info.crashed).collect(),
-            distance: s.iter().map(|x| x.info.distance).collect(),
-            waypoint_index: s.iter().map(|x| x.info.waypoint_index).collect(),
-            episode_step: s.iter().map(|x| x.info.episode_step).collect(),
-            reset: s.iter().map(|x| x.info.reset).collect(),
+        // One pass over the slots (each four cache lines) rather than one per field.
+        let n = self.slots.len();
+        let mut out = StepInfo {
+            success: Vec::with_capacity(n),
+            crashed: Vec::with_capacity(n),
+            distance: Vec::with_capacity(n),
+            waypoint_index: Vec::with_capacity(n),
+            episode_step: Vec::with_capacity(n),
+            reset: Vec::with_capacity(n),
+        };
+        for x in &self.slots {
+            let i = &x.info;
+            out.success.push(i.success);
+            out.crashed.push(i.crashed);
+            out.distance.push(i.distance);
+            out.waypoint_index.push(i.waypoint_index);
+            out.episode_step.push(i.episode_step);
+            out.reset.push(i.reset);
         }
+        out
     }
 
     /// Current target of every instance, `(n, 3)` world frame, m.

@@ -1,0 +1,110 @@
+timesteps: 2000000
+num_envs: 128
+checkpoint_every: 1000000
+env:
+  task: waypoint
+  waypoint_range: 1.5
+  max_distance: 6.0
+  domain_randomization:
+    mass: 0.2
+    k2: 0.2
+    inertia: 0.1
+    k1: 0.1
+    arm_length: 0.05
+  wind_speed:
+  - 0.0
+  - 3.0
+  gust_std: 0.4
+  reward:
+    alive: 3.0
+    pos: 1.0
+    rate: 0.25
+    waypoint_bonus: 100.0
+nominal_actions: thrust
+heading_frame: true
+error_integral: 0.3
+error_clip: 0.1
+residual: geometric
+residual_scale: 0.1
+normalize:
+  norm_obs: true
+  norm_reward: true
+  clip_obs: 10.0
+ppo:
+  n_steps: 64
+  batch_size: 1024
+  n_epochs: 10
+  learning_rate: 0.0005
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  max_grad_norm: 0.5
+policy:
+  net_arch:
+  - 64
+  - 64
+  activation_fn: tanh
+  log_std_init: -1.5
+criterion:
+  always: true
+  task: square
+  every: 500000
+  episodes: 32
+  success_rate: 0.95
+  scenarios:
+    nominal: {}
+    wind2_mass20:
+    - wind_speed: 2.0
+      params_scale:
+        mass: 0.8
+    - wind_speed: 2.0
+      params_scale:
+        mass: 1.2
+name: waypoint_residual
+run:
+  args:
+    task: waypoint_residual
+    timesteps: null
+    seed: 0
+    num_envs: null
+    out: /tmp/exp/W
+    torch_threads: 1
+    env_threads: null
+    checkpoint_every: null
+    stop_on_criterion: false
+    progress_bar: false
+    tensorboard: false
+    verbose: 1
+    overrides: {}
+  env_steps: 2007040
+  wall_seconds: 127.65
+  env_steps_per_second: 15723.5
+  criterion_met_at_steps: 500096
+  criterion_eval_seconds: 21.95
+  train_seconds_without_eval: 105.69
+  criterion_history:
+  - success:
+      nominal: 1.0
+      wind2_mass20: 1.0
+    passed: true
+    train_seconds: 20.54
+    timesteps: 500096
+  - success:
+      nominal: 1.0
+      wind2_mass20: 1.0
+    passed: true
+    train_seconds: 42.31
+    timesteps: 1000064
+  - success:
+      nominal: 1.0
+      wind2_mass20: 1.0
+    passed: true
+    train_seconds: 65.16
+    timesteps: 1500032
+  - success:
+      nominal: 1.0
+      wind2_mass20: 1.0
+    passed: true
+    train_seconds: 105.03
+    timesteps: 2000000
