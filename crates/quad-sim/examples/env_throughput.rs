@@ -1,5 +1,5 @@
 //! Env steps per second of `VecEnvCore::step` (physics + task + observation) at N = 4096,
-//! 5 substeps, 1 and 2 threads, next to the physics alone (`QuadBatch::step`):
+//! 5 substeps (and hover with 1), 1 and 2 threads, next to the physics alone (`QuadBatch::step`):
 //! `cargo run --release -p quad-sim --example env_throughput [N] [threads] [config]`.
 //!
 //! Each figure is the best of 30 runs of 100 steps, so that other load on the machine
@@ -46,6 +46,13 @@ fn main() {
             },
         ),
         ("waypoint", EnvConfig::for_task(TaskKind::Waypoint)),
+        (
+            "hover, 1 substep",
+            EnvConfig {
+                substeps: 1,
+                ..EnvConfig::default()
+            },
+        ),
     ];
     for &t in &threads {
         let cfg = EnvConfig::default();
