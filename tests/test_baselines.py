@@ -210,6 +210,26 @@ def test_as_params_sources():
         as_params(object())
 
 
+@pytest.mark.parametrize(
+    ("change", "field"),
+    [
+        ({"mass": -1.0}, "mass"),
+        ({"k2": float("nan")}, "k2"),
+        ({"inertia": (1.0, 0.1, 3.0)}, "inertia"),  # violates I11 + I22 >= I33
+        ({"layout": "h"}, "layout"),
+        ({"drag": (-0.1, 0.0, 0.0)}, "drag"),
+    ],
+)
+def test_baseline_params_are_validated_like_the_simulators(change, field):
+    """The baselines reject exactly what quad_gym.QuadParams rejects, naming the field."""
+    import quad_gym
+
+    with pytest.raises(ValueError, match=field):
+        as_params({"preset": "generic", **change})
+    with pytest.raises(ValueError, match=field):
+        quad_gym.QuadParams.from_dict({"preset": "generic", **change})
+
+
 # --------------------------------------------------------------------------- patterns
 
 

@@ -84,7 +84,9 @@ class VehicleParams:
     drag: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
     def __post_init__(self) -> None:
-        """Convert fields to floats and arrays and reject invalid values."""
+        """Convert fields to floats and arrays, and validate them with the simulator's own
+        rules (``quad_gym.QuadParams``), so the baselines accept exactly the airframes the
+        simulator does."""
         inertia = np.asarray(self.inertia, dtype=np.float64).reshape(-1)
         drag = np.asarray(self.drag, dtype=np.float64).reshape(-1)
         if inertia.shape != (3,) or drag.shape != (3,):
@@ -94,18 +96,15 @@ class VehicleParams:
         # Frozen dataclass: object.__setattr__ is the sanctioned way to normalise.
         object.__setattr__(self, "inertia", inertia)
         object.__setattr__(self, "drag", drag)
-        layout = str(self.layout).lower()
-        if layout not in ("plus", "x"):
-            raise ValueError(f"layout: expected 'plus' or 'x', got {self.layout!r}")
-        object.__setattr__(self, "layout", layout)
-        for name in ("mass", "arm_length", "k1", "k2", "gravity", "max_motor_speed"):
-            value = float(getattr(self, name))
-            if not np.isfinite(value) or value <= 0.0:
-                raise ValueError(f"{name}: expected a positive finite number, got {value}")
-            object.__setattr__(self, name, value)
-        if not np.all(inertia > 0.0):
-            raise ValueError(f"inertia: expected positive values, got {inertia}")
-        object.__setattr__(self, "motor_time_constant", float(self.motor_time_constant))
+        object.__setattr__(self, "layout", str(self.layout).lower())
+        for name in (*_PARAM_KEYS, *_OPTIONAL_KEYS):
+            if name not in ("inertia", "drag", "layout"):
+                object.__setattr__(self, name, float(getattr(self, name)))
+        # Imported here for the same reason as in `_preset`. Raises QuadGymInputError
+        # (a ValueError) naming the first bad field.
+        from quad_gym import QuadParams
+
+        QuadParams.from_dict(self.to_dict())
 
     def hover_speed(self) -> float:
         """Magnitude of each motor's hover speed, sqrt(M g / (4 k2)), rad/s."""
