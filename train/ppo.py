@@ -281,7 +281,7 @@ class Policy:
             obs: Observations as the env returns them, shape (n, obs_dim) or (obs_dim,).
             state: What the previous call returned (a :class:`train.interface.Memory`),
                 or None at the start of every episode. Only a :attr:`stateful` policy
-                (acceleration or error-integral inputs) uses it.
+                (acceleration or error-integral inputs, residual mode) uses it.
             episode_start: Bool (n,): instances whose episode starts with ``obs``.
             deterministic: Return the mean action instead of a sample.
 
