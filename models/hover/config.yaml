@@ -1,6 +1,8 @@
-timesteps: 4000000
-num_envs: 128
+timesteps: 8000000
+num_envs: 256
 checkpoint_every: 500000
+demo_timesteps: 1500000
+learnability_timesteps: 600000
 env:
   task: hover
   domain_randomization:
@@ -16,6 +18,7 @@ env:
   reward:
     alive: 2.0
     rate: 0.25
+  max_episode_steps: 1000
 nominal_actions: thrust
 heading_frame: true
 error_integral: 0.3
@@ -26,15 +29,15 @@ normalize:
   clip_obs: 10.0
 ppo:
   n_steps: 64
-  batch_size: 1024
+  batch_size: 2048
   n_epochs: 10
   learning_rate: 0.0005
+  lr_final: 0.0001
   gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
   max_grad_norm: 0.5
-  lr_final: 0.0001
 policy:
   net_arch:
   - 64
@@ -42,6 +45,7 @@ policy:
   activation_fn: tanh
   log_std_init: -1.0
 criterion:
+  always: true
   every: 200000
   episodes: 256
   success_rate: 0.99
@@ -50,11 +54,11 @@ criterion:
     nominal: {}
     wind2:
       wind_speed: 2.0
-  always: true
 name: hover
 best:
-  timesteps: 3200000
+  timesteps: 6600192
   success:
-    nominal: 0.82421875
-    wind2: 0.53125
+    nominal: 0.9921875
+    wind2: 0.7890625
   passed: false
+  train_seconds: 167.37
