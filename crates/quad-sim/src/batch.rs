@@ -17,7 +17,7 @@
 //! its lane, block, chunk or thread (no FMA contraction, no reductions across instances), so
 //! trajectories are bitwise independent of N and of the thread count.
 
-use crate::dynamics::{Coeffs, Model, State, NUM_COEFFS};
+use crate::dynamics::{Coeffs, Model, State, MAX_SPEED_COEF, NUM_COEFFS};
 use crate::error::{Result, SimError};
 use crate::integrator::Integrator;
 use crate::kernel::{select_kernel, BlockRefs};
@@ -430,8 +430,8 @@ impl QuadBatch {
     }
 
     fn put_cmd(&mut self, i: usize, w: [f64; 4]) {
-        // Coefficient 29 is the speed limit (see `Coeffs::to_array`); padding lanes have it too.
-        let lim = self.coef[self.coef_at(i, 29)];
+        // Padding lanes have the speed limit too.
+        let lim = self.coef[self.coef_at(i, MAX_SPEED_COEF)];
         for (c, v) in w.iter().enumerate() {
             self.cmd[at(i, c, 4)] = v.clamp(-lim, lim);
         }
@@ -462,16 +462,15 @@ impl QuadBatch {
             });
         }
         check_finite("motor_speeds", w)?;
-        // Block by block (see `read`); the speed limit is coefficient 29.
-        let block = NUM_COEFFS * LANES;
+        // Block by block (see `read`).
+        let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
         for (b, (cmd, rows)) in self
             .cmd
             .chunks_exact_mut(4 * LANES)
             .zip(w.chunks(4 * LANES))
             .enumerate()
         {
-            let cb = if self.shared { 0 } else { b };
-            let lim = &self.coef[cb * block + 29 * LANES..cb * block + 30 * LANES];
+            let lim = &coef_block(&self.coef, self.shared, b)[at_lim.clone()];
             for (l, row) in rows.chunks_exact(4).enumerate() {
                 for (c, v) in row.iter().enumerate() {
                     cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
@@ -505,12 +504,9 @@ impl QuadBatch {
         let kernel = select_kernel(self.integrator, gyro, drag);
         let chunk = CHUNK_BLOCKS * LANES;
         let nchunks = self.pos.len().div_ceil(chunk * 3);
-        let block = NUM_COEFFS * LANES;
         let (coef, shared) = (&self.coef[..], self.shared);
         let run = move |(ci, (p, v, r, w, m, u, f)): (usize, ChunkRefs<'_>)| {
             for b in 0..p.len() / (3 * LANES) {
-                // Shared parameters: every block reads the one coefficient block.
-                let cb = if shared { 0 } else { ci * CHUNK_BLOCKS + b };
                 kernel(
                     BlockRefs {
                         p: &mut p[b * 3 * LANES..(b + 1) * 3 * LANES],
@@ -518,7 +514,7 @@ impl QuadBatch {
                         r: &mut r[b * 9 * LANES..(b + 1) * 9 * LANES],
                         w: &mut w[b * 3 * LANES..(b + 1) * 3 * LANES],
                         m: &mut m[b * 4 * LANES..(b + 1) * 4 * LANES],
-                        c: &coef[cb * block..(cb + 1) * block],
+                        c: coef_block(coef, shared, ci * CHUNK_BLOCKS + b),
                         u: &u[b * 4 * LANES..(b + 1) * 4 * LANES],
                         f: &f[b * 3 * LANES..(b + 1) * 3 * LANES],
                     },
@@ -554,6 +550,14 @@ impl QuadBatch {
         }
         self.time += substeps as f64 * dt;
     }
+}
+
+/// The `NUM_COEFFS * LANES` coefficients of block `b`: with `shared` parameters, the one
+/// block every block reads.
+#[inline(always)]
+fn coef_block(coef: &[f64], shared: bool, b: usize) -> &[f64] {
+    let b = if shared { 0 } else { b };
+    &coef[b * NUM_COEFFS * LANES..(b + 1) * NUM_COEFFS * LANES]
 }
 
 type ChunkRefs<'a> = (

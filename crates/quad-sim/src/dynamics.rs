@@ -58,6 +58,8 @@ impl fmt::Display for Model {
 
 /// Number of per-instance coefficients stored by the batch (see [`Coeffs::to_array`]).
 pub const NUM_COEFFS: usize = 30;
+/// Index of the motor speed limit (`Coeffs::max_speed`, rad/s) in [`Coeffs::to_array`].
+pub const MAX_SPEED_COEF: usize = 29;
 
 /// Per-instance constants in the form the hot loop uses, derived from [`QuadParams`] and `dt`.
 #[derive(Clone, Copy, Debug)]
@@ -119,7 +121,7 @@ impl Coeffs<f64> {
         a[24..27].copy_from_slice(&self.drag);
         a[27] = self.lag;
         a[28] = self.lag_half;
-        a[29] = self.max_speed;
+        a[MAX_SPEED_COEF] = self.max_speed;
         a
     }
 }
@@ -145,7 +147,7 @@ impl<T: Real> Coeffs<T> {
             drag: [get(24), get(25), get(26)],
             lag: get(27),
             lag_half: get(28),
-            max_speed: get(29),
+            max_speed: get(MAX_SPEED_COEF),
         }
     }
 }
