@@ -55,16 +55,21 @@ def markdown(rows: list[dict[str, Any]], load: list[float], machine: str) -> str
         f"load average (1, 5, 15 min) after the run: {load}. The machine is shared, so",
         "compare rows of one run only.",
         "",
-        "| integrator | threads | " + " | ".join(f"N = {n}" for n in ns) + " |",
-        "|---|---|" + "---|" * len(ns),
     ]
-    for integ in sorted({r["integrator"] for r in rows}):
-        for threads in sorted({r["threads"] for r in rows}):
-            cells = []
-            for n in ns:
-                r = idx.get((integ, threads, n))
-                cells.append("-" if r is None else f"{r['physics_steps_per_s'] / 1e6:.1f} M/s")
-            lines.append(f"| {integ} | {threads} | " + " | ".join(cells) + " |")
+
+    def per_thread_table(cell: Any) -> None:
+        # One row per integrator and thread count; `cell(row)` formats a measured cell.
+        lines.append("| integrator | threads | " + " | ".join(f"N = {n}" for n in ns) + " |")
+        lines.append("|---|---|" + "---|" * len(ns))
+        for integ in sorted({r["integrator"] for r in rows}):
+            for threads in sorted({r["threads"] for r in rows}):
+                cells = []
+                for n in ns:
+                    r = idx.get((integ, threads, n))
+                    cells.append("-" if r is None else cell(r))
+                lines.append(f"| {integ} | {threads} | " + " | ".join(cells) + " |")
+
+    per_thread_table(lambda r: f"{r['physics_steps_per_s'] / 1e6:.1f} M/s")
     lines += ["", "Thread scaling (2 threads / 1 thread):", ""]
     lines.append("| integrator | " + " | ".join(f"N = {n}" for n in ns) + " |")
     lines.append("|---|" + "---|" * len(ns))
@@ -79,15 +84,7 @@ def markdown(rows: list[dict[str, Any]], load: list[float], machine: str) -> str
             )
         lines.append(f"| {integ} | " + " | ".join(cells) + " |")
     lines += ["", "ns per physics step (one core's view: x threads for CPU time):", ""]
-    lines.append("| integrator | threads | " + " | ".join(f"N = {n}" for n in ns) + " |")
-    lines.append("|---|---|" + "---|" * len(ns))
-    for integ in sorted({r["integrator"] for r in rows}):
-        for threads in sorted({r["threads"] for r in rows}):
-            cells = []
-            for n in ns:
-                r = idx.get((integ, threads, n))
-                cells.append("-" if r is None else f"{r['ns_per_physics_step']:.1f}")
-            lines.append(f"| {integ} | {threads} | " + " | ".join(cells) + " |")
+    per_thread_table(lambda r: f"{r['ns_per_physics_step']:.1f}")
     return "\n".join(lines) + "\n"
 
 
