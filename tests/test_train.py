@@ -141,6 +141,21 @@ def test_residual_mode_needs_memory_and_thrust_actions():
         Interface("generic", nominal_actions="thrust", residual="pid")
 
 
+def test_precision_bonus_shapes_rewards_by_distance():
+    interface = Interface(precision_bonus=2.0, precision_radius=0.05)
+    assert not interface.identity, "the training wrapper must apply the bonus"
+    obs = np.zeros((3, 22), dtype=np.float32)
+    obs[1, 0:3] = [0.03, 0.0, 0.04]  # 5 cm away
+    obs[2, 0:3] = [0.0, 1.0, 0.0]
+    rewards = np.array([1.0, 1.0, -1.0])
+    shaped = interface.shape_rewards(rewards, obs)
+    np.testing.assert_allclose(shaped, [3.0, 1.0 + 2.0 * np.exp(-1.0), -1.0], rtol=1e-6)
+    assert rewards.tolist() == [1.0, 1.0, -1.0], "the input is not modified"
+    assert Interface().shape_rewards(rewards, obs) is rewards
+    with pytest.raises(ValueError, match="precision_radius"):
+        Interface(precision_bonus=1.0, precision_radius=0.0)
+
+
 def test_heading_frame_removes_yaw():
     """Two states that differ by a turn about e3 give the same observation."""
     from scipy.spatial.transform import Rotation
