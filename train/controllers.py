@@ -1,0 +1,136 @@
+"""The controllers :mod:`train.evaluate` flies: open-loop schedules, the geometric SE(3)
+controller and learned policies, behind one interface (:class:`Controller`).
+
+Each acts on a batch of instances of a ``quad_gym._native.VecCore`` at the control period
+:data:`CONTROL_DT`; the baselines command rad/s motor speeds from the nominal airframe.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+#: Control period of every scenario, s (the env's default 100 Hz).
+CONTROL_DT = 0.01
+
+
+class Controller:
+    """A controller flying a batch of quadcopters through a ``VecCore``.
+
+    Attributes:
+        name: Label in tables and plots.
+        action_mode: The env action mode of the commands :meth:`act` returns.
+    """
+
+    name = "controller"
+    action_mode = "rad_s"
+
+    def reset(self, core: Any) -> None:
+        """Start of a batch of episodes (clears integrators and the like)."""
+
+    def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
+        """Commands for all instances at control step ``step``, float32 (n, 4)."""
+        raise NotImplementedError
+
+
+class OpenLoop(Controller):
+    """Open-loop motor speeds: the nominal hover speeds (hover), or the square's schedule.
+
+    The square's schedule is :func:`quad_gym.baselines.fit_open_loop_schedule` for the
+    nominal airframe: differential flatness refined by iterative learning control on the
+    nominal simulator.
+    """
+
+    name = "open-loop"
+
+    def __init__(self, task: str, params: Any = "generic") -> None:
+        """Build the schedule of ``task`` for the nominal airframe ``params``."""
+        from quad_gym.baselines import as_params, fit_open_loop_schedule
+
+        p = as_params(params)
+        self.schedule = None
+        self.hover = p.hover_motor_speeds().astype(np.float32)
+        if task != "hover":
+            self.schedule = fit_open_loop_schedule(task, p, control_dt=CONTROL_DT)
+
+    def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
+        """The schedule's row for this step, the same for every instance."""
+        row = self.hover if self.schedule is None else self.schedule(step * CONTROL_DT)
+        return np.ascontiguousarray(np.broadcast_to(row, (core.num_envs, 4)), dtype=np.float32)
+
+
+class Geometric(Controller):
+    """:class:`quad_gym.baselines.GeometricController` with an integral term (a PID).
+
+    Hover: set point at the env's target. Square: tracks the pattern's reference
+    trajectory (position, velocity and acceleration feed-forward) in time.
+
+    The default gains place the closed position loop ``s^3 + kv s^2 + kx s + ki`` at a
+    pair of poles with natural frequency 2.5 rad/s and damping 0.9 and a real pole at
+    1 rad/s (``kv = 2 zeta w + a``, ``kx = w^2 + 2 zeta w a``, ``ki = a w^2``), about six
+    times slower than the controller's 16 rad/s attitude loop. The integrator removes
+    the steady error that wind and a mass or k2 error otherwise leave (without it,
+    0.1 m per 1 m/s^2 of unmodelled acceleration); its limit of 5 m/s^2 covers a 20%
+    thrust deficit with margin. These gains beat the controller's defaults (kx = 4,
+    kv = 3.6, no integrator) in every scenario here.
+    """
+
+    name = "geometric"
+
+    def __init__(
+        self,
+        task: str,
+        params: Any = "generic",
+        **gains: float,
+    ) -> None:
+        """Controller for the nominal airframe ``params``; ``gains`` (kx, kv, ki,
+        integral_limit, kR, kOmega) override :data:`quad_gym.baselines.TUNED_GAINS`."""
+        from quad_gym.baselines import TUNED_GAINS, GeometricController, get_pattern
+
+        self.task = task
+        self.pattern = None if task == "hover" else get_pattern(task)
+        self.ctrl = GeometricController(params, dt=CONTROL_DT, **{**TUNED_GAINS, **gains})
+
+    def reset(self, core: Any) -> None:
+        """Clear the integrator."""
+        self.ctrl.reset()
+
+    def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
+        """SE(3) control towards the target (hover) or the reference at ``step``."""
+        s = core.get_state()
+        if self.pattern is None:
+            ref_pos, ref_vel, ref_acc = core.targets(), None, None
+        else:
+            ref = self.pattern.reference(step * CONTROL_DT)
+            ref_pos, ref_vel, ref_acc = ref.position, ref.velocity, ref.acceleration
+        w = self.ctrl(
+            s["position"], s["velocity"], s["rotation"], s["body_rates"], ref_pos, ref_vel, ref_acc
+        )
+        return np.ascontiguousarray(w, dtype=np.float32)
+
+
+class Learned(Controller):
+    """A trained policy (:func:`train.ppo.load_policy`), deterministic.
+
+    Args:
+        policy: Anything with ``predict(obs, deterministic=True) -> (actions, state)``
+            and an ``action_mode`` attribute.
+        name: Label in tables and plots.
+    """
+
+    def __init__(self, policy: Any, name: str = "learned") -> None:
+        """Wrap ``policy``."""
+        self.policy = policy
+        self.name = name
+        self.state: Any = None
+        self.action_mode = getattr(policy, "action_mode", "normalized")
+
+    def reset(self, core: Any) -> None:
+        """Forget the policy's state (all episodes start together)."""
+        self.state = None
+
+    def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
+        """The policy's mean action."""
+        actions, self.state = self.policy.predict(obs, self.state, deterministic=True)
+        return np.ascontiguousarray(actions, dtype=np.float32)
