@@ -18,7 +18,7 @@ deployment (:class:`train.ppo.Policy`), so both compute identical network inputs
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -66,14 +66,7 @@ class Memory:
         return Memory(*(None if x is None else x.copy() for x in self._fields()))
 
     def _fields(self) -> tuple:
-        return (
-            self.velocity,
-            self.integral,
-            self.acceleration,
-            self.b3,
-            self.raw,
-            self.base_integral,
-        )
+        return tuple(getattr(self, f.name) for f in fields(self))
 
     def set_rows(self, rows: np.ndarray, other: Memory) -> None:
         """Overwrite the rows ``rows`` with ``other``'s (one row per selected instance)."""
