@@ -74,13 +74,10 @@ pub fn floats(py: Python<'_>, obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Flo
 }
 
 fn finite(py: Python<'_>, arg: &str, data: Vec<f64>, shape: Vec<usize>) -> PyResult<Floats> {
-    if let Some(i) = data.iter().position(|v| !v.is_finite()) {
+    if let Some((i, got)) = quad_sim::error::first_non_finite(&data) {
         return Err(value_error(
             py,
-            format!(
-                "{arg}: expected finite values, got {} at flat index {i}",
-                data[i]
-            ),
+            format!("{arg}: expected finite values, got {got} at flat index {i}"),
         ));
     }
     Ok(Floats { data, shape })

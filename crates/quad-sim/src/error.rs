@@ -84,3 +84,63 @@ pub enum SimError {
 
 /// Result alias used across the crate.
 pub type Result<T> = std::result::Result<T, SimError>;
+
+/// Values at most 32 long, checked as one vector reduction before the next.
+const FINITE_CHUNK: usize = 32;
+
+/// The first NaN or infinite value of `v`: its index and value.
+///
+/// Checks chunks with a reduction the compiler vectorises and scans only a failing chunk; a
+/// plain `position` branches on every value (about 6 us for the 16,384 actions at N = 4096,
+/// on the serial path of every step).
+pub fn first_non_finite<T: Copy + Into<f64>>(v: &[T]) -> Option<(usize, f64)> {
+    v.chunks(FINITE_CHUNK).enumerate().find_map(|(c, chunk)| {
+        if chunk.iter().fold(true, |ok, &x| ok & x.into().is_finite()) {
+            return None;
+        }
+        let j = chunk.iter().position(|&x| !x.into().is_finite())?;
+        Some((c * FINITE_CHUNK + j, chunk[j].into()))
+    })
+}
+
+/// [`SimError::NonFinite`] for the first non-finite value of `v`, if any.
+pub fn check_finite<T: Copy + Into<f64>>(arg: &'static str, v: &[T]) -> Result<()> {
+    match first_non_finite(v) {
+        None => Ok(()),
+        Some((index, got)) => Err(SimError::NonFinite { arg, index, got }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_non_finite_finds_the_first_bad_value_anywhere() {
+        for n in [0, 1, 31, 32, 33, 100] {
+            let ok = vec![1.5f32; n];
+            assert_eq!(first_non_finite(&ok), None, "n {n}");
+            for k in 0..n {
+                for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+                    let mut v = ok.clone();
+                    v[k] = bad;
+                    if k + 1 < n {
+                        v[n - 1] = f32::NAN; // a later bad value is not the one reported
+                    }
+                    let (i, got) = first_non_finite(&v).unwrap();
+                    assert_eq!(i, k, "n {n}");
+                    assert_eq!(got.to_bits(), f64::from(bad).to_bits());
+                }
+            }
+        }
+        let err = check_finite("x", &[0.0f64, 2.0, f64::INFINITY]).unwrap_err();
+        assert_eq!(
+            err,
+            SimError::NonFinite {
+                arg: "x",
+                index: 2,
+                got: f64::INFINITY
+            }
+        );
+    }
+}

@@ -44,28 +44,22 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
     substeps: usize,
     dt: f64,
 ) {
-    // Local copies so the compiler sees no aliasing between lanes.
-    let mut p = [[0.0; LANES]; 3];
-    let mut v = [[0.0; LANES]; 3];
-    let mut r = [[0.0; LANES]; 9];
-    let mut w = [[0.0; LANES]; 3];
-    let mut m = [[0.0; LANES]; 4];
-    let mut c = [[0.0; LANES]; NUM_COEFFS];
-    let mut u = [[0.0; LANES]; 4];
-    let mut f = [[0.0; LANES]; 3];
-    fn load<const D: usize>(dst: &mut [[f64; LANES]; D], src: &[f64]) {
-        for (k, row) in dst.iter_mut().enumerate() {
-            row.copy_from_slice(&src[k * LANES..(k + 1) * LANES]);
-        }
+    // Local copies so the compiler sees no aliasing between lanes. Built straight from the
+    // block (no zeroed arrays overwritten by an out-of-line copy: a memset and a call per
+    // quantity, 7% of an env step at N = 4096).
+    #[inline(always)]
+    fn load<const D: usize>(src: &[f64]) -> [[f64; LANES]; D] {
+        let src = &src[..D * LANES];
+        std::array::from_fn(|k| std::array::from_fn(|l| src[k * LANES + l]))
     }
-    load(&mut p, b.p);
-    load(&mut v, b.v);
-    load(&mut r, b.r);
-    load(&mut w, b.w);
-    load(&mut m, b.m);
-    load(&mut c, b.c);
-    load(&mut u, b.u);
-    load(&mut f, b.f);
+    let mut p: [[f64; LANES]; 3] = load(b.p);
+    let mut v: [[f64; LANES]; 3] = load(b.v);
+    let mut r: [[f64; LANES]; 9] = load(b.r);
+    let mut w: [[f64; LANES]; 3] = load(b.w);
+    let mut m: [[f64; LANES]; 4] = load(b.m);
+    let c: [[f64; LANES]; NUM_COEFFS] = load(b.c);
+    let u: [[f64; LANES]; 4] = load(b.u);
+    let f: [[f64; LANES]; 3] = load(b.f);
     let (p0, v0, r0, w0, m0) = (p, v, r, w, m);
     // Writes lane `l` of the local arrays; shared by the vector pass and the exact redo.
     #[inline(always)]
@@ -137,6 +131,7 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
             put_lane(&mut p, &mut v, &mut r, &mut w, &mut m, l, &s);
         }
     }
+    #[inline(always)]
     fn store<const D: usize>(src: &[[f64; LANES]; D], dst: &mut [f64]) {
         for (k, row) in src.iter().enumerate() {
             dst[k * LANES..(k + 1) * LANES].copy_from_slice(row);

@@ -5,10 +5,20 @@
 //! `num_threads - 1` workers. A pool of `num_threads` workers with the caller blocked beside
 //! them puts three busy threads on two cores while the workers spin down after each step, at
 //! the moment the caller goes back to Python; that cost a quarter of the step time there.
+//!
+//! Between runs each worker stays awake for [`STAY_AWAKE`], so that the next run finds it
+//! running: a worker that rayon has put to sleep starts about 45 us late at N = 4096,
+//! about a sixth of a step, while the caller spends 25-50 us in Python between steps.
 
 use rayon::{ThreadPool, ThreadPoolBuilder};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// How long a worker spins after a run, waiting for the next, before it goes back to rayon
+/// (which parks it soon after). The cost is bounded: at most this much of a core per run,
+/// and only when the caller comes back later than that.
+pub const STAY_AWAKE: Duration = Duration::from_micros(200);
 
 /// Work over consecutive instances that splits in two at an instance index.
 pub trait Split: Sized + Send {
@@ -28,6 +38,10 @@ pub struct Pool {
     pool: Option<ThreadPool>,
     requested: usize,
     pid: u32,
+    /// Counts runs; a worker staying awake stops as soon as it changes.
+    runs: Arc<AtomicUsize>,
+    /// Workers staying awake now (observed by the tests).
+    awake: Arc<AtomicUsize>,
 }
 
 impl Pool {
@@ -37,6 +51,8 @@ impl Pool {
             pool: None,
             requested: num_threads,
             pid: std::process::id(),
+            runs: Arc::default(),
+            awake: Arc::default(),
         }
     }
 
@@ -140,6 +156,7 @@ impl Pool {
                 }
             }
         };
+        let run = self.runs.fetch_add(1, Ordering::Relaxed) + 1;
         let (drain, done) = (&drain, &AtomicUsize::new(0));
         self.workers().in_place_scope(|s| {
             for _ in 1..threads {
@@ -155,9 +172,28 @@ impl Pool {
                 std::hint::spin_loop();
             }
         });
+        self.stay_awake(run, threads - 1);
         match first_err.into_inner().unwrap_or_else(|p| p.into_inner()) {
             Some((_, e)) => Err(e),
             None => Ok(()),
+        }
+    }
+}
+
+impl Pool {
+    /// Keeps `workers` workers busy until the run after `run` starts or [`STAY_AWAKE`]
+    /// passes. The next run's parts queue behind these jobs and are taken as soon as they end.
+    fn stay_awake(&mut self, run: usize, workers: usize) {
+        for _ in 0..workers {
+            let (runs, awake) = (Arc::clone(&self.runs), Arc::clone(&self.awake));
+            self.workers().spawn(move || {
+                awake.fetch_add(1, Ordering::Relaxed);
+                let t = Instant::now();
+                while runs.load(Ordering::Relaxed) == run && t.elapsed() < STAY_AWAKE {
+                    std::hint::spin_loop();
+                }
+                awake.fetch_sub(1, Ordering::Relaxed);
+            });
         }
     }
 }
@@ -171,6 +207,7 @@ impl std::fmt::Debug for Pool {
 #[cfg(test)]
 mod tests {
     use super::{Pool, Split};
+    use std::sync::atomic::AtomicUsize;
 
     struct Range(std::ops::Range<usize>);
 
@@ -208,6 +245,45 @@ mod tests {
                 assert_eq!(seen, (0..n).collect::<Vec<_>>(), "threads {threads}, n {n}");
             }
         }
+    }
+
+    /// Waits up to a second for `cond`.
+    fn eventually(cond: impl Fn() -> bool) -> bool {
+        let t = std::time::Instant::now();
+        while !cond() {
+            if t.elapsed() > std::time::Duration::from_secs(1) {
+                return false;
+            }
+            std::thread::yield_now();
+        }
+        true
+    }
+
+    #[test]
+    fn workers_stay_awake_between_runs_but_not_for_long() {
+        use std::sync::atomic::Ordering::Relaxed;
+        let mut pool = Pool::new(2);
+        let ok = |_: usize, _: Range| Ok::<(), ()>(());
+        pool.run(Range(0..64), 8, &ok).unwrap();
+        // The worker spins after the run (it may already have stopped on a slow machine) and
+        // stops by itself soon after STAY_AWAKE.
+        assert!(pool.awake.load(Relaxed) <= 1);
+        assert!(eventually(|| pool.awake.load(Relaxed) == 0));
+        // Back to back, every run still covers its work (the next run's parts queue behind
+        // the spinning job).
+        let count = AtomicUsize::new(0);
+        for _ in 0..100 {
+            pool.run(Range(0..64), 8, &|_, r: Range| {
+                count.fetch_add(r.0.len(), Relaxed);
+                Ok::<(), ()>(())
+            })
+            .unwrap();
+        }
+        assert_eq!(count.load(Relaxed), 6400);
+        // One thread: no workers, nothing spins.
+        let mut single = Pool::new(1);
+        single.run(Range(0..64), 8, &ok).unwrap();
+        assert_eq!(single.awake.load(Relaxed), 0);
     }
 
     #[test]

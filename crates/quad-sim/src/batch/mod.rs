@@ -20,7 +20,7 @@
 mod blocks;
 
 use crate::dynamics::{Coeffs, Model, State, MAX_SPEED_COEF, NUM_COEFFS};
-use crate::error::{Result, SimError};
+use crate::error::{check_finite, Result, SimError};
 use crate::integrator::Integrator;
 use crate::kernel::{select_kernel, BlockRefs};
 use crate::lanes::LANES;
@@ -530,17 +530,6 @@ impl QuadBatch {
         // costs more than their work.
         let _ = self.pool.run(chunks, chunk, &run);
         self.time += substeps as f64 * dt;
-    }
-}
-
-fn check_finite(arg: &'static str, v: &[f64]) -> Result<()> {
-    match v.iter().position(|x| !x.is_finite()) {
-        None => Ok(()),
-        Some(index) => Err(SimError::NonFinite {
-            arg,
-            index,
-            got: v[index],
-        }),
     }
 }
 

@@ -462,13 +462,7 @@ impl VecEnvCore {
             n * 4,
             format!("(num_envs, 4) = ({n}, 4)"),
         )?;
-        if let Some(k) = actions.iter().position(|a| !a.is_finite()) {
-            return Err(SimError::NonFinite {
-                arg: "actions",
-                index: k,
-                got: actions[k] as f64,
-            });
-        }
+        crate::error::check_finite("actions", actions)?;
         Self::check_len("obs", obs, n * od, format!("({n}, {od})"))?;
         Self::check_len("reward", reward, n, format!("({n},)"))?;
         Self::check_len("terminated", terminated, n, format!("({n},)"))?;
