@@ -60,7 +60,6 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
     let c: [[f64; LANES]; NUM_COEFFS] = load(b.c);
     let u: [[f64; LANES]; 4] = load(b.u);
     let f: [[f64; LANES]; 3] = load(b.f);
-    let (p0, v0, r0, w0, m0) = (p, v, r, w, m);
     // Writes lane `l` of the local arrays; shared by the vector pass and the exact redo.
     #[inline(always)]
     fn put_lane(
@@ -113,11 +112,12 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
             let exact = |x: [f64; 3]| (exp_exact(x), 0.0);
             let cl = Coeffs::<f64>::from_fn(|k| c[k][l]);
             let mut s = State {
-                p: std::array::from_fn(|k| p0[k][l]),
-                v: std::array::from_fn(|k| v0[k][l]),
-                r: std::array::from_fn(|k| r0[k][l]),
-                w: std::array::from_fn(|k| w0[k][l]),
-                m: std::array::from_fn(|k| m0[k][l]),
+                // The block still holds the start state: it is stored only at the end.
+                p: std::array::from_fn(|k| b.p[k * LANES + l]),
+                v: std::array::from_fn(|k| b.v[k * LANES + l]),
+                r: std::array::from_fn(|k| b.r[k * LANES + l]),
+                w: std::array::from_fn(|k| b.w[k * LANES + l]),
+                m: std::array::from_fn(|k| b.m[k * LANES + l]),
             };
             let cmd = std::array::from_fn(|k| u[k][l]);
             let fe = std::array::from_fn(|k| f[k][l]);
