@@ -358,6 +358,29 @@ def test_shipped_hover_policy_keeps_its_measured_success():
 
 
 @needs_core
+@pytest.mark.skipif(not (MODELS / "hover" / "model.zip").is_file(), reason="no shipped policy")
+def test_criterion_confirmation_runs_only_after_the_screen_and_decides():
+    """`confirm` reruns the criterion larger (its own episodes and seed) once the screen
+    reaches `above`, and its rates, not the screen's, decide `passed`."""
+    policy = load_policy(MODELS / "hover")
+    screen = {**HOVER_SPEC, "episodes": 16, "seed": 7, "radius": 0.05, "success_rate": 0.9}
+    confirm = {"episodes": 64, "seed": 9, "above": 0.5}
+    direct = ev.check_criterion(policy, {**screen, "episodes": 64, "seed": 9})
+    result = ev.check_criterion(policy, {**screen, "confirm": confirm})
+    assert result["success"] == ev.check_criterion(policy, screen)["success"]
+    assert result["confirm"] == direct["success"]
+    assert result["passed"] == direct["passed"]
+    # A screen below `above`: no confirmation, not passed, even if the screen alone would.
+    skipped = ev.check_criterion(policy, {**screen, "confirm": {**confirm, "above": 1.01}})
+    assert "confirm" not in skipped and not skipped["passed"]
+    # A confirmation stricter than the screen can fail a policy the screen passes.
+    strict = ev.check_criterion(
+        policy, {**screen, "confirm": {**confirm, "radius": 0.001, "above": 0.0}}
+    )
+    assert min(strict["confirm"].values()) < 0.9 and not strict["passed"]
+
+
+@needs_core
 @pytest.mark.skipif(
     not (MODELS / "hover_residual" / "model.zip").is_file(), reason="no shipped policy"
 )

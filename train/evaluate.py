@@ -366,11 +366,28 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
             (default 10_000) and ``scenarios``: name -> env config overrides, or a list
             of them (config groups, as in :data:`SCENARIOS`). Hover overrides go on top
             of the starts within 1 m, 0.5 m/s, 30 deg and 1 rad/s; square overrides on
-            top of the square's fixed start.
+            top of the square's fixed start. Optionally ``confirm``: a dict of these keys
+            (``episodes``, ``seed``, ...) for a second, larger evaluation, run only when
+            every rate of the first reaches ``confirm["above"]`` (default
+            ``success_rate``); it then decides ``passed``. A small first check screens
+            cheaply; the confirmation measures the criterion at its full size (issue 4:
+            1000 episodes), where 256 episodes at 99% pass a policy that truly succeeds
+            99.3% of the time only about half the time.
 
     Returns:
-        ``{"success": {scenario: rate}, "passed": all rates >= success_rate}``.
+        ``{"success": {scenario: rate}, "passed": bool}``: passed = all rates >=
+        ``success_rate``, or with ``confirm`` the confirmation's, whose rates are under
+        ``"confirm"`` when it ran.
     """
+    confirm = spec.get("confirm")
+    if confirm:
+        screen = check_criterion(policy, {k: v for k, v in spec.items() if k != "confirm"})
+        above = float(confirm.get("above", spec.get("success_rate", 0.99)))
+        if min(screen["success"].values()) < above:
+            return {**screen, "passed": False}
+        full = {k: v for k, v in {**spec, **confirm}.items() if k not in ("confirm", "above")}
+        second = check_criterion(policy, full)
+        return {**screen, "confirm": second["success"], "passed": second["passed"]}
     task = spec.get("task", "hover")
     base = _HOVER_STARTS if task == "hover" else {}
     controller = Learned(policy)

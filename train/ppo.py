@@ -429,10 +429,16 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int
             self.history.append(result)
             for name, value in result["success"].items():
                 self.logger.record(f"criterion/success_{name}", value)
+            for name, value in result.get("confirm", {}).items():
+                self.logger.record(f"criterion/confirm_{name}", value)
             if args.verbose:
                 rates = ", ".join(f"{k} {v:.3f}" for k, v in result["success"].items())
+                if "confirm" in result:
+                    full = ", ".join(f"{k} {v:.3f}" for k, v in result["confirm"].items())
+                    rates += f"; confirmation: {full}"
                 print(f"  [{self.num_timesteps:>9,d} steps] criterion: {rates}", flush=True)
-            score = min(result["success"].values())
+            # The confirmation, when it ran, is the larger and so better estimate.
+            score = min(result.get("confirm", result["success"]).values())
             if score > self.best:
                 # The criterion's success rates swing between evaluations, so the run
                 # keeps its best policy by that measure (like SB3's EvalCallback).

@@ -62,3 +62,6 @@ criterion:
   scenarios:
     nominal: {}
     wind2: {wind_speed: 2.0}
+  # A screen of 256 episodes >= 0.98 triggers the criterion at its full size, 1000 episodes
+  # (another seed than the evaluation's 20000); that decides --stop-on-criterion.
+  confirm: {episodes: 1000, seed: 30000, above: 0.98}
