@@ -274,14 +274,11 @@ impl PySim {
         let n = self.batch.len();
         let w = rows(py, motor_speeds, "motor_speeds", n, &[4], false)?;
         let batch = &mut self.batch;
-        // The commands are written with the GIL released too: `w` is our own copy.
+        // The commands are written with the GIL released, by the threads that step them:
+        // `w` is our own copy.
         guard(py, || {
-            py.detach(|| {
-                batch.set_commands(&w)?;
-                batch.step(substeps as usize);
-                Ok(())
-            })
-            .py_err(py)
+            py.detach(|| batch.step_with_commands(&w, substeps as usize))
+                .py_err(py)
         })
     }
 

@@ -151,6 +151,43 @@ fn commands_are_clipped_and_nan_rejected() {
 }
 
 #[test]
+fn commands_written_by_the_stepping_threads_equal_set_then_step() {
+    // Batch sizes that end inside a chunk and inside a block (padding lanes), 1-3 threads,
+    // per-instance speed limits, commands beyond them.
+    let p = QuadParams::generic();
+    let wh = p.hover_speed();
+    for (n, threads) in [(1, 1), (13, 2), (300, 3), (1029, 2)] {
+        let mut a = QuadBatch::new(&p, n, 0.002, Model::Rigid, Integrator::Euler, threads).unwrap();
+        let mut b = QuadBatch::new(&p, n, 0.002, Model::Rigid, Integrator::Euler, 1).unwrap();
+        let mut q = p.clone();
+        q.max_motor_speed *= 0.9;
+        for batch in [&mut a, &mut b] {
+            batch.set_params(n / 2, &q).unwrap();
+        }
+        for k in 0..20 {
+            let w: Vec<f64> = (0..n)
+                .flat_map(|i| cmd_for(i, k, if k % 5 == 0 { 3.0 * wh } else { wh }))
+                .collect();
+            a.step_with_commands(&w, 2).unwrap();
+            b.set_commands(&w).unwrap();
+            b.step(2);
+        }
+        for i in 0..n {
+            assert_eq!(a.command(i), b.command(i), "n {n}, instance {i}");
+            assert_eq!(a.state(i), b.state(i), "n {n}, instance {i}");
+        }
+        // Rejected before anything changes: wrong length, NaN.
+        let before = a.state(0);
+        let mut w = vec![wh; 4 * n];
+        assert!(a.step_with_commands(&w[1..], 1).is_err());
+        w[4 * n - 1] = f64::NAN;
+        assert!(a.step_with_commands(&w, 1).is_err());
+        assert_eq!(a.state(0), before);
+        assert_eq!(a.command(0), b.command(0));
+    }
+}
+
+#[test]
 fn one_million_instances() {
     let p = QuadParams::generic();
     let mut b = QuadBatch::new(&p, 1_000_000, 0.002, Model::Rigid, Integrator::Euler, 0).unwrap();

@@ -52,8 +52,10 @@ pub(super) struct Chunks<'a> {
     pub(super) r: &'a mut [f64],
     pub(super) w: &'a mut [f64],
     pub(super) m: &'a mut [f64],
-    pub(super) u: &'a [f64],
+    pub(super) u: &'a mut [f64],
     pub(super) f: &'a [f64],
+    /// New commands to hold from this step on, `(instances, 4)` rows (empty: keep `u`).
+    pub(super) rows: &'a [f64],
 }
 
 impl Split for Chunks<'_> {
@@ -67,8 +69,10 @@ impl Split for Chunks<'_> {
         let (r0, r1) = self.r.split_at_mut(9 * mid);
         let (w0, w1) = self.w.split_at_mut(3 * mid);
         let (m0, m1) = self.m.split_at_mut(4 * mid);
-        let (u0, u1) = self.u.split_at(4 * mid);
+        let (u0, u1) = self.u.split_at_mut(4 * mid);
         let (f0, f1) = self.f.split_at(3 * mid);
+        // The rows stop at the last real instance; `mid` can fall in the padding.
+        let (c0, c1) = self.rows.split_at((4 * mid).min(self.rows.len()));
         let a = Chunks {
             p: p0,
             v: v0,
@@ -77,6 +81,7 @@ impl Split for Chunks<'_> {
             m: m0,
             u: u0,
             f: f0,
+            rows: c0,
         };
         let b = Chunks {
             p: p1,
@@ -86,6 +91,7 @@ impl Split for Chunks<'_> {
             m: m1,
             u: u1,
             f: f1,
+            rows: c1,
         };
         (a, b)
     }

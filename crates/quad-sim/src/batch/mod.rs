@@ -447,6 +447,12 @@ impl QuadBatch {
 
     /// Sets all motor commands from row-major `(n, 4)` signed rad/s (clipped to the limit).
     pub fn set_commands(&mut self, w: &[f64]) -> Result<()> {
+        self.check_commands(w)?;
+        put_commands(&mut self.cmd, w, &self.coef, self.shared, 0);
+        Ok(())
+    }
+
+    fn check_commands(&self, w: &[f64]) -> Result<()> {
         if w.len() != self.n * 4 {
             return Err(SimError::Shape {
                 arg: "motor_speeds",
@@ -454,23 +460,7 @@ impl QuadBatch {
                 got: format!("{} values", w.len()),
             });
         }
-        check_finite("motor_speeds", w)?;
-        // Block by block (see `read`).
-        let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
-        for (b, (cmd, rows)) in self
-            .cmd
-            .chunks_exact_mut(4 * LANES)
-            .zip(w.chunks(4 * LANES))
-            .enumerate()
-        {
-            let lim = &coef_block(&self.coef, self.shared, b)[at_lim.clone()];
-            for (l, row) in rows.chunks_exact(4).enumerate() {
-                for (c, v) in row.iter().enumerate() {
-                    cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
-                }
-            }
-        }
-        Ok(())
+        check_finite("motor_speeds", w)
     }
 
     /// Motor command of instance `i` after clipping, rad/s.
@@ -493,12 +483,29 @@ impl QuadBatch {
 
     /// Advances every instance by `substeps` physics steps of `dt` under the held commands.
     pub fn step(&mut self, substeps: usize) {
+        self.step_rows(&[], substeps);
+    }
+
+    /// [`set_commands`](Self::set_commands) then [`step`](Self::step), with the commands
+    /// written by the threads that step them rather than before, on the calling thread
+    /// alone (a tenth of a one-substep call at N = 4096). Nothing changes on an error.
+    pub fn step_with_commands(&mut self, w: &[f64], substeps: usize) -> Result<()> {
+        self.check_commands(w)?;
+        self.step_rows(w, substeps);
+        Ok(())
+    }
+
+    /// `step`, first holding the commands `rows` unless empty (already checked).
+    fn step_rows(&mut self, rows: &[f64], substeps: usize) {
         let (dt, gyro, drag) = (self.dt, self.model == Model::Rigid, self.any_drag);
         let kernel = select_kernel(self.integrator, gyro, drag);
         let chunk = CHUNK_BLOCKS * LANES;
         let (coef, shared) = (&self.coef[..], self.shared);
         let run = move |first: usize, c: Chunks<'_>| -> std::result::Result<(), ()> {
             let b0 = first / LANES;
+            if !c.rows.is_empty() {
+                put_commands(c.u, c.rows, coef, shared, b0);
+            }
             for b in 0..c.p.len() / (3 * LANES) {
                 kernel(
                     BlockRefs {
@@ -523,13 +530,32 @@ impl QuadBatch {
             r: &mut self.rot,
             w: &mut self.omega,
             m: &mut self.motor,
-            u: &self.cmd,
+            u: &mut self.cmd,
             f: &self.force,
+            rows,
         };
         // Chunks of `chunk` instances, so small batches skip the pool handshake, which
         // costs more than their work.
         let _ = self.pool.run(chunks, chunk, &run);
         self.time += substeps as f64 * dt;
+    }
+}
+
+/// Writes command rows `w` (`(m, 4)`, rad/s, checked) into the lane blocks `cmd` starting
+/// at block `b0`, each clipped to its instance's speed limit. Block by block (see `read`).
+fn put_commands(cmd: &mut [f64], w: &[f64], coef: &[f64], shared: bool, b0: usize) {
+    let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
+    for (b, (cmd, rows)) in cmd
+        .chunks_exact_mut(4 * LANES)
+        .zip(w.chunks(4 * LANES))
+        .enumerate()
+    {
+        let lim = &coef_block(coef, shared, b0 + b)[at_lim.clone()];
+        for (l, row) in rows.chunks_exact(4).enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
+            }
+        }
     }
 }
 

@@ -194,13 +194,12 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
                 &mut force[3 * j..3 * j + 3],
             );
         }
-        batch.set_commands(&cmd[..4 * m])?;
         if ctx.wind.enabled() {
             for j in 0..m {
                 batch.set_external_force(j, v3(force, j))?;
             }
         }
-        batch.step(ctx.cfg.substeps);
+        batch.step_with_commands(&cmd[..4 * m], ctx.cfg.substeps)?;
         batch.read(Quantity::Position, &mut p[..3 * m]);
         batch.read(Quantity::Velocity, &mut v[..3 * m]);
         batch.read(Quantity::Rotation, &mut rot[..9 * m]);
