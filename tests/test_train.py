@@ -501,3 +501,20 @@ def test_init_rejects_a_policy_of_another_task(tmp_path):
     src = _tiny_run(tmp_path / "a")
     with pytest.raises(ValueError, match="init: the policy at"):
         _tiny_run(tmp_path / "b", task="waypoint", init=src)
+
+
+def test_timing_median_counts_unmet_seeds_as_slowest():
+    from train.__main__ import _median_time
+
+    def run(steps: int | None, seconds: float) -> dict:
+        return {
+            "criterion_met_at_steps": steps,
+            "train_seconds_without_eval": seconds,
+            "wall_seconds": seconds + 10,
+        }
+
+    three = [run(300, 30.0), run(None, 99.0), run(100, 10.0)]
+    assert _median_time(three).startswith("30.0 s training (40.0 s with evaluations), 300 env")
+    # One of two met: the median is the unmet one, however fast the other.
+    assert _median_time([run(100, 10.0), run(None, 5.0)]).startswith("not met")
+    assert _median_time([run(None, 1.0)] * 3).startswith("not met")

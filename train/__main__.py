@@ -216,13 +216,27 @@ def _timing(ns: argparse.Namespace) -> int:
             flush=True,
         )
     met = [r for r in rows if r.get("criterion_met_at_steps")]
-    if met:
-        print(
-            f"median over {len(rows)} seeds ({len(met)} met the criterion): "
-            f"{statistics.median(r['train_seconds_without_eval'] for r in met):.1f} s, "
-            f"{statistics.median(r['criterion_met_at_steps'] for r in met):,.0f} env steps"
-        )
+    print(f"median over {len(rows)} seeds ({len(met)} met the criterion): {_median_time(rows)}")
     return 0 if len(met) == len(rows) else 1
+
+
+def _median_time(rows: list[dict]) -> str:
+    """The median over all seeds, a seed that never met the criterion counting as slowest
+    (so it is "not met" unless more than half met it)."""
+    inf = float("inf")
+
+    def key(r: dict, field: str) -> float:
+        return float(r[field]) if r.get("criterion_met_at_steps") else inf
+
+    seconds = statistics.median_high([key(r, "train_seconds_without_eval") for r in rows])
+    steps = statistics.median_high([key(r, "criterion_met_at_steps") for r in rows])
+    wall = statistics.median_high([key(r, "wall_seconds") for r in rows])
+    if seconds == inf:
+        return "not met (at most half of the seeds met the criterion)"
+    return (
+        f"{seconds:.1f} s training ({wall:.1f} s with evaluations), {steps:,.0f} env steps "
+        "(medians of each; the higher middle value for an even count)"
+    )
 
 
 if __name__ == "__main__":
