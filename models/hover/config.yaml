@@ -18,6 +18,7 @@ env:
     rate: 0.25
   max_episode_steps: 1000
 nominal_actions: thrust
+acceleration: external
 heading_frame: true
 error_integral: 0.3
 error_clip: 0.1
@@ -41,7 +42,7 @@ policy:
   - 64
   - 64
   activation_fn: tanh
-  log_std_init: -1.0
+  log_std_init: -1.5
 criterion:
   always: true
   every: 200000
@@ -52,12 +53,18 @@ criterion:
     nominal: {}
     wind2:
       wind_speed: 2.0
+  confirm:
+    episodes: 1000
+    seed: 30000
+    above: 0.98
 name: hover_observer
-acceleration: external
 best:
-  timesteps: 14600192
+  timesteps: 13200128
   success:
-    nominal: 0.984375
-    wind2: 0.98828125
-  passed: false
-  train_seconds: 450.52
+    nominal: 0.99609375
+    wind2: 0.99609375
+  confirm:
+    nominal: 0.998
+    wind2: 0.996
+  passed: true
+  train_seconds: 346.9
