@@ -42,7 +42,7 @@ policy:
   - 64
   - 64
   activation_fn: tanh
-  log_std_init: -1.5
+  log_std_init: -2.0
 criterion:
   always: true
   every: 200000
@@ -59,12 +59,12 @@ criterion:
     above: 0.98
 name: hover_observer
 best:
-  timesteps: 13200128
+  timesteps: 15400192
   success:
-    nominal: 0.99609375
+    nominal: 1.0
     wind2: 0.99609375
   confirm:
-    nominal: 0.998
-    wind2: 0.996
+    nominal: 0.999
+    wind2: 1.0
   passed: true
-  train_seconds: 346.9
+  train_seconds: 628.06

@@ -3,7 +3,7 @@
 # low-passed difference between the measured acceleration and the one the nominal model
 # predicts for the commanded thrust (docs/training.md). With it the policy flying alone holds
 # 5 cm in 2 m/s wind far more often (criterion 0.93 against 0.79 for hover_long, seed 4).
-# The shipped models/hover is this config, seed 4, stopped by --stop-on-criterion.
+# The shipped models/hover is this config, seed 5, stopped by --stop-on-criterion.
 # Keys are described in docs/training.md.
 timesteps: 16000000
 num_envs: 256
@@ -50,9 +50,10 @@ ppo:
 policy:
   net_arch: [64, 64]
   activation_fn: tanh
-  # Initial action std 0.22 (hover_long.yaml: 0.37): seed 4 then met the criterion at 13.2 M
-  # steps and outscored the -1.0 run in every hover scenario (docs/training.md).
-  log_std_init: -1.5
+  # Initial action std 0.14 (hover_long.yaml: 0.37). Seeds 4-7 within 16 M steps met the
+  # criterion: with -1.0 none of two, with -1.5 one of four, with -2.0 three of four, at
+  # 14.2-15.6 M steps (docs/training.md).
+  log_std_init: -2.0
 
 # The hover success criterion, checked during training with --stop-on-criterion:
 # deterministic policy, success = no crash and final distance below `radius`.
