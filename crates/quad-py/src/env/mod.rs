@@ -18,9 +18,9 @@ use numpy::{
     dtype, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDescrMethods, PyArrayMethods,
     PyUntypedArray, PyUntypedArrayMethods,
 };
-use pyo3::intern;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
+use pyo3::sync::Interned;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
 use quad_sim::env::{AutoReset, InfoRows, VecEnvCore};
 use quad_sim::Quantity;
 use recycle::{slice_mut, Ring};
@@ -127,48 +127,46 @@ type InfoArrays<'py> = (
     Bound<'py, PyArray1<bool>>,
 );
 
+/// Each info field's key and its Gymnasium `_key` mask's, in the order of [`InfoArrays`]:
+/// the one place the key names are spelled (interned once, like `intern!`).
+static INFO_KEYS: [(Interned, Interned); 6] = [
+    (Interned::new("success"), Interned::new("_success")),
+    (Interned::new("crashed"), Interned::new("_crashed")),
+    (Interned::new("distance"), Interned::new("_distance")),
+    (
+        Interned::new("waypoint_index"),
+        Interned::new("_waypoint_index"),
+    ),
+    (
+        Interned::new("episode_step"),
+        Interned::new("_episode_step"),
+    ),
+    (Interned::new("reset"), Interned::new("_reset")),
+];
+
 /// The info dict: each array under its field name and, with `masks`, followed by its
-/// `_name` mask (Gymnasium's vector layout). The one place the key names are spelled.
+/// `_name` mask (Gymnasium's vector layout).
 fn info_dict<'py>(
     py: Python<'py>,
     a: InfoArrays<'py>,
     masks: Option<[Bound<'py, PyArray1<bool>>; 6]>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    let mut masks = masks.map(|m| m.into_iter());
-    let mut put = |key: &Bound<'py, PyString>, mask_key: &Bound<'py, PyString>, v| {
-        d.set_item(key, v)?;
-        match masks.as_mut().and_then(Iterator::next) {
-            Some(m) => d.set_item(mask_key, m),
-            None => Ok(()),
-        }
-    };
-    put(
-        intern!(py, "success"),
-        intern!(py, "_success"),
+    let values = [
         a.0.into_any(),
-    )?;
-    put(
-        intern!(py, "crashed"),
-        intern!(py, "_crashed"),
         a.1.into_any(),
-    )?;
-    put(
-        intern!(py, "distance"),
-        intern!(py, "_distance"),
         a.2.into_any(),
-    )?;
-    put(
-        intern!(py, "waypoint_index"),
-        intern!(py, "_waypoint_index"),
         a.3.into_any(),
-    )?;
-    put(
-        intern!(py, "episode_step"),
-        intern!(py, "_episode_step"),
         a.4.into_any(),
-    )?;
-    put(intern!(py, "reset"), intern!(py, "_reset"), a.5.into_any())?;
+        a.5.into_any(),
+    ];
+    let mut masks = masks.map(|m| m.into_iter());
+    for ((key, mask_key), v) in INFO_KEYS.iter().zip(values) {
+        d.set_item(key.get(py), v)?;
+        if let Some(m) = masks.as_mut().and_then(Iterator::next) {
+            d.set_item(mask_key.get(py), m)?;
+        }
+    }
     Ok(d)
 }
 
