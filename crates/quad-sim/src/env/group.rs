@@ -199,7 +199,8 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
                 batch.set_external_force(j, v3(force, j))?;
             }
         }
-        batch.step_with_commands(&cmd[..4 * m], ctx.cfg.substeps)?;
+        // Finite: mapped from the checked actions (`Ctx::pre`).
+        batch.step_with_finite_commands(&cmd[..4 * m], ctx.cfg.substeps);
         batch.read(Quantity::Position, &mut p[..3 * m]);
         batch.read(Quantity::Velocity, &mut v[..3 * m]);
         batch.read(Quantity::Rotation, &mut rot[..9 * m]);
