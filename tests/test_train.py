@@ -518,3 +518,50 @@ def test_timing_median_counts_unmet_seeds_as_slowest():
     # One of two met: the median is the unmet one, however fast the other.
     assert _median_time([run(100, 10.0), run(None, 5.0)]).startswith("not met")
     assert _median_time([run(None, 1.0)] * 3).startswith("not met")
+
+
+def test_set_overrides_accumulate_over_repeated_flags():
+    from train.__main__ import _set, build_parser
+
+    ns = build_parser().parse_args(
+        ["hover", "--set", "ppo.gamma=0.98", "env.substeps=10", "--set", "timesteps=8"]
+    )
+    # A repeated --set adds to the earlier ones instead of replacing them.
+    assert _set(ns.set) == {"ppo": {"gamma": 0.98}, "env": {"substeps": 10}, "timesteps": 8}
+
+
+class _CountingPolicy:
+    """Returns its call count as the action, so a test sees when it was asked."""
+
+    action_mode = "normalized"
+
+    def __init__(self, control_hz: float) -> None:
+        self.env_kwargs = {"control_hz": control_hz}
+        self.calls = 0
+
+    def predict(self, obs, state=None, deterministic=True):
+        self.calls += 1
+        return np.full((len(obs), 4), self.calls / 100.0), state
+
+
+@pytest.mark.parametrize(("policy_hz", "hold"), [(100.0, 1), (50.0, 2), (25.0, 4)])
+def test_learned_holds_a_slower_policys_action_over_its_control_period(policy_hz, hold):
+    from quad_gym import _native
+
+    core = _native.VecCore(3, {"task": "hover"}, "disabled", 1)
+    controller = ev.Learned(_CountingPolicy(policy_hz))
+    controller.reset(core)
+    obs = core.reset(seed=0)
+    seen = [controller.act(obs, core, k)[0, 0] for k in range(8)]
+    # A new action at steps 0, hold, 2 hold, ...; the same one in between.
+    expected = [np.float32((k // hold + 1) / 100.0) for k in range(8)]
+    assert seen == expected
+    assert controller.policy.calls == 8 // hold
+
+
+def test_learned_rejects_a_rate_that_does_not_divide_the_envs():
+    from quad_gym import _native
+
+    core = _native.VecCore(1, {"task": "hover"}, "disabled", 1)
+    with pytest.raises(ValueError, match=r"control_hz: the policy acts at 30\.0 Hz"):
+        ev.Learned(_CountingPolicy(30.0)).reset(core)

@@ -63,10 +63,11 @@ def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
     )
     p.add_argument(
         "--set",
-        nargs="*",
+        nargs="+",
+        action="extend",
         default=[],
         metavar="KEY=VALUE",
-        help="override config keys, e.g. ppo.n_epochs=3 env.gust_std=0.5",
+        help="override config keys, e.g. ppo.n_epochs=3 env.gust_std=0.5 (repeatable)",
     )
 
 
@@ -102,9 +103,13 @@ def _add_eval_args(p: argparse.ArgumentParser, out: str = "results", seed: str =
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Parse the command line and run the chosen command."""
-    tasks = sorted(p.stem for p in CONFIG_DIR.glob("*.yaml"))
+def _tasks() -> list[str]:
+    return sorted(p.stem for p in CONFIG_DIR.glob("*.yaml"))
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m train``."""
+    tasks = _tasks()
     parser = argparse.ArgumentParser(prog="python -m train", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for task in tasks:
@@ -142,7 +147,13 @@ def main(argv: list[str] | None = None) -> int:
     timing.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     timing.add_argument("--task", default="hover")
 
-    ns = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Parse the command line and run the chosen command."""
+    tasks = _tasks()
+    ns = build_parser().parse_args(argv)
     if ns.command in tasks:
         from train.ppo import train
 

@@ -113,9 +113,15 @@ class Geometric(Controller):
 class Learned(Controller):
     """A trained policy (:func:`train.ppo.load_policy`), deterministic.
 
+    A policy trained at a lower control rate than the env it flies (``control_hz`` in its
+    training config, e.g. 50 Hz in a 100 Hz scenario) acts every ``hold``-th step and its
+    action is held in between (zero-order hold), which is what its training env did over
+    its longer control period.
+
     Args:
         policy: Anything with ``predict(obs, deterministic=True) -> (actions, state)``
-            and an ``action_mode`` attribute.
+            and an ``action_mode`` attribute; optionally ``env_kwargs`` (its training
+            env's keyword arguments, for ``control_hz``).
         name: Label in tables and plots.
     """
 
@@ -125,12 +131,33 @@ class Learned(Controller):
         self.name = name
         self.state: Any = None
         self.action_mode = getattr(policy, "action_mode", "normalized")
+        env = getattr(policy, "env_kwargs", None) or {}
+        self.control_hz = float(env.get("control_hz", 100.0))
+        self.hold = 1
+        self.actions: np.ndarray | None = None
 
     def reset(self, core: Any) -> None:
-        """Forget the policy's state (all episodes start together)."""
+        """Forget the policy's state (all episodes start together); match its rate to
+        the env's."""
         self.state = None
+        self.actions = None
+        self.hold = hold_steps(self.control_hz, float(core.config["control_hz"]))
 
     def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
-        """The policy's mean action."""
-        actions, self.state = self.policy.predict(obs, self.state, deterministic=True)
-        return np.ascontiguousarray(actions, dtype=np.float32)
+        """The policy's mean action, new every ``hold`` steps."""
+        if self.actions is None or step % self.hold == 0:
+            actions, self.state = self.policy.predict(obs, self.state, deterministic=True)
+            self.actions = np.ascontiguousarray(actions, dtype=np.float32)
+        return self.actions
+
+
+def hold_steps(policy_hz: float, env_hz: float) -> int:
+    """Env steps per policy step: ``env_hz / policy_hz``, which must be a whole number."""
+    ratio = env_hz / policy_hz
+    steps = round(ratio)
+    if steps < 1 or abs(steps - ratio) > 1e-9 * ratio:
+        raise ValueError(
+            f"control_hz: the policy acts at {policy_hz} Hz, which does not divide the "
+            f"env's {env_hz} Hz; train it at a rate that does (100, 50, 25, 20 Hz)"
+        )
+    return steps
