@@ -344,16 +344,18 @@ def test_geometric_controller_meets_the_hover_criterion():
 def test_shipped_hover_policy_keeps_its_measured_success():
     """Regression guard for models/hover at its measured level (docs/training.md).
 
-    The policy flies alone (no controller in the loop; `train/configs/hover_observer.yaml`)
-    and meets the target, >= 99% within 5 cm in nominal and in 2 m/s wind: it ends 100%
-    (nominal) and 99.7% (wind) of these 1000 episodes within 5 cm and 100% within 10 cm,
-    without a crash. The evaluation is deterministic, so these numbers reproduce exactly;
-    the bounds leave a few episodes' room for platform rounding in torch.
+    The policy flies alone (no controller in the loop; `train/configs/hover_observer.yaml`,
+    acting at 50 Hz in these 100 Hz scenarios) and meets the target, >= 99% within 5 cm in
+    nominal and in 2 m/s wind: it ends 99.6% (nominal) and 99.9% (wind) of these 1000
+    episodes within 5 cm and 100% within 10 cm, without a crash. The evaluation is
+    deterministic, so these numbers reproduce exactly; the bounds leave a few episodes' room
+    for platform rounding in torch.
     """
     policy = load_policy(MODELS / "hover")
+    assert policy.env_kwargs["control_hz"] == 50
     at_5cm = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
     at_10cm = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.10})["success"]
-    assert at_5cm["nominal"] >= 0.997 and at_5cm["wind2"] >= 0.994, at_5cm
+    assert at_5cm["nominal"] >= 0.993 and at_5cm["wind2"] >= 0.996, at_5cm
     assert at_10cm["nominal"] >= 0.998 and at_10cm["wind2"] >= 0.998, at_10cm
 
 

@@ -1,4 +1,4 @@
-timesteps: 16000000
+timesteps: 8000000
 num_envs: 256
 checkpoint_every: 500000
 env:
@@ -16,7 +16,9 @@ env:
   reward:
     alive: 2.0
     rate: 0.25
-  max_episode_steps: 1000
+  max_episode_steps: 500
+  control_hz: 50
+  substeps: 10
 nominal_actions: thrust
 acceleration: external
 heading_frame: true
@@ -32,7 +34,7 @@ ppo:
   n_epochs: 10
   learning_rate: 0.0005
   lr_final: 0.0001
-  gamma: 0.99
+  gamma: 0.98
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
@@ -59,12 +61,12 @@ criterion:
     above: 0.98
 name: hover_observer
 best:
-  timesteps: 15400192
+  timesteps: 7400192
   success:
     nominal: 1.0
-    wind2: 0.99609375
-  confirm:
-    nominal: 0.999
     wind2: 1.0
   passed: true
-  train_seconds: 628.06
+  confirm:
+    nominal: 0.997
+    wind2: 1.0
+  train_seconds: 219.32

@@ -3,9 +3,12 @@
 # low-passed difference between the measured acceleration and the one the nominal model
 # predicts for the commanded thrust (docs/training.md). With it the policy flying alone holds
 # 5 cm in 2 m/s wind far more often (criterion 0.93 against 0.79 for hover_long, seed 4).
-# The shipped models/hover is this config, seed 5, stopped by --stop-on-criterion.
+# The policy acts at 50 Hz (the evaluation's 100 Hz scenarios hold each action for two
+# steps): per env step it sees twice the flight time, and reaches the criterion in half the
+# env steps (seeds 5 and 6 at 8.0 M and 7.4 M steps, against 15.4 M and 15.6 M at 100 Hz).
+# The shipped models/hover is this config, seed 6, stopped by --stop-on-criterion.
 # Keys are described in docs/training.md.
-timesteps: 16000000
+timesteps: 8000000
 num_envs: 256
 checkpoint_every: 500000
 
@@ -16,9 +19,12 @@ env:
   wind_speed: [0.0, 3.0]
   gust_std: 0.4
   reward: {alive: 2.0, rate: 0.25}
+  # 50 Hz control with the physics step of the 100 Hz env (2 ms): 10 substeps.
+  control_hz: 50
+  substeps: 10
   # Training episodes of 10 s; the criterion and the evaluation fly 5 s. Longer episodes let
   # the slow error-integral dynamics pay off within an episode (wind case 0.55 -> 0.79).
-  max_episode_steps: 1000
+  max_episode_steps: 500
 
 # Policy interface (train.ppo.Interface).
 nominal_actions: thrust
@@ -40,7 +46,8 @@ ppo:
   n_epochs: 10
   learning_rate: 5.0e-4
   lr_final: 1.0e-4
-  gamma: 0.99
+  # A 1 s horizon at 50 Hz, as 0.99 at 100 Hz (0.99 at 50 Hz: seed 5 not met by 8 M).
+  gamma: 0.98
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0

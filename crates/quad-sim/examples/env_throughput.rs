@@ -55,23 +55,26 @@ fn main() {
         ),
     ];
     for &t in &threads {
-        let cfg = EnvConfig::default();
-        let mut b = QuadBatch::new(
-            &cfg.params,
-            n,
-            cfg.physics_dt(),
-            Model::Rigid,
-            Integrator::Euler,
-            t,
-        )
-        .unwrap();
-        let s = best(|| b.step(cfg.substeps));
-        println!(
-            "{:32} N={n} threads={t}: {:6.2} M env steps/s ({:6.1} us/step)",
-            "physics only (5 substeps)",
-            n as f64 / s / 1e6,
-            s * 1e6
-        );
+        // With a config named, only that config runs (a clean profile of its env step).
+        if only.is_none() {
+            let cfg = EnvConfig::default();
+            let mut b = QuadBatch::new(
+                &cfg.params,
+                n,
+                cfg.physics_dt(),
+                Model::Rigid,
+                Integrator::Euler,
+                t,
+            )
+            .unwrap();
+            let s = best(|| b.step(cfg.substeps));
+            println!(
+                "{:32} N={n} threads={t}: {:6.2} M env steps/s ({:6.1} us/step)",
+                "physics only (5 substeps)",
+                n as f64 / s / 1e6,
+                s * 1e6
+            );
+        }
         for (name, cfg) in &configs {
             if only.as_deref().is_some_and(|o| o != *name) {
                 continue;
