@@ -322,6 +322,12 @@ impl QuadBatch {
         Ok(())
     }
 
+    /// The lane-major buffers (module docs) of position, velocity, rotation and body rates,
+    /// padded to whole blocks: for block-wise readers in the crate, without a transposition.
+    pub(crate) fn state_lanes(&self) -> [&[f64]; 4] {
+        [&self.pos, &self.vel, &self.rot, &self.omega]
+    }
+
     /// Copies quantity `q` of all instances, row-major `(n, dim)`, into `out`.
     pub fn read(&self, q: Quantity, out: &mut [f64]) {
         let (buf, dim) = (self.buffer(q), q.dim());

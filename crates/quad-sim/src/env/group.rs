@@ -12,6 +12,7 @@ use super::InfoRows;
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
+use crate::lanes::LANES;
 use crate::pool::Split;
 use std::cell::RefCell;
 
@@ -201,6 +202,19 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
         }
         // Finite: mapped from the checked actions (`Ctx::pre`).
         batch.step_with_finite_commands(&cmd[..4 * m], ctx.cfg.substeps);
+        if ctx.lane_scoring() {
+            let rows = Rows {
+                obs: r.obs,
+                last: r.last,
+                terminal: r.terminal,
+                reward: r.reward,
+                terminated: r.terminated,
+                truncated: r.truncated,
+                info: r.info.as_mut(),
+            };
+            post_lanes(ctx, batch, lo, slots, rows)?;
+            continue;
+        }
         batch.read(Quantity::Position, &mut p[..3 * m]);
         batch.read(Quantity::Velocity, &mut v[..3 * m]);
         batch.read(Quantity::Rotation, &mut rot[..9 * m]);
@@ -216,6 +230,68 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
             };
             let (rw, te, tr) = ctx.post(
                 &s,
+                batch,
+                j,
+                slot,
+                &mut r.obs[k * od..(k + 1) * od],
+                row_of(r.last, k, od),
+                row_of(r.terminal, k, od),
+            )?;
+            r.reward[k] = rw;
+            r.terminated[k] = te;
+            r.truncated[k] = tr;
+            if let Some(info) = r.info.as_mut() {
+                info.set(k, &slot.info);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The output rows of a [`StepRows`], borrowed beside its batches and slots.
+struct Rows<'r, 'a> {
+    obs: &'r mut [f32],
+    last: &'r mut [f32],
+    terminal: &'r mut [f32],
+    reward: &'r mut [f64],
+    terminated: &'r mut [bool],
+    truncated: &'r mut [bool],
+    info: Option<&'r mut InfoRows<'a>>,
+}
+
+/// The after-physics work of one group (its first instance is `lo`) block by block: each
+/// block of [`LANES`] instances scored and observed lane-wise straight from the batch's
+/// lane-major state ([`Task::score_hover_block`](super::task::Task::score_hover_block)),
+/// then finished instance by instance. Bitwise the results of the scalar path.
+fn post_lanes(
+    ctx: &Ctx<'_>,
+    batch: &mut QuadBatch,
+    lo: usize,
+    slots: &mut [Slot],
+    mut r: Rows<'_, '_>,
+) -> Result<()> {
+    let od = ctx.obs_dim;
+    for (b, block) in slots.chunks_mut(LANES).enumerate() {
+        let mut a = [[0.0; LANES]; 4];
+        let mut a_prev = [[0.0; LANES]; 4];
+        for (l, slot) in block.iter().enumerate() {
+            for c in 0..4 {
+                a[c][l] = slot.a_cur[c];
+                a_prev[c][l] = slot.a_prev[c];
+            }
+        }
+        let h = {
+            let [p, v, rot, w] = batch.state_lanes();
+            let (x3, x9) = (b * 3 * LANES, b * 9 * LANES);
+            ctx.task
+                .score_hover_block(&p[x3..], &v[x3..], &rot[x9..], &w[x3..], &a, &a_prev)
+        };
+        for (l, slot) in block.iter_mut().enumerate() {
+            let j = b * LANES + l;
+            let k = lo + j;
+            let (rw, te, tr) = ctx.post_scored(
+                &h,
+                l,
                 batch,
                 j,
                 slot,

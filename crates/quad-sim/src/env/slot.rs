@@ -4,7 +4,7 @@
 
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
-use super::task::Task;
+use super::task::{HoverBlock, Outcome, Task, OBS_DIM_HOVER, OBS_STATE_DIM};
 use crate::batch::QuadBatch;
 use crate::dynamics::State;
 use crate::error::Result;
@@ -73,6 +73,11 @@ pub(super) fn waypoints<'a>(task: &'a Task, drawn: &'a Vec<[f64; 3]>) -> &'a [[f
         None => drawn,
     }
 }
+
+/// Tests: every step takes the scalar path (the reference the lane path must match).
+#[cfg(test)]
+pub(super) static SCALAR_ONLY: std::sync::atomic::AtomicBool =
+    std::sync::atomic::AtomicBool::new(false);
 
 /// Everything the per-instance work reads: shared, immutable during a parallel phase.
 pub(super) struct Ctx<'a> {
@@ -276,6 +281,78 @@ impl Ctx<'_> {
         self.noise.apply(&mut o, &mut slot.rng);
         self.task
             .write_obs(row, last, &o, slot.obs_action, wps, reached);
+        self.conclude(out, distance, batch, j, slot, row, last, terminal)
+    }
+
+    /// True when a step may score its instances block by block ([`Ctx::post_scored`]):
+    /// task hover without observation noise.
+    pub(super) fn lane_scoring(&self) -> bool {
+        #[cfg(test)]
+        if SCALAR_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
+            return false;
+        }
+        self.task.lane_scoring() && !self.noise.enabled()
+    }
+
+    /// [`Ctx::post`] for lane `l` of a block scored by [`Task::score_hover_block`]: the same
+    /// results, with the scoring and observation already done lane-wise.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn post_scored(
+        &self,
+        h: &HoverBlock,
+        l: usize,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &mut Slot,
+        row: &mut [f32],
+        last: &mut [f32],
+        terminal: &mut [f32],
+    ) -> Result<(f64, bool, bool)> {
+        slot.has_terminal = false;
+        if slot.info.reset {
+            let start = self.begin_episode(slot);
+            self.first_obs(slot, &start, row, last, true);
+            self.install(batch, j, slot, &start)?;
+            return Ok((0.0, false, false));
+        }
+        slot.step += 1;
+        slot.a_prev = slot.a_cur;
+        let out = Outcome {
+            reward: h.reward[l],
+            crashed: h.crashed[l],
+            success: h.success[l],
+        };
+        // Element by element: no local row that the copies would read back while its
+        // stores are still in flight (a stall per 16-byte load).
+        for rows in [&mut *row, &mut *last] {
+            if let Some(rows) = rows.get_mut(..OBS_DIM_HOVER) {
+                for (c, x) in rows[..OBS_STATE_DIM].iter_mut().enumerate() {
+                    *x = h.obs[c][l];
+                }
+                rows[OBS_STATE_DIM..].copy_from_slice(&slot.obs_action);
+            }
+        }
+        self.conclude(out, h.distance[l], batch, j, slot, row, last, terminal)
+    }
+
+    /// The end of [`Ctx::post`] once the step is scored (`out`) and its observation row
+    /// written (`distance` to the target, m): the episode's end and the info.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn conclude(
+        &self,
+        out: Outcome,
+        distance: f32,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &mut Slot,
+        row: &mut [f32],
+        last: &mut [f32],
+        terminal: &mut [f32],
+    ) -> Result<(f64, bool, bool)> {
+        let wps = waypoints(self.task, &slot.waypoints);
+        let reached = slot.reached as usize;
         let terminated = out.crashed;
         let truncated = !terminated && self.max_steps > 0 && slot.step >= self.max_steps;
         slot.info = SlotInfo {
