@@ -508,13 +508,19 @@ impl Task {
                 }
             }
         }
-        let e: [[f64; LANES]; 3] =
-            std::array::from_fn(|c| std::array::from_fn(|l| at(p, c, l) - t[c]));
-        let e2: [f64; LANES] =
-            std::array::from_fn(|l| e[0][l] * e[0][l] + e[1][l] * e[1][l] + e[2][l] * e[2][l]);
-        let mut reward: [f64; LANES] = std::array::from_fn(|l| {
-            k.alive - k.pos * e2[l].sqrt() - k.vel * norm(v, l) - k.rate * norm(w, l)
-        });
+        // Plain loops, not nested `array::from_fn`: that became an out-of-line call built
+        // without AVX2, whose result was read back through memory (a quarter of this time).
+        let mut e = [[0.0; LANES]; 3];
+        let (mut e2, mut reward) = ([0.0; LANES], [0.0; LANES]);
+        for c in 0..3 {
+            for l in 0..LANES {
+                e[c][l] = at(p, c, l) - t[c];
+            }
+        }
+        for l in 0..LANES {
+            e2[l] = e[0][l] * e[0][l] + e[1][l] * e[1][l] + e[2][l] * e[2][l];
+            reward[l] = k.alive - k.pos * e2[l].sqrt() - k.vel * norm(v, l) - k.rate * norm(w, l);
+        }
         for l in 0..LANES {
             let (mut a2, mut d2) = (0.0, 0.0);
             for c in 0..4 {
