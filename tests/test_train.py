@@ -54,6 +54,7 @@ def _one_torch_thread():
 
 CONFIGS = [
     "hover",
+    "hover_fast",
     "hover_long",
     "hover_observer",
     "hover_residual",
@@ -75,6 +76,28 @@ def test_config_loads_and_overrides(task):
     assert config["env"]["gust_std"] == 0.1
     assert config["timesteps"] > 0 and config["num_envs"] > 0
     assert (CONFIG_DIR / f"{task}.yaml").is_file()
+
+
+def test_a_config_with_a_base_is_the_base_with_its_changes(tmp_path):
+    (tmp_path / "a.yaml").write_text("timesteps: 5\nenv: {task: hover, substeps: 5}\n")
+    (tmp_path / "b.yaml").write_text(f"base: {tmp_path / 'a.yaml'}\nenv: {{substeps: 10}}\n")
+    config = load_config(tmp_path / "b.yaml", {"ppo": {"n_epochs": 2}})
+    assert config == {
+        "timesteps": 5,
+        "env": {"task": "hover", "substeps": 10},
+        "name": "b",
+        "ppo": {"n_epochs": 2},
+    }
+    fast, observer = load_config("hover_fast"), load_config("hover_observer")
+    assert fast["env"]["control_hz"] == 25 and observer["env"]["control_hz"] == 50
+    assert fast["criterion"] == observer["criterion"] and fast["policy"] == observer["policy"]
+
+
+def test_configs_naming_each_other_as_base_are_rejected(tmp_path):
+    (tmp_path / "a.yaml").write_text(f"base: {tmp_path / 'b.yaml'}\n")
+    (tmp_path / "b.yaml").write_text(f"base: {tmp_path / 'a.yaml'}\n")
+    with pytest.raises(ValueError, match=r"base: .* cycle \(a -> b -> a\)"):
+        load_config(tmp_path / "a.yaml")
 
 
 def test_unknown_config_names_the_choices():

@@ -108,20 +108,35 @@ def load_config(task: str | Path, overrides: dict[str, Any] | None = None) -> di
 
     Returns:
         The config dict with keys ``timesteps``, ``num_envs``, ``env``, ``normalize``,
-        ``ppo``, ``policy`` and optionally ``checkpoint_every`` and ``criterion``.
+        ``ppo``, ``policy`` and optionally ``checkpoint_every`` and ``criterion``. A config
+        with ``base: <name>`` is that config with its own keys merged on top.
 
     Raises:
         FileNotFoundError: Neither a config of that name nor a file at that path exists.
     """
+    return _merge(_load(task, ()), overrides or {})
+
+
+def _load(task: str | Path, chain: tuple[Path, ...]) -> dict[str, Any]:
     path = Path(task)
     if not path.suffix:
         path = CONFIG_DIR / f"{task}.yaml"
     if not path.is_file():
         names = sorted(p.stem for p in CONFIG_DIR.glob("*.yaml"))
         raise FileNotFoundError(f"task: expected one of {names} or a YAML path, got {task!r}")
+    path = path.resolve()
+    if path in chain:
+        cycle = " -> ".join(p.stem for p in (*chain, path))
+        raise ValueError(f"base: the configs name each other as base in a cycle ({cycle})")
     config = yaml.safe_load(path.read_text()) or {}
+    base = config.pop("base", None)
+    if base is not None:
+        # A config may name another as its base and list only what it changes.
+        parent = _load(str(base), (*chain, path))
+        parent.pop("name", None)
+        config = _merge(parent, config)
     config.setdefault("name", path.stem)
-    return _merge(config, overrides or {})
+    return config
 
 
 def _lr_schedule(ppo: dict[str, Any]) -> Any:

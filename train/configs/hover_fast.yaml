@@ -1,0 +1,18 @@
+# The fastest recipe to the hover criterion from scratch (issue 4's training-time target):
+# hover_observer.yaml with the policy acting at 25 Hz (the evaluation's 100 Hz scenarios
+# hold each action for four steps). Each env step covers 40 ms of flight, so PPO sees four
+# times the flight time per sample of the 100 Hz recipe: seeds 4-7 met the criterion at
+# 1.6-4.2 M env steps (docs/training.md). The shipped models/hover is hover_observer.yaml at
+# 50 Hz, which holds 5 cm more tightly under the mass error and gusts.
+base: hover_observer
+timesteps: 6000000
+
+env:
+  # 25 Hz control with the physics step of the 100 Hz env (2 ms): 20 substeps; 10 s episodes.
+  control_hz: 25
+  substeps: 20
+  max_episode_steps: 250
+
+ppo:
+  # A 1 s horizon at 25 Hz, as 0.99 at 100 Hz.
+  gamma: 0.96
