@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 pytest.importorskip("stable_baselines3")
 pytest.importorskip("yaml")
@@ -590,3 +591,20 @@ def test_learned_rejects_a_rate_that_does_not_divide_the_envs():
     core = _native.VecCore(1, {"task": "hover"}, "disabled", 1)
     with pytest.raises(ValueError, match=r"control_hz: the policy acts at 30\.0 Hz"):
         ev.Learned(_CountingPolicy(30.0)).reset(core)
+
+
+@needs_core
+def test_demo_trains_the_fast_recipe_and_evaluates_it(tmp_path, capsys):
+    from train.__main__ import DEMO_CONFIG, main
+
+    args = ["demo", "--timesteps", "4096", "--num-envs", "32", "--episodes", "8"]
+    args += ["--no-plots", "--no-progress", "--no-tensorboard", "--quiet"]
+    args += ["--train-out", str(tmp_path / "run"), "--out", str(tmp_path / "eval")]
+    assert main(args) == 0
+    run = yaml.safe_load((tmp_path / "run" / "config.yaml").read_text())
+    assert run["name"] == DEMO_CONFIG == "hover_fast"
+    assert run["run"]["args"]["stop_on_criterion"] is True
+    table = (tmp_path / "eval" / "evaluation.md").read_text()
+    assert "| offsets | learned |" in table and "| offsets | geometric |" in table
+    # 4096 steps are far too few: the demo says so instead of claiming the criterion.
+    assert "(did not meet it)" in capsys.readouterr().out

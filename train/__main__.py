@@ -5,8 +5,8 @@ Examples::
     python -m train hover --timesteps 1000000 --seed 0 --out runs/hover
     python -m train waypoint --set ppo.learning_rate=5e-4
     python -m train evaluate --hover models/hover --waypoint models/waypoint --out results
-    python -m train demo                 # train hover from scratch, then evaluate it
-    python -m train timing --seeds 0 1 2 # time to the hover criterion, median of seeds
+    python -m train demo                 # train hover_fast to the criterion, then evaluate it
+    python -m train timing --seeds 4 5 6 # time to the hover criterion, median of seeds
 """
 
 from __future__ import annotations
@@ -21,6 +21,10 @@ from typing import Any
 import yaml
 
 from train.ppo import CONFIG_DIR, TrainArgs
+
+#: What ``python -m train demo`` trains: the fastest recipe to the hover criterion (issue 4:
+#: four of five seeds meet it within 6 M env steps, median 4.0 M, about 2 minutes here).
+DEMO_CONFIG = "hover_fast"
 
 
 def _set(pairs: list[str]) -> dict[str, Any]:
@@ -135,7 +139,9 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
     _add_eval_args(ev)
 
-    demo = sub.add_parser("demo", help="train hover from scratch, then evaluate it")
+    demo = sub.add_parser(
+        "demo", help=f"train {DEMO_CONFIG} until the hover criterion is met, then evaluate it"
+    )
     _add_train_args(demo, out="--train-out")
     demo.add_argument(
         "--square", action="store_true", help="also fly the square (shipped waypoint policy)"
@@ -145,7 +151,7 @@ def build_parser() -> argparse.ArgumentParser:
     timing = sub.add_parser("timing", help="time to the hover criterion over seeds")
     _add_train_args(timing)
     timing.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
-    timing.add_argument("--task", default="hover")
+    timing.add_argument("--task", default=DEMO_CONFIG)
 
     return parser
 
@@ -182,15 +188,16 @@ def main(argv: list[str] | None = None) -> int:
 
 def _demo(ns: argparse.Namespace) -> int:
     from train.evaluate import evaluate
-    from train.ppo import load_config, train
+    from train.ppo import train
 
     start = time.perf_counter()
     if ns.train_out is None:
         ns.train_out = Path("runs/demo/hover")
-    if ns.timesteps is None:
-        ns.timesteps = int(load_config("hover").get("demo_timesteps", 1_500_000))
-    run = train(_train_args("hover", ns))
+    # Until the hover criterion is met, or the config's budget runs out (--timesteps).
+    run = train(_train_args(DEMO_CONFIG, ns, stop_on_criterion=True))
     trained = time.perf_counter() - start
+    met = (yaml.safe_load((run / "config.yaml").read_text()) or {}).get("run", {})
+    met = met.get("criterion_met_at_steps")
     tasks = ("hover", "square") if ns.square else ("hover",)
     # The criterion's best policy (selected on other seeds than the evaluation's).
     best = run / "best"
@@ -206,7 +213,8 @@ def _demo(ns: argparse.Namespace) -> int:
         plots=not ns.no_plots,
     )
     total = time.perf_counter() - start
-    print(f"demo: trained in {trained:.0f} s, {total:.0f} s in all")
+    outcome = f"met the hover criterion at {met:,} env steps" if met else "did not meet it"
+    print(f"demo: trained in {trained:.0f} s ({outcome}), {total:.0f} s in all")
     return 0
 
 

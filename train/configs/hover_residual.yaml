@@ -4,8 +4,7 @@
 timesteps: 1000000
 num_envs: 128
 checkpoint_every: 500000
-# `python -m train demo` and the learnability test (tests/test_train.py) train this long.
-demo_timesteps: 1500000
+# The learnability test (tests/test_train.py) trains this long.
 learnability_timesteps: 600000
 
 # Keyword arguments of quad_gym.sb3.QuadVecEnv (docs/env-core.md).
