@@ -22,8 +22,8 @@ import yaml
 
 from train.ppo import CONFIG_DIR, TrainArgs
 
-#: What ``python -m train demo`` trains: the fastest recipe to the hover criterion (issue 4:
-#: four of five seeds meet it within 6 M env steps, median 4.0 M, about 2 minutes here).
+#: What ``python -m train demo`` trains: the fastest recipe to the hover criterion (six of
+#: eight seeds meet it within 6 M env steps; seeds 0-2: median 4.4 M steps, 118 s here).
 DEMO_CONFIG = "hover_fast"
 
 
