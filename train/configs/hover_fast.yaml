@@ -2,8 +2,9 @@
 # hover_observer.yaml with the policy acting at 25 Hz (the evaluation's 100 Hz scenarios
 # hold each action for four steps). Each env step covers 40 ms of flight, so PPO sees four
 # times the flight time per sample of the 100 Hz recipe: six of eight seeds met the criterion
-# within 6 M env steps, at 3.2-4.4 M (seeds 0-2 alone: median 118 s; docs/training.md). The shipped models/hover is hover_observer.yaml at
-# 50 Hz, which holds 5 cm more tightly under the mass error and gusts.
+# within 6 M env steps, at 3.2-4.4 M (seeds 0-2 alone: median 118 s; docs/training.md).
+# The shipped models/hover is hover_observer.yaml at 50 Hz, which holds 5 cm more tightly
+# in gusts.
 base: hover_observer
 timesteps: 6000000
 
