@@ -7,7 +7,8 @@
 //! does not depend on its batch or lane, so results are bitwise independent of N and threads.
 //! Buffers are split with `split_at_mut` along group boundaries: no locks, no unsafe code.
 
-use super::slot::{Ctx, Slot};
+use super::slot::{Ctx, ObsRows, Slot, SlotInfo};
+use super::task::HoverLanes;
 use super::InfoRows;
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
@@ -202,16 +203,16 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
         }
         // Finite: mapped from the checked actions (`Ctx::pre`).
         batch.step_with_finite_commands(&cmd[..4 * m], ctx.cfg.substeps);
+        let mut rows = Rows {
+            obs: r.obs,
+            last: r.last,
+            terminal: r.terminal,
+            reward: r.reward,
+            terminated: r.terminated,
+            truncated: r.truncated,
+            info: r.info.as_mut(),
+        };
         if ctx.lane_scoring() {
-            let rows = Rows {
-                obs: r.obs,
-                last: r.last,
-                terminal: r.terminal,
-                reward: r.reward,
-                terminated: r.terminated,
-                truncated: r.truncated,
-                info: r.info.as_mut(),
-            };
             post_lanes(ctx, batch, lo, slots, rows)?;
             continue;
         }
@@ -228,21 +229,8 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
                 w: v3(w, j),
                 m: [0.0; 4],
             };
-            let (rw, te, tr) = ctx.post(
-                &s,
-                batch,
-                j,
-                slot,
-                &mut r.obs[k * od..(k + 1) * od],
-                row_of(r.last, k, od),
-                row_of(r.terminal, k, od),
-            )?;
-            r.reward[k] = rw;
-            r.terminated[k] = te;
-            r.truncated[k] = tr;
-            if let Some(info) = r.info.as_mut() {
-                info.set(k, &slot.info);
-            }
+            let out = ctx.post(&s, batch, j, slot, rows.obs_rows(k, od))?;
+            rows.put(k, out, &slot.info);
         }
     }
     Ok(())
@@ -257,6 +245,31 @@ struct Rows<'r, 'a> {
     terminated: &'r mut [bool],
     truncated: &'r mut [bool],
     info: Option<&'r mut InfoRows<'a>>,
+}
+
+impl Rows<'_, '_> {
+    /// Instance `k`'s observation row, and its copy and terminal-observation rows (empty
+    /// when the core keeps none).
+    #[inline(always)]
+    fn obs_rows(&mut self, k: usize, od: usize) -> ObsRows<'_> {
+        ObsRows {
+            row: &mut self.obs[k * od..(k + 1) * od],
+            last: row_of(self.last, k, od),
+            terminal: row_of(self.terminal, k, od),
+        }
+    }
+
+    /// Records what instance `k`'s step returned, `(reward, terminated, truncated)`, and
+    /// its info when the caller asked for it.
+    #[inline(always)]
+    fn put(&mut self, k: usize, (reward, terminated, truncated): (f64, bool, bool), i: &SlotInfo) {
+        self.reward[k] = reward;
+        self.terminated[k] = terminated;
+        self.truncated[k] = truncated;
+        if let Some(info) = self.info.as_mut() {
+            info.set(k, i);
+        }
+    }
 }
 
 /// The after-physics work of one group (its first instance is `lo`) block by block: each
@@ -283,28 +296,20 @@ fn post_lanes(
         let h = {
             let [p, v, rot, w] = batch.state_lanes();
             let (x3, x9) = (b * 3 * LANES, b * 9 * LANES);
-            ctx.task
-                .score_hover_block(&p[x3..], &v[x3..], &rot[x9..], &w[x3..], &a, &a_prev)
+            ctx.task.score_hover_block(HoverLanes {
+                p: &p[x3..],
+                v: &v[x3..],
+                r: &rot[x9..],
+                w: &w[x3..],
+                a: &a,
+                a_prev: &a_prev,
+            })
         };
         for (l, slot) in block.iter_mut().enumerate() {
             let j = b * LANES + l;
             let k = lo + j;
-            let (rw, te, tr) = ctx.post_scored(
-                &h,
-                l,
-                batch,
-                j,
-                slot,
-                &mut r.obs[k * od..(k + 1) * od],
-                row_of(r.last, k, od),
-                row_of(r.terminal, k, od),
-            )?;
-            r.reward[k] = rw;
-            r.terminated[k] = te;
-            r.truncated[k] = tr;
-            if let Some(info) = r.info.as_mut() {
-                info.set(k, &slot.info);
-            }
+            let out = ctx.post_scored(&h, l, batch, j, slot, r.obs_rows(k, od))?;
+            r.put(k, out, &slot.info);
         }
     }
     Ok(())

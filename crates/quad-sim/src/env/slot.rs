@@ -74,6 +74,15 @@ pub(super) fn waypoints<'a>(task: &'a Task, drawn: &'a Vec<[f64; 3]>) -> &'a [[f
     }
 }
 
+/// One instance's output rows for a step: its observation row, the core's copy of it and its
+/// terminal-observation row (same-step mode); the last two are empty when the core keeps
+/// none.
+pub(super) struct ObsRows<'a> {
+    pub(super) row: &'a mut [f32],
+    pub(super) last: &'a mut [f32],
+    pub(super) terminal: &'a mut [f32],
+}
+
 /// Tests: every step takes the scalar path (the reference the lane path must match).
 #[cfg(test)]
 pub(super) static SCALAR_ONLY: std::sync::atomic::AtomicBool =
@@ -250,22 +259,15 @@ impl Ctx<'_> {
     /// episode (`terminal`: its terminal-observation row, empty unless same-step mode).
     /// Returns `(reward, terminated, truncated)`.
     #[inline]
-    #[allow(clippy::too_many_arguments)]
     pub(super) fn post(
         &self,
         s: &State<f64>,
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
-        row: &mut [f32],
-        last: &mut [f32],
-        terminal: &mut [f32],
+        mut rows: ObsRows<'_>,
     ) -> Result<(f64, bool, bool)> {
-        slot.has_terminal = false;
-        if slot.info.reset {
-            let start = self.begin_episode(slot);
-            self.first_obs(slot, &start, row, last, true);
-            self.install(batch, j, slot, &start)?;
+        if self.restarted(batch, j, slot, &mut rows)? {
             return Ok((0.0, false, false));
         }
         slot.step += 1;
@@ -280,8 +282,29 @@ impl Ctx<'_> {
         let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
         self.noise.apply(&mut o, &mut slot.rng);
         self.task
-            .write_obs(row, last, &o, slot.obs_action, wps, reached);
-        self.conclude(out, distance, batch, j, slot, row, last, terminal)
+            .write_obs(rows.row, rows.last, &o, slot.obs_action, wps, reached);
+        self.conclude(out, distance, batch, j, slot, rows)
+    }
+
+    /// The start of [`Ctx::post`]: an episode that next-step autoreset ends on this step
+    /// begins here, its first observation in `rows` (returns true; the step then
+    /// reports reward 0, not terminated, not truncated).
+    #[inline(always)]
+    fn restarted(
+        &self,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &mut Slot,
+        rows: &mut ObsRows<'_>,
+    ) -> Result<bool> {
+        slot.has_terminal = false;
+        if !slot.info.reset {
+            return Ok(false);
+        }
+        let start = self.begin_episode(slot);
+        self.first_obs(slot, &start, rows.row, rows.last, true);
+        self.install(batch, j, slot, &start)?;
+        Ok(true)
     }
 
     /// True when a step may score its instances block by block ([`Ctx::post_scored`]):
@@ -297,7 +320,6 @@ impl Ctx<'_> {
     /// [`Ctx::post`] for lane `l` of a block scored by [`Task::score_hover_block`]: the same
     /// results, with the scoring and observation already done lane-wise.
     #[inline]
-    #[allow(clippy::too_many_arguments)]
     pub(super) fn post_scored(
         &self,
         h: &HoverBlock,
@@ -305,15 +327,9 @@ impl Ctx<'_> {
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
-        row: &mut [f32],
-        last: &mut [f32],
-        terminal: &mut [f32],
+        mut rows: ObsRows<'_>,
     ) -> Result<(f64, bool, bool)> {
-        slot.has_terminal = false;
-        if slot.info.reset {
-            let start = self.begin_episode(slot);
-            self.first_obs(slot, &start, row, last, true);
-            self.install(batch, j, slot, &start)?;
+        if self.restarted(batch, j, slot, &mut rows)? {
             return Ok((0.0, false, false));
         }
         slot.step += 1;
@@ -325,21 +341,20 @@ impl Ctx<'_> {
         };
         // Element by element: no local row that the copies would read back while its
         // stores are still in flight (a stall per 16-byte load).
-        for rows in [&mut *row, &mut *last] {
-            if let Some(rows) = rows.get_mut(..OBS_DIM_HOVER) {
-                for (c, x) in rows[..OBS_STATE_DIM].iter_mut().enumerate() {
+        for out in [&mut *rows.row, &mut *rows.last] {
+            if let Some(out) = out.get_mut(..OBS_DIM_HOVER) {
+                for (c, x) in out[..OBS_STATE_DIM].iter_mut().enumerate() {
                     *x = h.obs[c][l];
                 }
-                rows[OBS_STATE_DIM..].copy_from_slice(&slot.obs_action);
+                out[OBS_STATE_DIM..].copy_from_slice(&slot.obs_action);
             }
         }
-        self.conclude(out, h.distance[l], batch, j, slot, row, last, terminal)
+        self.conclude(out, h.distance[l], batch, j, slot, rows)
     }
 
     /// The end of [`Ctx::post`] once the step is scored (`out`) and its observation row
     /// written (`distance` to the target, m): the episode's end and the info.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
     fn conclude(
         &self,
         out: Outcome,
@@ -347,10 +362,13 @@ impl Ctx<'_> {
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
-        row: &mut [f32],
-        last: &mut [f32],
-        terminal: &mut [f32],
+        rows: ObsRows<'_>,
     ) -> Result<(f64, bool, bool)> {
+        let ObsRows {
+            row,
+            last,
+            terminal,
+        } = rows;
         let wps = waypoints(self.task, &slot.waypoints);
         let reached = slot.reached as usize;
         let terminated = out.crashed;

@@ -432,66 +432,54 @@ pub(super) struct HoverBlock {
     pub(super) obs: [[f32; LANES]; OBS_STATE_DIM],
 }
 
+/// What [`Task::score_hover_block`] reads for one block: the batch's lane-major state
+/// (`p`, `v`, `w`: 3 x LANES values, `r`: 9 x LANES; component `c` of lane `l` at
+/// `c * LANES + l`) and this and the previous normalized action (4 x LANES,
+/// component-major).
+#[derive(Clone, Copy)]
+pub(super) struct HoverLanes<'a> {
+    pub(super) p: &'a [f64],
+    pub(super) v: &'a [f64],
+    pub(super) r: &'a [f64],
+    pub(super) w: &'a [f64],
+    pub(super) a: &'a [[f64; LANES]; 4],
+    pub(super) a_prev: &'a [[f64; LANES]; 4],
+}
+
 impl Task {
     /// True when [`Task::score_hover_block`] applies: task hover.
     pub(super) fn lane_scoring(&self) -> bool {
         self.kind == TaskKind::Hover
     }
 
-    /// Scores and observes one block of hover instances from the batch's lane-major state
-    /// (`p`, `v`, `w`: 3 x LANES values, `r`: 9 x LANES; component `c` of lane `l` at
-    /// `c * LANES + l`) and this and the previous normalized action (`a`, `a_prev`:
-    /// 4 x LANES, component-major).
+    /// Scores and observes one block of hover instances (see [`HoverLanes`]).
     #[inline]
-    pub(super) fn score_hover_block(
-        &self,
-        p: &[f64],
-        v: &[f64],
-        r: &[f64],
-        w: &[f64],
-        a: &[[f64; LANES]; 4],
-        a_prev: &[[f64; LANES]; 4],
-    ) -> HoverBlock {
+    pub(super) fn score_hover_block(&self, x: HoverLanes<'_>) -> HoverBlock {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked just above).
-            return unsafe { self.score_hover_block_avx2(p, v, r, w, a, a_prev) };
+            return unsafe { self.score_hover_block_avx2(x) };
         }
-        self.score_hover_block_body(p, v, r, w, a, a_prev)
+        self.score_hover_block_body(x)
     }
 
     /// [`Task::score_hover_block`] compiled for AVX2, as the physics kernel is. No FMA, so
     /// the results are bitwise those of the portable build.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn score_hover_block_avx2(
-        &self,
-        p: &[f64],
-        v: &[f64],
-        r: &[f64],
-        w: &[f64],
-        a: &[[f64; LANES]; 4],
-        a_prev: &[[f64; LANES]; 4],
-    ) -> HoverBlock {
-        self.score_hover_block_body(p, v, r, w, a, a_prev)
+    unsafe fn score_hover_block_avx2(&self, x: HoverLanes<'_>) -> HoverBlock {
+        self.score_hover_block_body(x)
     }
 
     /// The body of [`Task::score_hover_block`]: branch-free loops over the lanes.
     #[inline(always)]
-    fn score_hover_block_body(
-        &self,
-        p: &[f64],
-        v: &[f64],
-        r: &[f64],
-        w: &[f64],
-        a: &[[f64; LANES]; 4],
-        a_prev: &[[f64; LANES]; 4],
-    ) -> HoverBlock {
+    fn score_hover_block_body(&self, x: HoverLanes<'_>) -> HoverBlock {
+        let HoverLanes { a, a_prev, .. } = x;
         let (p, v, r, w) = (
-            &p[..3 * LANES],
-            &v[..3 * LANES],
-            &r[..9 * LANES],
-            &w[..3 * LANES],
+            &x.p[..3 * LANES],
+            &x.v[..3 * LANES],
+            &x.r[..9 * LANES],
+            &x.w[..3 * LANES],
         );
         let t = self.start;
         let k = &self.reward;
@@ -703,7 +691,14 @@ mod tests {
                 lanes(&|s| &s.r),
                 lanes(&|s| &s.w),
             );
-            let h = task.score_hover_block(&p, &v, &r, &w, &a, &a_prev);
+            let h = task.score_hover_block(HoverLanes {
+                p: &p,
+                v: &v,
+                r: &r,
+                w: &w,
+                a: &a,
+                a_prev: &a_prev,
+            });
             let wps = [cfg.target];
             for (l, s) in states.iter().enumerate() {
                 let (al, pl) = (a.map(|c| c[l]), a_prev.map(|c| c[l]));
