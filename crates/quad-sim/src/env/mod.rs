@@ -93,7 +93,7 @@ impl<'a> InfoRows<'a> {
         VecEnvCore::check_len("info.reset", self.reset, n, shape())
     }
 
-    #[inline]
+    #[inline(always)]
     fn set(&mut self, k: usize, i: &SlotInfo) {
         self.success[k] = i.success;
         self.crashed[k] = i.crashed;
