@@ -7,7 +7,7 @@
 //! does not depend on its batch or lane, so results are bitwise independent of N and threads.
 //! Buffers are split with `split_at_mut` along group boundaries: no locks, no unsafe code.
 
-use super::slot::{Ctx, ObsRows, Slot, SlotInfo};
+use super::slot::{Ctx, ObsRows, Scored, Slot, SlotInfo};
 use super::task::HoverLanes;
 use super::InfoRows;
 use crate::batch::{QuadBatch, Quantity};
@@ -229,7 +229,7 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
                 w: v3(w, j),
                 m: [0.0; 4],
             };
-            let out = ctx.post(&s, batch, j, slot, rows.obs_rows(k, od))?;
+            let out = ctx.post(Scored::State(&s), batch, j, slot, rows.obs_rows(k, od))?;
             rows.put(k, out, &slot.info);
         }
     }
@@ -308,7 +308,7 @@ fn post_lanes(
         for (l, slot) in block.iter_mut().enumerate() {
             let j = b * LANES + l;
             let k = lo + j;
-            let out = ctx.post_scored(&h, l, batch, j, slot, r.obs_rows(k, od))?;
+            let out = ctx.post(Scored::Lane(&h, l), batch, j, slot, r.obs_rows(k, od))?;
             r.put(k, out, &slot.info);
         }
     }

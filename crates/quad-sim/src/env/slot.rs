@@ -254,111 +254,13 @@ impl Ctx<'_> {
         }
     }
 
-    /// After physics: scores instance `j` of `batch`, in state `s` (motor speeds unused),
-    /// writes its observation row into `row` and `last`, and handles the end of its
-    /// episode (`terminal`: its terminal-observation row, empty unless same-step mode).
-    /// Returns `(reward, terminated, truncated)`.
-    #[inline]
+    /// After physics: scores instance `j` of `batch` (from its state, or from a block's lane
+    /// scores: [`Scored`]), writes its observation into `rows`, and handles the end of its
+    /// episode. Returns `(reward, terminated, truncated)`.
+    #[inline(always)]
     pub(super) fn post(
         &self,
-        s: &State<f64>,
-        batch: &mut QuadBatch,
-        j: usize,
-        slot: &mut Slot,
-        mut rows: ObsRows<'_>,
-    ) -> Result<(f64, bool, bool)> {
-        if self.restarted(batch, j, slot, &mut rows)? {
-            return Ok((0.0, false, false));
-        }
-        slot.step += 1;
-        let wps = waypoints(self.task, &slot.waypoints);
-        let mut reached = slot.reached as usize;
-        let out = self
-            .task
-            .evaluate(s, wps, &mut reached, &slot.a_cur, &slot.a_prev);
-        slot.reached = reached as u32;
-        slot.a_prev = slot.a_cur;
-        let mut o = self.task.observe(s, wps, reached);
-        let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
-        self.noise.apply(&mut o, &mut slot.rng);
-        self.task
-            .write_obs(rows.row, rows.last, &o, slot.obs_action, wps, reached);
-        self.conclude(out, distance, batch, j, slot, rows)
-    }
-
-    /// The start of [`Ctx::post`]: an episode that next-step autoreset ends on this step
-    /// begins here, its first observation in `rows` (returns true; the step then
-    /// reports reward 0, not terminated, not truncated).
-    #[inline(always)]
-    fn restarted(
-        &self,
-        batch: &mut QuadBatch,
-        j: usize,
-        slot: &mut Slot,
-        rows: &mut ObsRows<'_>,
-    ) -> Result<bool> {
-        slot.has_terminal = false;
-        if !slot.info.reset {
-            return Ok(false);
-        }
-        let start = self.begin_episode(slot);
-        self.first_obs(slot, &start, rows.row, rows.last, true);
-        self.install(batch, j, slot, &start)?;
-        Ok(true)
-    }
-
-    /// True when a step may score its instances block by block ([`Ctx::post_scored`]):
-    /// task hover without observation noise.
-    pub(super) fn lane_scoring(&self) -> bool {
-        #[cfg(test)]
-        if SCALAR_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
-            return false;
-        }
-        self.task.lane_scoring() && !self.noise.enabled()
-    }
-
-    /// [`Ctx::post`] for lane `l` of a block scored by [`Task::score_hover_block`]: the same
-    /// results, with the scoring and observation already done lane-wise.
-    #[inline]
-    pub(super) fn post_scored(
-        &self,
-        h: &HoverBlock,
-        l: usize,
-        batch: &mut QuadBatch,
-        j: usize,
-        slot: &mut Slot,
-        mut rows: ObsRows<'_>,
-    ) -> Result<(f64, bool, bool)> {
-        if self.restarted(batch, j, slot, &mut rows)? {
-            return Ok((0.0, false, false));
-        }
-        slot.step += 1;
-        slot.a_prev = slot.a_cur;
-        let out = Outcome {
-            reward: h.reward[l],
-            crashed: h.crashed[l],
-            success: h.success[l],
-        };
-        // Element by element: no local row that the copies would read back while its
-        // stores are still in flight (a stall per 16-byte load).
-        for out in [&mut *rows.row, &mut *rows.last] {
-            if let Some(out) = out.get_mut(..OBS_DIM_HOVER) {
-                for (c, x) in out[..OBS_STATE_DIM].iter_mut().enumerate() {
-                    *x = h.obs[c][l];
-                }
-                out[OBS_STATE_DIM..].copy_from_slice(&slot.obs_action);
-            }
-        }
-        self.conclude(out, h.distance[l], batch, j, slot, rows)
-    }
-
-    /// The end of [`Ctx::post`] once the step is scored (`out`) and its observation row
-    /// written (`distance` to the target, m): the episode's end and the info.
-    #[inline(always)]
-    fn conclude(
-        &self,
-        out: Outcome,
-        distance: f32,
+        scored: Scored<'_>,
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
@@ -369,7 +271,50 @@ impl Ctx<'_> {
             last,
             terminal,
         } = rows;
+        slot.has_terminal = false;
+        if slot.info.reset {
+            // Next-step autoreset: the episode that ended on the last step begins here.
+            let start = self.begin_episode(slot);
+            self.first_obs(slot, &start, row, last, true);
+            self.install(batch, j, slot, &start)?;
+            return Ok((0.0, false, false));
+        }
+        slot.step += 1;
         let wps = waypoints(self.task, &slot.waypoints);
+        let (out, distance) = match scored {
+            Scored::State(s) => {
+                let mut reached = slot.reached as usize;
+                let out = self
+                    .task
+                    .evaluate(s, wps, &mut reached, &slot.a_cur, &slot.a_prev);
+                slot.reached = reached as u32;
+                let mut o = self.task.observe(s, wps, reached);
+                let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
+                self.noise.apply(&mut o, &mut slot.rng);
+                self.task
+                    .write_obs(row, last, &o, slot.obs_action, wps, reached);
+                (out, distance)
+            }
+            Scored::Lane(h, l) => {
+                // Element by element: no local row that the copies would read back while
+                // its stores are still in flight (a stall per 16-byte load).
+                for out in [&mut *row, &mut *last] {
+                    if let Some(out) = out.get_mut(..OBS_DIM_HOVER) {
+                        for (c, x) in out[..OBS_STATE_DIM].iter_mut().enumerate() {
+                            *x = h.obs[c][l];
+                        }
+                        out[OBS_STATE_DIM..].copy_from_slice(&slot.obs_action);
+                    }
+                }
+                let out = Outcome {
+                    reward: h.reward[l],
+                    crashed: h.crashed[l],
+                    success: h.success[l],
+                };
+                (out, h.distance[l])
+            }
+        };
+        slot.a_prev = slot.a_cur;
         let reached = slot.reached as usize;
         let terminated = out.crashed;
         let truncated = !terminated && self.max_steps > 0 && slot.step >= self.max_steps;
@@ -398,6 +343,26 @@ impl Ctx<'_> {
         }
         Ok((out.reward, terminated, truncated))
     }
+
+    /// True when a step may score its instances block by block ([`Scored::Lane`]): task
+    /// hover without observation noise.
+    pub(super) fn lane_scoring(&self) -> bool {
+        #[cfg(test)]
+        if SCALAR_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
+            return false;
+        }
+        self.task.lane_scoring() && !self.noise.enabled()
+    }
+}
+
+/// Where [`Ctx::post`] takes an instance's score from.
+#[derive(Clone, Copy)]
+pub(super) enum Scored<'a> {
+    /// Its state after physics (motor speeds unused): scored and observed here.
+    State(&'a State<f64>),
+    /// Lane `l` of a block scored and observed by
+    /// [`Task::score_hover_block`](super::task::Task::score_hover_block): the same values.
+    Lane(&'a HoverBlock, usize),
 }
 
 #[cfg(test)]
