@@ -9,12 +9,14 @@
 use super::config::{EnvConfig, RewardWeights};
 use crate::dynamics::State;
 use crate::error::{Result, SimError};
-use crate::lanes::LANES;
 use crate::rng::{in_ball, symmetric, unit, EnvRng};
 use crate::so3::matmul;
 use std::f64::consts::PI;
 use std::fmt;
 use std::str::FromStr;
+
+mod lanes;
+pub(super) use lanes::{HoverBlock, HoverLanes};
 
 /// Observation length of task hover.
 pub const OBS_DIM_HOVER: usize = 22;
@@ -418,144 +420,6 @@ pub(super) fn obs_value(x: f64) -> f32 {
     }
 }
 
-/// [`Task::evaluate`] and [`Task::observe`] of task hover for one block of [`LANES`]
-/// instances, lane by lane: the same IEEE operations in the same order, so every lane is
-/// bitwise what the scalar path gives its instance, in loops the compiler vectorises.
-#[derive(Debug, Clone)]
-pub(super) struct HoverBlock {
-    pub(super) reward: [f64; LANES],
-    pub(super) crashed: [bool; LANES],
-    pub(super) success: [bool; LANES],
-    /// Distance to the target, m (f32, as in the info).
-    pub(super) distance: [f32; LANES],
-    /// The observation's state part in observation units ([`obs_value`]), component-major.
-    pub(super) obs: [[f32; LANES]; OBS_STATE_DIM],
-}
-
-/// What [`Task::score_hover_block`] reads for one block: the batch's lane-major state
-/// (`p`, `v`, `w`: 3 x LANES values, `r`: 9 x LANES; component `c` of lane `l` at
-/// `c * LANES + l`) and this and the previous normalized action (4 x LANES,
-/// component-major).
-#[derive(Clone, Copy)]
-pub(super) struct HoverLanes<'a> {
-    pub(super) p: &'a [f64],
-    pub(super) v: &'a [f64],
-    pub(super) r: &'a [f64],
-    pub(super) w: &'a [f64],
-    pub(super) a: &'a [[f64; LANES]; 4],
-    pub(super) a_prev: &'a [[f64; LANES]; 4],
-}
-
-impl Task {
-    /// True when [`Task::score_hover_block`] applies: task hover.
-    pub(super) fn lane_scoring(&self) -> bool {
-        self.kind == TaskKind::Hover
-    }
-
-    /// Scores and observes one block of hover instances (see [`HoverLanes`]).
-    #[inline]
-    pub(super) fn score_hover_block(&self, x: HoverLanes<'_>) -> HoverBlock {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked just above).
-            return unsafe { self.score_hover_block_avx2(x) };
-        }
-        self.score_hover_block_body(x)
-    }
-
-    /// [`Task::score_hover_block`] compiled for AVX2, as the physics kernel is. No FMA, so
-    /// the results are bitwise those of the portable build.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn score_hover_block_avx2(&self, x: HoverLanes<'_>) -> HoverBlock {
-        self.score_hover_block_body(x)
-    }
-
-    /// The body of [`Task::score_hover_block`]: branch-free loops over the lanes.
-    #[inline(always)]
-    fn score_hover_block_body(&self, x: HoverLanes<'_>) -> HoverBlock {
-        let HoverLanes { a, a_prev, .. } = x;
-        let (p, v, r, w) = (
-            &x.p[..3 * LANES],
-            &x.v[..3 * LANES],
-            &x.r[..9 * LANES],
-            &x.w[..3 * LANES],
-        );
-        let t = self.start;
-        let k = &self.reward;
-        let at = |x: &[f64], c: usize, l: usize| x[c * LANES + l];
-        let norm = |x: &[f64], l: usize| {
-            (at(x, 0, l) * at(x, 0, l) + at(x, 1, l) * at(x, 1, l) + at(x, 2, l) * at(x, 2, l))
-                .sqrt()
-        };
-        let mut finite = [true; LANES];
-        for x in [p, v, r, w] {
-            for comp in x.chunks_exact(LANES) {
-                for l in 0..LANES {
-                    finite[l] &= comp[l].is_finite();
-                }
-            }
-        }
-        // Plain loops, not nested `array::from_fn`: that became an out-of-line call built
-        // without AVX2, whose result was read back through memory (a quarter of this time).
-        let mut e = [[0.0; LANES]; 3];
-        let (mut e2, mut reward) = ([0.0; LANES], [0.0; LANES]);
-        for c in 0..3 {
-            for l in 0..LANES {
-                e[c][l] = at(p, c, l) - t[c];
-            }
-        }
-        for l in 0..LANES {
-            e2[l] = e[0][l] * e[0][l] + e[1][l] * e[1][l] + e[2][l] * e[2][l];
-            reward[l] = k.alive - k.pos * e2[l].sqrt() - k.vel * norm(v, l) - k.rate * norm(w, l);
-        }
-        for l in 0..LANES {
-            let (mut a2, mut d2) = (0.0, 0.0);
-            for c in 0..4 {
-                a2 += a[c][l] * a[c][l];
-                let d = a[c][l] - a_prev[c][l];
-                d2 += d * d;
-            }
-            reward[l] -= k.action * a2 + k.smooth * d2;
-        }
-        let mut out = HoverBlock {
-            reward: [0.0; LANES],
-            crashed: [false; LANES],
-            success: [false; LANES],
-            distance: [0.0; LANES],
-            obs: [[0.0; LANES]; OBS_STATE_DIM],
-        };
-        for l in 0..LANES {
-            // `|`, not `||`: no branches, so the loop vectorises.
-            let crashed = (self.ground & (at(p, 2, l) < 0.0))
-                | (at(r, 8, l) < self.cos_max_tilt)
-                | (e2[l] > self.max_distance2);
-            let scored = if crashed {
-                reward[l] - k.crash
-            } else {
-                reward[l]
-            };
-            out.reward[l] = if finite[l] { scored } else { -k.crash };
-            out.crashed[l] = crashed | !finite[l];
-            out.success[l] = finite[l] & !crashed & (e2[l] <= self.success_radius2);
-            out.distance[l] = e2[l].sqrt() as f32;
-        }
-        for c in 0..3 {
-            for l in 0..LANES {
-                out.obs[c][l] = obs_value(e[c][l]);
-                out.obs[3 + c][l] = obs_value(at(v, c, l));
-                out.obs[15 + c][l] = obs_value(at(w, c, l));
-            }
-        }
-        for c in 0..9 {
-            for l in 0..LANES {
-                out.obs[6 + c][l] = obs_value(at(r, c, l));
-            }
-        }
-        out
-    }
-}
-
 #[inline(always)]
 fn norm2(x: [f64; 3]) -> f64 {
     x[0] * x[0] + x[1] * x[1] + x[2] * x[2]
@@ -645,80 +509,6 @@ mod tests {
                     d2.sqrt()
                 );
             }
-        }
-    }
-
-    #[test]
-    fn hover_block_scoring_matches_evaluate_and_observe_bitwise() {
-        let cfg = EnvConfig {
-            reward: RewardWeights {
-                action: 0.3,
-                smooth: 0.7,
-                ..RewardWeights::default()
-            },
-            ..EnvConfig::default()
-        };
-        let task = Task::new(&cfg);
-        assert!(task.lane_scoring());
-        let mut rng = stream(5, 0);
-        for round in 0..200 {
-            let mut states: Vec<State<f64>> = (0..LANES)
-                .map(|_| task.sample_start(&mut rng, [0.0; 4]))
-                .collect();
-            // Lanes that crash (below ground, tilted over, far away) or diverged.
-            let lane = round % LANES;
-            match round % 6 {
-                0 => states[lane].p[2] = -0.01,
-                1 => states[lane].r[8] = -0.5,
-                2 => states[lane].p[0] += 30.0,
-                3 => states[lane].v[1] = f64::NAN,
-                4 => states[lane].w[2] = f64::INFINITY,
-                _ => states[lane].r[4] = f64::NEG_INFINITY,
-            }
-            let a: [[f64; LANES]; 4] =
-                std::array::from_fn(|_| std::array::from_fn(|_| symmetric(&mut rng, 1.0)));
-            let a_prev: [[f64; LANES]; 4] =
-                std::array::from_fn(|_| std::array::from_fn(|_| symmetric(&mut rng, 1.0)));
-            let lanes = |f: &dyn Fn(&State<f64>) -> &[f64]| -> Vec<f64> {
-                let d = f(&states[0]).len();
-                (0..d * LANES)
-                    .map(|x| f(&states[x % LANES])[x / LANES])
-                    .collect()
-            };
-            let (p, v, r, w) = (
-                lanes(&|s| &s.p),
-                lanes(&|s| &s.v),
-                lanes(&|s| &s.r),
-                lanes(&|s| &s.w),
-            );
-            let h = task.score_hover_block(HoverLanes {
-                p: &p,
-                v: &v,
-                r: &r,
-                w: &w,
-                a: &a,
-                a_prev: &a_prev,
-            });
-            let wps = [cfg.target];
-            for (l, s) in states.iter().enumerate() {
-                let (al, pl) = (a.map(|c| c[l]), a_prev.map(|c| c[l]));
-                let mut reached = 0;
-                let out = task.evaluate(s, &wps, &mut reached, &al, &pl);
-                assert_eq!(h.reward[l].to_bits(), out.reward.to_bits(), "lane {l}");
-                assert_eq!((h.crashed[l], h.success[l]), (out.crashed, out.success));
-                let o = task.observe(s, &wps, 0);
-                let d = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
-                assert_eq!(h.distance[l].to_bits(), d.to_bits());
-                let mut row = [0.0f32; OBS_DIM_HOVER];
-                task.write_obs(&mut row, &mut [], &o, [0.0; 4], &wps, 0);
-                for c in 0..OBS_STATE_DIM {
-                    assert_eq!(h.obs[c][l].to_bits(), row[c].to_bits(), "lane {l}, {c}");
-                }
-            }
-            assert!(
-                h.crashed[lane],
-                "round {round}: the altered lane must crash"
-            );
         }
     }
 

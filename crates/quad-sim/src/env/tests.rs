@@ -1,0 +1,77 @@
+//! The core's lane path against its scalar path, over whole runs.
+
+use super::slot::SCALAR_ONLY;
+use super::*;
+use std::sync::atomic::Ordering;
+
+/// Everything a run of `steps` steps returns, as bits.
+fn run(cfg: &EnvConfig, autoreset: AutoReset, scalar: bool, steps: usize) -> Vec<u64> {
+    SCALAR_ONLY.store(scalar, Ordering::Relaxed);
+    let n = 37;
+    let mut core = VecEnvCore::new(cfg.clone(), n, autoreset, 1).unwrap();
+    let od = core.obs_dim();
+    let mut obs = vec![0.0f32; n * od];
+    let (mut r, mut te, mut tr) = (vec![0.0; n], vec![false; n], vec![false; n]);
+    let mut fin = vec![0.0f32; n * od];
+    core.reset(Some(11), None, &mut obs).unwrap();
+    let mut out: Vec<u64> = obs.iter().map(|x| x.to_bits() as u64).collect();
+    let mut x = 0x2545_f491_4f6c_dd1d_u64;
+    for _ in 0..steps {
+        // Large random actions: tumbles, crashes and resets in every mode.
+        let actions: Vec<f32> = (0..n * 4)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 40) as f32 / (1u64 << 23) as f32 - 1.0
+            })
+            .collect();
+        core.step(&actions, &mut obs, &mut r, &mut te, &mut tr)
+            .unwrap();
+        let info = core.info();
+        out.extend(obs.iter().map(|v| v.to_bits() as u64));
+        out.extend(r.iter().map(|v| v.to_bits()));
+        out.extend(te.iter().chain(&tr).map(|&b| b as u64));
+        out.extend(info.distance.iter().map(|v| v.to_bits() as u64));
+        out.extend(info.success.iter().chain(&info.crashed).map(|&b| b as u64));
+        out.extend(info.episode_step.iter().map(|&v| v as u64));
+        if autoreset == AutoReset::SameStep {
+            core.final_obs(&mut fin).unwrap();
+            out.extend(fin.iter().map(|v| v.to_bits() as u64));
+        }
+    }
+    SCALAR_ONLY.store(false, Ordering::Relaxed);
+    out
+}
+
+#[test]
+fn lane_scoring_matches_the_scalar_path_bitwise() {
+    let tilted = EnvConfig {
+        max_tilt_deg: 20.0,
+        max_episode_steps: Some(40),
+        ..EnvConfig::default()
+    };
+    let windy = EnvConfig {
+        wind_speed: [1.0, 3.0],
+        gust_std: 0.4,
+        domain_randomization: DomainRandomization::uniform(0.2),
+        action_mode: ActionMode::RadS,
+        ground: false,
+        ..EnvConfig::default()
+    };
+    for cfg in [EnvConfig::default(), tilted, windy] {
+        let task = Task::new(&cfg);
+        assert!(
+            task.lane_scoring(),
+            "the lane path must be the one under test"
+        );
+        for autoreset in [
+            AutoReset::NextStep,
+            AutoReset::SameStep,
+            AutoReset::Disabled,
+        ] {
+            let lanes = run(&cfg, autoreset, false, 120);
+            assert_eq!(lanes, run(&cfg, autoreset, true, 120), "{autoreset:?}");
+        }
+    }
+}
