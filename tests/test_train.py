@@ -17,12 +17,11 @@ pytest.importorskip("stable_baselines3")
 pytest.importorskip("yaml")
 
 from train import evaluate as ev
+from train.config import CONFIG_DIR, config_names, load_config
 from train.ppo import (
-    CONFIG_DIR,
     Interface,
     TrainArgs,
     env_kwargs,
-    load_config,
     load_policy,
     train,
 )
@@ -66,7 +65,7 @@ CONFIGS = [
 
 
 def test_every_config_is_tested():
-    assert sorted(p.stem for p in CONFIG_DIR.glob("*.yaml")) == sorted(CONFIGS)
+    assert config_names() == sorted(CONFIGS)
 
 
 @pytest.mark.parametrize("task", CONFIGS)
@@ -608,3 +607,19 @@ def test_demo_trains_the_fast_recipe_and_evaluates_it(tmp_path, capsys):
     assert "| offsets | learned |" in table and "| offsets | geometric |" in table
     # 4096 steps are far too few: the demo says so instead of claiming the criterion.
     assert "(did not meet it)" in capsys.readouterr().out
+
+
+@needs_core
+def test_timing_reports_each_seed_from_its_run_record(tmp_path, capsys):
+    from train.__main__ import main
+    from train.ppo import run_record
+
+    args = ["timing", "--seeds", "3", "--timesteps", "4096", "--num-envs", "32"]
+    args += ["--no-progress", "--no-tensorboard", "--quiet", "--out", str(tmp_path)]
+    # 4096 steps cannot meet the criterion: the exit status says a seed did not.
+    assert main(args) == 1
+    record = run_record(tmp_path / "seed3")
+    assert record["args"]["seed"] == 3 and record["criterion_met_at_steps"] is None
+    out = capsys.readouterr().out
+    assert "seed 3: criterion met at None steps" in out
+    assert "median over 1 seeds (0 met the criterion): not met" in out

@@ -20,7 +20,8 @@ from typing import Any
 
 import yaml
 
-from train.ppo import CONFIG_DIR, TrainArgs
+from train.config import config_names
+from train.ppo import TrainArgs
 
 #: What ``python -m train demo`` trains: the fastest recipe to the hover criterion (six of
 #: eight seeds meet it within 6 M env steps; seeds 0-2: median 4.4 M steps, 118 s here).
@@ -107,13 +108,10 @@ def _add_eval_args(p: argparse.ArgumentParser, out: str = "results", seed: str =
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
 
 
-def _tasks() -> list[str]:
-    return sorted(p.stem for p in CONFIG_DIR.glob("*.yaml"))
-
-
-def build_parser() -> argparse.ArgumentParser:
-    """The command line of ``python -m train``."""
-    tasks = _tasks()
+def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
+    """The command line of ``python -m train``; ``tasks`` (default: every config) get one
+    training subcommand each."""
+    tasks = config_names() if tasks is None else tasks
     parser = argparse.ArgumentParser(prog="python -m train", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for task in tasks:
@@ -158,8 +156,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Parse the command line and run the chosen command."""
-    tasks = _tasks()
-    ns = build_parser().parse_args(argv)
+    tasks = config_names()
+    ns = build_parser(tasks).parse_args(argv)
     if ns.command in tasks:
         from train.ppo import train
 
@@ -188,7 +186,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _demo(ns: argparse.Namespace) -> int:
     from train.evaluate import evaluate
-    from train.ppo import train
+    from train.ppo import run_record, train
 
     start = time.perf_counter()
     if ns.train_out is None:
@@ -196,8 +194,7 @@ def _demo(ns: argparse.Namespace) -> int:
     # Until the hover criterion is met, or the config's budget runs out (--timesteps).
     run = train(_train_args(DEMO_CONFIG, ns, stop_on_criterion=True))
     trained = time.perf_counter() - start
-    met = (yaml.safe_load((run / "config.yaml").read_text()) or {}).get("run", {})
-    met = met.get("criterion_met_at_steps")
+    met = run_record(run).get("criterion_met_at_steps")
     tasks = ("hover", "square") if ns.square else ("hover",)
     # The criterion's best policy (selected on other seeds than the evaluation's).
     best = run / "best"
@@ -219,14 +216,14 @@ def _demo(ns: argparse.Namespace) -> int:
 
 
 def _timing(ns: argparse.Namespace) -> int:
-    from train.ppo import train
+    from train.ppo import run_record, train
 
     rows = []
     for seed in ns.seeds:
         ns.seed = seed
         out = ns.train_out or Path("runs/timing")
         args = _train_args(ns.task, ns, stop_on_criterion=True, out=out / f"seed{seed}")
-        run = yaml.safe_load((train(args) / "config.yaml").read_text())["run"]
+        run = run_record(train(args))
         rows.append(run)
         print(
             f"seed {seed}: criterion met at {run.get('criterion_met_at_steps')} steps, "

@@ -158,6 +158,6 @@ def hold_steps(policy_hz: float, env_hz: float) -> int:
     if steps < 1 or abs(steps - ratio) > 1e-9 * ratio:
         raise ValueError(
             f"control_hz: the policy acts at {policy_hz} Hz, which does not divide the "
-            f"env's {env_hz} Hz; train it at a rate that does (100, 50, 25, 20 Hz)"
+            f"env's {env_hz} Hz; train it at a rate that does (for 100 Hz: 50, 25, 20 Hz)"
         )
     return steps

@@ -22,7 +22,6 @@ call. The arguments are the fields of :class:`TrainArgs`; the YAML keys are desc
 
 from __future__ import annotations
 
-import copy
 import pickle
 import time
 from dataclasses import asdict, dataclass, field
@@ -32,9 +31,9 @@ from typing import Any
 import numpy as np
 import yaml
 
+from train.config import load_config
 from train.interface import Interface, interface_wrapper
 
-CONFIG_DIR = Path(__file__).resolve().parent / "configs"
 MODEL_FILE = "model.zip"
 NORMALIZE_FILE = "vecnormalize.pkl"
 CONFIG_FILE = "config.yaml"
@@ -85,58 +84,7 @@ class TrainArgs:
     init: Path | None = None
 
 
-# --------------------------------------------------------------------------- config
-
-
-def _merge(base: dict[str, Any], extra: dict[str, Any]) -> dict[str, Any]:
-    """Recursive dict merge; values of ``extra`` win, nested dicts are merged."""
-    out = copy.deepcopy(base)
-    for key, value in extra.items():
-        if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = _merge(out[key], value)
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
-
-
-def load_config(task: str | Path, overrides: dict[str, Any] | None = None) -> dict[str, Any]:
-    """Read ``train/configs/<task>.yaml`` (or a YAML path) and apply overrides.
-
-    Args:
-        task: Config name or path.
-        overrides: Nested dict merged into the loaded config.
-
-    Returns:
-        The config dict with keys ``timesteps``, ``num_envs``, ``env``, ``normalize``,
-        ``ppo``, ``policy`` and optionally ``checkpoint_every`` and ``criterion``. A config
-        with ``base: <name>`` is that config with its own keys merged on top.
-
-    Raises:
-        FileNotFoundError: Neither a config of that name nor a file at that path exists.
-    """
-    return _merge(_load(task, ()), overrides or {})
-
-
-def _load(task: str | Path, chain: tuple[Path, ...]) -> dict[str, Any]:
-    path = Path(task)
-    if not path.suffix:
-        path = CONFIG_DIR / f"{task}.yaml"
-    if not path.is_file():
-        names = sorted(p.stem for p in CONFIG_DIR.glob("*.yaml"))
-        raise FileNotFoundError(f"task: expected one of {names} or a YAML path, got {task!r}")
-    path = path.resolve()
-    if path in chain:
-        cycle = " -> ".join(p.stem for p in (*chain, path))
-        raise ValueError(f"base: the configs name each other as base in a cycle ({cycle})")
-    config = yaml.safe_load(path.read_text()) or {}
-    base = config.pop("base", None)
-    if base is not None:
-        # A config may name another as its base and list only what it changes.
-        parent = _load(str(base), (*chain, path))
-        parent.pop("name", None)
-        config = _merge(parent, config)
-    config.setdefault("name", path.stem)
-    return config
+# ------------------------------------------------------------- hyperparameters
 
 
 def _lr_schedule(ppo: dict[str, Any]) -> Any:
@@ -577,6 +525,13 @@ def train(args: TrainArgs) -> Path:
             flush=True,
         )
     return out
+
+
+def run_record(run: str | Path) -> dict[str, Any]:
+    """What :func:`train` recorded of the run in directory ``run``: the ``run`` section of
+    its ``config.yaml`` (arguments, timings, ``criterion_met_at_steps`` and the like)."""
+    config = yaml.safe_load((Path(run) / CONFIG_FILE).read_text()) or {}
+    return config.get("run", {})
 
 
 def _start_from(model: Any, venv: Any, init: Path) -> None:
