@@ -5,15 +5,14 @@
 //!
 //! The grouping is fixed by `GROUP`, not by the thread count, and the physics of an instance
 //! does not depend on its batch or lane, so results are bitwise independent of N and threads.
-//! Buffers are split with `split_at_mut` along group boundaries: no locks, no unsafe code.
+//! Buffers are split with `split_at_mut` along group boundaries: no locks, no unsafe code
+//! (the lane path's AVX2 loops, `block.rs`, hold the only intrinsics).
 
 use super::slot::{Ctx, ObsRows, Scored, Slot, SlotInfo};
-use super::task::HoverLanes;
 use super::InfoRows;
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
-use crate::lanes::LANES;
 use crate::pool::Split;
 use std::cell::RefCell;
 
@@ -178,20 +177,32 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
         rot,
         w,
     } = scratch;
-    let v3 = |x: &[f64], j: usize| [x[3 * j], x[3 * j + 1], x[3 * j + 2]];
     for (g, batch) in r.batches.iter_mut().enumerate() {
         let lo = g * GROUP;
         let m = batch.len();
         let slots = &mut r.slots[lo..lo + m];
+        let actions = &r.actions[4 * lo..4 * (lo + m)];
+        let mut rows = Rows {
+            obs: r.obs,
+            last: r.last,
+            terminal: r.terminal,
+            reward: r.reward,
+            terminated: r.terminated,
+            truncated: r.truncated,
+            info: r.info.as_mut(),
+        };
+        if ctx.lane_scoring() {
+            super::block::step_blocks(ctx, batch, lo, slots, actions, rows)?;
+            continue;
+        }
         if ctx.wind.enabled() {
             batch.read(Quantity::Velocity, &mut v[..3 * m]);
         }
         for (j, slot) in slots.iter_mut().enumerate() {
-            let k = lo + j;
             ctx.pre(
                 v3(v, j),
                 slot,
-                &r.actions[4 * k..4 * k + 4],
+                &actions[4 * j..4 * j + 4],
                 &mut cmd[4 * j..4 * j + 4],
                 &mut force[3 * j..3 * j + 3],
             );
@@ -203,19 +214,6 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
         }
         // Finite: mapped from the checked actions (`Ctx::pre`).
         batch.step_with_finite_commands(&cmd[..4 * m], ctx.cfg.substeps);
-        let mut rows = Rows {
-            obs: r.obs,
-            last: r.last,
-            terminal: r.terminal,
-            reward: r.reward,
-            terminated: r.terminated,
-            truncated: r.truncated,
-            info: r.info.as_mut(),
-        };
-        if ctx.lane_scoring() {
-            post_lanes(ctx, batch, lo, slots, rows)?;
-            continue;
-        }
         batch.read(Quantity::Position, &mut p[..3 * m]);
         batch.read(Quantity::Velocity, &mut v[..3 * m]);
         batch.read(Quantity::Rotation, &mut rot[..9 * m]);
@@ -236,8 +234,14 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
     Ok(())
 }
 
+/// Row `j` of `(m, 3)` rows.
+#[inline(always)]
+fn v3(x: &[f64], j: usize) -> [f64; 3] {
+    [x[3 * j], x[3 * j + 1], x[3 * j + 2]]
+}
+
 /// The output rows of a [`StepRows`], borrowed beside its batches and slots.
-struct Rows<'r, 'a> {
+pub(super) struct Rows<'r, 'a> {
     obs: &'r mut [f32],
     last: &'r mut [f32],
     terminal: &'r mut [f32],
@@ -251,7 +255,7 @@ impl Rows<'_, '_> {
     /// Instance `k`'s observation row, and its copy and terminal-observation rows (empty
     /// when the core keeps none).
     #[inline(always)]
-    fn obs_rows(&mut self, k: usize, od: usize) -> ObsRows<'_> {
+    pub(super) fn obs_rows(&mut self, k: usize, od: usize) -> ObsRows<'_> {
         ObsRows {
             row: &mut self.obs[k * od..(k + 1) * od],
             last: row_of(self.last, k, od),
@@ -259,10 +263,28 @@ impl Rows<'_, '_> {
         }
     }
 
+    /// The observation rows of instances `k0 .. k0 + n`, and the core's copy of them (empty
+    /// when it keeps none).
+    #[inline(always)]
+    pub(super) fn obs_block(&mut self, k0: usize, n: usize, od: usize) -> (&mut [f32], &mut [f32]) {
+        let (a, b) = (k0 * od, (k0 + n) * od);
+        let last = if self.last.is_empty() {
+            &mut []
+        } else {
+            &mut self.last[a..b]
+        };
+        (&mut self.obs[a..b], last)
+    }
+
     /// Records what instance `k`'s step returned, `(reward, terminated, truncated)`, and
     /// its info when the caller asked for it.
     #[inline(always)]
-    fn put(&mut self, k: usize, (reward, terminated, truncated): (f64, bool, bool), i: &SlotInfo) {
+    pub(super) fn put(
+        &mut self,
+        k: usize,
+        (reward, terminated, truncated): (f64, bool, bool),
+        i: &SlotInfo,
+    ) {
         self.reward[k] = reward;
         self.terminated[k] = terminated;
         self.truncated[k] = truncated;
@@ -270,49 +292,6 @@ impl Rows<'_, '_> {
             info.set(k, i);
         }
     }
-}
-
-/// The after-physics work of one group (its first instance is `lo`) block by block: each
-/// block of [`LANES`] instances scored and observed lane-wise straight from the batch's
-/// lane-major state ([`Task::score_hover_block`](super::task::Task::score_hover_block)),
-/// then finished instance by instance. Bitwise the results of the scalar path.
-fn post_lanes(
-    ctx: &Ctx<'_>,
-    batch: &mut QuadBatch,
-    lo: usize,
-    slots: &mut [Slot],
-    mut r: Rows<'_, '_>,
-) -> Result<()> {
-    let od = ctx.obs_dim;
-    for (b, block) in slots.chunks_mut(LANES).enumerate() {
-        let mut a = [[0.0; LANES]; 4];
-        let mut a_prev = [[0.0; LANES]; 4];
-        for (l, slot) in block.iter().enumerate() {
-            for c in 0..4 {
-                a[c][l] = slot.a_cur[c];
-                a_prev[c][l] = slot.a_prev[c];
-            }
-        }
-        let h = {
-            let [p, v, rot, w] = batch.state_lanes();
-            let (x3, x9) = (b * 3 * LANES, b * 9 * LANES);
-            ctx.task.score_hover_block(HoverLanes {
-                p: &p[x3..],
-                v: &v[x3..],
-                r: &rot[x9..],
-                w: &w[x3..],
-                a: &a,
-                a_prev: &a_prev,
-            })
-        };
-        for (l, slot) in block.iter_mut().enumerate() {
-            let j = b * LANES + l;
-            let k = lo + j;
-            let out = ctx.post(Scored::Lane(&h, l), batch, j, slot, r.obs_rows(k, od))?;
-            r.put(k, out, &slot.info);
-        }
-    }
-    Ok(())
 }
 
 /// Row `k` of optional rows (empty when the core keeps none).

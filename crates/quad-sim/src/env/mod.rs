@@ -9,12 +9,14 @@
 //!    update and the wind force from the velocity at the start of the step; the group's
 //!    physics (`substeps` steps); per instance the reward, crash, success, waypoint
 //!    advancement, truncation, the observation row and same-step autoreset; new start states
-//!    written into the group's batch.
+//!    written into the group's batch. For task hover without observation noise all of this
+//!    runs block by block of eight instances (`block.rs`), each block in L1 throughout.
 //!
 //! Outputs go into caller-provided slices, so the binding hands in fresh numpy buffers.
 //! Nothing is allocated per step. Instance `i` draws only from its own stream, in an order
 //! fixed by its own history, so results are bitwise independent of N and the thread count.
 
+mod block;
 pub mod config;
 pub mod disturbance;
 mod group;

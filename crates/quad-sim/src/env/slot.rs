@@ -4,7 +4,7 @@
 
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
-use super::task::{HoverBlock, Outcome, Task, OBS_DIM_HOVER, OBS_STATE_DIM};
+use super::task::{HoverBlock, Outcome, Task};
 use crate::batch::QuadBatch;
 use crate::dynamics::State;
 use crate::error::Result;
@@ -196,7 +196,7 @@ impl Ctx<'_> {
 
     /// Before physics: the motor command and external force of one instance moving at `v`
     /// (world frame, m/s; read only when wind is on).
-    #[inline]
+    #[inline(always)]
     pub(super) fn pre(
         &self,
         v: [f64; 3],
@@ -296,16 +296,7 @@ impl Ctx<'_> {
                 (out, distance)
             }
             Scored::Lane(h, l) => {
-                // Element by element: no local row that the copies would read back while
-                // its stores are still in flight (a stall per 16-byte load).
-                for out in [&mut *row, &mut *last] {
-                    if let Some(out) = out.get_mut(..OBS_DIM_HOVER) {
-                        for (c, x) in out[..OBS_STATE_DIM].iter_mut().enumerate() {
-                            *x = h.obs[c][l];
-                        }
-                        out[OBS_STATE_DIM..].copy_from_slice(&slot.obs_action);
-                    }
-                }
+                // The rows are the caller's, written block by block (`block.rs`).
                 let out = Outcome {
                     reward: h.reward[l],
                     crashed: h.crashed[l],

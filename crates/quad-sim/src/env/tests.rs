@@ -59,7 +59,14 @@ fn lane_scoring_matches_the_scalar_path_bitwise() {
         ground: false,
         ..EnvConfig::default()
     };
-    for cfg in [EnvConfig::default(), tilted, windy] {
+    // Normalized actions without wind: actions mapped block by block, per-instance hover
+    // speeds.
+    let randomized = EnvConfig {
+        domain_randomization: DomainRandomization::uniform(0.2),
+        max_episode_steps: Some(25),
+        ..EnvConfig::default()
+    };
+    for cfg in [EnvConfig::default(), tilted, windy, randomized] {
         let task = Task::new(&cfg);
         assert!(
             task.lane_scoring(),

@@ -1,0 +1,325 @@
+//! The lane path of a group step (task hover without observation noise): the instances of a
+//! group taken [`LANES`] at a time, each block's commands, physics, scores, observation rows
+//! and per-instance finish done together while its slots and state are in L1. The
+//! arithmetic on lanes runs in loops compiled for AVX2 when the CPU has it (no FMA), so every
+//! lane is bitwise what the scalar path (`group.rs`) gives its instance.
+
+use super::config::{ActionMode, AutoReset};
+use super::group::Rows;
+use super::slot::{Ctx, Scored, Slot};
+use super::task::{HoverBlock, HoverLanes, OBS_DIM_HOVER, OBS_STATE_DIM};
+use crate::batch::QuadBatch;
+use crate::error::Result;
+use crate::lanes::LANES;
+use crate::params::THRUST_SIGN;
+
+/// One block's actions after [`Ctx::pre`]: this and the previous normalized action and the
+/// action in observation units, component-major (component `c` of lane `l` at `[c][l]`).
+struct BlockActions {
+    a: [[f64; LANES]; 4],
+    a_prev: [[f64; LANES]; 4],
+    obs_action: [[f32; LANES]; 4],
+}
+
+/// One group's step (its first instance is `lo`, `actions` its `(m, 4)` rows) block by
+/// block (see the module docs). Phase by phase over the whole group, each phase fetched the
+/// slots and state again from L2.
+pub(super) fn step_blocks(
+    ctx: &Ctx<'_>,
+    batch: &mut QuadBatch,
+    lo: usize,
+    slots: &mut [Slot],
+    actions: &[f32],
+    mut r: Rows<'_, '_>,
+) -> Result<()> {
+    let od = ctx.obs_dim;
+    let lanes_pre = ctx.lane_pre();
+    for (b, block) in slots.chunks_mut(LANES).enumerate() {
+        let j0 = b * LANES;
+        let rows = &actions[4 * j0..4 * (j0 + block.len())];
+        let x = if lanes_pre {
+            ctx.pre_block(batch, b, block, rows)
+        } else {
+            pre_each(ctx, batch, b, block, rows)?
+        };
+        batch.step_block(b, ctx.cfg.substeps);
+        let h = {
+            let [p, v, rot, w] = batch.state_lanes();
+            let (x3, x9) = (b * 3 * LANES, b * 9 * LANES);
+            ctx.task.score_hover_block(HoverLanes {
+                p: &p[x3..],
+                v: &v[x3..],
+                r: &rot[x9..],
+                w: &w[x3..],
+                a: &x.a,
+                a_prev: &x.a_prev,
+            })
+        };
+        // The rows first: the finish of an instance whose episode ends copies or replaces
+        // its row.
+        let (rows, last) = r.obs_block(lo + j0, block.len(), od);
+        write_obs_block(&h, &x.obs_action, rows);
+        if !last.is_empty() {
+            last.copy_from_slice(rows);
+        }
+        for (l, slot) in block.iter_mut().enumerate() {
+            let j = j0 + l;
+            let k = lo + j;
+            let out = ctx.post(Scored::Lane(&h, l), batch, j, slot, r.obs_rows(k, od))?;
+            r.put(k, out, &slot.info);
+        }
+    }
+    batch.advance_time(ctx.cfg.substeps);
+    Ok(())
+}
+
+/// [`Ctx::pre`] instance by instance for one block (wind, delay line or rad/s actions),
+/// its commands and forces written into the batch.
+fn pre_each(
+    ctx: &Ctx<'_>,
+    batch: &mut QuadBatch,
+    b: usize,
+    block: &mut [Slot],
+    actions: &[f32],
+) -> Result<BlockActions> {
+    let wind = ctx.wind.enabled();
+    let mut cmd = [[0.0; LANES]; 4];
+    let mut x = BlockActions {
+        a: [[0.0; LANES]; 4],
+        a_prev: [[0.0; LANES]; 4],
+        obs_action: [[0.0; LANES]; 4],
+    };
+    for (l, slot) in block.iter_mut().enumerate() {
+        let j = b * LANES + l;
+        let (mut c, mut f) = ([0.0; 4], [0.0; 3]);
+        // The velocity at the start of the step: this block is not stepped yet.
+        let v = if wind { batch.velocity(j) } else { [0.0; 3] };
+        ctx.pre(v, slot, &actions[4 * l..4 * l + 4], &mut c, &mut f);
+        if wind {
+            batch.set_external_force(j, f)?;
+        }
+        for q in 0..4 {
+            cmd[q][l] = c[q];
+            x.a[q][l] = slot.a_cur[q];
+            x.a_prev[q][l] = slot.a_prev[q];
+            x.obs_action[q][l] = slot.obs_action[q];
+        }
+    }
+    // Finite: mapped from the checked actions (`Ctx::pre`).
+    batch.set_command_block(b, &cmd, block.len());
+    Ok(x)
+}
+
+impl Ctx<'_> {
+    /// True when a step may map its actions block by block ([`Ctx::pre_block`]):
+    /// normalized actions, no delay line, no wind.
+    pub(super) fn lane_pre(&self) -> bool {
+        #[cfg(test)]
+        if super::slot::SCALAR_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
+            return false;
+        }
+        self.cfg.action_mode == ActionMode::Normalized
+            && self.cfg.action_delay == 0
+            && !self.wind.enabled()
+    }
+
+    /// [`Ctx::pre`] for block `b` of `batch` (its slots `block`, its `(len, 4)` action rows
+    /// `actions`) lane by lane, where [`Ctx::lane_pre`] holds; writes the commands into the
+    /// batch. Bitwise what `pre` gives each instance.
+    #[inline]
+    fn pre_block(
+        &self,
+        batch: &mut QuadBatch,
+        b: usize,
+        block: &mut [Slot],
+        actions: &[f32],
+    ) -> BlockActions {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked just above).
+            return unsafe { self.pre_block_avx2(batch, b, block, actions) };
+        }
+        self.pre_block_body(batch, b, block, actions)
+    }
+
+    /// [`Ctx::pre_block`] compiled for AVX2, without FMA: bitwise the portable build.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn pre_block_avx2(
+        &self,
+        batch: &mut QuadBatch,
+        b: usize,
+        block: &mut [Slot],
+        actions: &[f32],
+    ) -> BlockActions {
+        self.pre_block_body(batch, b, block, actions)
+    }
+
+    #[inline(always)]
+    fn pre_block_body(
+        &self,
+        batch: &mut QuadBatch,
+        b: usize,
+        block: &mut [Slot],
+        actions: &[f32],
+    ) -> BlockActions {
+        let (wm, n) = (self.w_max, block.len());
+        let mut x = BlockActions {
+            a: [[0.0; LANES]; 4],
+            a_prev: [[0.0; LANES]; 4],
+            obs_action: [[0.0; LANES]; 4],
+        };
+        let mut wh = [0.0; LANES];
+        for (l, slot) in block.iter().enumerate() {
+            wh[l] = slot.hover_speed;
+            for c in 0..4 {
+                x.a_prev[c][l] = slot.a_prev[c];
+            }
+        }
+        match <&[f32; 4 * LANES]>::try_from(actions) {
+            // A whole block: fixed sizes, so the loop is unrolled without bounds checks.
+            Ok(rows) => {
+                for l in 0..LANES {
+                    for c in 0..4 {
+                        x.a[c][l] = (rows[4 * l + c] as f64).clamp(-1.0, 1.0);
+                    }
+                }
+            }
+            Err(_) => {
+                for (l, row) in actions[..4 * n].chunks_exact(4).enumerate() {
+                    for c in 0..4 {
+                        x.a[c][l] = (row[c] as f64).clamp(-1.0, 1.0);
+                    }
+                }
+            }
+        }
+        // Lanes past the block's end map zeros; they are not written.
+        let mut cmd = [[0.0; LANES]; 4];
+        for c in 0..4 {
+            for l in 0..LANES {
+                let (a, w) = (x.a[c][l], wh[l]);
+                // Both branches of `pre`, selected per lane.
+                let up = w + a * (wm - w);
+                let down = w * (1.0 + a);
+                cmd[c][l] = THRUST_SIGN[c] * if a >= 0.0 { up } else { down };
+                x.obs_action[c][l] = a as f32;
+            }
+        }
+        for (l, slot) in block.iter_mut().enumerate() {
+            if self.autoreset == AutoReset::NextStep && slot.ended {
+                // As in `pre`: the action is ignored, the episode begins in `post`.
+                slot.info.reset = true;
+                for c in 0..4 {
+                    cmd[c][l] = THRUST_SIGN[c] * slot.hover_speed;
+                }
+                continue;
+            }
+            slot.info.reset = false;
+            for c in 0..4 {
+                slot.a_cur[c] = x.a[c][l];
+                slot.obs_action[c] = x.obs_action[c][l];
+            }
+        }
+        batch.set_command_block(b, &cmd, n);
+        x
+    }
+}
+
+/// Writes the observation rows of one block of hover instances, `rows` being their
+/// `(len, OBS_DIM_HOVER)` rows: the state part from `h`, then the action part `oa`
+/// (component-major, as [`BlockActions::obs_action`]).
+fn write_obs_block(h: &HoverBlock, oa: &[[f32; LANES]; 4], rows: &mut [f32]) {
+    #[cfg(target_arch = "x86_64")]
+    if let Ok(rows) = <&mut [f32; LANES * OBS_DIM_HOVER]>::try_from(&mut *rows) {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked just above).
+            unsafe { avx2::write_obs_block(h, oa, rows) };
+            return;
+        }
+    }
+    for (l, row) in rows.chunks_exact_mut(OBS_DIM_HOVER).enumerate() {
+        for c in 0..OBS_STATE_DIM {
+            row[c] = h.obs[c][l];
+        }
+        for c in 0..4 {
+            row[OBS_STATE_DIM + c] = oa[c][l];
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::{HoverBlock, LANES, OBS_DIM_HOVER, OBS_STATE_DIM};
+    use std::arch::x86_64::*;
+
+    /// Eight vectors of eight lanes transposed: `out[l][c] = rows[c][l]`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn transpose(r: [__m256; 8]) -> [__m256; 8] {
+        let t0 = _mm256_unpacklo_ps(r[0], r[1]);
+        let t1 = _mm256_unpackhi_ps(r[0], r[1]);
+        let t2 = _mm256_unpacklo_ps(r[2], r[3]);
+        let t3 = _mm256_unpackhi_ps(r[2], r[3]);
+        let t4 = _mm256_unpacklo_ps(r[4], r[5]);
+        let t5 = _mm256_unpackhi_ps(r[4], r[5]);
+        let t6 = _mm256_unpacklo_ps(r[6], r[7]);
+        let t7 = _mm256_unpackhi_ps(r[6], r[7]);
+        let s0 = _mm256_shuffle_ps::<0x44>(t0, t2);
+        let s1 = _mm256_shuffle_ps::<0xEE>(t0, t2);
+        let s2 = _mm256_shuffle_ps::<0x44>(t1, t3);
+        let s3 = _mm256_shuffle_ps::<0xEE>(t1, t3);
+        let s4 = _mm256_shuffle_ps::<0x44>(t4, t6);
+        let s5 = _mm256_shuffle_ps::<0xEE>(t4, t6);
+        let s6 = _mm256_shuffle_ps::<0x44>(t5, t7);
+        let s7 = _mm256_shuffle_ps::<0xEE>(t5, t7);
+        [
+            _mm256_permute2f128_ps::<0x20>(s0, s4),
+            _mm256_permute2f128_ps::<0x20>(s1, s5),
+            _mm256_permute2f128_ps::<0x20>(s2, s6),
+            _mm256_permute2f128_ps::<0x20>(s3, s7),
+            _mm256_permute2f128_ps::<0x31>(s0, s4),
+            _mm256_permute2f128_ps::<0x31>(s1, s5),
+            _mm256_permute2f128_ps::<0x31>(s2, s6),
+            _mm256_permute2f128_ps::<0x31>(s3, s7),
+        ]
+    }
+
+    /// [`super::write_obs_block`] for a whole block: the 22 values of each row as three
+    /// transposes of 8 x 8 (components 0-7, 8-15, then 16-17 with the action), each row
+    /// written with two full stores and one masked store of six values.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn write_obs_block(
+        h: &HoverBlock,
+        oa: &[[f32; LANES]; 4],
+        rows: &mut [f32; LANES * OBS_DIM_HOVER],
+    ) {
+        const { assert!(LANES == 8 && OBS_STATE_DIM == 18 && OBS_DIM_HOVER == 22) };
+        // SAFETY (loads): each source is an array of 8 f32.
+        let load = |x: &[f32; LANES]| unsafe { _mm256_loadu_ps(x.as_ptr()) };
+        let zero = _mm256_setzero_ps();
+        let lo = transpose(std::array::from_fn(|c| load(&h.obs[c])));
+        let mid = transpose(std::array::from_fn(|c| load(&h.obs[8 + c])));
+        let tail = transpose([
+            load(&h.obs[16]),
+            load(&h.obs[17]),
+            load(&oa[0]),
+            load(&oa[1]),
+            load(&oa[2]),
+            load(&oa[3]),
+            zero,
+            zero,
+        ]);
+        let six = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, 0, 0);
+        let p = rows.as_mut_ptr();
+        for l in 0..LANES {
+            // SAFETY: row `l` is `p[22 l .. 22 l + 22]`, inside `rows` (8 rows of 22); the
+            // stores cover 0-7, 8-15 and, masked, 16-21 of it.
+            unsafe {
+                let row = p.add(l * OBS_DIM_HOVER);
+                _mm256_storeu_ps(row, lo[l]);
+                _mm256_storeu_ps(row.add(8), mid[l]);
+                _mm256_maskstore_ps(row.add(16), six, tail[l]);
+            }
+        }
+    }
+}
