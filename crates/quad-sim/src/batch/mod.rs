@@ -550,6 +550,19 @@ impl QuadBatch {
         std::array::from_fn(|c| self.vel[at(i, c, 3)])
     }
 
+    /// Block `b`'s lane-major motor commands (4 x LANES: component `c` of lane `l` at
+    /// `c * LANES + l`) and its instances' speed limits (LANES), for a writer that maps a
+    /// whole block at once: what it writes must be finite and within the limits, as
+    /// [`set_command`](Self::set_command) leaves it.
+    #[inline(always)]
+    pub(crate) fn command_lanes_mut(&mut self, b: usize) -> (&mut [f64], &[f64]) {
+        let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
+        (
+            &mut self.cmd[b * 4 * LANES..(b + 1) * 4 * LANES],
+            &coef_block(&self.coef, self.shared, b)[at_lim],
+        )
+    }
+
     /// Sets the motor commands of the first `lanes` instances of block `b` (instances
     /// `b * LANES ..`) from lane-major `w` (component `c` of lane `l` at `w[c][l]`, signed
     /// rad/s, finite by construction), each clipped to its instance's speed limit as

@@ -11,6 +11,7 @@ use super::task::{HoverBlock, HoverLanes, OBS_DIM_HOVER, OBS_STATE_DIM};
 use crate::batch::QuadBatch;
 use crate::error::Result;
 use crate::lanes::LANES;
+#[cfg(target_arch = "x86_64")]
 use crate::params::THRUST_SIGN;
 
 /// One block's actions after [`Ctx::pre`]: this and the previous normalized action and the
@@ -33,15 +34,10 @@ pub(super) fn step_blocks(
     mut r: Rows<'_, '_>,
 ) -> Result<()> {
     let od = ctx.obs_dim;
-    let lanes_pre = ctx.lane_pre();
     for (b, block) in slots.chunks_mut(LANES).enumerate() {
         let j0 = b * LANES;
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
-        let x = if lanes_pre {
-            ctx.pre_block(batch, b, block, rows)
-        } else {
-            pre_each(ctx, batch, b, block, rows)?
-        };
+        let x = ctx.pre_block(batch, b, block, rows)?;
         batch.step_block(b, ctx.cfg.substeps);
         let h = {
             let [p, v, rot, w] = batch.state_lanes();
@@ -111,7 +107,7 @@ fn pre_each(
 }
 
 impl Ctx<'_> {
-    /// True when a step may map its actions block by block ([`Ctx::pre_block`]):
+    /// True when a step may map its actions lane-wise ([`Ctx::pre_block`]):
     /// normalized actions, no delay line, no wind.
     pub(super) fn lane_pre(&self) -> bool {
         #[cfg(test)]
@@ -124,8 +120,9 @@ impl Ctx<'_> {
     }
 
     /// [`Ctx::pre`] for block `b` of `batch` (its slots `block`, its `(len, 4)` action rows
-    /// `actions`) lane by lane, where [`Ctx::lane_pre`] holds; writes the commands into the
-    /// batch. Bitwise what `pre` gives each instance.
+    /// `actions`), its commands and forces written into the batch: a whole block lane-wise
+    /// in AVX2 where [`Ctx::lane_pre`] holds, else instance by instance. Bitwise what `pre`
+    /// gives each instance either way.
     #[inline]
     fn pre_block(
         &self,
@@ -133,95 +130,19 @@ impl Ctx<'_> {
         b: usize,
         block: &mut [Slot],
         actions: &[f32],
-    ) -> BlockActions {
+    ) -> Result<BlockActions> {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked just above).
-            return unsafe { self.pre_block_avx2(batch, b, block, actions) };
-        }
-        self.pre_block_body(batch, b, block, actions)
-    }
-
-    /// [`Ctx::pre_block`] compiled for AVX2, without FMA: bitwise the portable build.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn pre_block_avx2(
-        &self,
-        batch: &mut QuadBatch,
-        b: usize,
-        block: &mut [Slot],
-        actions: &[f32],
-    ) -> BlockActions {
-        self.pre_block_body(batch, b, block, actions)
-    }
-
-    #[inline(always)]
-    fn pre_block_body(
-        &self,
-        batch: &mut QuadBatch,
-        b: usize,
-        block: &mut [Slot],
-        actions: &[f32],
-    ) -> BlockActions {
-        let (wm, n) = (self.w_max, block.len());
-        let mut x = BlockActions {
-            a: [[0.0; LANES]; 4],
-            a_prev: [[0.0; LANES]; 4],
-            obs_action: [[0.0; LANES]; 4],
-        };
-        let mut wh = [0.0; LANES];
-        for (l, slot) in block.iter().enumerate() {
-            wh[l] = slot.hover_speed;
-            for c in 0..4 {
-                x.a_prev[c][l] = slot.a_prev[c];
+        if self.lane_pre() && std::arch::is_x86_feature_detected!("avx2") {
+            let whole = (
+                <&mut [Slot; LANES]>::try_from(&mut *block),
+                <&[f32; 4 * LANES]>::try_from(actions),
+            );
+            if let (Ok(block), Ok(rows)) = whole {
+                // SAFETY: the CPU has AVX2 (checked just above).
+                return Ok(unsafe { avx2::pre_block(self, batch, b, block, rows) });
             }
         }
-        match <&[f32; 4 * LANES]>::try_from(actions) {
-            // A whole block: fixed sizes, so the loop is unrolled without bounds checks.
-            Ok(rows) => {
-                for l in 0..LANES {
-                    for c in 0..4 {
-                        x.a[c][l] = (rows[4 * l + c] as f64).clamp(-1.0, 1.0);
-                    }
-                }
-            }
-            Err(_) => {
-                for (l, row) in actions[..4 * n].chunks_exact(4).enumerate() {
-                    for c in 0..4 {
-                        x.a[c][l] = (row[c] as f64).clamp(-1.0, 1.0);
-                    }
-                }
-            }
-        }
-        // Lanes past the block's end map zeros; they are not written.
-        let mut cmd = [[0.0; LANES]; 4];
-        for c in 0..4 {
-            for l in 0..LANES {
-                let (a, w) = (x.a[c][l], wh[l]);
-                // Both branches of `pre`, selected per lane.
-                let up = w + a * (wm - w);
-                let down = w * (1.0 + a);
-                cmd[c][l] = THRUST_SIGN[c] * if a >= 0.0 { up } else { down };
-                x.obs_action[c][l] = a as f32;
-            }
-        }
-        for (l, slot) in block.iter_mut().enumerate() {
-            if self.autoreset == AutoReset::NextStep && slot.ended {
-                // As in `pre`: the action is ignored, the episode begins in `post`.
-                slot.info.reset = true;
-                for c in 0..4 {
-                    cmd[c][l] = THRUST_SIGN[c] * slot.hover_speed;
-                }
-                continue;
-            }
-            slot.info.reset = false;
-            for c in 0..4 {
-                slot.a_cur[c] = x.a[c][l];
-                slot.obs_action[c] = x.obs_action[c][l];
-            }
-        }
-        batch.set_command_block(b, &cmd, n);
-        x
+        pre_each(self, batch, b, block, actions)
     }
 }
 
@@ -249,8 +170,118 @@ fn write_obs_block(h: &HoverBlock, oa: &[[f32; LANES]; 4], rows: &mut [f32]) {
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
+    use super::{AutoReset, BlockActions, Ctx, QuadBatch, Slot, THRUST_SIGN};
     use super::{HoverBlock, LANES, OBS_DIM_HOVER, OBS_STATE_DIM};
     use std::arch::x86_64::*;
+
+    /// Four rows of four transposed: `out[c][l] = rows[l][c]`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn transpose4(r: [__m256d; 4]) -> [__m256d; 4] {
+        let t0 = _mm256_unpacklo_pd(r[0], r[1]);
+        let t1 = _mm256_unpackhi_pd(r[0], r[1]);
+        let t2 = _mm256_unpacklo_pd(r[2], r[3]);
+        let t3 = _mm256_unpackhi_pd(r[2], r[3]);
+        [
+            _mm256_permute2f128_pd::<0x20>(t0, t2),
+            _mm256_permute2f128_pd::<0x20>(t1, t3),
+            _mm256_permute2f128_pd::<0x31>(t0, t2),
+            _mm256_permute2f128_pd::<0x31>(t1, t3),
+        ]
+    }
+
+    /// Eight rows of four (one per lane) to component-major `[c][l]`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn to_lanes(rows: &[__m256d; LANES]) -> [[f64; LANES]; 4] {
+        let lo = transpose4([rows[0], rows[1], rows[2], rows[3]]);
+        let hi = transpose4([rows[4], rows[5], rows[6], rows[7]]);
+        let mut out = [[0.0; LANES]; 4];
+        for c in 0..4 {
+            // SAFETY: `out[c]` holds 8 f64: lanes 0-3, then 4-7.
+            unsafe {
+                _mm256_storeu_pd(out[c].as_mut_ptr(), lo[c]);
+                _mm256_storeu_pd(out[c].as_mut_ptr().add(4), hi[c]);
+            }
+        }
+        out
+    }
+
+    /// [`Ctx::pre`] for a whole block, normalized actions, no delay line, no wind
+    /// ([`Ctx::lane_pre`]). Each lane's four motors are one vector, as they sit in the action
+    /// row and the slot; the same IEEE operations as `pre` (clip, both branches of the map
+    /// selected by sign, thrust sign), then the commands transposed into the batch's lanes
+    /// and clipped to the speed limit as `QuadBatch::set_command` clips them.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn pre_block(
+        ctx: &Ctx<'_>,
+        batch: &mut QuadBatch,
+        b: usize,
+        block: &mut [Slot; LANES],
+        actions: &[f32; 4 * LANES],
+    ) -> BlockActions {
+        let zero = _mm256_setzero_pd();
+        let (one, minus_one) = (_mm256_set1_pd(1.0), _mm256_set1_pd(-1.0));
+        let wm = _mm256_set1_pd(ctx.w_max);
+        let sign = _mm256_setr_pd(
+            THRUST_SIGN[0],
+            THRUST_SIGN[1],
+            THRUST_SIGN[2],
+            THRUST_SIGN[3],
+        );
+        let next_step = ctx.autoreset == AutoReset::NextStep;
+        let (mut cmd, mut a, mut a_prev) = ([zero; LANES], [zero; LANES], [zero; LANES]);
+        for (l, slot) in block.iter_mut().enumerate() {
+            // SAFETY: row `l` is `actions[4 l .. 4 l + 4]`; `a_prev`, `a_cur` hold 4 f64 and
+            // `obs_action` 4 f32.
+            unsafe {
+                let x = _mm256_cvtps_pd(_mm_loadu_ps(actions.as_ptr().add(4 * l)));
+                // `f64::clamp(-1, 1)` of a finite value (the max first, as `clamp` tests).
+                let al = _mm256_min_pd(_mm256_max_pd(x, minus_one), one);
+                let wh = _mm256_set1_pd(slot.hover_speed);
+                let up = _mm256_add_pd(wh, _mm256_mul_pd(al, _mm256_sub_pd(wm, wh)));
+                let down = _mm256_mul_pd(wh, _mm256_add_pd(one, al));
+                let mag = _mm256_blendv_pd(down, up, _mm256_cmp_pd::<_CMP_GE_OQ>(al, zero));
+                a_prev[l] = _mm256_loadu_pd(slot.a_prev.as_ptr());
+                a[l] = al;
+                if next_step && slot.ended {
+                    // As in `pre`: the action is ignored, the episode begins in `post`.
+                    slot.info.reset = true;
+                    cmd[l] = _mm256_mul_pd(sign, wh);
+                    continue;
+                }
+                slot.info.reset = false;
+                cmd[l] = _mm256_mul_pd(sign, mag);
+                _mm256_storeu_pd(slot.a_cur.as_mut_ptr(), al);
+                _mm_storeu_ps(slot.obs_action.as_mut_ptr(), _mm256_cvtpd_ps(al));
+            }
+        }
+        let (u, lim) = batch.command_lanes_mut(b);
+        let lo = transpose4([cmd[0], cmd[1], cmd[2], cmd[3]]);
+        let hi = transpose4([cmd[4], cmd[5], cmd[6], cmd[7]]);
+        // SAFETY: `u` is the block's 4 x 8 commands, `lim` its 8 limits.
+        unsafe {
+            let lim_lo = _mm256_loadu_pd(lim.as_ptr());
+            let lim_hi = _mm256_loadu_pd(lim.as_ptr().add(4));
+            let clip = |v, m| _mm256_min_pd(_mm256_max_pd(v, _mm256_sub_pd(zero, m)), m);
+            for c in 0..4 {
+                _mm256_storeu_pd(u.as_mut_ptr().add(c * LANES), clip(lo[c], lim_lo));
+                _mm256_storeu_pd(u.as_mut_ptr().add(c * LANES + 4), clip(hi[c], lim_hi));
+            }
+        }
+        let a = to_lanes(&a);
+        let mut obs_action = [[0.0f32; LANES]; 4];
+        for c in 0..4 {
+            for l in 0..LANES {
+                obs_action[c][l] = a[c][l] as f32;
+            }
+        }
+        BlockActions {
+            a,
+            a_prev: to_lanes(&a_prev),
+            obs_action,
+        }
+    }
 
     /// Eight vectors of eight lanes transposed: `out[l][c] = rows[c][l]`.
     #[inline]
