@@ -74,14 +74,17 @@ impl Task {
             (at(x, 0, l) * at(x, 0, l) + at(x, 1, l) * at(x, 1, l) + at(x, 2, l) * at(x, 2, l))
                 .sqrt()
         };
-        let mut finite = [true; LANES];
+        // `x * 0` is 0 for finite `x` and NaN for inf and NaN, and NaN survives the sum: one
+        // multiply and add per value instead of a mask, compare and `and`.
+        let mut zeros = [0.0f64; LANES];
         for x in [p, v, r, w] {
             for comp in x.chunks_exact(LANES) {
                 for l in 0..LANES {
-                    finite[l] &= comp[l].is_finite();
+                    zeros[l] += comp[l] * 0.0;
                 }
             }
         }
+        let finite: [bool; LANES] = std::array::from_fn(|l| zeros[l] == 0.0);
         // Plain loops, not nested `array::from_fn`: that became an out-of-line call built
         // without AVX2, whose result was read back through memory (a quarter of this time).
         let mut e = [[0.0; LANES]; 3];
@@ -95,14 +98,17 @@ impl Task {
             e2[l] = e[0][l] * e[0][l] + e[1][l] * e[1][l] + e[2][l] * e[2][l];
             reward[l] = k.alive - k.pos * e2[l].sqrt() - k.vel * norm(v, l) - k.rate * norm(w, l);
         }
-        for l in 0..LANES {
-            let (mut a2, mut d2) = (0.0, 0.0);
-            for c in 0..4 {
-                a2 += a[c][l] * a[c][l];
+        // Summed motor by motor in the scalar order, lanes innermost so the loop vectorises.
+        let (mut a2, mut d2) = ([0.0; LANES], [0.0; LANES]);
+        for c in 0..4 {
+            for l in 0..LANES {
+                a2[l] += a[c][l] * a[c][l];
                 let d = a[c][l] - a_prev[c][l];
-                d2 += d * d;
+                d2[l] += d * d;
             }
-            reward[l] -= k.action * a2 + k.smooth * d2;
+        }
+        for l in 0..LANES {
+            reward[l] -= k.action * a2[l] + k.smooth * d2[l];
         }
         let mut out = HoverBlock {
             reward: [0.0; LANES],
