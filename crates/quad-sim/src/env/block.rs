@@ -16,6 +16,8 @@ use crate::params::THRUST_SIGN;
 
 /// One block's actions after [`Ctx::pre`]: this and the previous normalized action and the
 /// action in observation units, component-major (component `c` of lane `l` at `[c][l]`).
+/// Written in place, block after block: returned by value it was copied once per block.
+#[derive(Default)]
 struct BlockActions {
     a: [[f64; LANES]; 4],
     a_prev: [[f64; LANES]; 4],
@@ -34,10 +36,11 @@ pub(super) fn step_blocks(
     mut r: Rows<'_, '_>,
 ) -> Result<()> {
     let od = ctx.obs_dim;
+    let mut x = BlockActions::default();
     for (b, block) in slots.chunks_mut(LANES).enumerate() {
         let j0 = b * LANES;
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
-        let x = ctx.pre_block(batch, b, block, rows)?;
+        ctx.pre_block(batch, b, block, rows, &mut x)?;
         batch.step_block(b, ctx.cfg.substeps);
         let h = {
             let [p, v, rot, w] = batch.state_lanes();
@@ -77,14 +80,10 @@ fn pre_each(
     b: usize,
     block: &mut [Slot],
     actions: &[f32],
-) -> Result<BlockActions> {
+    x: &mut BlockActions,
+) -> Result<()> {
     let wind = ctx.wind.enabled();
     let mut cmd = [[0.0; LANES]; 4];
-    let mut x = BlockActions {
-        a: [[0.0; LANES]; 4],
-        a_prev: [[0.0; LANES]; 4],
-        obs_action: [[0.0; LANES]; 4],
-    };
     for (l, slot) in block.iter_mut().enumerate() {
         let j = b * LANES + l;
         let (mut c, mut f) = ([0.0; 4], [0.0; 3]);
@@ -103,7 +102,7 @@ fn pre_each(
     }
     // Finite: mapped from the checked actions (`Ctx::pre`).
     batch.set_command_block(b, &cmd, block.len());
-    Ok(x)
+    Ok(())
 }
 
 impl Ctx<'_> {
@@ -130,7 +129,8 @@ impl Ctx<'_> {
         b: usize,
         block: &mut [Slot],
         actions: &[f32],
-    ) -> Result<BlockActions> {
+        x: &mut BlockActions,
+    ) -> Result<()> {
         #[cfg(target_arch = "x86_64")]
         if self.lane_pre() && std::arch::is_x86_feature_detected!("avx2") {
             let whole = (
@@ -139,10 +139,11 @@ impl Ctx<'_> {
             );
             if let (Ok(block), Ok(rows)) = whole {
                 // SAFETY: the CPU has AVX2 (checked just above).
-                return Ok(unsafe { avx2::pre_block(self, batch, b, block, rows) });
+                unsafe { avx2::pre_block(self, batch, b, block, rows, x) };
+                return Ok(());
             }
         }
-        pre_each(self, batch, b, block, actions)
+        pre_each(self, batch, b, block, actions, x)
     }
 }
 
@@ -193,10 +194,9 @@ mod avx2 {
     /// Eight rows of four (one per lane) to component-major `[c][l]`.
     #[inline]
     #[target_feature(enable = "avx2")]
-    fn to_lanes(rows: &[__m256d; LANES]) -> [[f64; LANES]; 4] {
+    fn to_lanes(rows: &[__m256d; LANES], out: &mut [[f64; LANES]; 4]) {
         let lo = transpose4([rows[0], rows[1], rows[2], rows[3]]);
         let hi = transpose4([rows[4], rows[5], rows[6], rows[7]]);
-        let mut out = [[0.0; LANES]; 4];
         for c in 0..4 {
             // SAFETY: `out[c]` holds 8 f64: lanes 0-3, then 4-7.
             unsafe {
@@ -204,7 +204,6 @@ mod avx2 {
                 _mm256_storeu_pd(out[c].as_mut_ptr().add(4), hi[c]);
             }
         }
-        out
     }
 
     /// [`Ctx::pre`] for a whole block, normalized actions, no delay line, no wind
@@ -219,7 +218,8 @@ mod avx2 {
         b: usize,
         block: &mut [Slot; LANES],
         actions: &[f32; 4 * LANES],
-    ) -> BlockActions {
+        x: &mut BlockActions,
+    ) {
         let zero = _mm256_setzero_pd();
         let (one, minus_one) = (_mm256_set1_pd(1.0), _mm256_set1_pd(-1.0));
         let wm = _mm256_set1_pd(ctx.w_max);
@@ -269,17 +269,12 @@ mod avx2 {
                 _mm256_storeu_pd(u.as_mut_ptr().add(c * LANES + 4), clip(hi[c], lim_hi));
             }
         }
-        let a = to_lanes(&a);
-        let mut obs_action = [[0.0f32; LANES]; 4];
+        to_lanes(&a, &mut x.a);
+        to_lanes(&a_prev, &mut x.a_prev);
         for c in 0..4 {
             for l in 0..LANES {
-                obs_action[c][l] = a[c][l] as f32;
+                x.obs_action[c][l] = x.a[c][l] as f32;
             }
-        }
-        BlockActions {
-            a,
-            a_prev: to_lanes(&a_prev),
-            obs_action,
         }
     }
 
