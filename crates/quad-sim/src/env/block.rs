@@ -36,24 +36,25 @@ pub(super) fn step_blocks(
     mut r: Rows<'_, '_>,
 ) -> Result<()> {
     let od = ctx.obs_dim;
-    let mut x = BlockActions::default();
+    let (mut x, mut h) = (BlockActions::default(), HoverBlock::default());
     for (b, block) in slots.chunks_mut(LANES).enumerate() {
         let j0 = b * LANES;
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
         ctx.pre_block(batch, b, block, rows, &mut x)?;
         batch.step_block(b, ctx.cfg.substeps);
-        let h = {
+        {
             let [p, v, rot, w] = batch.state_lanes();
             let (x3, x9) = (b * 3 * LANES, b * 9 * LANES);
-            ctx.task.score_hover_block(HoverLanes {
+            let lanes = HoverLanes {
                 p: &p[x3..],
                 v: &v[x3..],
                 r: &rot[x9..],
                 w: &w[x3..],
                 a: &x.a,
                 a_prev: &x.a_prev,
-            })
-        };
+            };
+            ctx.task.score_hover_block(lanes, &mut h);
+        }
         // The rows first: the finish of an instance whose episode ends copies or replaces
         // its row.
         let (rows, last) = r.obs_block(lo + j0, block.len(), od);

@@ -256,7 +256,9 @@ impl Ctx<'_> {
 
     /// After physics: scores instance `j` of `batch` (from its state, or from a block's lane
     /// scores: [`Scored`]), writes its observation into `rows`, and handles the end of its
-    /// episode. Returns `(reward, terminated, truncated)`.
+    /// episode. Returns `(reward, terminated, truncated)`. In the order of [`Ctx::restart`],
+    /// the scores, [`Ctx::record`] and [`Ctx::end_episode`], which the block path
+    /// (`block.rs`) calls itself.
     #[inline(always)]
     pub(super) fn post(
         &self,
@@ -266,17 +268,9 @@ impl Ctx<'_> {
         slot: &mut Slot,
         rows: ObsRows<'_>,
     ) -> Result<(f64, bool, bool)> {
-        let ObsRows {
-            row,
-            last,
-            terminal,
-        } = rows;
         slot.has_terminal = false;
         if slot.info.reset {
-            // Next-step autoreset: the episode that ended on the last step begins here.
-            let start = self.begin_episode(slot);
-            self.first_obs(slot, &start, row, last, true);
-            self.install(batch, j, slot, &start)?;
+            self.restart(batch, j, slot, rows)?;
             return Ok((0.0, false, false));
         }
         slot.step += 1;
@@ -292,7 +286,7 @@ impl Ctx<'_> {
                 let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
                 self.noise.apply(&mut o, &mut slot.rng);
                 self.task
-                    .write_obs(row, last, &o, slot.obs_action, wps, reached);
+                    .write_obs(rows.row, rows.last, &o, slot.obs_action, wps, reached);
                 (out, distance)
             }
             Scored::Lane(h, l) => {
@@ -305,34 +299,78 @@ impl Ctx<'_> {
                 (out, h.distance[l])
             }
         };
+        let (terminated, truncated) = self.record(slot, &out, distance, wps.len());
+        if terminated || truncated {
+            self.end_episode(batch, j, slot, rows)?;
+        }
+        Ok((out.reward, terminated, truncated))
+    }
+
+    /// Next-step autoreset: the episode of instance `j` (in `slot`) that ended on the last
+    /// step begins here, its first observation written into `rows`.
+    #[inline(always)]
+    pub(super) fn restart(
+        &self,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &mut Slot,
+        rows: ObsRows<'_>,
+    ) -> Result<()> {
+        let start = self.begin_episode(slot);
+        self.first_obs(slot, &start, rows.row, rows.last, true);
+        self.install(batch, j, slot, &start)
+    }
+
+    /// Records a scored step (`out`, the distance to the target in m, the episode's
+    /// `num_waypoints`) in `slot`, whose step count is already advanced: the previous action
+    /// and the info. Returns `(terminated, truncated)`.
+    #[inline(always)]
+    pub(super) fn record(
+        &self,
+        slot: &mut Slot,
+        out: &Outcome,
+        distance: f32,
+        num_waypoints: usize,
+    ) -> (bool, bool) {
         slot.a_prev = slot.a_cur;
-        let reached = slot.reached as usize;
         let terminated = out.crashed;
         let truncated = !terminated && self.max_steps > 0 && slot.step >= self.max_steps;
         slot.info = SlotInfo {
             success: out.success,
             crashed: out.crashed,
             distance,
-            waypoint_index: reached.min(wps.len() - 1) as i32,
+            waypoint_index: (slot.reached as usize).min(num_waypoints - 1) as i32,
             episode_step: slot.step.min(i32::MAX as u64) as i32,
             reset: false,
         };
-        if terminated || truncated {
-            match self.autoreset {
-                AutoReset::NextStep => slot.ended = true,
-                AutoReset::SameStep => {
-                    terminal.copy_from_slice(row);
-                    slot.has_terminal = true;
-                    let info = slot.info;
-                    let start = self.begin_episode(slot);
-                    self.first_obs(slot, &start, row, last, false);
-                    self.install(batch, j, slot, &start)?;
-                    slot.info = info;
-                }
-                AutoReset::Disabled => {}
+        (terminated, truncated)
+    }
+
+    /// The episode of instance `j` (in `slot`, its observation already in `rows.row`) ended
+    /// on this step: marks it for next-step autoreset, or in same-step mode keeps the
+    /// terminal observation and begins the next episode (the info stays this step's).
+    #[inline(always)]
+    pub(super) fn end_episode(
+        &self,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &mut Slot,
+        rows: ObsRows<'_>,
+    ) -> Result<()> {
+        match self.autoreset {
+            AutoReset::NextStep => slot.ended = true,
+            AutoReset::SameStep => {
+                rows.terminal.copy_from_slice(rows.row);
+                slot.has_terminal = true;
+                let info = slot.info;
+                let start = self.begin_episode(slot);
+                self.first_obs(slot, &start, rows.row, rows.last, false);
+                self.install(batch, j, slot, &start)?;
+                slot.info = info;
             }
+            AutoReset::Disabled => {}
         }
-        Ok((out.reward, terminated, truncated))
+        Ok(())
     }
 
     /// True when a step may score its instances block by block ([`Scored::Lane`]): task

@@ -6,8 +6,10 @@
 use super::{obs_value, Task, TaskKind, OBS_STATE_DIM};
 use crate::lanes::LANES;
 
-/// The scores and observations of one block of hover instances, lane by lane.
-#[derive(Debug, Clone)]
+/// The scores and observations of one block of hover instances, lane by lane. Written in
+/// place, block after block: built and returned by value, it was zeroed (a `memset` call)
+/// once per block.
+#[derive(Debug, Clone, Default)]
 pub(in crate::env) struct HoverBlock {
     pub(in crate::env) reward: [f64; LANES],
     pub(in crate::env) crashed: [bool; LANES],
@@ -40,26 +42,27 @@ impl Task {
 
     /// Scores and observes one block of hover instances (see [`HoverLanes`]).
     #[inline]
-    pub(in crate::env) fn score_hover_block(&self, x: HoverLanes<'_>) -> HoverBlock {
+    pub(in crate::env) fn score_hover_block(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked just above).
-            return unsafe { self.score_hover_block_avx2(x) };
+            unsafe { self.score_hover_block_avx2(x, out) };
+            return;
         }
-        self.score_hover_block_body(x)
+        self.score_hover_block_body(x, out)
     }
 
     /// [`Task::score_hover_block`] compiled for AVX2, as the physics kernel is. No FMA, so
     /// the results are bitwise those of the portable build.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn score_hover_block_avx2(&self, x: HoverLanes<'_>) -> HoverBlock {
-        self.score_hover_block_body(x)
+    unsafe fn score_hover_block_avx2(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
+        self.score_hover_block_body(x, out)
     }
 
     /// The body of [`Task::score_hover_block`]: branch-free loops over the lanes.
     #[inline(always)]
-    fn score_hover_block_body(&self, x: HoverLanes<'_>) -> HoverBlock {
+    fn score_hover_block_body(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
         let HoverLanes { a, a_prev, .. } = x;
         let (p, v, r, w) = (
             &x.p[..3 * LANES],
@@ -110,13 +113,6 @@ impl Task {
         for l in 0..LANES {
             reward[l] -= k.action * a2[l] + k.smooth * d2[l];
         }
-        let mut out = HoverBlock {
-            reward: [0.0; LANES],
-            crashed: [false; LANES],
-            success: [false; LANES],
-            distance: [0.0; LANES],
-            obs: [[0.0; LANES]; OBS_STATE_DIM],
-        };
         for l in 0..LANES {
             // `|`, not `||`: no branches, so the loop vectorises.
             let crashed = (self.ground & (at(p, 2, l) < 0.0))
@@ -144,7 +140,6 @@ impl Task {
                 out.obs[6 + c][l] = obs_value(at(r, c, l));
             }
         }
-        out
     }
 }
 
@@ -197,14 +192,18 @@ mod tests {
                 lanes(&|s| &s.r),
                 lanes(&|s| &s.w),
             );
-            let h = task.score_hover_block(HoverLanes {
-                p: &p,
-                v: &v,
-                r: &r,
-                w: &w,
-                a: &a,
-                a_prev: &a_prev,
-            });
+            let mut h = HoverBlock::default();
+            task.score_hover_block(
+                HoverLanes {
+                    p: &p,
+                    v: &v,
+                    r: &r,
+                    w: &w,
+                    a: &a,
+                    a_prev: &a_prev,
+                },
+                &mut h,
+            );
             let wps = [cfg.target];
             for (l, s) in states.iter().enumerate() {
                 let (al, pl) = (a.map(|c| c[l]), a_prev.map(|c| c[l]));
