@@ -6,8 +6,8 @@
 
 use super::config::{ActionMode, AutoReset};
 use super::group::Rows;
-use super::slot::{Ctx, Scored, Slot};
-use super::task::{HoverBlock, HoverLanes, OBS_DIM_HOVER, OBS_STATE_DIM};
+use super::slot::{Ctx, Slot};
+use super::task::{HoverBlock, HoverLanes, Outcome, OBS_DIM_HOVER, OBS_STATE_DIM};
 use crate::batch::QuadBatch;
 use crate::error::Result;
 use crate::lanes::LANES;
@@ -37,6 +37,8 @@ pub(super) fn step_blocks(
 ) -> Result<()> {
     let od = ctx.obs_dim;
     let (mut x, mut h) = (BlockActions::default(), HoverBlock::default());
+    // Task hover flies to its one fixed target.
+    let num_wp = ctx.task.fixed_waypoints().map_or(1, <[_]>::len);
     for (b, block) in slots.chunks_mut(LANES).enumerate() {
         let j0 = b * LANES;
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
@@ -62,12 +64,28 @@ pub(super) fn step_blocks(
         if !last.is_empty() {
             last.copy_from_slice(rows);
         }
+        // `Ctx::post` with the block's scores, its outputs gathered and written per block.
+        let mut out = [(0.0, false, false); LANES];
         for (l, slot) in block.iter_mut().enumerate() {
             let j = j0 + l;
-            let k = lo + j;
-            let out = ctx.post(Scored::Lane(&h, l), batch, j, slot, r.obs_rows(k, od))?;
-            r.put(k, out, &slot.info);
+            slot.has_terminal = false;
+            if slot.info.reset {
+                ctx.restart(batch, j, slot, r.obs_rows(lo + j, od))?;
+                continue;
+            }
+            slot.step += 1;
+            let scored = Outcome {
+                reward: h.reward[l],
+                crashed: h.crashed[l],
+                success: h.success[l],
+            };
+            let (terminated, truncated) = ctx.record(slot, &scored, h.distance[l], num_wp);
+            if terminated || truncated {
+                ctx.end_episode(batch, j, slot, r.obs_rows(lo + j, od))?;
+            }
+            out[l] = (scored.reward, terminated, truncated);
         }
+        r.put_block(lo + j0, &out[..block.len()], block);
     }
     batch.advance_time(ctx.cfg.substeps);
     Ok(())

@@ -8,7 +8,7 @@
 //! Buffers are split with `split_at_mut` along group boundaries: no locks, no unsafe code
 //! (the lane path's AVX2 loops, `block.rs`, hold the only intrinsics).
 
-use super::slot::{Ctx, ObsRows, Scored, Slot, SlotInfo};
+use super::slot::{Ctx, ObsRows, Slot, SlotInfo};
 use super::InfoRows;
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
@@ -227,7 +227,7 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
                 w: v3(w, j),
                 m: [0.0; 4],
             };
-            let out = ctx.post(Scored::State(&s), batch, j, slot, rows.obs_rows(k, od))?;
+            let out = ctx.post(&s, batch, j, slot, rows.obs_rows(k, od))?;
             rows.put(k, out, &slot.info);
         }
     }
@@ -274,6 +274,21 @@ impl Rows<'_, '_> {
             &mut self.last[a..b]
         };
         (&mut self.obs[a..b], last)
+    }
+
+    /// [`Rows::put`] for the instances `k0 ..` of `slots`, `out` holding what each step
+    /// returned: one copy per output rather than one bounds-checked store per instance.
+    #[inline(always)]
+    pub(super) fn put_block(&mut self, k0: usize, out: &[(f64, bool, bool)], slots: &[Slot]) {
+        let k = k0..k0 + out.len();
+        let rows = self.reward[k.clone()].iter_mut();
+        let rows = rows.zip(&mut self.terminated[k.clone()]);
+        for ((r, t), (u, o)) in rows.zip(self.truncated[k.clone()].iter_mut().zip(out)) {
+            (*r, *t, *u) = *o;
+        }
+        if let Some(info) = self.info.as_mut() {
+            info.set_block(k0, slots);
+        }
     }
 
     /// Records what instance `k`'s step returned, `(reward, terminated, truncated)`, and

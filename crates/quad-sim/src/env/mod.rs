@@ -105,6 +105,30 @@ impl<'a> InfoRows<'a> {
         self.reset[k] = i.reset;
     }
 
+    /// [`InfoRows::set`] for the instances `k0 ..` of `slots`, field by field.
+    #[inline(always)]
+    fn set_block(&mut self, k0: usize, slots: &[Slot]) {
+        let k = k0..k0 + slots.len();
+        for (x, s) in self.success[k.clone()].iter_mut().zip(slots) {
+            *x = s.info.success;
+        }
+        for (x, s) in self.crashed[k.clone()].iter_mut().zip(slots) {
+            *x = s.info.crashed;
+        }
+        for (x, s) in self.distance[k.clone()].iter_mut().zip(slots) {
+            *x = s.info.distance;
+        }
+        for (x, s) in self.waypoint_index[k.clone()].iter_mut().zip(slots) {
+            *x = s.info.waypoint_index;
+        }
+        for (x, s) in self.episode_step[k.clone()].iter_mut().zip(slots) {
+            *x = s.info.episode_step;
+        }
+        for (x, s) in self.reset[k].iter_mut().zip(slots) {
+            *x = s.info.reset;
+        }
+    }
+
     fn split_at(self, mid: usize) -> (Self, Self) {
         let (a0, a1) = self.success.split_at_mut(mid);
         let (b0, b1) = self.crashed.split_at_mut(mid);

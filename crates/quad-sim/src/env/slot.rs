@@ -4,7 +4,7 @@
 
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
-use super::task::{HoverBlock, Outcome, Task};
+use super::task::{Outcome, Task};
 use crate::batch::QuadBatch;
 use crate::dynamics::State;
 use crate::error::Result;
@@ -254,15 +254,15 @@ impl Ctx<'_> {
         }
     }
 
-    /// After physics: scores instance `j` of `batch` (from its state, or from a block's lane
-    /// scores: [`Scored`]), writes its observation into `rows`, and handles the end of its
-    /// episode. Returns `(reward, terminated, truncated)`. In the order of [`Ctx::restart`],
-    /// the scores, [`Ctx::record`] and [`Ctx::end_episode`], which the block path
-    /// (`block.rs`) calls itself.
+    /// After physics: scores instance `j` of `batch` from its state `s` (motor speeds
+    /// unused), writes its observation into `rows`, and handles the end of its episode.
+    /// Returns `(reward, terminated, truncated)`. In the order of [`Ctx::restart`], the
+    /// scores, [`Ctx::record`] and [`Ctx::end_episode`], which the block path (`block.rs`)
+    /// calls itself with a block's lane scores.
     #[inline(always)]
     pub(super) fn post(
         &self,
-        scored: Scored<'_>,
+        s: &State<f64>,
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
@@ -275,30 +275,16 @@ impl Ctx<'_> {
         }
         slot.step += 1;
         let wps = waypoints(self.task, &slot.waypoints);
-        let (out, distance) = match scored {
-            Scored::State(s) => {
-                let mut reached = slot.reached as usize;
-                let out = self
-                    .task
-                    .evaluate(s, wps, &mut reached, &slot.a_cur, &slot.a_prev);
-                slot.reached = reached as u32;
-                let mut o = self.task.observe(s, wps, reached);
-                let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
-                self.noise.apply(&mut o, &mut slot.rng);
-                self.task
-                    .write_obs(rows.row, rows.last, &o, slot.obs_action, wps, reached);
-                (out, distance)
-            }
-            Scored::Lane(h, l) => {
-                // The rows are the caller's, written block by block (`block.rs`).
-                let out = Outcome {
-                    reward: h.reward[l],
-                    crashed: h.crashed[l],
-                    success: h.success[l],
-                };
-                (out, h.distance[l])
-            }
-        };
+        let mut reached = slot.reached as usize;
+        let out = self
+            .task
+            .evaluate(s, wps, &mut reached, &slot.a_cur, &slot.a_prev);
+        slot.reached = reached as u32;
+        let mut o = self.task.observe(s, wps, reached);
+        let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
+        self.noise.apply(&mut o, &mut slot.rng);
+        self.task
+            .write_obs(rows.row, rows.last, &o, slot.obs_action, wps, reached);
         let (terminated, truncated) = self.record(slot, &out, distance, wps.len());
         if terminated || truncated {
             self.end_episode(batch, j, slot, rows)?;
@@ -373,7 +359,7 @@ impl Ctx<'_> {
         Ok(())
     }
 
-    /// True when a step may score its instances block by block ([`Scored::Lane`]): task
+    /// True when a step may run block by block (`block.rs`): task
     /// hover without observation noise.
     pub(super) fn lane_scoring(&self) -> bool {
         #[cfg(test)]
@@ -382,16 +368,6 @@ impl Ctx<'_> {
         }
         self.task.lane_scoring() && !self.noise.enabled()
     }
-}
-
-/// Where [`Ctx::post`] takes an instance's score from.
-#[derive(Clone, Copy)]
-pub(super) enum Scored<'a> {
-    /// Its state after physics (motor speeds unused): scored and observed here.
-    State(&'a State<f64>),
-    /// Lane `l` of a block scored and observed by
-    /// [`Task::score_hover_block`](super::task::Task::score_hover_block): the same values.
-    Lane(&'a HoverBlock, usize),
 }
 
 #[cfg(test)]

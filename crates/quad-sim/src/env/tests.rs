@@ -26,15 +26,27 @@ fn run(cfg: &EnvConfig, autoreset: AutoReset, scalar: bool, steps: usize) -> Vec
                 (x >> 40) as f32 / (1u64 << 23) as f32 - 1.0
             })
             .collect();
-        core.step(&actions, &mut obs, &mut r, &mut te, &mut tr)
+        let mut rows = StepInfo {
+            success: vec![false; n],
+            crashed: vec![false; n],
+            distance: vec![0.0; n],
+            waypoint_index: vec![-1; n],
+            episode_step: vec![-1; n],
+            reset: vec![false; n],
+        };
+        let info_rows = InfoRows::of(&mut rows);
+        core.step_with_info(&actions, &mut obs, &mut r, &mut te, &mut tr, info_rows)
             .unwrap();
         let info = core.info();
+        assert_eq!(rows, info, "the step's info rows are what info() reports");
         out.extend(obs.iter().map(|v| v.to_bits() as u64));
         out.extend(r.iter().map(|v| v.to_bits()));
         out.extend(te.iter().chain(&tr).map(|&b| b as u64));
         out.extend(info.distance.iter().map(|v| v.to_bits() as u64));
         out.extend(info.success.iter().chain(&info.crashed).map(|&b| b as u64));
         out.extend(info.episode_step.iter().map(|&v| v as u64));
+        out.extend(info.waypoint_index.iter().map(|&v| v as u64));
+        out.extend(info.reset.iter().map(|&b| b as u64));
         if autoreset == AutoReset::SameStep {
             core.final_obs(&mut fin).unwrap();
             out.extend(fin.iter().map(|v| v.to_bits() as u64));
