@@ -39,8 +39,10 @@ pub(super) fn step_blocks(
     let (mut x, mut h) = (BlockActions::default(), HoverBlock::default());
     // Task hover flies to its one fixed target.
     let num_wp = ctx.task.fixed_waypoints().map_or(1, <[_]>::len);
+    let (next, len) = (slots.as_ptr(), slots.len());
     for (b, block) in slots.chunks_mut(LANES).enumerate() {
         let j0 = b * LANES;
+        prefetch_slots(next, len, j0 + LANES);
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
         ctx.pre_block(batch, b, block, rows, &mut x)?;
         batch.step_block(b, ctx.cfg.substeps);
@@ -89,6 +91,22 @@ pub(super) fn step_blocks(
     }
     batch.advance_time(ctx.cfg.substeps);
     Ok(())
+}
+
+/// Asks for the two hot cache lines of the slots of the block starting at `j` (of `len`
+/// slots at `slots`) while this block is worked on.
+#[inline(always)]
+fn prefetch_slots(slots: *const Slot, len: usize, j: usize) {
+    #[cfg(target_arch = "x86_64")]
+    for i in j..(j + LANES).min(len) {
+        // SAFETY: `i < len`, so the pointer is inside the slots; a prefetch reads nothing.
+        unsafe {
+            use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+            let p = slots.add(i).cast::<i8>();
+            _mm_prefetch::<_MM_HINT_T0>(p);
+            _mm_prefetch::<_MM_HINT_T0>(p.add(64));
+        }
+    }
 }
 
 /// [`Ctx::pre`] instance by instance for one block (wind, delay line or rad/s actions),
