@@ -5,7 +5,7 @@ use crate::convert::rows;
 use crate::errors::{guard, value_error, IntoPy};
 use crate::params::{parse, to_dict, PyQuadParams};
 use numpy::ndarray::Array;
-use numpy::{IntoPyArray, PyArray2, PyArray3};
+use numpy::{IntoPyArray, PyArray2, PyArray3, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quad_sim::{Integrator, Model, QuadBatch, Quantity};
@@ -22,6 +22,9 @@ use quad_sim::{Integrator, Model, QuadBatch, Quantity};
 #[pyclass(name = "Sim", module = "quad_gym")]
 pub struct PySim {
     batch: QuadBatch,
+    /// The commands of the last `step`, `(n, 4)`: copied into a buffer kept from step to
+    /// step rather than a fresh one.
+    cmd: Vec<f64>,
 }
 
 fn quantity_array<'py>(py: Python<'py>, b: &QuadBatch, q: Quantity) -> Bound<'py, PyAny> {
@@ -82,7 +85,8 @@ impl PySim {
         let batch = guard(py, || {
             QuadBatch::new(&p, n as usize, dt, model, integ, threads).py_err(py)
         })?;
-        Ok(Self { batch })
+        let cmd = vec![0.0; 4 * batch.len()];
+        Ok(Self { batch, cmd })
     }
 
     /// Number of quadcopters.
@@ -272,12 +276,24 @@ impl PySim {
             ));
         }
         let n = self.batch.len();
-        let w = rows(py, motor_speeds, "motor_speeds", n, &[4], false)?;
-        let batch = &mut self.batch;
+        // A float64 C-contiguous (n, 4) array, the common case, is copied as it is and
+        // checked once, with the GIL released; anything else is converted (and checked) by
+        // `rows` first.
+        let same = motor_speeds
+            .cast::<PyArray2<f64>>()
+            .ok()
+            .map(|a| a.readonly())
+            .filter(|a| a.is_c_contiguous() && a.shape() == [n, 4]);
+        match same.as_ref().and_then(|a| a.as_slice().ok()) {
+            Some(w) => self.cmd.copy_from_slice(w),
+            None => self.cmd = rows(py, motor_speeds, "motor_speeds", n, &[4], false)?,
+        }
+        drop(same);
+        let (batch, cmd) = (&mut self.batch, &self.cmd);
         // The commands are written with the GIL released, by the threads that step them:
-        // `w` is our own copy.
+        // `cmd` is our own copy.
         guard(py, || {
-            py.detach(|| batch.step_with_commands(&w, substeps as usize))
+            py.detach(|| batch.step_with_commands(cmd, substeps as usize))
                 .py_err(py)
         })
     }
