@@ -5,7 +5,7 @@
 //! lane is bitwise what the scalar path (`group.rs`) gives its instance.
 
 use super::config::{ActionMode, AutoReset};
-use super::group::Rows;
+use super::group::{BlockOut, Rows};
 use super::slot::{Ctx, Slot};
 use super::task::{HoverBlock, HoverLanes, Outcome, OBS_DIM_HOVER, OBS_STATE_DIM};
 use crate::batch::QuadBatch;
@@ -67,7 +67,7 @@ pub(super) fn step_blocks(
             last.copy_from_slice(rows);
         }
         // `Ctx::post` with the block's scores, its outputs gathered and written per block.
-        let mut out = [(0.0, false, false); LANES];
+        let mut out = BlockOut::default();
         for (l, slot) in block.iter_mut().enumerate() {
             let j = j0 + l;
             slot.has_terminal = false;
@@ -85,9 +85,11 @@ pub(super) fn step_blocks(
             if terminated || truncated {
                 ctx.end_episode(batch, j, slot, r.obs_rows(lo + j, od))?;
             }
-            out[l] = (scored.reward, terminated, truncated);
+            out.reward[l] = scored.reward;
+            out.terminated[l] = terminated;
+            out.truncated[l] = truncated;
         }
-        r.put_block(lo + j0, &out[..block.len()], block);
+        r.put_block(lo + j0, &out, block);
     }
     batch.advance_time(ctx.cfg.substeps);
     Ok(())
@@ -309,8 +311,11 @@ mod avx2 {
         to_lanes(&a, &mut x.a);
         to_lanes(&a_prev, &mut x.a_prev);
         for c in 0..4 {
-            for l in 0..LANES {
-                x.obs_action[c][l] = x.a[c][l] as f32;
+            // SAFETY: `x.a[c]` holds 8 f64 and `x.obs_action[c]` 8 f32.
+            unsafe {
+                let lo = _mm256_cvtpd_ps(_mm256_loadu_pd(x.a[c].as_ptr()));
+                let hi = _mm256_cvtpd_ps(_mm256_loadu_pd(x.a[c].as_ptr().add(4)));
+                _mm256_storeu_ps(x.obs_action[c].as_mut_ptr(), _mm256_set_m128(hi, lo));
             }
         }
     }

@@ -13,6 +13,7 @@ use super::InfoRows;
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
+use crate::lanes::LANES;
 use crate::pool::Split;
 use std::cell::RefCell;
 
@@ -240,6 +241,14 @@ fn v3(x: &[f64], j: usize) -> [f64; 3] {
     [x[3 * j], x[3 * j + 1], x[3 * j + 2]]
 }
 
+/// What the steps of one block returned, lane by lane (see [`Rows::put_block`]).
+#[derive(Default)]
+pub(super) struct BlockOut {
+    pub(super) reward: [f64; LANES],
+    pub(super) terminated: [bool; LANES],
+    pub(super) truncated: [bool; LANES],
+}
+
 /// The output rows of a [`StepRows`], borrowed beside its batches and slots.
 pub(super) struct Rows<'r, 'a> {
     obs: &'r mut [f32],
@@ -276,16 +285,15 @@ impl Rows<'_, '_> {
         (&mut self.obs[a..b], last)
     }
 
-    /// [`Rows::put`] for the instances `k0 ..` of `slots`, `out` holding what each step
-    /// returned: one copy per output rather than one bounds-checked store per instance.
+    /// [`Rows::put`] for the instances `k0 ..` of `slots` (a block, or its start), `out`
+    /// holding what each step returned: one copy per output rather than one bounds-checked
+    /// store per instance.
     #[inline(always)]
-    pub(super) fn put_block(&mut self, k0: usize, out: &[(f64, bool, bool)], slots: &[Slot]) {
-        let k = k0..k0 + out.len();
-        let rows = self.reward[k.clone()].iter_mut();
-        let rows = rows.zip(&mut self.terminated[k.clone()]);
-        for ((r, t), (u, o)) in rows.zip(self.truncated[k.clone()].iter_mut().zip(out)) {
-            (*r, *t, *u) = *o;
-        }
+    pub(super) fn put_block(&mut self, k0: usize, out: &BlockOut, slots: &[Slot]) {
+        let (k, n) = (k0..k0 + slots.len(), slots.len());
+        self.reward[k.clone()].copy_from_slice(&out.reward[..n]);
+        self.terminated[k.clone()].copy_from_slice(&out.terminated[..n]);
+        self.truncated[k].copy_from_slice(&out.truncated[..n]);
         if let Some(info) = self.info.as_mut() {
             info.set_block(k0, slots);
         }
