@@ -290,10 +290,18 @@ impl Rows<'_, '_> {
     /// store per instance.
     #[inline(always)]
     pub(super) fn put_block(&mut self, k0: usize, out: &BlockOut, slots: &[Slot]) {
-        let (k, n) = (k0..k0 + slots.len(), slots.len());
-        self.reward[k.clone()].copy_from_slice(&out.reward[..n]);
-        self.terminated[k.clone()].copy_from_slice(&out.terminated[..n]);
-        self.truncated[k].copy_from_slice(&out.truncated[..n]);
+        #[inline(always)]
+        fn put<T: Copy>(rows: &mut [T], k0: usize, x: &[T; LANES], n: usize) {
+            match <&mut [T; LANES]>::try_from(&mut rows[k0..k0 + n]) {
+                // A whole block: a fixed-size copy, inline (a `memcpy` call otherwise).
+                Ok(rows) => *rows = *x,
+                Err(_) => rows[k0..k0 + n].copy_from_slice(&x[..n]),
+            }
+        }
+        let n = slots.len();
+        put(self.reward, k0, &out.reward, n);
+        put(self.terminated, k0, &out.terminated, n);
+        put(self.truncated, k0, &out.truncated, n);
         if let Some(info) = self.info.as_mut() {
             info.set_block(k0, slots);
         }
