@@ -113,9 +113,11 @@ impl Pool {
         if threads <= 1 {
             return f(0, work);
         }
-        // About four parts per thread: few enough that the queue's lock costs nothing next
-        // to a part, enough to even out a late start.
-        let grain = units.div_ceil(4 * threads) * unit;
+        // About eight parts per thread: few enough that the queue's lock costs nothing next
+        // to a part, enough to even out a late start and the end (with four, the caller
+        // spent a tenth of a 2-thread VectorEnv step at N = 4096 waiting for the worker's
+        // last part; with eight, about 7%).
+        let grain = units.div_ceil(8 * threads) * unit;
         let queue = Mutex::new((0usize, Some(work)));
         // The error of the lowest failing part, so the reported error does not depend on
         // which thread finished first.
