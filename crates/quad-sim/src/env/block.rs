@@ -72,7 +72,8 @@ pub(super) fn step_blocks(
             let j = j0 + l;
             slot.has_terminal = false;
             if slot.info.reset {
-                ctx.restart(batch, j, slot, r.obs_rows(lo + j, od))?;
+                let rows = r.obs_rows(lo + j, od);
+                ctx.start_episode(batch, j, slot, (rows.row, rows.last), true)?;
                 continue;
             }
             slot.step += 1;

@@ -356,9 +356,7 @@ pub(super) fn reset(
                 if let Some(s) = seed {
                     slot.rng = crate::rng::stream(s, start + k);
                 }
-                let start = ctx.begin_episode(slot);
-                ctx.first_obs(slot, &start, row, last, false);
-                ctx.install(batch, j, slot, &start)?;
+                ctx.start_episode(batch, j, slot, (row, last), false)?;
             } else if last.is_empty() {
                 ctx.observe_again(slot, &batch.state(j), row);
             } else {

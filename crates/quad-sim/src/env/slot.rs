@@ -256,7 +256,7 @@ impl Ctx<'_> {
 
     /// After physics: scores instance `j` of `batch` from its state `s` (motor speeds
     /// unused), writes its observation into `rows`, and handles the end of its episode.
-    /// Returns `(reward, terminated, truncated)`. In the order of [`Ctx::restart`], the
+    /// Returns `(reward, terminated, truncated)`. In the order of [`Ctx::start_episode`] (next-step autoreset), the
     /// scores, [`Ctx::record`] and [`Ctx::end_episode`], which the block path (`block.rs`)
     /// calls itself with a block's lane scores.
     #[inline(always)]
@@ -270,7 +270,8 @@ impl Ctx<'_> {
     ) -> Result<(f64, bool, bool)> {
         slot.has_terminal = false;
         if slot.info.reset {
-            self.restart(batch, j, slot, rows)?;
+            // Next-step autoreset: the episode that ended on the last step begins here.
+            self.start_episode(batch, j, slot, (rows.row, rows.last), true)?;
             return Ok((0.0, false, false));
         }
         slot.step += 1;
@@ -292,18 +293,19 @@ impl Ctx<'_> {
         Ok((out.reward, terminated, truncated))
     }
 
-    /// Next-step autoreset: the episode of instance `j` (in `slot`) that ended on the last
-    /// step begins here, its first observation written into `rows`.
-    #[inline(always)]
-    pub(super) fn restart(
+    /// Begins a new episode of instance `j` (in `slot`): [`Ctx::begin_episode`], its first
+    /// observation into `row` and `last` ([`Ctx::first_obs`], `reset_flag` its info's
+    /// `reset`) and its start state into the batch ([`Ctx::install`]).
+    pub(super) fn start_episode(
         &self,
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
-        rows: ObsRows<'_>,
+        (row, last): (&mut [f32], &mut [f32]),
+        reset_flag: bool,
     ) -> Result<()> {
         let start = self.begin_episode(slot);
-        self.first_obs(slot, &start, rows.row, rows.last, true);
+        self.first_obs(slot, &start, row, last, reset_flag);
         self.install(batch, j, slot, &start)
     }
 
@@ -349,9 +351,7 @@ impl Ctx<'_> {
                 rows.terminal.copy_from_slice(rows.row);
                 slot.has_terminal = true;
                 let info = slot.info;
-                let start = self.begin_episode(slot);
-                self.first_obs(slot, &start, rows.row, rows.last, false);
-                self.install(batch, j, slot, &start)?;
+                self.start_episode(batch, j, slot, (rows.row, rows.last), false)?;
                 slot.info = info;
             }
             AutoReset::Disabled => {}
