@@ -1,8 +1,11 @@
 //! The lane-major layout of the batch's buffers and the block-wise pieces built on it: where
 //! component `c` of instance `i` sits, the transposition to row-major rows, each block's
-//! coefficients, and the buffers cut into whole blocks for the parallel step.
+//! coefficients, the buffers cut into whole blocks for the parallel step, and one block at
+//! a time for the env core's block path (its commands, its physics step).
 
-use crate::dynamics::NUM_COEFFS;
+use super::QuadBatch;
+use crate::dynamics::{Model, MAX_SPEED_COEF, NUM_COEFFS};
+use crate::kernel::{select_kernel, BlockRefs};
 use crate::lanes::LANES;
 use crate::pool::Split;
 
@@ -94,5 +97,77 @@ impl Split for Chunks<'_> {
             rows: c1,
         };
         (a, b)
+    }
+}
+
+impl QuadBatch {
+    /// Steps block `b` (instances `b * LANES ..`, with its padding lanes) alone by
+    /// `substeps` physics steps under its held commands, exactly as [`step`](Self::step)
+    /// steps it. For a caller that sets, steps and scores one block at a time while its data
+    /// is in L1; once every block is stepped it calls [`advance_time`](Self::advance_time).
+    #[inline]
+    pub(crate) fn step_block(&mut self, b: usize, substeps: usize) {
+        let kernel = select_kernel(self.integrator, self.model == Model::Rigid, self.any_drag);
+        let (x3, x4, x9) = (
+            b * 3 * LANES..(b + 1) * 3 * LANES,
+            b * 4 * LANES..(b + 1) * 4 * LANES,
+            b * 9 * LANES..(b + 1) * 9 * LANES,
+        );
+        kernel(
+            BlockRefs {
+                p: &mut self.pos[x3.clone()],
+                v: &mut self.vel[x3.clone()],
+                r: &mut self.rot[x9],
+                w: &mut self.omega[x3.clone()],
+                m: &mut self.motor[x4.clone()],
+                c: coef_block(&self.coef, self.shared, b),
+                u: &self.cmd[x4],
+                f: &self.force[x3],
+            },
+            substeps,
+            self.dt,
+        );
+    }
+
+    /// Advances the clock by `substeps` physics steps, after [`step_block`](Self::step_block)
+    /// has stepped every block.
+    pub(crate) fn advance_time(&mut self, substeps: usize) {
+        self.time += substeps as f64 * self.dt;
+    }
+
+    /// Velocity of instance `i`, world frame, m/s.
+    #[inline]
+    pub(crate) fn velocity(&self, i: usize) -> [f64; 3] {
+        std::array::from_fn(|c| self.vel[at(i, c, 3)])
+    }
+
+    /// Block `b`'s lane-major motor commands (4 x LANES: component `c` of lane `l` at
+    /// `c * LANES + l`) and its instances' speed limits (LANES), for a writer that maps a
+    /// whole block at once: what it writes must be finite and within the limits, as
+    /// [`set_command`](Self::set_command) leaves it.
+    #[inline(always)]
+    pub(crate) fn command_lanes_mut(&mut self, b: usize) -> (&mut [f64], &[f64]) {
+        let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
+        (
+            &mut self.cmd[b * 4 * LANES..(b + 1) * 4 * LANES],
+            &coef_block(&self.coef, self.shared, b)[at_lim],
+        )
+    }
+
+    /// Sets the motor commands of the first `lanes` instances of block `b` (instances
+    /// `b * LANES ..`) from lane-major `w` (component `c` of lane `l` at `w[c][l]`, signed
+    /// rad/s, finite by construction), each clipped to its instance's speed limit as
+    /// [`set_command`](Self::set_command) clips it.
+    #[inline(always)]
+    pub(crate) fn set_command_block(&mut self, b: usize, w: &[[f64; LANES]; 4], lanes: usize) {
+        debug_assert!(lanes <= LANES && b * LANES + lanes <= self.n);
+        let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
+        let lim = &coef_block(&self.coef, self.shared, b)[at_lim];
+        let cmd = &mut self.cmd[b * 4 * LANES..(b + 1) * 4 * LANES];
+        for (c, wc) in w.iter().enumerate() {
+            for l in 0..lanes {
+                cmd[c * LANES + l] = wc[l].clamp(-lim[l], lim[l]);
+            }
+        }
     }
 }
