@@ -66,29 +66,21 @@ pub(super) fn step_blocks(
         if !last.is_empty() {
             last.copy_from_slice(rows);
         }
-        // `Ctx::post` with the block's scores, its outputs gathered and written per block.
+        // The per-instance end with the block's scores (its rows are written), the outputs
+        // gathered and written per block.
         let mut out = BlockOut::default();
         for (l, slot) in block.iter_mut().enumerate() {
             let j = j0 + l;
-            slot.has_terminal = false;
-            if slot.info.reset {
-                let rows = r.obs_rows(lo + j, od);
-                ctx.start_episode(batch, j, slot, (rows.row, rows.last), true)?;
-                continue;
-            }
-            slot.step += 1;
-            let scored = Outcome {
-                reward: h.reward[l],
-                crashed: h.crashed[l],
-                success: h.success[l],
+            let scored = |_: &mut Slot, _: &mut Rows<'_, '_>| {
+                let o = Outcome {
+                    reward: h.reward[l],
+                    crashed: h.crashed[l],
+                    success: h.success[l],
+                };
+                (o, h.distance[l], num_wp)
             };
-            let (terminated, truncated) = ctx.record(slot, &scored, h.distance[l], num_wp);
-            if terminated || truncated {
-                ctx.end_episode(batch, j, slot, r.obs_rows(lo + j, od))?;
-            }
-            out.reward[l] = scored.reward;
-            out.terminated[l] = terminated;
-            out.truncated[l] = truncated;
+            (out.reward[l], out.terminated[l], out.truncated[l]) =
+                ctx.finish(batch, j, slot, &mut r, lo + j, scored)?;
         }
         r.put_block(lo + j0, &out, block);
     }

@@ -169,7 +169,6 @@ thread_local! {
 }
 
 fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Result<()> {
-    let od = ctx.obs_dim;
     let Scratch {
         cmd,
         force,
@@ -228,7 +227,7 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
                 w: v3(w, j),
                 m: [0.0; 4],
             };
-            let out = ctx.post(&s, batch, j, slot, rows.obs_rows(k, od))?;
+            let out = ctx.post(&s, batch, j, slot, &mut rows, k)?;
             rows.put(k, out, &slot.info);
         }
     }

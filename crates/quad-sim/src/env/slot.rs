@@ -4,6 +4,7 @@
 
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
+use super::group::Rows;
 use super::task::{Outcome, Task};
 use crate::batch::QuadBatch;
 use crate::dynamics::State;
@@ -254,11 +255,9 @@ impl Ctx<'_> {
         }
     }
 
-    /// After physics: scores instance `j` of `batch` from its state `s` (motor speeds
-    /// unused), writes its observation into `rows`, and handles the end of its episode.
-    /// Returns `(reward, terminated, truncated)`. In the order of [`Ctx::start_episode`] (next-step autoreset), the
-    /// scores, [`Ctx::record`] and [`Ctx::end_episode`], which the block path (`block.rs`)
-    /// calls itself with a block's lane scores.
+    /// After physics: scores instance `j` of `batch` (row `k` of `rows`) from its state `s`
+    /// (motor speeds unused), writes its observation row and handles the end of its episode
+    /// ([`Ctx::finish`]). Returns `(reward, terminated, truncated)`.
     #[inline(always)]
     pub(super) fn post(
         &self,
@@ -266,29 +265,55 @@ impl Ctx<'_> {
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
-        rows: ObsRows<'_>,
+        rows: &mut Rows<'_, '_>,
+        k: usize,
+    ) -> Result<(f64, bool, bool)> {
+        self.finish(batch, j, slot, rows, k, |slot, rows| {
+            let wps = waypoints(self.task, &slot.waypoints);
+            let mut reached = slot.reached as usize;
+            let out = self
+                .task
+                .evaluate(s, wps, &mut reached, &slot.a_cur, &slot.a_prev);
+            slot.reached = reached as u32;
+            let mut o = self.task.observe(s, wps, reached);
+            let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
+            self.noise.apply(&mut o, &mut slot.rng);
+            let r = rows.obs_rows(k, self.obs_dim);
+            self.task
+                .write_obs(r.row, r.last, &o, slot.obs_action, wps, reached);
+            (out, distance, wps.len())
+        })
+    }
+
+    /// The per-instance end of a step of instance `j` of `batch` (row `k` of `rows`), for the
+    /// scalar path ([`Ctx::post`]) and the block path (`block.rs`) alike: the next-step
+    /// autoreset of an episode that ended on the last step, or the step counted, scored by
+    /// `score` (which writes the observation row, if not written yet, and returns the
+    /// outcome, the distance to the target in m and the episode's number of waypoints),
+    /// recorded ([`Ctx::record`]) and the end of the episode handled ([`Ctx::end_episode`]).
+    /// Returns `(reward, terminated, truncated)`.
+    #[inline(always)]
+    pub(super) fn finish(
+        &self,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &mut Slot,
+        rows: &mut Rows<'_, '_>,
+        k: usize,
+        score: impl FnOnce(&mut Slot, &mut Rows<'_, '_>) -> (Outcome, f32, usize),
     ) -> Result<(f64, bool, bool)> {
         slot.has_terminal = false;
         if slot.info.reset {
             // Next-step autoreset: the episode that ended on the last step begins here.
-            self.start_episode(batch, j, slot, (rows.row, rows.last), true)?;
+            let r = rows.obs_rows(k, self.obs_dim);
+            self.start_episode(batch, j, slot, (r.row, r.last), true)?;
             return Ok((0.0, false, false));
         }
         slot.step += 1;
-        let wps = waypoints(self.task, &slot.waypoints);
-        let mut reached = slot.reached as usize;
-        let out = self
-            .task
-            .evaluate(s, wps, &mut reached, &slot.a_cur, &slot.a_prev);
-        slot.reached = reached as u32;
-        let mut o = self.task.observe(s, wps, reached);
-        let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
-        self.noise.apply(&mut o, &mut slot.rng);
-        self.task
-            .write_obs(rows.row, rows.last, &o, slot.obs_action, wps, reached);
-        let (terminated, truncated) = self.record(slot, &out, distance, wps.len());
+        let (out, distance, num_waypoints) = score(slot, rows);
+        let (terminated, truncated) = self.record(slot, &out, distance, num_waypoints);
         if terminated || truncated {
-            self.end_episode(batch, j, slot, rows)?;
+            self.end_episode(batch, j, slot, rows.obs_rows(k, self.obs_dim))?;
         }
         Ok((out.reward, terminated, truncated))
     }
@@ -313,7 +338,7 @@ impl Ctx<'_> {
     /// `num_waypoints`) in `slot`, whose step count is already advanced: the previous action
     /// and the info. Returns `(terminated, truncated)`.
     #[inline(always)]
-    pub(super) fn record(
+    fn record(
         &self,
         slot: &mut Slot,
         out: &Outcome,
@@ -338,7 +363,7 @@ impl Ctx<'_> {
     /// on this step: marks it for next-step autoreset, or in same-step mode keeps the
     /// terminal observation and begins the next episode (the info stays this step's).
     #[inline(always)]
-    pub(super) fn end_episode(
+    fn end_episode(
         &self,
         batch: &mut QuadBatch,
         j: usize,
@@ -359,8 +384,8 @@ impl Ctx<'_> {
         Ok(())
     }
 
-    /// True when a step may run block by block (`block.rs`): task
-    /// hover without observation noise.
+    /// True when a step may run block by block (`block.rs`): task hover without observation
+    /// noise.
     pub(super) fn lane_scoring(&self) -> bool {
         #[cfg(test)]
         if SCALAR_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
