@@ -5,7 +5,7 @@
 
 use super::QuadBatch;
 use crate::dynamics::{Model, MAX_SPEED_COEF, NUM_COEFFS};
-use crate::kernel::{select_kernel, BlockRefs};
+use crate::kernel::{select_kernel, BlockRefs, Kernel};
 use crate::lanes::LANES;
 use crate::pool::Split;
 
@@ -48,6 +48,13 @@ pub(super) fn coef_block(coef: &[f64], shared: bool, b: usize) -> &[f64] {
     &coef[b * NUM_COEFFS * LANES..(b + 1) * NUM_COEFFS * LANES]
 }
 
+/// The `LANES` speed limits (coefficient [`MAX_SPEED_COEF`]) of block `b`, as
+/// [`coef_block`] finds its coefficients.
+#[inline(always)]
+pub(super) fn limit_block(coef: &[f64], shared: bool, b: usize) -> &[f64] {
+    &coef_block(coef, shared, b)[MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES]
+}
+
 /// The padded lane arrays of consecutive whole blocks.
 pub(super) struct Chunks<'a> {
     pub(super) p: &'a mut [f64],
@@ -59,6 +66,43 @@ pub(super) struct Chunks<'a> {
     pub(super) f: &'a [f64],
     /// New commands to hold from this step on, `(instances, 4)` rows (empty: keep `u`).
     pub(super) rows: &'a [f64],
+}
+
+impl Chunks<'_> {
+    /// Steps block `b` of these chunks, block `b0 + b` of the batch (whose coefficients are
+    /// `coef`, one shared block when `shared`), by `substeps` steps of `dt` with `kernel`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn step_block(
+        &mut self,
+        kernel: Kernel,
+        coef: &[f64],
+        shared: bool,
+        b0: usize,
+        b: usize,
+        substeps: usize,
+        dt: f64,
+    ) {
+        let (x3, x4, x9) = (
+            b * 3 * LANES..(b + 1) * 3 * LANES,
+            b * 4 * LANES..(b + 1) * 4 * LANES,
+            b * 9 * LANES..(b + 1) * 9 * LANES,
+        );
+        kernel(
+            BlockRefs {
+                p: &mut self.p[x3.clone()],
+                v: &mut self.v[x3.clone()],
+                r: &mut self.r[x9],
+                w: &mut self.w[x3.clone()],
+                m: &mut self.m[x4.clone()],
+                c: coef_block(coef, shared, b0 + b),
+                u: &self.u[x4],
+                f: &self.f[x3],
+            },
+            substeps,
+            dt,
+        );
+    }
 }
 
 impl Split for Chunks<'_> {
@@ -108,25 +152,17 @@ impl QuadBatch {
     #[inline]
     pub(crate) fn step_block(&mut self, b: usize, substeps: usize) {
         let kernel = select_kernel(self.integrator, self.model == Model::Rigid, self.any_drag);
-        let (x3, x4, x9) = (
-            b * 3 * LANES..(b + 1) * 3 * LANES,
-            b * 4 * LANES..(b + 1) * 4 * LANES,
-            b * 9 * LANES..(b + 1) * 9 * LANES,
-        );
-        kernel(
-            BlockRefs {
-                p: &mut self.pos[x3.clone()],
-                v: &mut self.vel[x3.clone()],
-                r: &mut self.rot[x9],
-                w: &mut self.omega[x3.clone()],
-                m: &mut self.motor[x4.clone()],
-                c: coef_block(&self.coef, self.shared, b),
-                u: &self.cmd[x4],
-                f: &self.force[x3],
-            },
-            substeps,
-            self.dt,
-        );
+        let mut all = Chunks {
+            p: &mut self.pos,
+            v: &mut self.vel,
+            r: &mut self.rot,
+            w: &mut self.omega,
+            m: &mut self.motor,
+            u: &mut self.cmd,
+            f: &self.force,
+            rows: &[],
+        };
+        all.step_block(kernel, &self.coef, self.shared, 0, b, substeps, self.dt);
     }
 
     /// Advances the clock by `substeps` physics steps, after [`step_block`](Self::step_block)
@@ -147,10 +183,9 @@ impl QuadBatch {
     /// [`set_command`](Self::set_command) leaves it.
     #[inline(always)]
     pub(crate) fn command_lanes_mut(&mut self, b: usize) -> (&mut [f64], &[f64]) {
-        let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
         (
             &mut self.cmd[b * 4 * LANES..(b + 1) * 4 * LANES],
-            &coef_block(&self.coef, self.shared, b)[at_lim],
+            limit_block(&self.coef, self.shared, b),
         )
     }
 
@@ -161,9 +196,7 @@ impl QuadBatch {
     #[inline(always)]
     pub(crate) fn set_command_block(&mut self, b: usize, w: &[[f64; LANES]; 4], lanes: usize) {
         debug_assert!(lanes <= LANES && b * LANES + lanes <= self.n);
-        let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
-        let lim = &coef_block(&self.coef, self.shared, b)[at_lim];
-        let cmd = &mut self.cmd[b * 4 * LANES..(b + 1) * 4 * LANES];
+        let (cmd, lim) = self.command_lanes_mut(b);
         for (c, wc) in w.iter().enumerate() {
             for l in 0..lanes {
                 cmd[c * LANES + l] = wc[l].clamp(-lim[l], lim[l]);

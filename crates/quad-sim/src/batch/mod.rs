@@ -22,12 +22,12 @@ mod blocks;
 use crate::dynamics::{Coeffs, Model, State, MAX_SPEED_COEF, NUM_COEFFS};
 use crate::error::{check_finite, Result, SimError};
 use crate::integrator::Integrator;
-use crate::kernel::{select_kernel, BlockRefs};
+use crate::kernel::select_kernel;
 use crate::lanes::LANES;
 use crate::params::QuadParams;
 use crate::pool::Pool;
 use crate::so3::{det, orthonormality_error};
-use blocks::{at, coef_block, transpose, Chunks};
+use blocks::{at, limit_block, transpose, Chunks};
 
 /// Blocks per part of the parallel step (the pool's unit): 16 blocks = 128 instances, large
 /// enough to amortise handing a part to a thread.
@@ -516,26 +516,13 @@ impl QuadBatch {
         let kernel = select_kernel(self.integrator, gyro, drag);
         let chunk = CHUNK_BLOCKS * LANES;
         let (coef, shared) = (&self.coef[..], self.shared);
-        let run = move |first: usize, c: Chunks<'_>| -> std::result::Result<(), ()> {
+        let run = move |first: usize, mut c: Chunks<'_>| -> std::result::Result<(), ()> {
             let b0 = first / LANES;
             if !c.rows.is_empty() {
                 put_commands(c.u, c.rows, coef, shared, b0);
             }
             for b in 0..c.p.len() / (3 * LANES) {
-                kernel(
-                    BlockRefs {
-                        p: &mut c.p[b * 3 * LANES..(b + 1) * 3 * LANES],
-                        v: &mut c.v[b * 3 * LANES..(b + 1) * 3 * LANES],
-                        r: &mut c.r[b * 9 * LANES..(b + 1) * 9 * LANES],
-                        w: &mut c.w[b * 3 * LANES..(b + 1) * 3 * LANES],
-                        m: &mut c.m[b * 4 * LANES..(b + 1) * 4 * LANES],
-                        c: coef_block(coef, shared, b0 + b),
-                        u: &c.u[b * 4 * LANES..(b + 1) * 4 * LANES],
-                        f: &c.f[b * 3 * LANES..(b + 1) * 3 * LANES],
-                    },
-                    substeps,
-                    dt,
-                );
+                c.step_block(kernel, coef, shared, b0, b, substeps, dt);
             }
             Ok(())
         };
@@ -559,13 +546,12 @@ impl QuadBatch {
 /// Writes command rows `w` (`(m, 4)`, rad/s, checked) into the lane blocks `cmd` starting
 /// at block `b0`, each clipped to its instance's speed limit. Block by block (see `read`).
 fn put_commands(cmd: &mut [f64], w: &[f64], coef: &[f64], shared: bool, b0: usize) {
-    let at_lim = MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES;
     for (b, (cmd, rows)) in cmd
         .chunks_exact_mut(4 * LANES)
         .zip(w.chunks(4 * LANES))
         .enumerate()
     {
-        let lim = &coef_block(coef, shared, b0 + b)[at_lim.clone()];
+        let lim = limit_block(coef, shared, b0 + b);
         for (l, row) in rows.chunks_exact(4).enumerate() {
             for (c, v) in row.iter().enumerate() {
                 cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
