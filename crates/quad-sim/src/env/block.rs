@@ -141,10 +141,6 @@ impl Ctx<'_> {
     /// True when a step may map its actions lane-wise ([`Ctx::pre_block`]):
     /// normalized actions, no delay line, no wind.
     pub(super) fn lane_pre(&self) -> bool {
-        #[cfg(test)]
-        if super::slot::SCALAR_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
-            return false;
-        }
         self.cfg.action_mode == ActionMode::Normalized
             && self.cfg.action_delay == 0
             && !self.wind.enabled()

@@ -275,13 +275,8 @@ impl Rows<'_, '_> {
     /// when it keeps none).
     #[inline(always)]
     pub(super) fn obs_block(&mut self, k0: usize, n: usize, od: usize) -> (&mut [f32], &mut [f32]) {
-        let (a, b) = (k0 * od, (k0 + n) * od);
-        let last = if self.last.is_empty() {
-            &mut []
-        } else {
-            &mut self.last[a..b]
-        };
-        (&mut self.obs[a..b], last)
+        let at = k0 * od..(k0 + n) * od;
+        (&mut self.obs[at.clone()], rows_at(self.last, at))
     }
 
     /// [`Rows::put`] for the instances `k0 ..` of `slots` (a block, or its start), `out`
@@ -327,10 +322,16 @@ impl Rows<'_, '_> {
 /// Row `k` of optional rows (empty when the core keeps none).
 #[inline]
 fn row_of(rows: &mut [f32], k: usize, od: usize) -> &mut [f32] {
+    rows_at(rows, k * od..(k + 1) * od)
+}
+
+/// The values `at` of optional rows (empty when the core keeps none).
+#[inline(always)]
+fn rows_at(rows: &mut [f32], at: std::ops::Range<usize>) -> &mut [f32] {
     if rows.is_empty() {
         &mut []
     } else {
-        &mut rows[k * od..(k + 1) * od]
+        &mut rows[at]
     }
 }
 

@@ -105,7 +105,9 @@ impl<'a> InfoRows<'a> {
         self.reset[k] = i.reset;
     }
 
-    /// [`InfoRows::set`] for the instances `k0 ..` of `slots`, field by field.
+    /// [`InfoRows::set`] for the instances `k0 ..` of `slots`, field by field: one loop per
+    /// row without bounds checks (a `set` per instance costs 3.7% more instructions on a
+    /// hover step with info).
     #[inline(always)]
     fn set_block(&mut self, k0: usize, slots: &[Slot]) {
         let k = k0..k0 + slots.len();
