@@ -4,7 +4,7 @@
 //! argument, the expected and the received value.
 
 use crate::errors::{type_error, value_error};
-use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyString};
 
@@ -23,6 +23,14 @@ fn describe(obj: &Bound<'_, PyAny>) -> String {
         .unwrap_or_else(|_| "?".into())
 }
 
+/// `obj` as a float64 C-contiguous array, borrowed read-only: the inputs that can be copied
+/// in one go. `None` for any other object, dtype or memory order.
+pub fn c_f64<'py>(obj: &Bound<'py, PyAny>) -> Option<PyReadonlyArrayDyn<'py, f64>> {
+    let ro = obj.cast::<PyArrayDyn<f64>>().ok()?.readonly();
+    // `as_slice` also accepts Fortran order, whose memory order is not row-major.
+    ro.is_c_contiguous().then_some(ro)
+}
+
 /// Converts `obj` to float64 values; `arg` names it in errors.
 pub fn floats(py: Python<'_>, obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Floats> {
     if obj.is_none() || obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBytes>() {
@@ -35,13 +43,9 @@ pub fn floats(py: Python<'_>, obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Flo
         ));
     }
     // Fast path: a float64 C-contiguous array is copied in one go.
-    if let Ok(arr) = obj.cast::<PyArrayDyn<f64>>() {
-        let ro = arr.readonly();
-        // `as_slice` also accepts Fortran order, whose memory order is not row-major.
-        if ro.is_c_contiguous() {
-            if let Ok(slice) = ro.as_slice() {
-                return finite(py, arg, slice.to_vec(), ro.shape().to_vec());
-            }
+    if let Some(ro) = c_f64(obj) {
+        if let Ok(slice) = ro.as_slice() {
+            return finite(py, arg, slice.to_vec(), ro.shape().to_vec());
         }
     }
     let np = py.import("numpy")?;

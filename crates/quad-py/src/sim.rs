@@ -1,11 +1,11 @@
 //! `quad_gym.Sim`: raw access to a `QuadBatch` for validation and power users (no task, no
 //! reward). See docs/sim-api.md.
 
-use crate::convert::rows;
+use crate::convert::{c_f64, rows};
 use crate::errors::{guard, value_error, IntoPy};
 use crate::params::{parse, to_dict, PyQuadParams};
 use numpy::ndarray::Array;
-use numpy::{IntoPyArray, PyArray2, PyArray3, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray2, PyArray3, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quad_sim::{Integrator, Model, QuadBatch, Quantity};
@@ -279,11 +279,7 @@ impl PySim {
         // A float64 C-contiguous (n, 4) array, the common case, is copied as it is and
         // checked once, with the GIL released; anything else is converted (and checked) by
         // `rows` first.
-        let same = motor_speeds
-            .cast::<PyArray2<f64>>()
-            .ok()
-            .map(|a| a.readonly())
-            .filter(|a| a.is_c_contiguous() && a.shape() == [n, 4]);
+        let same = c_f64(motor_speeds).filter(|a| a.shape() == [n, 4]);
         match same.as_ref().and_then(|a| a.as_slice().ok()) {
             Some(w) => self.cmd.copy_from_slice(w),
             None => self.cmd = rows(py, motor_speeds, "motor_speeds", n, &[4], false)?,
