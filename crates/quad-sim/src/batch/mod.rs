@@ -501,15 +501,6 @@ impl QuadBatch {
         Ok(())
     }
 
-    /// [`step_with_commands`](Self::step_with_commands) for commands finite by construction
-    /// (the env maps checked, clipped actions to them), so they are not checked again on
-    /// every group of every step.
-    pub(crate) fn step_with_finite_commands(&mut self, w: &[f64], substeps: usize) {
-        assert_eq!(w.len(), self.n * 4, "motor_speeds: wrong length");
-        debug_assert!(crate::error::first_non_finite(w).is_none());
-        self.step_rows(w, substeps);
-    }
-
     /// `step`, first holding the commands `rows` unless empty (already checked).
     fn step_rows(&mut self, rows: &[f64], substeps: usize) {
         let (dt, gyro, drag) = (self.dt, self.model == Model::Rigid, self.any_drag);

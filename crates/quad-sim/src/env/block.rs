@@ -104,15 +104,16 @@ fn prefetch_slots(slots: *const Slot, len: usize, j: usize) {
     }
 }
 
-/// [`Ctx::pre`] instance by instance for one block (wind, delay line or rad/s actions),
-/// its commands and forces written into the batch.
-fn pre_each(
+/// [`Ctx::pre`] instance by instance for block `b` of `batch` (its slots `block`, its
+/// `(len, 4)` action rows `actions`), its commands and forces written into the batch: for
+/// what [`Ctx::pre_block`]'s lane-wise map does not cover, and for the scalar path
+/// (`group.rs`), which steps the whole batch afterwards.
+pub(super) fn pre_each(
     ctx: &Ctx<'_>,
     batch: &mut QuadBatch,
     b: usize,
     block: &mut [Slot],
     actions: &[f32],
-    x: &mut BlockActions,
 ) -> Result<()> {
     let wind = ctx.wind.enabled();
     let mut cmd = [[0.0; LANES]; 4];
@@ -127,9 +128,6 @@ fn pre_each(
         }
         for q in 0..4 {
             cmd[q][l] = c[q];
-            x.a[q][l] = slot.a_cur[q];
-            x.a_prev[q][l] = slot.a_prev[q];
-            x.obs_action[q][l] = slot.obs_action[q];
         }
     }
     // Finite: mapped from the checked actions (`Ctx::pre`).
@@ -171,7 +169,15 @@ impl Ctx<'_> {
                 return Ok(());
             }
         }
-        pre_each(self, batch, b, block, actions, x)
+        pre_each(self, batch, b, block, actions)?;
+        for (l, slot) in block.iter().enumerate() {
+            for q in 0..4 {
+                x.a[q][l] = slot.a_cur[q];
+                x.a_prev[q][l] = slot.a_prev[q];
+                x.obs_action[q][l] = slot.obs_action[q];
+            }
+        }
+        Ok(())
     }
 }
 

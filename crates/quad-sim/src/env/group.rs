@@ -145,12 +145,10 @@ pub(super) fn step(ctx: &Ctx<'_>, r: StepRows<'_>) -> Result<()> {
     SCRATCH.with(|s| step_with(ctx, r, &mut s.borrow_mut()))
 }
 
-/// A group's commands, forces and state, read in bulk (one call per quantity instead of one
-/// per instance): about 50 KB per thread, allocated and zeroed once per thread, not per step
+/// A group's state, read in bulk for the scalar path (one call per quantity instead of one
+/// per instance): about 35 KB per thread, allocated and zeroed once per thread, not per step
 /// (zeroing them each step was a quarter of a step at N = 1).
 struct Scratch {
-    cmd: Vec<f64>,
-    force: Vec<f64>,
     p: Vec<f64>,
     v: Vec<f64>,
     rot: Vec<f64>,
@@ -159,8 +157,6 @@ struct Scratch {
 
 thread_local! {
     static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch {
-        cmd: vec![0.0; 4 * GROUP],
-        force: vec![0.0; 3 * GROUP],
         p: vec![0.0; 3 * GROUP],
         v: vec![0.0; 3 * GROUP],
         rot: vec![0.0; 9 * GROUP],
@@ -169,14 +165,7 @@ thread_local! {
 }
 
 fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Result<()> {
-    let Scratch {
-        cmd,
-        force,
-        p,
-        v,
-        rot,
-        w,
-    } = scratch;
+    let Scratch { p, v, rot, w } = scratch;
     for (g, batch) in r.batches.iter_mut().enumerate() {
         let lo = g * GROUP;
         let m = batch.len();
@@ -195,25 +184,12 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
             super::block::step_blocks(ctx, batch, lo, slots, actions, rows)?;
             continue;
         }
-        if ctx.wind.enabled() {
-            batch.read(Quantity::Velocity, &mut v[..3 * m]);
+        for (b, block) in slots.chunks_mut(LANES).enumerate() {
+            let j0 = b * LANES;
+            let rows = &actions[4 * j0..4 * (j0 + block.len())];
+            super::block::pre_each(ctx, batch, b, block, rows)?;
         }
-        for (j, slot) in slots.iter_mut().enumerate() {
-            ctx.pre(
-                v3(v, j),
-                slot,
-                &actions[4 * j..4 * j + 4],
-                &mut cmd[4 * j..4 * j + 4],
-                &mut force[3 * j..3 * j + 3],
-            );
-        }
-        if ctx.wind.enabled() {
-            for j in 0..m {
-                batch.set_external_force(j, v3(force, j))?;
-            }
-        }
-        // Finite: mapped from the checked actions (`Ctx::pre`).
-        batch.step_with_finite_commands(&cmd[..4 * m], ctx.cfg.substeps);
+        batch.step(ctx.cfg.substeps);
         batch.read(Quantity::Position, &mut p[..3 * m]);
         batch.read(Quantity::Velocity, &mut v[..3 * m]);
         batch.read(Quantity::Rotation, &mut rot[..9 * m]);
