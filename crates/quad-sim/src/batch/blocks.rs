@@ -55,6 +55,20 @@ pub(super) fn limit_block(coef: &[f64], shared: bool, b: usize) -> &[f64] {
     &coef_block(coef, shared, b)[MAX_SPEED_COEF * LANES..(MAX_SPEED_COEF + 1) * LANES]
 }
 
+/// Block `b` of a lane-major buffer of `D`-component blocks (`D = dim * LANES`).
+#[inline(always)]
+fn block_of<const D: usize>(buf: &[f64], b: usize) -> &[f64; D] {
+    buf[b * D..(b + 1) * D].try_into().expect("a whole block")
+}
+
+/// [`block_of`], mutable.
+#[inline(always)]
+fn block_mut<const D: usize>(buf: &mut [f64], b: usize) -> &mut [f64; D] {
+    (&mut buf[b * D..(b + 1) * D])
+        .try_into()
+        .expect("a whole block")
+}
+
 /// The padded lane arrays of consecutive whole blocks.
 pub(super) struct Chunks<'a> {
     pub(super) p: &'a mut [f64],
@@ -83,21 +97,16 @@ impl Chunks<'_> {
         substeps: usize,
         dt: f64,
     ) {
-        let (x3, x4, x9) = (
-            b * 3 * LANES..(b + 1) * 3 * LANES,
-            b * 4 * LANES..(b + 1) * 4 * LANES,
-            b * 9 * LANES..(b + 1) * 9 * LANES,
-        );
         kernel(
             BlockRefs {
-                p: &mut self.p[x3.clone()],
-                v: &mut self.v[x3.clone()],
-                r: &mut self.r[x9],
-                w: &mut self.w[x3.clone()],
-                m: &mut self.m[x4.clone()],
-                c: coef_block(coef, shared, b0 + b),
-                u: &self.u[x4],
-                f: &self.f[x3],
+                p: block_mut(self.p, b),
+                v: block_mut(self.v, b),
+                r: block_mut(self.r, b),
+                w: block_mut(self.w, b),
+                m: block_mut(self.m, b),
+                c: block_of(coef_block(coef, shared, b0 + b), 0),
+                u: block_of(self.u, b),
+                f: block_of(self.f, b),
             },
             substeps,
             dt,
