@@ -312,6 +312,17 @@ impl QuadBatch {
         Ok(())
     }
 
+    /// Starts instance `i` (in range) in state `s`, finite and a rotation, with its motor
+    /// speeds `s.m` as the command and no external force: for the env core's resets, which
+    /// draw `s` from a validated config. [`set_state`](Self::set_state) checks what it is
+    /// given.
+    pub(crate) fn put_start(&mut self, i: usize, s: &State<f64>) {
+        debug_assert!(i < self.n && Self::check_state(s, i).is_ok());
+        self.put_state(i, s);
+        self.put_cmd(i, s.m);
+        self.put_force(i, [0.0; 3]);
+    }
+
     /// Puts instance `i` back to [`QuadBatch::hover_state`] with hover commands and no force.
     pub fn reset_env(&mut self, i: usize) -> Result<()> {
         self.check_env(i)?;

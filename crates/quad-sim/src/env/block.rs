@@ -7,20 +7,21 @@
 use super::config::{ActionMode, AutoReset};
 use super::group::{BlockOut, Rows};
 use super::slot::{Ctx, Slot};
-use super::task::{HoverBlock, HoverLanes, Outcome, OBS_DIM_HOVER, OBS_STATE_DIM};
+use super::task::{action_sums, HoverBlock, HoverLanes, Outcome, OBS_DIM_HOVER, OBS_STATE_DIM};
 use crate::batch::QuadBatch;
 use crate::error::Result;
 use crate::lanes::LANES;
 #[cfg(target_arch = "x86_64")]
 use crate::params::THRUST_SIGN;
 
-/// One block's actions after [`Ctx::pre`]: this and the previous normalized action and the
-/// action in observation units, component-major (component `c` of lane `l` at `[c][l]`).
-/// Written in place, block after block: returned by value it was copied once per block.
+/// One block's actions after [`Ctx::pre`], lane by lane: the action terms of the reward
+/// ([`action_sums`]) and the action in observation units, component-major (component `c` of
+/// lane `l` at `[c][l]`). Written in place, block after block: returned by value it was
+/// copied once per block.
 #[derive(Default)]
 struct BlockActions {
-    a: [[f64; LANES]; 4],
-    a_prev: [[f64; LANES]; 4],
+    a2: [f64; LANES],
+    d2: [f64; LANES],
     obs_action: [[f32; LANES]; 4],
 }
 
@@ -54,8 +55,8 @@ pub(super) fn step_blocks(
                 v: &v[x3..],
                 r: &rot[x9..],
                 w: &w[x3..],
-                a: &x.a,
-                a_prev: &x.a_prev,
+                a2: &x.a2,
+                d2: &x.d2,
             };
             ctx.task.score_hover_block(lanes, &mut h);
         }
@@ -170,13 +171,15 @@ impl Ctx<'_> {
             }
         }
         pre_each(self, batch, b, block, actions)?;
+        let (mut a, mut a_prev) = ([[0.0; LANES]; 4], [[0.0; LANES]; 4]);
         for (l, slot) in block.iter().enumerate() {
             for q in 0..4 {
-                x.a[q][l] = slot.a_cur[q];
-                x.a_prev[q][l] = slot.a_prev[q];
+                a[q][l] = slot.a_cur[q];
+                a_prev[q][l] = slot.a_prev[q];
                 x.obs_action[q][l] = slot.obs_action[q];
             }
         }
+        (x.a2, x.d2) = action_sums(&a, &a_prev);
         Ok(())
     }
 }
@@ -223,21 +226,6 @@ mod avx2 {
             _mm256_permute2f128_pd::<0x31>(t0, t2),
             _mm256_permute2f128_pd::<0x31>(t1, t3),
         ]
-    }
-
-    /// Eight rows of four (one per lane) to component-major `[c][l]`.
-    #[inline]
-    #[target_feature(enable = "avx2")]
-    fn to_lanes(rows: &[__m256d; LANES], out: &mut [[f64; LANES]; 4]) {
-        let lo = transpose4([rows[0], rows[1], rows[2], rows[3]]);
-        let hi = transpose4([rows[4], rows[5], rows[6], rows[7]]);
-        for c in 0..4 {
-            // SAFETY: `out[c]` holds 8 f64: lanes 0-3, then 4-7.
-            unsafe {
-                _mm256_storeu_pd(out[c].as_mut_ptr(), lo[c]);
-                _mm256_storeu_pd(out[c].as_mut_ptr().add(4), hi[c]);
-            }
-        }
     }
 
     /// [`Ctx::pre`] for a whole block, normalized actions, no delay line, no wind
@@ -303,14 +291,35 @@ mod avx2 {
                 _mm256_storeu_pd(u.as_mut_ptr().add(c * LANES + 4), clip(hi[c], lim_hi));
             }
         }
-        to_lanes(&a, &mut x.a);
-        to_lanes(&a_prev, &mut x.a_prev);
-        for c in 0..4 {
-            // SAFETY: `x.a[c]` holds 8 f64 and `x.obs_action[c]` 8 f32.
+        // The action terms of the reward from the transposed actions, motor by motor as
+        // `action_sums` adds them (`0 + a0^2` is `a0^2`), and the action in observation units.
+        let halves = [
+            (
+                transpose4([a[0], a[1], a[2], a[3]]),
+                transpose4([a_prev[0], a_prev[1], a_prev[2], a_prev[3]]),
+            ),
+            (
+                transpose4([a[4], a[5], a[6], a[7]]),
+                transpose4([a_prev[4], a_prev[5], a_prev[6], a_prev[7]]),
+            ),
+        ];
+        for (h, (ta, tp)) in halves.into_iter().enumerate() {
+            let d0 = _mm256_sub_pd(ta[0], tp[0]);
+            let (mut a2, mut d2) = (_mm256_mul_pd(ta[0], ta[0]), _mm256_mul_pd(d0, d0));
+            for c in 1..4 {
+                a2 = _mm256_add_pd(a2, _mm256_mul_pd(ta[c], ta[c]));
+                let d = _mm256_sub_pd(ta[c], tp[c]);
+                d2 = _mm256_add_pd(d2, _mm256_mul_pd(d, d));
+            }
+            // SAFETY: `a2`, `d2` hold 8 f64 and `obs_action[c]` 8 f32; half `h` is lanes
+            // `4 h .. 4 h + 4`.
             unsafe {
-                let lo = _mm256_cvtpd_ps(_mm256_loadu_pd(x.a[c].as_ptr()));
-                let hi = _mm256_cvtpd_ps(_mm256_loadu_pd(x.a[c].as_ptr().add(4)));
-                _mm256_storeu_ps(x.obs_action[c].as_mut_ptr(), _mm256_set_m128(hi, lo));
+                _mm256_storeu_pd(x.a2.as_mut_ptr().add(4 * h), a2);
+                _mm256_storeu_pd(x.d2.as_mut_ptr().add(4 * h), d2);
+                for c in 0..4 {
+                    let o = x.obs_action[c].as_mut_ptr().add(4 * h);
+                    _mm_storeu_ps(o, _mm256_cvtpd_ps(ta[c]));
+                }
             }
         }
     }

@@ -153,9 +153,10 @@ impl Ctx<'_> {
         if let Some(p) = slot.params.as_deref() {
             batch.set_params(j, p)?;
         }
-        batch.set_state(j, start)?;
-        batch.set_command(j, start.m)?;
-        batch.set_external_force(j, [0.0; 3])
+        // Unchecked: a start state drawn from the validated config is finite and a rotation
+        // (the checks were a fifth of a reset).
+        batch.put_start(j, start);
+        Ok(())
     }
 
     /// Writes the first observation of the episode just begun in `slot` from `start` into

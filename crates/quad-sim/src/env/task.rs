@@ -16,7 +16,7 @@ use std::fmt;
 use std::str::FromStr;
 
 mod lanes;
-pub(super) use lanes::{HoverBlock, HoverLanes};
+pub(super) use lanes::{action_sums, HoverBlock, HoverLanes};
 
 /// Observation length of task hover.
 pub const OBS_DIM_HOVER: usize = 22;

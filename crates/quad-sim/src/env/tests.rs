@@ -72,10 +72,15 @@ fn lane_scoring_matches_the_scalar_path_bitwise() {
         ..EnvConfig::default()
     };
     // Normalized actions without wind: actions mapped block by block, per-instance hover
-    // speeds.
+    // speeds, and both action terms of the reward (the block map sums them).
     let randomized = EnvConfig {
         domain_randomization: DomainRandomization::uniform(0.2),
         max_episode_steps: Some(25),
+        reward: RewardWeights {
+            action: 0.03,
+            smooth: 0.05,
+            ..RewardWeights::default()
+        },
         ..EnvConfig::default()
     };
     for cfg in [EnvConfig::default(), tilted, windy, randomized] {

@@ -22,16 +22,36 @@ pub(in crate::env) struct HoverBlock {
 
 /// What [`Task::score_hover_block`] reads for one block: the batch's lane-major state
 /// (`p`, `v`, `w`: 3 x LANES values, `r`: 9 x LANES; component `c` of lane `l` at
-/// `c * LANES + l`) and this and the previous normalized action (4 x LANES,
-/// component-major).
+/// `c * LANES + l`) and, per lane, the action terms of the reward ([`action_sums`]).
 #[derive(Clone, Copy)]
 pub(in crate::env) struct HoverLanes<'a> {
     pub(in crate::env) p: &'a [f64],
     pub(in crate::env) v: &'a [f64],
     pub(in crate::env) r: &'a [f64],
     pub(in crate::env) w: &'a [f64],
-    pub(in crate::env) a: &'a [[f64; LANES]; 4],
-    pub(in crate::env) a_prev: &'a [[f64; LANES]; 4],
+    /// Sum of squares of this step's normalized action.
+    pub(in crate::env) a2: &'a [f64; LANES],
+    /// Sum of squares of its change from the previous action.
+    pub(in crate::env) d2: &'a [f64; LANES],
+}
+
+/// Per lane, the sums of squares of this normalized action `a` and of its change from
+/// `a_prev` (both component-major, `[c][l]`), summed motor by motor in [`Task::evaluate`]'s
+/// order, lanes innermost so that the loop vectorises.
+#[inline(always)]
+pub(in crate::env) fn action_sums(
+    a: &[[f64; LANES]; 4],
+    a_prev: &[[f64; LANES]; 4],
+) -> ([f64; LANES], [f64; LANES]) {
+    let (mut a2, mut d2) = ([0.0; LANES], [0.0; LANES]);
+    for c in 0..4 {
+        for l in 0..LANES {
+            a2[l] += a[c][l] * a[c][l];
+            let d = a[c][l] - a_prev[c][l];
+            d2[l] += d * d;
+        }
+    }
+    (a2, d2)
 }
 
 impl Task {
@@ -63,7 +83,7 @@ impl Task {
     /// The body of [`Task::score_hover_block`]: branch-free loops over the lanes.
     #[inline(always)]
     fn score_hover_block_body(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
-        let HoverLanes { a, a_prev, .. } = x;
+        let HoverLanes { a2, d2, .. } = x;
         let (p, v, r, w) = (
             &x.p[..3 * LANES],
             &x.v[..3 * LANES],
@@ -100,15 +120,6 @@ impl Task {
         for l in 0..LANES {
             e2[l] = e[0][l] * e[0][l] + e[1][l] * e[1][l] + e[2][l] * e[2][l];
             reward[l] = k.alive - k.pos * e2[l].sqrt() - k.vel * norm(v, l) - k.rate * norm(w, l);
-        }
-        // Summed motor by motor in the scalar order, lanes innermost so the loop vectorises.
-        let (mut a2, mut d2) = ([0.0; LANES], [0.0; LANES]);
-        for c in 0..4 {
-            for l in 0..LANES {
-                a2[l] += a[c][l] * a[c][l];
-                let d = a[c][l] - a_prev[c][l];
-                d2[l] += d * d;
-            }
         }
         for l in 0..LANES {
             reward[l] -= k.action * a2[l] + k.smooth * d2[l];
@@ -193,14 +204,15 @@ mod tests {
                 lanes(&|s| &s.w),
             );
             let mut h = HoverBlock::default();
+            let (a2, d2) = action_sums(&a, &a_prev);
             task.score_hover_block(
                 HoverLanes {
                     p: &p,
                     v: &v,
                     r: &r,
                     w: &w,
-                    a: &a,
-                    a_prev: &a_prev,
+                    a2: &a2,
+                    d2: &d2,
                 },
                 &mut h,
             );
