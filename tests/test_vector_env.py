@@ -145,6 +145,14 @@ def test_released_arrays_are_recycled():
     assert addresses[2] == addresses[4] == addresses[0]
     assert addresses[3] == addresses[5] == addresses[1]
     assert addresses[0] != addresses[1]
+    # A loop that drops what step returns gets the same arrays back, still in cache.
+    del obs, info, _
+    dropped = []
+    for _ in range(4):
+        out = env.step(a)
+        dropped.append([x.ctypes.data for x in (out[0], out[4]["distance"], out[4]["_reset"])])
+        del out
+    assert dropped[1] == dropped[2] == dropped[3]
     # A released array the caller made read-only or reshaped is replaced, not reused.
     obs = env.step(a)[0]
     obs.flags.writeable = False

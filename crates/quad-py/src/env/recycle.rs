@@ -7,7 +7,8 @@
 //! then no Python object, view or buffer export can reach its memory, so rewriting it cannot
 //! be observed, and `step` still hands out arrays that nothing else shares. In the usual loop
 //! `obs, ... = env.step(a)` the caller still holds step t - 1's arrays during step t, so each
-//! ring keeps two generations and step t rewrites step t - 2's.
+//! ring keeps two generations and step t rewrites step t - 2's; a loop that drops them gets
+//! step t - 1's again.
 
 use numpy::ndarray::Dimension;
 use numpy::npyffi::NPY_ARRAY_WRITEABLE;
@@ -30,31 +31,42 @@ impl<T, D> Default for Ring<T, D> {
 }
 
 impl<T: Element, D: Dimension> Ring<T, D> {
-    /// An array of shape `dims` to return from this step: the older of the two held, when
-    /// nothing else references it and it still has the shape, dtype, layout and write flag it
-    /// was made with; else a new zero-filled one. Its contents are stale: the caller
-    /// overwrites every element.
+    /// An array of shape `dims` to return from this step: the one handed out last, when the
+    /// caller has already dropped it (a loop that discards what `step` returns writes one
+    /// array, still in cache, instead of two in turn), else the older one, when free; else a
+    /// new zero-filled one. Its contents are stale: the caller overwrites every element.
     pub(super) fn take<'py>(&mut self, py: Python<'py>, dims: D) -> Bound<'py, PyArray<T, D>> {
+        if let Some(a) = Self::free(py, &self.slots[self.next ^ 1], &dims) {
+            return a;
+        }
         let k = self.next;
         self.next ^= 1;
-        if let Some(a) = &self.slots[k] {
-            let a = a.bind(py);
-            if a.get_refcnt() == 1
-                && a.shape() == dims.slice()
-                && a.is_c_contiguous()
-                && {
-                    // SAFETY: `a` is a live array object; its flags field is plain data.
-                    let flags = unsafe { (*a.as_array_ptr()).flags };
-                    flags & NPY_ARRAY_WRITEABLE != 0
-                }
-                && a.dtype().is_equiv_to(&dtype::<T>(py))
-            {
-                return a.clone();
-            }
+        if let Some(a) = Self::free(py, &self.slots[k], &dims) {
+            return a;
         }
         let a = PyArray::<T, D>::zeros(py, dims, false);
         self.slots[k] = Some(a.clone().unbind());
         a
+    }
+
+    /// `slot`'s array, when nothing else references it and it still has the shape `dims`,
+    /// dtype, layout and write flag it was made with.
+    fn free<'py>(
+        py: Python<'py>,
+        slot: &Option<Py<PyArray<T, D>>>,
+        dims: &D,
+    ) -> Option<Bound<'py, PyArray<T, D>>> {
+        let a = slot.as_ref()?.bind(py);
+        let ok = a.get_refcnt() == 1
+            && a.shape() == dims.slice()
+            && a.is_c_contiguous()
+            && {
+                // SAFETY: `a` is a live array object; its flags field is plain data.
+                let flags = unsafe { (*a.as_array_ptr()).flags };
+                flags & NPY_ARRAY_WRITEABLE != 0
+            }
+            && a.dtype().is_equiv_to(&dtype::<T>(py));
+        ok.then(|| a.clone())
     }
 }
 
