@@ -243,3 +243,44 @@ fn set_params_with_equal_parameters_keeps_sharing() {
     assert!(b.set_params(7, &bad).is_err());
     assert!(b.shares_params(), "a rejected set_params changes nothing");
 }
+
+/// The bits of every component of `s`.
+fn bits(s: &State<f64>) -> Vec<u64> {
+    let all = s.p.iter().chain(&s.v).chain(&s.r).chain(&s.w).chain(&s.m);
+    all.map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn external_forces_match_the_scalar_reference_bitwise() {
+    let p = QuadParams::generic();
+    let hover = QuadBatch::hover_state(&p);
+    // Yawed by pi with signed zeros such that the x velocity stays -0.0 only when a force
+    // of -0.0 is added: the batch must not take that for "no force".
+    let mut signed = hover;
+    signed.v[0] = -0.0;
+    signed.r = [-1.0, -0.0, -0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0];
+    // Each in its own batch: a nonzero force elsewhere would make the batch read its
+    // force buffer anyway.
+    let cases = [(3, [-0.0; 3], signed), (8, [0.3, -0.2, 0.1], hover)];
+    let mut refs = Vec::new();
+    for &(i, f, start) in &cases {
+        let mut b = QuadBatch::new(&p, 9, 0.002, Model::Rigid, Integrator::Euler, 1).unwrap();
+        b.set_state(i, &start).unwrap();
+        b.set_external_force(i, f).unwrap();
+        let mut s = start;
+        for k in 0..20 {
+            b.step(2);
+            for _ in 0..2 {
+                let cmd = p.hover_speeds();
+                step_single(&p, &mut s, cmd, f, 0.002, Model::Rigid, Integrator::Euler);
+            }
+            assert_eq!(bits(&b.state(i)), bits(&s), "instance {i}, step {k}");
+        }
+        refs.push(s);
+    }
+    assert!(
+        bits(&refs[0])[3] == (-0.0f64).to_bits(),
+        "the signed zero survives"
+    );
+    assert!(refs[1].p[0] > 1e-6, "the force moved instance 8");
+}

@@ -69,6 +69,10 @@ fn block_mut<const D: usize>(buf: &mut [f64], b: usize) -> &mut [f64; D] {
         .expect("a whole block")
 }
 
+/// The force block of a batch without external forces: read from L1, not from the zeros of
+/// its force buffer (a tenth of the batch's bytes).
+static NO_FORCE: [f64; 3 * LANES] = [0.0; 3 * LANES];
+
 /// The padded lane arrays of consecutive whole blocks.
 pub(super) struct Chunks<'a> {
     pub(super) p: &'a mut [f64],
@@ -77,6 +81,7 @@ pub(super) struct Chunks<'a> {
     pub(super) w: &'a mut [f64],
     pub(super) m: &'a mut [f64],
     pub(super) u: &'a mut [f64],
+    /// External forces; empty when every force is zero (see `forces` in the batch module).
     pub(super) f: &'a [f64],
     /// New commands to hold from this step on, `(instances, 4)` rows (empty: keep `u`).
     pub(super) rows: &'a [f64],
@@ -106,7 +111,11 @@ impl Chunks<'_> {
                 m: block_mut(self.m, b),
                 c: block_of(coef_block(coef, shared, b0 + b), 0),
                 u: block_of(self.u, b),
-                f: block_of(self.f, b),
+                f: if self.f.is_empty() {
+                    &NO_FORCE
+                } else {
+                    block_of(self.f, b)
+                },
             },
             substeps,
             dt,
@@ -126,7 +135,7 @@ impl Split for Chunks<'_> {
         let (w0, w1) = self.w.split_at_mut(3 * mid);
         let (m0, m1) = self.m.split_at_mut(4 * mid);
         let (u0, u1) = self.u.split_at_mut(4 * mid);
-        let (f0, f1) = self.f.split_at(3 * mid);
+        let (f0, f1) = self.f.split_at((3 * mid).min(self.f.len()));
         // The rows stop at the last real instance; `mid` can fall in the padding.
         let (c0, c1) = self.rows.split_at((4 * mid).min(self.rows.len()));
         let a = Chunks {
@@ -168,7 +177,7 @@ impl QuadBatch {
             w: &mut self.omega,
             m: &mut self.motor,
             u: &mut self.cmd,
-            f: &self.force,
+            f: super::forces(&self.force, self.any_force),
             rows: &[],
         };
         all.step_block(kernel, &self.coef, self.shared, 0, b, substeps, self.dt);

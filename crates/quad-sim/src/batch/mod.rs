@@ -84,6 +84,8 @@ pub struct QuadBatch {
     /// All instances have `params[0]`; `coef` is then a single block.
     shared: bool,
     any_drag: bool,
+    /// Some instance was given an external force other than +0.0 (see [`forces`]).
+    any_force: bool,
     pos: Vec<f64>,
     vel: Vec<f64>,
     rot: Vec<f64>,
@@ -133,6 +135,7 @@ impl QuadBatch {
             params: vec![params.clone()],
             shared: true,
             any_drag: params.drag.iter().any(|&d| d > 0.0),
+            any_force: false,
             pos: len(3),
             vel: len(3),
             rot: len(9),
@@ -448,6 +451,8 @@ impl QuadBatch {
     }
 
     fn put_force(&mut self, i: usize, f: [f64; 3]) {
+        // Bits, not `!= 0.0`: a force of -0.0 is kept as it is.
+        self.any_force |= f.iter().any(|v| v.to_bits() != 0);
         for (c, v) in f.iter().enumerate() {
             self.force[at(i, c, 3)] = *v;
         }
@@ -535,7 +540,7 @@ impl QuadBatch {
             w: &mut self.omega,
             m: &mut self.motor,
             u: &mut self.cmd,
-            f: &self.force,
+            f: forces(&self.force, self.any_force),
             rows,
         };
         // Chunks of `chunk` instances, so small batches skip the pool handshake, which
@@ -559,6 +564,17 @@ fn put_commands(cmd: &mut [f64], w: &[f64], coef: &[f64], shared: bool, b0: usiz
                 cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
             }
         }
+    }
+}
+
+/// The force buffer `force` for the kernels, empty unless `any` (some force other than +0.0
+/// was set): the kernels then read a block of zeros that stays in L1.
+#[inline]
+pub(super) fn forces(force: &[f64], any: bool) -> &[f64] {
+    if any {
+        force
+    } else {
+        &[]
     }
 }
 
