@@ -8,7 +8,7 @@ use numpy::ndarray::Array;
 use numpy::{IntoPyArray, PyArray2, PyArray3, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quad_sim::{Integrator, Model, QuadBatch, Quantity};
+use quad_sim::{FiniteCommands, Integrator, Model, QuadBatch, Quantity};
 
 /// A batch of `n` quadcopters integrated by the chosen model and integrator.
 ///
@@ -276,20 +276,25 @@ impl PySim {
             ));
         }
         let n = self.batch.len();
+        let substeps = substeps as usize;
         // A float64 C-contiguous (n, 4) array, the common case, is copied as it is and
-        // checked once, with the GIL released; anything else is converted (and checked) by
-        // `rows` first.
+        // checked in the same pass, with the GIL held (Python may write it once released);
+        // anything else is converted by `rows` first. The commands are then written with the
+        // GIL released, by the threads that step them: `cmd` is our own copy.
         let same = c_f64(motor_speeds).filter(|a| a.shape() == [n, 4]);
-        match same.as_ref().and_then(|a| a.as_slice().ok()) {
-            Some(w) => self.cmd.copy_from_slice(w),
-            None => self.cmd = rows(py, motor_speeds, "motor_speeds", n, &[4], false)?,
+        if let Some(w) = same.as_ref().and_then(|a| a.as_slice().ok()) {
+            let cmd = FiniteCommands::copy(w, &mut self.cmd).py_err(py)?;
+            let batch = &mut self.batch;
+            return guard(py, || {
+                py.detach(|| batch.step_with_finite_commands(cmd, substeps))
+                    .py_err(py)
+            });
         }
         drop(same);
+        self.cmd = rows(py, motor_speeds, "motor_speeds", n, &[4], false)?;
         let (batch, cmd) = (&mut self.batch, &self.cmd);
-        // The commands are written with the GIL released, by the threads that step them:
-        // `cmd` is our own copy.
         guard(py, || {
-            py.detach(|| batch.step_with_commands(cmd, substeps as usize))
+            py.detach(|| batch.step_with_commands(cmd, substeps))
                 .py_err(py)
         })
     }

@@ -103,6 +103,44 @@ pub fn first_non_finite<T: Copy + Into<f64>>(v: &[T]) -> Option<(usize, f64)> {
     })
 }
 
+/// Copies `src` into `dst` (the same length) and returns whether every value is finite,
+/// found in the same pass: one pass over the values instead of a copy and a check. Built
+/// for AVX2 where the CPU has it.
+pub fn copy_finite(src: &[f64], dst: &mut [f64]) -> bool {
+    assert_eq!(src.len(), dst.len(), "copy_finite: lengths differ");
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        return unsafe { copy_finite_avx2(src, dst) };
+    }
+    copy_finite_body(src, dst)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn copy_finite_avx2(src: &[f64], dst: &mut [f64]) -> bool {
+    copy_finite_body(src, dst)
+}
+
+#[inline(always)]
+fn copy_finite_body(src: &[f64], dst: &mut [f64]) -> bool {
+    // `x * 0` is 0 for finite `x` and NaN otherwise, and NaN survives the sums.
+    let mut z = [0.0f64; 8];
+    let (mut s8, mut d8) = (src.chunks_exact(8), dst.chunks_exact_mut(8));
+    for (s, d) in (&mut s8).zip(&mut d8) {
+        for k in 0..8 {
+            d[k] = s[k];
+            z[k] += s[k] * 0.0;
+        }
+    }
+    let mut ok = z.iter().all(|&x| x == 0.0);
+    for (s, d) in s8.remainder().iter().zip(d8.into_remainder()) {
+        *d = *s;
+        ok &= s.is_finite();
+    }
+    ok
+}
+
 /// [`SimError::NonFinite`] for the first non-finite value of `v`, if any.
 pub fn check_finite<T: Copy + Into<f64>>(arg: &'static str, v: &[T]) -> Result<()> {
     match first_non_finite(v) {
@@ -114,6 +152,29 @@ pub fn check_finite<T: Copy + Into<f64>>(arg: &'static str, v: &[T]) -> Result<(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn copy_finite_copies_and_finds_any_bad_value() {
+        for n in [0, 1, 7, 8, 9, 64, 70] {
+            let src: Vec<f64> = (0..n).map(|k| k as f64 - 3.5).collect();
+            let mut dst = vec![0.0; n];
+            assert!(copy_finite(&src, &mut dst), "n {n}");
+            assert_eq!(dst, src);
+            for k in 0..n {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut v = src.clone();
+                    v[k] = bad;
+                    assert!(!copy_finite(&v, &mut dst), "n {n}, index {k}, {bad}");
+                    assert_eq!(dst[k].to_bits(), bad.to_bits());
+                }
+            }
+        }
+        let big = [f64::MAX, -f64::MAX, -0.0, f64::MIN_POSITIVE];
+        assert!(
+            copy_finite(&big, &mut [0.0; 4]),
+            "huge and tiny values are finite"
+        );
+    }
 
     #[test]
     fn first_non_finite_finds_the_first_bad_value_anywhere() {

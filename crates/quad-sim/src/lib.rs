@@ -32,7 +32,7 @@ pub mod pool;
 pub mod rng;
 pub mod so3;
 
-pub use batch::{QuadBatch, Quantity};
+pub use batch::{FiniteCommands, QuadBatch, Quantity};
 pub use dynamics::{Model, State};
 pub use env::{AutoReset, EnvConfig, VecEnvCore};
 pub use error::{Result, SimError};

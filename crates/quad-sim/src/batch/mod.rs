@@ -20,7 +20,7 @@
 mod blocks;
 
 use crate::dynamics::{Coeffs, Model, State, MAX_SPEED_COEF, NUM_COEFFS};
-use crate::error::{check_finite, Result, SimError};
+use crate::error::{check_finite, copy_finite, Result, SimError};
 use crate::integrator::Integrator;
 use crate::kernel::select_kernel;
 use crate::lanes::LANES;
@@ -517,6 +517,20 @@ impl QuadBatch {
         Ok(())
     }
 
+    /// [`step_with_commands`](Self::step_with_commands) for commands checked while they
+    /// were copied ([`FiniteCommands::copy`]): their length is checked, not their values.
+    pub fn step_with_finite_commands(
+        &mut self,
+        w: FiniteCommands<'_>,
+        substeps: usize,
+    ) -> Result<()> {
+        if w.0.len() != self.n * 4 {
+            return self.check_commands(w.0);
+        }
+        self.step_rows(w.0, substeps);
+        Ok(())
+    }
+
     /// `step`, first holding the commands `rows` unless empty (already checked).
     fn step_rows(&mut self, rows: &[f64], substeps: usize) {
         let (dt, gyro, drag) = (self.dt, self.model == Model::Rigid, self.any_drag);
@@ -564,6 +578,23 @@ fn put_commands(cmd: &mut [f64], w: &[f64], coef: &[f64], shared: bool, b0: usiz
                 cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
             }
         }
+    }
+}
+
+/// Motor commands, `(n, 4)` row-major signed rad/s, known to be finite: made by
+/// [`FiniteCommands::copy`], which checks them in the pass that copies them, for
+/// [`QuadBatch::step_with_finite_commands`].
+pub struct FiniteCommands<'a>(&'a [f64]);
+
+impl<'a> FiniteCommands<'a> {
+    /// Copies `src` into `dst` (resized to its length) and checks it for NaN and inf in the
+    /// same pass. On a non-finite value, the error names its index; `dst` holds the copy.
+    pub fn copy(src: &[f64], dst: &'a mut Vec<f64>) -> Result<Self> {
+        dst.resize(src.len(), 0.0);
+        if !copy_finite(src, dst) {
+            check_finite("motor_speeds", src)?;
+        }
+        Ok(Self(dst))
     }
 }
 
