@@ -128,8 +128,11 @@ fn copy_finite_body(src: &[f64], dst: &mut [f64]) -> bool {
     let mut z = [0.0f64; 8];
     let (mut s8, mut d8) = (src.chunks_exact(8), dst.chunks_exact_mut(8));
     for (s, d) in (&mut s8).zip(&mut d8) {
-        d.copy_from_slice(s);
+        // One loop for both: `copy_from_slice` here became a `memcpy` call per chunk
+        // (8% slower `Sim.step` at N = 4096).
+        #[allow(clippy::manual_memcpy)]
         for k in 0..8 {
+            d[k] = s[k];
             z[k] += s[k] * 0.0;
         }
     }
