@@ -177,15 +177,17 @@ mod tests {
             let mut states: Vec<State<f64>> = (0..LANES)
                 .map(|_| task.sample_start(&mut rng, [0.0; 4]))
                 .collect();
-            // Lanes that crash (below ground, tilted over, far away) or diverged.
+            // Lanes that crash (below ground, tilted over, far away) or diverged, and one with
+            // a finite velocity beyond f32's range (no crash; its observation value is 0).
             let lane = round % LANES;
-            match round % 6 {
+            match round % 7 {
                 0 => states[lane].p[2] = -0.01,
                 1 => states[lane].r[8] = -0.5,
                 2 => states[lane].p[0] += 30.0,
                 3 => states[lane].v[1] = f64::NAN,
                 4 => states[lane].w[2] = f64::INFINITY,
-                _ => states[lane].r[4] = f64::NEG_INFINITY,
+                5 => states[lane].r[4] = f64::NEG_INFINITY,
+                _ => states[lane].v[0] = -1e100,
             }
             let a: [[f64; LANES]; 4] =
                 std::array::from_fn(|_| std::array::from_fn(|_| symmetric(&mut rng, 1.0)));
@@ -232,10 +234,14 @@ mod tests {
                     assert_eq!(h.obs[c][l].to_bits(), row[c].to_bits(), "lane {l}, {c}");
                 }
             }
-            assert!(
-                h.crashed[lane],
-                "round {round}: the altered lane must crash"
-            );
+            if round % 7 == 6 {
+                assert!(h.reward[lane].is_finite() && h.obs[3][lane] == 0.0);
+            } else {
+                assert!(
+                    h.crashed[lane],
+                    "round {round}: the altered lane must crash"
+                );
+            }
         }
     }
 }
