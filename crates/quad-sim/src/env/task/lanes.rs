@@ -80,6 +80,34 @@ impl Task {
         self.score_hover_block_body(x, out)
     }
 
+    /// The rare part of [`Task::score_hover_block`], for a block with a non-finite value or
+    /// one beyond f32's range: the observation's non-finite values set to 0 ([`obs_value`]),
+    /// and the lanes whose state is not finite (by the f64 test) scored as a crash with
+    /// reward `-crash`, as [`Task::evaluate`] scores them. Out of line, so that the common
+    /// path stays branch-free.
+    #[cold]
+    #[inline(never)]
+    fn score_rare_lanes(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
+        for v in out.obs.iter_mut().flatten() {
+            *v = obs_value(*v as f64);
+        }
+        let mut zeros = [0.0f64; LANES];
+        for q in [x.p, x.v, x.r, x.w] {
+            for comp in q.chunks_exact(LANES) {
+                for l in 0..LANES {
+                    zeros[l] += comp[l] * 0.0;
+                }
+            }
+        }
+        for l in 0..LANES {
+            if zeros[l] != 0.0 {
+                out.reward[l] = -self.reward.crash;
+                out.crashed[l] = true;
+                out.success[l] = false;
+            }
+        }
+    }
+
     /// The body of [`Task::score_hover_block`]: branch-free loops over the lanes.
     #[inline(always)]
     fn score_hover_block_body(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
@@ -97,17 +125,6 @@ impl Task {
             (at(x, 0, l) * at(x, 0, l) + at(x, 1, l) * at(x, 1, l) + at(x, 2, l) * at(x, 2, l))
                 .sqrt()
         };
-        // `x * 0` is 0 for finite `x` and NaN for inf and NaN, and NaN survives the sum: one
-        // multiply and add per value instead of a mask, compare and `and`.
-        let mut zeros = [0.0f64; LANES];
-        for x in [p, v, r, w] {
-            for comp in x.chunks_exact(LANES) {
-                for l in 0..LANES {
-                    zeros[l] += comp[l] * 0.0;
-                }
-            }
-        }
-        let finite: [bool; LANES] = std::array::from_fn(|l| zeros[l] == 0.0);
         // Plain loops, not nested `array::from_fn`: that became an out-of-line call built
         // without AVX2, whose result was read back through memory (a quarter of this time).
         let mut e = [[0.0; LANES]; 3];
@@ -115,6 +132,31 @@ impl Task {
         for c in 0..3 {
             for l in 0..LANES {
                 e[c][l] = at(p, c, l) - t[c];
+            }
+        }
+        // The observation's state part as f32, then whether the state is finite from it:
+        // `x * 0` is 0 for finite `x` and NaN for inf and NaN, and NaN survives the sum, so
+        // a zero sum of the 18 f32 values, 8 lanes to a vector, proves a finite state (a
+        // non-finite state value gives a non-finite f32, `p` through `e`). Only a block with
+        // a sum that is not zero (a non-finite state, or a value beyond f32's range) needs
+        // the f64 test and the observation's non-finite values set to 0
+        // (`score_rare_lanes`).
+        for c in 0..3 {
+            for l in 0..LANES {
+                out.obs[c][l] = e[c][l] as f32;
+                out.obs[3 + c][l] = at(v, c, l) as f32;
+                out.obs[15 + c][l] = at(w, c, l) as f32;
+            }
+        }
+        for c in 0..9 {
+            for l in 0..LANES {
+                out.obs[6 + c][l] = at(r, c, l) as f32;
+            }
+        }
+        let mut z32 = [0.0f32; LANES];
+        for row in &out.obs {
+            for l in 0..LANES {
+                z32[l] += row[l] * 0.0;
             }
         }
         for l in 0..LANES {
@@ -134,22 +176,14 @@ impl Task {
             } else {
                 reward[l]
             };
-            out.reward[l] = if finite[l] { scored } else { -k.crash };
-            out.crashed[l] = crashed | !finite[l];
-            out.success[l] = finite[l] & !crashed & (e2[l] <= self.success_radius2);
+            out.reward[l] = scored;
+            out.crashed[l] = crashed;
+            out.success[l] = !crashed & (e2[l] <= self.success_radius2);
             out.distance[l] = e2[l].sqrt() as f32;
         }
-        for c in 0..3 {
-            for l in 0..LANES {
-                out.obs[c][l] = obs_value(e[c][l]);
-                out.obs[3 + c][l] = obs_value(at(v, c, l));
-                out.obs[15 + c][l] = obs_value(at(w, c, l));
-            }
-        }
-        for c in 0..9 {
-            for l in 0..LANES {
-                out.obs[6 + c][l] = obs_value(at(r, c, l));
-            }
+        // Last, so that nothing above depends on a branch (the loops stay vectorised).
+        if !z32.iter().fold(true, |ok, &z| ok & (z == 0.0)) {
+            self.score_rare_lanes(x, out);
         }
     }
 }
