@@ -8,7 +8,7 @@ use numpy::ndarray::Array;
 use numpy::{IntoPyArray, PyArray2, PyArray3, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quad_sim::{FiniteCommands, Integrator, Model, QuadBatch, Quantity};
+use quad_sim::{Finite, Integrator, Model, QuadBatch, Quantity};
 
 /// A batch of `n` quadcopters integrated by the chosen model and integrator.
 ///
@@ -283,7 +283,7 @@ impl PySim {
         // GIL released, by the threads that step them: `cmd` is our own copy.
         let same = c_f64(motor_speeds).filter(|a| a.shape() == [n, 4]);
         if let Some(w) = same.as_ref().and_then(|a| a.as_slice().ok()) {
-            let cmd = FiniteCommands::copy(w, &mut self.cmd).py_err(py)?;
+            let cmd = Finite::copy("motor_speeds", w, &mut self.cmd).py_err(py)?;
             let batch = &mut self.batch;
             return guard(py, || {
                 py.detach(|| batch.step_with_finite_commands(cmd, substeps))

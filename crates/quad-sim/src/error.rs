@@ -103,10 +103,18 @@ pub fn first_non_finite<T: Copy + Into<f64>>(v: &[T]) -> Option<(usize, f64)> {
     })
 }
 
+/// The float types [`copy_finite`] and [`Finite`] take.
+pub trait Float:
+    Copy + Default + PartialEq + Into<f64> + std::ops::Add<Output = Self> + std::ops::Mul<Output = Self>
+{
+}
+impl Float for f32 {}
+impl Float for f64 {}
+
 /// Copies `src` into `dst` (the same length) and returns whether every value is finite,
 /// found in the same pass: one pass over the values instead of a copy and a check. Built
 /// for AVX2 where the CPU has it.
-pub fn copy_finite(src: &[f64], dst: &mut [f64]) -> bool {
+pub fn copy_finite<T: Float>(src: &[T], dst: &mut [T]) -> bool {
     assert_eq!(src.len(), dst.len(), "copy_finite: lengths differ");
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
@@ -118,14 +126,15 @@ pub fn copy_finite(src: &[f64], dst: &mut [f64]) -> bool {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn copy_finite_avx2(src: &[f64], dst: &mut [f64]) -> bool {
+fn copy_finite_avx2<T: Float>(src: &[T], dst: &mut [T]) -> bool {
     copy_finite_body(src, dst)
 }
 
 #[inline(always)]
-fn copy_finite_body(src: &[f64], dst: &mut [f64]) -> bool {
+fn copy_finite_body<T: Float>(src: &[T], dst: &mut [T]) -> bool {
     // `x * 0` is 0 for finite `x` and NaN otherwise, and NaN survives the sums.
-    let mut z = [0.0f64; 8];
+    let zero = T::default();
+    let mut z = [zero; 8];
     let (mut s8, mut d8) = (src.chunks_exact(8), dst.chunks_exact_mut(8));
     for (s, d) in (&mut s8).zip(&mut d8) {
         // One loop for both: `copy_from_slice` here became a `memcpy` call per chunk
@@ -133,15 +142,39 @@ fn copy_finite_body(src: &[f64], dst: &mut [f64]) -> bool {
         #[allow(clippy::manual_memcpy)]
         for k in 0..8 {
             d[k] = s[k];
-            z[k] += s[k] * 0.0;
+            z[k] = z[k] + s[k] * zero;
         }
     }
-    let mut ok = z.iter().all(|&x| x == 0.0);
+    let mut ok = z.iter().all(|&x| x == zero);
     for (s, d) in s8.remainder().iter().zip(d8.into_remainder()) {
         *d = *s;
-        ok &= s.is_finite();
+        ok &= (*s).into().is_finite();
     }
     ok
+}
+
+/// Values known to be finite: made by [`Finite::copy`], which checks them in the pass that
+/// copies them, for the steps that take them instead of checking their input
+/// ([`crate::QuadBatch::step_with_finite_commands`], [`crate::VecEnvCore::step_finite`]).
+#[derive(Clone, Copy)]
+pub struct Finite<'a, T>(&'a [T]);
+
+impl<'a, T: Float> Finite<'a, T> {
+    /// Copies `src` into `dst` (resized to its length) and checks it for NaN and inf in the
+    /// same pass. A non-finite value is the error [`SimError::NonFinite`] for argument `arg`
+    /// at its index; `dst` then holds the copy.
+    pub fn copy(arg: &'static str, src: &[T], dst: &'a mut Vec<T>) -> Result<Self> {
+        dst.resize(src.len(), T::default());
+        if !copy_finite(src, dst) {
+            check_finite(arg, src)?;
+        }
+        Ok(Self(dst))
+    }
+
+    /// The values.
+    pub fn values(&self) -> &'a [T] {
+        self.0
+    }
 }
 
 /// [`SimError::NonFinite`] for the first non-finite value of `v`, if any.

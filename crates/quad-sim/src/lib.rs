@@ -32,10 +32,10 @@ pub mod pool;
 pub mod rng;
 pub mod so3;
 
-pub use batch::{FiniteCommands, QuadBatch, Quantity};
+pub use batch::{QuadBatch, Quantity};
 pub use dynamics::{Model, State};
 pub use env::{AutoReset, EnvConfig, VecEnvCore};
-pub use error::{Result, SimError};
+pub use error::{Finite, Result, SimError};
 pub use integrator::Integrator;
 pub use kernel::step_single;
 pub use params::{Layout, QuadParams};

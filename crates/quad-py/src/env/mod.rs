@@ -22,7 +22,7 @@ use pyo3::prelude::*;
 use pyo3::sync::Interned;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
 use quad_sim::env::{AutoReset, InfoRows, VecEnvCore};
-use quad_sim::Quantity;
+use quad_sim::{Finite, Quantity};
 use recycle::{slice_mut, Ring};
 
 fn parse_seed(py: Python<'_>, seed: Option<&Bound<'_, PyAny>>) -> PyResult<Option<u64>> {
@@ -233,10 +233,15 @@ struct Rings {
 }
 
 impl PyVecCore {
-    /// Checks `actions` (float32, C-contiguous, (num_envs, 4)) and copies them into the
-    /// buffer the core reads while the GIL is released.
-    fn take_actions(&mut self, py: Python<'_>, actions: &Bound<'_, PyAny>) -> PyResult<()> {
-        let n = self.core.num_envs();
+    /// Checks `actions` (float32, C-contiguous, (n, 4), finite) and copies them into `buf`,
+    /// which the core reads while the GIL is released: the values are checked in the pass
+    /// that copies them ([`Finite::copy`]).
+    fn take_actions<'b>(
+        py: Python<'_>,
+        n: usize,
+        buf: &'b mut Vec<f32>,
+        actions: &Bound<'_, PyAny>,
+    ) -> PyResult<Finite<'b, f32>> {
         // Built only on the error paths: a `format!` per step was 3% of a step at N = 1.
         let want = || format!("a float32 C-contiguous array of shape (num_envs, 4) = ({n}, 4)");
         let arr = actions.cast::<PyUntypedArray>().map_err(|_| {
@@ -275,9 +280,8 @@ impl PyVecCore {
             let src = ro
                 .as_slice()
                 .map_err(|_| value_error(py, format!("actions: expected {}", want())))?;
-            self.actions.copy_from_slice(src);
+            Finite::copy("actions", src, buf).py_err(py)
         }
-        Ok(())
     }
 }
 
@@ -367,15 +371,14 @@ impl PyVecCore {
         py: Python<'py>,
         actions: &Bound<'py, PyAny>,
     ) -> PyResult<Outputs<'py>> {
-        self.take_actions(py, actions)?;
-        let out = self
-            .rings
-            .outputs(py, self.core.num_envs(), self.core.obs_dim());
+        let n = self.core.num_envs();
+        let a = Self::take_actions(py, n, &mut self.actions, actions)?;
+        let out = self.rings.outputs(py, n, self.core.obs_dim());
         // SAFETY: arrays just taken from their rings, returned only after the step.
         let (o, rw, te, tr) = unsafe { Rings::slices(&out) };
-        let (core, buf) = (&mut self.core, &self.actions);
+        let core = &mut self.core;
         guard(py, || {
-            py.detach(|| core.step(buf, o, rw, te, tr)).py_err(py)
+            py.detach(|| core.step_finite(a, o, rw, te, tr)).py_err(py)
         })?;
         Ok(out)
     }
@@ -395,8 +398,8 @@ impl PyVecCore {
         Bound<'py, PyArray1<bool>>,
         Bound<'py, PyDict>,
     )> {
-        self.take_actions(py, actions)?;
         let n = self.core.num_envs();
+        let a = Self::take_actions(py, n, &mut self.actions, actions)?;
         let out = self.rings.outputs(py, n, self.core.obs_dim());
         let r = &mut self.rings;
         let inf = (
@@ -422,9 +425,9 @@ impl PyVecCore {
             for m in &masks {
                 slice_mut(m).fill(true);
             }
-            let (core, buf) = (&mut self.core, &self.actions);
+            let core = &mut self.core;
             guard(py, || {
-                py.detach(|| core.step_with_info(buf, o, rw, te, tr, rows))
+                py.detach(|| core.step_with_info_finite(a, o, rw, te, tr, rows))
                     .py_err(py)
             })?;
         }

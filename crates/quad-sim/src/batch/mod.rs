@@ -20,7 +20,7 @@
 mod blocks;
 
 use crate::dynamics::{Coeffs, Model, State, MAX_SPEED_COEF, NUM_COEFFS};
-use crate::error::{check_finite, copy_finite, Result, SimError};
+use crate::error::{check_finite, Finite, Result, SimError};
 use crate::integrator::Integrator;
 use crate::kernel::select_kernel;
 use crate::lanes::LANES;
@@ -518,16 +518,13 @@ impl QuadBatch {
     }
 
     /// [`step_with_commands`](Self::step_with_commands) for commands checked while they
-    /// were copied ([`FiniteCommands::copy`]): their length is checked, not their values.
-    pub fn step_with_finite_commands(
-        &mut self,
-        w: FiniteCommands<'_>,
-        substeps: usize,
-    ) -> Result<()> {
-        if w.0.len() != self.n * 4 {
-            return self.check_commands(w.0);
+    /// were copied ([`Finite::copy`]): their length is checked, not their values.
+    pub fn step_with_finite_commands(&mut self, w: Finite<'_, f64>, substeps: usize) -> Result<()> {
+        let w = w.values();
+        if w.len() != self.n * 4 {
+            return self.check_commands(w);
         }
-        self.step_rows(w.0, substeps);
+        self.step_rows(w, substeps);
         Ok(())
     }
 
@@ -578,23 +575,6 @@ fn put_commands(cmd: &mut [f64], w: &[f64], coef: &[f64], shared: bool, b0: usiz
                 cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
             }
         }
-    }
-}
-
-/// Motor commands, `(n, 4)` row-major signed rad/s, known to be finite: made by
-/// [`FiniteCommands::copy`], which checks them in the pass that copies them, for
-/// [`QuadBatch::step_with_finite_commands`].
-pub struct FiniteCommands<'a>(&'a [f64]);
-
-impl<'a> FiniteCommands<'a> {
-    /// Copies `src` into `dst` (resized to its length) and checks it for NaN and inf in the
-    /// same pass. On a non-finite value, the error names its index; `dst` holds the copy.
-    pub fn copy(src: &[f64], dst: &'a mut Vec<f64>) -> Result<Self> {
-        dst.resize(src.len(), 0.0);
-        if !copy_finite(src, dst) {
-            check_finite("motor_speeds", src)?;
-        }
-        Ok(Self(dst))
     }
 }
 

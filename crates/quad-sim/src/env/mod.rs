@@ -30,7 +30,7 @@ pub use task::{Outcome, Task, TaskKind, OBS_DIM_HOVER, OBS_DIM_WAYPOINT};
 
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
-use crate::error::{Result, SimError};
+use crate::error::{Finite, Result, SimError};
 use crate::params::QuadParams;
 use crate::pool::Pool;
 use crate::rng::{entropy_seed, stream};
@@ -454,7 +454,7 @@ impl VecEnvCore {
         terminated: &mut [bool],
         truncated: &mut [bool],
     ) -> Result<()> {
-        self.step_rows(actions, obs, reward, terminated, truncated, None)
+        self.step_rows(actions, false, obs, reward, terminated, truncated, None)
     }
 
     /// [`VecEnvCore::step`] that also writes the step's diagnostics (what [`VecEnvCore::info`]
@@ -471,12 +471,53 @@ impl VecEnvCore {
         info: InfoRows<'_>,
     ) -> Result<()> {
         info.check(self.num_envs())?;
-        self.step_rows(actions, obs, reward, terminated, truncated, Some(info))
+        self.step_rows(
+            actions,
+            false,
+            obs,
+            reward,
+            terminated,
+            truncated,
+            Some(info),
+        )
     }
 
+    /// [`VecEnvCore::step`] for actions checked while they were copied ([`Finite::copy`]):
+    /// their length is checked, not their values.
+    pub fn step_finite(
+        &mut self,
+        actions: Finite<'_, f32>,
+        obs: &mut [f32],
+        reward: &mut [f64],
+        terminated: &mut [bool],
+        truncated: &mut [bool],
+    ) -> Result<()> {
+        let a = actions.values();
+        self.step_rows(a, true, obs, reward, terminated, truncated, None)
+    }
+
+    /// [`VecEnvCore::step_with_info`] for actions checked while they were copied
+    /// ([`Finite::copy`]).
+    pub fn step_with_info_finite(
+        &mut self,
+        actions: Finite<'_, f32>,
+        obs: &mut [f32],
+        reward: &mut [f64],
+        terminated: &mut [bool],
+        truncated: &mut [bool],
+        info: InfoRows<'_>,
+    ) -> Result<()> {
+        info.check(self.num_envs())?;
+        let a = actions.values();
+        self.step_rows(a, true, obs, reward, terminated, truncated, Some(info))
+    }
+
+    /// `step`; the actions' values are checked unless `finite` (their length always is).
+    #[allow(clippy::too_many_arguments)]
     fn step_rows(
         &mut self,
         actions: &[f32],
+        finite: bool,
         obs: &mut [f32],
         reward: &mut [f64],
         terminated: &mut [bool],
@@ -490,7 +531,9 @@ impl VecEnvCore {
             n * 4,
             format!("(num_envs, 4) = ({n}, 4)"),
         )?;
-        crate::error::check_finite("actions", actions)?;
+        if !finite {
+            crate::error::check_finite("actions", actions)?;
+        }
         Self::check_len("obs", obs, n * od, format!("({n}, {od})"))?;
         Self::check_len("reward", reward, n, format!("({n},)"))?;
         Self::check_len("terminated", terminated, n, format!("({n},)"))?;
