@@ -7,6 +7,8 @@ use quad_sim::{Integrator, Model, QuadBatch, QuadParams};
 use std::time::Duration;
 
 const SUBSTEPS: usize = 10;
+/// Calls between resets to hover (see the bench loop).
+const RESET_EVERY: usize = 2000;
 
 fn physics(c: &mut Criterion) {
     let p = QuadParams::generic();
@@ -25,10 +27,27 @@ fn physics(c: &mut Criterion) {
                     b.set_command(i, [w * d, -w, w, -w / d]).unwrap();
                 }
                 g.throughput(Throughput::Elements((n * SUBSTEPS) as u64));
+                // Back to hover every RESET_EVERY calls (40 s simulated): held for a whole
+                // criterion run, the off-hover commands spin a small batch up until its
+                // lanes take the exact exponential or diverge, so that N = 64 measured
+                // diverged states rather than flight.
+                let mut calls = 0usize;
                 g.bench_with_input(
                     BenchmarkId::new(format!("{threads}t"), n),
                     &n,
-                    |bench, _| bench.iter(|| b.step(SUBSTEPS)),
+                    |bench, _| {
+                        bench.iter(|| {
+                            calls += 1;
+                            if calls % RESET_EVERY == 0 {
+                                for i in 0..n {
+                                    let c = b.command(i);
+                                    b.reset_env(i).unwrap();
+                                    b.set_command(i, c).unwrap();
+                                }
+                            }
+                            b.step(SUBSTEPS)
+                        })
+                    },
                 );
             }
         }

@@ -168,7 +168,10 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
         for l in 0..LANES {
             let mut s = lane_state(p, v, r, w, m, l);
             save(&mut saved, l, &s);
-            worst[l] = step::<RK4, GYRO, DRAG>(&coeffs(l), &mut s, cmd(l), fext(l), dt);
+            // `max` from 0, as in later substeps: a NaN angle (a diverged lane, NaN whichever
+            // exponential steps it) stays on the series path instead of a pointless redo.
+            let g = step::<RK4, GYRO, DRAG>(&coeffs(l), &mut s, cmd(l), fext(l), dt);
+            worst[l] = worst[l].max(g);
             put_lane(p, v, r, w, m, l, &s);
         }
     }
@@ -181,7 +184,6 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
         }
     }
     for l in 0..LANES {
-        // Written so that NaN also takes the exact path.
         let in_series_range = worst[l] < SERIES_MAX_ANGLE2;
         if !in_series_range {
             let exact = |x: [f64; 3]| (exp_exact(x), 0.0);
