@@ -171,6 +171,13 @@ impl<'a, T: Float> Finite<'a, T> {
         Ok(Self(dst))
     }
 
+    /// `v` itself, checked for NaN and inf (no copy): for values nothing else can write
+    /// while they are used.
+    pub fn check(arg: &'static str, v: &'a [T]) -> Result<Self> {
+        check_finite(arg, v)?;
+        Ok(Self(v))
+    }
+
     /// The values.
     pub fn values(&self) -> &'a [T] {
         self.0

@@ -73,6 +73,17 @@ fn block_mut<const D: usize>(buf: &mut [f64], b: usize) -> &mut [f64; D] {
 /// its force buffer (a tenth of the batch's bytes).
 static NO_FORCE: [f64; 3 * LANES] = [0.0; 3 * LANES];
 
+/// The force buffer `force` for the kernels, empty unless `any` (some force other than +0.0
+/// was set): the kernels then read a block of zeros that stays in L1.
+#[inline]
+pub(super) fn forces(force: &[f64], any: bool) -> &[f64] {
+    if any {
+        force
+    } else {
+        &[]
+    }
+}
+
 /// The padded lane arrays of consecutive whole blocks.
 pub(super) struct Chunks<'a> {
     pub(super) p: &'a mut [f64],
@@ -81,7 +92,7 @@ pub(super) struct Chunks<'a> {
     pub(super) w: &'a mut [f64],
     pub(super) m: &'a mut [f64],
     pub(super) u: &'a mut [f64],
-    /// External forces; empty when every force is zero (see `forces` in the batch module).
+    /// External forces; empty when every force is zero (see [`forces`]).
     pub(super) f: &'a [f64],
     /// New commands to hold from this step on, `(instances, 4)` rows (empty: keep `u`).
     pub(super) rows: &'a [f64],
@@ -177,7 +188,7 @@ impl QuadBatch {
             w: &mut self.omega,
             m: &mut self.motor,
             u: &mut self.cmd,
-            f: super::forces(&self.force, self.any_force),
+            f: forces(&self.force, self.any_force),
             rows: &[],
         };
         all.step_block(kernel, &self.coef, self.shared, 0, b, substeps, self.dt);

@@ -84,7 +84,7 @@ pub struct QuadBatch {
     /// All instances have `params[0]`; `coef` is then a single block.
     shared: bool,
     any_drag: bool,
-    /// Some instance was given an external force other than +0.0 (see [`forces`]).
+    /// Some instance was given an external force other than +0.0 (see `blocks::forces`).
     any_force: bool,
     pos: Vec<f64>,
     vel: Vec<f64>,
@@ -551,7 +551,7 @@ impl QuadBatch {
             w: &mut self.omega,
             m: &mut self.motor,
             u: &mut self.cmd,
-            f: forces(&self.force, self.any_force),
+            f: blocks::forces(&self.force, self.any_force),
             rows,
         };
         // Chunks of `chunk` instances, so small batches skip the pool handshake, which
@@ -575,17 +575,6 @@ fn put_commands(cmd: &mut [f64], w: &[f64], coef: &[f64], shared: bool, b0: usiz
                 cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
             }
         }
-    }
-}
-
-/// The force buffer `force` for the kernels, empty unless `any` (some force other than +0.0
-/// was set): the kernels then read a block of zeros that stays in L1.
-#[inline]
-pub(super) fn forces(force: &[f64], any: bool) -> &[f64] {
-    if any {
-        force
-    } else {
-        &[]
     }
 }
 

@@ -20,12 +20,14 @@ mod block;
 pub mod config;
 pub mod disturbance;
 mod group;
+mod info;
 pub mod settings;
 mod slot;
 pub mod task;
 
 pub use config::{ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise, RewardWeights};
 pub use disturbance::{Noise, Wind};
+pub use info::{InfoRows, StepInfo};
 pub use task::{Outcome, Task, TaskKind, OBS_DIM_HOVER, OBS_DIM_WAYPOINT};
 
 use crate::batch::{QuadBatch, Quantity};
@@ -36,128 +38,6 @@ use crate::pool::Pool;
 use crate::rng::{entropy_seed, stream};
 use group::{ResetRows, StepRows, GROUP};
 use slot::{Ctx, Slot, SlotInfo};
-
-/// Per-step diagnostics of every instance, shape `(n,)` each (see `docs/env-core.md`).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct StepInfo {
-    /// Hover: within `success_radius` of the target; waypoint tasks: all waypoints reached.
-    pub success: Vec<bool>,
-    /// The last step ended in a crash.
-    pub crashed: Vec<bool>,
-    /// Distance to the current target, m.
-    pub distance: Vec<f32>,
-    /// Index of the current target in the waypoint list.
-    pub waypoint_index: Vec<i32>,
-    /// Steps taken in the current episode, counted before any same-step reset.
-    pub episode_step: Vec<i32>,
-    /// The instance was reset by next-step autoreset on the last step.
-    pub reset: Vec<bool>,
-}
-
-/// Caller-provided rows for the diagnostics of a step, shape `(n,)` each, the fields of
-/// [`StepInfo`] (see [`VecEnvCore::step_with_info`]).
-#[derive(Debug)]
-pub struct InfoRows<'a> {
-    /// See [`StepInfo::success`].
-    pub success: &'a mut [bool],
-    /// See [`StepInfo::crashed`].
-    pub crashed: &'a mut [bool],
-    /// See [`StepInfo::distance`], m.
-    pub distance: &'a mut [f32],
-    /// See [`StepInfo::waypoint_index`].
-    pub waypoint_index: &'a mut [i32],
-    /// See [`StepInfo::episode_step`].
-    pub episode_step: &'a mut [i32],
-    /// See [`StepInfo::reset`].
-    pub reset: &'a mut [bool],
-}
-
-impl<'a> InfoRows<'a> {
-    /// Rows over the vectors of `info`.
-    pub fn of(info: &'a mut StepInfo) -> Self {
-        Self {
-            success: &mut info.success,
-            crashed: &mut info.crashed,
-            distance: &mut info.distance,
-            waypoint_index: &mut info.waypoint_index,
-            episode_step: &mut info.episode_step,
-            reset: &mut info.reset,
-        }
-    }
-
-    fn check(&self, n: usize) -> Result<()> {
-        let shape = || format!("({n},)");
-        VecEnvCore::check_len("info.success", self.success, n, shape())?;
-        VecEnvCore::check_len("info.crashed", self.crashed, n, shape())?;
-        VecEnvCore::check_len("info.distance", self.distance, n, shape())?;
-        VecEnvCore::check_len("info.waypoint_index", self.waypoint_index, n, shape())?;
-        VecEnvCore::check_len("info.episode_step", self.episode_step, n, shape())?;
-        VecEnvCore::check_len("info.reset", self.reset, n, shape())
-    }
-
-    #[inline(always)]
-    fn set(&mut self, k: usize, i: &SlotInfo) {
-        self.success[k] = i.success;
-        self.crashed[k] = i.crashed;
-        self.distance[k] = i.distance;
-        self.waypoint_index[k] = i.waypoint_index;
-        self.episode_step[k] = i.episode_step;
-        self.reset[k] = i.reset;
-    }
-
-    /// [`InfoRows::set`] for the instances `k0 ..` of `slots`, field by field: one loop per
-    /// row without bounds checks (a `set` per instance costs 3.7% more instructions on a
-    /// hover step with info).
-    #[inline(always)]
-    fn set_block(&mut self, k0: usize, slots: &[Slot]) {
-        let k = k0..k0 + slots.len();
-        for (x, s) in self.success[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.success;
-        }
-        for (x, s) in self.crashed[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.crashed;
-        }
-        for (x, s) in self.distance[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.distance;
-        }
-        for (x, s) in self.waypoint_index[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.waypoint_index;
-        }
-        for (x, s) in self.episode_step[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.episode_step;
-        }
-        for (x, s) in self.reset[k].iter_mut().zip(slots) {
-            *x = s.info.reset;
-        }
-    }
-
-    fn split_at(self, mid: usize) -> (Self, Self) {
-        let (a0, a1) = self.success.split_at_mut(mid);
-        let (b0, b1) = self.crashed.split_at_mut(mid);
-        let (c0, c1) = self.distance.split_at_mut(mid);
-        let (d0, d1) = self.waypoint_index.split_at_mut(mid);
-        let (e0, e1) = self.episode_step.split_at_mut(mid);
-        let (f0, f1) = self.reset.split_at_mut(mid);
-        (
-            InfoRows {
-                success: a0,
-                crashed: b0,
-                distance: c0,
-                waypoint_index: d0,
-                episode_step: e0,
-                reset: f0,
-            },
-            InfoRows {
-                success: a1,
-                crashed: b1,
-                distance: c1,
-                waypoint_index: d1,
-                episode_step: e1,
-                reset: f1,
-            },
-        )
-    }
-}
 
 /// The shared context of the per-instance work, built from field borrows so that the slots,
 /// batches and pool can be borrowed mutably beside it.
@@ -454,7 +334,8 @@ impl VecEnvCore {
         terminated: &mut [bool],
         truncated: &mut [bool],
     ) -> Result<()> {
-        self.step_rows(actions, false, obs, reward, terminated, truncated, None)
+        let a = self.checked_actions(actions)?;
+        self.step_finite(a, obs, reward, terminated, truncated)
     }
 
     /// [`VecEnvCore::step`] that also writes the step's diagnostics (what [`VecEnvCore::info`]
@@ -470,20 +351,12 @@ impl VecEnvCore {
         truncated: &mut [bool],
         info: InfoRows<'_>,
     ) -> Result<()> {
-        info.check(self.num_envs())?;
-        self.step_rows(
-            actions,
-            false,
-            obs,
-            reward,
-            terminated,
-            truncated,
-            Some(info),
-        )
+        let a = self.checked_actions(actions)?;
+        self.step_with_info_finite(a, obs, reward, terminated, truncated, info)
     }
 
-    /// [`VecEnvCore::step`] for actions checked while they were copied ([`Finite::copy`]):
-    /// their length is checked, not their values.
+    /// [`VecEnvCore::step`] for actions known to be finite (checked while they were copied,
+    /// [`Finite::copy`]): only their length is checked.
     pub fn step_finite(
         &mut self,
         actions: Finite<'_, f32>,
@@ -492,12 +365,10 @@ impl VecEnvCore {
         terminated: &mut [bool],
         truncated: &mut [bool],
     ) -> Result<()> {
-        let a = actions.values();
-        self.step_rows(a, true, obs, reward, terminated, truncated, None)
+        self.step_rows(actions, obs, reward, terminated, truncated, None)
     }
 
-    /// [`VecEnvCore::step_with_info`] for actions checked while they were copied
-    /// ([`Finite::copy`]).
+    /// [`VecEnvCore::step_with_info`] for actions known to be finite ([`Finite`]).
     pub fn step_with_info_finite(
         &mut self,
         actions: Finite<'_, f32>,
@@ -508,16 +379,29 @@ impl VecEnvCore {
         info: InfoRows<'_>,
     ) -> Result<()> {
         info.check(self.num_envs())?;
-        let a = actions.values();
-        self.step_rows(a, true, obs, reward, terminated, truncated, Some(info))
+        self.step_rows(actions, obs, reward, terminated, truncated, Some(info))
     }
 
-    /// `step`; the actions' values are checked unless `finite` (their length always is).
-    #[allow(clippy::too_many_arguments)]
+    /// `actions` checked: their length, then their values (the shape error first).
+    fn checked_actions<'a>(&self, actions: &'a [f32]) -> Result<Finite<'a, f32>> {
+        self.check_actions_len(actions)?;
+        Finite::check("actions", actions)
+    }
+
+    fn check_actions_len(&self, actions: &[f32]) -> Result<()> {
+        let n = self.num_envs();
+        Self::check_len(
+            "actions",
+            actions,
+            n * 4,
+            format!("(num_envs, 4) = ({n}, 4)"),
+        )
+    }
+
+    /// `step` with finite actions (their length is checked here).
     fn step_rows(
         &mut self,
-        actions: &[f32],
-        finite: bool,
+        actions: Finite<'_, f32>,
         obs: &mut [f32],
         reward: &mut [f64],
         terminated: &mut [bool],
@@ -525,15 +409,8 @@ impl VecEnvCore {
         info: Option<InfoRows<'_>>,
     ) -> Result<()> {
         let (n, od) = (self.num_envs(), self.obs_dim());
-        Self::check_len(
-            "actions",
-            actions,
-            n * 4,
-            format!("(num_envs, 4) = ({n}, 4)"),
-        )?;
-        if !finite {
-            crate::error::check_finite("actions", actions)?;
-        }
+        let actions = actions.values();
+        self.check_actions_len(actions)?;
         Self::check_len("obs", obs, n * od, format!("({n}, {od})"))?;
         Self::check_len("reward", reward, n, format!("({n},)"))?;
         Self::check_len("terminated", terminated, n, format!("({n},)"))?;
