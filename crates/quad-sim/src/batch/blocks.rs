@@ -84,6 +84,16 @@ pub(super) fn forces(force: &[f64], any: bool) -> &[f64] {
     }
 }
 
+/// One block's lane-major state (component `c` of lane `l` at `c * LANES + l`), as
+/// [`QuadBatch::state_block`] hands it out.
+#[derive(Clone, Copy)]
+pub(crate) struct StateBlock<'a> {
+    pub(crate) p: &'a [f64; 3 * LANES],
+    pub(crate) v: &'a [f64; 3 * LANES],
+    pub(crate) r: &'a [f64; 9 * LANES],
+    pub(crate) w: &'a [f64; 3 * LANES],
+}
+
 /// The padded lane arrays of consecutive whole blocks.
 pub(super) struct Chunks<'a> {
     pub(super) p: &'a mut [f64],
@@ -192,6 +202,18 @@ impl QuadBatch {
             rows: &[],
         };
         all.step_block(kernel, &self.coef, self.shared, 0, b, substeps, self.dt);
+    }
+
+    /// Block `b`'s lane-major position, velocity, rotation and body rates (module docs),
+    /// for block-wise readers in the crate, without a transposition.
+    #[inline(always)]
+    pub(crate) fn state_block(&self, b: usize) -> StateBlock<'_> {
+        StateBlock {
+            p: block_of(&self.pos, b),
+            v: block_of(&self.vel, b),
+            r: block_of(&self.rot, b),
+            w: block_of(&self.omega, b),
+        }
     }
 
     /// Advances the clock by `substeps` physics steps, after [`step_block`](Self::step_block)

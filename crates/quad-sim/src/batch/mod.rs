@@ -18,6 +18,7 @@
 //! trajectories are bitwise independent of N and of the thread count.
 
 mod blocks;
+pub(crate) use blocks::StateBlock;
 
 use crate::dynamics::{Coeffs, Model, State, MAX_SPEED_COEF, NUM_COEFFS};
 use crate::error::{check_finite, Finite, Result, SimError};
@@ -334,12 +335,6 @@ impl QuadBatch {
         self.put_cmd(i, p.hover_speeds());
         self.put_force(i, [0.0; 3]);
         Ok(())
-    }
-
-    /// The lane-major buffers (module docs) of position, velocity, rotation and body rates,
-    /// padded to whole blocks: for block-wise readers in the crate, without a transposition.
-    pub(crate) fn state_lanes(&self) -> [&[f64]; 4] {
-        [&self.pos, &self.vel, &self.rot, &self.omega]
     }
 
     /// Copies quantity `q` of all instances, row-major `(n, dim)`, into `out`.

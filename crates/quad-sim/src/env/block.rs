@@ -47,19 +47,12 @@ pub(super) fn step_blocks(
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
         ctx.pre_block(batch, b, block, rows, &mut x)?;
         batch.step_block(b, ctx.cfg.substeps);
-        {
-            let [p, v, rot, w] = batch.state_lanes();
-            let (x3, x9) = (b * 3 * LANES, b * 9 * LANES);
-            let lanes = HoverLanes {
-                p: &p[x3..],
-                v: &v[x3..],
-                r: &rot[x9..],
-                w: &w[x3..],
-                a2: &x.a2,
-                d2: &x.d2,
-            };
-            ctx.task.score_hover_block(lanes, &mut h);
-        }
+        let lanes = HoverLanes {
+            state: batch.state_block(b),
+            a2: &x.a2,
+            d2: &x.d2,
+        };
+        ctx.task.score_hover_block(lanes, &mut h);
         // The rows first: the finish of an instance whose episode ends copies or replaces
         // its row.
         let (rows, last) = r.obs_block(lo + j0, block.len(), od);

@@ -4,6 +4,7 @@
 //! every lane is bitwise what the scalar path gives its instance.
 
 use super::{obs_value, Task, TaskKind, OBS_STATE_DIM};
+use crate::batch::StateBlock;
 use crate::lanes::LANES;
 
 /// The scores and observations of one block of hover instances, lane by lane. Written in
@@ -21,14 +22,11 @@ pub(in crate::env) struct HoverBlock {
 }
 
 /// What [`Task::score_hover_block`] reads for one block: the batch's lane-major state
-/// (`p`, `v`, `w`: 3 x LANES values, `r`: 9 x LANES; component `c` of lane `l` at
-/// `c * LANES + l`) and, per lane, the action terms of the reward ([`action_sums`]).
+/// (component `c` of lane `l` at `c * LANES + l`) and, per lane, the action terms of the
+/// reward ([`action_sums`]).
 #[derive(Clone, Copy)]
 pub(in crate::env) struct HoverLanes<'a> {
-    pub(in crate::env) p: &'a [f64],
-    pub(in crate::env) v: &'a [f64],
-    pub(in crate::env) r: &'a [f64],
-    pub(in crate::env) w: &'a [f64],
+    pub(in crate::env) state: StateBlock<'a>,
     /// Sum of squares of this step's normalized action.
     pub(in crate::env) a2: &'a [f64; LANES],
     /// Sum of squares of its change from the previous action.
@@ -92,7 +90,8 @@ impl Task {
             *v = obs_value(*v as f64);
         }
         let mut zeros = [0.0f64; LANES];
-        for q in [x.p, x.v, x.r, x.w] {
+        let s = x.state;
+        for q in [&s.p[..], &s.v[..], &s.r[..], &s.w[..]] {
             for comp in q.chunks_exact(LANES) {
                 for l in 0..LANES {
                     zeros[l] += comp[l] * 0.0;
@@ -111,13 +110,8 @@ impl Task {
     /// The body of [`Task::score_hover_block`]: branch-free loops over the lanes.
     #[inline(always)]
     fn score_hover_block_body(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
-        let HoverLanes { a2, d2, .. } = x;
-        let (p, v, r, w) = (
-            &x.p[..3 * LANES],
-            &x.v[..3 * LANES],
-            &x.r[..9 * LANES],
-            &x.w[..3 * LANES],
-        );
+        let HoverLanes { a2, d2, state } = x;
+        let StateBlock { p, v, r, w } = state;
         let t = self.start;
         let k = &self.reward;
         let at = |x: &[f64], c: usize, l: usize| x[c * LANES + l];
@@ -243,10 +237,12 @@ mod tests {
             let (a2, d2) = action_sums(&a, &a_prev);
             task.score_hover_block(
                 HoverLanes {
-                    p: &p,
-                    v: &v,
-                    r: &r,
-                    w: &w,
+                    state: StateBlock {
+                        p: p[..].try_into().unwrap(),
+                        v: v[..].try_into().unwrap(),
+                        r: r[..].try_into().unwrap(),
+                        w: w[..].try_into().unwrap(),
+                    },
                     a2: &a2,
                     d2: &d2,
                 },
