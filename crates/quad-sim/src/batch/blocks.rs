@@ -191,16 +191,7 @@ impl QuadBatch {
     #[inline]
     pub(crate) fn step_block(&mut self, b: usize, substeps: usize) {
         let kernel = select_kernel(self.integrator, self.model == Model::Rigid, self.any_drag);
-        let mut all = Chunks {
-            p: &mut self.pos,
-            v: &mut self.vel,
-            r: &mut self.rot,
-            w: &mut self.omega,
-            m: &mut self.motor,
-            u: &mut self.cmd,
-            f: forces(&self.force, self.any_force),
-            rows: &[],
-        };
+        let mut all = whole_chunks!(self, &[]);
         all.step_block(kernel, &self.coef, self.shared, 0, b, substeps, self.dt);
     }
 

@@ -17,6 +17,24 @@
 //! its lane, block, chunk or thread (no FMA contraction, no reductions across instances), so
 //! trajectories are bitwise independent of N and of the thread count.
 
+/// The batch's whole buffers as [`Chunks`](blocks::Chunks), built from field borrows so that
+/// the pool and coefficients can be borrowed beside them (a method would borrow all of
+/// `self`).
+macro_rules! whole_chunks {
+    ($s:ident, $rows:expr) => {
+        $crate::batch::blocks::Chunks {
+            p: &mut $s.pos,
+            v: &mut $s.vel,
+            r: &mut $s.rot,
+            w: &mut $s.omega,
+            m: &mut $s.motor,
+            u: &mut $s.cmd,
+            f: $crate::batch::blocks::forces(&$s.force, $s.any_force),
+            rows: $rows,
+        }
+    };
+}
+
 mod blocks;
 pub(crate) use blocks::StateBlock;
 
@@ -539,16 +557,7 @@ impl QuadBatch {
             }
             Ok(())
         };
-        let chunks = Chunks {
-            p: &mut self.pos,
-            v: &mut self.vel,
-            r: &mut self.rot,
-            w: &mut self.omega,
-            m: &mut self.motor,
-            u: &mut self.cmd,
-            f: blocks::forces(&self.force, self.any_force),
-            rows,
-        };
+        let chunks = whole_chunks!(self, rows);
         // Chunks of `chunk` instances, so small batches skip the pool handshake, which
         // costs more than their work.
         let _ = self.pool.run(chunks, chunk, &run);
