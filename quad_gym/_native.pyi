@@ -138,6 +138,9 @@ class VecCore:
     @property
     def obs_dim(self) -> int: ...
     @property
+    def num_threads(self) -> int:
+        """Threads a step runs on (the count asked for, capped at the available cores)."""
+    @property
     def config(self) -> dict[str, Any]: ...
     @property
     def autoreset(self) -> str: ...

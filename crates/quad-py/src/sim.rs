@@ -18,7 +18,8 @@ use quad_sim::{Finite, Integrator, Model, QuadBatch, Quantity};
 ///     dt: physics step, s.
 ///     model: "rigid" (Euler's equations, default) or "seed" (paper eqs. 47-52 as printed).
 ///     integrator: "euler" (paper's scheme, default) or "rk4" (RKMK4).
-///     num_threads: worker threads, None = one per core. Results do not depend on it.
+///     num_threads: worker threads, None = one per core this process may use; a larger
+///         count is capped at those cores. Results do not depend on it.
 #[pyclass(name = "Sim", module = "quad_gym")]
 pub struct PySim {
     batch: QuadBatch,
@@ -121,7 +122,8 @@ impl PySim {
             inner: self.batch.params(0).clone(),
         }
     }
-    /// Worker threads used by `step`.
+    /// Threads `step` runs on: the count set (None = every core), capped at the cores this
+    /// process may use.
     #[getter]
     fn get_num_threads(&self) -> usize {
         self.batch.num_threads()

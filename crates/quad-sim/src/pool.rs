@@ -37,7 +37,12 @@ pub trait Split: Sized + Send {
 pub struct Pool {
     pool: Option<ThreadPool>,
     requested: usize,
-    pid: u32,
+    /// `requested` resolved against the cores this process may use, once per setting:
+    /// `available_parallelism` reads cgroup and affinity files on Linux, far too slow for
+    /// every step.
+    threads: usize,
+    /// [`forks`] when the pool was started.
+    forks: usize,
     /// Counts runs; a worker staying awake stops as soon as it changes.
     runs: Arc<AtomicUsize>,
     /// Workers staying awake now (observed by the tests).
@@ -45,43 +50,56 @@ pub struct Pool {
 }
 
 impl Pool {
-    /// Work on `num_threads` threads, the caller included; `0` means one per core.
+    /// Work on `num_threads` threads, the caller included; `0` means one per core. A count
+    /// above the cores this process may use is capped to them: more threads than cores only
+    /// take turns on them, and spinning workers would slow every other thread.
     pub fn new(num_threads: usize) -> Self {
         Self {
             pool: None,
             requested: num_threads,
-            pid: std::process::id(),
+            threads: resolve(num_threads),
+            forks: forks(),
             runs: Arc::default(),
             awake: Arc::default(),
         }
     }
 
-    /// Number of threads the work runs on, the calling thread included.
+    /// Number of threads the work runs on, the calling thread included: the count asked
+    /// for, capped at the cores this process may use (see [`Pool::new`]).
     pub fn num_threads(&self) -> usize {
-        if self.requested == 0 {
-            std::thread::available_parallelism().map_or(1, |n| n.get())
-        } else {
-            self.requested
-        }
+        self.threads
+    }
+
+    /// The count last asked for (`0` = one per core), before the cap.
+    pub fn requested_threads(&self) -> usize {
+        self.requested
     }
 
     /// Changes the number of threads (`0` = one per core); takes effect on the next call.
     pub fn set_num_threads(&mut self, num_threads: usize) {
-        if num_threads != self.requested {
-            self.requested = num_threads;
+        let threads = resolve(num_threads);
+        self.requested = num_threads;
+        if threads != self.threads {
+            self.threads = threads;
             self.pool = None;
         }
     }
 
-    fn workers(&mut self) -> &ThreadPool {
-        let pid = std::process::id();
-        if pid != self.pid {
+    /// Forgets a pool inherited across `fork` and resolves the thread count again.
+    fn after_fork(&mut self) {
+        let now = forks();
+        if now != self.forks {
             // After fork the old pool's threads are gone; dropping it would wait on them.
             if let Some(p) = self.pool.take() {
                 std::mem::forget(p);
             }
-            self.pid = pid;
+            self.forks = now;
+            // The child may run under another affinity mask.
+            self.threads = resolve(self.requested);
         }
+    }
+
+    fn workers(&mut self) -> &ThreadPool {
         let n = self.num_threads().max(2) - 1;
         self.pool.get_or_insert_with(|| {
             ThreadPoolBuilder::new()
@@ -106,6 +124,7 @@ impl Pool {
         unit: usize,
         f: &(impl Fn(usize, W) -> Result<(), E> + Sync),
     ) -> Result<(), E> {
+        self.after_fork();
         let unit = unit.max(1);
         let n = work.len();
         let units = n.div_ceil(unit);
@@ -179,6 +198,41 @@ impl Pool {
             Some((_, e)) => Err(e),
             None => Ok(()),
         }
+    }
+}
+
+static FORKS: AtomicUsize = AtomicUsize::new(0);
+
+/// How many times this process is a `fork` child of a process that used a pool: a counter
+/// bumped by a `pthread_atfork` handler, read without a system call (`getpid` is one).
+fn forks() -> usize {
+    static HANDLER: std::sync::Once = std::sync::Once::new();
+    HANDLER.call_once(|| {
+        #[cfg(unix)]
+        {
+            extern "C" fn child() {
+                FORKS.fetch_add(1, Ordering::Relaxed);
+            }
+            // SAFETY: registers a handler that only touches an atomic, which is
+            // async-signal-safe as `fork` requires.
+            unsafe { libc::pthread_atfork(None, None, Some(child)) };
+        }
+    });
+    FORKS.load(Ordering::Relaxed)
+}
+
+/// Cores this process may use (its affinity mask and cgroup quota), at least one.
+pub fn available_cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// Threads for a requested count: `0` = every available core, others capped at them.
+fn resolve(requested: usize) -> usize {
+    let cores = available_cores();
+    if requested == 0 {
+        cores
+    } else {
+        requested.min(cores)
     }
 }
 
@@ -286,6 +340,24 @@ mod tests {
         let mut single = Pool::new(1);
         single.run(Range(0..64), 8, &ok).unwrap();
         assert_eq!(single.awake.load(Relaxed), 0);
+    }
+
+    #[test]
+    fn the_thread_count_is_resolved_once_and_capped_at_the_cores() {
+        let cores = super::available_cores();
+        let mut pool = Pool::new(0);
+        assert_eq!(pool.num_threads(), cores);
+        pool.set_num_threads(10_000);
+        assert_eq!(pool.num_threads(), cores, "capped");
+        assert_eq!(pool.requested_threads(), 10_000);
+        pool.set_num_threads(1);
+        assert_eq!(pool.num_threads(), 1);
+        assert_eq!(Pool::new(usize::MAX).num_threads(), cores);
+        // A huge request starts no more workers than cores.
+        let mut big = Pool::new(100_000);
+        big.run(Range(0..64), 8, &|_, _r: Range| Ok::<(), ()>(()))
+            .unwrap();
+        assert_eq!(big.workers().current_num_threads(), cores.max(2) - 1);
     }
 
     #[test]

@@ -207,8 +207,9 @@ impl Rings {
 ///     num_envs: number of instances.
 ///     config: dict of config keys (docs/env-core.md); unknown keys raise ValueError.
 ///     autoreset: "next_step" (Gymnasium), "same_step" (SB3) or "disabled".
-///     num_threads: worker threads, None = one per core. Results do not depend on it;
-///         after fork the pools are rebuilt.
+///     num_threads: worker threads, None = one per core this process may use; a larger
+///         count is capped at those cores. Results do not depend on it; after fork the
+///         pools are rebuilt.
 #[pyclass(name = "VecCore", module = "quad_gym._native")]
 pub struct PyVecCore {
     core: VecEnvCore,
@@ -324,6 +325,13 @@ impl PyVecCore {
     #[getter]
     fn obs_dim(&self) -> usize {
         self.core.obs_dim()
+    }
+
+    /// Threads a step runs on, the calling one included: the count asked for (None = every
+    /// core), capped at the cores this process may use.
+    #[getter]
+    fn num_threads(&self) -> usize {
+        self.core.num_threads()
     }
 
     /// The full normalized config (every key, defaults filled in); a fresh dict.
