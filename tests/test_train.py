@@ -7,6 +7,8 @@ docs/training.md; the learnability test trains PPO from scratch on hover.
 from __future__ import annotations
 
 import pickle
+import sys
+import types
 from pathlib import Path
 
 import numpy as np
@@ -543,6 +545,31 @@ def test_timing_median_counts_unmet_seeds_as_slowest():
     # One of two met: the median is the unmet one, however fast the other.
     assert _median_time([run(100, 10.0), run(None, 5.0)]).startswith("not met")
     assert _median_time([run(None, 1.0)] * 3).startswith("not met")
+
+
+def test_trainer_option_reaches_the_train_args():
+    from train.__main__ import _train_args, build_parser
+
+    parser = build_parser()
+    assert _train_args("hover", parser.parse_args(["hover"])).trainer == "sb3"
+    assert _train_args("hover", parser.parse_args(["hover", "--trainer", "fast"])).trainer == "fast"
+    with pytest.raises(SystemExit):
+        parser.parse_args(["waypoint", "--trainer", "jax"])
+
+
+def test_train_hands_a_fast_run_to_train_fast(monkeypatch, tmp_path):
+    calls = []
+    fake = types.ModuleType("train.fast")
+    fake.train_fast = lambda args: calls.append(args) or tmp_path
+    monkeypatch.setitem(sys.modules, "train.fast", fake)
+    args = TrainArgs(trainer="fast", timesteps=1, out=tmp_path)
+    assert train(args) == tmp_path
+    assert calls == [args]
+
+
+def test_train_rejects_an_unknown_trainer():
+    with pytest.raises(ValueError, match=r"trainer: expected one of \('sb3', 'fast'\), got 'jax'"):
+        train(TrainArgs(trainer="jax"))
 
 
 def test_set_overrides_accumulate_over_repeated_flags():

@@ -21,7 +21,7 @@ from typing import Any
 import yaml
 
 from train.config import config_names
-from train.ppo import TrainArgs
+from train.ppo import TRAINERS, TrainArgs
 
 #: What ``python -m train demo`` trains: the fastest recipe to the hover criterion (six of
 #: eight seeds meet it within 6 M env steps; seeds 0-2: median 4.4 M steps, 118 s here).
@@ -49,6 +49,12 @@ def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
     p.add_argument("--num-envs", type=int, help="parallel envs (default: the config's)")
     p.add_argument(
         out, dest="train_out", type=Path, help="run directory (default runs/<task>/seed<S>)"
+    )
+    p.add_argument(
+        "--trainer",
+        choices=TRAINERS,
+        default="sb3",
+        help="sb3: stable-baselines3 PPO (default); fast: the batched trainer of train/fast.py",
     )
     p.add_argument("--torch-threads", type=int, default=1, help="torch threads (default 1)")
     p.add_argument("--env-threads", type=int, help="Rust env threads (default: all cores)")
@@ -92,6 +98,7 @@ def _train_args(task: str, ns: argparse.Namespace, **changes: Any) -> TrainArgs:
         verbose=0 if ns.quiet else 1,
         overrides=_set(ns.set),
         init=ns.init,
+        trainer=ns.trainer,
     )
     for key, value in changes.items():
         setattr(args, key, value)

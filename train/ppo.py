@@ -66,6 +66,9 @@ class TrainArgs:
         init: A run directory (or checkpoint ``.zip``) to start from instead of a fresh
             network: its weights and VecNormalize statistics are loaded before training
             (fine-tuning). Its observation and action sizes must match the config's.
+        trainer: ``"sb3"``: stable-baselines3 PPO (:func:`train`); ``"fast"``: the batched
+            trainer of ``train/fast.py`` (``train.fast.train_fast``), which saves the same
+            files.
     """
 
     task: str = "hover"
@@ -82,7 +85,11 @@ class TrainArgs:
     verbose: int = 1
     overrides: dict[str, Any] = field(default_factory=dict)
     init: Path | None = None
+    trainer: str = "sb3"
 
+
+#: The values of ``TrainArgs.trainer``.
+TRAINERS = ("sb3", "fast")
 
 # ------------------------------------------------------------- hyperparameters
 
@@ -406,14 +413,8 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int
                 # The criterion's success rates swing between evaluations, so the run
                 # keeps its best policy by that measure (like SB3's EvalCallback).
                 self.best = score
-                best = out / "best"
-                best.mkdir(parents=True, exist_ok=True)
-                self.model.save(best / MODEL_FILE)
-                norm = _find_normalize(self.training_env)
-                if norm is not None:
-                    norm.save(str(best / NORMALIZE_FILE))
                 meta = {**config, "best": {"timesteps": self.num_timesteps, **result}}
-                (best / CONFIG_FILE).write_text(yaml.safe_dump(_plain(meta), sort_keys=False))
+                save_policy(out / "best", self.model, self.training_env, meta)
             if result["passed"] and self.met_at is None:
                 self.met_at = self.num_timesteps
                 return not self.stop
@@ -437,12 +438,40 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int
     return callbacks
 
 
+def save_policy(out: Path, model: Any, venv: Any, config: dict[str, Any]) -> None:
+    """Write a policy directory: the model, its normalization statistics and ``config``.
+
+    Args:
+        out: The directory (created if missing); :func:`load_policy` reads it back.
+        model: The ``stable_baselines3.PPO`` model.
+        venv: The env it trains on; the statistics of the ``VecNormalize`` in its wrapper
+            chain are saved (none without one).
+        config: The training config (and any records of the run) for ``config.yaml``.
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    model.save(out / MODEL_FILE)
+    norm = _find_normalize(venv)
+    if norm is not None:
+        norm.save(str(out / NORMALIZE_FILE))
+    (out / CONFIG_FILE).write_text(yaml.safe_dump(_plain(config), sort_keys=False))
+
+
 def train(args: TrainArgs) -> Path:
     """Train PPO as configured and save model, statistics and config to ``args.out``.
 
     Returns:
         The output directory (load it with :func:`load_policy`).
+
+    Raises:
+        ValueError: ``args.trainer`` is not one of :data:`TRAINERS`.
     """
+    if args.trainer not in TRAINERS:
+        raise ValueError(f"trainer: expected one of {TRAINERS}, got {args.trainer!r}")
+    if args.trainer == "fast":
+        from train.fast import train_fast
+
+        return train_fast(args)
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.utils import set_random_seed
@@ -494,10 +523,6 @@ def train(args: TrainArgs) -> Path:
     wall = time.perf_counter() - start
     steps = int(model.num_timesteps)
 
-    model.save(out / MODEL_FILE)
-    norm = _find_normalize(venv)
-    if norm is not None:
-        norm.save(str(out / NORMALIZE_FILE))
     run: dict[str, Any] = {
         "args": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(args).items()},
         "env_steps": steps,
@@ -511,7 +536,7 @@ def train(args: TrainArgs) -> Path:
         run["train_seconds_without_eval"] = round(wall - criterion.eval_seconds, 2)
         run["criterion_history"] = criterion.history
     config["run"] = run
-    (out / CONFIG_FILE).write_text(yaml.safe_dump(_plain(config), sort_keys=False))
+    save_policy(out, model, venv, config)
     venv.close()
     if args.verbose:
         print(
