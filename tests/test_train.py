@@ -6,9 +6,15 @@ docs/training.md; the learnability test trains PPO from scratch on hover.
 
 from __future__ import annotations
 
+import base64
+import contextlib
+import json
+import os
 import pickle
 import sys
 import types
+import warnings
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -20,11 +26,13 @@ pytest.importorskip("yaml")
 
 from train import evaluate as ev
 from train.config import CONFIG_DIR, config_names, load_config
+from train.policy import FORMAT, UntrustedFileError, load_statistics, save_policy
 from train.ppo import (
     Interface,
     TrainArgs,
     env_kwargs,
     load_policy,
+    make_vec_env,
     train,
 )
 
@@ -275,8 +283,9 @@ def test_train_save_load_predict(tmp_path):
             overrides={"ppo": {"n_steps": 32, "batch_size": 256, "n_epochs": 1}},
         )
     )
-    for name in ("model.zip", "vecnormalize.pkl", "config.yaml"):
+    for name in ("policy.pt", "normalize.json", "config.yaml", "optimizer.pt"):
         assert (out / name).is_file()
+    assert not list(out.rglob("*.zip")) and not list(out.rglob("*.pkl"))
     policy = load_policy(out)
     assert policy.config["run"]["env_steps"] >= 2048
     from quad_gym.sb3 import QuadVecEnv
@@ -298,7 +307,8 @@ def test_train_save_load_predict(tmp_path):
     expected = policy.interface.act(raw)
     np.testing.assert_allclose(actions, expected)
     venv.close()
-    checkpoint = sorted((out / "checkpoints").glob("*.zip"))[-1]
+    checkpoint = sorted((out / "checkpoints").iterdir())[-1]
+    assert checkpoint.name == "hover_1024_steps"
     assert load_policy(checkpoint).predict(obs)[0].shape == (3, 4)
 
 
@@ -365,7 +375,7 @@ def test_geometric_controller_meets_the_hover_criterion():
 
 
 @needs_core
-@pytest.mark.skipif(not (MODELS / "hover" / "model.zip").is_file(), reason="no shipped policy")
+@pytest.mark.skipif(not (MODELS / "hover" / "policy.pt").is_file(), reason="no shipped policy")
 def test_shipped_hover_policy_keeps_its_measured_success():
     """Regression guard for models/hover at its measured level (docs/training.md).
 
@@ -385,7 +395,7 @@ def test_shipped_hover_policy_keeps_its_measured_success():
 
 
 @needs_core
-@pytest.mark.skipif(not (MODELS / "hover" / "model.zip").is_file(), reason="no shipped policy")
+@pytest.mark.skipif(not (MODELS / "hover" / "policy.pt").is_file(), reason="no shipped policy")
 def test_criterion_confirmation_runs_only_after_the_screen_and_decides():
     """`confirm` reruns the criterion larger (its own episodes and seed) once the screen
     reaches `above`, and its rates, not the screen's, decide `passed`."""
@@ -409,7 +419,7 @@ def test_criterion_confirmation_runs_only_after_the_screen_and_decides():
 
 @needs_core
 @pytest.mark.skipif(
-    not (MODELS / "hover_residual" / "model.zip").is_file(), reason="no shipped policy"
+    not (MODELS / "hover_residual" / "policy.pt").is_file(), reason="no shipped policy"
 )
 def test_shipped_residual_hover_policy_meets_the_hover_criterion():
     """models/hover_residual: >= 99% of the 1000 seeded starts within 5 cm, nominal and
@@ -422,7 +432,7 @@ def test_shipped_residual_hover_policy_meets_the_hover_criterion():
 
 @needs_core
 @pytest.mark.skipif(
-    not (MODELS / "waypoint_residual" / "model.zip").is_file(), reason="no shipped policy"
+    not (MODELS / "waypoint_residual" / "policy.pt").is_file(), reason="no shipped policy"
 )
 def test_shipped_residual_waypoint_policy_meets_the_square_criterion():
     """models/waypoint_residual passes every corner of the square within 10 cm in 2 m/s
@@ -435,7 +445,7 @@ def test_shipped_residual_waypoint_policy_meets_the_square_criterion():
 
 
 @needs_core
-@pytest.mark.skipif(not (MODELS / "waypoint" / "model.zip").is_file(), reason="no shipped policy")
+@pytest.mark.skipif(not (MODELS / "waypoint" / "policy.pt").is_file(), reason="no shipped policy")
 def test_shipped_waypoint_policy_flies_the_square():
     """models/waypoint passes every corner within 10 cm on the nominal square.
 
@@ -487,7 +497,7 @@ def test_ppo_learns_hover_from_scratch(tmp_path):
 TINY_PPO = {"n_steps": 32, "batch_size": 256, "n_epochs": 1}
 
 
-def _tiny_run(out, timesteps=512, task="hover", ppo=TINY_PPO, **kwargs):
+def _tiny_run(out, timesteps=512, task="hover", ppo=TINY_PPO, overrides_extra=None, **kwargs):
     """A few PPO updates on 16 envs, quietly (a run directory to load or start from)."""
     return train(
         TrainArgs(
@@ -498,7 +508,7 @@ def _tiny_run(out, timesteps=512, task="hover", ppo=TINY_PPO, **kwargs):
             progress_bar=False,
             tensorboard=False,
             verbose=0,
-            overrides={"ppo": ppo},
+            overrides={"ppo": ppo, **(overrides_extra or {})},
             **kwargs,
         )
     )
@@ -511,15 +521,12 @@ def test_init_starts_from_a_saved_run(tmp_path):
     a = load_policy(src)
     b = load_policy(_tiny_run(tmp_path / "b", seed=2, init=src, ppo=frozen))
     c = load_policy(_tiny_run(tmp_path / "c", seed=2, ppo=frozen))
-    weights = [p.model.policy.state_dict() for p in (a, b, c)]
+    weights = [p.model.state_dict() for p in (a, b, c)]
     for name, x in weights[0].items():
         np.testing.assert_array_equal(x.numpy(), weights[1][name].numpy(), err_msg=name)
     assert any(not np.array_equal(x.numpy(), weights[2][k].numpy()) for k, x in weights[0].items())
     # The normalization continues from the saved statistics: their sample count goes on.
-    counts = {}
-    for run in ("a", "b", "c"):
-        with (tmp_path / run / "vecnormalize.pkl").open("rb") as f:
-            counts[run] = pickle.load(f).obs_rms.count
+    counts = {run: load_statistics(tmp_path / run)["obs_count"] for run in ("a", "b", "c")}
     assert counts["b"] > counts["a"] + 0.9 * counts["c"]
     assert counts["c"] < counts["a"]
 
@@ -528,6 +535,140 @@ def test_init_rejects_a_policy_of_another_task(tmp_path):
     src = _tiny_run(tmp_path / "a")
     with pytest.raises(ValueError, match="init: the policy at"):
         _tiny_run(tmp_path / "b", task="waypoint", init=src)
+
+
+# ------------------------------------------------------------------ policy files
+
+SHIPPED = ["hover", "hover_residual", "waypoint", "waypoint_residual"]
+
+
+@needs_core
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_policies_load_without_trust_and_act_as_their_pickles_did(name):
+    """Each shipped policy loads from policy.pt and normalize.json, and gives the actions
+    its pickle version gave (recorded before the conversion) on 12 steps of 8 flights."""
+    run = MODELS / name
+    assert not list(run.rglob("*.zip")) and not list(run.rglob("*.pkl")), "pickles shipped"
+    reference = np.load(ROOT / "tests" / "data" / "shipped_policy_actions.npz")
+    policy = load_policy(run)
+    state = None
+    for obs, expected in zip(reference[f"{name}/obs"], reference[f"{name}/actions"], strict=True):
+        actions, state = policy.predict(obs, state, deterministic=True)
+        np.testing.assert_allclose(actions, expected, rtol=1e-6, atol=1e-4)
+
+
+def _pickle_run(tmp_path):
+    """A run directory in the pickle format of earlier runs, and the PPO model in it."""
+    from stable_baselines3 import PPO
+
+    config = load_config("hover")
+    venv = make_vec_env(config, 4, seed=0)
+    model = PPO("MlpPolicy", venv, n_steps=8, batch_size=32, device="cpu")
+    run = tmp_path / "old"
+    run.mkdir()
+    model.save(run / "model.zip")
+    venv.save(str(run / "vecnormalize.pkl"))
+    (run / "config.yaml").write_text(yaml.safe_dump(config))
+    return run, model, venv
+
+
+@needs_core
+def test_pickle_format_loads_only_when_trusted_and_matches_the_safe_format(tmp_path):
+    run, model, venv = _pickle_run(tmp_path)
+    with pytest.raises(UntrustedFileError, match=r"trusted=True \(command line: --trust-pickle\)"):
+        load_policy(run)
+    old = load_policy(run, trusted=True)
+    save_policy(tmp_path / "new", model, venv, load_config("hover"))
+    new = load_policy(tmp_path / "new")
+    from quad_gym.sb3 import QuadVecEnv
+
+    raw = QuadVecEnv(num_envs=4, **old.env_kwargs)
+    obs = raw.reset()
+    np.testing.assert_array_equal(old.predict(obs)[0], new.predict(obs)[0])
+    assert load_statistics(run, trusted=True) == load_statistics(tmp_path / "new")
+    venv.close()
+    raw.close()
+    from train.__main__ import main
+
+    args = ["evaluate", "--hover", str(run), "--hover-residual", str(tmp_path / "none")]
+    args += ["--tasks", "hover", "--episodes", "2", "--no-plots", "--out", str(tmp_path / "e")]
+    with pytest.raises(UntrustedFileError):
+        main(args)
+    assert main([*args, "--trust-pickle"]) == 0
+    assert "| learned |" in (tmp_path / "e" / "evaluation.md").read_text()
+
+
+class _Payload:
+    """Unpickling this creates the directory ``marker``: a stand-in for any code."""
+
+    def __init__(self, marker: Path) -> None:
+        self.marker = str(marker)
+
+    def __reduce__(self):
+        return (os.mkdir, (self.marker,))
+
+
+def test_crafted_pickle_files_run_no_code_when_loaded_without_trust(tmp_path):
+    marker = tmp_path / "code-ran"
+    payload = pickle.dumps(_Payload(marker))
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "vecnormalize.pkl").write_bytes(payload)
+    # SB3's model.zip: the JSON "data" entry holds base64 pickles, unpickled by PPO.load.
+    serialized = {":type:": "<class 'x'>", ":serialized:": base64.b64encode(payload).decode()}
+    with zipfile.ZipFile(run / "model.zip", "w") as z:
+        z.writestr("data", json.dumps({"policy_class": serialized}))
+    (run / "config.yaml").write_text(yaml.safe_dump(load_config("hover")))
+    for path in (run, run / "model.zip"):
+        with pytest.raises(UntrustedFileError, match="pickle format"):
+            load_policy(path)
+    with pytest.raises(UntrustedFileError):
+        load_statistics(run)
+    with pytest.raises(UntrustedFileError):
+        _tiny_run(tmp_path / "b", init=run)
+    assert not marker.exists()
+    # The files are real attacks: the loaders that unpickle run the payload.
+    pickle.loads((run / "vecnormalize.pkl").read_bytes())
+    assert marker.is_dir()
+    marker.rmdir()
+    from stable_baselines3.common.save_util import load_from_zip_file
+
+    with warnings.catch_warnings(), contextlib.suppress(Exception):
+        warnings.simplefilter("ignore")
+        load_from_zip_file(run / "model.zip")
+    assert marker.is_dir()
+
+
+def test_a_policy_file_holding_objects_is_refused_unexecuted(tmp_path):
+    import torch
+
+    marker = tmp_path / "code-ran"
+    run = tmp_path / "run"
+    run.mkdir()
+    torch.save({"format": FORMAT, "state_dict": _Payload(marker)}, run / "policy.pt")
+    (run / "normalize.json").write_text('{"norm_obs": false}')
+    (run / "config.yaml").write_text(yaml.safe_dump(load_config("hover")))
+    with pytest.raises(ValueError, match="holds objects other than tensors and plain values"):
+        load_policy(run)
+    assert not marker.exists()
+    torch.save({"state_dict": {}}, run / "policy.pt")
+    with pytest.raises(ValueError, match="expected a 'quad_gym-policy-1' file"):
+        load_policy(run)
+    (run / "policy.pt").unlink()
+    with pytest.raises(FileNotFoundError, match="path: expected a policy directory"):
+        load_policy(run)
+
+
+@needs_core
+def test_the_criterions_best_policy_is_a_policy_directory(tmp_path):
+    out = _tiny_run(
+        tmp_path / "run",
+        timesteps=1024,
+        overrides_extra={"criterion": {"every": 512, "episodes": 2}},
+    )
+    best = yaml.safe_load((out / "best" / "config.yaml").read_text())["best"]
+    assert best["timesteps"] >= 512
+    assert load_policy(out / "best").predict(np.zeros((1, 22), np.float32))[0].shape == (1, 4)
 
 
 def test_timing_median_counts_unmet_seeds_as_slowest():

@@ -72,6 +72,7 @@ def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
         type=Path,
         help="start from this run's weights and normalization (fine-tuning)",
     )
+    _add_trust_arg(p)
     p.add_argument(
         "--set",
         nargs="+",
@@ -79,6 +80,15 @@ def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
         default=[],
         metavar="KEY=VALUE",
         help="override config keys, e.g. ppo.n_epochs=3 env.gust_std=0.5 (repeatable)",
+    )
+
+
+def _add_trust_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--trust-pickle",
+        action="store_true",
+        help="also load policies in the pickle format of earlier runs (model.zip, "
+        "vecnormalize.pkl), which can run code from the files: only from sources you trust",
     )
 
 
@@ -98,6 +108,7 @@ def _train_args(task: str, ns: argparse.Namespace, **changes: Any) -> TrainArgs:
         verbose=0 if ns.quiet else 1,
         overrides=_set(ns.set),
         init=ns.init,
+        trust_pickle=ns.trust_pickle,
         trainer=ns.trainer,
     )
     for key, value in changes.items():
@@ -143,6 +154,7 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
     )
     ev.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
     _add_eval_args(ev)
+    _add_trust_arg(ev)
 
     demo = sub.add_parser(
         "demo", help=f"train {DEMO_CONFIG} until the hover criterion is met, then evaluate it"
@@ -184,6 +196,7 @@ def main(argv: list[str] | None = None) -> int:
             seed=ns.eval_seed,
             tasks=tuple(ns.tasks),
             plots=not ns.no_plots,
+            trusted=ns.trust_pickle,
         )
         return 0
     if ns.command == "demo":
@@ -193,6 +206,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _demo(ns: argparse.Namespace) -> int:
     from train.evaluate import evaluate
+    from train.policy import has_policy
     from train.ppo import run_record, train
 
     start = time.perf_counter()
@@ -206,7 +220,7 @@ def _demo(ns: argparse.Namespace) -> int:
     # The criterion's best policy (selected on other seeds than the evaluation's).
     best = run / "best"
     evaluate(
-        hover_policy=best if (best / "model.zip").is_file() else run,
+        hover_policy=best if has_policy(best) else run,
         hover_residual_policy=None,
         waypoint_residual_policy=None,
         out=ns.out,

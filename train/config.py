@@ -15,6 +15,14 @@ import yaml
 CONFIG_DIR = Path(__file__).resolve().parent / "configs"
 
 
+def env_kwargs(config: dict[str, Any]) -> dict[str, Any]:
+    """The ``QuadVecEnv`` keyword arguments of a config (rad_s mode with nominal actions)."""
+    kwargs = dict(config["env"])
+    if config.get("nominal_actions", False):
+        kwargs["action_mode"] = "rad_s"
+    return kwargs
+
+
 def config_names() -> list[str]:
     """The names of the configs in :data:`CONFIG_DIR`, sorted (the CLI's tasks)."""
     return sorted(p.stem for p in CONFIG_DIR.glob("*.yaml"))

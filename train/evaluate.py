@@ -427,6 +427,7 @@ def evaluate(
     plots: bool = True,
     num_threads: int | None = None,
     verbose: bool = True,
+    trusted: bool = False,
 ) -> dict[str, Any]:
     """Run every controller over every scenario; write the table, JSON and plots.
 
@@ -445,11 +446,13 @@ def evaluate(
         plots: Write the PNG plots.
         num_threads: Rust worker threads.
         verbose: Print the tables.
+        trusted: Also load policies in the pickle format of earlier runs, whose loading
+            can run code from the files (:func:`train.ppo.load_policy`).
 
     Returns:
         ``{task: {scenario: {controller: metrics}}}`` (also in ``evaluation.json``).
     """
-    from train.ppo import load_policy
+    from train.policy import has_policy, load_policy
     from train.report import markdown, plot
 
     out = Path(out)
@@ -460,13 +463,14 @@ def evaluate(
     for task in tasks:
         policy_path = hover_policy if task == "hover" else waypoint_policy
         controllers: list[Controller] = [OpenLoop(task), Geometric(task)]
-        if policy_path is not None and (Path(policy_path) / "model.zip").is_file():
-            controllers.append(Learned(load_policy(policy_path)))
+        if policy_path is not None and has_policy(policy_path):
+            controllers.append(Learned(load_policy(policy_path, trusted=trusted)))
         elif verbose:
             print(f"{task}: no learned policy at {policy_path}, skipping it")
         residual = hover_residual_policy if task == "hover" else waypoint_residual_policy
-        if residual is not None and (Path(residual) / "model.zip").is_file():
-            controllers.append(Learned(load_policy(residual), name="residual"))
+        if residual is not None and has_policy(residual):
+            policy = load_policy(residual, trusted=trusted)
+            controllers.append(Learned(policy, name="residual"))
         episodes = hover_episodes if task == "hover" else square_episodes
         metric = hover_metrics if task == "hover" else square_metrics
         results[task], flights[task] = {}, {}

@@ -1,4 +1,4 @@
-"""Train a PPO policy on a quad_gym task with stable-baselines3, and load it back.
+"""Train a PPO policy on a quad_gym task with stable-baselines3.
 
 One run::
 
@@ -9,36 +9,61 @@ wraps it in ``VecMonitor`` (episode returns and lengths) and ``VecNormalize`` (r
 observation normalization, optional reward scaling), and trains ``stable_baselines3.PPO``
 with the config's hyperparameters. The output directory then holds::
 
-    model.zip          SB3 PPO (policy, value function, optimizer state)
-    vecnormalize.pkl   the VecNormalize statistics (observation mean and variance)
+    policy.pt          the network's weights and spaces (train/policy.py)
+    normalize.json     the VecNormalize statistics (observation mean and variance, ...)
     config.yaml        the config actually used, the arguments and the run's timings
-    checkpoints/       intermediate models and statistics (CheckpointCallback)
+    optimizer.pt       optimizer state and step counts, for --resume
+    checkpoints/       intermediate policy directories, <name>_<steps>_steps/
+    best/              with a criterion: the best policy so far by that criterion
     tb/                TensorBoard logs (``tensorboard --logdir <out>/tb``)
 
 and ``load_policy(out).predict(obs)`` applies the saved normalization and the policy in one
-call. The arguments are the fields of :class:`TrainArgs`; the YAML keys are described in
-``docs/training.md``.
+call. None of the files runs code when loaded (``train.policy``). The arguments are the
+fields of :class:`TrainArgs`; the YAML keys are described in ``docs/training.md``.
 """
 
 from __future__ import annotations
 
-import pickle
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import yaml
 
-from train.config import load_config
+from train.config import env_kwargs, load_config
 from train.interface import Interface, interface_wrapper
+from train.policy import (
+    CONFIG_FILE,
+    NORMALIZE_FILE,
+    POLICY_FILE,
+    Policy,
+    find_normalize,
+    load_policy,
+    load_statistics,
+    plain,
+    policy_from_training,
+    restore_statistics,
+    save_policy,
+)
+from train.policy import policy_kwargs as _policy_kwargs
 
-MODEL_FILE = "model.zip"
-NORMALIZE_FILE = "vecnormalize.pkl"
-CONFIG_FILE = "config.yaml"
-
-_ACTIVATIONS = ("tanh", "relu", "elu", "leaky_relu")
+__all__ = [
+    "CONFIG_FILE",
+    "NORMALIZE_FILE",
+    "POLICY_FILE",
+    "TRAINERS",
+    "Interface",
+    "Policy",
+    "TrainArgs",
+    "env_kwargs",
+    "load_policy",
+    "make_vec_env",
+    "policy_from_training",
+    "run_record",
+    "save_policy",
+    "train",
+]
 
 
 @dataclass
@@ -63,9 +88,13 @@ class TrainArgs:
         tensorboard: Write TensorBoard logs under ``<out>/tb``.
         verbose: 0 silent, 1 summary lines, 2 also SB3's per-update tables.
         overrides: Nested dict merged into the config after loading (``--set`` on the CLI).
-        init: A run directory (or checkpoint ``.zip``) to start from instead of a fresh
-            network: its weights and VecNormalize statistics are loaded before training
-            (fine-tuning). Its observation and action sizes must match the config's.
+        init: A policy directory (a run, its ``best/``, a checkpoint) to start from
+            instead of a fresh network: its weights and VecNormalize statistics are
+            loaded before training (fine-tuning). Its observation and action sizes must
+            match the config's.
+        trust_pickle: Allow ``init`` to be in the pickle format of earlier runs
+            (``model.zip``, ``vecnormalize.pkl``), whose loading can run code from the
+            files (see ``train.policy``).
         trainer: ``"sb3"``: stable-baselines3 PPO (:func:`train`); ``"fast"``: the batched
             trainer of ``train/fast.py`` (``train.fast.train_fast``), which saves the same
             files.
@@ -85,6 +114,7 @@ class TrainArgs:
     verbose: int = 1
     overrides: dict[str, Any] = field(default_factory=dict)
     init: Path | None = None
+    trust_pickle: bool = False
     trainer: str = "sb3"
 
 
@@ -105,37 +135,7 @@ def _lr_schedule(ppo: dict[str, Any]) -> Any:
     return lambda progress: final + progress * (lr - final)
 
 
-def _policy_kwargs(policy: dict[str, Any]) -> dict[str, Any]:
-    import torch
-
-    kwargs = dict(policy)
-    activation = kwargs.pop("activation_fn", "tanh")
-    if activation not in _ACTIVATIONS:
-        raise ValueError(
-            f"policy.activation_fn: expected one of {_ACTIVATIONS}, got {activation!r}"
-        )
-    kwargs["activation_fn"] = {
-        "tanh": torch.nn.Tanh,
-        "relu": torch.nn.ReLU,
-        "elu": torch.nn.ELU,
-        "leaky_relu": torch.nn.LeakyReLU,
-    }[activation]
-    arch = kwargs.pop("net_arch", [64, 64])
-    if isinstance(arch, list):
-        arch = {"pi": list(arch), "vf": list(arch)}
-    kwargs["net_arch"] = arch
-    return kwargs
-
-
 # ----------------------------------------------------------------------------- envs
-
-
-def env_kwargs(config: dict[str, Any]) -> dict[str, Any]:
-    """The ``QuadVecEnv`` keyword arguments of a config (rad_s mode with nominal actions)."""
-    kwargs = dict(config["env"])
-    if config.get("nominal_actions", False):
-        kwargs["action_mode"] = "rad_s"
-    return kwargs
 
 
 def make_vec_env(
@@ -177,181 +177,11 @@ def make_vec_env(
     return venv
 
 
-# ------------------------------------------------------------------------ the policy
-
-
-class Policy:
-    """A trained policy with its observation normalization, ready to act.
-
-    ``predict`` takes the observations of the env the policy was trained on, as that env
-    returns them (``quad_gym.sb3.QuadVecEnv(**policy.env_kwargs)``), and returns actions
-    for that env: with ``nominal_actions`` these are rad/s motor commands
-    (``action_mode == "rad_s"``), otherwise normalized actions.
-
-    Attributes:
-        model: The ``stable_baselines3.PPO`` model.
-        obs_mean: Observation mean, shape (obs_dim,), or None without normalization.
-        obs_var: Observation variance, shape (obs_dim,).
-        clip_obs: Normalized observations are clipped to ``[-clip_obs, clip_obs]``.
-        epsilon: Added to the variance before the square root.
-        config: The training config (:func:`load_config`).
-        interface: The :class:`Interface` between env and network.
-    """
-
-    def __init__(
-        self,
-        model: Any,
-        obs_mean: np.ndarray | None,
-        obs_var: np.ndarray | None,
-        clip_obs: float = 10.0,
-        epsilon: float = 1e-8,
-        config: dict[str, Any] | None = None,
-    ) -> None:
-        """Store the model and normalization (see the class docstring)."""
-        self.model = model
-        self.obs_mean = None if obs_mean is None else np.asarray(obs_mean, dtype=np.float64)
-        self.obs_var = None if obs_var is None else np.asarray(obs_var, dtype=np.float64)
-        self.clip_obs = float(clip_obs)
-        self.epsilon = float(epsilon)
-        self.config = config or {}
-        self.interface = Interface.from_config(self.config)
-
-    @property
-    def env_kwargs(self) -> dict[str, Any]:
-        """Keyword arguments of the env the policy was trained on (its ``action_mode``)."""
-        return env_kwargs(self.config) if self.config else {}
-
-    @property
-    def action_mode(self) -> str:
-        """The env action mode of the actions ``predict`` returns."""
-        return "rad_s" if self.interface.nominal_actions else "normalized"
-
-    @property
-    def stateful(self) -> bool:
-        """True when ``predict`` needs the state it returned on the previous step."""
-        return self.interface.stateful
-
-    def normalize(self, obs: np.ndarray) -> np.ndarray:
-        """Network inputs after the interface: apply the saved VecNormalize statistics."""
-        obs = np.asarray(obs, dtype=np.float32)
-        if self.obs_mean is None:
-            return obs
-        scaled = (obs - self.obs_mean) / np.sqrt(self.obs_var + self.epsilon)
-        return np.clip(scaled, -self.clip_obs, self.clip_obs).astype(np.float32)
-
-    def predict(
-        self,
-        obs: np.ndarray,
-        state: Any = None,
-        episode_start: np.ndarray | None = None,
-        deterministic: bool = True,
-    ) -> tuple[np.ndarray, Any]:
-        """Actions for raw env observations.
-
-        The signature and the state convention are SB3's (as for its recurrent
-        policies), so SB3 utilities such as ``evaluate_policy`` accept a ``Policy``.
-
-        Args:
-            obs: Observations as the env returns them, shape (n, obs_dim) or (obs_dim,).
-            state: What the previous call returned (a :class:`train.interface.Memory`),
-                or None at the start of every episode. Only a :attr:`stateful` policy
-                (acceleration or error-integral inputs, residual mode) uses it.
-            episode_start: Bool (n,): instances whose episode starts with ``obs``.
-            deterministic: Return the mean action instead of a sample.
-
-        Returns:
-            ``(actions, state)``: actions of shape (n, 4) or (4,) in the policy's
-            ``action_mode`` (normalized actions clipped to [-1, 1], or rad/s), and the
-            state to pass to the next call.
-        """
-        inputs, state = self.interface.observe(obs, state, episode_start)
-        actions, _ = self.model.predict(self.normalize(inputs), deterministic=deterministic)
-        return self.interface.act(actions, state), state
-
-    def __call__(self, obs: np.ndarray) -> np.ndarray:
-        """Deterministic actions for the first observations of episodes."""
-        return self.predict(obs)[0]
-
-
-def _run_files(path: Path) -> tuple[Path, Path, Path]:
-    """Model, VecNormalize statistics and config of a run directory or checkpoint ``.zip``
-    (see :func:`load_policy`)."""
-    if path.is_dir():
-        return path / MODEL_FILE, path / NORMALIZE_FILE, path / CONFIG_FILE
-    stats_path = path.with_name(NORMALIZE_FILE)
-    if not stats_path.exists():
-        # CheckpointCallback names: <prefix>_<steps>_steps.zip and
-        # <prefix>_vecnormalize_<steps>_steps.pkl.
-        prefix, _, steps = path.stem.rpartition("_steps")[0].rpartition("_")
-        stats_path = path.with_name(f"{prefix}_vecnormalize_{steps}_steps.pkl")
-    return path, stats_path, path.parent.parent / CONFIG_FILE
-
-
-def load_policy(path: str | Path, device: str = "cpu") -> Policy:
-    """Load a policy saved by :func:`train` (or a checkpoint pair) in one call.
-
-    Args:
-        path: A run directory holding ``model.zip`` and ``vecnormalize.pkl`` (and
-            ``config.yaml``), or the path of a ``.zip`` model; the statistics are then
-            looked up beside it (``vecnormalize.pkl`` or the checkpoint's
-            ``*_vecnormalize_<steps>_steps.pkl``).
-        device: Torch device for the policy network.
-
-    Returns:
-        A :class:`Policy` whose ``predict(obs, deterministic=True)`` normalizes and acts.
-    """
-    from stable_baselines3 import PPO
-
-    path = Path(path)
-    model_path, stats_path, config_path = _run_files(path)
-    if not model_path.is_file():
-        raise FileNotFoundError(f"path: expected a run directory or a model .zip, got {path}")
-    # Schedules are pickled closures; inference needs none of them, so replacing them
-    # keeps loading independent of the Python version that trained the model.
-    constants = {"learning_rate": 0.0, "lr_schedule": lambda _: 0.0, "clip_range": lambda _: 0.0}
-    model = PPO.load(model_path, device=device, custom_objects=constants)
-    mean = var = None
-    clip_obs, epsilon = 10.0, 1e-8
-    if stats_path.is_file():
-        with stats_path.open("rb") as f:
-            stats = pickle.load(f)
-        if stats.norm_obs:
-            mean, var = stats.obs_rms.mean, stats.obs_rms.var
-        clip_obs, epsilon = stats.clip_obs, stats.epsilon
-    config = yaml.safe_load(config_path.read_text()) if config_path.is_file() else {}
-    return Policy(model, mean, var, clip_obs, epsilon, config)
-
-
-def policy_from_training(model: Any, venv: Any, config: dict[str, Any]) -> Policy:
-    """A :class:`Policy` that shares the live model and a snapshot of the normalization."""
-    norm = _find_normalize(venv)
-    if norm is None or not norm.norm_obs:
-        return Policy(model, None, None, config=config)
-    return Policy(
-        model,
-        norm.obs_rms.mean.copy(),
-        norm.obs_rms.var.copy(),
-        norm.clip_obs,
-        norm.epsilon,
-        config,
-    )
-
-
-def _find_normalize(venv: Any) -> Any:
-    from stable_baselines3.common.vec_env import VecNormalize
-
-    while venv is not None:
-        if isinstance(venv, VecNormalize):
-            return venv
-        venv = getattr(venv, "venv", None)
-    return None
-
-
 # ---------------------------------------------------------------------------- train
 
 
 def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int) -> list:
-    from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback
+    from stable_baselines3.common.callbacks import BaseCallback
 
     class Throughput(BaseCallback):
         """Logs env steps/s (wall clock, updates included) to TensorBoard."""
@@ -420,41 +250,39 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int
                 return not self.stop
             return True
 
+    class Checkpoint(BaseCallback):
+        """Every ``every`` env steps, a policy directory
+        ``<out>/checkpoints/<name>_<steps>_steps``."""
+
+        def __init__(self, every: int) -> None:
+            super().__init__()
+            self.every = every
+
+        def _on_training_start(self) -> None:
+            self.next_at = (self.num_timesteps // self.every + 1) * self.every
+
+        def _on_rollout_start(self) -> None:
+            # Saved as a rollout starts, the weights have learnt from every step counted,
+            # so a run resumed from here repeats and skips nothing.
+            steps = self.model.num_timesteps
+            if steps < self.next_at:
+                return
+            self.next_at = (steps // self.every + 1) * self.every
+            where = out / "checkpoints" / f"{config['name']}_{steps}_steps"
+            save_policy(where, self.model, self.training_env, config)
+
+        def _on_step(self) -> bool:
+            return True
+
     callbacks: list = [Throughput()]
     every = args.checkpoint_every
     if every is None:
         every = int(config.get("checkpoint_every", 0))
     if every > 0:
-        callbacks.append(
-            CheckpointCallback(
-                save_freq=max(every // num_envs, 1),
-                save_path=str(out / "checkpoints"),
-                name_prefix=config["name"],
-                save_vecnormalize=True,
-            )
-        )
+        callbacks.append(Checkpoint(every))
     if config.get("criterion") and (args.stop_on_criterion or config["criterion"].get("always")):
         callbacks.append(Criterion(config["criterion"], args.stop_on_criterion))
     return callbacks
-
-
-def save_policy(out: Path, model: Any, venv: Any, config: dict[str, Any]) -> None:
-    """Write a policy directory: the model, its normalization statistics and ``config``.
-
-    Args:
-        out: The directory (created if missing); :func:`load_policy` reads it back.
-        model: The ``stable_baselines3.PPO`` model.
-        venv: The env it trains on; the statistics of the ``VecNormalize`` in its wrapper
-            chain are saved (none without one).
-        config: The training config (and any records of the run) for ``config.yaml``.
-    """
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    model.save(out / MODEL_FILE)
-    norm = _find_normalize(venv)
-    if norm is not None:
-        norm.save(str(out / NORMALIZE_FILE))
-    (out / CONFIG_FILE).write_text(yaml.safe_dump(_plain(config), sort_keys=False))
 
 
 def train(args: TrainArgs) -> Path:
@@ -502,10 +330,10 @@ def train(args: TrainArgs) -> Path:
         **ppo_kwargs,
     )
     if args.init is not None:
-        _start_from(model, venv, Path(args.init))
+        _start_from(model, venv, Path(args.init), args.trust_pickle)
     # Written now so that checkpoints load (load_policy reads the interface from it) and
     # rewritten with the run's timings at the end.
-    (out / CONFIG_FILE).write_text(yaml.safe_dump(_plain(config), sort_keys=False))
+    (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
     callbacks = _callbacks(args, config, out, num_envs)
     if args.verbose:
         print(
@@ -559,10 +387,10 @@ def run_record(run: str | Path) -> dict[str, Any]:
     return config.get("run", {})
 
 
-def _start_from(model: Any, venv: Any, init: Path) -> None:
-    """Load the weights and normalization statistics of the run at ``init`` into ``model``
-    and ``venv`` (see ``TrainArgs.init``)."""
-    src = load_policy(init)
+def _start_from(model: Any, venv: Any, init: Path, trusted: bool) -> None:
+    """Load the weights and normalization statistics of the policy at ``init`` into
+    ``model`` and ``venv`` (see ``TrainArgs.init``)."""
+    src = load_policy(init, trusted=trusted)
     want = (model.observation_space.shape, model.action_space.shape)
     got = (src.model.observation_space.shape, src.model.action_space.shape)
     if want != got:
@@ -570,24 +398,8 @@ def _start_from(model: Any, venv: Any, init: Path) -> None:
             f"init: the policy at {init} has observation and action shapes {got}, "
             f"the config needs {want}; start from a run of the same task and interface"
         )
-    model.policy.load_state_dict(src.model.policy.state_dict())
-    norm = _find_normalize(venv)
-    stats_path = _run_files(init)[1]
-    if norm is not None and stats_path.is_file():
-        with stats_path.open("rb") as f:
-            stats = pickle.load(f)
+    model.policy.load_state_dict(src.model.state_dict())
+    norm = find_normalize(venv)
+    if norm is not None:
         # The return statistics too: the value network was fitted to rewards of that scale.
-        norm.obs_rms, norm.ret_rms = stats.obs_rms, stats.ret_rms
-
-
-def _plain(value: Any) -> Any:
-    """Turn numpy scalars and arrays and tuples into plain YAML-safe values."""
-    if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_plain(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, np.generic):
-        return value.item()
-    return value
+        restore_statistics(norm, load_statistics(init, trusted=trusted))
