@@ -688,6 +688,30 @@ def test_timing_median_counts_unmet_seeds_as_slowest():
     assert _median_time([run(None, 1.0)] * 3).startswith("not met")
 
 
+def test_lr_schedule_stays_between_its_ends_past_the_total():
+    from train.ppo import _lr_schedule
+
+    schedule = _lr_schedule({"learning_rate": 5e-4, "lr_final": 1e-4})
+    assert schedule(1.0) == 5e-4 and schedule(0.0) == 1e-4
+    assert schedule(0.5) == pytest.approx(3e-4)
+    # A last rollout that overshoots the total: progress below 0, far below for tiny runs.
+    assert schedule(-0.2) == 1e-4 and schedule(-511.0) == 1e-4
+    assert schedule(1.5) == 5e-4
+    assert _lr_schedule({"learning_rate": 2e-4}) == 2e-4
+
+
+@needs_core
+def test_a_run_shorter_than_one_rollout_trains_at_the_final_rate(tmp_path):
+    import torch
+
+    out = _tiny_run(tmp_path / "run", timesteps=1)
+    state = torch.load(out / "optimizer.pt", weights_only=True)
+    assert state["num_timesteps"] == 512
+    assert state["optimizer"]["param_groups"][0]["lr"] == pytest.approx(1e-4)
+    weights = torch.load(out / "policy.pt", weights_only=True)["state_dict"]
+    assert all(torch.isfinite(w).all() for w in weights.values())
+
+
 def test_trainer_option_reaches_the_train_args():
     from train.__main__ import _train_args, build_parser
 

@@ -131,8 +131,13 @@ def _lr_schedule(ppo: dict[str, Any]) -> Any:
     if final is None:
         return lr
     final = float(final)
-    # SB3 passes the remaining progress, 1 at the start and 0 at the end.
-    return lambda progress: final + progress * (lr - final)
+
+    def schedule(progress: float) -> float:
+        # SB3's remaining progress runs from 1 to 0, and below 0 when the last rollout
+        # ends past the total.
+        return final + min(max(progress, 0.0), 1.0) * (lr - final)
+
+    return schedule
 
 
 # ----------------------------------------------------------------------------- envs
