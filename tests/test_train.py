@@ -25,7 +25,7 @@ pytest.importorskip("stable_baselines3")
 pytest.importorskip("yaml")
 
 from train import evaluate as ev
-from train.config import CONFIG_DIR, config_names, load_config
+from train.config import CONFIG_DIR, ConfigError, check_config, config_names, load_config
 from train.policy import FORMAT, UntrustedFileError, load_statistics, save_policy
 from train.ppo import (
     Interface,
@@ -86,6 +86,44 @@ def test_config_loads_and_overrides(task):
     assert config["env"]["gust_std"] == 0.1
     assert config["timesteps"] > 0 and config["num_envs"] > 0
     assert (CONFIG_DIR / f"{task}.yaml").is_file()
+
+
+@pytest.mark.parametrize("task", CONFIGS)
+def test_shipped_configs_pass_the_key_check(task):
+    check_config(load_config(task))
+
+
+@pytest.mark.parametrize(
+    ("overrides", "message"),
+    [
+        ({"heading_frme": False}, r"^config: unknown key 'heading_frme' \(did you mean 'heading_"),
+        ({"criterion": {"evry": 5}}, r"^criterion: unknown key 'evry' \(did you mean 'every'\?\)"),
+        ({"ppo": {"n_step": 3}}, r"^ppo: unknown key 'n_step' \(did you mean 'n_steps'\?\)"),
+        ({"ppo": {"seed": 3}}, r"^ppo: unknown key 'seed'"),
+        ({"policy": {"net_arc": [8]}}, r"^policy: unknown key 'net_arc' \(did you mean 'net_a"),
+        ({"normalize": {"clip": 5}}, r"^normalize: unknown key 'clip' \(did you mean 'clip_"),
+        ({"env": {"wind_sped": 1}}, r"^env: unknown key 'wind_sped' \(did you mean 'wind_sp"),
+        ({"criterion": {"confirm": {"abve": 1}}}, r"^criterion.confirm: unknown key 'abve'"),
+        (
+            {"criterion": {"scenarios": {"gusty": {"gust_sd": 1}}}},
+            r"^criterion.scenarios.gusty: unknown key 'gust_sd' \(did you mean 'gust_std'\?\)",
+        ),
+        ({"ppo": 1}, r"^ppo: expected a mapping of keys, got 1$"),
+    ],
+)
+def test_config_typos_are_rejected_with_a_suggestion(overrides, message):
+    with pytest.raises(ConfigError, match=message):
+        load_config("hover", overrides)
+
+
+def test_the_command_line_names_every_config_typo(capsys):
+    from train.__main__ import main
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(["hover", "--set", "heading_frme=false", "criterion.evry=5", "--quiet"])
+    message = str(exit_info.value)
+    assert message.startswith("python -m train hover: config: unknown key 'heading_frme'")
+    assert "criterion: unknown key 'evry' (did you mean 'every'?)" in message
 
 
 def test_a_config_with_a_base_is_the_base_with_its_changes(tmp_path):

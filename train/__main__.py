@@ -20,7 +20,7 @@ from typing import Any
 
 import yaml
 
-from train.config import config_names
+from train.config import ConfigError, config_names
 from train.ppo import TRAINERS, TrainArgs
 
 #: What ``python -m train demo`` trains: the fastest recipe to the hover criterion (six of
@@ -177,6 +177,13 @@ def main(argv: list[str] | None = None) -> int:
     """Parse the command line and run the chosen command."""
     tasks = config_names()
     ns = build_parser(tasks).parse_args(argv)
+    try:
+        return _run(ns, tasks)
+    except ConfigError as err:
+        raise SystemExit(f"python -m train {ns.command}: {err}") from None
+
+
+def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
     if ns.command in tasks:
         from train.ppo import train
 

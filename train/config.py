@@ -1,18 +1,52 @@
-"""Training configs (``train/configs/<name>.yaml``): finding, loading and merging them.
+"""Training configs (``train/configs/<name>.yaml``): finding, loading, merging, checking.
 
 The keys are described in ``docs/training.md``; a config may name another as its ``base``
-and list only what it changes.
+and list only what it changes. Every key is checked against what reads it, so a typo is
+an error with a suggestion instead of a setting silently ignored: the env section against
+the native core's config keys, ``ppo`` against ``stable_baselines3.PPO``'s parameters,
+``policy`` against ``ActorCriticPolicy``'s, ``normalize`` against ``VecNormalize``'s and
+the interface keys against :class:`train.interface.Interface`'s.
 """
 
 from __future__ import annotations
 
 import copy
+import difflib
+import functools
+import inspect
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 CONFIG_DIR = Path(__file__).resolve().parent / "configs"
+
+#: Top-level keys other than the sections and the interface's.
+RUN_KEYS = (
+    "base",
+    "name",
+    "timesteps",
+    "num_envs",
+    "checkpoint_every",
+    "learnability_timesteps",
+)
+#: What :func:`train.ppo.train` records in a run's ``config.yaml``.
+RECORD_KEYS = ("run", "best")
+#: The ``criterion`` section: :func:`train.evaluate.check_criterion`'s spec, plus when it
+#: runs during training (``every`` env steps; ``always``, not only with
+#: ``--stop-on-criterion``).
+CRITERION_KEYS = ("task", "episodes", "success_rate", "radius", "seed", "scenarios", "confirm")
+CRITERION_RUN_KEYS = ("every", "always")
+#: ``criterion.confirm``: the spec's keys for the second evaluation, and its threshold.
+CONFIRM_KEYS = ("above", "task", "episodes", "success_rate", "radius", "seed", "scenarios")
+#: Set by :func:`train.ppo.train` itself (from the arguments), so not config keys.
+_PPO_SET_BY_TRAIN = ("self", "policy", "env", "policy_kwargs", "tensorboard_log", "verbose")
+_PPO_SET_BY_TRAIN += ("seed", "device", "_init_setup_model")
+
+
+class ConfigError(ValueError):
+    """A config key is unknown, or a section is not a mapping."""
 
 
 def env_kwargs(config: dict[str, Any]) -> dict[str, Any]:
@@ -54,7 +88,98 @@ def load_config(task: str | Path, overrides: dict[str, Any] | None = None) -> di
     Raises:
         FileNotFoundError: Neither a config of that name nor a file at that path exists.
     """
-    return _merge(_load(task, ()), overrides or {})
+    config = _merge(_load(task, ()), overrides or {})
+    check_config(config)
+    return config
+
+
+def _parameters(fn: Any, skip: Iterable[str]) -> set[str]:
+    skip = set(skip)
+    names = inspect.signature(fn).parameters
+    return {n for n in names if n not in skip and not n.endswith("_class")}
+
+
+@functools.cache
+def section_keys() -> dict[str, frozenset[str]]:
+    """The valid keys of each section, read from what consumes them."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.policies import ActorCriticPolicy
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from quad_gym._config import WRAPPER_KEYS, config_keys
+    from train.interface import Interface
+
+    interface = _parameters(Interface.__init__, ("self", "params", "control_dt"))
+    # The policy's spaces and schedule come from the env and ppo; use_sde from ppo.
+    policy = _parameters(
+        ActorCriticPolicy.__init__,
+        ("self", "observation_space", "action_space", "lr_schedule", "use_sde"),
+    )
+    policy = {n for n in policy if not n.endswith("_kwargs")}
+    return {
+        "": frozenset({*RUN_KEYS, *RECORD_KEYS, *SECTIONS, *interface}),
+        "env": frozenset({*config_keys(), *WRAPPER_KEYS}),
+        # gamma comes from ppo.gamma.
+        "normalize": frozenset(_parameters(VecNormalize.__init__, ("self", "venv", "gamma"))),
+        "ppo": frozenset({*_parameters(PPO.__init__, _PPO_SET_BY_TRAIN), "lr_final"}),
+        "policy": frozenset(policy),
+        "criterion": frozenset({*CRITERION_KEYS, *CRITERION_RUN_KEYS}),
+        "criterion.confirm": frozenset(CONFIRM_KEYS),
+        # Scenario overrides are env config keys, plus a scale of the nominal airframe.
+        "scenario": frozenset({*config_keys(), "params_scale"}),
+    }
+
+
+#: The sections (mappings) of a config; ``normalize`` and ``criterion`` may be null (off).
+SECTIONS = ("env", "normalize", "ppo", "policy", "criterion")
+
+
+def _unknown(where: str, given: Iterable[Any], valid: frozenset[str]) -> list[str]:
+    """A message naming the unknown keys of ``given``, each with the closest valid key."""
+    unknown = sorted(set(map(str, given)) - valid)
+    if not unknown:
+        return []
+    hints = []
+    for key in unknown:
+        close = difflib.get_close_matches(key, valid, n=1)
+        hints.append(f"{key!r} (did you mean {close[0]!r}?)" if close else repr(key))
+    return [
+        f"{where or 'config'}: unknown key {', '.join(hints)}; "
+        f"expected any of {', '.join(sorted(valid))}"
+    ]
+
+
+def check_config(config: Mapping[str, Any]) -> None:
+    """Check every key of a config against the keys its consumers take.
+
+    Raises:
+        ConfigError: Naming each unknown key with the closest valid one, or a section
+            that is not a mapping.
+    """
+    keys = section_keys()
+    errors = _unknown("", config, keys[""])
+    for section in SECTIONS:
+        value = config.get(section)
+        if value is None and section in ("normalize", "criterion"):
+            continue
+        if value is None and section not in config:
+            continue
+        if not isinstance(value, Mapping):
+            errors.append(f"{section}: expected a mapping of keys, got {value!r}")
+            continue
+        errors += _unknown(section, value, keys[section])
+    criterion = config.get("criterion")
+    if isinstance(criterion, Mapping):
+        confirm = criterion.get("confirm")
+        if isinstance(confirm, Mapping):
+            errors += _unknown("criterion.confirm", confirm, keys["criterion.confirm"])
+        for where, spec in (("criterion", criterion), ("criterion.confirm", confirm)):
+            scenarios = spec.get("scenarios") if isinstance(spec, Mapping) else None
+            for name, groups in (scenarios or {}).items():
+                for group in groups if isinstance(groups, list) else [groups or {}]:
+                    errors += _unknown(f"{where}.scenarios.{name}", group, keys["scenario"])
+    if errors:
+        raise ConfigError("\n".join(errors))
 
 
 def _load(task: str | Path, chain: tuple[Path, ...]) -> dict[str, Any]:
