@@ -785,6 +785,34 @@ def test_set_overrides_accumulate_over_repeated_flags():
     assert _set(ns.set) == {"ppo": {"gamma": 0.98}, "env": {"substeps": 10}, "timesteps": 8}
 
 
+@pytest.mark.parametrize(
+    ("pairs", "message"),
+    [
+        (["ppo=1", "ppo.n=2"], r"'ppo.n=2' sets a key inside ppo, which an earlier --set gave"),
+        (["a.b=1", "a.b.c=2"], r"'a.b.c=2' sets a key inside a.b, which an earlier --set gave"),
+        (["ppo.n=2", "ppo=1"], r"'ppo=1' replaces ppo, whose keys an earlier --set set"),
+        (["=5"], r"^--set: expected KEY=VALUE with a key like ppo.n_epochs, got '=5'$"),
+        (["ppo..n=5"], r"expected KEY=VALUE"),
+        (["ppo.n_steps"], r"expected KEY=VALUE"),
+        (["ppo.gamma=[1,"], r"^--set: the value of 'ppo.gamma=\[1,' is not YAML"),
+    ],
+)
+def test_bad_set_pairs_are_command_line_errors(pairs, message):
+    from train.__main__ import _set
+
+    with pytest.raises(SystemExit, match=message):
+        _set(pairs)
+
+
+def test_set_conflicts_exit_cleanly_from_the_command_line():
+    from train.__main__ import main
+
+    with pytest.raises(SystemExit, match="sets a key inside ppo"):
+        main(["hover", "--set", "ppo=1", "--set", "ppo.n=2", "--quiet"])
+    with pytest.raises(SystemExit, match=r"^python -m train hover: ppo: expected a mapping"):
+        main(["hover", "--set", "ppo=1", "--quiet"])
+
+
 class _CountingPolicy:
     """Returns its call count as the action, so a test sees when it was asked."""
 

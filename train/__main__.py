@@ -29,17 +29,44 @@ DEMO_CONFIG = "hover_fast"
 
 
 def _set(pairs: list[str]) -> dict[str, Any]:
-    """``["ppo.n_steps=32", "env.wind_speed=[0, 2]"]`` -> nested dict (YAML values)."""
+    """``["ppo.n_steps=32", "env.wind_speed=[0, 2]"]`` -> nested dict (YAML values).
+
+    Raises:
+        SystemExit: A pair is not ``KEY=VALUE`` with a dotted key of non-empty parts, its
+            value is not YAML, or it sets a key inside a value an earlier pair set (or
+            replaces keys an earlier pair set inside it).
+    """
     out: dict[str, Any] = {}
     for pair in pairs:
-        key, sep, value = pair.partition("=")
-        if not sep:
-            raise SystemExit(f"--set: expected KEY=VALUE, got {pair!r}")
+        key, sep, text = pair.partition("=")
+        parts = key.split(".")
+        if not sep or not all(part.strip() for part in parts):
+            raise SystemExit(
+                f"--set: expected KEY=VALUE with a key like ppo.n_epochs, got {pair!r}"
+            )
+        try:
+            value = yaml.safe_load(text)
+        except yaml.YAMLError as err:
+            problem = getattr(err, "problem", None) or "unreadable"
+            raise SystemExit(
+                f"--set: the value of {pair!r} is not YAML ({problem}); quote it for a string"
+            ) from None
         node = out
-        *parents, leaf = key.split(".")
-        for part in parents:
+        *parents, leaf = parts
+        for i, part in enumerate(parents):
             node = node.setdefault(part, {})
-        node[leaf] = yaml.safe_load(value)
+            if not isinstance(node, dict):
+                inside = ".".join(parts[: i + 1])
+                raise SystemExit(
+                    f"--set: {pair!r} sets a key inside {inside}, which an earlier --set "
+                    f"gave the value {node!r}; drop one of the two"
+                )
+        if isinstance(node.get(leaf), dict):
+            raise SystemExit(
+                f"--set: {pair!r} replaces {key}, whose keys an earlier --set set; "
+                "drop one of the two"
+            )
+        node[leaf] = value
     return out
 
 
