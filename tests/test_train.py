@@ -141,6 +141,48 @@ def test_a_config_with_a_base_is_the_base_with_its_changes(tmp_path):
     assert fast["criterion"] == observer["criterion"] and fast["policy"] == observer["policy"]
 
 
+@pytest.mark.parametrize("name", ["/tmp/x", "../..", "a/b", ".", "..", ".hidden", "", 3, "-x"])
+def test_run_names_that_are_not_one_plain_path_component_are_rejected(name):
+    with pytest.raises(ConfigError, match=r"^name: expected a plain name"):
+        load_config("hover", {"name": name})
+
+
+def test_a_config_file_cannot_name_or_base_its_way_out(tmp_path):
+    (tmp_path / "a.yaml").write_text("name: ../../escaped\n")
+    with pytest.raises(ConfigError, match=r"^name: expected a plain name"):
+        load_config(tmp_path / "a.yaml")
+    (tmp_path / "b.yaml").write_text("base: ../../hover\n")
+    with pytest.raises(ConfigError, match=r"^base: expected a plain name"):
+        load_config(tmp_path / "b.yaml")
+    with pytest.raises(ConfigError, match=r"^task: expected a plain name"):
+        load_config("../configs/hover")
+    (tmp_path / "c.yaml").write_text("base: /etc/passwd\n")
+    with pytest.raises(ConfigError, match=r"^base: expected a plain name"):
+        load_config(tmp_path / "c.yaml")
+    (tmp_path / "c.yaml").write_text("base: /etc/ld.so.conf\n")
+    with pytest.raises(ConfigError, match=r"^base: expected a config name or a .yaml path"):
+        load_config(tmp_path / "c.yaml")
+    # A relative base path is relative to the config naming it, not to the working dir.
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "d.yaml").write_text("base: ../e.yaml\n")
+    (tmp_path / "e.yaml").write_text("timesteps: 7\nenv: {task: hover}\n")
+    assert load_config(tmp_path / "sub" / "d.yaml") == {
+        "timesteps": 7,
+        "env": {"task": "hover"},
+        "name": "d",
+    }
+
+
+def test_the_command_line_rejects_a_run_name_outside_runs(tmp_path, monkeypatch):
+    from train.__main__ import main
+
+    monkeypatch.chdir(tmp_path)
+    for name in (str(tmp_path / "abs"), "../up"):
+        with pytest.raises(SystemExit, match="name: expected a plain name"):
+            main(["hover", "--set", f"name={name}", "--timesteps", "1", "--quiet"])
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
 def test_configs_naming_each_other_as_base_are_rejected(tmp_path):
     (tmp_path / "a.yaml").write_text(f"base: {tmp_path / 'b.yaml'}\n")
     (tmp_path / "b.yaml").write_text(f"base: {tmp_path / 'a.yaml'}\n")

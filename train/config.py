@@ -14,6 +14,7 @@ import copy
 import difflib
 import functools
 import inspect
+import re
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -45,8 +46,29 @@ _PPO_SET_BY_TRAIN = ("self", "policy", "env", "policy_kwargs", "tensorboard_log"
 _PPO_SET_BY_TRAIN += ("seed", "device", "_init_setup_model")
 
 
+#: A run name, config name or base name: one plain path component.
+_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]*")
+
+
 class ConfigError(ValueError):
-    """A config key is unknown, or a section is not a mapping."""
+    """A config key is unknown, a section is not a mapping, or a name is not plain."""
+
+
+def check_name(name: Any, key: str = "name") -> str:
+    """``name`` if it is one plain path component, so that ``runs/<name>/...`` and
+    ``train/configs/<name>.yaml`` stay inside their directories.
+
+    Raises:
+        ConfigError: It is not a string of letters, digits and ``_ . + -`` that starts
+            with a letter, digit or ``_`` (no ``/``, no ``..``, not absolute).
+    """
+    if not isinstance(name, str) or not _NAME.fullmatch(name):
+        raise ConfigError(
+            f"{key}: expected a plain name (letters, digits, _ . + -; not starting with . "
+            f"or -), got {name!r}; runs go to runs/<name>/seed<S>, and --out writes "
+            "anywhere else"
+        )
+    return name
 
 
 def env_kwargs(config: dict[str, Any]) -> dict[str, Any]:
@@ -87,8 +109,12 @@ def load_config(task: str | Path, overrides: dict[str, Any] | None = None) -> di
 
     Raises:
         FileNotFoundError: Neither a config of that name nor a file at that path exists.
+        ConfigError: A key is unknown (:func:`check_config`), or ``name`` or ``base`` is
+            not a plain name (:func:`check_name`; ``base`` may also be a ``.yaml`` path,
+            relative to the config that names it).
     """
     config = _merge(_load(task, ()), overrides or {})
+    check_name(config["name"])
     check_config(config)
     return config
 
@@ -183,9 +209,15 @@ def check_config(config: Mapping[str, Any]) -> None:
 
 
 def _load(task: str | Path, chain: tuple[Path, ...]) -> dict[str, Any]:
+    key = "base" if chain else "task"
     path = Path(task)
     if not path.suffix:
-        path = CONFIG_DIR / f"{task}.yaml"
+        path = CONFIG_DIR / f"{check_name(str(task), key)}.yaml"
+    elif path.suffix not in (".yaml", ".yml"):
+        raise ConfigError(f"{key}: expected a config name or a .yaml path, got {str(task)!r}")
+    elif chain and not path.is_absolute():
+        # A base path means the same file wherever the training is started from.
+        path = chain[-1].parent / path
     if not path.is_file():
         names = config_names()
         raise FileNotFoundError(f"task: expected one of {names} or a YAML path, got {task!r}")
