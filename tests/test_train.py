@@ -410,6 +410,24 @@ def test_evaluate_writes_table_json_and_plots(tmp_path):
     assert set(results["square"]["nominal"]) == {"open-loop", "geometric"}
 
 
+def test_evaluate_writes_outside_the_committed_results_by_default():
+    import inspect
+    import shutil
+    import subprocess
+
+    from train.__main__ import build_parser
+
+    default = build_parser().parse_args(["evaluate"]).out
+    assert default == Path("runs/evaluate")
+    assert inspect.signature(ev.evaluate).parameters["out"].default == str(default)
+    if shutil.which("git") is None or not (ROOT / ".git").exists():
+        pytest.skip("not a git checkout")
+    ignored = subprocess.run(
+        ["git", "check-ignore", "-q", str(default / "evaluation.md")], cwd=ROOT, check=False
+    )
+    assert ignored.returncode == 0, "the default evaluation output is not ignored by git"
+
+
 @needs_core
 def test_scenarios_are_identical_across_controllers():
     """The same seed gives the same starts in rad_s and normalized mode."""

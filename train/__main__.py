@@ -143,7 +143,9 @@ def _train_args(task: str, ns: argparse.Namespace, **changes: Any) -> TrainArgs:
     return args
 
 
-def _add_eval_args(p: argparse.ArgumentParser, out: str = "results", seed: str = "--seed") -> None:
+def _add_eval_args(
+    p: argparse.ArgumentParser, out: str = "runs/evaluate", seed: str = "--seed"
+) -> None:
     p.add_argument("--out", type=Path, default=Path(out), help=f"results dir (default {out})")
     p.add_argument("--episodes", type=int, default=1000, help="episodes per hover scenario")
     p.add_argument("--square-episodes", type=int, default=100, help="flights per square scenario")

@@ -23,8 +23,9 @@ success rate, crash rate (the env's termination: ground or tilt beyond 90 deg), 
 and RMS position error, time to reach, and motor effort (mean of ``(w / w_hover)^2``
 over motors and time, 1 when hovering nominally).
 
-Run ``python -m train evaluate --help``; results go to ``results/`` as ``evaluation.md``,
-``evaluation.json``, ``square_3d.png`` and ``error_vs_time.png`` (:mod:`train.report`).
+Run ``python -m train evaluate --help``; results go to ``runs/evaluate/`` (``--out``) as
+``evaluation.md``, ``evaluation.json``, ``square_3d.png`` and ``error_vs_time.png``
+(:mod:`train.report`). The committed ``results/`` are written with ``--out results``.
 """
 
 from __future__ import annotations
@@ -417,7 +418,7 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
 def evaluate(
     hover_policy: str | Path | None = "models/hover",
     waypoint_policy: str | Path | None = "models/waypoint",
-    out: str | Path = "results",
+    out: str | Path = "runs/evaluate",
     hover_residual_policy: str | Path | None = "models/hover_residual",
     waypoint_residual_policy: str | Path | None = "models/waypoint_residual",
     hover_episodes: int = 1000,
