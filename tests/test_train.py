@@ -597,19 +597,12 @@ TINY_PPO = {"n_steps": 32, "batch_size": 256, "n_epochs": 1}
 
 def _tiny_run(out, timesteps=512, task="hover", ppo=TINY_PPO, overrides_extra=None, **kwargs):
     """A few PPO updates on 16 envs, quietly (a run directory to load or start from)."""
-    return train(
-        TrainArgs(
-            task=task,
-            timesteps=timesteps,
-            num_envs=16,
-            out=out,
-            progress_bar=False,
-            tensorboard=False,
-            verbose=0,
-            overrides={"ppo": ppo, **(overrides_extra or {})},
-            **kwargs,
-        )
-    )
+    kwargs = {"progress_bar": False, "tensorboard": False, "verbose": 0, **kwargs}
+    overrides = {"ppo": ppo, **(overrides_extra or {})}
+    args = TrainArgs(task=task, timesteps=timesteps, num_envs=16, out=out, overrides=overrides)
+    for key, value in kwargs.items():
+        setattr(args, key, value)
+    return train(args)
 
 
 def test_init_starts_from_a_saved_run(tmp_path):
@@ -633,6 +626,83 @@ def test_init_rejects_a_policy_of_another_task(tmp_path):
     src = _tiny_run(tmp_path / "a")
     with pytest.raises(ValueError, match="init: the policy at"):
         _tiny_run(tmp_path / "b", task="waypoint", init=src)
+
+
+def _progress(run):
+    """What optimizer.pt holds: Adam's step count, the last learning rate, counters."""
+    import torch
+
+    state = torch.load(run / "optimizer.pt", weights_only=True)
+    adam = state["optimizer"]
+    return {
+        "steps": state["num_timesteps"],
+        "updates": state["n_updates"],
+        "adam_steps": int(adam["state"][0]["step"]),
+        "lr": adam["param_groups"][0]["lr"],
+    }
+
+
+@needs_core
+def test_resume_from_a_checkpoint_ends_where_the_whole_run_ends(tmp_path):
+    """A run of 2048 steps and one resumed at its 1024-step checkpoint end with the same
+    step and update counts, Adam's step count and learning rate, and statistics counts."""
+    whole = _tiny_run(tmp_path / "whole", timesteps=2048)
+    first = _tiny_run(tmp_path / "first", timesteps=2048, checkpoint_every=1024)
+    checkpoint = first / "checkpoints" / "hover_1024_steps"
+    assert _progress(checkpoint)["steps"] == 1024
+    resumed = _tiny_run(tmp_path / "resumed", timesteps=None, resume=checkpoint)
+    assert _progress(resumed) == _progress(whole)
+    assert _progress(resumed)["adam_steps"] == 2 * _progress(checkpoint)["adam_steps"]
+    # Both count the samples of 2048 steps; the resumed run also its second reset's 16.
+    counts = [load_statistics(run)["obs_count"] for run in (whole, resumed)]
+    assert counts[0] + 16 == pytest.approx(counts[1])
+    assert load_statistics(resumed)["ret_count"] > load_statistics(checkpoint)["ret_count"]
+    record = yaml.safe_load((resumed / "config.yaml").read_text())["run"]
+    assert record["resumed_from"] == {"env_steps": 1024, "state": str(checkpoint)}
+    assert record["env_steps"] == 2048
+
+
+@needs_core
+def test_an_interrupted_run_saves_and_resumes_in_place(tmp_path, monkeypatch):
+    from stable_baselines3 import PPO
+
+    original, calls = PPO.train, []
+
+    def interrupted_second_update(self):
+        calls.append(self.num_timesteps)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return original(self)
+
+    monkeypatch.setattr(PPO, "train", interrupted_second_update)
+    run = tmp_path / "run"
+    with pytest.raises(KeyboardInterrupt):
+        _tiny_run(run, timesteps=1536, tensorboard=True)
+    # Saved at the steps its weights learnt from: the interrupted rollout is not counted.
+    assert _progress(run)["steps"] == 512 and calls == [512, 1024]
+    assert yaml.safe_load((run / "config.yaml").read_text())["run"]["interrupted"] is True
+    monkeypatch.setattr(PPO, "train", original)
+    assert _tiny_run(None, timesteps=None, resume=run, tensorboard=True) == run
+    assert _progress(run)["steps"] == 1536
+    assert [p.name for p in (run / "tb").iterdir()] == ["ppo_1"], "a second TensorBoard run"
+    assert len(list((run / "tb" / "ppo_1").iterdir())) == 2
+
+
+@needs_core
+def test_resume_says_what_is_wrong_with_the_run(tmp_path):
+    run = _tiny_run(tmp_path / "run")
+    with pytest.raises(ValueError, match=r"resume: the run at .* has trained 512 of its 512 env"):
+        _tiny_run(None, timesteps=None, resume=run)
+    with pytest.raises(ValueError, match=r"resume: the run at .* trained config 'hover', not 'w"):
+        _tiny_run(None, task="waypoint", resume=run, timesteps=1024)
+    with pytest.raises(FileNotFoundError, match=r"resume: expected a run directory with a saved"):
+        _tiny_run(None, timesteps=None, resume=tmp_path / "nothing")
+    with pytest.raises(ValueError, match=r"resume: the network saved in .* does not fit"):
+        _tiny_run(None, resume=run, timesteps=1024, overrides_extra={"policy": {"net_arch": [8]}})
+    from train.__main__ import _train_args, build_parser
+
+    ns = build_parser().parse_args(["hover", "--resume", str(run)])
+    assert _train_args("hover", ns).resume == run
 
 
 # ------------------------------------------------------------------ policy files

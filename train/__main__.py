@@ -101,6 +101,13 @@ def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
     )
     _add_trust_arg(p)
     p.add_argument(
+        "--resume",
+        type=Path,
+        metavar="RUN",
+        help="continue the run in RUN where it stopped (steps, schedule, optimizer, "
+        "normalization); --timesteps is then the total to reach",
+    )
+    p.add_argument(
         "--set",
         nargs="+",
         action="extend",
@@ -136,6 +143,7 @@ def _train_args(task: str, ns: argparse.Namespace, **changes: Any) -> TrainArgs:
         overrides=_set(ns.set),
         init=ns.init,
         trust_pickle=ns.trust_pickle,
+        resume=ns.resume,
         trainer=ns.trainer,
     )
     for key, value in changes.items():

@@ -36,11 +36,13 @@ from train.interface import Interface, interface_wrapper
 from train.policy import (
     CONFIG_FILE,
     NORMALIZE_FILE,
+    OPTIMIZER_FILE,
     POLICY_FILE,
     Policy,
     find_normalize,
     load_policy,
     load_statistics,
+    load_weights,
     plain,
     policy_from_training,
     restore_statistics,
@@ -95,6 +97,11 @@ class TrainArgs:
         trust_pickle: Allow ``init`` to be in the pickle format of earlier runs
             (``model.zip``, ``vecnormalize.pkl``), whose loading can run code from the
             files (see ``train.policy``).
+        resume: A run directory to continue where it stopped: from its own saved state or
+            its newest checkpoint, whichever has more steps, with its config (``overrides``
+            still apply), step count, learning-rate schedule position, optimizer state and
+            normalization statistics; ``timesteps`` is the total to reach (default the
+            config's), ``out`` defaults to the run itself, and its TensorBoard run goes on.
         trainer: ``"sb3"``: stable-baselines3 PPO (:func:`train`); ``"fast"``: the batched
             trainer of ``train/fast.py`` (``train.fast.train_fast``), which saves the same
             files.
@@ -115,6 +122,7 @@ class TrainArgs:
     overrides: dict[str, Any] = field(default_factory=dict)
     init: Path | None = None
     trust_pickle: bool = False
+    resume: Path | None = None
     trainer: str = "sb3"
 
 
@@ -185,7 +193,7 @@ def make_vec_env(
 # ---------------------------------------------------------------------------- train
 
 
-def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int) -> list:
+def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path) -> list:
     from stable_baselines3.common.callbacks import BaseCallback
 
     class Throughput(BaseCallback):
@@ -193,10 +201,16 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int
 
         def _on_training_start(self) -> None:
             self.start = time.perf_counter()
+            self.at_start = self.trained = self.num_timesteps
+
+        def _on_rollout_start(self) -> None:
+            # The steps the weights have learnt from: what an interrupted run saves.
+            self.trained = self.model.num_timesteps
 
         def _on_rollout_end(self) -> None:
             elapsed = time.perf_counter() - self.start
-            self.logger.record("time/env_steps_per_s", self.num_timesteps / max(elapsed, 1e-9))
+            steps = self.num_timesteps - self.at_start
+            self.logger.record("time/env_steps_per_s", steps / max(elapsed, 1e-9))
 
         def _on_step(self) -> bool:
             return True
@@ -205,18 +219,18 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int
         """Every ``every`` env steps, a deterministic evaluation (train.evaluate); keeps
         the best policy so far in ``<out>/best``; stops once it passes if ``stop``."""
 
-        def __init__(self, spec: dict[str, Any], stop: bool) -> None:
+        def __init__(self, spec: dict[str, Any], stop: bool, best: float) -> None:
             super().__init__()
             self.spec, self.stop = spec, stop
             self.every = int(spec.get("every", 100_000))
-            self.next_at = self.every
             self.eval_seconds = 0.0
             self.met_at: int | None = None
-            self.best = -1.0
+            self.best = best
             self.history: list[dict[str, Any]] = []
 
         def _on_training_start(self) -> None:
             self.started = time.perf_counter()
+            self.next_at = (self.num_timesteps // self.every + 1) * self.every
 
         def _on_step(self) -> bool:
             if self.num_timesteps < self.next_at:
@@ -286,8 +300,19 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path, num_envs: int
     if every > 0:
         callbacks.append(Checkpoint(every))
     if config.get("criterion") and (args.stop_on_criterion or config["criterion"].get("always")):
-        callbacks.append(Criterion(config["criterion"], args.stop_on_criterion))
+        callbacks.append(Criterion(config["criterion"], args.stop_on_criterion, _best(out)))
     return callbacks
+
+
+def _best(out: Path) -> float:
+    """The criterion score of the policy in ``<out>/best`` (a resumed run keeps it unless
+    it does better), -1 without one."""
+    path = out / "best" / CONFIG_FILE
+    if not path.is_file():
+        return -1.0
+    best = (yaml.safe_load(path.read_text()) or {}).get("best", {})
+    rates = best.get("confirm", best.get("success"))
+    return min(rates.values()) if rates else -1.0
 
 
 def train(args: TrainArgs) -> Path:
@@ -309,13 +334,27 @@ def train(args: TrainArgs) -> Path:
     from stable_baselines3 import PPO
     from stable_baselines3.common.utils import set_random_seed
 
-    config = load_config(args.task, args.overrides)
+    source = None
+    if args.resume is not None:
+        config, source, done = _resume_point(args)
+    else:
+        config, done = load_config(args.task, args.overrides), 0
     if args.timesteps is not None:
         config["timesteps"] = int(args.timesteps)
     if args.num_envs is not None:
         config["num_envs"] = int(args.num_envs)
     timesteps, num_envs = int(config["timesteps"]), int(config["num_envs"])
-    out = Path(args.out) if args.out else Path("runs") / config["name"] / f"seed{args.seed}"
+    if source is not None and done >= timesteps:
+        raise ValueError(
+            f"resume: the run at {args.resume} has trained {done:,d} of its {timesteps:,d} "
+            "env steps; pass a larger total with --timesteps to train on"
+        )
+    if args.out:
+        out = Path(args.out)
+    elif args.resume is not None:
+        out = Path(args.resume)
+    else:
+        out = Path("runs") / config["name"] / f"seed{args.seed}"
     out.mkdir(parents=True, exist_ok=True)
 
     torch.set_num_threads(args.torch_threads)
@@ -336,23 +375,33 @@ def train(args: TrainArgs) -> Path:
     )
     if args.init is not None:
         _start_from(model, venv, Path(args.init), args.trust_pickle)
+    if source is not None:
+        _restore(model, venv, source)
     # Written now so that checkpoints load (load_policy reads the interface from it) and
     # rewritten with the run's timings at the end.
     (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
-    callbacks = _callbacks(args, config, out, num_envs)
+    callbacks = _callbacks(args, config, out)
     if args.verbose:
+        resumed = f" from {done:,d} ({source})" if source is not None else ""
         print(
-            f"training {config['name']}: {timesteps:,d} env steps, {num_envs} envs, "
+            f"training {config['name']}: {timesteps:,d} env steps{resumed}, {num_envs} envs, "
             f"seed {args.seed}, out {out}",
             flush=True,
         )
     start = time.perf_counter()
-    model.learn(
-        total_timesteps=timesteps,
-        callback=callbacks,
-        progress_bar=args.progress_bar,
-        tb_log_name="ppo",
-    )
+    interrupted = False
+    try:
+        model.learn(
+            total_timesteps=timesteps - done,
+            callback=callbacks,
+            progress_bar=args.progress_bar,
+            tb_log_name="ppo",
+            # Resumed: the step count, the schedule and the TensorBoard run go on.
+            reset_num_timesteps=source is None,
+        )
+    except KeyboardInterrupt:
+        interrupted = True
+        model.num_timesteps = next(c.trained for c in callbacks if hasattr(c, "trained"))
     wall = time.perf_counter() - start
     steps = int(model.num_timesteps)
 
@@ -360,8 +409,12 @@ def train(args: TrainArgs) -> Path:
         "args": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(args).items()},
         "env_steps": steps,
         "wall_seconds": round(wall, 2),
-        "env_steps_per_second": round(steps / wall, 1),
+        "env_steps_per_second": round((steps - done) / wall, 1),
     }
+    if source is not None:
+        run["resumed_from"] = {"env_steps": done, "state": str(source)}
+    if interrupted:
+        run["interrupted"] = True
     criterion = next((c for c in callbacks if hasattr(c, "met_at")), None)
     if criterion is not None:
         run["criterion_met_at_steps"] = criterion.met_at
@@ -371,9 +424,18 @@ def train(args: TrainArgs) -> Path:
     config["run"] = run
     save_policy(out, model, venv, config)
     venv.close()
+    if interrupted:
+        if args.verbose:
+            print(
+                f"interrupted at {steps:,d} env steps; saved to {out}; continue it with "
+                f"--resume {out}",
+                flush=True,
+            )
+        raise KeyboardInterrupt
     if args.verbose:
         print(
-            f"trained {steps:,d} env steps in {wall:.1f} s ({steps / wall:,.0f} steps/s)"
+            f"trained {steps - done:,d} env steps in {wall:.1f} s "
+            f"({(steps - done) / wall:,.0f} steps/s)"
             + (
                 f"; criterion met at {criterion.met_at:,d} steps"
                 if criterion is not None and criterion.met_at
@@ -390,6 +452,60 @@ def run_record(run: str | Path) -> dict[str, Any]:
     its ``config.yaml`` (arguments, timings, ``criterion_met_at_steps`` and the like)."""
     config = yaml.safe_load((Path(run) / CONFIG_FILE).read_text()) or {}
     return config.get("run", {})
+
+
+def _saved_states(run: Path) -> list[tuple[int, Path]]:
+    """``(env steps, directory)`` of each saved training state of a run: the run itself,
+    then its checkpoints."""
+    dirs = [run, *sorted((run / "checkpoints").glob("*_steps"))]
+    states = []
+    for d in dirs:
+        if (d / POLICY_FILE).is_file() and (d / OPTIMIZER_FILE).is_file():
+            states.append((int(load_weights(d / OPTIMIZER_FILE)["num_timesteps"]), d))
+    return states
+
+
+def _resume_point(args: TrainArgs) -> tuple[dict[str, Any], Path, int]:
+    """The config, state directory and step count a resumed run starts from."""
+    run = Path(args.resume)
+    if args.init is not None:
+        raise ValueError("resume: continues a run from its own weights; drop init (--init)")
+    states = _saved_states(run)
+    if not states:
+        raise FileNotFoundError(
+            f"resume: expected a run directory with a saved state ({POLICY_FILE} and "
+            f"{OPTIMIZER_FILE}, in it or in checkpoints/), got {run}"
+        )
+    # The newest state; on a tie the run's own, saved last.
+    done, source = max(states, key=lambda state: state[0])
+    config = load_config(run / CONFIG_FILE, args.overrides)
+    for record in ("run", "best"):
+        config.pop(record, None)
+    task = load_config(args.task)["name"]
+    if config["name"] != task:
+        raise ValueError(
+            f"resume: the run at {run} trained config {config['name']!r}, not {task!r}; "
+            f"resume it with python -m train {config['name']} --resume {run}"
+        )
+    return config, source, done
+
+
+def _restore(model: Any, venv: Any, source: Path) -> None:
+    """Put the training state saved in ``source`` into ``model`` and ``venv``."""
+    progress = load_weights(source / OPTIMIZER_FILE)
+    try:
+        model.policy.load_state_dict(load_weights(source / POLICY_FILE)["state_dict"])
+        model.policy.optimizer.load_state_dict(progress["optimizer"])
+    except (RuntimeError, ValueError) as err:
+        raise ValueError(
+            f"resume: the network saved in {source} does not fit the config's "
+            f"({str(err).splitlines()[0]}); resume with the run's own policy settings"
+        ) from None
+    model.num_timesteps = int(progress["num_timesteps"])
+    model._n_updates = int(progress["n_updates"])
+    norm = find_normalize(venv)
+    if norm is not None:
+        restore_statistics(norm, load_statistics(source))
 
 
 def _start_from(model: Any, venv: Any, init: Path, trusted: bool) -> None:
