@@ -80,6 +80,48 @@ pub enum SimError {
         /// What arrived.
         got: String,
     },
+    /// The memory an argument asks for could not be allocated (the binding raises
+    /// `MemoryError`).
+    #[error("{arg}: expected a size that fits in memory, got {got}, which needs {} and could not be allocated; use a smaller {arg}", bytes_text(*.bytes))]
+    OutOfMemory {
+        /// Argument name.
+        arg: &'static str,
+        /// What was asked for, formatted (`"100000000 quadcopters"`).
+        got: String,
+        /// Bytes needed.
+        bytes: u128,
+    },
+}
+
+/// `bytes` as `"23200000000 bytes (23.2 GB)"`.
+pub fn bytes_text(bytes: u128) -> String {
+    let units = [("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)];
+    match units.iter().find(|(_, u)| bytes as f64 >= *u) {
+        Some((name, u)) => format!("{bytes} bytes ({:.1} {name})", bytes as f64 / u),
+        None => format!("{bytes} bytes"),
+    }
+}
+
+/// An allocation that failed; the constructor that asked for it reports it as
+/// [`SimError::OutOfMemory`], naming its own argument and the total it needs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct AllocFailed;
+
+/// `len` copies of `value` in a vector allocated fallibly: Rust's global allocator aborts the
+/// process when an allocation fails, which from Python is a crash no `except` can catch.
+pub fn try_vec<T: Clone>(len: usize, value: T) -> std::result::Result<Vec<T>, AllocFailed> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len).map_err(|_| AllocFailed)?;
+    v.resize(len, value);
+    Ok(v)
+}
+
+/// Checks that `bytes` can be allocated right now, by allocating them (untouched, so no page
+/// is committed) and freeing them again: for constructors made of many small allocations, so
+/// that a request too large fails before any of them, any of which would abort.
+pub fn probe_alloc(bytes: usize) -> std::result::Result<(), AllocFailed> {
+    let mut v: Vec<u8> = Vec::new();
+    v.try_reserve_exact(bytes).map_err(|_| AllocFailed)
 }
 
 /// Result alias used across the crate.

@@ -241,7 +241,27 @@ impl QuadParams {
                 got: format!("{:?}", self.inertia),
             });
         }
-        Ok(())
+        self.check_can_hover()
+    }
+
+    /// Checks that the motors can carry the weight (thrust-to-weight above 1): below it the
+    /// hover speed exceeds `max_motor_speed`, so a hovering start state is out of range and
+    /// no action holds altitude.
+    pub fn check_can_hover(&self) -> Result<()> {
+        let twr = self.thrust_to_weight();
+        if twr > 1.0 {
+            return Ok(());
+        }
+        Err(SimError::InvalidParam {
+            field: "params",
+            expected: "an airframe that can hover: thrust-to-weight \
+                       4 k2 max_motor_speed^2 / (mass gravity) above 1",
+            got: format!(
+                "thrust-to-weight {twr:.3} (mass {} kg, k2 {:e} N s^2, max_motor_speed {} rad/s); \
+                 lower mass or raise k2 or max_motor_speed",
+                self.mass, self.k2, self.max_motor_speed
+            ),
+        })
     }
 }
 
@@ -283,6 +303,25 @@ mod tests {
         let mut p = QuadParams::generic();
         p.motor_time_constant = -0.1;
         assert!(p.validate().is_err());
+    }
+
+    #[test]
+    fn an_airframe_that_cannot_hover_is_rejected_once() {
+        let mut p = QuadParams::generic();
+        p.mass = 100.0;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(
+            e.starts_with("params: expected an airframe that can hover") && e.contains("0.029"),
+            "{e}"
+        );
+        p.mass = 1.0;
+        p.max_motor_speed = 0.999 * p.hover_speed();
+        assert!(
+            p.validate().is_err(),
+            "the motors cannot reach the hover speed"
+        );
+        p.max_motor_speed *= 1.01;
+        p.validate().unwrap();
     }
 
     #[test]

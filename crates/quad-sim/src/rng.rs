@@ -11,7 +11,8 @@ use rand_distr::{Distribution, StandardNormal};
 /// The generator of one environment instance.
 pub type EnvRng = rand_pcg::Pcg64Mcg;
 
-/// Stream of instance `i` for the base seed `seed` (seeded with `seed + i`, wrapping).
+/// Stream of instance `i` for the base seed `seed` (seeded with `seed + i`, wrapping: only
+/// an entropy seed may wrap, as `VecEnvCore::reset` rejects a user's seed that would).
 pub fn stream(seed: u64, i: usize) -> EnvRng {
     EnvRng::seed_from_u64(seed.wrapping_add(i as u64))
 }

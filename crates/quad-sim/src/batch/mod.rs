@@ -39,7 +39,7 @@ mod blocks;
 pub(crate) use blocks::StateBlock;
 
 use crate::dynamics::{Coeffs, Model, State, MAX_SPEED_COEF, NUM_COEFFS};
-use crate::error::{check_finite, Finite, Result, SimError};
+use crate::error::{check_finite, try_vec, Finite, Result, SimError};
 use crate::integrator::Integrator;
 use crate::kernel::select_kernel;
 use crate::lanes::LANES;
@@ -51,6 +51,10 @@ use blocks::{at, limit_block, transpose, Chunks};
 /// Blocks per part of the parallel step (the pool's unit): 16 blocks = 128 instances, large
 /// enough to amortise handing a part to a thread.
 const CHUNK_BLOCKS: usize = 16;
+
+/// Components per instance of the state, command and force buffers (position, velocity,
+/// rotation, body rates, motor speeds, command, force).
+const STATE_COMPONENTS: usize = 3 + 3 + 9 + 3 + 4 + 4 + 3;
 
 /// Tolerance on `|R^T R - I|` for rotations given by users.
 pub const ROTATION_TOL: f64 = 1e-6;
@@ -145,7 +149,13 @@ impl QuadBatch {
             });
         }
         let nb = n.div_ceil(LANES);
-        let len = |dim: usize| vec![0.0; nb * dim * LANES];
+        let bytes = Self::state_bytes(n)?;
+        let oom = |_| SimError::OutOfMemory {
+            arg: "n",
+            got: format!("{n} quadcopters"),
+            bytes: bytes as u128,
+        };
+        let len = |dim: usize| try_vec(nb * dim * LANES, 0.0).map_err(oom);
         let mut b = Self {
             n,
             dt,
@@ -155,14 +165,14 @@ impl QuadBatch {
             shared: true,
             any_drag: params.drag.iter().any(|&d| d > 0.0),
             any_force: false,
-            pos: len(3),
-            vel: len(3),
-            rot: len(9),
-            omega: len(3),
-            motor: len(4),
+            pos: len(3)?,
+            vel: len(3)?,
+            rot: len(9)?,
+            omega: len(3)?,
+            motor: len(4)?,
             coef: vec![0.0; NUM_COEFFS * LANES],
-            cmd: len(4),
-            force: len(3),
+            cmd: len(4)?,
+            force: len(3)?,
             time: 0.0,
             pool: Pool::new(num_threads),
         };
@@ -175,6 +185,25 @@ impl QuadBatch {
             b.put_cmd(i, params.hover_speeds());
         }
         Ok(b)
+    }
+
+    /// Bytes of the state, command and force buffers of `n` quadcopters (the padding of
+    /// the last block included), or an error naming `n` when that does not fit in the
+    /// address space.
+    pub fn state_bytes(n: usize) -> Result<usize> {
+        const PER_INSTANCE: usize = STATE_COMPONENTS * std::mem::size_of::<f64>();
+        n.div_ceil(LANES)
+            .checked_mul(LANES * PER_INSTANCE)
+            .filter(|&b| b <= isize::MAX as usize)
+            .ok_or_else(|| SimError::InvalidValue {
+                arg: "n",
+                expected: format!(
+                    "a batch whose {PER_INSTANCE} bytes per quadcopter fit in the address space \
+                     (at most {} quadcopters)",
+                    isize::MAX as usize / PER_INSTANCE / LANES * LANES
+                ),
+                got: n.to_string(),
+            })
     }
 
     /// Number of quadcopters.
@@ -229,13 +258,29 @@ impl QuadBatch {
         }
     }
 
-    /// Gives every instance its own parameters and coefficients (a copy of the shared ones).
-    fn unshare(&mut self) {
+    /// Gives every instance its own parameters and coefficients (a copy of the shared ones);
+    /// nothing changes when they cannot be allocated.
+    fn unshare(&mut self) -> Result<()> {
         if self.shared {
-            self.coef = self.coef.repeat(self.n.div_ceil(LANES));
-            self.params = vec![self.params[0].clone(); self.n];
+            let nb = self.n.div_ceil(LANES);
+            let per = NUM_COEFFS * std::mem::size_of::<f64>() + std::mem::size_of::<QuadParams>();
+            let oom = || SimError::OutOfMemory {
+                arg: "n",
+                got: format!("{} quadcopters with their own parameters", self.n),
+                bytes: (nb * LANES) as u128 * per as u128,
+            };
+            let mut coef = Vec::new();
+            coef.try_reserve_exact(nb * self.coef.len())
+                .map_err(|_| oom())?;
+            for _ in 0..nb {
+                coef.extend_from_slice(&self.coef);
+            }
+            let params = try_vec(self.n, self.params[0].clone()).map_err(|_| oom())?;
+            self.coef = coef;
+            self.params = params;
             self.shared = false;
         }
+        Ok(())
     }
 
     /// Resting state at the origin with level attitude and motors at hover speed.
@@ -269,7 +314,7 @@ impl QuadBatch {
             if *params == self.params[0] {
                 return Ok(());
             }
-            self.unshare();
+            self.unshare()?;
         }
         self.any_drag |= params.drag.iter().any(|&d| d > 0.0);
         self.write_coeffs(i, params);
@@ -421,18 +466,20 @@ impl QuadBatch {
 
     /// Validates a list of env indices: in range, no repeats.
     pub fn check_env_list(&self, envs: &[usize]) -> Result<()> {
-        let mut seen = vec![false; self.n];
         for &i in envs {
             self.check_env(i)?;
-            if std::mem::replace(&mut seen[i], true) {
-                return Err(SimError::EnvIndex {
-                    arg: "env_ids",
-                    n: self.n,
-                    got: format!("{i} twice"),
-                });
-            }
         }
-        Ok(())
+        // A sorted copy, not a flag per instance: its size is that of the list given.
+        let mut sorted = envs.to_vec();
+        sorted.sort_unstable();
+        match sorted.windows(2).find(|w| w[0] == w[1]) {
+            Some(w) => Err(SimError::EnvIndex {
+                arg: "env_ids",
+                n: self.n,
+                got: format!("{} twice", w[0]),
+            }),
+            None => Ok(()),
+        }
     }
 
     fn buffer(&self, q: Quantity) -> &[f64] {
@@ -514,6 +561,34 @@ impl QuadBatch {
     /// External force on instance `i`, world frame, N.
     pub fn external_force(&self, i: usize) -> [f64; 3] {
         std::array::from_fn(|c| self.force[at(i, c, 3)])
+    }
+
+    /// Writes into `out` (`n` long) whether each instance's state (position, velocity,
+    /// rotation, body rates, motor speeds) is finite. Stepping never checks it: a raw batch
+    /// driven hard enough diverges to inf and NaN without an error.
+    pub fn finite(&self, out: &mut [bool]) -> Result<()> {
+        if out.len() != self.n {
+            return Err(SimError::Shape {
+                arg: "out",
+                expected: format!("(n,) = ({},)", self.n),
+                got: format!("{} values", out.len()),
+            });
+        }
+        out.fill(true);
+        for (buf, dim) in [
+            (&self.pos, 3),
+            (&self.vel, 3),
+            (&self.rot, 9),
+            (&self.omega, 3),
+            (&self.motor, 4),
+        ] {
+            for (i, ok) in out.iter_mut().enumerate() {
+                for c in 0..dim {
+                    *ok &= buf[at(i, c, dim)].is_finite();
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Advances every instance by `substeps` physics steps of `dt` under the held commands.

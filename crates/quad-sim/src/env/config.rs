@@ -126,6 +126,11 @@ impl Default for EnvConfig {
 /// Largest accepted `substeps`, `num_waypoints`, waypoint list length and `action_delay`.
 pub const MAX_COUNT: usize = 10_000;
 
+/// Largest `num_envs * action_delay` and `num_envs * num_waypoints` (drawn waypoints): 4 GiB
+/// of delay line, 3 GiB of waypoints. Each maximum alone is small, but their product with a
+/// large `num_envs` is not.
+pub const MAX_ENTRIES: usize = 1 << 27;
+
 fn invalid(arg: &'static str, expected: &str, got: impl fmt::Display) -> SimError {
     SimError::InvalidValue {
         arg,
@@ -398,7 +403,8 @@ impl EnvConfig {
                 self.action_delay,
             ));
         }
-        // Randomized airframes must stay valid: check the extremes of every range.
+        // Randomized airframes must stay valid: check the extremes of every range (the
+        // nominal airframe passed `params.validate` above, so a failure here is the ranges').
         let dr = self.domain_randomization;
         if dr.enabled() {
             for s in [-1.0, 1.0] {
@@ -408,16 +414,46 @@ impl EnvConfig {
                 p.k1 *= 1.0 + s * dr.k1;
                 p.k2 *= 1.0 - s * dr.k2;
                 p.arm_length *= 1.0 + s * dr.arm_length;
-                if p.thrust_to_weight() <= 1.0 {
+                if p.check_can_hover().is_err() {
                     return Err(invalid(
                         "domain_randomization",
-                        "ranges that leave thrust-to-weight above 1 for every draw",
+                        &format!(
+                            "ranges that leave thrust-to-weight above 1 for every draw \
+                             (nominal airframe {:.3})",
+                            self.params.thrust_to_weight()
+                        ),
                         format!(
-                            "thrust-to-weight {:.3} at the heaviest, weakest draw",
+                            "thrust-to-weight {:.3} at the heaviest, weakest draw; \
+                             narrow the mass and k2 ranges",
                             p.thrust_to_weight()
                         ),
                     ));
                 }
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks that `num_envs` instances of this config stay within the bounds on per-instance
+    /// storage that grows with a setting: `num_envs * action_delay` and
+    /// `num_envs * num_waypoints` (drawn waypoints) each at most [`MAX_ENTRIES`].
+    pub fn check_size(&self, num_envs: usize) -> Result<()> {
+        let drawn = self.task == TaskKind::Waypoint && self.waypoints.is_none();
+        for (key, per, on) in [
+            ("action_delay", self.action_delay, true),
+            ("num_waypoints", self.num_waypoints, drawn),
+        ] {
+            let total = num_envs.saturating_mul(per);
+            if on && total > MAX_ENTRIES {
+                return Err(SimError::InvalidValue {
+                    arg: "num_envs",
+                    expected: format!(
+                        "num_envs * {key} <= {MAX_ENTRIES} (each instance stores {key} \
+                         entries; {key} = {per} allows num_envs <= {})",
+                        MAX_ENTRIES / per
+                    ),
+                    got: format!("num_envs = {num_envs}, {total} entries; lower either"),
+                });
             }
         }
         Ok(())

@@ -32,7 +32,7 @@ pub use task::{Outcome, Task, TaskKind, OBS_DIM_HOVER, OBS_DIM_WAYPOINT};
 
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
-use crate::error::{Finite, Result, SimError};
+use crate::error::{probe_alloc, try_vec, AllocFailed, Finite, Result, SimError};
 use crate::params::QuadParams;
 use crate::pool::Pool;
 use crate::rng::{entropy_seed, stream};
@@ -109,11 +109,24 @@ impl VecEnvCore {
                 got: "0".into(),
             });
         }
+        config.check_size(num_envs)?;
+        let bytes = Self::footprint(&config, num_envs, autoreset)?;
+        let oom = |_| SimError::OutOfMemory {
+            arg: "num_envs",
+            got: format!("{num_envs} instances"),
+            bytes: bytes as u128,
+        };
+        // The slots are many small allocations, each of which would abort on failure.
+        probe_alloc(bytes).map_err(oom)?;
         let base = config.effective_params();
         base.validate()?;
-        let batches = (0..num_envs.div_ceil(GROUP))
-            .map(|g| {
-                let m = GROUP.min(num_envs - g * GROUP);
+        let mut batches = Vec::new();
+        batches
+            .try_reserve_exact(num_envs.div_ceil(GROUP))
+            .map_err(|_| oom(AllocFailed))?;
+        for g in 0..num_envs.div_ceil(GROUP) {
+            let m = GROUP.min(num_envs - g * GROUP);
+            batches.push(
                 QuadBatch::new(
                     &base,
                     m,
@@ -122,14 +135,28 @@ impl VecEnvCore {
                     config.integrator,
                     1,
                 )
-            })
-            .collect::<Result<Vec<_>>>()?;
+                .map_err(|e| match e {
+                    SimError::OutOfMemory { .. } => oom(AllocFailed),
+                    e => e,
+                })?,
+            );
+        }
         let task = Task::new(&config);
         let obs_dim = task.obs_dim();
         let hover = base.hover_speeds();
         let seed = entropy_seed();
-        let slots = (0..num_envs)
-            .map(|i| Slot {
+        let mut slots = Vec::new();
+        slots
+            .try_reserve_exact(num_envs)
+            .map_err(|_| oom(AllocFailed))?;
+        for i in 0..num_envs {
+            let mut waypoints = Vec::new();
+            if task.fixed_waypoints().is_none() {
+                waypoints
+                    .try_reserve_exact(task.num_waypoints())
+                    .map_err(|_| oom(AllocFailed))?;
+            }
+            slots.push(Slot {
                 rng: stream(seed, i),
                 step: 0,
                 reached: 0,
@@ -144,16 +171,15 @@ impl VecEnvCore {
                 gust: [0.0; 3],
                 head: 0,
                 info: SlotInfo::default(),
-                ring: vec![hover; config.action_delay].into_boxed_slice(),
-                waypoints: if task.fixed_waypoints().is_some() {
-                    Vec::new()
-                } else {
-                    Vec::with_capacity(task.num_waypoints())
-                },
+                ring: try_vec(config.action_delay, hover)
+                    .map_err(oom)?
+                    .into_boxed_slice(),
+                waypoints,
                 params: None,
-            })
-            .collect();
+            });
+        }
         let keep_last = config.obs_noise.enabled() || autoreset == AutoReset::SameStep;
+        let rows = |on: bool| try_vec(if on { num_envs * obs_dim } else { 0 }, 0.0f32);
         let mut core = Self {
             wind: Wind::new(&config),
             noise: Noise::new(&config.obs_noise),
@@ -165,22 +191,53 @@ impl VecEnvCore {
             batches,
             pool: Pool::new(num_threads),
             slots,
-            last_obs: if keep_last {
-                vec![0.0; num_envs * obs_dim]
-            } else {
-                Vec::new()
-            },
+            last_obs: rows(keep_last).map_err(oom)?,
             // Only same-step autoreset reports terminal observations apart from the returned
             // ones; the other modes need no buffer for them.
-            terminal_obs: if autoreset == AutoReset::SameStep {
-                vec![0.0; num_envs * obs_dim]
-            } else {
-                Vec::new()
-            },
+            terminal_obs: rows(autoreset == AutoReset::SameStep).map_err(oom)?,
         };
-        let mut obs = vec![0.0; num_envs * obs_dim];
+        let mut obs = rows(true).map_err(oom)?;
         core.reset(None, None, &mut obs)?;
         Ok(core)
+    }
+
+    /// Bytes `num_envs` instances of `config` take in the core (state, slots, delay lines,
+    /// drawn waypoints, randomized airframes, kept observations), or an error naming
+    /// `num_envs` when that does not fit in the address space.
+    pub fn footprint(config: &EnvConfig, num_envs: usize, autoreset: AutoReset) -> Result<usize> {
+        let obs_row = config.task.obs_dim() * std::mem::size_of::<f32>();
+        let mut per = std::mem::size_of::<Slot>()
+            + config.action_delay * std::mem::size_of::<[f64; 4]>()
+            // the observation rows of the first reset
+            + obs_row;
+        if config.task == TaskKind::Waypoint && config.waypoints.is_none() {
+            per += config.num_waypoints * std::mem::size_of::<[f64; 3]>();
+        }
+        if config.domain_randomization.enabled() {
+            // the slot's box and the batch's own copy with its coefficients
+            per += 2 * std::mem::size_of::<QuadParams>()
+                + crate::dynamics::NUM_COEFFS * std::mem::size_of::<f64>();
+        }
+        if config.obs_noise.enabled() || autoreset == AutoReset::SameStep {
+            per += obs_row;
+        }
+        if autoreset == AutoReset::SameStep {
+            per += obs_row;
+        }
+        let state = num_envs
+            .div_ceil(GROUP)
+            .checked_mul(GROUP)
+            .and_then(|m| QuadBatch::state_bytes(m).ok())
+            .map_or(u128::MAX, |b| b as u128);
+        let total = (num_envs as u128 * per as u128).saturating_add(state);
+        usize::try_from(total)
+            .ok()
+            .filter(|&b| b <= isize::MAX as usize)
+            .ok_or_else(|| SimError::InvalidValue {
+                arg: "num_envs",
+                expected: "instances whose storage fits in the address space".into(),
+                got: format!("{num_envs} instances of {per} bytes and more each"),
+            })
     }
 
     /// Number of instances.
@@ -299,7 +356,8 @@ impl VecEnvCore {
     /// Starts new episodes for the instances in `mask` (all when `None`) and writes the
     /// observation of every instance into `obs` (`(n, obs_dim)` row-major; rows of instances
     /// not reset hold their last observation). With `seed`, instance `i` is reseeded with
-    /// `seed + i` first; without, its stream continues.
+    /// `seed + i` first (a seed for which that exceeds `u64::MAX` is rejected); without, its
+    /// stream continues.
     pub fn reset(
         &mut self,
         seed: Option<u64>,
@@ -309,6 +367,9 @@ impl VecEnvCore {
         let (n, od) = (self.num_envs(), self.obs_dim());
         if let Some(m) = mask {
             Self::check_len("mask", m, n, format!("(num_envs,) = ({n},)"))?;
+        }
+        if let Some(s) = seed {
+            Self::check_seed(s, n)?;
         }
         Self::check_len("obs", obs, n * od, format!("({n}, {od})"))?;
         let ctx = ctx!(self);
@@ -321,6 +382,24 @@ impl VecEnvCore {
         };
         let work = |start: usize, r: ResetRows<'_>| group::reset(&ctx, start, seed, r);
         self.pool.run(rows, GROUP, &work)
+    }
+
+    /// Checks that `seed + i` fits in 64 bits for every instance `i < n`: a seed that
+    /// wrapped would give instance `i` the stream of instance `i - 2^64` of seed 0.
+    pub fn check_seed(seed: u64, n: usize) -> Result<()> {
+        let last = n.saturating_sub(1) as u64;
+        if seed.checked_add(last).is_some() {
+            return Ok(());
+        }
+        Err(SimError::InvalidValue {
+            arg: "seed",
+            expected: format!(
+                "an int in 0..={} (instance i gets seed + i, which must stay below 2^64 for \
+                 num_envs = {n})",
+                u64::MAX - last
+            ),
+            got: seed.to_string(),
+        })
     }
 
     /// Advances every instance by one env step under `actions` (`(n, 4)` row-major; clipped,

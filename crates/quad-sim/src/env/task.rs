@@ -287,7 +287,9 @@ impl Task {
     /// action in normalized units (0 = hover). On a waypoint task, reaching the current target
     /// pays the bonus and advances `reached`; reward and crash distance use the target the
     /// step was flying to, so reaching a waypoint never ends the episode by itself.
-    /// A non-finite state is a crash with reward `-crash` (the shaping terms are undefined).
+    /// A state the observation cannot represent ([`representable`]: a non-finite value, or
+    /// one beyond f32's range, as after the simulation diverged) is a crash with reward
+    /// `-crash`: its shaping terms may overflow, and its observation would read 0.
     #[inline]
     pub fn evaluate(
         &self,
@@ -297,21 +299,15 @@ impl Task {
         a: &[f64; 4],
         a_prev: &[f64; 4],
     ) -> Outcome {
-        let finite =
-            s.p.iter()
-                .chain(&s.v)
-                .chain(&s.r)
-                .chain(&s.w)
-                .fold(true, |ok, x| ok & x.is_finite());
-        if !finite {
+        let t = self.target(waypoints, *reached);
+        let e = [s.p[0] - t[0], s.p[1] - t[1], s.p[2] - t[2]];
+        if !representable(&e, s) {
             return Outcome {
                 reward: -self.reward.crash,
                 crashed: true,
                 success: false,
             };
         }
-        let t = self.target(waypoints, *reached);
-        let e = [s.p[0] - t[0], s.p[1] - t[1], s.p[2] - t[2]];
         let e2 = norm2(e);
         let crashed =
             (self.ground && s.p[2] < 0.0) || s.r[8] < self.cos_max_tilt || e2 > self.max_distance2;
@@ -408,8 +404,21 @@ impl Task {
     }
 }
 
-/// One observation value: `x` as f32, 0 where that is not finite (only after a diverged
-/// state), so that running normalization statistics stay finite.
+/// Whether the observation's state part (position error `e`, velocity, rotation, body
+/// rates of `s`) holds only values finite in f32: what [`Task::evaluate`] scores as a crash
+/// when not, and the block path finds from the f32 values themselves.
+#[inline(always)]
+pub fn representable(e: &[f64; 3], s: &State<f64>) -> bool {
+    e.iter()
+        .chain(&s.v)
+        .chain(&s.r)
+        .chain(&s.w)
+        .fold(true, |ok, &x| ok & (x as f32).is_finite())
+}
+
+/// One observation value: `x` as f32, 0 where that is not finite (only in the observation of
+/// a state that ended its episode as a crash, [`representable`]), so that running
+/// normalization statistics stay finite.
 #[inline(always)]
 pub(super) fn obs_value(x: f64) -> f32 {
     let y = x as f32;

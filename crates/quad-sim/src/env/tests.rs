@@ -56,8 +56,66 @@ fn run(cfg: &EnvConfig, autoreset: AutoReset, scalar: bool, steps: usize) -> Vec
     out
 }
 
+/// Settings under which full-scale commands spin instances up until their state leaves
+/// f32's range while still finite in f64: no distance, tilt or ground limit, no truncation.
+fn diverging() -> EnvConfig {
+    EnvConfig {
+        control_hz: 10.0,
+        substeps: 1,
+        max_distance: f64::INFINITY,
+        max_tilt_deg: 180.0,
+        ground: false,
+        max_episode_steps: Some(0),
+        ..EnvConfig::default()
+    }
+}
+
+/// A run of [`diverging`] under a full yaw command, as bits; checks on the way that every
+/// reward is finite, that an instance not terminated has a state its observation represents,
+/// and that some episode ended on a state finite in f64 but beyond f32's range.
+fn diverge(scalar: bool) -> Vec<u64> {
+    SCALAR_ONLY.store(scalar, Ordering::Relaxed);
+    let n = 16;
+    let mut core = VecEnvCore::new(diverging(), n, AutoReset::NextStep, 1).unwrap();
+    let od = core.obs_dim();
+    let mut obs = vec![0.0f32; n * od];
+    let (mut r, mut te, mut tr) = (vec![0.0; n], vec![false; n], vec![false; n]);
+    core.reset(Some(0), None, &mut obs).unwrap();
+    let actions: Vec<f32> = [1.0, -1.0, 1.0, -1.0].repeat(n);
+    let (mut out, mut beyond_f32) = (Vec::new(), 0);
+    let mut target = vec![0.0; n * 3];
+    for _ in 0..600 {
+        core.step(&actions, &mut obs, &mut r, &mut te, &mut tr)
+            .unwrap();
+        core.targets(&mut target).unwrap();
+        let info = core.info();
+        for i in 0..n {
+            assert!(r[i].is_finite(), "reward {}", r[i]);
+            let s = core.state(i);
+            let e: [f64; 3] = std::array::from_fn(|c| s.p[c] - target[3 * i + c]);
+            if te[i] {
+                assert!(info.crashed[i]);
+                let f64_finite = e.iter().chain(&s.v).chain(&s.r).chain(&s.w);
+                if f64_finite.fold(true, |ok, x| ok & x.is_finite()) {
+                    beyond_f32 += !task::representable(&e, &s) as usize;
+                }
+            } else {
+                assert!(task::representable(&e, &s), "instance {i} not terminated");
+            }
+        }
+        out.extend(obs.iter().map(|v| v.to_bits() as u64));
+        out.extend(r.iter().map(|v| v.to_bits()));
+        out.extend(te.iter().map(|&b| b as u64));
+    }
+    SCALAR_ONLY.store(false, Ordering::Relaxed);
+    assert!(beyond_f32 > 0, "no episode ended beyond f32's range");
+    out
+}
+
 #[test]
 fn lane_scoring_matches_the_scalar_path_bitwise() {
+    // One test for everything that sets `SCALAR_ONLY`: tests run in parallel.
+    assert_eq!(diverge(false), diverge(true), "diverging runs");
     let tilted = EnvConfig {
         max_tilt_deg: 20.0,
         max_episode_steps: Some(40),
@@ -83,7 +141,7 @@ fn lane_scoring_matches_the_scalar_path_bitwise() {
         },
         ..EnvConfig::default()
     };
-    for cfg in [EnvConfig::default(), tilted, windy, randomized] {
+    for cfg in [EnvConfig::default(), tilted, windy, randomized, diverging()] {
         let task = Task::new(&cfg);
         assert!(
             task.lane_scoring(),

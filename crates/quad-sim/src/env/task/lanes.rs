@@ -79,31 +79,22 @@ impl Task {
     }
 
     /// The rare part of [`Task::score_hover_block`], for a block with a non-finite value or
-    /// one beyond f32's range: the observation's non-finite values set to 0 ([`obs_value`]),
-    /// and the lanes whose state is not finite (by the f64 test) scored as a crash with
-    /// reward `-crash`, as [`Task::evaluate`] scores them. Out of line, so that the common
-    /// path stays branch-free.
+    /// one beyond f32's range in its observation: the lanes with such a value (a state the
+    /// observation cannot represent, [`super::representable`]) scored as a crash with reward
+    /// `-crash`, as [`Task::evaluate`] scores them, then the observation's non-finite values
+    /// set to 0 ([`obs_value`]). Out of line, so that the common path stays branch-free.
     #[cold]
     #[inline(never)]
-    fn score_rare_lanes(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
-        for v in out.obs.iter_mut().flatten() {
-            *v = obs_value(*v as f64);
-        }
-        let mut zeros = [0.0f64; LANES];
-        let s = x.state;
-        for q in [&s.p[..], &s.v[..], &s.r[..], &s.w[..]] {
-            for comp in q.chunks_exact(LANES) {
-                for l in 0..LANES {
-                    zeros[l] += comp[l] * 0.0;
-                }
-            }
-        }
+    fn score_rare_lanes(&self, out: &mut HoverBlock) {
         for l in 0..LANES {
-            if zeros[l] != 0.0 {
+            if !out.obs.iter().fold(true, |ok, row| ok & row[l].is_finite()) {
                 out.reward[l] = -self.reward.crash;
                 out.crashed[l] = true;
                 out.success[l] = false;
             }
+        }
+        for v in out.obs.iter_mut().flatten() {
+            *v = obs_value(*v as f64);
         }
     }
 
@@ -128,13 +119,12 @@ impl Task {
                 e[c][l] = at(p, c, l) - t[c];
             }
         }
-        // The observation's state part as f32, then whether the state is finite from it:
-        // `x * 0` is 0 for finite `x` and NaN for inf and NaN, and NaN survives the sum, so
-        // a zero sum of the 18 f32 values, 8 lanes to a vector, proves a finite state (a
-        // non-finite state value gives a non-finite f32, `p` through `e`). Only a block with
-        // a sum that is not zero (a non-finite state, or a value beyond f32's range) needs
-        // the f64 test and the observation's non-finite values set to 0
-        // (`score_rare_lanes`).
+        // The observation's state part as f32, then whether the state is representable from
+        // it: `x * 0` is 0 for finite `x` and NaN for inf and NaN, and NaN survives the sum,
+        // so a zero sum of the 18 f32 values, 8 lanes to a vector, proves every value finite
+        // in f32. Only a block with a sum that is not zero (a non-finite state, or a value
+        // beyond f32's range) has lanes to score as a crash and observation values to set
+        // to 0 (`score_rare_lanes`).
         for c in 0..3 {
             for l in 0..LANES {
                 out.obs[c][l] = e[c][l] as f32;
@@ -177,7 +167,7 @@ impl Task {
         }
         // Last, so that nothing above depends on a branch (the loops stay vectorised).
         if !z32.iter().fold(true, |ok, &z| ok & (z == 0.0)) {
-            self.score_rare_lanes(x, out);
+            self.score_rare_lanes(out);
         }
     }
 }
@@ -205,17 +195,30 @@ mod tests {
             let mut states: Vec<State<f64>> = (0..LANES)
                 .map(|_| task.sample_start(&mut rng, [0.0; 4]))
                 .collect();
-            // Lanes that crash (below ground, tilted over, far away) or diverged, and one with
-            // a finite velocity beyond f32's range (no crash; its observation value is 0).
+            // Lanes that crash (below ground, tilted over, far away), diverged to inf or NaN,
+            // or hold finite values beyond f32's range (a crash too: the observation cannot
+            // represent them), and lanes with huge values f32 still holds (no crash). Every
+            // other round alters a second lane, so that a block holds two rare lanes.
             let lane = round % LANES;
-            match round % 7 {
-                0 => states[lane].p[2] = -0.01,
-                1 => states[lane].r[8] = -0.5,
-                2 => states[lane].p[0] += 30.0,
-                3 => states[lane].v[1] = f64::NAN,
-                4 => states[lane].w[2] = f64::INFINITY,
-                5 => states[lane].r[4] = f64::NEG_INFINITY,
-                _ => states[lane].v[0] = -1e100,
+            let huge = round % 13;
+            let second = [(round / 2 + 5, (lane + 3) % LANES)];
+            for &(k, l) in [(round, lane)].iter().chain(&second[..round % 2]) {
+                let s = &mut states[l];
+                match k % 13 {
+                    0 => s.p[2] = -0.01,
+                    1 => s.r[8] = -0.5,
+                    2 => s.p[0] += 30.0,
+                    3 => s.v[1] = f64::NAN,
+                    4 => s.w[2] = f64::INFINITY,
+                    5 => s.r[4] = f64::NEG_INFINITY,
+                    6 => s.v[0] = -1e100,
+                    7 => s.w[1] = 4.6e75,
+                    8 => s.p[1] = 1e39,
+                    9 => s.r[2] = 3.5e38,
+                    10 => s.w[0] = -(f32::MAX as f64),
+                    11 => s.v[2] = 1e38,
+                    _ => s.w[2] = 3.0e38,
+                }
             }
             let a: [[f64; LANES]; 4] =
                 std::array::from_fn(|_| std::array::from_fn(|_| symmetric(&mut rng, 1.0)));
@@ -264,8 +267,12 @@ mod tests {
                     assert_eq!(h.obs[c][l].to_bits(), row[c].to_bits(), "lane {l}, {c}");
                 }
             }
-            if round % 7 == 6 {
-                assert!(h.reward[lane].is_finite() && h.obs[3][lane] == 0.0);
+            assert!(h.reward.iter().all(|r| r.is_finite()), "round {round}");
+            if [10, 11, 12].contains(&huge) {
+                assert!(
+                    !h.crashed[lane],
+                    "round {round}: f32 holds the altered lane"
+                );
             } else {
                 assert!(
                     h.crashed[lane],
