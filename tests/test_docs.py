@@ -1,0 +1,53 @@
+"""Every ```python block of README.md and docs/*.md runs, each on its own, in seconds.
+
+A block may opt out with the line ``<!-- no-test -->`` right before its fence, for what
+cannot run (an API listing with signatures in it); each run's working directory is the
+repository root, so paths such as ``models/hover`` resolve as in the docs.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+OPT_OUT = "<!-- no-test -->"
+_FENCE = re.compile(r"^```python[ \t]*\n(.*?)^```[ \t]*$", re.DOTALL | re.MULTILINE)
+
+
+def python_blocks(text: str) -> list[tuple[int, str, bool]]:
+    """``(line of the fence, code, opted out)`` of each python block of a markdown text."""
+    out = []
+    for match in _FENCE.finditer(text):
+        before = text[: match.start()].rstrip("\n").rpartition("\n")[2]
+        line = text.count("\n", 0, match.start()) + 1
+        out.append((line, match.group(1), before.strip() == OPT_OUT))
+    return out
+
+
+def _params() -> list:
+    params = []
+    for path in DOCS:
+        for line, code, opted_out in python_blocks(path.read_text()):
+            marks = [pytest.mark.skip(reason=f"{OPT_OUT} before it")] if opted_out else []
+            name = f"{path.relative_to(ROOT)}:{line}"
+            params.append(pytest.param(name, code, id=name, marks=marks))
+    return params
+
+
+def test_blocks_are_found_and_opt_outs_stay_rare():
+    text = "a\n```python\nx = 1\n```\n<!-- no-test -->\n```python\ny(\n```\n```bash\nls\n```\n"
+    assert python_blocks(text) == [(2, "x = 1\n", False), (6, "y(\n", True)]
+    blocks = [b for path in DOCS for b in python_blocks(path.read_text())]
+    assert len(blocks) >= 5
+    assert sum(opted_out for *_, opted_out in blocks) <= 2, "most blocks must run"
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize(("name", "code"), _params())
+def test_doc_block_runs(name, code, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    exec(compile(code, name, "exec"), {"__name__": "__docs__"})
