@@ -429,6 +429,31 @@ def test_evaluate_writes_outside_the_committed_results_by_default():
 
 
 @needs_core
+@pytest.mark.skipif(not (MODELS / "hover" / "policy.pt").is_file(), reason="no shipped policy")
+def test_render_writes_a_video_of_the_policy_flying(tmp_path, capsys):
+    import imageio.v2 as imageio
+
+    from train.__main__ import main
+
+    out = tmp_path / "hover.mp4"
+    # models/hover acts at 50 Hz: 0.1 s is 5 steps, 6 frames with the start.
+    assert main(["render", str(MODELS / "hover"), "--out", str(out), "--seconds", "0.1"]) == 0
+    assert f"wrote {out} (6 frames)" in capsys.readouterr().out
+    reader = imageio.get_reader(out)
+    assert reader.count_frames() == 6
+    first, last = reader.get_data(0), reader.get_data(5)
+    reader.close()
+    assert first.shape == (480, 480, 3)
+    assert not np.array_equal(first, last), "the vehicle did not move"
+    from train.video import render_policy
+
+    assert render_policy(MODELS / "hover", tmp_path / "a.gif", seconds=0.04, seed=3) == 3
+    assert len(imageio.mimread(tmp_path / "a.gif")) == 3
+    with pytest.raises(ValueError, match=r"seconds: expected a flight time > 0 s, got 0"):
+        render_policy(MODELS / "hover", tmp_path / "b.gif", seconds=0)
+
+
+@needs_core
 def test_scenarios_are_identical_across_controllers():
     """The same seed gives the same starts in rad_s and normalized mode."""
     from quad_gym import _native

@@ -6,6 +6,7 @@
 * :mod:`train.interface`: what the policy network sees and how its actions reach the env.
 * :mod:`train.evaluate`: open-loop vs geometric vs learned over seeded scenarios.
 * :mod:`train.report`: markdown tables and plots of the evaluation.
+* :mod:`train.video`: a policy's flight as a video (``python -m train render``).
 
 Command line: ``python -m train --help`` (see docs/training.md).
 """

@@ -1,10 +1,11 @@
-"""Command line: ``python -m train {hover,waypoint,evaluate,demo,timing} ...``.
+"""Command line: ``python -m train {hover,waypoint,evaluate,render,demo,timing} ...``.
 
 Examples::
 
     python -m train hover --timesteps 1000000 --seed 0 --out runs/hover
     python -m train waypoint --set ppo.learning_rate=5e-4
     python -m train evaluate --hover models/hover --waypoint models/waypoint --out results
+    python -m train render models/hover --out hover.mp4   # watch a policy fly
     python -m train demo                 # train hover_fast to the criterion, then evaluate it
     python -m train timing --seeds 4 5 6 # time to the hover criterion, median of seeds
 """
@@ -193,6 +194,18 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
     _add_eval_args(ev)
     _add_trust_arg(ev)
 
+    render = sub.add_parser("render", help="fly a trained policy once and save it as a video")
+    render.add_argument("policy", type=Path, metavar="RUN", help="policy directory (a run)")
+    render.add_argument(
+        "--out", type=Path, default=Path("flight.mp4"), help="video file, .mp4 or .gif"
+    )
+    render.add_argument(
+        "--seconds", type=float, help="flight time to record (default: one episode)"
+    )
+    render.add_argument("--seed", type=int, default=0, help="seed of start, airframe and wind")
+    render.add_argument("--fps", type=float, help="frame rate (default: the control rate)")
+    _add_trust_arg(render)
+
     demo = sub.add_parser(
         "demo", help=f"train {DEMO_CONFIG} until the hover criterion is met, then evaluate it"
     )
@@ -242,6 +255,14 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
             plots=not ns.no_plots,
             trusted=ns.trust_pickle,
         )
+        return 0
+    if ns.command == "render":
+        from train.video import render_policy
+
+        frames = render_policy(
+            ns.policy, ns.out, ns.seconds, ns.seed, ns.fps, trusted=ns.trust_pickle
+        )
+        print(f"wrote {ns.out} ({frames} frames)")
         return 0
     if ns.command == "demo":
         return _demo(ns)
