@@ -13,9 +13,13 @@ Conventions (frames, motor numbering, spin directions, units) are in docs/conven
 """
 
 from quad_gym._errors import (
+    QuadGymBusyError,
+    QuadGymClosedError,
     QuadGymError,
     QuadGymInputError,
     QuadGymInternalError,
+    QuadGymMemoryError,
+    QuadGymResetNeeded,
     QuadGymTypeError,
 )
 from quad_gym._native import QuadParams, Sim, __version__
@@ -38,9 +42,13 @@ def __getattr__(name: str):
 
 __all__ = [
     "QuadEnv",
+    "QuadGymBusyError",
+    "QuadGymClosedError",
     "QuadGymError",
     "QuadGymInputError",
     "QuadGymInternalError",
+    "QuadGymMemoryError",
+    "QuadGymResetNeeded",
     "QuadGymTypeError",
     "QuadParams",
     "QuadVectorEnv",

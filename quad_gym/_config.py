@@ -22,7 +22,12 @@ import numpy as np
 from gymnasium import spaces
 
 from quad_gym import _native
-from quad_gym._errors import QuadGymInputError, QuadGymTypeError
+from quad_gym._errors import (
+    QuadGymClosedError,
+    QuadGymInputError,
+    QuadGymResetNeeded,
+    QuadGymTypeError,
+)
 
 #: Arguments the Python wrappers consume; everything else goes to the core as config.
 WRAPPER_KEYS = ("num_threads", "render_mode")
@@ -190,25 +195,90 @@ def observation_space(core: Any) -> spaces.Box:
     return spaces.Box(-high, high, dtype=np.float32)
 
 
-def check_seed(seed: Any) -> int | None:
+def check_seed(seed: Any, num_envs: int = 1) -> int | None:
     """A reset seed as a plain int (None stays None).
 
+    Instance i gets ``seed + i``, so ``seed + num_envs - 1`` must stay below 2^64.
+
     Raises:
-        QuadGymTypeError: Not an integer (e.g. a list: instance i always gets seed + i).
-        QuadGymInputError: Negative.
+        QuadGymTypeError: Not an integer (e.g. a list: instance i always gets seed + i), or
+            a bool.
+        QuadGymInputError: Negative, or ``seed + num_envs - 1`` beyond 64 bits.
     """
     if seed is None:
         return None
+    bad = isinstance(seed, (bool, np.bool_))
     try:
-        value = operator.index(seed)
+        value = None if bad else operator.index(seed)
     except TypeError:
+        bad = True
+    if bad or value is None:
         raise QuadGymTypeError(
             f"seed: expected a non-negative int or None (instance i gets seed + i), "
             f"got {type(seed).__name__}"
         ) from None
     if value < 0:
         raise QuadGymInputError(f"seed: expected a non-negative int or None, got {value}")
+    last = 2**64 - num_envs
+    if value > last:
+        raise QuadGymInputError(
+            f"seed: expected an int in 0..={last} (instance i gets seed + i, which must stay "
+            f"below 2^64 for num_envs = {num_envs}), got {value}"
+        )
     return value
+
+
+def check_options(owner: str, options: Any) -> Mapping[str, Any]:
+    """Reset ``options`` as a mapping (None is empty).
+
+    Raises:
+        QuadGymTypeError: Neither None nor a mapping.
+    """
+    if options is None:
+        return {}
+    if not isinstance(options, Mapping):
+        raise QuadGymTypeError(
+            f"options: {owner}.reset expected a dict or None, got {type(options).__name__}"
+        )
+    return options
+
+
+class Lifecycle:
+    """Whether an env has been reset and whether it is closed, for the errors Gymnasium's own
+    envs raise: stepping before the first reset, or using an env after ``close()``.
+
+    Args:
+        owner: Name of the env, for messages (``"QuadEnv"``).
+    """
+
+    def __init__(self, owner: str) -> None:
+        self.owner = owner
+        self.was_reset = False
+        self.closed = False
+
+    def check_open(self, method: str) -> None:
+        """Raise unless the env is open.
+
+        Raises:
+            QuadGymClosedError: ``close()`` was called.
+        """
+        if self.closed:
+            raise QuadGymClosedError(
+                f"{method}: this {self.owner} is closed; make a new one to keep simulating"
+            )
+
+    def check_step(self, method: str = "step") -> None:
+        """Raise unless the env is open and was reset.
+
+        Raises:
+            QuadGymClosedError: ``close()`` was called.
+            QuadGymResetNeeded: ``reset()`` was never called.
+        """
+        if not self.was_reset or self.closed:
+            self.check_open(method)
+            raise QuadGymResetNeeded(
+                f"{method}: called before reset(); call reset() first, as with any Gymnasium env"
+            )
 
 
 def _shape_text(shape: tuple[int, ...]) -> str:

@@ -145,6 +145,7 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
         self._bound = s.action_bound
         self._renderer = s.renderer
         self._history = s.history
+        self._life = _config.Lifecycle("QuadEnv")
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -153,13 +154,16 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
 
         ``options`` must be None or empty (QuadEnv takes no reset options).
         """
+        self._life.check_open("reset")
+        options = _config.check_options("QuadEnv", options)
         if options:
             raise QuadGymInputError(
                 f"options: QuadEnv.reset takes no options, got keys {sorted(options)}"
             )
         seed = _config.check_seed(seed)
-        super().reset(seed=seed)
         obs = self.core.reset(seed=seed)
+        super().reset(seed=seed)
+        self._life.was_reset = True
         if self._history is not None:
             self._history.append(self.core.get_state()["position"], np.ones(1, dtype=bool))
             if self.render_mode == "human":
@@ -168,6 +172,7 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """Apply one action for one control period (see the class docs)."""
+        self._life.check_step()
         a = _config.as_actions(action, (4,), self._bound)
         obs, reward, terminated, truncated = self.core.step(a[None])
         if self._history is not None:
@@ -198,6 +203,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
         return self._renderer.frame(scenes(self.core, self._history)[0])
 
     def close(self) -> None:
-        """Release the renderer; safe to call more than once."""
+        """Release the renderer; safe to call more than once. ``step`` and ``reset`` raise
+        ``QuadGymClosedError`` afterwards."""
+        self._life.closed = True
         if self._renderer is not None:
             self._renderer.close()

@@ -78,14 +78,36 @@ class QuadVecEnv(VecEnv):
         self._history = s.history
         super().__init__(self.core.num_envs, s.observation_space, s.action_space)
         self.metadata["render_fps"] = s.render_fps
+        self._life = _config.Lifecycle("QuadVecEnv")
+
+    def seed(self, seed: int | None = None) -> list[int | None]:
+        """Seed the next ``reset()``: instance i gets ``seed + i`` (None: a random seed).
+
+        Raises:
+            QuadGymTypeError: ``seed`` is not an int (or is a bool).
+            QuadGymInputError: Negative, or ``seed + num_envs - 1`` beyond 64 bits.
+        """
+        return list(super().seed(_config.check_seed(seed, self.num_envs)))
+
+    def set_options(self, options: list[dict] | dict | None = None) -> None:
+        """Options of the next ``reset()``: the core takes none, so only empty dicts.
+
+        Raises:
+            QuadGymTypeError: An entry is neither a dict nor None.
+        """
+        for o in options if isinstance(options, list) else [options]:
+            _config.check_options("QuadVecEnv", o)
+        super().set_options(options)
 
     def reset(self) -> np.ndarray:
         """Reset every instance (seeded by a preceding ``seed()``, if any)."""
+        self._life.check_open("reset")
         if any(self._options):
             raise QuadGymInputError(
                 f"options: QuadVecEnv.reset takes no options, got {self._options}"
             )
-        obs = self.core.reset(seed=_config.check_seed(self._seeds[0]))
+        obs = self.core.reset(seed=_config.check_seed(self._seeds[0], self.num_envs))
+        self._life.was_reset = True
         info = self.core.info()
         self.reset_infos = _infos(info, np.arange(self.num_envs))
         self._reset_seeds()
@@ -98,6 +120,7 @@ class QuadVecEnv(VecEnv):
 
     def step_async(self, actions: np.ndarray) -> None:
         """Check and store the actions of the next ``step_wait``."""
+        self._life.check_step("step_async")
         self._actions = _config.as_actions(actions, self._shape, self._bound)
 
     def step_wait(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[dict]]:
@@ -119,7 +142,9 @@ class QuadVecEnv(VecEnv):
         return obs, reward.astype(np.float32), dones, infos
 
     def close(self) -> None:
-        """Release the renderer; safe to call more than once."""
+        """Release the renderer; safe to call more than once. ``step``, ``step_async`` and
+        ``reset`` raise ``QuadGymClosedError`` afterwards."""
+        self._life.closed = True
         if self._renderer is not None:
             self._renderer.close()
 

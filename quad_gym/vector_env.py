@@ -83,15 +83,18 @@ class QuadVectorEnv(VectorEnv):
         self._bound = s.action_bound
         self._renderer = s.renderer
         self._history = s.history
+        self._life = _config.Lifecycle("QuadVectorEnv")
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
         """Reset all instances, or those of ``options["reset_mask"]``; see the class docs."""
+        self._life.check_open("reset")
         mask = self._reset_mask(options)
-        seed = _config.check_seed(seed)
-        super().reset(seed=seed)
+        seed = _config.check_seed(seed, self.num_envs)
         obs = self.core.reset(seed=seed, mask=mask)
+        super().reset(seed=seed)
+        self._life.was_reset = True
         info = self.core.info()
         if self._history is not None:
             restart = np.ones(self.num_envs, dtype=bool) if mask is None else mask
@@ -99,6 +102,7 @@ class QuadVectorEnv(VectorEnv):
         return obs, _with_masks(info, mask)
 
     def _reset_mask(self, options: dict[str, Any] | None) -> np.ndarray | None:
+        options = _config.check_options("QuadVectorEnv", options)
         if not options:
             return None
         unknown = sorted(set(options) - {"reset_mask"})
@@ -128,6 +132,7 @@ class QuadVectorEnv(VectorEnv):
         self, actions: Any
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
         """Step all N instances with actions of shape (N, 4); see the class docs."""
+        self._life.check_step()
         a = _config.as_actions(actions, self._shape, self._bound)
         obs, reward, terminated, truncated, info = self.core.step_with_info(a)
         if self._history is not None:
@@ -147,7 +152,9 @@ class QuadVectorEnv(VectorEnv):
         return tuple(self._renderer.frame(s) for s in scenes(self.core, self._history))
 
     def close_extras(self, **kwargs: Any) -> None:
-        """Release the renderer."""
+        """Release the renderer; ``step`` and ``reset`` raise ``QuadGymClosedError``
+        afterwards."""
+        self._life.closed = True
         if self._renderer is not None:
             self._renderer.close()
 

@@ -3,10 +3,147 @@
 //! and the caller's array is never touched); anything else raises a message naming the
 //! argument, the expected and the received value.
 
-use crate::errors::{type_error, value_error};
+use crate::errors::{memory_error, type_error, value_error};
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyString};
+use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyString};
+use pyo3::Borrowed;
+
+/// An argument taken as the object given, for the method to check itself (so that each
+/// error names the argument and has the package's class, where pyo3's own conversion raises
+/// `OverflowError` or takes `True` for 1), or `Default` when the caller left it out.
+pub enum Arg<'py> {
+    /// The object passed.
+    Given(Bound<'py, PyAny>),
+    /// Not passed: the method's default applies.
+    Default,
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Arg<'py> {
+    type Error = PyErr;
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        Ok(Arg::Given(obj.to_owned()))
+    }
+}
+
+impl<'py> Arg<'py> {
+    /// The object given, or `None` for the default.
+    pub fn given(&self) -> Option<&Bound<'py, PyAny>> {
+        match self {
+            Arg::Given(v) => Some(v),
+            Arg::Default => None,
+        }
+    }
+}
+
+/// The name of `v`'s type, for messages.
+pub fn type_name(v: &Bound<'_, PyAny>) -> String {
+    v.get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// An integer in `min..=max` (int or numpy integer; not bool or float); `key` names it.
+pub fn integer_in(
+    py: Python<'_>,
+    key: &str,
+    v: &Bound<'_, PyAny>,
+    min: i64,
+    max: i64,
+) -> PyResult<i64> {
+    let bad_type = || type_error(py, format!("{key}: expected an int, got {}", type_name(v)));
+    let range = || {
+        if max == i64::MAX {
+            format!("an int >= {min}")
+        } else {
+            format!("an int in {min}..={max}")
+        }
+    };
+    if v.is_instance_of::<PyBool>() || v.is_instance_of::<PyFloat>() {
+        return Err(bad_type());
+    }
+    match v.extract::<i64>() {
+        Ok(i) if (min..=max).contains(&i) => Ok(i),
+        Ok(i) => Err(value_error(
+            py,
+            format!("{key}: expected {}, got {i}", range()),
+        )),
+        // Only an int beyond 64 bits fails to convert while being an int.
+        Err(_) if v.is_instance_of::<PyInt>() => Err(value_error(
+            py,
+            format!("{key}: expected {}, got {v}", range()),
+        )),
+        Err(_) => Err(bad_type()),
+    }
+}
+
+/// An integer `>= min` (see [`integer_in`]).
+pub fn integer(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>, min: i64) -> PyResult<u64> {
+    integer_in(py, key, v, min, i64::MAX).map(|i| i as u64)
+}
+
+/// A thread count: `None` (or left out) is `0`, one per core; else an int `>= 1`.
+pub fn threads(py: Python<'_>, v: Option<&Bound<'_, PyAny>>) -> PyResult<usize> {
+    match v.filter(|t| !t.is_none()) {
+        None => Ok(0),
+        Some(t) => {
+            let t = integer(py, "num_threads", t, 1).map_err(|e| {
+                if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) {
+                    value_error(
+                        py,
+                        format!("num_threads: expected None or an int >= 1, got {t}"),
+                    )
+                } else {
+                    e
+                }
+            })?;
+            // Counts beyond the cores are capped by the pool anyway.
+            Ok(usize::try_from(t).unwrap_or(usize::MAX))
+        }
+    }
+}
+
+/// A real number (int, float or numpy scalar; not bool, str or None); `key` names it.
+pub fn number(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let bad = || {
+        type_error(
+            py,
+            format!("{key}: expected a number, got {}", type_name(v)),
+        )
+    };
+    if v.is_instance_of::<PyBool>() || v.is_instance_of::<PyString>() || v.is_none() {
+        return Err(bad());
+    }
+    if v.is_instance_of::<PyInt>() {
+        // An int too large for a float raises OverflowError in `float(v)`.
+        return v
+            .extract::<f64>()
+            .map_err(|_| value_error(py, format!("{key}: expected a finite number, got {v}")));
+    }
+    v.extract::<f64>().map_err(|_| bad())
+}
+
+/// A str; `key` names it.
+pub fn name(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
+    v.extract::<String>()
+        .map_err(|_| type_error(py, format!("{key}: expected a str, got {}", type_name(v))))
+}
+
+/// `len` copies of `value`, or a `MemoryError` naming `what` (`"get_state"`) when they cannot
+/// be allocated: Rust's allocator would abort the interpreter instead.
+pub fn alloc<T: Clone>(py: Python<'_>, what: &str, len: usize, value: T) -> PyResult<Vec<T>> {
+    quad_sim::error::try_vec(len, value).map_err(|_| {
+        let bytes = len as u128 * std::mem::size_of::<T>() as u128;
+        memory_error(
+            py,
+            format!(
+                "{what}: could not allocate its output of {}; free memory or use fewer instances",
+                quad_sim::error::bytes_text(bytes)
+            ),
+        )
+    })
+}
 
 /// A checked float64 array copied out of Python.
 pub struct Floats {
@@ -17,10 +154,7 @@ pub struct Floats {
 }
 
 fn describe(obj: &Bound<'_, PyAny>) -> String {
-    obj.get_type()
-        .name()
-        .map(|n| n.to_string())
-        .unwrap_or_else(|_| "?".into())
+    type_name(obj)
 }
 
 /// `obj` as a float64 C-contiguous array, borrowed read-only: the inputs that can be copied
@@ -175,37 +309,49 @@ pub fn env_ids(
             format!("env_ids: expected a 1-D list of indices, got {ndim} dimensions"),
         ));
     }
-    let ids: Vec<i64> = match kind.as_str() {
-        "b" => {
-            let mask: Vec<bool> = arr.call_method0("tolist")?.extract()?;
-            if mask.len() != n {
-                return Err(value_error(
-                    py,
-                    format!(
-                        "env_ids: a bool mask must have length n = {n}, got {}",
-                        mask.len()
-                    ),
-                ));
-            }
-            (0..n as i64).filter(|&i| mask[i as usize]).collect()
-        }
-        "i" | "u" => arr.call_method0("tolist")?.extract()?,
-        _ => {
-            return Err(type_error(
-                py,
-                format!("env_ids: expected integer indices, got dtype kind '{kind}'"),
-            ));
-        }
-    };
-    let mut out = Vec::with_capacity(ids.len());
-    for i in ids {
-        if i < 0 || i as usize >= n {
+    let list = arr.call_method0("tolist")?;
+    if kind == "b" {
+        let mask: Vec<bool> = list.extract()?;
+        if mask.len() != n {
             return Err(value_error(
                 py,
-                format!("env_ids: expected indices in 0..{n}, got {i}"),
+                format!(
+                    "env_ids: a bool mask must have length n = {n}, got {}",
+                    mask.len()
+                ),
             ));
         }
-        out.push(i as usize);
+        return Ok(Some((0..n).filter(|&i| mask[i]).collect()));
+    }
+    if !matches!(kind.as_str(), "i" | "u" | "O") {
+        return Err(type_error(
+            py,
+            format!("env_ids: expected integer indices, got dtype kind '{kind}'"),
+        ));
+    }
+    // Item by item: a uint64 index of 2^63 or more, or an int beyond 64 bits (an object
+    // array), is an index out of range, not an `OverflowError`.
+    let mut out = Vec::with_capacity(size);
+    for item in list.try_iter()? {
+        let item = item?;
+        let bad_type = || {
+            type_error(
+                py,
+                format!("env_ids: expected integer indices, got {}", describe(&item)),
+            )
+        };
+        if item.is_instance_of::<PyBool>() || !item.is_instance_of::<PyInt>() {
+            return Err(bad_type());
+        }
+        match item.extract::<i64>() {
+            Ok(i) if i >= 0 && (i as u64) < n as u64 => out.push(i as usize),
+            _ => {
+                return Err(value_error(
+                    py,
+                    format!("env_ids: expected indices in 0..{n}, got {item}"),
+                ))
+            }
+        }
     }
     Ok(Some(out))
 }

@@ -1,7 +1,8 @@
 //! `quad_gym.QuadParams`: the airframe parameters, and parsing of the forms Python callers
 //! may pass (`"generic"`, a `QuadParams`, a dict).
 
-use crate::errors::{type_error, value_error, IntoPy};
+use crate::convert::number;
+use crate::errors::{guard, type_error, value_error, IntoPy};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 use quad_sim::{Layout, QuadParams};
@@ -32,26 +33,7 @@ pub struct PyQuadParams {
 }
 
 fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
-    let f = |v: &Bound<'_, PyAny>| -> PyResult<f64> {
-        if v.is_instance_of::<pyo3::types::PyBool>() {
-            return Err(type_error(
-                py,
-                format!("{key}: expected a number, got bool"),
-            ));
-        }
-        v.extract::<f64>().map_err(|_| {
-            type_error(
-                py,
-                format!(
-                    "{key}: expected a number, got {}",
-                    v.get_type()
-                        .name()
-                        .map(|n| n.to_string())
-                        .unwrap_or_default()
-                ),
-            )
-        })
-    };
+    let f = |v: &Bound<'_, PyAny>| -> PyResult<f64> { number(py, key, v) };
     let f3 = |v: &Bound<'_, PyAny>| -> PyResult<[f64; 3]> {
         if v.is_instance_of::<PyString>() {
             return Err(type_error(
@@ -168,15 +150,17 @@ impl PyQuadParams {
     #[new]
     #[pyo3(signature = (preset = "generic", **overrides))]
     fn new(py: Python<'_>, preset: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut p = QuadParams::preset(preset).py_err(py)?;
-        if let Some(d) = overrides {
-            for (k, v) in d.iter() {
-                let key: String = k.extract()?;
-                set_key(py, &mut p, &key, &v)?;
+        guard(py, || {
+            let mut p = QuadParams::preset(preset).py_err(py)?;
+            if let Some(d) = overrides {
+                for (k, v) in d.iter() {
+                    let key: String = k.extract()?;
+                    set_key(py, &mut p, &key, &v)?;
+                }
             }
-        }
-        p.validate().py_err(py)?;
-        Ok(Self { inner: p })
+            p.validate().py_err(py)?;
+            Ok(Self { inner: p })
+        })
     }
 
     /// A preset by name: "generic" (1 kg, 0.23 m arms, plus layout) or "crazyflie".
@@ -196,8 +180,10 @@ impl PyQuadParams {
     /// From a dict of fields, optionally with a base `"preset"`.
     #[staticmethod]
     fn from_dict(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Self> {
-        Ok(Self {
-            inner: from_dict(py, d)?,
+        guard(py, || {
+            Ok(Self {
+                inner: from_dict(py, d)?,
+            })
         })
     }
 

@@ -1,11 +1,11 @@
 //! `quad_gym.Sim`: raw access to a `QuadBatch` for validation and power users (no task, no
 //! reward). See docs/sim-api.md.
 
-use crate::convert::{c_f64, rows};
-use crate::errors::{guard, value_error, IntoPy};
+use crate::convert::{alloc, c_f64, integer, integer_in, name, number, rows, threads, Arg};
+use crate::errors::{entry, entry_mut, guard, value_error, IntoPy};
 use crate::params::{parse, to_dict, PyQuadParams};
 use numpy::ndarray::Array;
-use numpy::{IntoPyArray, PyArray2, PyArray3, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quad_sim::{Finite, Integrator, Model, QuadBatch, Quantity};
@@ -28,11 +28,11 @@ pub struct PySim {
     cmd: Vec<f64>,
 }
 
-fn quantity_array<'py>(py: Python<'py>, b: &QuadBatch, q: Quantity) -> Bound<'py, PyAny> {
+fn quantity_array<'py>(py: Python<'py>, b: &QuadBatch, q: Quantity) -> PyResult<Bound<'py, PyAny>> {
     let n = b.len();
-    let mut v = vec![0.0; n * q.dim()];
+    let mut v = alloc(py, q.name(), n * q.dim(), 0.0)?;
     b.read(q, &mut v);
-    if q == Quantity::Rotation {
+    Ok(if q == Quantity::Rotation {
         let a = Array::from_shape_vec((n, 3, 3), v).expect("length matches");
         let arr: Bound<'py, PyArray3<f64>> = a.into_pyarray(py);
         arr.into_any()
@@ -40,7 +40,7 @@ fn quantity_array<'py>(py: Python<'py>, b: &QuadBatch, q: Quantity) -> Bound<'py
         let a = Array::from_shape_vec((n, q.dim()), v).expect("length matches");
         let arr: Bound<'py, PyArray2<f64>> = a.into_pyarray(py);
         arr.into_any()
-    }
+    })
 }
 
 const QUANTITIES: [Quantity; 5] = [
@@ -51,161 +51,206 @@ const QUANTITIES: [Quantity; 5] = [
     Quantity::MotorSpeeds,
 ];
 
+/// The most `substeps` one `step` call takes.
+const MAX_SUBSTEPS: i64 = 1_000_000;
+
 #[pymethods]
 impl PySim {
     #[new]
-    #[pyo3(signature = (params = None, n = 1, dt = 0.002, model = "rigid", integrator = "euler", num_threads = None))]
+    #[pyo3(
+        signature = (params = None, n = Arg::Default, dt = Arg::Default, model = Arg::Default, integrator = Arg::Default, num_threads = None),
+        text_signature = "(params=None, n=1, dt=0.002, model='rigid', integrator='euler', num_threads=None)"
+    )]
     fn new(
         py: Python<'_>,
         params: Option<&Bound<'_, PyAny>>,
-        n: i64,
-        dt: f64,
-        model: &str,
-        integrator: &str,
-        num_threads: Option<i64>,
+        n: Arg<'_>,
+        dt: Arg<'_>,
+        model: Arg<'_>,
+        integrator: Arg<'_>,
+        num_threads: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let p = parse(py, params)?;
-        if n < 1 {
-            return Err(value_error(
-                py,
-                format!("n: expected at least 1 quadcopter, got {n}"),
-            ));
-        }
-        let threads = match num_threads {
-            None => 0,
-            Some(t) if t >= 1 => t as usize,
-            Some(t) => {
-                return Err(value_error(
+        guard(py, || {
+            let p = parse(py, params)?;
+            let n = match n.given() {
+                None => 1,
+                Some(v) => integer(py, "n", v, 1)?,
+            };
+            let n = usize::try_from(n).map_err(|_| {
+                value_error(
                     py,
-                    format!("num_threads: expected None or >= 1, got {t}"),
-                ))
-            }
-        };
-        let model: Model = model.parse().py_err(py)?;
-        let integ: Integrator = integrator.parse().py_err(py)?;
-        let batch = guard(py, || {
-            QuadBatch::new(&p, n as usize, dt, model, integ, threads).py_err(py)
-        })?;
-        let cmd = vec![0.0; 4 * batch.len()];
-        Ok(Self { batch, cmd })
+                    format!("n: expected at most {} quadcopters, got {n}", usize::MAX),
+                )
+            })?;
+            let dt = dt.given().map_or(Ok(0.002), |v| number(py, "dt", v))?;
+            let model: Model = model
+                .given()
+                .map_or(Ok("rigid".into()), |v| name(py, "model", v))?
+                .parse()
+                .py_err(py)?;
+            let integ: Integrator = integrator
+                .given()
+                .map_or(Ok("euler".into()), |v| name(py, "integrator", v))?
+                .parse()
+                .py_err(py)?;
+            let threads = threads(py, num_threads)?;
+            let batch = QuadBatch::new(&p, n, dt, model, integ, threads).py_err(py)?;
+            let cmd = alloc(py, "Sim", 4 * n, 0.0)?;
+            Ok(Self { batch, cmd })
+        })
     }
 
     /// Number of quadcopters.
     #[getter]
-    fn n(&self) -> usize {
-        self.batch.len()
+    fn n(slf: &Bound<'_, Self>) -> PyResult<usize> {
+        entry(slf, "Sim.n", |s| Ok(s.batch.len()))
     }
     /// Physics step, s.
     #[getter]
-    fn dt(&self) -> f64 {
-        self.batch.dt()
+    fn dt(slf: &Bound<'_, Self>) -> PyResult<f64> {
+        entry(slf, "Sim.dt", |s| Ok(s.batch.dt()))
     }
     /// Simulated time since construction, s.
     #[getter]
-    fn time(&self) -> f64 {
-        self.batch.time()
+    fn time(slf: &Bound<'_, Self>) -> PyResult<f64> {
+        entry(slf, "Sim.time", |s| Ok(s.batch.time()))
     }
     /// "rigid" or "seed".
     #[getter]
-    fn model(&self) -> &'static str {
-        self.batch.model().name()
+    fn model(slf: &Bound<'_, Self>) -> PyResult<&'static str> {
+        entry(slf, "Sim.model", |s| Ok(s.batch.model().name()))
     }
     /// "euler" or "rk4".
     #[getter]
-    fn integrator(&self) -> &'static str {
-        self.batch.integrator().name()
+    fn integrator(slf: &Bound<'_, Self>) -> PyResult<&'static str> {
+        entry(slf, "Sim.integrator", |s| Ok(s.batch.integrator().name()))
     }
     /// Parameters of instance 0 (all instances unless changed with `set_params`).
     #[getter]
-    fn params(&self) -> PyQuadParams {
-        PyQuadParams {
-            inner: self.batch.params(0).clone(),
-        }
+    fn params(slf: &Bound<'_, Self>) -> PyResult<PyQuadParams> {
+        entry(slf, "Sim.params", |s| {
+            Ok(PyQuadParams {
+                inner: s.batch.params(0).clone(),
+            })
+        })
     }
     /// Threads `step` runs on: the count set (None = every core), capped at the cores this
     /// process may use.
     #[getter]
-    fn get_num_threads(&self) -> usize {
-        self.batch.num_threads()
+    fn get_num_threads(slf: &Bound<'_, Self>) -> PyResult<usize> {
+        entry(slf, "Sim.num_threads", |s| Ok(s.batch.num_threads()))
     }
     #[setter]
-    fn set_num_threads(&mut self, py: Python<'_>, t: Option<i64>) -> PyResult<()> {
-        match t {
-            None => self.batch.set_num_threads(0),
-            Some(t) if t >= 1 => self.batch.set_num_threads(t as usize),
-            Some(t) => {
-                return Err(value_error(
-                    py,
-                    format!("num_threads: expected None or >= 1, got {t}"),
-                ))
-            }
-        }
-        Ok(())
+    fn set_num_threads(slf: &Bound<'_, Self>, num_threads: Arg<'_>) -> PyResult<()> {
+        let t = threads(slf.py(), num_threads.given())?;
+        entry_mut(slf, "Sim.num_threads", |s| {
+            s.batch.set_num_threads(t);
+            Ok(())
+        })
     }
 
     /// Parameters of instance `i` as a dict.
-    fn params_of<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyDict>> {
-        if i >= self.batch.len() {
-            return Err(value_error(
-                py,
-                format!("i: expected an index in 0..{}, got {i}", self.batch.len()),
-            ));
-        }
-        to_dict(py, self.batch.params(i))
+    fn params_of<'py>(
+        slf: &Bound<'py, Self>,
+        i: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let py = slf.py();
+        entry(slf, "Sim.params_of", |s| {
+            let n = s.batch.len();
+            let i = integer_in(py, "i", i, 0, n as i64 - 1).map_err(|e| {
+                if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) {
+                    value_error(py, format!("i: expected an index in 0..{n}, got {i}"))
+                } else {
+                    e
+                }
+            })?;
+            to_dict(py, s.batch.params(i as usize))
+        })
     }
 
-    /// Replaces the parameters of the selected instances (all by default); state is kept.
+    /// Replaces the parameters of the selected instances (all by default; in range and
+    /// without repeats); state is kept.
     #[pyo3(signature = (params, env_ids = None))]
     fn set_params(
-        &mut self,
-        py: Python<'_>,
+        slf: &Bound<'_, Self>,
         params: &Bound<'_, PyAny>,
         env_ids: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
-        let p = parse(py, Some(params))?;
-        let ids = crate::convert::env_ids(py, env_ids, self.batch.len())?
-            .unwrap_or_else(|| (0..self.batch.len()).collect());
-        for i in ids {
-            self.batch.set_params(i, &p).py_err(py)?;
-        }
-        Ok(())
+        let py = slf.py();
+        entry_mut(slf, "Sim.set_params", |s| {
+            let p = parse(py, Some(params))?;
+            let ids = crate::convert::env_ids(py, env_ids, s.batch.len())?;
+            if let Some(e) = &ids {
+                s.batch.check_env_list(e).py_err(py)?;
+            }
+            let ids = ids.unwrap_or_else(|| (0..s.batch.len()).collect());
+            for i in ids {
+                s.batch.set_params(i, &p).py_err(py)?;
+            }
+            Ok(())
+        })
     }
 
     /// Full state as a dict of fresh float64 arrays: position (n,3) m world, velocity (n,3)
     /// m/s world, rotation (n,3,3) body to world, body_rates (n,3) rad/s body, motor_speeds
     /// (n,4) signed rad/s.
-    fn get_state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = PyDict::new(py);
-        for q in QUANTITIES {
-            d.set_item(q.name(), quantity_array(py, &self.batch, q))?;
-        }
-        Ok(d)
+    fn get_state<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyDict>> {
+        let py = slf.py();
+        entry(slf, "Sim.get_state", |s| {
+            let d = PyDict::new(py);
+            for q in QUANTITIES {
+                d.set_item(q.name(), quantity_array(py, &s.batch, q)?)?;
+            }
+            Ok(d)
+        })
     }
 
     /// Positions (n,3), m, world frame.
     #[getter]
-    fn position<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        quantity_array(py, &self.batch, Quantity::Position)
+    fn position<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        entry(slf, "Sim.position", |s| {
+            quantity_array(slf.py(), &s.batch, Quantity::Position)
+        })
     }
     /// Velocities (n,3), m/s, world frame.
     #[getter]
-    fn velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        quantity_array(py, &self.batch, Quantity::Velocity)
+    fn velocity<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        entry(slf, "Sim.velocity", |s| {
+            quantity_array(slf.py(), &s.batch, Quantity::Velocity)
+        })
     }
     /// Rotations (n,3,3), body to world.
     #[getter]
-    fn rotation<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        quantity_array(py, &self.batch, Quantity::Rotation)
+    fn rotation<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        entry(slf, "Sim.rotation", |s| {
+            quantity_array(slf.py(), &s.batch, Quantity::Rotation)
+        })
     }
     /// Body rates (n,3), rad/s, body frame.
     #[getter]
-    fn body_rates<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        quantity_array(py, &self.batch, Quantity::BodyRates)
+    fn body_rates<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        entry(slf, "Sim.body_rates", |s| {
+            quantity_array(slf.py(), &s.batch, Quantity::BodyRates)
+        })
     }
     /// Motor speeds (n,4), signed rad/s.
     #[getter]
-    fn motor_speeds<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        quantity_array(py, &self.batch, Quantity::MotorSpeeds)
+    fn motor_speeds<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        entry(slf, "Sim.motor_speeds", |s| {
+            quantity_array(slf.py(), &s.batch, Quantity::MotorSpeeds)
+        })
+    }
+
+    /// Fresh bool (n,): whether each instance's state (position, velocity, rotation, body
+    /// rates, motor speeds) is finite. `step` never checks: commands the airframe cannot
+    /// follow at a large `dt` diverge to inf and NaN without an error.
+    fn finite<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray1<bool>>> {
+        let py = slf.py();
+        entry(slf, "Sim.finite", |s| {
+            let mut out = alloc(py, "Sim.finite", s.batch.len(), false)?;
+            s.batch.finite(&mut out).py_err(py)?;
+            Ok(out.into_pyarray(py))
+        })
     }
 
     /// Sets any subset of the state for `env_ids` (all by default). Arrays have one row per
@@ -214,8 +259,7 @@ impl PySim {
     #[pyo3(signature = (position = None, velocity = None, rotation = None, body_rates = None, motor_speeds = None, env_ids = None))]
     #[allow(clippy::too_many_arguments)]
     fn set_state(
-        &mut self,
-        py: Python<'_>,
+        slf: &Bound<'_, Self>,
         position: Option<&Bound<'_, PyAny>>,
         velocity: Option<&Bound<'_, PyAny>>,
         rotation: Option<&Bound<'_, PyAny>>,
@@ -223,112 +267,128 @@ impl PySim {
         motor_speeds: Option<&Bound<'_, PyAny>>,
         env_ids: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
-        let ids = crate::convert::env_ids(py, env_ids, self.batch.len())?;
-        if let Some(e) = &ids {
-            self.batch.check_env_list(e).py_err(py)?;
-        }
-        let k = ids.as_ref().map_or(self.batch.len(), Vec::len);
-        let inputs = [position, velocity, rotation, body_rates, motor_speeds];
-        let mut staged = Vec::new();
-        for (q, obj) in QUANTITIES.iter().zip(inputs) {
-            let Some(obj) = obj.filter(|o| !o.is_none()) else {
-                continue;
-            };
-            let dims: &[usize] = if *q == Quantity::Rotation {
-                &[3, 3]
-            } else {
-                &[q.dim()]
-            };
-            let v = rows(py, obj, q.name(), k, dims, true)?;
-            self.batch.check_write(*q, ids.as_deref(), &v).py_err(py)?;
-            staged.push((*q, v));
-        }
-        for (q, v) in staged {
-            self.batch.write(q, ids.as_deref(), &v).py_err(py)?;
-        }
-        Ok(())
+        let py = slf.py();
+        entry_mut(slf, "Sim.set_state", |s| {
+            let ids = crate::convert::env_ids(py, env_ids, s.batch.len())?;
+            if let Some(e) = &ids {
+                s.batch.check_env_list(e).py_err(py)?;
+            }
+            let k = ids.as_ref().map_or(s.batch.len(), Vec::len);
+            let inputs = [position, velocity, rotation, body_rates, motor_speeds];
+            let mut staged = Vec::new();
+            for (q, obj) in QUANTITIES.iter().zip(inputs) {
+                let Some(obj) = obj.filter(|o| !o.is_none()) else {
+                    continue;
+                };
+                let dims: &[usize] = if *q == Quantity::Rotation {
+                    &[3, 3]
+                } else {
+                    &[q.dim()]
+                };
+                let v = rows(py, obj, q.name(), k, dims, true)?;
+                s.batch.check_write(*q, ids.as_deref(), &v).py_err(py)?;
+                staged.push((*q, v));
+            }
+            for (q, v) in staged {
+                s.batch.write(q, ids.as_deref(), &v).py_err(py)?;
+            }
+            Ok(())
+        })
     }
 
     /// Puts the selected envs (all by default) back to rest at the origin: level, motors at
     /// hover speed, commands at hover, no external force.
     #[pyo3(signature = (env_ids = None))]
-    fn reset(&mut self, py: Python<'_>, env_ids: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
-        let ids = crate::convert::env_ids(py, env_ids, self.batch.len())?
-            .unwrap_or_else(|| (0..self.batch.len()).collect());
-        self.batch.check_env_list(&ids).py_err(py)?;
-        for i in ids {
-            self.batch.reset_env(i).py_err(py)?;
-        }
-        Ok(())
+    fn reset(slf: &Bound<'_, Self>, env_ids: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+        let py = slf.py();
+        entry_mut(slf, "Sim.reset", |s| {
+            let ids = crate::convert::env_ids(py, env_ids, s.batch.len())?;
+            if let Some(e) = &ids {
+                s.batch.check_env_list(e).py_err(py)?;
+            }
+            let ids = ids.unwrap_or_else(|| (0..s.batch.len()).collect());
+            for i in ids {
+                s.batch.reset_env(i).py_err(py)?;
+            }
+            Ok(())
+        })
     }
 
     /// Holds the signed motor commands `motor_speeds` (n,4) rad/s (clipped to the speed limit)
     /// for `substeps` physics steps of `dt`. The GIL is released while stepping.
-    #[pyo3(signature = (motor_speeds, substeps = 1))]
+    #[pyo3(signature = (motor_speeds, substeps = Arg::Default), text_signature = "(self, motor_speeds, substeps=1)")]
     fn step(
-        &mut self,
-        py: Python<'_>,
+        slf: &Bound<'_, Self>,
         motor_speeds: &Bound<'_, PyAny>,
-        substeps: i64,
+        substeps: Arg<'_>,
     ) -> PyResult<()> {
-        if !(1..=1_000_000).contains(&substeps) {
-            return Err(value_error(
-                py,
-                format!("substeps: expected an integer in 1..=1000000, got {substeps}"),
-            ));
-        }
-        let n = self.batch.len();
-        let substeps = substeps as usize;
-        // A float64 C-contiguous (n, 4) array, the common case, is copied as it is and
-        // checked in the same pass, with the GIL held (Python may write it once released);
-        // anything else is converted by `rows` first. The commands are then written with the
-        // GIL released, by the threads that step them: `cmd` is our own copy.
-        let same = c_f64(motor_speeds).filter(|a| a.shape() == [n, 4]);
-        if let Some(w) = same.as_ref().and_then(|a| a.as_slice().ok()) {
-            let cmd = Finite::copy("motor_speeds", w, &mut self.cmd).py_err(py)?;
-            let batch = &mut self.batch;
-            return guard(py, || {
-                py.detach(|| batch.step_with_finite_commands(cmd, substeps))
-                    .py_err(py)
-            });
-        }
-        drop(same);
-        self.cmd = rows(py, motor_speeds, "motor_speeds", n, &[4], false)?;
-        let (batch, cmd) = (&mut self.batch, &self.cmd);
-        guard(py, || {
+        let py = slf.py();
+        let substeps = match substeps.given() {
+            None => 1,
+            Some(v) => integer_in(py, "substeps", v, 1, MAX_SUBSTEPS)? as usize,
+        };
+        entry_mut(slf, "Sim.step", |s| {
+            let n = s.batch.len();
+            // A float64 C-contiguous (n, 4) array, the common case, is copied as it is and
+            // checked in the same pass, with the GIL held (Python may write it once
+            // released); anything else is converted by `rows` first. The commands are then
+            // written with the GIL released, by the threads that step them: `cmd` is our own
+            // copy.
+            let same = c_f64(motor_speeds).filter(|a| a.shape() == [n, 4]);
+            if let Some(w) = same.as_ref().and_then(|a| a.as_slice().ok()) {
+                let cmd = Finite::copy("motor_speeds", w, &mut s.cmd).py_err(py)?;
+                let batch = &mut s.batch;
+                return py
+                    .detach(|| batch.step_with_finite_commands(cmd, substeps))
+                    .py_err(py);
+            }
+            drop(same);
+            s.cmd = rows(py, motor_speeds, "motor_speeds", n, &[4], false)?;
+            let (batch, cmd) = (&mut s.batch, &s.cmd);
             py.detach(|| batch.step_with_commands(cmd, substeps))
                 .py_err(py)
         })
     }
 
     /// Sets the world-frame external force (n,3) or (3,), N, held until changed (e.g. wind).
-    fn set_external_force(&mut self, py: Python<'_>, force: &Bound<'_, PyAny>) -> PyResult<()> {
-        let n = self.batch.len();
-        let f = rows(py, force, "force", n, &[3], true)?;
-        for i in 0..n {
-            self.batch
-                .set_external_force(i, [f[3 * i], f[3 * i + 1], f[3 * i + 2]])
-                .py_err(py)?;
-        }
-        Ok(())
+    fn set_external_force(slf: &Bound<'_, Self>, force: &Bound<'_, PyAny>) -> PyResult<()> {
+        let py = slf.py();
+        entry_mut(slf, "Sim.set_external_force", |s| {
+            let n = s.batch.len();
+            let f = rows(py, force, "force", n, &[3], true)?;
+            for i in 0..n {
+                s.batch
+                    .set_external_force(i, [f[3 * i], f[3 * i + 1], f[3 * i + 2]])
+                    .py_err(py)?;
+            }
+            Ok(())
+        })
     }
 
     /// External force (n,3), N, world frame.
-    fn external_force<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let n = self.batch.len();
-        let v: Vec<f64> = (0..n).flat_map(|i| self.batch.external_force(i)).collect();
-        Array::from_shape_vec((n, 3), v)
-            .expect("length")
-            .into_pyarray(py)
+    fn external_force<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let py = slf.py();
+        entry(slf, "Sim.external_force", |s| {
+            let n = s.batch.len();
+            let mut v = alloc(py, "external_force", 3 * n, 0.0)?;
+            for i in 0..n {
+                v[3 * i..3 * i + 3].copy_from_slice(&s.batch.external_force(i));
+            }
+            Ok(Array::from_shape_vec((n, 3), v)
+                .expect("length")
+                .into_pyarray(py))
+        })
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "Sim(n={}, dt={}, model='{}', integrator='{}')",
-            self.batch.len(),
-            self.batch.dt(),
-            self.batch.model(),
-            self.batch.integrator()
-        )
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        entry(slf, "Sim.__repr__", |s| {
+            Ok(format!(
+                "Sim(n={}, dt={}, model='{}', integrator='{}')",
+                s.batch.len(),
+                s.batch.dt(),
+                s.batch.model(),
+                s.batch.integrator()
+            ))
+        })
     }
 }

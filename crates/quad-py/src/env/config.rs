@@ -2,38 +2,15 @@
 //! its key: unknown keys and bad values raise ValueError, wrong types TypeError) and the
 //! normalized dict `VecCore.config` returns (every key, defaults filled in).
 
-use crate::convert::{floats, shape_str};
+use crate::convert::{floats, integer, name, number, shape_str, type_name};
 use crate::errors::{type_error, value_error, IntoPy};
 use crate::params::{parse as parse_params, to_dict};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString, PyTuple};
+use pyo3::types::{PyBool, PyDict, PyTuple};
 use quad_sim::env::{
     ActionMode, DomainRandomization, EnvConfig, ObsNoise, RewardWeights, TaskKind,
 };
 use quad_sim::{Integrator, Model};
-
-pub(super) fn type_name(v: &Bound<'_, PyAny>) -> String {
-    v.get_type()
-        .name()
-        .map(|n| n.to_string())
-        .unwrap_or_else(|_| "?".into())
-}
-
-/// A real number (int, float or numpy scalar; not bool or str).
-fn number(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
-    if v.is_instance_of::<PyBool>() || v.is_instance_of::<PyString>() || v.is_none() {
-        return Err(type_error(
-            py,
-            format!("{key}: expected a number, got {}", type_name(v)),
-        ));
-    }
-    v.extract::<f64>().map_err(|_| {
-        type_error(
-            py,
-            format!("{key}: expected a number, got {}", type_name(v)),
-        )
-    })
-}
 
 fn opt_number(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
     if v.is_none() {
@@ -41,28 +18,6 @@ fn opt_number(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Optio
     } else {
         number(py, key, v).map(Some)
     }
-}
-
-/// An integer `>= min` (int or numpy integer; not bool or float).
-pub(super) fn integer(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>, min: i64) -> PyResult<u64> {
-    let bad_type = || type_error(py, format!("{key}: expected an int, got {}", type_name(v)));
-    if v.is_instance_of::<PyBool>() || v.is_instance_of::<PyFloat>() {
-        return Err(bad_type());
-    }
-    let i: i64 = v.extract().map_err(|_| {
-        if v.is_instance_of::<PyInt>() {
-            value_error(py, format!("{key}: expected an int >= {min}, got {v}"))
-        } else {
-            bad_type()
-        }
-    })?;
-    if i < min {
-        return Err(value_error(
-            py,
-            format!("{key}: expected an int >= {min}, got {i}"),
-        ));
-    }
-    Ok(i as u64)
 }
 
 fn boolean(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
@@ -73,11 +28,6 @@ fn boolean(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
         py,
         format!("{key}: expected True or False, got {}", type_name(v)),
     ))
-}
-
-fn name(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
-    v.extract::<String>()
-        .map_err(|_| type_error(py, format!("{key}: expected a str, got {}", type_name(v))))
 }
 
 fn vec3(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {

@@ -9,10 +9,10 @@
 mod config;
 mod recycle;
 
-use crate::convert::shape_str;
-use crate::errors::{guard, type_error, value_error, IntoPy};
+use crate::convert::{alloc, integer, integer_in, name, shape_str, threads, type_name, Arg};
+use crate::errors::{entry, entry_mut, guard, type_error, value_error, IntoPy};
 use crate::params::to_dict;
-use config::{config_dict, integer, parse_config, type_name};
+use config::{config_dict, parse_config};
 use numpy::ndarray::{Array, Ix1, Ix2};
 use numpy::{
     dtype, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDescrMethods, PyArrayMethods,
@@ -21,11 +21,11 @@ use numpy::{
 use pyo3::prelude::*;
 use pyo3::sync::Interned;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
-use quad_sim::env::{AutoReset, InfoRows, VecEnvCore};
+use quad_sim::env::{AutoReset, InfoRows, StepInfo, VecEnvCore};
 use quad_sim::{Finite, Quantity};
 use recycle::{slice_mut, Ring};
 
-fn parse_seed(py: Python<'_>, seed: Option<&Bound<'_, PyAny>>) -> PyResult<Option<u64>> {
+fn parse_seed(py: Python<'_>, seed: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Option<u64>> {
     let Some(s) = seed.filter(|s| !s.is_none()) else {
         return Ok(None);
     };
@@ -42,6 +42,7 @@ fn parse_seed(py: Python<'_>, seed: Option<&Bound<'_, PyAny>>) -> PyResult<Optio
         return Err(bad_type());
     }
     if let Ok(v) = s.extract::<u64>() {
+        VecEnvCore::check_seed(v, n).py_err(py)?;
         return Ok(Some(v));
     }
     match s.extract::<i64>() {
@@ -172,13 +173,13 @@ fn info_dict<'py>(
 
 impl Rings {
     /// This step's obs `(n, d)`, reward, terminated and truncated arrays.
-    fn outputs<'py>(&mut self, py: Python<'py>, n: usize, d: usize) -> Outputs<'py> {
-        (
-            self.obs.take(py, Ix2(n, d)),
-            self.reward.take(py, Ix1(n)),
-            self.terminated.take(py, Ix1(n)),
-            self.truncated.take(py, Ix1(n)),
-        )
+    fn outputs<'py>(&mut self, py: Python<'py>, n: usize, d: usize) -> PyResult<Outputs<'py>> {
+        Ok((
+            self.obs.take(py, Ix2(n, d))?,
+            self.reward.take(py, Ix1(n))?,
+            self.terminated.take(py, Ix1(n))?,
+            self.truncated.take(py, Ix1(n))?,
+        ))
     }
 
     /// The contents of `outputs`' arrays to write.
@@ -289,84 +290,95 @@ impl PyVecCore {
 #[pymethods]
 impl PyVecCore {
     #[new]
-    #[pyo3(signature = (num_envs, config = None, autoreset = "next_step", num_threads = None))]
+    #[pyo3(signature = (num_envs, config = None, autoreset = Arg::Default, num_threads = None), text_signature = "(num_envs, config=None, autoreset='next_step', num_threads=None)")]
     fn new(
         py: Python<'_>,
         num_envs: &Bound<'_, PyAny>,
         config: Option<&Bound<'_, PyAny>>,
-        autoreset: &str,
+        autoreset: Arg<'_>,
         num_threads: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let n = integer(py, "num_envs", num_envs, 1)? as usize;
-        let mode: AutoReset = autoreset.parse().py_err(py)?;
-        let threads = match num_threads.filter(|t| !t.is_none()) {
-            None => 0,
-            Some(t) => integer(py, "num_threads", t, 1)? as usize,
-        };
-        let cfg = parse_config(py, config)?;
-        let core = guard(py, || {
-            py.detach(|| VecEnvCore::new(cfg, n, mode, threads))
-                .py_err(py)
-        })?;
-        Ok(Self {
-            core,
-            actions: vec![0.0; n * 4],
-            rings: Rings::default(),
+        guard(py, || {
+            let n = integer(py, "num_envs", num_envs, 1)?;
+            let n = usize::try_from(n).map_err(|_| {
+                value_error(
+                    py,
+                    format!("num_envs: expected at most {}, got {n}", usize::MAX),
+                )
+            })?;
+            let mode: AutoReset = autoreset
+                .given()
+                .map_or(Ok("next_step".into()), |v| name(py, "autoreset", v))?
+                .parse()
+                .py_err(py)?;
+            let threads = threads(py, num_threads)?;
+            let cfg = parse_config(py, config)?;
+            let core = py
+                .detach(|| VecEnvCore::new(cfg, n, mode, threads))
+                .py_err(py)?;
+            Ok(Self {
+                core,
+                actions: alloc(py, "VecCore", n * 4, 0.0)?,
+                rings: Rings::default(),
+            })
         })
     }
 
     /// Number of instances.
     #[getter]
-    fn num_envs(&self) -> usize {
-        self.core.num_envs()
+    fn num_envs(slf: &Bound<'_, Self>) -> PyResult<usize> {
+        entry(slf, "VecCore.num_envs", |s| Ok(s.core.num_envs()))
     }
 
     /// Observation length: 22 for hover, 25 for the waypoint tasks.
     #[getter]
-    fn obs_dim(&self) -> usize {
-        self.core.obs_dim()
+    fn obs_dim(slf: &Bound<'_, Self>) -> PyResult<usize> {
+        entry(slf, "VecCore.obs_dim", |s| Ok(s.core.obs_dim()))
     }
 
     /// Threads a step runs on, the calling one included: the count asked for (None = every
     /// core), capped at the cores this process may use.
     #[getter]
-    fn num_threads(&self) -> usize {
-        self.core.num_threads()
+    fn num_threads(slf: &Bound<'_, Self>) -> PyResult<usize> {
+        entry(slf, "VecCore.num_threads", |s| Ok(s.core.num_threads()))
     }
 
     /// The full normalized config (every key, defaults filled in); a fresh dict.
     #[getter]
-    fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        config_dict(py, self.core.config())
+    fn config<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyDict>> {
+        entry(slf, "VecCore.config", |s| {
+            config_dict(slf.py(), s.core.config())
+        })
     }
 
     /// "next_step", "same_step" or "disabled".
     #[getter]
-    fn autoreset(&self) -> &'static str {
-        self.core.autoreset().name()
+    fn autoreset(slf: &Bound<'_, Self>) -> PyResult<&'static str> {
+        entry(slf, "VecCore.autoreset", |s| Ok(s.core.autoreset().name()))
     }
 
     /// Starts new episodes and returns the observation of every instance, fresh float32
     /// (num_envs, obs_dim). `seed`: instance i is reseeded with seed + i (only the instances
-    /// reset); None continues each instance's stream (seeded from OS entropy at creation).
-    /// `mask`: bool (num_envs,), only those instances are reset.
+    /// reset), so seed + num_envs - 1 must stay below 2^64; None continues each instance's
+    /// stream (seeded from OS entropy at creation). `mask`: bool (num_envs,), only those
+    /// instances are reset.
     #[pyo3(signature = (seed = None, mask = None))]
     fn reset<'py>(
-        &mut self,
-        py: Python<'py>,
+        slf: &Bound<'py, Self>,
         seed: Option<&Bound<'py, PyAny>>,
         mask: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        let (n, d) = (self.core.num_envs(), self.core.obs_dim());
-        let seed = parse_seed(py, seed)?;
-        let mask = parse_mask(py, mask, n)?;
-        let mut obs = vec![0.0f32; n * d];
-        let core = &mut self.core;
-        guard(py, || {
+        let py = slf.py();
+        entry_mut(slf, "VecCore.reset", |s| {
+            let (n, d) = (s.core.num_envs(), s.core.obs_dim());
+            let seed = parse_seed(py, seed, n)?;
+            let mask = parse_mask(py, mask, n)?;
+            let mut obs = alloc(py, "reset", n * d, 0.0f32)?;
+            let core = &mut s.core;
             py.detach(|| core.reset(seed, mask.as_deref(), &mut obs))
-                .py_err(py)
-        })?;
-        Ok(rows_f32(py, obs, n, d))
+                .py_err(py)?;
+            Ok(rows_f32(py, obs, n, d))
+        })
     }
 
     /// One env step under `actions` (float32, C-contiguous, (num_envs, 4); clipped, never
@@ -374,21 +386,19 @@ impl PyVecCore {
     /// (n, obs_dim), reward float64 (n,), terminated bool (n,) and truncated bool (n,): arrays
     /// that nothing else references (an array Python has let go of is rewritten rather
     /// than a new one allocated). The GIL is released while stepping.
-    fn step<'py>(
-        &mut self,
-        py: Python<'py>,
-        actions: &Bound<'py, PyAny>,
-    ) -> PyResult<Outputs<'py>> {
-        let n = self.core.num_envs();
-        let a = Self::take_actions(py, n, &mut self.actions, actions)?;
-        let out = self.rings.outputs(py, n, self.core.obs_dim());
-        // SAFETY: arrays just taken from their rings, returned only after the step.
-        let (o, rw, te, tr) = unsafe { Rings::slices(&out) };
-        let core = &mut self.core;
-        guard(py, || {
-            py.detach(|| core.step_finite(a, o, rw, te, tr)).py_err(py)
-        })?;
-        Ok(out)
+    fn step<'py>(slf: &Bound<'py, Self>, actions: &Bound<'py, PyAny>) -> PyResult<Outputs<'py>> {
+        let py = slf.py();
+        entry_mut(slf, "VecCore.step", |s| {
+            let n = s.core.num_envs();
+            let a = PyVecCore::take_actions(py, n, &mut s.actions, actions)?;
+            let out = s.rings.outputs(py, n, s.core.obs_dim())?;
+            // SAFETY: arrays just taken from their rings, returned only after the step.
+            let (o, rw, te, tr) = unsafe { Rings::slices(&out) };
+            let core = &mut s.core;
+            py.detach(|| core.step_finite(a, o, rw, te, tr))
+                .py_err(py)?;
+            Ok(out)
+        })
     }
 
     /// `step` that also returns the step's info as a fifth item: a new dict in Gymnasium's
@@ -396,8 +406,7 @@ impl PyVecCore {
     /// the threads that step, so cheaper than calling `info()`.
     #[allow(clippy::type_complexity)]
     fn step_with_info<'py>(
-        &mut self,
-        py: Python<'py>,
+        slf: &Bound<'py, Self>,
         actions: &Bound<'py, PyAny>,
     ) -> PyResult<(
         Bound<'py, PyArray2<f32>>,
@@ -406,143 +415,179 @@ impl PyVecCore {
         Bound<'py, PyArray1<bool>>,
         Bound<'py, PyDict>,
     )> {
-        let n = self.core.num_envs();
-        let a = Self::take_actions(py, n, &mut self.actions, actions)?;
-        let out = self.rings.outputs(py, n, self.core.obs_dim());
-        let r = &mut self.rings;
-        let inf = (
-            r.success.take(py, Ix1(n)),
-            r.crashed.take(py, Ix1(n)),
-            r.distance.take(py, Ix1(n)),
-            r.waypoint_index.take(py, Ix1(n)),
-            r.episode_step.take(py, Ix1(n)),
-            r.reset.take(py, Ix1(n)),
-        );
-        let masks = r.masks.each_mut().map(|m| m.take(py, Ix1(n)));
-        // SAFETY: arrays just taken from their rings, returned only after the step.
-        unsafe {
-            let (o, rw, te, tr) = Rings::slices(&out);
-            let rows = InfoRows {
-                success: slice_mut(&inf.0),
-                crashed: slice_mut(&inf.1),
-                distance: slice_mut(&inf.2),
-                waypoint_index: slice_mut(&inf.3),
-                episode_step: slice_mut(&inf.4),
-                reset: slice_mut(&inf.5),
-            };
-            for m in &masks {
-                slice_mut(m).fill(true);
+        let py = slf.py();
+        entry_mut(slf, "VecCore.step_with_info", |s| {
+            let n = s.core.num_envs();
+            let a = PyVecCore::take_actions(py, n, &mut s.actions, actions)?;
+            let out = s.rings.outputs(py, n, s.core.obs_dim())?;
+            let r = &mut s.rings;
+            let inf = (
+                r.success.take(py, Ix1(n))?,
+                r.crashed.take(py, Ix1(n))?,
+                r.distance.take(py, Ix1(n))?,
+                r.waypoint_index.take(py, Ix1(n))?,
+                r.episode_step.take(py, Ix1(n))?,
+                r.reset.take(py, Ix1(n))?,
+            );
+            let mut masks = Vec::with_capacity(6);
+            for m in &mut r.masks {
+                masks.push(m.take(py, Ix1(n))?);
             }
-            let core = &mut self.core;
-            guard(py, || {
+            let masks: [_; 6] = masks.try_into().expect("six masks");
+            // SAFETY: arrays just taken from their rings, returned only after the step.
+            unsafe {
+                let (o, rw, te, tr) = Rings::slices(&out);
+                let rows = InfoRows {
+                    success: slice_mut(&inf.0),
+                    crashed: slice_mut(&inf.1),
+                    distance: slice_mut(&inf.2),
+                    waypoint_index: slice_mut(&inf.3),
+                    episode_step: slice_mut(&inf.4),
+                    reset: slice_mut(&inf.5),
+                };
+                for m in &masks {
+                    slice_mut(m).fill(true);
+                }
+                let core = &mut s.core;
                 py.detach(|| core.step_with_info_finite(a, o, rw, te, tr, rows))
-                    .py_err(py)
-            })?;
-        }
-        let dict = info_dict(py, inf, Some(masks))?;
-        Ok((out.0, out.1, out.2, out.3, dict))
+                    .py_err(py)?;
+            }
+            let dict = info_dict(py, inf, Some(masks))?;
+            Ok((out.0, out.1, out.2, out.3, dict))
+        })
     }
 
     /// Fresh (num_envs, obs_dim) float32: the terminal observation of the instances whose
     /// episode ended on the last step (same_step autoreset), the current observation for the
     /// others.
-    fn final_obs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        let (n, d) = (self.core.num_envs(), self.core.obs_dim());
-        let mut out = vec![0.0f32; n * d];
-        guard(py, || self.core.final_obs(&mut out).py_err(py))?;
-        Ok(rows_f32(py, out, n, d))
+    fn final_obs<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        let py = slf.py();
+        entry(slf, "VecCore.final_obs", |s| {
+            let (n, d) = (s.core.num_envs(), s.core.obs_dim());
+            let mut out = alloc(py, "final_obs", n * d, 0.0f32)?;
+            s.core.final_obs(&mut out).py_err(py)?;
+            Ok(rows_f32(py, out, n, d))
+        })
     }
 
     /// Fresh arrays describing the last step, shape (num_envs,): success (bool), crashed
-    /// (bool), distance (float32, m to the current target), waypoint_index (int32),
-    /// episode_step (int32, counted before any same-step reset), reset (bool, reset by
-    /// next_step autoreset on this step).
-    fn info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let i = self.core.info();
-        let arrays = (
-            i.success.into_pyarray(py),
-            i.crashed.into_pyarray(py),
-            i.distance.into_pyarray(py),
-            i.waypoint_index.into_pyarray(py),
-            i.episode_step.into_pyarray(py),
-            i.reset.into_pyarray(py),
-        );
-        info_dict(py, arrays, None)
+    /// (bool: a crash, including a state the observation cannot represent), distance
+    /// (float32, m to the current target), waypoint_index (int32), episode_step (int32,
+    /// counted before any same-step reset), reset (bool, reset by next_step autoreset on
+    /// this step).
+    fn info<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyDict>> {
+        let py = slf.py();
+        entry(slf, "VecCore.info", |s| {
+            let n = s.core.num_envs();
+            let mut i = StepInfo {
+                success: alloc(py, "info", n, false)?,
+                crashed: alloc(py, "info", n, false)?,
+                distance: alloc(py, "info", n, 0.0)?,
+                waypoint_index: alloc(py, "info", n, 0)?,
+                episode_step: alloc(py, "info", n, 0)?,
+                reset: alloc(py, "info", n, false)?,
+            };
+            s.core.write_info(InfoRows::of(&mut i)).py_err(py)?;
+            let arrays = (
+                i.success.into_pyarray(py),
+                i.crashed.into_pyarray(py),
+                i.distance.into_pyarray(py),
+                i.waypoint_index.into_pyarray(py),
+                i.episode_step.into_pyarray(py),
+                i.reset.into_pyarray(py),
+            );
+            info_dict(py, arrays, None)
+        })
     }
 
     /// Full state as a dict of fresh float64 arrays: position (n,3) m world, velocity (n,3)
     /// m/s world, rotation (n,3,3) body to world, body_rates (n,3) rad/s body,
     /// motor_speeds (n,4) signed rad/s.
-    fn get_state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let n = self.core.num_envs();
-        let d = PyDict::new(py);
-        for q in [
-            Quantity::Position,
-            Quantity::Velocity,
-            Quantity::Rotation,
-            Quantity::BodyRates,
-            Quantity::MotorSpeeds,
-        ] {
-            let mut v = vec![0.0; n * q.dim()];
-            self.core.read(q, &mut v).py_err(py)?;
-            if q == Quantity::Rotation {
-                let a: Bound<'py, PyArray3<f64>> = Array::from_shape_vec((n, 3, 3), v)
-                    .expect("length matches")
-                    .into_pyarray(py);
-                d.set_item(q.name(), a)?;
-            } else {
-                d.set_item(q.name(), rows_f64(py, v, n, q.dim()))?;
+    fn get_state<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyDict>> {
+        let py = slf.py();
+        entry(slf, "VecCore.get_state", |s| {
+            let n = s.core.num_envs();
+            let d = PyDict::new(py);
+            for q in [
+                Quantity::Position,
+                Quantity::Velocity,
+                Quantity::Rotation,
+                Quantity::BodyRates,
+                Quantity::MotorSpeeds,
+            ] {
+                let mut v = alloc(py, "get_state", n * q.dim(), 0.0)?;
+                s.core.read(q, &mut v).py_err(py)?;
+                if q == Quantity::Rotation {
+                    let a: Bound<'py, PyArray3<f64>> = Array::from_shape_vec((n, 3, 3), v)
+                        .expect("length matches")
+                        .into_pyarray(py);
+                    d.set_item(q.name(), a)?;
+                } else {
+                    d.set_item(q.name(), rows_f64(py, v, n, q.dim()))?;
+                }
             }
-        }
-        Ok(d)
+            Ok(d)
+        })
     }
 
     /// Current target per instance, fresh (num_envs, 3) float64, world frame, m.
-    fn targets<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let n = self.core.num_envs();
-        let mut out = vec![0.0; n * 3];
-        self.core.targets(&mut out).py_err(py)?;
-        Ok(rows_f64(py, out, n, 3))
+    fn targets<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let py = slf.py();
+        entry(slf, "VecCore.targets", |s| {
+            let n = s.core.num_envs();
+            let mut out = alloc(py, "targets", n * 3, 0.0)?;
+            s.core.targets(&mut out).py_err(py)?;
+            Ok(rows_f64(py, out, n, 3))
+        })
     }
 
     /// Current wind velocity (mean plus gust) per instance, fresh (num_envs, 3) float64,
     /// world frame, m/s.
-    fn wind<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let n = self.core.num_envs();
-        let mut out = vec![0.0; n * 3];
-        self.core.wind(&mut out).py_err(py)?;
-        Ok(rows_f64(py, out, n, 3))
+    fn wind<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let py = slf.py();
+        entry(slf, "VecCore.wind", |s| {
+            let n = s.core.num_envs();
+            let mut out = alloc(py, "wind", n * 3, 0.0)?;
+            s.core.wind(&mut out).py_err(py)?;
+            Ok(rows_f64(py, out, n, 3))
+        })
     }
 
     /// The (possibly randomized) QuadParams of instance `i` as a dict.
     fn params_of<'py>(
-        &self,
-        py: Python<'py>,
+        slf: &Bound<'py, Self>,
         i: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let n = self.core.num_envs();
-        let i = integer(py, "i", i, 0)?;
-        if i >= n as u64 {
-            return Err(value_error(
-                py,
-                format!("i: expected an index in 0..{n}, got {i}"),
-            ));
-        }
-        to_dict(py, self.core.params_of(i as usize).py_err(py)?)
+        let py = slf.py();
+        entry(slf, "VecCore.params_of", |s| {
+            let n = s.core.num_envs();
+            let i = integer_in(py, "i", i, 0, n as i64 - 1).map_err(|e| {
+                if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) {
+                    value_error(py, format!("i: expected an index in 0..{n}, got {i}"))
+                } else {
+                    e
+                }
+            })?;
+            to_dict(py, s.core.params_of(i as usize).py_err(py)?)
+        })
     }
 
     /// The (4,) float32 action that holds hover in the current action mode: zeros in
     /// "normalized" mode, the airframe's signed hover speeds (rad/s) in "rad_s" mode.
-    fn hover_action<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
-        PyArray1::from_slice(py, &self.core.hover_action())
+    fn hover_action<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray1<f32>>> {
+        entry(slf, "VecCore.hover_action", |s| {
+            Ok(PyArray1::from_slice(slf.py(), &s.core.hover_action()))
+        })
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "VecCore(num_envs={}, task='{}', autoreset='{}')",
-            self.core.num_envs(),
-            self.core.config().task,
-            self.core.autoreset()
-        )
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        entry(slf, "VecCore.__repr__", |s| {
+            Ok(format!(
+                "VecCore(num_envs={}, task='{}', autoreset='{}')",
+                s.core.num_envs(),
+                s.core.config().task,
+                s.core.autoreset()
+            ))
+        })
     }
 }

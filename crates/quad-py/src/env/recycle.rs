@@ -11,8 +11,11 @@
 //! step t - 1's again.
 
 use numpy::ndarray::Dimension;
-use numpy::npyffi::NPY_ARRAY_WRITEABLE;
-use numpy::{dtype, Element, PyArray, PyArrayDescrMethods, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::npyffi::{npy_intp, NPY_ARRAY_WRITEABLE};
+use numpy::{
+    dtype, Element, PyArray, PyArrayDescrMethods, PyArrayMethods, PyUntypedArrayMethods,
+    PY_ARRAY_API,
+};
 use pyo3::prelude::*;
 
 /// The last two arrays handed out for one output.
@@ -34,19 +37,24 @@ impl<T: Element, D: Dimension> Ring<T, D> {
     /// An array of shape `dims` to return from this step: the one handed out last, when the
     /// caller has already dropped it (a loop that discards what `step` returns writes one
     /// array, still in cache, instead of two in turn), else the older one, when free; else a
-    /// new zero-filled one. Its contents are stale: the caller overwrites every element.
-    pub(super) fn take<'py>(&mut self, py: Python<'py>, dims: D) -> Bound<'py, PyArray<T, D>> {
+    /// new zero-filled one (or numpy's `MemoryError`). Its contents are stale: the caller
+    /// overwrites every element.
+    pub(super) fn take<'py>(
+        &mut self,
+        py: Python<'py>,
+        dims: D,
+    ) -> PyResult<Bound<'py, PyArray<T, D>>> {
         if let Some(a) = Self::free(py, &self.slots[self.next ^ 1], &dims) {
-            return a;
+            return Ok(a);
         }
         let k = self.next;
         self.next ^= 1;
         if let Some(a) = Self::free(py, &self.slots[k], &dims) {
-            return a;
+            return Ok(a);
         }
-        let a = PyArray::<T, D>::zeros(py, dims, false);
+        let a = zeros::<T, D>(py, &dims)?;
         self.slots[k] = Some(a.clone().unbind());
-        a
+        Ok(a)
     }
 
     /// `slot`'s array, when nothing else references it and it still has the shape `dims`,
@@ -67,6 +75,33 @@ impl<T: Element, D: Dimension> Ring<T, D> {
             }
             && a.dtype().is_equiv_to(&dtype::<T>(py));
         ok.then(|| a.clone())
+    }
+}
+
+/// A new zero-filled C-order array of shape `dims`, or the error numpy raised (`MemoryError`):
+/// `PyArray::zeros` panics when numpy cannot allocate.
+fn zeros<'py, T: Element, D: Dimension>(
+    py: Python<'py>,
+    dims: &D,
+) -> PyResult<Bound<'py, PyArray<T, D>>> {
+    let mut shape = [0 as npy_intp; 2];
+    let nd = dims.ndim();
+    assert!(nd <= shape.len(), "outputs have one or two dimensions");
+    for (s, &d) in shape.iter_mut().zip(dims.slice()) {
+        *s = d as npy_intp;
+    }
+    // SAFETY: numpy's C API with a shape of `nd` dimensions; `PyArray_Zeros` steals the
+    // reference to the dtype that `into_dtype_ptr` gives up, and returns a new reference or
+    // null with the error set.
+    unsafe {
+        let ptr = PY_ARRAY_API.PyArray_Zeros(
+            py,
+            nd as std::os::raw::c_int,
+            shape.as_mut_ptr(),
+            T::get_dtype(py).into_dtype_ptr(),
+            0,
+        );
+        Ok(Bound::from_owned_ptr_or_err(py, ptr)?.cast_into_unchecked())
     }
 }
 

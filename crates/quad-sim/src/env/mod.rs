@@ -544,12 +544,19 @@ impl VecEnvCore {
             episode_step: vec![0; n],
             reset: vec![false; n],
         };
+        self.write_info(InfoRows::of(&mut out))
+            .expect("rows of num_envs");
+        out
+    }
+
+    /// [`VecEnvCore::info`] written into the caller's rows (`(n,)` each).
+    pub fn write_info(&self, mut rows: InfoRows<'_>) -> Result<()> {
+        rows.check(self.num_envs())?;
         // One pass over the slots (each four cache lines) rather than one per field.
-        let mut rows = InfoRows::of(&mut out);
         for (k, x) in self.slots.iter().enumerate() {
             rows.set(k, &x.info);
         }
-        out
+        Ok(())
     }
 
     /// Current target of every instance, `(n, 3)` world frame, m.
