@@ -51,3 +51,24 @@ def test_blocks_are_found_and_opt_outs_stay_rare():
 def test_doc_block_runs(name, code, monkeypatch):
     monkeypatch.chdir(ROOT)
     exec(compile(code, name, "exec"), {"__name__": "__docs__"})
+
+
+def test_the_python_version_claimed_is_what_the_lock_needs():
+    """README, pyproject and setup.sh claim the oldest Python every pinned package takes."""
+    from importlib import metadata
+
+    from packaging.specifiers import SpecifierSet
+
+    pins = [line.split("==") for line in (ROOT / "requirements.lock").read_text().split()]
+    assert all(len(pin) == 2 for pin in pins), "every line of the lock pins a version"
+    needs = {}
+    for name, _ in pins:
+        try:
+            needs[name] = SpecifierSet(metadata.metadata(name).get("Requires-Python") or "")
+        except metadata.PackageNotFoundError:
+            continue  # left out of this install (triton without QUAD_GYM_CUDA=1)
+    assert all("3.11" in spec for spec in needs.values())
+    assert any("3.10" not in spec for spec in needs.values()), "3.10 would do: claim it"
+    assert 'requires-python = ">=3.11"' in (ROOT / "pyproject.toml").read_text()
+    assert "Needs Python >= 3.11" in (ROOT / "README.md").read_text()
+    assert "sys.version_info < (3, 11)" in (ROOT / "scripts" / "setup.sh").read_text()
