@@ -9,6 +9,9 @@ import numpy.typing as npt
 __version__: str
 LANES: int
 
+def _panic_in(method: str | None) -> None:
+    """For tests: calls of ``method`` ("Sim.set_state", ...) panic inside their guard."""
+
 _ArrayLike = npt.ArrayLike
 _EnvIds = int | Sequence[int] | npt.NDArray[np.integer[Any]] | npt.NDArray[np.bool_] | None
 
@@ -107,6 +110,8 @@ class Sim:
     def body_rates(self) -> npt.NDArray[np.float64]: ...
     @property
     def motor_speeds(self) -> npt.NDArray[np.float64]: ...
+    def finite(self) -> npt.NDArray[np.bool_]:
+        """bool (n,): each instance's state is finite (stepping never checks it)."""
     def set_state(
         self,
         position: _ArrayLike | None = None,

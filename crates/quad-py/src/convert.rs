@@ -6,7 +6,7 @@
 use crate::errors::{memory_error, type_error, value_error};
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyString};
+use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyList, PyString, PyTuple};
 use pyo3::Borrowed;
 
 /// An argument taken as the object given, for the method to check itself (so that each
@@ -288,6 +288,20 @@ pub fn env_ids(
             py,
             "env_ids: expected an int, a sequence of ints or a bool mask, got bool",
         ));
+    }
+    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+        // numpy would read `[True, 0]` as the indices 1 and 0.
+        let (mut len, mut bools) = (0, 0);
+        for x in obj.try_iter()? {
+            len += 1;
+            bools += x?.is_instance_of::<PyBool>() as usize;
+        }
+        if bools > 0 && bools < len {
+            return Err(type_error(
+                py,
+                "env_ids: expected ints or a bool mask, got a list mixing bool and int",
+            ));
+        }
     }
     let np = py.import("numpy")?;
     let arr = np.call_method1("asarray", (obj,)).map_err(|e| {

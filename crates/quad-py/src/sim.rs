@@ -28,9 +28,16 @@ pub struct PySim {
     cmd: Vec<f64>,
 }
 
-fn quantity_array<'py>(py: Python<'py>, b: &QuadBatch, q: Quantity) -> PyResult<Bound<'py, PyAny>> {
+/// Quantity `q` of every instance as a fresh array; `method` names the caller in a
+/// `MemoryError`.
+fn quantity_array<'py>(
+    py: Python<'py>,
+    method: &str,
+    b: &QuadBatch,
+    q: Quantity,
+) -> PyResult<Bound<'py, PyAny>> {
     let n = b.len();
-    let mut v = alloc(py, q.name(), n * q.dim(), 0.0)?;
+    let mut v = alloc(py, method, n * q.dim(), 0.0)?;
     b.read(q, &mut v);
     Ok(if q == Quantity::Rotation {
         let a = Array::from_shape_vec((n, 3, 3), v).expect("length matches");
@@ -199,7 +206,7 @@ impl PySim {
         entry(slf, "Sim.get_state", |s| {
             let d = PyDict::new(py);
             for q in QUANTITIES {
-                d.set_item(q.name(), quantity_array(py, &s.batch, q)?)?;
+                d.set_item(q.name(), quantity_array(py, "Sim.get_state", &s.batch, q)?)?;
             }
             Ok(d)
         })
@@ -209,35 +216,40 @@ impl PySim {
     #[getter]
     fn position<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         entry(slf, "Sim.position", |s| {
-            quantity_array(slf.py(), &s.batch, Quantity::Position)
+            quantity_array(slf.py(), "Sim.position", &s.batch, Quantity::Position)
         })
     }
     /// Velocities (n,3), m/s, world frame.
     #[getter]
     fn velocity<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         entry(slf, "Sim.velocity", |s| {
-            quantity_array(slf.py(), &s.batch, Quantity::Velocity)
+            quantity_array(slf.py(), "Sim.velocity", &s.batch, Quantity::Velocity)
         })
     }
     /// Rotations (n,3,3), body to world.
     #[getter]
     fn rotation<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         entry(slf, "Sim.rotation", |s| {
-            quantity_array(slf.py(), &s.batch, Quantity::Rotation)
+            quantity_array(slf.py(), "Sim.rotation", &s.batch, Quantity::Rotation)
         })
     }
     /// Body rates (n,3), rad/s, body frame.
     #[getter]
     fn body_rates<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         entry(slf, "Sim.body_rates", |s| {
-            quantity_array(slf.py(), &s.batch, Quantity::BodyRates)
+            quantity_array(slf.py(), "Sim.body_rates", &s.batch, Quantity::BodyRates)
         })
     }
     /// Motor speeds (n,4), signed rad/s.
     #[getter]
     fn motor_speeds<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         entry(slf, "Sim.motor_speeds", |s| {
-            quantity_array(slf.py(), &s.batch, Quantity::MotorSpeeds)
+            quantity_array(
+                slf.py(),
+                "Sim.motor_speeds",
+                &s.batch,
+                Quantity::MotorSpeeds,
+            )
         })
     }
 
@@ -370,7 +382,7 @@ impl PySim {
         let py = slf.py();
         entry(slf, "Sim.external_force", |s| {
             let n = s.batch.len();
-            let mut v = alloc(py, "external_force", 3 * n, 0.0)?;
+            let mut v = alloc(py, "Sim.external_force", 3 * n, 0.0)?;
             for i in 0..n {
                 v[3 * i..3 * i + 3].copy_from_slice(&s.batch.external_force(i));
             }

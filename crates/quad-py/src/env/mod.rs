@@ -373,7 +373,7 @@ impl PyVecCore {
             let (n, d) = (s.core.num_envs(), s.core.obs_dim());
             let seed = parse_seed(py, seed, n)?;
             let mask = parse_mask(py, mask, n)?;
-            let mut obs = alloc(py, "reset", n * d, 0.0f32)?;
+            let mut obs = alloc(py, "VecCore.reset", n * d, 0.0f32)?;
             let core = &mut s.core;
             py.detach(|| core.reset(seed, mask.as_deref(), &mut obs))
                 .py_err(py)?;
@@ -464,7 +464,7 @@ impl PyVecCore {
         let py = slf.py();
         entry(slf, "VecCore.final_obs", |s| {
             let (n, d) = (s.core.num_envs(), s.core.obs_dim());
-            let mut out = alloc(py, "final_obs", n * d, 0.0f32)?;
+            let mut out = alloc(py, "VecCore.final_obs", n * d, 0.0f32)?;
             s.core.final_obs(&mut out).py_err(py)?;
             Ok(rows_f32(py, out, n, d))
         })
@@ -480,12 +480,12 @@ impl PyVecCore {
         entry(slf, "VecCore.info", |s| {
             let n = s.core.num_envs();
             let mut i = StepInfo {
-                success: alloc(py, "info", n, false)?,
-                crashed: alloc(py, "info", n, false)?,
-                distance: alloc(py, "info", n, 0.0)?,
-                waypoint_index: alloc(py, "info", n, 0)?,
-                episode_step: alloc(py, "info", n, 0)?,
-                reset: alloc(py, "info", n, false)?,
+                success: alloc(py, "VecCore.info", n, false)?,
+                crashed: alloc(py, "VecCore.info", n, false)?,
+                distance: alloc(py, "VecCore.info", n, 0.0)?,
+                waypoint_index: alloc(py, "VecCore.info", n, 0)?,
+                episode_step: alloc(py, "VecCore.info", n, 0)?,
+                reset: alloc(py, "VecCore.info", n, false)?,
             };
             s.core.write_info(InfoRows::of(&mut i)).py_err(py)?;
             let arrays = (
@@ -515,7 +515,7 @@ impl PyVecCore {
                 Quantity::BodyRates,
                 Quantity::MotorSpeeds,
             ] {
-                let mut v = alloc(py, "get_state", n * q.dim(), 0.0)?;
+                let mut v = alloc(py, "VecCore.get_state", n * q.dim(), 0.0)?;
                 s.core.read(q, &mut v).py_err(py)?;
                 if q == Quantity::Rotation {
                     let a: Bound<'py, PyArray3<f64>> = Array::from_shape_vec((n, 3, 3), v)
@@ -535,7 +535,7 @@ impl PyVecCore {
         let py = slf.py();
         entry(slf, "VecCore.targets", |s| {
             let n = s.core.num_envs();
-            let mut out = alloc(py, "targets", n * 3, 0.0)?;
+            let mut out = alloc(py, "VecCore.targets", n * 3, 0.0)?;
             s.core.targets(&mut out).py_err(py)?;
             Ok(rows_f64(py, out, n, 3))
         })
@@ -547,7 +547,7 @@ impl PyVecCore {
         let py = slf.py();
         entry(slf, "VecCore.wind", |s| {
             let n = s.core.num_envs();
-            let mut out = alloc(py, "wind", n * 3, 0.0)?;
+            let mut out = alloc(py, "VecCore.wind", n * 3, 0.0)?;
             s.core.wind(&mut out).py_err(py)?;
             Ok(rows_f64(py, out, n, 3))
         })
