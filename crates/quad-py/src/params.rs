@@ -1,7 +1,7 @@
 //! `quad_gym.QuadParams`: the airframe parameters, and parsing of the forms Python callers
 //! may pass (`"generic"`, a `QuadParams`, a dict).
 
-use crate::convert::number;
+use crate::convert::{name, number, type_name, Arg};
 use crate::errors::{guard, type_error, value_error, IntoPy};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
@@ -148,10 +148,17 @@ pub fn to_dict<'py>(py: Python<'py>, p: &QuadParams) -> PyResult<Bound<'py, PyDi
 #[pymethods]
 impl PyQuadParams {
     #[new]
-    #[pyo3(signature = (preset = "generic", **overrides))]
-    fn new(py: Python<'_>, preset: &str, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    #[pyo3(signature = (preset = Arg::Default, **overrides), text_signature = "(preset='generic', **overrides)")]
+    fn new(
+        py: Python<'_>,
+        preset: Arg<'_>,
+        overrides: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
         guard(py, || {
-            let mut p = QuadParams::preset(preset).py_err(py)?;
+            let preset = preset
+                .given()
+                .map_or(Ok("generic".into()), |v| name(py, "preset", v))?;
+            let mut p = QuadParams::preset(&preset).py_err(py)?;
             if let Some(d) = overrides {
                 for (k, v) in d.iter() {
                     let key: String = k.extract()?;
@@ -165,9 +172,11 @@ impl PyQuadParams {
 
     /// A preset by name: "generic" (1 kg, 0.23 m arms, plus layout) or "crazyflie".
     #[staticmethod]
-    fn preset(py: Python<'_>, name: &str) -> PyResult<Self> {
+    #[pyo3(signature = (name))]
+    fn preset(py: Python<'_>, name: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let name = crate::convert::name(py, "name", name)?;
         Ok(Self {
-            inner: QuadParams::preset(name).py_err(py)?,
+            inner: QuadParams::preset(&name).py_err(py)?,
         })
     }
 
@@ -179,7 +188,13 @@ impl PyQuadParams {
 
     /// From a dict of fields, optionally with a base `"preset"`.
     #[staticmethod]
-    fn from_dict(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Self> {
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = d.cast::<PyDict>().map_err(|_| {
+            type_error(
+                py,
+                format!("d: expected a dict of parameters, got {}", type_name(d)),
+            )
+        })?;
         guard(py, || {
             Ok(Self {
                 inner: from_dict(py, d)?,
