@@ -206,3 +206,16 @@ fn set_params_gives_one_instance_its_own_airframe() {
     assert_eq!(b.params(3), &heavier);
     assert_eq!(b.params(4), &QuadParams::generic());
 }
+
+#[test]
+fn reward_weights_are_bounded_so_that_rewards_stay_finite() {
+    let mut cfg = EnvConfig::default();
+    cfg.reward.pos = 1e300;
+    let e = cfg.validate().unwrap_err().to_string();
+    assert!(
+        e.starts_with("reward.pos: expected a finite weight with |w| <= 1e12"),
+        "{e}"
+    );
+    cfg.reward.pos = -1e12;
+    cfg.validate().unwrap();
+}

@@ -126,6 +126,10 @@ impl Default for EnvConfig {
 /// Largest accepted `substeps`, `num_waypoints`, waypoint list length and `action_delay`.
 pub const MAX_COUNT: usize = 10_000;
 
+/// Largest magnitude of a reward weight: with every observed value within f32's range
+/// (larger ones end the episode), a reward of such weights is always finite.
+pub const MAX_REWARD_WEIGHT: f64 = 1e12;
+
 /// Largest `num_envs * action_delay` and `num_envs * num_waypoints` (drawn waypoints): 4 GiB
 /// of delay line, 3 GiB of waypoints. Each maximum alone is small, but their product with a
 /// large `num_envs` is not.
@@ -355,7 +359,9 @@ impl EnvConfig {
         positive("waypoint_radius", self.waypoint_radius)?;
         positive("success_radius", self.success_radius)?;
         for (arg, v) in RewardWeights::ARGS.iter().zip(self.reward.values()) {
-            finite(arg, v)?;
+            if !(v.is_finite() && v.abs() <= MAX_REWARD_WEIGHT) {
+                return Err(invalid(arg, "a finite weight with |w| <= 1e12", v));
+            }
         }
         if !(self.max_tilt_deg > 0.0 && self.max_tilt_deg <= 180.0) {
             return Err(invalid(
