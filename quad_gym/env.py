@@ -72,9 +72,11 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     without randomization unless ``init_*`` are given.
 
     ## Episode End
-    Termination (a crash): non-finite state, below ground (``z < 0``, with
-    ``ground=True``), tilt ``acos(R33)`` beyond ``max_tilt_deg`` (90 deg), or further
-    than ``max_distance`` (5 m) from the current target. Truncation: the episode reaches
+    Termination (a crash): a state the observation cannot represent (NaN, inf, or a
+    value beyond float32's range: the integration diverged; reward exactly ``-crash``, so
+    rewards are always finite), below ground (``z < 0``, with ``ground=True``), tilt
+    ``acos(R33)`` beyond ``max_tilt_deg`` (90 deg), or further than ``max_distance``
+    (5 m) from the current target. Truncation: the episode reaches
     ``max_episode_steps`` steps (500 for hover, 1500 for waypoint tasks; 0 or None =
     never). Waypoint tasks hold the last waypoint once all are reached (``success``
     turns True) until truncation. Truncation is the core's, so ``gymnasium.make``
@@ -108,7 +110,9 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ``wind_speed``, ``gust_std``, ``gust_tau``, ``wind_coefficient``, ``obs_noise``,
     ``action_delay``) plus ``num_threads`` (core worker threads, None = all cores) and
     ``render_mode`` (None, ``"rgb_array"`` or ``"human"``). An unknown name raises
-    ``TypeError`` naming it; a bad value raises ``ValueError``.
+    ``TypeError`` naming it; a bad value raises ``ValueError``. ``step`` before the first
+    ``reset`` raises ``QuadGymResetNeeded``, ``step`` or ``reset`` after ``close``
+    ``QuadGymClosedError`` (docs/reliability.md lists every error).
 
     ## Version History
     * v0: initial release.
