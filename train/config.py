@@ -34,6 +34,10 @@ RUN_KEYS = (
 )
 #: What :func:`train.ppo.train` records in a run's ``config.yaml``.
 RECORD_KEYS = ("run", "best")
+#: The ``fast`` section: keys of this config that the fast trainer (train/fast.py) uses
+#: instead, merged over the rest; its ``ppo`` may also hold the keys below.
+FAST_SECTION = "fast"
+FAST_PPO_KEYS = ("desired_kl",)
 #: The ``criterion`` section: :func:`train.evaluate.check_criterion`'s spec, plus when it
 #: runs during training (``every`` env steps; ``always``, not only with
 #: ``--stop-on-criterion``).
@@ -143,7 +147,7 @@ def section_keys() -> dict[str, frozenset[str]]:
     )
     policy = {n for n in policy if not n.endswith("_kwargs")}
     return {
-        "": frozenset({*RUN_KEYS, *RECORD_KEYS, *SECTIONS, *interface}),
+        "": frozenset({*RUN_KEYS, *RECORD_KEYS, *SECTIONS, FAST_SECTION, *interface}),
         "env": frozenset({*config_keys(), *WRAPPER_KEYS}),
         # gamma comes from ppo.gamma.
         "normalize": frozenset(_parameters(VecNormalize.__init__, ("self", "venv", "gamma"))),
@@ -182,7 +186,27 @@ def check_config(config: Mapping[str, Any]) -> None:
         ConfigError: Naming each unknown key with the closest valid one, or a section
             that is not a mapping.
     """
-    keys = section_keys()
+    errors = _errors(config, fast=False)
+    fast = config.get(FAST_SECTION)
+    if fast is not None:
+        if not isinstance(fast, Mapping):
+            errors.append(f"{FAST_SECTION}: expected a mapping of keys, got {fast!r}")
+        else:
+            merged = _merge({k: v for k, v in config.items() if k != FAST_SECTION}, dict(fast))
+            errors += [
+                f"{FAST_SECTION}: {e}" for e in _errors(merged, fast=True) if e not in errors
+            ]
+    if errors:
+        raise ConfigError("\n".join(errors))
+
+
+def _errors(config: Mapping[str, Any], fast: bool) -> list[str]:
+    """The messages of :func:`check_config` for one config (``fast``: as the fast trainer
+    reads it, with its own ``ppo`` keys)."""
+    keys = dict(section_keys())
+    if fast:
+        keys["ppo"] = keys["ppo"] | frozenset(FAST_PPO_KEYS)
+        keys[""] = keys[""] - {FAST_SECTION}
     errors = _unknown("", config, keys[""])
     for section in SECTIONS:
         value = config.get(section)
@@ -204,8 +228,7 @@ def check_config(config: Mapping[str, Any]) -> None:
             for name, groups in (scenarios or {}).items():
                 for group in groups if isinstance(groups, list) else [groups or {}]:
                     errors += _unknown(f"{where}.scenarios.{name}", group, keys["scenario"])
-    if errors:
-        raise ConfigError("\n".join(errors))
+    return errors
 
 
 def _load(task: str | Path, chain: tuple[Path, ...]) -> dict[str, Any]:

@@ -457,7 +457,8 @@ def interface_wrapper(venv: Any, interface: Interface) -> Any:
             out, self.memory = self.interface.observe(last, self.memory)
             if done.size:
                 for i in done:
-                    infos[i]["terminal_observation"] = out[i]
+                    # A copy: the row is overwritten with the new episode's start below.
+                    infos[i]["terminal_observation"] = out[i].copy()
                 # The returned rows of ended instances start new episodes.
                 fresh, memory = self.interface.observe(obs[done])
                 out[done] = fresh

@@ -1,0 +1,571 @@
+"""PPO built for the native batch: the trainer behind ``python -m train ... --trainer fast``.
+
+SB3's ``PPO.learn`` spends almost all of its time outside the simulator: a list of N info
+dicts and per-env Python loops in its wrappers on every step, and many small minibatches in
+the update. This trainer runs the same algorithm (clipped surrogate, GAE, value loss,
+advantage normalisation per minibatch, linear learning-rate decay, bootstrapping of
+truncated episodes from their final observation) on the same objects, so a run saves and
+loads exactly like an SB3 run (:func:`train.ppo.load_policy`):
+
+* the policy is the ``ActorCriticPolicy`` of an SB3 ``PPO`` built from the config;
+* observation and reward normalisation are the statistics of the run's ``VecNormalize``,
+  updated as ``VecNormalize.step_wait`` does;
+* the env is stepped through ``QuadVecEnv.core`` (same-step autoreset) and the
+  :class:`train.interface.Interface` transforms, as arrays, with no per-env Python;
+* two kernels are swapped for faster ones computing the same function: tanh as
+  ``2 sigmoid(2x) - 1`` on the CPU (:class:`FastTanh`; torch's own CPU tanh is several
+  times slower than its sigmoid and was most of an MLP's forward pass), and Adam's fused
+  step.
+
+The config's ``ppo`` section keeps SB3's meanings (``n_steps`` per env and rollout,
+``batch_size`` per minibatch, ``n_epochs`` ...); a ``fast`` section, when present,
+overrides keys of ``ppo``, ``num_envs`` and ``criterion`` for this trainer only. One key is
+this trainer's own: ``ppo.desired_kl`` adapts the learning rate after every minibatch to
+keep the policy's KL step near it (divided by 1.5 above twice it, multiplied by 1.5 below
+half of it, within [1e-5, 1e-2]), the schedule of Rudin et al., "Learning to walk in
+minutes using massively parallel deep reinforcement learning" (CoRL 2021), in place of
+``learning_rate``'s decay.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from train.config import load_config
+from train.interface import Interface
+from train.policy import (
+    CONFIG_FILE,
+    find_normalize,
+    plain,
+    policy_from_training,
+    policy_kwargs,
+    save_policy,
+)
+from train.ppo import TrainArgs, make_vec_env
+
+#: Keys of the ``ppo`` section this trainer reads (SB3 ``PPO`` meanings), with SB3's
+#: defaults.
+PPO_DEFAULTS: dict[str, Any] = {
+    "n_steps": 2048,
+    "batch_size": 64,
+    "n_epochs": 10,
+    "learning_rate": 3e-4,
+    "lr_final": None,
+    "gamma": 0.99,
+    "gae_lambda": 0.95,
+    "clip_range": 0.2,
+    "ent_coef": 0.0,
+    "vf_coef": 0.5,
+    "max_grad_norm": 0.5,
+    "target_kl": None,
+    "normalize_advantage": True,
+    "desired_kl": None,
+}
+
+
+class _TanhFunction:
+    """tanh through the sigmoid, with the derivative ``1 - y^2`` from the output."""
+
+    @staticmethod
+    def build() -> Any:
+        import torch
+
+        class Fn(torch.autograd.Function):
+            @staticmethod
+            def forward(ctx: Any, x: Any) -> Any:
+                y = torch.sigmoid(x * 2.0).mul_(2.0).sub_(1.0)
+                ctx.save_for_backward(y)
+                return y
+
+            @staticmethod
+            def backward(ctx: Any, grad: Any) -> Any:
+                (y,) = ctx.saved_tensors
+                return grad * (1.0 - y * y)
+
+        return Fn
+
+
+def fast_tanh_module() -> type:
+    """An ``nn.Module`` class equal to ``torch.nn.Tanh`` up to float rounding (absolute
+    error below 1e-6), faster on the CPU; on other devices it is ``torch.tanh``."""
+    import torch
+
+    fn = _TanhFunction.build()
+
+    class FastTanh(torch.nn.Module):
+        def forward(self, x: Any) -> Any:
+            if x.device.type != "cpu":
+                return torch.tanh(x)
+            return fn.apply(x)
+
+    return FastTanh
+
+
+def fast_config(task: str | Path, overrides: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The config of ``task`` as this trainer runs it: its ``fast`` section merged over
+    the rest (see the module docstring)."""
+    from train.config import _merge
+
+    config = load_config(task, overrides)
+    fast = config.pop("fast", None) or {}
+    return _merge(config, fast)
+
+
+def _lr(ppo: dict[str, Any], progress_done: float) -> float:
+    """Learning rate after a fraction ``progress_done`` in [0, 1] of the run."""
+    lr = float(ppo["learning_rate"])
+    final = ppo.get("lr_final")
+    if final is None:
+        return lr
+    done = min(max(progress_done, 0.0), 1.0)
+    return float(lr + done * (float(final) - lr))
+
+
+class _Stepper:
+    """The env seen through the interface and the normalisation, as arrays.
+
+    ``step`` returns what SB3's ``collect_rollouts`` would store: normalised observations,
+    normalised rewards with truncated episodes bootstrapped later from ``final``.
+    """
+
+    def __init__(self, venv: Any, config: dict[str, Any], gamma: float) -> None:
+        self.venv = venv
+        self.qvec = venv.unwrapped
+        self.core = self.qvec.core
+        self.interface = Interface.from_config(config)
+        self.norm = find_normalize(venv)
+        self.gamma = gamma
+        space = self.qvec.action_space
+        self.nominal = self.interface.nominal_actions
+        self.low = -1.0 if self.nominal else space.low
+        self.high = 1.0 if self.nominal else space.high
+        self.memory = None
+        n = self.core.num_envs
+        self.episode_return = np.zeros(n)
+        self.episode_length = np.zeros(n, dtype=np.int64)
+        self.finished: list[tuple[float, int, bool]] = []
+
+    def _normalize_obs(self, obs: np.ndarray) -> np.ndarray:
+        if self.norm is None:
+            return obs.astype(np.float32)
+        return self.norm.normalize_obs(obs).astype(np.float32)
+
+    def reset(self) -> np.ndarray:
+        raw = self.qvec.reset()
+        obs, self.memory = self.interface.observe(raw)
+        if self.norm is not None:
+            self.norm.returns = np.zeros(self.core.num_envs)
+            if self.norm.norm_obs:
+                self.norm.obs_rms.update(obs)
+        return self._normalize_obs(obs)
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Policy actions (n, 4) -> (obs, rewards, dones, truncated_ids, final_obs), all
+        normalised: ``final_obs`` (k, d) are the last observations of the ``k``
+        truncated (not terminated) episodes ``truncated_ids``."""
+        clipped = np.clip(actions, self.low, self.high)
+        if self.nominal or self.interface.residual:
+            env_actions = self.interface.act(clipped, self.memory)
+        else:
+            env_actions = clipped.astype(np.float32)
+        raw, rewards, terminated, truncated = self.core.step(
+            np.ascontiguousarray(env_actions, dtype=np.float32)
+        )
+        dones = terminated | truncated
+        done = np.flatnonzero(dones)
+        last = raw
+        if done.size:
+            last = raw.copy()
+            last[done] = self.core.final_obs()[done]
+        rewards = self.interface.shape_rewards(rewards, last).astype(np.float32)
+        out, memory = self.interface.observe(last, self.memory)
+        self.memory = memory
+        cut = np.flatnonzero(truncated & ~terminated)
+        final = out[cut].copy()
+        if done.size:
+            fresh, start = self.interface.observe(raw[done])
+            out[done] = fresh
+            if self.memory is not None and start is not None:
+                self.memory.set_rows(done, start)
+        self._record(rewards, dones, done)
+        norm = self.norm
+        if norm is not None:
+            if norm.norm_obs:
+                norm.obs_rms.update(out)
+            if norm.norm_reward:
+                norm.returns = norm.returns * norm.gamma + rewards
+                norm.ret_rms.update(norm.returns)
+            scaled = norm.normalize_reward(rewards).astype(np.float32)
+            norm.returns[dones] = 0.0
+            rewards = scaled
+        return self._normalize_obs(out), rewards, dones, cut, self._normalize_obs(final)
+
+    def _record(self, rewards: np.ndarray, dones: np.ndarray, done: np.ndarray) -> None:
+        self.episode_return += rewards
+        self.episode_length += 1
+        if done.size:
+            success = self.core.info()["success"]
+            for i in done.tolist():
+                self.finished.append(
+                    (float(self.episode_return[i]), int(self.episode_length[i]), bool(success[i]))
+                )
+            self.episode_return[dones] = 0.0
+            self.episode_length[dones] = 0
+
+
+def train_fast(args: TrainArgs) -> Path:
+    """Train PPO on the native batch as configured; save like :func:`train.ppo.train`.
+
+    Returns:
+        The output directory (load it with :func:`train.ppo.load_policy`).
+    """
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.utils import set_random_seed
+
+    config = fast_config(args.task, args.overrides)
+    if args.timesteps is not None:
+        config["timesteps"] = int(args.timesteps)
+    if args.num_envs is not None:
+        config["num_envs"] = int(args.num_envs)
+    timesteps, num_envs = int(config["timesteps"]), int(config["num_envs"])
+    out = Path(args.out) if args.out else Path("runs") / config["name"] / f"seed{args.seed}"
+    out.mkdir(parents=True, exist_ok=True)
+    ppo = {**PPO_DEFAULTS, **config.get("ppo", {})}
+    unknown = sorted(set(ppo) - set(PPO_DEFAULTS))
+    if unknown:
+        raise ValueError(
+            f"ppo: the fast trainer does not know {unknown}; it reads {sorted(PPO_DEFAULTS)}"
+        )
+    n_steps, batch = int(ppo["n_steps"]), int(ppo["batch_size"])
+    gamma, lam = float(ppo["gamma"]), float(ppo["gae_lambda"])
+
+    torch.set_num_threads(args.torch_threads)
+    set_random_seed(args.seed)
+    venv = make_vec_env(config, num_envs, args.seed, num_threads=args.env_threads)
+    # The SB3 model holds the policy and its optimiser, and saves them as SB3 does; a
+    # rollout buffer of one step is all it allocates that this trainer does not use.
+    kwargs = policy_kwargs(config.get("policy", {}))
+    if kwargs["activation_fn"] is torch.nn.Tanh:
+        kwargs["activation_fn"] = fast_tanh_module()
+    model = PPO(
+        "MlpPolicy",
+        venv,
+        learning_rate=float(ppo["learning_rate"]),
+        n_steps=1,
+        batch_size=num_envs,
+        gamma=gamma,
+        policy_kwargs=kwargs,
+        seed=args.seed,
+        device=_device(),
+        verbose=0,
+    )
+    policy = model.policy
+    # SB3's Adam settings (eps 1e-5) with the fused step, a few kernels instead of
+    # several per parameter tensor.
+    policy.optimizer = torch.optim.Adam(
+        policy.parameters(), lr=float(ppo["learning_rate"]), eps=1e-5, fused=True
+    )
+    policy.set_training_mode(False)
+    stepper = _Stepper(venv, config, gamma)
+    (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
+
+    device = policy.device
+    obs_dim = int(np.prod(venv.observation_space.shape))
+    shape = (n_steps, num_envs)
+    buf_obs = torch.zeros((*shape, obs_dim), device=device)
+    buf_act = torch.zeros((*shape, 4), device=device)
+    buf_logp = torch.zeros(shape, device=device)
+    buf_val = torch.zeros(shape, device=device)
+    buf_rew = torch.zeros(shape, device=device)
+    buf_start = torch.zeros(shape, device=device)
+
+    criterion = _Criterion(config, args, out) if _criterion_on(config, args) else None
+    writer = _writer(out, args)
+    if args.verbose:
+        print(
+            f"training {config['name']} (fast trainer): {timesteps:,d} env steps, "
+            f"{num_envs} envs, seed {args.seed}, out {out}",
+            flush=True,
+        )
+    start = time.perf_counter()
+    rollout_seconds = update_seconds = 0.0
+    lr = float(ppo["learning_rate"])
+    obs = torch.as_tensor(stepper.reset(), device=device)
+    starts = torch.ones(num_envs, device=device)
+    steps = 0
+    iteration = 0
+    history: list[dict[str, Any]] = []
+    progress = _progress(args, timesteps)
+    stopped = False
+    while steps < timesteps and not stopped:
+        t0 = time.perf_counter()
+        with torch.no_grad():
+            for t in range(n_steps):
+                actions, values, logp = policy(obs)
+                buf_obs[t] = obs
+                buf_act[t] = actions
+                buf_val[t] = values.flatten()
+                buf_logp[t] = logp
+                buf_start[t] = starts
+                nxt, rewards, dones, cut, final = stepper.step(actions.cpu().numpy())
+                rewards_t = torch.as_tensor(rewards, device=device)
+                if cut.size:
+                    # Time limits are not failures: bootstrap from the final observation.
+                    tail = policy.predict_values(torch.as_tensor(final, device=device))
+                    rewards_t[torch.as_tensor(cut, device=device)] += gamma * tail.flatten()
+                buf_rew[t] = rewards_t
+                obs = torch.as_tensor(nxt, device=device)
+                starts = torch.as_tensor(dones, dtype=torch.float32, device=device)
+            last_values = policy.predict_values(obs).flatten()
+            advantages = _gae(buf_rew, buf_val, buf_start, starts, last_values, gamma, lam)
+            returns = advantages + buf_val
+        steps += n_steps * num_envs
+        t1 = time.perf_counter()
+        rollout_seconds += t1 - t0
+        if ppo.get("desired_kl") is None:
+            lr = _lr(ppo, steps / timesteps)
+        stats = _update(policy, ppo, lr, batch, buf_obs, buf_act, buf_logp, advantages, returns)
+        lr = stats["learning_rate"]
+        update_seconds += time.perf_counter() - t1
+        iteration += 1
+        if progress is not None:
+            progress.update(n_steps * num_envs)
+        history.append(_summary(stepper, stats, steps))
+        _log(writer, history[-1], stats, start, criterion)
+        if criterion is not None and criterion.due(steps):
+            stopped = criterion.check(model, venv, steps, time.perf_counter() - start)
+    if progress is not None:
+        progress.close()
+    wall = time.perf_counter() - start
+
+    _save(out, model, venv, config)
+    run: dict[str, Any] = {
+        "args": {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()},
+        "trainer": "fast",
+        "env_steps": steps,
+        "wall_seconds": round(wall, 2),
+        "env_steps_per_second": round(steps / wall, 1),
+        "rollout_seconds": round(rollout_seconds, 2),
+        "update_seconds": round(update_seconds, 2),
+        "history": history,
+    }
+    if criterion is not None:
+        run["criterion_met_at_steps"] = criterion.met_at
+        run["criterion_eval_seconds"] = round(criterion.eval_seconds, 2)
+        run["train_seconds_without_eval"] = round(wall - criterion.eval_seconds, 2)
+        run["criterion_history"] = criterion.history
+    config["run"] = run
+    (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
+    if writer is not None:
+        writer.close()
+    venv.close()
+    if args.verbose:
+        met = criterion.met_at if criterion is not None else None
+        print(
+            f"trained {steps:,d} env steps in {wall:.1f} s ({steps / wall:,.0f} steps/s; "
+            f"rollouts {rollout_seconds:.1f} s, updates {update_seconds:.1f} s)"
+            + (f"; criterion met at {met:,d} steps" if met else "")
+            + f"; saved to {out}",
+            flush=True,
+        )
+    return out
+
+
+def _device() -> str:
+    import torch
+
+    return "cuda" if torch.cuda.is_available() else "cpu"
+
+
+def _gae(
+    rewards: Any, values: Any, starts: Any, last_starts: Any, last_values: Any, gamma, lam
+) -> Any:
+    """Generalised advantage estimates (n_steps, n_envs), as SB3's rollout buffer: a step's
+    successor is cut off where the next step starts an episode."""
+    import torch
+
+    advantages = torch.zeros_like(rewards)
+    gae = torch.zeros_like(last_values)
+    for t in reversed(range(rewards.shape[0])):
+        if t == rewards.shape[0] - 1:
+            live, next_values = 1.0 - last_starts, last_values
+        else:
+            live, next_values = 1.0 - starts[t + 1], values[t + 1]
+        delta = rewards[t] + gamma * next_values * live - values[t]
+        gae = delta + gamma * lam * live * gae
+        advantages[t] = gae
+    return advantages
+
+
+def _update(policy, ppo, lr, batch, obs, actions, logp_old, advantages, returns) -> dict:
+    """``n_epochs`` passes of clipped-surrogate minibatch steps over the rollout."""
+    import torch
+
+    for group in policy.optimizer.param_groups:
+        group["lr"] = lr
+    policy.set_training_mode(True)
+    n = obs.shape[0] * obs.shape[1]
+    flat = (
+        obs.reshape(n, -1),
+        actions.reshape(n, -1),
+        logp_old.reshape(n),
+        advantages.reshape(n),
+        returns.reshape(n),
+    )
+    clip = float(ppo["clip_range"])
+    ent_coef, vf_coef = float(ppo["ent_coef"]), float(ppo["vf_coef"])
+    max_norm = float(ppo["max_grad_norm"])
+    target_kl = ppo.get("target_kl")
+    batch = min(batch, n)
+    losses: dict[str, list[float]] = {"policy": [], "value": [], "kl": [], "clip_fraction": []}
+    done = False
+    for _ in range(int(ppo["n_epochs"])):
+        order = torch.randperm(n, device=obs.device)
+        for first in range(0, n - batch + 1, batch):
+            idx = order[first : first + batch]
+            o, a, lp_old, adv, ret = (x[idx] for x in flat)
+            values, logp, entropy = policy.evaluate_actions(o, a)
+            if ppo["normalize_advantage"] and batch > 1:
+                adv = (adv - adv.mean()) / (adv.std() + 1e-8)
+            ratio = torch.exp(logp - lp_old)
+            surrogate = torch.min(adv * ratio, adv * torch.clamp(ratio, 1 - clip, 1 + clip))
+            policy_loss = -surrogate.mean()
+            value_loss = torch.nn.functional.mse_loss(ret, values.flatten())
+            entropy_loss = -torch.mean(-logp) if entropy is None else -torch.mean(entropy)
+            loss = policy_loss + ent_coef * entropy_loss + vf_coef * value_loss
+            with torch.no_grad():
+                log_ratio = logp - lp_old
+                kl = torch.mean((torch.exp(log_ratio) - 1) - log_ratio).item()
+            if target_kl is not None and kl > 1.5 * float(target_kl):
+                done = True
+                break
+            desired = ppo.get("desired_kl")
+            if desired is not None:
+                if kl > 2.0 * float(desired):
+                    lr = max(lr / 1.5, 1e-5)
+                elif kl < 0.5 * float(desired):
+                    lr = min(lr * 1.5, 1e-2)
+                for group in policy.optimizer.param_groups:
+                    group["lr"] = lr
+            policy.optimizer.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(policy.parameters(), max_norm)
+            policy.optimizer.step()
+            losses["policy"].append(policy_loss.item())
+            losses["value"].append(value_loss.item())
+            losses["kl"].append(kl)
+            losses["clip_fraction"].append(torch.mean((torch.abs(ratio - 1) > clip).float()).item())
+        if done:
+            break
+    policy.set_training_mode(False)
+    out = {k: float(np.mean(v)) if v else float("nan") for k, v in losses.items()}
+    out["learning_rate"] = lr
+    return out
+
+
+def _criterion_on(config: dict[str, Any], args: TrainArgs) -> bool:
+    spec = config.get("criterion")
+    return bool(spec) and (args.stop_on_criterion or bool(spec.get("always")))
+
+
+class _Criterion:
+    """The config's criterion every ``every`` env steps: best policy kept in
+    ``<out>/best``, training stopped once it passes if ``--stop-on-criterion``."""
+
+    def __init__(self, config: dict[str, Any], args: TrainArgs, out: Path) -> None:
+        self.config, self.spec, self.out = config, config["criterion"], out
+        self.stop = args.stop_on_criterion
+        self.verbose = args.verbose
+        self.every = int(self.spec.get("every", 100_000))
+        self.next_at = self.every
+        self.eval_seconds = 0.0
+        self.met_at: int | None = None
+        self.best = -1.0
+        self.history: list[dict[str, Any]] = []
+
+    def due(self, steps: int) -> bool:
+        if steps < self.next_at:
+            return False
+        while self.next_at <= steps:
+            self.next_at += self.every
+        return True
+
+    def check(self, model: Any, venv: Any, steps: int, elapsed: float) -> bool:
+        """Evaluate; True when training should stop."""
+        from train.evaluate import check_criterion
+
+        t0 = time.perf_counter()
+        result = check_criterion(policy_from_training(model, venv, self.config), self.spec)
+        result["train_seconds"] = round(elapsed - self.eval_seconds, 2)
+        self.eval_seconds += time.perf_counter() - t0
+        result["timesteps"] = steps
+        self.history.append(result)
+        if self.verbose:
+            rates = ", ".join(f"{k} {v:.3f}" for k, v in result["success"].items())
+            if "confirm" in result:
+                full = ", ".join(f"{k} {v:.3f}" for k, v in result["confirm"].items())
+                rates += f"; confirmation: {full}"
+            print(f"  [{steps:>9,d} steps] criterion: {rates}", flush=True)
+        score = min(result.get("confirm", result["success"]).values())
+        if score > self.best:
+            self.best = score
+            meta = {**self.config, "best": {"timesteps": steps, **result}}
+            _save(self.out / "best", model, venv, meta)
+        if result["passed"] and self.met_at is None:
+            self.met_at = steps
+            return self.stop
+        return False
+
+
+def _save(out: Path, model: Any, venv: Any, config: dict[str, Any]) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    save_policy(out, model, venv, config)
+
+
+def _writer(out: Path, args: TrainArgs) -> Any:
+    if not args.tensorboard:
+        return None
+    try:
+        from torch.utils.tensorboard import SummaryWriter
+    except ImportError:
+        return None
+    return SummaryWriter(str(out / "tb" / "fast"))
+
+
+def _progress(args: TrainArgs, total: int) -> Any:
+    if not args.progress_bar:
+        return None
+    from tqdm.rich import tqdm
+
+    return tqdm(total=total, unit="steps", unit_scale=True)
+
+
+def _summary(stepper: _Stepper, stats: dict, steps: int) -> dict[str, Any]:
+    """One iteration's record: env steps, learning rate and the episodes that ended."""
+    row: dict[str, Any] = {"steps": steps, "learning_rate": stats["learning_rate"]}
+    if stepper.finished:
+        returns, lengths, success = zip(*stepper.finished, strict=True)
+        row["ep_rew_mean"] = round(float(np.mean(returns)), 4)
+        row["ep_len_mean"] = round(float(np.mean(lengths)), 2)
+        row["success_rate"] = round(float(np.mean(success)), 4)
+        stepper.finished.clear()
+    return row
+
+
+def _log(writer: Any, row: dict[str, Any], stats: dict, start: float, crit: Any) -> None:
+    if writer is None:
+        return
+    steps = row["steps"]
+    for key, value in stats.items():
+        writer.add_scalar(f"train/{key}", value, steps)
+    elapsed = time.perf_counter() - start - (crit.eval_seconds if crit else 0.0)
+    writer.add_scalar("time/env_steps_per_s", steps / max(elapsed, 1e-9), steps)
+    for key in ("ep_rew_mean", "ep_len_mean", "success_rate"):
+        if key in row:
+            writer.add_scalar(f"rollout/{key}", row[key], steps)
