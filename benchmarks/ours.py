@@ -45,7 +45,8 @@ def normalized_to_rad_s(a: np.ndarray, hover: float, w_max: float) -> np.ndarray
 
 def _sim_case(n: int, threads: int | None, substeps: int, seed: int) -> Case:
     qg = _quad_gym()
-    sim = qg.Sim(n=n, dt=1.0 / (CONTROL_HZ * substeps), num_threads=threads)
+    threads_kw = {"num_threads": threads} if threads else {}
+    sim = qg.Sim(n=n, dt=1.0 / (CONTROL_HZ * substeps), **threads_kw)
     p = sim.params
     pool = random_actions(np.random.default_rng(seed), n, -1.0, 1.0, np.float32)
     acts = [normalized_to_rad_s(a, p.hover_speed(), p.max_motor_speed) for a in pool]
@@ -80,8 +81,12 @@ def _sim_case(n: int, threads: int | None, substeps: int, seed: int) -> Case:
 
 
 def env_kwargs(substeps: int, threads: int | None) -> dict[str, Any]:
-    """Keyword arguments of both env entry points for a benchmark configuration."""
-    return {"control_hz": float(CONTROL_HZ), "substeps": substeps, "num_threads": threads}
+    """Keyword arguments of both env entry points for a benchmark configuration; threads
+    0 or None passes no ``num_threads``, as a user who leaves it out."""
+    kwargs: dict[str, Any] = {"control_hz": float(CONTROL_HZ), "substeps": substeps}
+    if threads:
+        kwargs["num_threads"] = threads
+    return kwargs
 
 
 def make_vector_env(n: int, threads: int | None, substeps: int) -> Any:

@@ -143,7 +143,8 @@ def _gomp() -> Any:
 
 def _l2f_threads(threads: int | None) -> None:
     gomp = _gomp()
-    if gomp is not None and threads is not None:
+    # 0 or None: OpenMP's own default, what a user who sets nothing gets.
+    if gomp is not None and threads:
         gomp.omp_set_num_threads(int(threads))
 
 
@@ -347,7 +348,7 @@ def _crazyflow_modules() -> tuple[Any, Any, Any]:
 def crazyflow_cases(n: int, threads: int | None, substeps: int, seed: int = 0) -> list[Builder]:
     """The crazyflow cases for batch size ``n``: ``ReachPosEnv`` and raw ``Sim`` physics."""
     _crazyflow_modules()
-    if threads is not None and threads != _cores():
+    if threads and threads != _cores():
         raise Unsupported(
             "XLA's CPU thread pool is sized at import; crazyflow runs only with all "
             f"{_cores()} cores"

@@ -61,7 +61,8 @@ def plot(result: dict[str, Any], path: Path) -> Path:
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.grid(True, which="both", alpha=0.3)
-            ax.set_title(f"{t} thread{'s' * (t > 1)}, {s} physics substep{'s' * (s > 1)} / step")
+            shown = "default threads" if t == 0 else f"{t} thread{'s' * (t > 1)}"
+            ax.set_title(f"{shown}, {s} physics substep{'s' * (s > 1)} / step")
             if i == len(threads) - 1:
                 ax.set_xlabel("N (parallel environments)")
             if j == 0:

@@ -3,8 +3,10 @@
 Measures env steps/s and physics steps/s of quad_gym's entry points (native Gymnasium
 VectorEnv, SB3 VecEnv, raw ``quad_gym.Sim``) and of the installed peer simulators
 (``pip install .[bench]``: l2f, crazyflow) at 100 Hz control with random actions, for
-N in {1, 16, 256, 4096, 65536}, 1 and 2 threads, 1 and 5 physics substeps per control
-step; peak memory; SB3 PPO training frames/s; optionally the Rust criterion table.
+N in {1, 16, 256, 4096, 65536}, the default thread count first (no ``num_threads``
+argument, as a user's first ``gymnasium.make``), then 1 and 2 threads, 1 and 5 physics
+substeps per control step; peak memory; SB3 PPO training frames/s; optionally the Rust
+criterion table.
 Prints tables and writes ``results.json`` and ``steps_per_second.png`` to ``--out``.
 See benchmarks/README.md for the method and the meaning of every field.
 """
@@ -34,7 +36,8 @@ from benchmarks.ours import our_cases
 from benchmarks.peers import Case, NotInstalled, Unsupported
 
 DEFAULT_NS = (1, 16, 256, 4096, 65536)
-DEFAULT_THREADS = (1, 2)
+#: Thread settings, in the order measured: 0 is the default (no ``num_threads`` argument).
+DEFAULT_THREADS = (0, 1, 2)
 DEFAULT_SUBSTEPS = (1, 5)
 DEFAULT_TRAIN_NS = (16, 64, 256)
 MEMORY_N = 1_000_000
@@ -55,7 +58,13 @@ def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
     p.add_argument("--quick", action="store_true", help="N in {1, 256, 4096}, short blocks")
     p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results")
     p.add_argument("--ns", type=int, nargs="+", help=f"batch sizes (default {DEFAULT_NS})")
-    p.add_argument("--threads", type=int, nargs="+", default=list(DEFAULT_THREADS))
+    p.add_argument(
+        "--threads",
+        type=int,
+        nargs="+",
+        default=list(DEFAULT_THREADS),
+        help="thread counts; 0 = the default, no num_threads argument (default: 0 1 2)",
+    )
     p.add_argument("--substeps", type=int, nargs="+", default=list(DEFAULT_SUBSTEPS))
     p.add_argument("--repeats", type=int, default=5, help="timed repeats after warm-up")
     p.add_argument("--min-time", type=float, help="seconds per timed repeat (0.3; quick 0.05)")
@@ -458,12 +467,13 @@ def run_training(args: argparse.Namespace, result: dict[str, Any]) -> None:
 
     rows = result["training"]
     n_steps = args.train_n_steps
+    torch_default = torch.get_num_threads()
     for threads in args.threads:
         for n in args.train_ns:
-            torch.set_num_threads(threads)
+            torch.set_num_threads(threads or torch_default)
             frames = n * n_steps
             batch = min(512, frames)
-            env = sb3.QuadVecEnv(num_envs=n, num_threads=threads)
+            env = sb3.QuadVecEnv(num_envs=n, **({"num_threads": threads} if threads else {}))
             model = PPO(
                 "MlpPolicy",
                 env,
@@ -589,11 +599,11 @@ def compute_targets(result: dict[str, Any]) -> list[dict]:
     }
     out = []
     for n, thr in ((4096, 10.0), (1, 3.0)):
-        for threads in (1, 2):
+        for threads in (0, 1, 2):
             r = ratios.get(("quad_gym VectorEnv", "l2f vector env", n, threads, 1))
             t = _target(
                 f"N={n}, 100 Hz, 1 substep: VectorEnv / l2f env steps/s >= {thr:g}x "
-                f"({threads} thread{'s' * (threads > 1)})",
+                f"({thread_label(threads)})",
                 None if r is None else r["ratio"],
                 thr,
                 "not measured (peer or entry point missing)"
@@ -678,6 +688,13 @@ def compute_targets(result: dict[str, Any]) -> list[dict]:
     return out
 
 
+def thread_label(threads: int | None) -> str:
+    """A thread setting as the tables and targets print it (0: the default)."""
+    if threads == 0:
+        return "default threads"
+    return f"{threads} thread{'s' * (threads != 1)}"
+
+
 def fmt_rate(x: float | None) -> str:
     if x is None:
         return "-"
@@ -716,12 +733,16 @@ def tables(result: dict[str, Any]) -> str:
             sims = [s for s in order if any(r["sim"] == s for r in rows)]
             sims += sorted({r["sim"] for r in rows} - set(sims))
             for sim in sims:
-                for threads in sorted({r["threads"] for r in rows if r["sim"] == sim}, key=str):
+                for threads in sorted(
+                    {r["threads"] for r in rows if r["sim"] == sim},
+                    key=lambda t: (t is None, t or 0),
+                ):
                     cells = [idx.get((sim, n, threads, substeps)) for n in ns]
                     if not any(cells):
                         continue
+                    shown = "def" if threads == 0 else str(threads)
                     lines.append(
-                        f"{sim:<24}{threads!s:>4}"
+                        f"{sim:<24}{shown:>4}"
                         + "".join(f"{fmt_rate(c[metric] if c else None):>10}" for c in cells)
                     )
     starved = [r for r in rows if r["threads"] == 1 and r.get("cpu_per_wall", 1.0) < 0.8]

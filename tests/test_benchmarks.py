@@ -196,3 +196,25 @@ def test_criterion_parse_and_markdown(tmp_path):
     assert rows[0]["substeps"] == 10
     md = criterion.markdown(rows, [0.1, 0.2, 0.3], "test cpu")
     assert "| euler | 2 | 100.0 M/s |" in md
+
+
+def test_the_default_thread_setting_comes_first_and_passes_no_num_threads(tmp_path, monkeypatch):
+    assert run.DEFAULT_THREADS[0] == 0
+    assert run.parse_args([]).threads[0] == 0
+    import quad_gym
+
+    seen = []
+    real = quad_gym.Sim
+
+    def spy(*args, **kwargs):
+        seen.append("num_threads" in kwargs)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(quad_gym, "Sim", spy)
+    argv = ["--repeats", "1", "--min-time", "0.001", "--threads", "0", "1", "--substeps", "1"]
+    argv += ["--ns", "2", "--peers", "--no-memory", "--no-train", "--no-plot"]
+    result = run.main([*argv, "--out", str(tmp_path)])
+    assert seen == [False, True], "the default case builds Sim without num_threads"
+    threads = [r["threads"] for r in result["steps"] if r["sim"] == "quad_gym VectorEnv"]
+    assert threads == [0, 1]
+    assert "default threads" in run.tables(result)
