@@ -429,11 +429,8 @@ impl PyVecCore {
                 r.episode_step.take(py, Ix1(n))?,
                 r.reset.take(py, Ix1(n))?,
             );
-            let mut masks = Vec::with_capacity(6);
-            for m in &mut r.masks {
-                masks.push(m.take(py, Ix1(n))?);
-            }
-            let masks: [_; 6] = masks.try_into().expect("six masks");
+            let [m0, m1, m2, m3, m4, m5] = r.masks.each_mut().map(|m| m.take(py, Ix1(n)));
+            let masks = [m0?, m1?, m2?, m3?, m4?, m5?];
             // SAFETY: arrays just taken from their rings, returned only after the step.
             unsafe {
                 let (o, rw, te, tr) = Rings::slices(&out);
