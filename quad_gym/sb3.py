@@ -19,7 +19,7 @@ import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
 from quad_gym import _config
-from quad_gym._errors import QuadGymInputError
+from quad_gym._errors import QuadGymInputError, QuadGymTypeError
 
 __all__ = ["QuadVecEnv"]
 
@@ -127,7 +127,8 @@ class QuadVecEnv(VecEnv):
         """Step all instances with the stored actions (see the class docs)."""
         actions, self._actions = self._actions, None
         if actions is None:
-            raise RuntimeError("step_wait: call step_async(actions) first")
+            # As for a call without its required argument: a TypeError.
+            raise QuadGymTypeError("step_wait: no actions given; call step_async(actions) first")
         obs, reward, terminated, truncated = self.core.step(actions)
         dones = terminated | truncated
         infos = [{"TimeLimit.truncated": t} for t in (truncated & ~terminated).tolist()]

@@ -472,6 +472,13 @@ def test_set_params_rejects_repeated_ids_and_changes_nothing():
     assert [s.params_of(i)["mass"] for i in range(3)] == [1.1, 1.0, 1.1]
 
 
+def test_step_wait_without_step_async_is_a_type_error():
+    v = QuadVecEnv(num_envs=2)
+    v.reset()
+    with pytest.raises(quad_gym.QuadGymTypeError, match=r"^step_wait: no actions given"):
+        v.step_wait()
+
+
 def make_envs():
     return {
         "QuadEnv": (quad_gym.QuadEnv(), lambda e: e.step(np.zeros(4, np.float32))),

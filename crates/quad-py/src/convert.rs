@@ -133,16 +133,18 @@ pub fn name(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<String>
 /// `len` copies of `value`, or a `MemoryError` naming `what` (`"get_state"`) when they cannot
 /// be allocated: Rust's allocator would abort the interpreter instead.
 pub fn alloc<T: Clone>(py: Python<'_>, what: &str, len: usize, value: T) -> PyResult<Vec<T>> {
-    quad_sim::error::try_vec(len, value).map_err(|_| {
-        let bytes = len as u128 * std::mem::size_of::<T>() as u128;
-        memory_error(
-            py,
-            format!(
-                "{what}: could not allocate its output of {}; free memory or use fewer instances",
-                quad_sim::error::bytes_text(bytes)
-            ),
-        )
-    })
+    quad_sim::error::try_vec(len, value)
+        .map_err(|_| out_of_memory(py, what, len.saturating_mul(std::mem::size_of::<T>())))
+}
+
+fn out_of_memory(py: Python<'_>, what: &str, bytes: usize) -> PyErr {
+    memory_error(
+        py,
+        format!(
+            "{what}: could not allocate {}; free memory or use fewer instances",
+            quad_sim::error::bytes_text(bytes as u128)
+        ),
+    )
 }
 
 /// A checked float64 array copied out of Python.
@@ -179,7 +181,11 @@ pub fn floats(py: Python<'_>, obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Flo
     // Fast path: a float64 C-contiguous array is copied in one go.
     if let Some(ro) = c_f64(obj) {
         if let Ok(slice) = ro.as_slice() {
-            return finite(py, arg, slice.to_vec(), ro.shape().to_vec());
+            let mut data = Vec::new();
+            data.try_reserve_exact(slice.len())
+                .map_err(|_| out_of_memory(py, arg, slice.len() * 8))?;
+            data.extend_from_slice(slice);
+            return finite(py, arg, data, ro.shape().to_vec());
         }
     }
     let np = py.import("numpy")?;
@@ -207,7 +213,10 @@ pub fn floats(py: Python<'_>, obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Flo
     let ro = arr.readonly();
     let view = ro.as_array();
     let shape = ro.shape().to_vec();
-    let data: Vec<f64> = view.iter().copied().collect();
+    let mut data = Vec::new();
+    data.try_reserve_exact(view.len())
+        .map_err(|_| out_of_memory(py, arg, view.len() * 8))?;
+    data.extend(view.iter().copied());
     finite(py, arg, data, shape)
 }
 
@@ -252,7 +261,11 @@ pub fn rows(
         return Ok(f.data);
     }
     if broadcast && f.shape == dims {
-        return Ok(f.data.repeat(rows));
+        let mut out = alloc(py, arg, rows * f.data.len(), 0.0)?;
+        for row in out.chunks_exact_mut(f.data.len().max(1)) {
+            row.copy_from_slice(&f.data);
+        }
+        return Ok(out);
     }
     let dims_txt = dims
         .iter()
