@@ -108,7 +108,7 @@ def test_the_stepper_sees_what_sb3s_wrappers_give(task):
     )
 
 
-def _run(out: Path, timesteps: int, seed: int = 0, **overrides) -> Path:
+def _run(out: Path, timesteps: int, seed: int = 0, init: Path | None = None, **overrides) -> Path:
     fast = {"num_envs": 32, "ppo": {"n_steps": 16, "batch_size": 256, "n_epochs": 2}}
     fast.update(overrides.pop("fast", {}))
     args = TrainArgs(
@@ -121,6 +121,7 @@ def _run(out: Path, timesteps: int, seed: int = 0, **overrides) -> Path:
         tensorboard=False,
         verbose=0,
         overrides={"fast": fast, "criterion": {"always": False}, **overrides},
+        init=init,
     )
     return train_fast(args)
 
@@ -146,6 +147,25 @@ def test_the_same_seed_gives_the_same_weights(tmp_path):
     for key in state_a:
         assert torch.equal(state_a[key], state_b[key]), key
     assert any(not torch.equal(state_a[k], state_c[k]) for k in state_a)
+
+
+def test_init_starts_from_a_saved_policy(tmp_path):
+    src = _run(tmp_path / "src", 1024, seed=1)
+    # Learning rate 0: the network must be exactly the one it started from.
+    frozen = {"ppo": {"learning_rate": 0.0, "lr_final": 0.0}}
+    out = _run(tmp_path / "tuned", 1024, seed=2, init=src, fast=frozen)
+    before = load_weights(src / POLICY_FILE)["state_dict"]
+    after = load_weights(out / POLICY_FILE)["state_dict"]
+    for key in before:
+        assert torch.equal(before[key], after[key]), key
+
+
+def test_options_it_lacks_are_refused_by_name(tmp_path):
+    for name in ("resume", "checkpoint_every"):
+        args = TrainArgs(task="hover_fast", trainer="fast", out=tmp_path)
+        setattr(args, name, tmp_path if name == "resume" else 1000)
+        with pytest.raises(ValueError, match=f"^{name}: the fast trainer"):
+            train_fast(args)
 
 
 def test_the_adaptive_learning_rate_follows_the_kl(tmp_path):

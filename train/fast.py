@@ -46,7 +46,7 @@ from train.policy import (
     policy_kwargs,
     save_policy,
 )
-from train.ppo import TrainArgs, make_vec_env
+from train.ppo import TrainArgs, _start_from, make_vec_env
 
 #: Keys of the ``ppo`` section this trainer reads (SB3 ``PPO`` meanings), with SB3's
 #: defaults.
@@ -228,6 +228,12 @@ def train_fast(args: TrainArgs) -> Path:
     from stable_baselines3 import PPO
     from stable_baselines3.common.utils import set_random_seed
 
+    for name, value in (("resume", args.resume), ("checkpoint_every", args.checkpoint_every)):
+        if value:
+            raise ValueError(
+                f"{name}: the fast trainer does not support it yet; use --trainer sb3, or "
+                "--init RUN to start from a saved policy"
+            )
     config = fast_config(args.task, args.overrides)
     if args.timesteps is not None:
         config["timesteps"] = int(args.timesteps)
@@ -247,7 +253,10 @@ def train_fast(args: TrainArgs) -> Path:
 
     torch.set_num_threads(args.torch_threads)
     set_random_seed(args.seed)
-    venv = make_vec_env(config, num_envs, args.seed, num_threads=args.env_threads)
+    # One env thread unless asked: a step of a few hundred envs is too short to split, and
+    # a worker spinning between steps would take the core torch's update needs.
+    env_threads = 1 if args.env_threads is None else args.env_threads
+    venv = make_vec_env(config, num_envs, args.seed, num_threads=env_threads)
     # The SB3 model holds the policy and its optimiser, and saves them as SB3 does; a
     # rollout buffer of one step is all it allocates that this trainer does not use.
     kwargs = policy_kwargs(config.get("policy", {}))
@@ -265,6 +274,8 @@ def train_fast(args: TrainArgs) -> Path:
         device=_device(),
         verbose=0,
     )
+    if args.init is not None:
+        _start_from(model, venv, Path(args.init), args.trust_pickle)
     policy = model.policy
     # SB3's Adam settings (eps 1e-5) with the fused step, a few kernels instead of
     # several per parameter tensor.
