@@ -1019,7 +1019,9 @@ def test_demo_trains_the_fast_recipe_and_evaluates_it(tmp_path, capsys):
     table = (tmp_path / "eval" / "evaluation.md").read_text()
     assert "| offsets | learned |" in table and "| offsets | geometric |" in table
     # 4096 steps are far too few: the demo says so instead of claiming the criterion.
-    assert "(did not meet it)" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "(did not meet it;" in out and "evaluated in" in out
+    assert run["run"]["trainer"] == "fast", "the demo takes the fast trainer"
 
 
 @needs_core
@@ -1034,5 +1036,23 @@ def test_timing_reports_each_seed_from_its_run_record(tmp_path, capsys):
     record = run_record(tmp_path / "seed3")
     assert record["args"]["seed"] == 3 and record["criterion_met_at_steps"] is None
     out = capsys.readouterr().out
-    assert "seed 3: criterion met at None steps" in out
-    assert "median over 1 seeds (0 met the criterion): not met" in out
+    assert "sb3 seed 3: criterion met at None steps" in out
+    assert "sb3: median over 1 seeds (0 met it): not met" in out
+
+
+@needs_core
+def test_timing_runs_trainers_side_by_side_seed_by_seed(tmp_path, capsys):
+    import json
+
+    from train.__main__ import main
+    from train.ppo import run_record
+
+    args = ["timing", "--seeds", "1", "2", "--trainers", "fast", "sb3", "--timesteps", "2048"]
+    args += ["--num-envs", "16", "--no-progress", "--no-tensorboard", "--quiet"]
+    assert main([*args, "--out", str(tmp_path)]) == 1
+    out = capsys.readouterr().out
+    order = [line.split(":")[0] for line in out.splitlines() if " seed " in line]
+    assert order == ["fast seed 1", "sb3 seed 1", "fast seed 2", "sb3 seed 2"]
+    assert run_record(tmp_path / "fast" / "seed2")["trainer"] == "fast"
+    summary = json.loads((tmp_path / "timing.json").read_text())
+    assert [r["args"]["seed"] for r in summary["sb3"]] == [1, 2]

@@ -13,6 +13,7 @@ Examples::
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import sys
 import time
@@ -85,7 +86,11 @@ def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
         help="sb3: stable-baselines3 PPO (default); fast: the batched trainer of train/fast.py",
     )
     p.add_argument("--torch-threads", type=int, default=1, help="torch threads (default 1)")
-    p.add_argument("--env-threads", type=int, help="Rust env threads (default: all cores)")
+    p.add_argument(
+        "--env-threads",
+        type=int,
+        help="Rust env threads (default: all cores with sb3, one with the fast trainer)",
+    )
     p.add_argument("--checkpoint-every", type=int, help="env steps between checkpoints")
     p.add_argument(
         "--stop-on-criterion",
@@ -210,6 +215,7 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
         "demo", help=f"train {DEMO_CONFIG} until the hover criterion is met, then evaluate it"
     )
     _add_train_args(demo, out="--train-out")
+    demo.set_defaults(trainer="fast")
     demo.add_argument(
         "--square", action="store_true", help="also fly the square (shipped waypoint policy)"
     )
@@ -219,6 +225,12 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
     _add_train_args(timing)
     timing.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     timing.add_argument("--task", default=DEMO_CONFIG)
+    timing.add_argument(
+        "--trainers",
+        nargs="+",
+        choices=TRAINERS,
+        help="time each of these, seed by seed in turn, in one run (default: --trainer)",
+    )
 
     return parser
 
@@ -280,6 +292,7 @@ def _demo(ns: argparse.Namespace) -> int:
     # Until the hover criterion is met, or the config's budget runs out (--timesteps).
     run = train(_train_args(DEMO_CONFIG, ns, stop_on_criterion=True))
     trained = time.perf_counter() - start
+    record = run_record(run)
     met = run_record(run).get("criterion_met_at_steps")
     tasks = ("hover", "square") if ns.square else ("hover",)
     # The criterion's best policy (selected on other seeds than the evaluation's).
@@ -297,29 +310,62 @@ def _demo(ns: argparse.Namespace) -> int:
     )
     total = time.perf_counter() - start
     outcome = f"met the hover criterion at {met:,} env steps" if met else "did not meet it"
-    print(f"demo: trained in {trained:.0f} s ({outcome}), {total:.0f} s in all")
+    checks = record.get("criterion_eval_seconds", 0.0)
+    print(
+        f"demo ({ns.trainer} trainer): trained in {trained:.0f} s ({outcome}; "
+        f"{checks:.0f} s of it the criterion's checks), evaluated in {total - trained:.0f} s, "
+        f"{total:.0f} s in all"
+    )
     return 0
 
 
 def _timing(ns: argparse.Namespace) -> int:
     from train.ppo import run_record, train
 
-    rows = []
+    trainers = ns.trainers or [ns.trainer]
+    out = ns.train_out or Path("runs/timing")
+    rows: dict[str, list[dict]] = {t: [] for t in trainers}
+    # Seed by seed, each trainer in turn, so a change in the machine's load hits all alike.
     for seed in ns.seeds:
-        ns.seed = seed
-        out = ns.train_out or Path("runs/timing")
-        args = _train_args(ns.task, ns, stop_on_criterion=True, out=out / f"seed{seed}")
-        run = run_record(train(args))
-        rows.append(run)
-        print(
-            f"seed {seed}: criterion met at {run.get('criterion_met_at_steps')} steps, "
-            f"{run['train_seconds_without_eval']:.1f} s training "
-            f"({run['wall_seconds']:.1f} s with evaluations)",
-            flush=True,
-        )
-    met = [r for r in rows if r.get("criterion_met_at_steps")]
-    print(f"median over {len(rows)} seeds ({len(met)} met the criterion): {_median_time(rows)}")
-    return 0 if len(met) == len(rows) else 1
+        for trainer in trainers:
+            ns.seed, ns.trainer = seed, trainer
+            where = out / trainer / f"seed{seed}" if len(trainers) > 1 else out / f"seed{seed}"
+            args = _train_args(ns.task, ns, stop_on_criterion=True, out=where)
+            run = run_record(train(args))
+            rows[trainer].append(run)
+            print(
+                f"{trainer} seed {seed}: criterion met at {run.get('criterion_met_at_steps')} "
+                f"steps, {run['wall_seconds']:.1f} s with its checks "
+                f"({run['train_seconds_without_eval']:.1f} s without)",
+                flush=True,
+            )
+    for trainer, runs in rows.items():
+        met = sum(1 for r in runs if r.get("criterion_met_at_steps"))
+        print(f"{trainer}: median over {len(runs)} seeds ({met} met it): {_median_time(runs)}")
+    if len(trainers) > 1:
+        walls = {t: _median_wall(r) for t, r in rows.items()}
+        first, *others = trainers
+        for other in others:
+            if walls[first] != float("inf") and walls[other] != float("inf"):
+                print(f"median wall time {first} / {other}: {walls[first] / walls[other]:.2f}x")
+    summary = {t: [_plain_run(r) for r in runs] for t, runs in rows.items()}
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "timing.json").write_text(json.dumps(summary, indent=1) + "\n")
+    return 0 if all(r.get("criterion_met_at_steps") for rs in rows.values() for r in rs) else 1
+
+
+def _median_wall(rows: list[dict]) -> float:
+    """Median wall time to the criterion, checks included; unmet seeds count as slowest."""
+    inf = float("inf")
+    return statistics.median_high(
+        [float(r["wall_seconds"]) if r.get("criterion_met_at_steps") else inf for r in rows]
+    )
+
+
+def _plain_run(run: dict) -> dict:
+    """The timing fields of a run record."""
+    keys = ("criterion_met_at_steps", "wall_seconds", "train_seconds_without_eval")
+    return {k: run.get(k) for k in (*keys, "criterion_eval_seconds", "env_steps", "args")}
 
 
 def _median_time(rows: list[dict]) -> str:
