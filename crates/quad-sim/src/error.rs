@@ -275,7 +275,10 @@ mod tests {
                     }
                     let (i, got) = first_non_finite(&v).unwrap();
                     assert_eq!(i, k, "n {n}");
-                    assert_eq!(got.to_bits(), f64::from(bad).to_bits());
+                    // A NaN's sign and payload after `f32 -> f64` are unspecified (Miri
+                    // varies them); infinities convert exactly.
+                    let want = f64::from(bad);
+                    assert!(got.to_bits() == want.to_bits() || got.is_nan() && want.is_nan());
                 }
             }
         }
