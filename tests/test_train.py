@@ -1048,7 +1048,7 @@ def test_timing_runs_trainers_side_by_side_seed_by_seed(tmp_path, capsys):
     from train.ppo import run_record
 
     args = ["timing", "--seeds", "1", "2", "--trainers", "fast", "sb3", "--timesteps", "2048"]
-    args += ["--num-envs", "16", "--no-progress", "--no-tensorboard", "--quiet"]
+    args += ["--num-envs", "32", "--no-progress", "--no-tensorboard", "--quiet"]
     assert main([*args, "--out", str(tmp_path)]) == 1
     out = capsys.readouterr().out
     order = [line.split(":")[0] for line in out.splitlines() if " seed " in line]
