@@ -218,3 +218,14 @@ def test_the_default_thread_setting_comes_first_and_passes_no_num_threads(tmp_pa
     threads = [r["threads"] for r in result["steps"] if r["sim"] == "quad_gym VectorEnv"]
     assert threads == [0, 1]
     assert "default threads" in run.tables(result)
+
+
+def test_per_step_breakdown_runs_and_splits_native_from_python(tmp_path):
+    from benchmarks import per_step
+
+    result = per_step.main(["--repeats", "1", "--calls", "50", "--out", str(tmp_path)])
+    for label in ("plain", "realism"):
+        us = result[label]
+        assert set(us) >= {"native VecCore.step", "VectorEnv.step", "gym.make Env.step"}
+        assert all(v > 0 for v in us.values())
+    assert (tmp_path / "per_step.json").is_file()
