@@ -93,7 +93,10 @@ def parse_kwargs(owner: str, kwargs: Mapping[str, Any], render_modes: Sequence[s
         )
     config = {k: v for k, v in kwargs.items() if k not in WRAPPER_KEYS}
     render_mode = kwargs.get("render_mode")
-    if render_mode is not None and render_mode not in render_modes:
+    # Only a string can be a mode; `in` on other objects (arrays) may raise or broadcast.
+    if render_mode is not None and (
+        not isinstance(render_mode, str) or render_mode not in render_modes
+    ):
         raise QuadGymInputError(
             f"render_mode: expected None or one of {list(render_modes)}, got {render_mode!r}"
         )

@@ -512,3 +512,22 @@ def test_using_an_env_after_close_raises_a_closed_error():
             step(env)
         with pytest.raises(gym.error.ClosedEnvironmentError):
             env.reset()
+
+
+@pytest.mark.parametrize("mode", [np.array([]), np.array(["rgb_array"]), 3, ["human"]])
+def test_a_render_mode_that_is_not_a_string_is_a_clean_error(mode):
+    import gymnasium as gym
+
+    from quad_gym.env import QuadEnv
+    from quad_gym.sb3 import QuadVecEnv
+
+    makers = [
+        lambda: QuadEnv(render_mode=mode),
+        lambda: QuadVecEnv(2, render_mode=mode),
+        lambda: gym.make_vec(
+            "Quad-v0", num_envs=2, vectorization_mode="vector_entry_point", render_mode=mode
+        ),
+    ]
+    for make in makers:
+        with pytest.raises(quad_gym.QuadGymInputError, match="render_mode"):
+            make()
