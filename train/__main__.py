@@ -85,7 +85,11 @@ def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
         default="sb3",
         help="sb3: stable-baselines3 PPO (default); fast: the batched trainer of train/fast.py",
     )
-    p.add_argument("--torch-threads", type=int, default=1, help="torch threads (default 1)")
+    p.add_argument(
+        "--torch-threads",
+        type=int,
+        help="torch threads (default: 1 with sb3, all cores with the fast trainer)",
+    )
     p.add_argument(
         "--env-threads",
         type=int,

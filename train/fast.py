@@ -29,6 +29,7 @@ minutes using massively parallel deep reinforcement learning" (CoRL 2021), in pl
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 from typing import Any
@@ -251,7 +252,8 @@ def train_fast(args: TrainArgs) -> Path:
     n_steps, batch = int(ppo["n_steps"]), int(ppo["batch_size"])
     gamma, lam = float(ppo["gamma"]), float(ppo["gae_lambda"])
 
-    torch.set_num_threads(args.torch_threads)
+    # With the env on one thread nothing else spins: the update may take every core.
+    torch.set_num_threads(args.torch_threads or _cores())
     set_random_seed(args.seed)
     # One env thread unless asked: a step of a few hundred envs is too short to split, and
     # a worker spinning between steps would take the core torch's update needs.
@@ -386,6 +388,10 @@ def train_fast(args: TrainArgs) -> Path:
             flush=True,
         )
     return out
+
+
+def _cores() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
 
 
 def _device() -> str:

@@ -80,9 +80,11 @@ class TrainArgs:
             instances (instance i of the vector env is seeded with ``seed + i``).
         num_envs: Parallel env instances in the one ``QuadVecEnv`` (a single Rust batch).
         out: Output directory; default ``runs/<task>/seed<seed>``.
-        torch_threads: ``torch.set_num_threads`` for the run. One thread is fastest for
-            the small networks used here and leaves the other core to the env.
-        env_threads: Rust worker threads of the env (``num_threads``); None = all cores.
+        torch_threads: ``torch.set_num_threads`` for the run; None = the trainer's choice:
+            one for SB3 (its small minibatches gain little from more, and the other core
+            is the env's), every core for the fast trainer (its env runs on one).
+        env_threads: Rust worker threads of the env (``num_threads``); None = all cores
+            for SB3, one for the fast trainer.
         checkpoint_every: Save a checkpoint every this many env steps; 0 = never.
         stop_on_criterion: Stop as soon as the config's ``criterion`` (a periodic
             deterministic evaluation, e.g. the hover success criterion) is met.
@@ -112,7 +114,7 @@ class TrainArgs:
     seed: int = 0
     num_envs: int | None = None
     out: Path | None = None
-    torch_threads: int = 1
+    torch_threads: int | None = None
     env_threads: int | None = None
     checkpoint_every: int | None = None
     stop_on_criterion: bool = False
@@ -357,7 +359,7 @@ def train(args: TrainArgs) -> Path:
         out = Path("runs") / config["name"] / f"seed{args.seed}"
     out.mkdir(parents=True, exist_ok=True)
 
-    torch.set_num_threads(args.torch_threads)
+    torch.set_num_threads(args.torch_threads or 1)
     set_random_seed(args.seed)
     ppo_kwargs = dict(config.get("ppo", {}))
     learning_rate = _lr_schedule(ppo_kwargs)
