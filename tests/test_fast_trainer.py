@@ -195,3 +195,32 @@ def test_the_fast_trainer_learns_hover_from_scratch(tmp_path):
     after = ev.hover_metrics(ev.fly(ev.Learned(load_policy(out)), "hover", groups, 128, 7))
     assert after["crash_rate"] <= 0.05, after
     assert after["final_error_m"] <= 0.2, after
+
+
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a GPU that torch sees")
+@pytest.mark.parametrize("trainer", ["fast", "sb3"])
+def test_the_learner_runs_on_the_gpu_where_there_is_one(tmp_path, trainer):
+    from train.ppo import learner_device, train
+
+    assert learner_device() == "cuda"
+    args = TrainArgs(
+        task="hover_fast",
+        trainer=trainer,
+        timesteps=2048,
+        num_envs=32,
+        out=tmp_path / trainer,
+        progress_bar=False,
+        tensorboard=False,
+        verbose=0,
+        overrides={"criterion": {"always": False}, "ppo": {"n_steps": 64, "batch_size": 512}},
+    )
+    out = train(args)
+    policy = load_policy(out, device="cuda")
+    assert next(policy.model.parameters()).device.type == "cuda"
+
+
+def test_the_learner_is_on_the_cpu_without_a_gpu(monkeypatch):
+    from train.ppo import learner_device
+
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    assert learner_device() == "cpu"

@@ -47,7 +47,7 @@ from train.policy import (
     policy_kwargs,
     save_policy,
 )
-from train.ppo import TrainArgs, _start_from, make_vec_env
+from train.ppo import TrainArgs, _start_from, learner_device, make_vec_env
 
 #: Keys of the ``ppo`` section this trainer reads (SB3 ``PPO`` meanings), with SB3's
 #: defaults.
@@ -273,7 +273,7 @@ def train_fast(args: TrainArgs) -> Path:
         gamma=gamma,
         policy_kwargs=kwargs,
         seed=args.seed,
-        device=_device(),
+        device=learner_device(),
         verbose=0,
     )
     if args.init is not None:
@@ -392,12 +392,6 @@ def train_fast(args: TrainArgs) -> Path:
 
 def _cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-
-
-def _device() -> str:
-    import torch
-
-    return "cuda" if torch.cuda.is_available() else "cpu"
 
 
 def _gae(

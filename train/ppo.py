@@ -153,6 +153,13 @@ def _lr_schedule(ppo: dict[str, Any]) -> Any:
 # ----------------------------------------------------------------------------- envs
 
 
+def learner_device() -> str:
+    """Where the learner runs: ``"cuda"`` when torch sees a GPU, else ``"cpu"``."""
+    import torch
+
+    return "cuda" if torch.cuda.is_available() else "cpu"
+
+
 def make_vec_env(
     config: dict[str, Any],
     num_envs: int,
@@ -371,7 +378,7 @@ def train(args: TrainArgs) -> Path:
         policy_kwargs=_policy_kwargs(config.get("policy", {})),
         tensorboard_log=str(out / "tb") if args.tensorboard else None,
         seed=args.seed,
-        device="cpu",
+        device=learner_device(),
         verbose=1 if args.verbose >= 2 else 0,
         **ppo_kwargs,
     )
