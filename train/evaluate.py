@@ -412,6 +412,21 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
     return {"success": rates, "passed": bool(passed)}
 
 
+def criterion_rates(result: dict[str, Any]) -> str:
+    """One line of a :func:`check_criterion` result's rates (and its confirmation's)."""
+    rates = ", ".join(f"{k} {v:.3f}" for k, v in result["success"].items())
+    if "confirm" in result:
+        full = ", ".join(f"{k} {v:.3f}" for k, v in result["confirm"].items())
+        rates += f"; confirmation: {full}"
+    return rates
+
+
+def criterion_score(result: dict[str, Any]) -> float:
+    """The worst scenario's rate, from the confirmation when it ran (the larger and so
+    better estimate)."""
+    return min(result.get("confirm", result["success"]).values())
+
+
 # ------------------------------------------------------------------------ evaluation
 
 

@@ -509,7 +509,7 @@ class _Criterion:
 
     def check(self, model: Any, venv: Any, steps: int, elapsed: float) -> bool:
         """Evaluate; True when training should stop."""
-        from train.evaluate import check_criterion
+        from train.evaluate import check_criterion, criterion_rates, criterion_score
 
         t0 = time.perf_counter()
         result = check_criterion(policy_from_training(model, venv, self.config), self.spec)
@@ -518,12 +518,8 @@ class _Criterion:
         result["timesteps"] = steps
         self.history.append(result)
         if self.verbose:
-            rates = ", ".join(f"{k} {v:.3f}" for k, v in result["success"].items())
-            if "confirm" in result:
-                full = ", ".join(f"{k} {v:.3f}" for k, v in result["confirm"].items())
-                rates += f"; confirmation: {full}"
-            print(f"  [{steps:>9,d} steps] criterion: {rates}", flush=True)
-        score = min(result.get("confirm", result["success"]).values())
+            print(f"  [{steps:>9,d} steps] criterion: {criterion_rates(result)}", flush=True)
+        score = criterion_score(result)
         if score > self.best:
             self.best = score
             meta = {**self.config, "best": {"timesteps": steps, **result}}

@@ -245,7 +245,7 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path) -> list:
             if self.num_timesteps < self.next_at:
                 return True
             self.next_at += self.every
-            from train.evaluate import check_criterion
+            from train.evaluate import check_criterion, criterion_rates, criterion_score
 
             t0 = time.perf_counter()
             policy = policy_from_training(self.model, self.training_env, config)
@@ -260,13 +260,9 @@ def _callbacks(args: TrainArgs, config: dict[str, Any], out: Path) -> list:
             for name, value in result.get("confirm", {}).items():
                 self.logger.record(f"criterion/confirm_{name}", value)
             if args.verbose:
-                rates = ", ".join(f"{k} {v:.3f}" for k, v in result["success"].items())
-                if "confirm" in result:
-                    full = ", ".join(f"{k} {v:.3f}" for k, v in result["confirm"].items())
-                    rates += f"; confirmation: {full}"
+                rates = criterion_rates(result)
                 print(f"  [{self.num_timesteps:>9,d} steps] criterion: {rates}", flush=True)
-            # The confirmation, when it ran, is the larger and so better estimate.
-            score = min(result.get("confirm", result["success"]).values())
+            score = criterion_score(result)
             if score > self.best:
                 # The criterion's success rates swing between evaluations, so the run
                 # keeps its best policy by that measure (like SB3's EvalCallback).
