@@ -47,7 +47,7 @@ from train.policy import (
     policy_kwargs,
     save_policy,
 )
-from train.ppo import TrainArgs, _start_from, learner_device, make_vec_env
+from train.ppo import TrainArgs, _start_from, criterion_record, learner_device, make_vec_env
 
 #: Keys of the ``ppo`` section this trainer reads (SB3 ``PPO`` meanings), with SB3's
 #: defaults.
@@ -69,34 +69,26 @@ PPO_DEFAULTS: dict[str, Any] = {
 }
 
 
-class _TanhFunction:
-    """tanh through the sigmoid, with the derivative ``1 - y^2`` from the output."""
-
-    @staticmethod
-    def build() -> Any:
-        import torch
-
-        class Fn(torch.autograd.Function):
-            @staticmethod
-            def forward(ctx: Any, x: Any) -> Any:
-                y = torch.sigmoid(x * 2.0).mul_(2.0).sub_(1.0)
-                ctx.save_for_backward(y)
-                return y
-
-            @staticmethod
-            def backward(ctx: Any, grad: Any) -> Any:
-                (y,) = ctx.saved_tensors
-                return grad * (1.0 - y * y)
-
-        return Fn
-
-
 def fast_tanh_module() -> type:
     """An ``nn.Module`` class equal to ``torch.nn.Tanh`` up to float rounding (absolute
     error below 1e-6), faster on the CPU; on other devices it is ``torch.tanh``."""
     import torch
 
-    fn = _TanhFunction.build()
+    class TanhThroughSigmoid(torch.autograd.Function):
+        """tanh as ``2 sigmoid(2x) - 1``, with the derivative ``1 - y^2`` from the output."""
+
+        @staticmethod
+        def forward(ctx: Any, x: Any) -> Any:
+            y = torch.sigmoid(x * 2.0).mul_(2.0).sub_(1.0)
+            ctx.save_for_backward(y)
+            return y
+
+        @staticmethod
+        def backward(ctx: Any, grad: Any) -> Any:
+            (y,) = ctx.saved_tensors
+            return grad * (1.0 - y * y)
+
+    fn = TanhThroughSigmoid
 
     class FastTanh(torch.nn.Module):
         def forward(self, x: Any) -> Any:
@@ -357,7 +349,6 @@ def train_fast(args: TrainArgs) -> Path:
         progress.close()
     wall = time.perf_counter() - start
 
-    _save(out, model, venv, config)
     run: dict[str, Any] = {
         "args": {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()},
         "trainer": "fast",
@@ -369,12 +360,9 @@ def train_fast(args: TrainArgs) -> Path:
         "history": history,
     }
     if criterion is not None:
-        run["criterion_met_at_steps"] = criterion.met_at
-        run["criterion_eval_seconds"] = round(criterion.eval_seconds, 2)
-        run["train_seconds_without_eval"] = round(wall - criterion.eval_seconds, 2)
-        run["criterion_history"] = criterion.history
+        run.update(criterion_record(criterion, wall))
     config["run"] = run
-    (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
+    save_policy(out, model, venv, config)
     if writer is not None:
         writer.close()
     venv.close()
@@ -523,16 +511,11 @@ class _Criterion:
         if score > self.best:
             self.best = score
             meta = {**self.config, "best": {"timesteps": steps, **result}}
-            _save(self.out / "best", model, venv, meta)
+            save_policy(self.out / "best", model, venv, meta)
         if result["passed"] and self.met_at is None:
             self.met_at = steps
             return self.stop
         return False
-
-
-def _save(out: Path, model: Any, venv: Any, config: dict[str, Any]) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    save_policy(out, model, venv, config)
 
 
 def _writer(out: Path, args: TrainArgs) -> Any:

@@ -422,10 +422,7 @@ def train(args: TrainArgs) -> Path:
         run["interrupted"] = True
     criterion = next((c for c in callbacks if hasattr(c, "met_at")), None)
     if criterion is not None:
-        run["criterion_met_at_steps"] = criterion.met_at
-        run["criterion_eval_seconds"] = round(criterion.eval_seconds, 2)
-        run["train_seconds_without_eval"] = round(wall - criterion.eval_seconds, 2)
-        run["criterion_history"] = criterion.history
+        run.update(criterion_record(criterion, wall))
     config["run"] = run
     save_policy(out, model, venv, config)
     venv.close()
@@ -450,6 +447,17 @@ def train(args: TrainArgs) -> Path:
             flush=True,
         )
     return out
+
+
+def criterion_record(criterion: Any, wall: float) -> dict[str, Any]:
+    """What a run records of its periodic criterion (``met_at``, ``eval_seconds`` and
+    ``history`` of either trainer's check), given the run's wall time in seconds."""
+    return {
+        "criterion_met_at_steps": criterion.met_at,
+        "criterion_eval_seconds": round(criterion.eval_seconds, 2),
+        "train_seconds_without_eval": round(wall - criterion.eval_seconds, 2),
+        "criterion_history": criterion.history,
+    }
 
 
 def run_record(run: str | Path) -> dict[str, Any]:
