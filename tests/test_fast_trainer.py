@@ -21,12 +21,7 @@ from train.ppo import TrainArgs, make_vec_env, run_record
 torch = pytest.importorskip("torch")
 
 
-@pytest.fixture(autouse=True)
-def _one_torch_thread():
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 def test_fast_tanh_is_tanh_with_its_derivative():

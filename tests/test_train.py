@@ -49,14 +49,7 @@ def _has_core() -> bool:
 needs_core = pytest.mark.skipif(not _has_core(), reason="quad_gym._native.VecCore not built")
 
 
-@pytest.fixture(autouse=True)
-def _one_torch_thread():
-    import torch
-
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 # ----------------------------------------------------------------------- configs
