@@ -44,6 +44,19 @@ pub fn type_name(v: &Bound<'_, PyAny>) -> String {
         .unwrap_or_else(|_| "?".into())
 }
 
+/// An instance index `key` in `0..n`, as [`integer_in`] checks it but with the range
+/// stated as the indices it may take.
+pub fn index(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>, n: usize) -> PyResult<usize> {
+    let i = integer_in(py, key, v, 0, n as i64 - 1).map_err(|e| {
+        if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) {
+            value_error(py, format!("{key}: expected an index in 0..{n}, got {v}"))
+        } else {
+            e
+        }
+    })?;
+    Ok(i as usize)
+}
+
 /// An integer in `min..=max` (int or numpy integer; not bool or float); `key` names it.
 pub fn integer_in(
     py: Python<'_>,

@@ -1,7 +1,7 @@
 //! `quad_gym.Sim`: raw access to a `QuadBatch` for validation and power users (no task, no
 //! reward). See docs/sim-api.md.
 
-use crate::convert::{alloc, c_f64, integer, integer_in, name, number, rows, threads, Arg};
+use crate::convert::{alloc, c_f64, index, integer, integer_in, name, number, rows, threads, Arg};
 use crate::errors::{entry, entry_mut, guard, value_error, IntoPy};
 use crate::params::{parse, to_dict, PyQuadParams};
 use numpy::ndarray::Array;
@@ -163,15 +163,8 @@ impl PySim {
     ) -> PyResult<Bound<'py, PyDict>> {
         let py = slf.py();
         entry(slf, "Sim.params_of", |s| {
-            let n = s.batch.len();
-            let i = integer_in(py, "i", i, 0, n as i64 - 1).map_err(|e| {
-                if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) {
-                    value_error(py, format!("i: expected an index in 0..{n}, got {i}"))
-                } else {
-                    e
-                }
-            })?;
-            to_dict(py, s.batch.params(i as usize))
+            let i = index(py, "i", i, s.batch.len())?;
+            to_dict(py, s.batch.params(i))
         })
     }
 

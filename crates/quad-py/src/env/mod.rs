@@ -9,7 +9,7 @@
 mod config;
 mod recycle;
 
-use crate::convert::{alloc, integer, integer_in, name, shape_str, threads, type_name, Arg};
+use crate::convert::{alloc, index, integer, name, shape_str, threads, type_name, Arg};
 use crate::errors::{entry, entry_mut, guard, type_error, value_error, IntoPy};
 use crate::params::to_dict;
 use config::{config_dict, parse_config};
@@ -557,15 +557,8 @@ impl PyVecCore {
     ) -> PyResult<Bound<'py, PyDict>> {
         let py = slf.py();
         entry(slf, "VecCore.params_of", |s| {
-            let n = s.core.num_envs();
-            let i = integer_in(py, "i", i, 0, n as i64 - 1).map_err(|e| {
-                if e.is_instance_of::<pyo3::exceptions::PyValueError>(py) {
-                    value_error(py, format!("i: expected an index in 0..{n}, got {i}"))
-                } else {
-                    e
-                }
-            })?;
-            to_dict(py, s.core.params_of(i as usize).py_err(py)?)
+            let i = index(py, "i", i, s.core.num_envs())?;
+            to_dict(py, s.core.params_of(i).py_err(py)?)
         })
     }
 
