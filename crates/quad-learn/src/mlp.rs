@@ -1,0 +1,250 @@
+//! A multilayer perceptron with tanh hidden layers and a linear output, on rows of `f32`.
+//!
+//! Parameters live in one flat slice, layer by layer, each layer as its weight matrix
+//! `(out, in)` row-major followed by its bias `(out,)`: the layout of a stack of
+//! `torch.nn.Linear` layers, so a policy's tensors can be views of the same buffer.
+
+/// Layer sizes and the parameter layout of one MLP.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Mlp {
+    sizes: Vec<usize>,
+}
+
+/// Activations of one forward pass over `rows` rows, kept for the backward pass.
+#[derive(Clone, Debug, Default)]
+pub struct Activations {
+    /// Output of each layer, `(rows, sizes[l + 1])` row-major; hidden layers after tanh.
+    layers: Vec<Vec<f32>>,
+    /// Gradient scratch: one buffer per layer of the same shape.
+    grads: Vec<Vec<f32>>,
+    rows: usize,
+}
+
+impl Mlp {
+    /// An MLP `sizes[0] -> sizes[1] -> ... -> sizes[last]`; every layer but the last is
+    /// followed by tanh.
+    ///
+    /// # Panics
+    /// If there are fewer than two sizes or a size is zero.
+    pub fn new(sizes: &[usize]) -> Self {
+        assert!(sizes.len() >= 2, "an MLP needs an input and an output size");
+        assert!(sizes.iter().all(|&s| s > 0), "layer sizes must be positive");
+        Self {
+            sizes: sizes.to_vec(),
+        }
+    }
+
+    /// Layer sizes, input first.
+    pub fn sizes(&self) -> &[usize] {
+        &self.sizes
+    }
+
+    /// Input width.
+    pub fn input(&self) -> usize {
+        self.sizes[0]
+    }
+
+    /// Output width.
+    pub fn output(&self) -> usize {
+        *self.sizes.last().expect("at least two sizes")
+    }
+
+    /// Number of parameters (weights and biases of every layer).
+    pub fn n_params(&self) -> usize {
+        self.sizes.windows(2).map(|w| w[1] * w[0] + w[1]).sum()
+    }
+
+    /// `(weight offset, bias offset)` of layer `l` in the flat parameters.
+    fn offsets(&self, l: usize) -> (usize, usize) {
+        let start: usize = self.sizes[..=l]
+            .windows(2)
+            .map(|w| w[1] * w[0] + w[1])
+            .sum();
+        (start, start + self.sizes[l + 1] * self.sizes[l])
+    }
+
+    /// Forward pass of `x` (`(rows, input)` row-major) into `acts`; returns the output,
+    /// `(rows, output)`.
+    pub fn forward<'a>(&self, params: &[f32], x: &[f32], acts: &'a mut Activations) -> &'a [f32] {
+        let rows = x.len() / self.input();
+        debug_assert_eq!(x.len(), rows * self.input());
+        debug_assert_eq!(params.len(), self.n_params());
+        let n_layers = self.sizes.len() - 1;
+        acts.resize(self, rows);
+        for l in 0..n_layers {
+            let (k, n) = (self.sizes[l], self.sizes[l + 1]);
+            let (w, b) = self.offsets(l);
+            let (before, after) = acts.layers.split_at_mut(l);
+            let input: &[f32] = if l == 0 { x } else { &before[l - 1] };
+            let out = &mut after[0];
+            for row in out.chunks_exact_mut(n) {
+                row.copy_from_slice(&params[b..b + n]);
+            }
+            // out (rows, n) += input (rows, k) * W^T, W stored (n, k).
+            // SAFETY: the strides describe `input` (rows x k), `W` read as its transpose
+            // (k x n) and `out` (rows x n), all within their slices.
+            unsafe {
+                matrixmultiply::sgemm(
+                    rows,
+                    k,
+                    n,
+                    1.0,
+                    input.as_ptr(),
+                    k as isize,
+                    1,
+                    params[w..].as_ptr(),
+                    1,
+                    k as isize,
+                    1.0,
+                    out.as_mut_ptr(),
+                    n as isize,
+                    1,
+                );
+            }
+            if l + 1 < n_layers {
+                tanh_in_place(out);
+            }
+        }
+        &acts.layers[n_layers - 1]
+    }
+
+    /// Backward pass: adds to `grad` (the layout of `params`) the gradient of
+    /// `sum(d_out * output)` for the forward pass last run on `x` into `acts`.
+    ///
+    /// `d_out` is `(rows, output)`; the input's gradient is not formed.
+    pub fn backward(
+        &self,
+        params: &[f32],
+        x: &[f32],
+        acts: &mut Activations,
+        d_out: &[f32],
+        grad: &mut [f32],
+    ) {
+        let rows = acts.rows;
+        let n_layers = self.sizes.len() - 1;
+        debug_assert_eq!(d_out.len(), rows * self.output());
+        acts.grads[n_layers - 1].copy_from_slice(d_out);
+        for l in (0..n_layers).rev() {
+            let (k, n) = (self.sizes[l], self.sizes[l + 1]);
+            let (w, b) = self.offsets(l);
+            let input: &[f32] = if l == 0 { x } else { &acts.layers[l - 1] };
+            let dz = &acts.grads[l];
+            // dW (n, k) += dz^T (n, rows) * input (rows, k).
+            // SAFETY: dz is (rows x n) read transposed, input (rows x k), dW (n x k).
+            unsafe {
+                matrixmultiply::sgemm(
+                    n,
+                    rows,
+                    k,
+                    1.0,
+                    dz.as_ptr(),
+                    1,
+                    n as isize,
+                    input.as_ptr(),
+                    k as isize,
+                    1,
+                    1.0,
+                    grad[w..].as_mut_ptr(),
+                    k as isize,
+                    1,
+                );
+            }
+            let db = &mut grad[b..b + n];
+            for row in dz.chunks_exact(n) {
+                db.iter_mut().zip(row).for_each(|(g, d)| *g += d);
+            }
+            if l > 0 {
+                let (lower, upper) = acts.grads.split_at_mut(l);
+                let dz = &upper[0];
+                let dh = &mut lower[l - 1];
+                // dh (rows, k) = dz (rows, n) * W (n, k).
+                // SAFETY: dz (rows x n), W (n x k), dh (rows x k), all within bounds.
+                unsafe {
+                    matrixmultiply::sgemm(
+                        rows,
+                        n,
+                        k,
+                        1.0,
+                        dz.as_ptr(),
+                        n as isize,
+                        1,
+                        params[w..].as_ptr(),
+                        k as isize,
+                        1,
+                        0.0,
+                        dh.as_mut_ptr(),
+                        k as isize,
+                        1,
+                    );
+                }
+                // Through tanh: d/dz tanh(z) = 1 - tanh(z)^2.
+                dh.iter_mut()
+                    .zip(&acts.layers[l - 1])
+                    .for_each(|(g, h)| *g *= 1.0 - h * h);
+            }
+        }
+    }
+}
+
+impl Activations {
+    fn resize(&mut self, mlp: &Mlp, rows: usize) {
+        let n_layers = mlp.sizes.len() - 1;
+        self.rows = rows;
+        self.layers.resize_with(n_layers, Vec::new);
+        self.grads.resize_with(n_layers, Vec::new);
+        for l in 0..n_layers {
+            let len = rows * mlp.sizes[l + 1];
+            self.layers[l].resize(len, 0.0);
+            self.grads[l].resize(len, 0.0);
+        }
+    }
+}
+
+/// `tanh` of every element, with AVX2 and FMA where the CPU has them.
+pub fn tanh_in_place(x: &mut [f32]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the features this function is compiled for were just detected.
+        unsafe { tanh_avx2(x) };
+        return;
+    }
+    x.iter_mut().for_each(|v| *v = tanh(*v));
+}
+
+/// The same loop compiled for AVX2 and FMA, which the compiler vectorises eight wide.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn tanh_avx2(x: &mut [f32]) {
+    x.iter_mut().for_each(|v| *v = tanh(*v));
+}
+
+/// tanh to within a few float ulps, as a rational function that vectorises (Eigen's
+/// `generic_fast_tanh_float`); libm's `tanhf` is a call per element.
+#[inline]
+pub fn tanh(x: f32) -> f32 {
+    const CLAMP: f32 = 7.905_311;
+    const A1: f32 = 4.893_524_6e-3;
+    const A3: f32 = 6.372_619_3e-4;
+    const A5: f32 = 1.485_722_4e-5;
+    const A7: f32 = 5.122_297e-8;
+    const A9: f32 = -8.604_672e-11;
+    const A11: f32 = 2.000_188e-13;
+    const A13: f32 = -2.760_768_5e-16;
+    const B0: f32 = 4.893_525e-3;
+    const B2: f32 = 2.268_434_7e-3;
+    const B4: f32 = 1.185_347_1e-4;
+    const B6: f32 = 1.198_258_4e-6;
+    let x = x.clamp(-CLAMP, CLAMP);
+    let x2 = x * x;
+    let mut p = x2 * A13 + A11;
+    p = x2 * p + A9;
+    p = x2 * p + A7;
+    p = x2 * p + A5;
+    p = x2 * p + A3;
+    p = x2 * p + A1;
+    p *= x;
+    let mut q = x2 * B6 + B4;
+    q = x2 * q + B2;
+    q = x2 * q + B0;
+    p / q
+}

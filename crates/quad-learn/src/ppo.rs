@@ -1,0 +1,522 @@
+//! Proximal policy optimisation's update (Schulman et al., 2017) for a Gaussian policy with
+//! a state-independent log standard deviation, as stable-baselines3's `PPO.train` computes
+//! it: clipped surrogate, value loss `vf_coef * mse`, entropy bonus, advantages normalised
+//! per minibatch, the gradient's global norm clipped, then one Adam step per minibatch.
+//!
+//! A minibatch is cut into chunks of [`CHUNK`] rows, each chunk's gradient formed on its own
+//! thread and the chunks summed in order: the result does not depend on the thread count.
+
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use rand_pcg::Pcg64;
+use rayon::prelude::*;
+
+use crate::mlp::{Activations, Mlp};
+
+/// Rows per unit of parallel work.
+pub const CHUNK: usize = 256;
+
+const HALF_LN_2PI: f64 = 0.918_938_533_204_672_8;
+
+/// Actor and critic MLPs and the layout of their parameters in one flat slice:
+/// actor, then critic, then the action log standard deviations.
+#[derive(Clone, Debug)]
+pub struct ActorCritic {
+    actor: Mlp,
+    critic: Mlp,
+}
+
+impl ActorCritic {
+    /// `actor` maps observations to action means, `critic` observations to one value.
+    ///
+    /// # Errors
+    /// If the two inputs differ or the critic has more than one output.
+    pub fn new(actor: Mlp, critic: Mlp) -> Result<Self, String> {
+        if actor.input() != critic.input() {
+            return Err(format!(
+                "actor and critic must take the same observation width, not {} and {}",
+                actor.input(),
+                critic.input()
+            ));
+        }
+        if critic.output() != 1 {
+            return Err(format!(
+                "the critic must have one output, not {}",
+                critic.output()
+            ));
+        }
+        Ok(Self { actor, critic })
+    }
+
+    /// The actor network.
+    pub fn actor(&self) -> &Mlp {
+        &self.actor
+    }
+
+    /// The critic network.
+    pub fn critic(&self) -> &Mlp {
+        &self.critic
+    }
+
+    /// Observation width.
+    pub fn obs_dim(&self) -> usize {
+        self.actor.input()
+    }
+
+    /// Action width.
+    pub fn act_dim(&self) -> usize {
+        self.actor.output()
+    }
+
+    /// Length of the flat parameter slice.
+    pub fn n_params(&self) -> usize {
+        self.actor.n_params() + self.critic.n_params() + self.act_dim()
+    }
+
+    /// `(actor, critic, log_std)` ranges of the flat parameters.
+    pub fn ranges(
+        &self,
+    ) -> (
+        std::ops::Range<usize>,
+        std::ops::Range<usize>,
+        std::ops::Range<usize>,
+    ) {
+        let a = self.actor.n_params();
+        let c = a + self.critic.n_params();
+        (0..a, a..c, c..c + self.act_dim())
+    }
+}
+
+/// Settings of one update, with stable-baselines3's meanings.
+#[derive(Clone, Debug)]
+pub struct Hyper {
+    /// Adam step size at the start of the update.
+    pub learning_rate: f32,
+    /// Passes over the rollout.
+    pub n_epochs: usize,
+    /// Rows per minibatch.
+    pub batch_size: usize,
+    /// Surrogate clipping `epsilon`.
+    pub clip_range: f32,
+    /// Weight of the entropy bonus.
+    pub ent_coef: f32,
+    /// Weight of the value loss.
+    pub vf_coef: f32,
+    /// Bound on the gradient's global L2 norm.
+    pub max_grad_norm: f32,
+    /// Normalise advantages per minibatch.
+    pub normalize_advantage: bool,
+    /// Stop the update once a minibatch's approximate KL exceeds 1.5 times this.
+    pub target_kl: Option<f32>,
+    /// Adapt the step size after each minibatch to keep the approximate KL near this.
+    pub desired_kl: Option<f32>,
+}
+
+/// Adam's moment estimates (torch's `Adam` with betas 0.9 / 0.999).
+#[derive(Clone, Debug)]
+pub struct Adam {
+    m: Vec<f32>,
+    v: Vec<f32>,
+    step: u64,
+    /// Denominator offset, `eps`.
+    pub eps: f32,
+}
+
+impl Adam {
+    const BETA1: f32 = 0.9;
+    const BETA2: f32 = 0.999;
+
+    /// Zero moments for `n` parameters.
+    pub fn new(n: usize, eps: f32) -> Self {
+        Self {
+            m: vec![0.0; n],
+            v: vec![0.0; n],
+            step: 0,
+            eps,
+        }
+    }
+
+    /// Steps taken so far.
+    pub fn steps(&self) -> u64 {
+        self.step
+    }
+
+    /// One step of size `lr` along `grad`, in torch's arithmetic.
+    pub fn step(&mut self, params: &mut [f32], grad: &[f32], lr: f32) {
+        self.step += 1;
+        let t = self.step as i32;
+        let bc1 = 1.0 - Self::BETA1.powi(t);
+        let bc2_sqrt = (1.0 - Self::BETA2.powi(t)).sqrt();
+        let step_size = lr / bc1;
+        for (((p, g), m), v) in params
+            .iter_mut()
+            .zip(grad)
+            .zip(&mut self.m)
+            .zip(&mut self.v)
+        {
+            *m = Self::BETA1 * *m + (1.0 - Self::BETA1) * g;
+            *v = Self::BETA2 * *v + (1.0 - Self::BETA2) * g * g;
+            let denom = v.sqrt() / bc2_sqrt + self.eps;
+            *p -= step_size * *m / denom;
+        }
+    }
+}
+
+/// One rollout, flattened to rows: `(n, obs_dim)`, `(n, act_dim)` and four `(n,)` columns.
+#[derive(Clone, Copy, Debug)]
+pub struct Rollout<'a> {
+    /// Network inputs, row-major.
+    pub obs: &'a [f32],
+    /// Actions taken (before any clipping to the action space), row-major.
+    pub actions: &'a [f32],
+    /// Log-probability of each action under the policy that took it.
+    pub logp_old: &'a [f32],
+    /// Advantage estimates.
+    pub advantages: &'a [f32],
+    /// Value targets.
+    pub returns: &'a [f32],
+}
+
+/// Means over the minibatches of one update.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Stats {
+    /// Clipped-surrogate loss.
+    pub policy_loss: f64,
+    /// Value mean squared error.
+    pub value_loss: f64,
+    /// Approximate KL divergence of the new policy from the old, `mean((r - 1) - ln r)`.
+    pub kl: f64,
+    /// Share of rows whose ratio left the clip range.
+    pub clip_fraction: f64,
+    /// Step size after the update (changed only by `desired_kl`).
+    pub learning_rate: f32,
+    /// Adam steps taken.
+    pub minibatches: usize,
+}
+
+/// Per-chunk scratch: activations, a gradient, and partial sums.
+#[derive(Clone, Debug, Default)]
+struct Chunk {
+    actor: Activations,
+    critic: Activations,
+    d_mean: Vec<f32>,
+    d_value: Vec<f32>,
+    grad: Vec<f32>,
+    sums: [f64; 4],
+}
+
+/// PPO updates of one actor-critic, with its optimiser state and scratch memory.
+pub struct Learner {
+    net: ActorCritic,
+    adam: Adam,
+    pool: Option<rayon::ThreadPool>,
+    chunks: Vec<Chunk>,
+    grad: Vec<f32>,
+    batch: Batch,
+}
+
+#[derive(Clone, Debug, Default)]
+struct Batch {
+    obs: Vec<f32>,
+    actions: Vec<f32>,
+    logp_old: Vec<f32>,
+    advantages: Vec<f32>,
+    returns: Vec<f32>,
+}
+
+impl Learner {
+    /// A learner on `threads` threads (1: the caller's), Adam with offset `eps`.
+    ///
+    /// # Errors
+    /// If the thread pool cannot be built.
+    pub fn new(net: ActorCritic, threads: usize, eps: f32) -> Result<Self, String> {
+        let pool = if threads > 1 {
+            Some(
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .map_err(|e| e.to_string())?,
+            )
+        } else {
+            None
+        };
+        let n = net.n_params();
+        Ok(Self {
+            adam: Adam::new(n, eps),
+            net,
+            pool,
+            chunks: Vec::new(),
+            grad: vec![0.0; n],
+            batch: Batch::default(),
+        })
+    }
+
+    /// The networks.
+    pub fn net(&self) -> &ActorCritic {
+        &self.net
+    }
+
+    /// Adam steps taken so far.
+    pub fn steps(&self) -> u64 {
+        self.adam.steps()
+    }
+
+    /// `n_epochs` passes of minibatch steps over `data`, rows shuffled by `seed`; updates
+    /// `params` in place.
+    ///
+    /// # Panics
+    /// If the slices' lengths do not match the networks and each other (the binding checks
+    /// them first).
+    pub fn update(
+        &mut self,
+        params: &mut [f32],
+        data: &Rollout<'_>,
+        hyper: &Hyper,
+        seed: u64,
+    ) -> Stats {
+        let (od, ad) = (self.net.obs_dim(), self.net.act_dim());
+        let n = data.logp_old.len();
+        assert_eq!(params.len(), self.net.n_params(), "params length");
+        assert_eq!(data.obs.len(), n * od, "obs length");
+        assert_eq!(data.actions.len(), n * ad, "actions length");
+        assert_eq!(data.advantages.len(), n, "advantages length");
+        assert_eq!(data.returns.len(), n, "returns length");
+        let batch = hyper.batch_size.clamp(1, n.max(1));
+        let mut rng = Pcg64::seed_from_u64(seed);
+        let mut order: Vec<usize> = (0..n).collect();
+        let mut lr = hyper.learning_rate;
+        let mut sums = [0.0f64; 4];
+        let mut minibatches = 0usize;
+        'epochs: for _ in 0..hyper.n_epochs {
+            order.shuffle(&mut rng);
+            for idx in order.chunks_exact(batch) {
+                self.gather(data, idx);
+                let (pl, vl, kl, cf) = self.gradient(params, hyper);
+                if hyper.target_kl.is_some_and(|t| kl > 1.5 * f64::from(t)) {
+                    break 'epochs;
+                }
+                if let Some(d) = hyper.desired_kl {
+                    let d = f64::from(d);
+                    if kl > 2.0 * d {
+                        lr = (lr / 1.5).max(1e-5);
+                    } else if kl < 0.5 * d {
+                        lr = (lr * 1.5).min(1e-2);
+                    }
+                }
+                clip_norm(&mut self.grad, hyper.max_grad_norm);
+                self.adam.step(params, &self.grad, lr);
+                for (s, x) in sums.iter_mut().zip([pl, vl, kl, cf]) {
+                    *s += x;
+                }
+                minibatches += 1;
+            }
+        }
+        let m = minibatches.max(1) as f64;
+        let nan_if_none = |s: f64| if minibatches == 0 { f64::NAN } else { s / m };
+        Stats {
+            policy_loss: nan_if_none(sums[0]),
+            value_loss: nan_if_none(sums[1]),
+            kl: nan_if_none(sums[2]),
+            clip_fraction: nan_if_none(sums[3]),
+            learning_rate: lr,
+            minibatches,
+        }
+    }
+
+    /// The loss and its gradient over all of `data` as one minibatch, in row order
+    /// (clipped surrogate + `vf_coef` value loss - `ent_coef` entropy); for checking the
+    /// update against other implementations.
+    pub fn loss_and_gradient(
+        &mut self,
+        params: &[f32],
+        data: &Rollout<'_>,
+        hyper: &Hyper,
+    ) -> (f64, Vec<f32>) {
+        let n = data.logp_old.len();
+        let idx: Vec<usize> = (0..n).collect();
+        self.gather(data, &idx);
+        let (pl, vl, _, _) = self.gradient(params, hyper);
+        let (_, _, log_std) = self.net.ranges();
+        let entropy: f64 = params[log_std]
+            .iter()
+            .map(|&l| f64::from(l) + 0.5 + HALF_LN_2PI)
+            .sum();
+        let loss = pl + f64::from(hyper.vf_coef) * vl - f64::from(hyper.ent_coef) * entropy;
+        (loss, self.grad.clone())
+    }
+
+    fn gather(&mut self, data: &Rollout<'_>, idx: &[usize]) {
+        let (od, ad) = (self.net.obs_dim(), self.net.act_dim());
+        let b = &mut self.batch;
+        b.obs.clear();
+        b.actions.clear();
+        b.logp_old.clear();
+        b.advantages.clear();
+        b.returns.clear();
+        for &i in idx {
+            b.obs.extend_from_slice(&data.obs[i * od..(i + 1) * od]);
+            b.actions
+                .extend_from_slice(&data.actions[i * ad..(i + 1) * ad]);
+            b.logp_old.push(data.logp_old[i]);
+            b.advantages.push(data.advantages[i]);
+            b.returns.push(data.returns[i]);
+        }
+    }
+
+    /// The minibatch's loss gradient into `self.grad`; returns the minibatch's policy loss,
+    /// value loss, approximate KL and clip fraction.
+    fn gradient(&mut self, params: &[f32], hyper: &Hyper) -> (f64, f64, f64, f64) {
+        let rows = self.batch.logp_old.len();
+        if hyper.normalize_advantage && rows > 1 {
+            normalize(&mut self.batch.advantages);
+        }
+        let n_chunks = rows.div_ceil(CHUNK);
+        if self.chunks.len() < n_chunks {
+            self.chunks.resize_with(n_chunks, Chunk::default);
+        }
+        let net = &self.net;
+        let batch = &self.batch;
+        let inv_b = 1.0 / rows as f32;
+        let run = |(c, chunk): (usize, &mut Chunk)| {
+            let r = c * CHUNK..((c + 1) * CHUNK).min(rows);
+            chunk_gradient(net, params, batch, r, inv_b, hyper, chunk);
+        };
+        let chunks = &mut self.chunks[..n_chunks];
+        match &self.pool {
+            Some(pool) => pool.install(|| chunks.par_iter_mut().enumerate().for_each(run)),
+            None => chunks.iter_mut().enumerate().for_each(run),
+        }
+        self.grad.copy_from_slice(&chunks[0].grad);
+        let mut sums = chunks[0].sums;
+        for chunk in &chunks[1..] {
+            self.grad
+                .iter_mut()
+                .zip(&chunk.grad)
+                .for_each(|(g, x)| *g += x);
+            for (s, x) in sums.iter_mut().zip(chunk.sums) {
+                *s += x;
+            }
+        }
+        // The entropy of a diagonal Gaussian is sum(log_std) + const for every row.
+        let (_, _, log_std) = net.ranges();
+        self.grad[log_std]
+            .iter_mut()
+            .for_each(|g| *g -= hyper.ent_coef);
+        let r = rows as f64;
+        (sums[0] / r, sums[1] / r, sums[2] / r, sums[3] / r)
+    }
+}
+
+/// Rows `r` of the minibatch: the gradient of the summed per-row losses, each scaled by
+/// `inv_b`, into `chunk.grad`, and the rows' loss sums into `chunk.sums`.
+fn chunk_gradient(
+    net: &ActorCritic,
+    params: &[f32],
+    batch: &Batch,
+    r: std::ops::Range<usize>,
+    inv_b: f32,
+    hyper: &Hyper,
+    chunk: &mut Chunk,
+) {
+    let (od, ad) = (net.obs_dim(), net.act_dim());
+    let (ra, rc, rl) = net.ranges();
+    let obs = &batch.obs[r.start * od..r.end * od];
+    let actions = &batch.actions[r.start * ad..r.end * ad];
+    let rows = r.len();
+    chunk.grad.clear();
+    chunk.grad.resize(params.len(), 0.0);
+    chunk.d_mean.resize(rows * ad, 0.0);
+    chunk.d_value.resize(rows, 0.0);
+    let log_std = &params[rl.clone()];
+    let inv_sigma: Vec<f32> = log_std.iter().map(|l| (-l).exp()).collect();
+    let logp_const = log_std.iter().map(|&l| f64::from(l)).sum::<f64>() + ad as f64 * HALF_LN_2PI;
+    let clip = hyper.clip_range;
+    let mut sums = [0.0f64; 4];
+    let mut d_log_std = vec![0.0f32; ad];
+    {
+        let mean = net
+            .actor
+            .forward(&params[ra.clone()], obs, &mut chunk.actor);
+        for i in 0..rows {
+            let row = r.start + i;
+            let mut sq = 0.0f32;
+            for j in 0..ad {
+                let z = (actions[i * ad + j] - mean[i * ad + j]) * inv_sigma[j];
+                sq += z * z;
+            }
+            let logp = -0.5 * sq - logp_const as f32;
+            let log_ratio = logp - batch.logp_old[row];
+            let ratio = log_ratio.exp();
+            let adv = batch.advantages[row];
+            let s1 = adv * ratio;
+            let s2 = adv * ratio.clamp(1.0 - clip, 1.0 + clip);
+            let inside = (1.0 - clip..=1.0 + clip).contains(&ratio);
+            // The surrogate's gradient passes through the unclipped term where it is the
+            // smaller, and through clamp only inside the clip range.
+            let g_ratio = if inside || s1 < s2 { adv } else { 0.0 };
+            let d_logp = -g_ratio * ratio * inv_b;
+            for j in 0..ad {
+                let z = (actions[i * ad + j] - mean[i * ad + j]) * inv_sigma[j];
+                chunk.d_mean[i * ad + j] = d_logp * z * inv_sigma[j];
+                d_log_std[j] += d_logp * (z * z - 1.0);
+            }
+            sums[0] -= f64::from(s1.min(s2));
+            sums[2] += f64::from((ratio - 1.0) - log_ratio);
+            sums[3] += f64::from(u8::from((ratio - 1.0).abs() > clip));
+        }
+    }
+    net.actor.backward(
+        &params[ra.clone()],
+        obs,
+        &mut chunk.actor,
+        &chunk.d_mean,
+        &mut chunk.grad[ra],
+    );
+    {
+        let value = net
+            .critic
+            .forward(&params[rc.clone()], obs, &mut chunk.critic);
+        let targets = &batch.returns[r.clone()];
+        for ((d, v), t) in chunk.d_value.iter_mut().zip(value).zip(targets) {
+            let err = v - t;
+            *d = hyper.vf_coef * 2.0 * err * inv_b;
+            sums[1] += f64::from(err * err);
+        }
+    }
+    net.critic.backward(
+        &params[rc.clone()],
+        obs,
+        &mut chunk.critic,
+        &chunk.d_value,
+        &mut chunk.grad[rc],
+    );
+    chunk.grad[rl].copy_from_slice(&d_log_std);
+    chunk.sums = sums;
+}
+
+/// `(x - mean) / (std + 1e-8)` with torch's unbiased standard deviation.
+fn normalize(x: &mut [f32]) {
+    let n = x.len() as f64;
+    let mean = x.iter().map(|&v| f64::from(v)).sum::<f64>() / n;
+    let var = x
+        .iter()
+        .map(|&v| (f64::from(v) - mean).powi(2))
+        .sum::<f64>()
+        / (n - 1.0);
+    let (mean, scale) = (mean as f32, (var.sqrt() + 1e-8) as f32);
+    x.iter_mut().for_each(|v| *v = (*v - mean) / scale);
+}
+
+/// Scales `grad` to global L2 norm `max_norm` when above it, as
+/// `torch.nn.utils.clip_grad_norm_`.
+fn clip_norm(grad: &mut [f32], max_norm: f32) {
+    let norm = grad
+        .iter()
+        .map(|&g| f64::from(g) * f64::from(g))
+        .sum::<f64>()
+        .sqrt() as f32;
+    let coef = max_norm / (norm + 1e-6);
+    if coef < 1.0 {
+        grad.iter_mut().for_each(|g| *g *= coef);
+    }
+}
