@@ -66,7 +66,11 @@ PPO_DEFAULTS: dict[str, Any] = {
     "target_kl": None,
     "normalize_advantage": True,
     "desired_kl": None,
+    "learner": None,
 }
+#: ``ppo.learner`` values: the native update of ``quad_gym._native.PpoLearner`` (tanh MLPs
+#: on the CPU; the default there) or torch autograd (any policy, any device).
+LEARNERS = ("native", "torch")
 
 
 def fast_tanh_module() -> type:
@@ -277,6 +281,7 @@ def train_fast(args: TrainArgs) -> Path:
         policy.parameters(), lr=float(ppo["learning_rate"]), eps=1e-5, fused=True
     )
     policy.set_training_mode(False)
+    native = _native_learner(policy, ppo.get("learner"), args.torch_threads or _cores())
     stepper = _Stepper(venv, config, gamma)
     (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
 
@@ -335,7 +340,11 @@ def train_fast(args: TrainArgs) -> Path:
         rollout_seconds += t1 - t0
         if ppo.get("desired_kl") is None:
             lr = _lr(ppo, steps / timesteps)
-        stats = _update(policy, ppo, lr, batch, buf_obs, buf_act, buf_logp, advantages, returns)
+        rollout = (buf_obs, buf_act, buf_logp, advantages, returns)
+        if native is not None:
+            stats = native.update(ppo, lr, batch, *rollout, seed=(args.seed, iteration))
+        else:
+            stats = _update(policy, ppo, lr, batch, *rollout)
         lr = stats["learning_rate"]
         update_seconds += time.perf_counter() - t1
         iteration += 1
@@ -352,6 +361,7 @@ def train_fast(args: TrainArgs) -> Path:
     run: dict[str, Any] = {
         "args": {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()},
         "trainer": "fast",
+        "learner": "torch" if native is None else "native",
         "env_steps": steps,
         "wall_seconds": round(wall, 2),
         "env_steps_per_second": round(steps / wall, 1),
@@ -466,6 +476,121 @@ def _update(policy, ppo, lr, batch, obs, actions, logp_old, advantages, returns)
     out = {k: float(np.mean(v)) if v else float("nan") for k, v in losses.items()}
     out["learning_rate"] = lr
     return out
+
+
+class NativeLearner:
+    """PPO's update by ``quad_gym._native.PpoLearner`` on an SB3 ``ActorCriticPolicy``.
+
+    The policy's parameters become views of one float32 array that the native update
+    changes in place, so the policy acts (and saves) with the updated weights at once. The
+    update computes what :func:`_update` computes (tests/test_native_learner.py), without a
+    framework's dispatch per operation; its minibatch order comes from its own seeded
+    generator.
+    """
+
+    def __init__(self, policy: Any, num_threads: int | None = None) -> None:
+        import torch
+
+        from quad_gym._native import PpoLearner
+
+        actor, critic, log_std = _native_parts(policy)
+        sizes = [
+            [layers[0].in_features] + [layer.out_features for layer in layers]
+            for layers in (actor, critic)
+        ]
+        self.learner = PpoLearner(*sizes, num_threads=num_threads)
+        tensors = [
+            p for layers in (actor, critic) for layer in layers for p in (layer.weight, layer.bias)
+        ]
+        tensors.append(log_std)
+        self.tensors = tensors
+        shapes = [tuple(s) for _, s in self.learner.layout]
+        assert shapes == [tuple(t.shape) for t in tensors], (shapes, [t.shape for t in tensors])
+        self.params = np.concatenate([t.detach().cpu().numpy().ravel() for t in tensors])
+        self.params = self.params.astype(np.float32)
+        offset = 0
+        with torch.no_grad():
+            for t in tensors:
+                n = t.numel()
+                t.data = torch.from_numpy(self.params[offset : offset + n]).view(t.shape)
+                offset += n
+
+    def flat_view(self, get: Any) -> np.ndarray:
+        """``get(tensor)`` of every parameter tensor, concatenated in the flat layout."""
+        return np.concatenate([get(t).detach().cpu().numpy().ravel() for t in self.tensors])
+
+    def update(
+        self, ppo, lr, batch, obs, actions, logp_old, advantages, returns, seed=(0, 0)
+    ) -> dict:
+        """As :func:`_update`; ``seed`` (run seed, iteration) orders the minibatches."""
+        n = obs.shape[0] * obs.shape[1]
+        columns = (logp_old, advantages, returns)
+        rows = [x.reshape(n, -1).numpy() for x in (obs, actions)]
+        rows += [x.reshape(n).numpy() for x in columns]
+        mix = np.random.SeedSequence([int(s) for s in seed]).generate_state(1, np.uint64)
+        settings = {
+            k: ppo[k] for k in ("n_epochs", "clip_range", "ent_coef", "vf_coef", "max_grad_norm")
+        }
+        stats = self.learner.update(
+            self.params,
+            *rows,
+            seed=int(mix[0] >> np.uint64(1)),
+            learning_rate=float(lr),
+            batch_size=min(int(batch), n),
+            normalize_advantage=bool(ppo["normalize_advantage"]),
+            target_kl=ppo.get("target_kl"),
+            desired_kl=ppo.get("desired_kl"),
+            **{k: float(v) if k != "n_epochs" else int(v) for k, v in settings.items()},
+        )
+        return {
+            "policy": stats["policy_loss"],
+            "value": stats["value_loss"],
+            "kl": stats["kl"],
+            "clip_fraction": stats["clip_fraction"],
+            "learning_rate": stats["learning_rate"],
+        }
+
+
+def _native_parts(policy: Any) -> tuple[list, list, Any] | None:
+    """The actor's and the critic's ``nn.Linear`` layers and the log std of an SB3
+    ``ActorCriticPolicy`` whose networks are tanh MLPs on flat observations; None if it is
+    not one."""
+    import torch
+    from stable_baselines3.common.torch_layers import FlattenExtractor
+
+    def linears(extractor_net, head):
+        layers = []
+        for module in extractor_net:
+            if isinstance(module, torch.nn.Linear):
+                layers.append(module)
+            elif not (isinstance(module, torch.nn.Tanh) or type(module).__name__ == "FastTanh"):
+                return None
+        return [*layers, head]
+
+    if not isinstance(policy.features_extractor, FlattenExtractor):
+        return None
+    if getattr(policy, "log_std", None) is None or policy.squash_output:
+        return None
+    actor = linears(policy.mlp_extractor.policy_net, policy.action_net)
+    critic = linears(policy.mlp_extractor.value_net, policy.value_net)
+    if actor is None or critic is None:
+        return None
+    return actor, critic, policy.log_std
+
+
+def _native_learner(policy: Any, choice: str | None, threads: int) -> NativeLearner | None:
+    """The native learner for ``ppo.learner`` ``choice`` (None: native where it applies)."""
+    if choice is not None and choice not in LEARNERS:
+        raise ValueError(f"ppo.learner: expected one of {list(LEARNERS)} or null, got {choice!r}")
+    if choice == "torch":
+        return None
+    fits = policy.device.type == "cpu" and _native_parts(policy) is not None
+    if choice == "native" and not fits:
+        raise ValueError(
+            "ppo.learner: native needs a tanh MLP policy on the CPU (policy.activation_fn: "
+            "tanh, no learner GPU); set ppo.learner: torch for this policy"
+        )
+    return NativeLearner(policy, threads) if fits else None
 
 
 def _criterion_on(config: dict[str, Any], args: TrainArgs) -> bool:

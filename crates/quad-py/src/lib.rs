@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 mod convert;
 mod env;
 mod errors;
+mod learn;
 mod params;
 mod sim;
 
@@ -16,6 +17,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<params::PyQuadParams>()?;
     m.add_class::<sim::PySim>()?;
     m.add_class::<env::PyVecCore>()?;
+    m.add_class::<learn::PyPpoLearner>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("LANES", quad_sim::lanes::LANES)?;
     m.add_function(wrap_pyfunction!(errors::_panic_in, m)?)?;
