@@ -191,7 +191,7 @@ def test_bad_settings_are_refused_by_name():
     learner, args = _args()
     with pytest.raises(TypeError, match="learning_rat: not a PpoLearner setting"):
         learner.update(*args, learning_rat=1e-3)
-    with pytest.raises(ValueError, match="learning_rate: expected a finite number > 0"):
+    with pytest.raises(ValueError, match="learning_rate: expected a finite number >= 0"):
         learner.update(*args, learning_rate=-1.0)
     with pytest.raises(ValueError, match="batch_size"):
         learner.update(*args, batch_size=0)
@@ -211,3 +211,24 @@ def test_bad_settings_are_refused_by_name():
         PpoLearner([OBS], [OBS, 1])
     with pytest.raises(TypeError, match="actor_sizes"):
         PpoLearner(3, [OBS, 1])
+
+
+def test_acting_equals_the_policy():
+    policy = _policy()
+    native = NativeLearner(policy, num_threads=1)
+    obs = torch.randn(300, OBS)
+    rng = np.random.default_rng(5)
+    actions, values, logp = native.act(obs, rng)
+    noise = np.random.default_rng(5).standard_normal((300, ACT), dtype=np.float32)
+    with torch.no_grad():
+        dist = policy.get_distribution(obs)
+        mean = dist.distribution.mean
+        expected = mean + dist.distribution.stddev * torch.from_numpy(noise)
+        np.testing.assert_allclose(actions, expected, rtol=0, atol=1e-5)
+        np.testing.assert_allclose(logp, dist.log_prob(actions), rtol=1e-5, atol=1e-5)
+        np.testing.assert_allclose(values, policy.predict_values(obs).flatten(), atol=1e-5)
+        np.testing.assert_allclose(native.values(obs), policy.predict_values(obs), atol=1e-5)
+        deterministic, _, _ = native.learner.act(native.params, obs.numpy())
+        np.testing.assert_allclose(deterministic, mean, rtol=0, atol=1e-5)
+    with pytest.raises(ValueError, match="noise: expected 300 rows"):
+        native.learner.act(native.params, obs.numpy(), noise[:5])

@@ -282,6 +282,11 @@ def train_fast(args: TrainArgs) -> Path:
     )
     policy.set_training_mode(False)
     native = _native_learner(policy, ppo.get("learner"), args.torch_threads or _cores())
+    if native is not None:
+        # torch then only evaluates the criterion; its threads would wait on the learner's.
+        torch.set_num_threads(args.torch_threads or 1)
+        noise = np.random.default_rng(np.random.SeedSequence([args.seed, 1]))
+    values_of = policy.predict_values if native is None else native.values
     stepper = _Stepper(venv, config, gamma)
     (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
 
@@ -317,7 +322,10 @@ def train_fast(args: TrainArgs) -> Path:
         t0 = time.perf_counter()
         with torch.no_grad():
             for t in range(n_steps):
-                actions, values, logp = policy(obs)
+                if native is not None:
+                    actions, values, logp = native.act(obs, noise)
+                else:
+                    actions, values, logp = policy(obs)
                 buf_obs[t] = obs
                 buf_act[t] = actions
                 buf_val[t] = values.flatten()
@@ -327,12 +335,12 @@ def train_fast(args: TrainArgs) -> Path:
                 rewards_t = torch.as_tensor(rewards, device=device)
                 if cut.size:
                     # Time limits are not failures: bootstrap from the final observation.
-                    tail = policy.predict_values(torch.as_tensor(final, device=device))
+                    tail = values_of(torch.as_tensor(final, device=device))
                     rewards_t[torch.as_tensor(cut, device=device)] += gamma * tail.flatten()
                 buf_rew[t] = rewards_t
                 obs = torch.as_tensor(nxt, device=device)
                 starts = torch.as_tensor(dones, dtype=torch.float32, device=device)
-            last_values = policy.predict_values(obs).flatten()
+            last_values = values_of(obs).flatten()
             advantages = _gae(buf_rew, buf_val, buf_start, starts, last_values, gamma, lam)
             returns = advantages + buf_val
         steps += n_steps * num_envs
@@ -518,6 +526,22 @@ class NativeLearner:
     def flat_view(self, get: Any) -> np.ndarray:
         """``get(tensor)`` of every parameter tensor, concatenated in the flat layout."""
         return np.concatenate([get(t).detach().cpu().numpy().ravel() for t in self.tensors])
+
+    def act(self, obs: Any, rng: np.random.Generator) -> tuple[Any, Any, Any]:
+        """``policy(obs)`` for a CPU tensor (n, obs_dim): sampled actions (n, act_dim),
+        values (n,) and log-probabilities (n,), as tensors; the noise drawn from ``rng``."""
+        import torch
+
+        n, ad = obs.shape[0], self.tensors[-1].numel()
+        noise = rng.standard_normal((n, ad), dtype=np.float32)
+        return tuple(map(torch.from_numpy, self.learner.act(self.params, obs.numpy(), noise)))
+
+    def values(self, obs: Any) -> Any:
+        """``policy.predict_values(obs)`` for a CPU tensor (n, obs_dim): (n, 1)."""
+        import torch
+
+        _, values, _ = self.learner.act(self.params, np.ascontiguousarray(obs.numpy()))
+        return torch.from_numpy(values).reshape(-1, 1)
 
     def update(
         self, ppo, lr, batch, obs, actions, logp_old, advantages, returns, seed=(0, 0)

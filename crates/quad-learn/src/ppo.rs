@@ -323,6 +323,54 @@ impl Learner {
         }
     }
 
+    /// The policy's step on `obs` (`(rows, obs_dim)`): actions `mean + sigma * noise`
+    /// (`noise` standard normal draws, `(rows, act_dim)`; None acts with the mean), their
+    /// log-probabilities and the critic's values, into the `(rows, act_dim)` and `(rows,)`
+    /// outputs.
+    ///
+    /// # Panics
+    /// If the lengths do not match the networks (the binding checks them first).
+    pub fn act(
+        &mut self,
+        params: &[f32],
+        obs: &[f32],
+        noise: Option<&[f32]>,
+        actions: &mut [f32],
+        values: &mut [f32],
+        logp: &mut [f32],
+    ) {
+        let (od, ad) = (self.net.obs_dim(), self.net.act_dim());
+        let rows = obs.len() / od;
+        assert_eq!(params.len(), self.net.n_params(), "params length");
+        assert_eq!(obs.len(), rows * od, "obs length");
+        assert_eq!(actions.len(), rows * ad, "actions length");
+        assert_eq!(values.len(), rows, "values length");
+        assert_eq!(logp.len(), rows, "logp length");
+        if self.chunks.is_empty() {
+            self.chunks.push(Chunk::default());
+        }
+        let (ra, rc, rl) = self.net.ranges();
+        let log_std = &params[rl];
+        let logp_const =
+            log_std.iter().map(|&l| f64::from(l)).sum::<f64>() + ad as f64 * HALF_LN_2PI;
+        let chunk = &mut self.chunks[0];
+        let mean = self.net.actor.forward(&params[ra], obs, &mut chunk.actor);
+        actions.copy_from_slice(mean);
+        let mut sq = vec![0.0f32; rows];
+        if let Some(noise) = noise {
+            assert_eq!(noise.len(), rows * ad, "noise length");
+            for ((a, z), i) in actions.iter_mut().zip(noise).zip(0..) {
+                *a += log_std[i % ad].exp() * z;
+                sq[i / ad] += z * z;
+            }
+        }
+        for (lp, q) in logp.iter_mut().zip(&sq) {
+            *lp = -0.5 * q - logp_const as f32;
+        }
+        let v = self.net.critic.forward(&params[rc], obs, &mut chunk.critic);
+        values.copy_from_slice(v);
+    }
+
     /// The loss and its gradient over all of `data` as one minibatch, in row order
     /// (clipped surrogate + `vf_coef` value loss - `ent_coef` entropy); for checking the
     /// update against other implementations.

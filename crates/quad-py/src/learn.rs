@@ -144,7 +144,16 @@ fn hyper(py: Python<'_>, kw: Option<&Bound<'_, PyDict>>) -> PyResult<Hyper> {
     for (k, v) in kw.iter() {
         let key: String = k.extract()?;
         match key.as_str() {
-            "learning_rate" => h.learning_rate = positive(&key, &v)?,
+            "learning_rate" => {
+                let x = number(py, &key, &v)?;
+                if !(x.is_finite() && x >= 0.0) {
+                    return Err(value_error(
+                        py,
+                        format!("{key}: expected a finite number >= 0, got {x}"),
+                    ));
+                }
+                h.learning_rate = x as f32
+            }
             "clip_range" => h.clip_range = positive(&key, &v)?,
             "max_grad_norm" => h.max_grad_norm = positive(&key, &v)?,
             "vf_coef" | "ent_coef" => {
@@ -355,6 +364,64 @@ impl PyPpoLearner {
         d.set_item("learning_rate", f64::from(stats.learning_rate))?;
         d.set_item("minibatches", stats.minibatches)?;
         Ok(d)
+    }
+
+    /// The policy's step on ``obs`` (float32, (n, obs_dim)): ``(actions, values, logp)``,
+    /// float32 (n, act_dim), (n,), (n,), the actions ``mean + exp(log_std) * noise`` for
+    /// ``noise`` standard normal draws (float32, (n, act_dim)); without ``noise``, the mean.
+    #[pyo3(signature = (params, obs, noise = None))]
+    #[allow(clippy::type_complexity)]
+    fn act<'py>(
+        slf: &Bound<'py, Self>,
+        params: &Bound<'py, PyAny>,
+        obs: &Bound<'py, PyAny>,
+        noise: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<(
+        Bound<'py, PyArray2<f32>>,
+        Bound<'py, PyArray1<f32>>,
+        Bound<'py, PyArray1<f32>>,
+    )> {
+        let py = slf.py();
+        let (actions, values, logp, n, ad) = entry_mut(slf, "PpoLearner.act", |s| {
+            let (od, ad) = (s.learner.net().obs_dim(), s.learner.net().act_dim());
+            let o = matrix(py, "obs", obs, od)?;
+            let n = o.shape()[0];
+            let p = column(py, "params", params, s.learner.net().n_params())?;
+            let z = match noise {
+                None => None,
+                Some(z) => {
+                    let z = matrix(py, "noise", z, ad)?;
+                    if z.shape()[0] != n {
+                        return Err(value_error(
+                            py,
+                            format!("noise: expected {n} rows as obs has, got {}", z.shape()[0]),
+                        ));
+                    }
+                    Some(z)
+                }
+            };
+            let z = match &z {
+                None => None,
+                Some(z) => Some(finite(py, "noise", z.as_slice())?),
+            };
+            let (mut actions, mut values, mut logp) =
+                (vec![0.0; n * ad], vec![0.0; n], vec![0.0; n]);
+            s.learner.act(
+                finite(py, "params", p.as_slice())?,
+                finite(py, "obs", o.as_slice())?,
+                z,
+                &mut actions,
+                &mut values,
+                &mut logp,
+            );
+            Ok((actions, values, logp, n, ad))
+        })?;
+        let actions = PyArray1::from_vec(py, actions).reshape([n, ad])?;
+        Ok((
+            actions,
+            PyArray1::from_vec(py, values),
+            PyArray1::from_vec(py, logp),
+        ))
     }
 
     /// The loss over all rows as one minibatch and its gradient, float32 (n_params,), for
