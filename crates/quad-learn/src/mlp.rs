@@ -77,10 +77,7 @@ impl Mlp {
             let (before, after) = acts.layers.split_at_mut(l);
             let input: &[f32] = if l == 0 { x } else { &before[l - 1] };
             let out = &mut after[0];
-            for row in out.chunks_exact_mut(n) {
-                row.copy_from_slice(&params[b..b + n]);
-            }
-            // out (rows, n) += input (rows, k) * W^T, W stored (n, k).
+            // out (rows, n) = input (rows, k) * W^T, W stored (n, k).
             // SAFETY: the strides describe `input` (rows x k), `W` read as its transpose
             // (k x n) and `out` (rows x n), all within their slices.
             unsafe {
@@ -95,14 +92,19 @@ impl Mlp {
                     params[w..].as_ptr(),
                     1,
                     k as isize,
-                    1.0,
+                    0.0,
                     out.as_mut_ptr(),
                     n as isize,
                     1,
                 );
             }
+            let bias = &params[b..b + n];
             if l + 1 < n_layers {
-                tanh_in_place(out);
+                bias_tanh(out, bias);
+            } else {
+                for row in out.chunks_exact_mut(n) {
+                    row.iter_mut().zip(bias).for_each(|(v, b)| *v += b);
+                }
             }
         }
         &acts.layers[n_layers - 1]
@@ -200,22 +202,32 @@ impl Activations {
     }
 }
 
-/// `tanh` of every element, with AVX2 and FMA where the CPU has them.
-pub fn tanh_in_place(x: &mut [f32]) {
+/// `tanh(x + bias)` of every row of `x` (rows of `bias.len()`), with AVX2 and FMA where
+/// the CPU has them.
+pub fn bias_tanh(x: &mut [f32], bias: &[f32]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
         // SAFETY: the features this function is compiled for were just detected.
-        unsafe { tanh_avx2(x) };
+        unsafe { bias_tanh_avx2(x, bias) };
         return;
     }
-    x.iter_mut().for_each(|v| *v = tanh(*v));
+    bias_tanh_plain(x, bias);
+}
+
+#[inline(always)]
+fn bias_tanh_plain(x: &mut [f32], bias: &[f32]) {
+    for row in x.chunks_exact_mut(bias.len()) {
+        row.iter_mut()
+            .zip(bias)
+            .for_each(|(v, b)| *v = tanh(*v + b));
+    }
 }
 
 /// The same loop compiled for AVX2 and FMA, which the compiler vectorises eight wide.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn tanh_avx2(x: &mut [f32]) {
-    x.iter_mut().for_each(|v| *v = tanh(*v));
+unsafe fn bias_tanh_avx2(x: &mut [f32], bias: &[f32]) {
+    bias_tanh_plain(x, bias);
 }
 
 /// tanh to within a few float ulps, as a rational function that vectorises (Eigen's

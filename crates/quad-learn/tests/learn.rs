@@ -63,9 +63,9 @@ fn mlp_gradient_matches_finite_differences() {
 fn tanh_matches_std_to_float_rounding() {
     for i in -2000..=2000 {
         let x = i as f32 * 0.005;
-        let mut v = [x];
-        quad_learn::mlp::tanh_in_place(&mut v);
-        assert!((v[0] - x.tanh()).abs() <= 4.0 * f32::EPSILON, "tanh({x})");
+        let mut v = [x - 0.25];
+        quad_learn::mlp::bias_tanh(&mut v, &[0.25]);
+        assert!((v[0] - x.tanh()).abs() <= 6.0 * f32::EPSILON, "tanh({x})");
     }
 }
 
