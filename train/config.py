@@ -19,6 +19,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 CONFIG_DIR = Path(__file__).resolve().parent / "configs"
@@ -73,6 +74,43 @@ def check_name(name: Any, key: str = "name") -> str:
             "anywhere else"
         )
     return name
+
+
+#: Env instance seeds each run seed owns: run seed s seeds its envs from ``s * ENV_SEED_BLOCK``.
+ENV_SEED_BLOCK = 2**32
+
+
+def env_seed(seed: int, num_envs: int) -> int:
+    """The base env seed of a run: instance i of run seed ``seed`` is seeded with
+    ``seed * 2**32 + i`` (docs/training.md, "Seeds").
+
+    Within one VectorEnv this keeps Gymnasium's ``seed + i``; across runs each seed owns
+    its own block of 2^32 instance seeds, so no two runs of different seeds share an env
+    stream (with ``seed + i`` seeds 4 and 5 shared all but one of their instances).
+    Seed 0 keeps the streams it always had.
+
+    Args:
+        seed: The run's seed, an int in [0, 2^32).
+        num_envs: Env instances of the run, in [1, 2^32].
+
+    Raises:
+        TypeError: ``seed`` or ``num_envs`` is not an int.
+        ValueError: Either is out of its range.
+    """
+    for name, value in (("seed", seed), ("num_envs", num_envs)):
+        if isinstance(value, bool) or not isinstance(value, int | np.integer):
+            raise TypeError(f"{name}: expected an int, got {type(value).__name__}")
+    if not 0 <= seed < ENV_SEED_BLOCK:
+        raise ValueError(
+            f"seed: expected a run seed in [0, 2**32), got {seed}; each seed owns 2**32 "
+            "env instance seeds below 2**64"
+        )
+    if not 1 <= num_envs <= ENV_SEED_BLOCK:
+        raise ValueError(
+            f"num_envs: expected 1 to 2**32 instances (one run's block of env seeds), "
+            f"got {num_envs}"
+        )
+    return int(seed) * ENV_SEED_BLOCK
 
 
 def env_kwargs(config: dict[str, Any]) -> dict[str, Any]:

@@ -31,7 +31,7 @@ from typing import Any
 
 import yaml
 
-from train.config import env_kwargs, load_config
+from train.config import env_kwargs, env_seed, load_config
 from train.interface import Interface, interface_wrapper
 from train.policy import (
     CONFIG_FILE,
@@ -77,7 +77,8 @@ class TrainArgs:
             to a YAML file of the same form.
         timesteps: Total env steps to train for (summed over all parallel envs).
         seed: Seed of the policy initialization, the action sampling and the env
-            instances (instance i of the vector env is seeded with ``seed + i``).
+            instances (instance i of the vector env is seeded with ``seed * 2**32 + i``,
+            :func:`train.config.env_seed`, so runs of different seeds share no stream).
         num_envs: Parallel env instances in the one ``QuadVecEnv`` (a single Rust batch).
         out: Output directory; default ``runs/<task>/seed<seed>``.
         torch_threads: ``torch.set_num_threads`` for the run; None = the trainer's choice:
@@ -177,7 +178,8 @@ def make_vec_env(
             (absent or null = no normalization) and ``ppo.gamma`` the discount it
             scales rewards by.
         num_envs: Number of env instances.
-        seed: Instance i is seeded with ``seed + i`` on the first reset.
+        seed: The run's seed: instance i is seeded with ``env_seed(seed, num_envs) + i``
+            (``seed * 2**32 + i``) on the first reset; None = unseeded.
         num_threads: Rust worker threads, None = all cores.
     """
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
@@ -188,7 +190,7 @@ def make_vec_env(
     if num_threads is not None:
         kwargs["num_threads"] = num_threads
     venv = QuadVecEnv(num_envs=num_envs, **kwargs)
-    venv.seed(seed)
+    venv.seed(None if seed is None else env_seed(seed, num_envs))
     interface = Interface.from_config(config)
     if not interface.identity:
         venv = interface_wrapper(venv, interface)
