@@ -179,3 +179,50 @@ class VecCore:
     def wind(self) -> npt.NDArray[np.float64]: ...
     def params_of(self, i: int) -> dict[str, Any]: ...
     def hover_action(self) -> npt.NDArray[np.float32]: ...
+
+class PpoLearner:
+    """PPO's update for a tanh MLP actor-critic on one flat float32 parameter array
+    (layout: :attr:`layout`)."""
+    def __init__(
+        self,
+        actor_sizes: list[int],
+        critic_sizes: list[int],
+        num_threads: int | None = None,
+        eps: float | None = None,
+    ) -> None: ...
+    @property
+    def n_params(self) -> int: ...
+    @property
+    def steps(self) -> int:
+        """Adam steps taken so far."""
+    @property
+    def layout(self) -> list[tuple[str, list[int]]]: ...
+    def act(
+        self,
+        params: npt.NDArray[np.float32],
+        obs: npt.NDArray[np.float32],
+        noise: npt.NDArray[np.float32] | None = None,
+    ) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float32], npt.NDArray[np.float32]]:
+        """(n, obs_dim) -> actions (n, act_dim), values (n,), log-probabilities (n,)."""
+    def update(
+        self,
+        params: npt.NDArray[np.float32],
+        obs: npt.NDArray[np.float32],
+        actions: npt.NDArray[np.float32],
+        logp_old: npt.NDArray[np.float32],
+        advantages: npt.NDArray[np.float32],
+        returns: npt.NDArray[np.float32],
+        seed: int | None = None,
+        **settings: Any,
+    ) -> dict[str, float]:
+        """``n_epochs`` of minibatch steps; ``params`` updated in place."""
+    def loss_and_gradient(
+        self,
+        params: npt.NDArray[np.float32],
+        obs: npt.NDArray[np.float32],
+        actions: npt.NDArray[np.float32],
+        logp_old: npt.NDArray[np.float32],
+        advantages: npt.NDArray[np.float32],
+        returns: npt.NDArray[np.float32],
+        **settings: Any,
+    ) -> tuple[float, npt.NDArray[np.float32]]: ...
