@@ -236,7 +236,78 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
         help="time each of these, seed by seed in turn, in one run (default: --trainer)",
     )
 
+    _add_sweep_parser(sub)
     return parser
+
+
+def _add_sweep_parser(sub: Any) -> None:
+    sweep = sub.add_parser(
+        "sweep", help="Ray Tune: one trial per seed and --set combination (train/sweep.py)"
+    )
+    sweep.add_argument("config", help="a config name (train/configs) or a YAML path")
+    sweep.add_argument("--seeds", default="0", help="run seeds, e.g. 0-9 or 0,3,5 (default 0)")
+    sweep.add_argument(
+        "--set",
+        nargs="+",
+        action="extend",
+        default=[],
+        metavar="KEY=VALUE",
+        help="config overrides; a list value is a grid axis: ppo.learning_rate=[3e-4,1e-3]",
+    )
+    sweep.add_argument("--trainer", choices=TRAINERS, default="fast", help="default fast")
+    sweep.add_argument("--timesteps", type=int, help="env steps per trial (its budget)")
+    sweep.add_argument("--num-envs", type=int, help="envs per trial (default: the config's)")
+    sweep.add_argument("--name", help="experiment name (default <config>-<UTC time>)")
+    sweep.add_argument(
+        "--storage", default="runs/sweeps", help="Tune storage; on a cluster a shared path"
+    )
+    sweep.add_argument("--resume", action="store_true", help="continue the sweep --name")
+    sweep.add_argument("--cpus-per-trial", type=int, default=1, help="default 1")
+    sweep.add_argument("--max-failures", type=int, default=2, help="restarts of a dead trial")
+    sweep.add_argument("--final-episodes", type=int, help="episodes of the final evaluation")
+    sweep.add_argument("--address", help="Ray address (default: the cluster ray.init finds)")
+    sweep.add_argument("--num-cpus", type=int, help="CPUs of a local Ray (no cluster)")
+    sweep.add_argument("--quiet", action="store_true", help="print only the table")
+
+
+def _sweep(ns: argparse.Namespace) -> int:
+    try:
+        from train.sweep import parse_seeds, sweep
+    except ImportError as err:
+        raise SystemExit(f"python -m train sweep needs Ray: pip install '.[ray]' ({err})") from None
+    try:
+        seeds = parse_seeds(ns.seeds)
+    except ValueError as err:
+        raise SystemExit(f"--{err}") from None
+    try:
+        summary = _call_sweep(sweep, ns, seeds)
+    except ValueError as err:
+        raise SystemExit(f"python -m train sweep: {err}") from None
+    if ns.quiet:
+        from train.sweep import markdown
+
+        print(markdown(summary), end="")
+    return 0 if all("error" not in t for t in summary["trials"]) else 1
+
+
+def _call_sweep(sweep: Any, ns: argparse.Namespace, seeds: list[int]) -> dict[str, Any]:
+    return sweep(
+        ns.config,
+        seeds,
+        _set(ns.set),
+        trainer=ns.trainer,
+        timesteps=ns.timesteps,
+        num_envs=ns.num_envs,
+        name=ns.name,
+        storage=ns.storage,
+        resume=ns.resume,
+        cpus_per_trial=ns.cpus_per_trial,
+        max_failures=ns.max_failures,
+        final_episodes=ns.final_episodes,
+        address=ns.address,
+        num_cpus=ns.num_cpus,
+        verbose=not ns.quiet,
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -282,6 +353,8 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
         return 0
     if ns.command == "demo":
         return _demo(ns)
+    if ns.command == "sweep":
+        return _sweep(ns)
     return _timing(ns)
 
 

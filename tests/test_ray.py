@@ -1,0 +1,160 @@
+"""Ray at small scale: a Tune sweep on a local Ray of 2 CPUs, a trial killed and restarted,
+and RLlib PPO on the native VectorEnv. Skipped when Ray is not installed
+(``pip install ".[ray]"``; scripts/setup.sh installs it)."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+pytest.importorskip("ray")
+pytest.importorskip("ray.tune")
+pytest.importorskip("stable_baselines3")
+
+import ray
+
+from train import sweep as sw
+from train.policy import load_policy
+
+#: A trial of a few seconds: 2048 env steps of 16 envs, one epoch, a final check of 16
+#: episodes per scenario.
+TINY = {"fast": {"ppo": {"n_steps": 64, "batch_size": 256, "n_epochs": 1}}}
+TINY_ARGS = {"timesteps": 2048, "num_envs": 16, "final_episodes": 16, "verbose": False}
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    """A local Ray of 2 CPUs for the module's tests, shut down after them."""
+    if ray.is_initialized():
+        ray.shutdown()
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    yield
+    ray.shutdown()
+
+
+def test_seeds_and_grid_parse():
+    assert sw.parse_seeds("0-3,7") == [0, 1, 2, 3, 7]
+    assert sw.parse_seeds("5") == [5]
+    for bad in ("3-1", "a", "-1", "0-"):
+        with pytest.raises(ValueError, match="seeds: expected"):
+            sw.parse_seeds(bad)
+    fixed, axes = sw.grid(
+        {"ppo": {"learning_rate": ["3e-4", 1.0e-3], "n_epochs": 5}, "policy": {"x": [[8, 8]]}}
+    )
+    assert fixed == {"ppo": {"n_epochs": 5}}
+    assert axes == {"ppo.learning_rate": [3e-4, 1e-3], "policy.x": [[8, 8]]}
+    trials = sw.combinations([0, 1], axes)
+    assert len(trials) == 4
+    assert trials[0] == {"ppo.learning_rate": 3e-4, "policy.x": [8, 8], "seed": 0}
+    with pytest.raises(ValueError, match=r"--set ppo\.gamma: an empty list"):
+        sw.grid({"ppo": {"gamma": []}})
+
+
+def test_wilson_interval():
+    lo, hi = sw.wilson(99, 100)
+    # Reference values of the Wilson score interval (z = 1.96) for 99 of 100.
+    assert lo == pytest.approx(0.9455, abs=1e-4) and hi == pytest.approx(0.9982, abs=1e-4)
+    assert sw.wilson(0, 10)[0] == 0.0 and sw.wilson(10, 10)[1] == pytest.approx(1.0)
+    assert sw.wilson(5, 10)[0] == pytest.approx(1 - sw.wilson(5, 10)[1])
+    with pytest.raises(ValueError, match="n: expected at least one trial"):
+        sw.wilson(0, 0)
+    with pytest.raises(ValueError, match="successes: expected between 0 and n"):
+        sw.wilson(11, 10)
+
+
+def test_the_table_groups_seeds_and_counts_unmet_ones_as_slowest():
+    trials = [
+        {
+            "params": {"seed": s, "ppo.lr": lr},
+            "met_at_steps": met,
+            "train_seconds": t,
+            "success/nominal": rate,
+            "episodes/nominal": 100,
+        }
+        for s, lr, met, t, rate in [
+            (0, 1, 1000, 10.0, 1.0),
+            (1, 1, None, 50.0, 0.9),
+            (2, 1, 3000, 30.0, 0.99),
+            (0, 2, None, 60.0, 0.5),
+            (1, 2, None, 60.0, 0.4),
+            (2, 2, 2000, 20.0, 1.0),
+        ]
+    ]
+    groups = {g["values"]["ppo.lr"]: g for g in sw.summarize(trials, ["ppo.lr"])["groups"]}
+    one, two = groups[1], groups[2]
+    assert (one["met"], one["trials"], two["met"]) == (2, 3, 1)
+    assert one["median_seconds_to_criterion"] == 30.0
+    assert two["median_seconds_to_criterion"] is None
+    assert one["seconds_met"] == {"median": 20.0, "min": 10.0, "max": 30.0}
+    assert one["success"]["nominal"]["pooled"] == pytest.approx(289 / 300)
+    assert one["met_ci"] == sw.wilson(2, 3)
+    table = sw.markdown({"groups": list(groups.values())})
+    assert "| ppo.lr=1 | 2/3" in table and "not met" in table
+
+
+def _check_results(summary, seeds):
+    trials = summary["trials"]
+    assert sorted(t["seed"] for t in trials) == seeds, trials
+    for trial in trials:
+        assert "error" not in trial, trial
+        assert trial["env_steps"] >= 2048
+        assert trial["episodes/nominal"] == 16
+        assert 0.0 <= trial["success/nominal"] <= 1.0
+
+
+@pytest.mark.timeout(240)
+def test_a_two_trial_sweep_runs_the_projects_trainer(local_ray, tmp_path):
+    """Two seeds, one trial each, on the local Ray; each trial's policy is in Tune's storage
+    and loads like any run's; trained with different seeds, their weights differ."""
+    summary = sw.sweep("hover_fast", [0, 1], TINY, storage=tmp_path, name="two", **TINY_ARGS)
+    _check_results(summary, [0, 1])
+    assert summary["groups"][0]["trials"] == 2
+    assert (tmp_path / "two" / "sweep.md").read_text().startswith("| combination")
+    saved = sorted((tmp_path / "two").glob("*/checkpoint_000000"))
+    assert len(saved) == 2
+    policies = [load_policy(p) for p in saved]
+    assert {p.config["run"]["args"]["seed"] for p in policies} == {0, 1}
+    obs = np.zeros((1, policies[0].model.observation_space.shape[0]), np.float32)
+    first, second = (p.model.predict(obs, deterministic=True)[0] for p in policies)
+    assert not np.allclose(first, second)
+
+
+@pytest.mark.timeout(240)
+def test_a_killed_trial_is_restarted_by_tune(local_ray, tmp_path, capsys):
+    """SIGKILL the process of the sweep's trial as it starts: Tune restarts it
+    (FailureConfig) and the sweep ends with the trial's result."""
+    pids = tmp_path / "pids" / "trial"
+    killed: list[int] = []
+
+    def kill_first() -> None:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not killed:
+            found = sorted(pids.parent.glob("trial.*")) if pids.parent.is_dir() else []
+            if found:
+                pid = json.loads(found[0].read_text())["pid"]
+                os.kill(pid, signal.SIGKILL)
+                killed.append(pid)
+            time.sleep(0.05)
+
+    watcher = threading.Thread(target=kill_first, daemon=True)
+    watcher.start()
+    summary = sw.sweep(
+        "hover_fast", [3], TINY, storage=tmp_path, name="ft", pid_file=pids, **TINY_ARGS
+    )
+    watcher.join(timeout=5)
+    assert len(killed) == 1
+    started = [json.loads(p.read_text())["pid"] for p in pids.parent.glob("trial.*")]
+    assert len(started) == 2 and killed[0] in started, started
+    _check_results(summary, [3])
+    with capsys.disabled():
+        print(
+            f"\nfault tolerance: killed trial process {killed[0]} (SIGKILL); Tune restarted "
+            f"the trial in process {next(p for p in started if p != killed[0])}, which "
+            f"finished: {summary['trials'][0]}"
+        )
