@@ -158,3 +158,75 @@ def test_a_killed_trial_is_restarted_by_tune(local_ray, tmp_path, capsys):
             f"the trial in process {next(p for p in started if p != killed[0])}, which "
             f"finished: {summary['trials'][0]}"
         )
+
+
+# ----------------------------------------------------------------------------- RLlib
+
+
+@pytest.mark.timeout(240)
+def test_rllib_ppo_trains_on_the_native_vector_env_and_exports_a_policy(local_ray, tmp_path):
+    """Two env runners, each holding one native Quad-v0 VectorEnv (not N sub-envs) with
+    its own block of seeds; a few PPO iterations; the exported policy directory loads with
+    load_policy, acts as the RLlib module does, and flies in train/evaluate.py."""
+    import torch
+
+    from quad_gym.vector_env import QuadVectorEnv
+    from train import evaluate as ev
+    from train.config import load_config
+    from train.ppo import TrainArgs
+    from train.rllib import (
+        algorithm_config,
+        describe_runner,
+        export_policy,
+        runner_seed,
+        sb3_state_dict,
+    )
+
+    overrides = {"ppo": {"n_steps": 32, "batch_size": 256, "n_epochs": 2}}
+    config = load_config("hover_fast", overrides)
+    config["num_envs"] = 8
+    algo = algorithm_config(config, seed=4, num_env_runners=2).build_algo()
+    try:
+        found = algo.env_runner_group.foreach_env_runner(describe_runner, local_env_runner=False)
+        assert sorted(found) == [
+            (k, QuadVectorEnv.__name__, 8, runner_seed(4, k, 8)) for k in (1, 2)
+        ]
+        steps = [int(algo.train()["num_env_steps_sampled_lifetime"]) for _ in range(3)]
+        assert steps[-1] >= 3 * 32 * 8 * 2 and steps == sorted(steps)
+        out = tmp_path / "rllib"
+        export_policy(algo, out, config)
+        policy = load_policy(out)
+        # The exported network and normalisation act as the RLlib module and its filter.
+        rng = np.random.default_rng(0)
+        raw = rng.normal(0.0, 1.0, (5, policy.model.observation_space.shape[0]))
+        module = algo.learner_group._learner.module["default_policy"]
+        weights = {k: v.detach().numpy() for k, v in module.state_dict().items()}
+        state = sb3_state_dict(weights, 2)
+        for key, value in policy.model.state_dict().items():
+            torch.testing.assert_close(value, state[key])
+        inputs = torch.as_tensor(policy.normalize(raw))
+        with torch.no_grad():
+            mean = module.forward_inference({"obs": inputs})["action_dist_inputs"][:, :4]
+        ours, _ = policy.model.predict(policy.normalize(raw), deterministic=True)
+        np.testing.assert_allclose(ours, np.clip(mean.numpy(), -1, 1), rtol=1e-5, atol=1e-6)
+        from ray.rllib.connectors.env_to_module import MeanStdFilter
+
+        pipeline = algo.env_runner_group.local_env_runner._env_to_module
+        (connector,) = [c for c in pipeline.connectors if isinstance(c, MeanStdFilter)]
+        (merged,) = connector._filters.values()
+        np.testing.assert_allclose(
+            policy.normalize(raw), merged(raw, update=False), rtol=1e-4, atol=1e-4
+        )
+        assert np.all(policy.obs_var >= 0) and np.any(policy.obs_mean != 0)
+    finally:
+        algo.stop()
+    groups = [{**ev.SCENARIOS["hover"]["offsets"][0]}]
+    metrics = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 8, 7))
+    assert metrics["episodes"] == 8
+    # Through the command line's own path too: train_rllib with one env runner.
+    from train.rllib import train_rllib
+
+    args = TrainArgs(task="hover_fast", num_envs=8, out=tmp_path / "cli", overrides=overrides)
+    args.verbose = 0
+    run = train_rllib(args, num_env_runners=1, iterations=1)
+    assert load_policy(run).config["run"]["backend"] == "rllib"

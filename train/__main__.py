@@ -127,6 +127,22 @@ def _add_train_args(p: argparse.ArgumentParser, out: str = "--out") -> None:
     )
 
 
+def _add_backend_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--backend",
+        choices=("local", "rllib"),
+        default="local",
+        help="local: --trainer in this process (default); rllib: RLlib PPO on Ray "
+        "(train/rllib.py; pip install '.[ray]')",
+    )
+    p.add_argument(
+        "--num-env-runners",
+        type=int,
+        default=1,
+        help="rllib: env runners, each one native VectorEnv of --num-envs (default 1)",
+    )
+
+
 def _add_trust_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--trust-pickle",
@@ -180,7 +196,9 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m train", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for task in tasks:
-        _add_train_args(sub.add_parser(task, help=f"train PPO on train/configs/{task}.yaml"))
+        task_parser = sub.add_parser(task, help=f"train PPO on train/configs/{task}.yaml")
+        _add_train_args(task_parser)
+        _add_backend_args(task_parser)
 
     ev = sub.add_parser("evaluate", help="open-loop vs geometric vs learned, table and plots")
     ev.add_argument("--hover", type=Path, default=Path("models/hover"), help="hover policy dir")
@@ -324,6 +342,20 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
     if ns.command in tasks:
         from train.ppo import train
 
+        if ns.backend == "rllib":
+            try:
+                import ray  # noqa: F401
+
+                from train.rllib import train_rllib
+            except ImportError as err:
+                raise SystemExit(
+                    f"--backend rllib needs Ray: pip install '.[ray]' ({err})"
+                ) from None
+            try:
+                train_rllib(_train_args(ns.command, ns), ns.num_env_runners)
+            except ValueError as err:
+                raise SystemExit(f"python -m train {ns.command} --backend rllib: {err}") from None
+            return 0
         train(_train_args(ns.command, ns))
         return 0
     if ns.command == "evaluate":
