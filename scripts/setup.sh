@@ -5,7 +5,9 @@
 # PyPI's Linux torch wheels are CUDA builds that do not import without the nvidia-* and
 # cuda-* runtime libraries, so those come either way. triton (1 GB) serves only
 # torch.compile, which nothing here uses: it is left out unless QUAD_GYM_CUDA=1, which
-# installs the whole lock as pip resolves it (for GPU work).
+# installs the whole lock as pip resolves it (for GPU work). The lock includes the `ray`
+# extra (Ray Tune and RLlib, for `python -m train sweep` and `--backend rllib`), so the
+# tests of tests/test_ray.py run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
