@@ -109,13 +109,22 @@ def _check_results(summary, seeds):
 
 
 @pytest.mark.timeout(240)
-def test_a_two_trial_sweep_runs_the_projects_trainer(local_ray, tmp_path):
-    """Two seeds, one trial each, on the local Ray; each trial's policy is in Tune's storage
-    and loads like any run's; trained with different seeds, their weights differ."""
-    summary = sw.sweep("hover_fast", [0, 1], TINY, storage=tmp_path, name="two", **TINY_ARGS)
+def test_a_two_trial_sweep_runs_the_projects_trainer(local_ray, tmp_path, capsys):
+    """``python -m train sweep`` with two seeds, one trial each, on the local Ray; each
+    trial's policy is in Tune's storage and loads like any run's; trained with different
+    seeds, their weights differ."""
+    from train.__main__ import main
+
+    argv = ["sweep", "hover_fast", "--seeds", "0-1", "--timesteps", "2048", "--num-envs", "16"]
+    argv += ["--final-episodes", "16", "--storage", str(tmp_path), "--name", "two", "--quiet"]
+    argv += ["--set", "fast.ppo.n_steps=64", "fast.ppo.batch_size=256", "fast.ppo.n_epochs=1"]
+    assert main(argv) == 0
+    printed = capsys.readouterr().out
+    assert "\n| combination | seeds met" in printed and printed.endswith("32 ep.) |\n")
+    summary = json.loads((tmp_path / "two" / "sweep.json").read_text())
     _check_results(summary, [0, 1])
     assert summary["groups"][0]["trials"] == 2
-    assert (tmp_path / "two" / "sweep.md").read_text().startswith("| combination")
+    assert summary["meta"]["fixed"] == TINY
     saved = sorted((tmp_path / "two").glob("*/checkpoint_000000"))
     assert len(saved) == 2
     policies = [load_policy(p) for p in saved]
@@ -123,6 +132,19 @@ def test_a_two_trial_sweep_runs_the_projects_trainer(local_ray, tmp_path):
     obs = np.zeros((1, policies[0].model.observation_space.shape[0]), np.float32)
     first, second = (p.model.predict(obs, deterministic=True)[0] for p in policies)
     assert not np.allclose(first, second)
+
+
+def test_the_sweep_command_line_rejects_bad_input(local_ray, tmp_path):
+    from train.__main__ import main
+
+    with pytest.raises(SystemExit, match="--seeds: expected ranges"):
+        main(["sweep", "hover_fast", "--seeds", "x"])
+    with pytest.raises(SystemExit, match="resume: no sweep to continue"):
+        main(["sweep", "hover_fast", "--resume", "--name", "none", "--storage", str(tmp_path)])
+    with pytest.raises(SystemExit, match="cpus_per_trial: expected at least 1"):
+        main(["sweep", "hover_fast", "--cpus-per-trial", "0"])
+    with pytest.raises(SystemExit, match="num_env_runners: expected 0 or more"):
+        main(["hover_fast", "--backend", "rllib", "--num-env-runners", "-1"])
 
 
 @pytest.mark.timeout(240)
@@ -173,7 +195,6 @@ def test_rllib_ppo_trains_on_the_native_vector_env_and_exports_a_policy(local_ra
     from quad_gym.vector_env import QuadVectorEnv
     from train import evaluate as ev
     from train.config import load_config
-    from train.ppo import TrainArgs
     from train.rllib import (
         algorithm_config,
         describe_runner,
@@ -223,10 +244,12 @@ def test_rllib_ppo_trains_on_the_native_vector_env_and_exports_a_policy(local_ra
     groups = [{**ev.SCENARIOS["hover"]["offsets"][0]}]
     metrics = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 8, 7))
     assert metrics["episodes"] == 8
-    # Through the command line's own path too: train_rllib with one env runner.
-    from train.rllib import train_rllib
+    # Through the command line too: one env runner, until 600 env steps are sampled.
+    from train.__main__ import main
 
-    args = TrainArgs(task="hover_fast", num_envs=8, out=tmp_path / "cli", overrides=overrides)
-    args.verbose = 0
-    run = train_rllib(args, num_env_runners=1, iterations=1)
-    assert load_policy(run).config["run"]["backend"] == "rllib"
+    argv = ["hover_fast", "--backend", "rllib", "--num-env-runners", "1", "--quiet"]
+    argv += ["--timesteps", "600", "--num-envs", "8", "--out", str(tmp_path / "cli")]
+    argv += ["--set", "ppo.n_steps=32", "ppo.batch_size=256", "ppo.n_epochs=1"]
+    assert main(argv) == 0
+    record = load_policy(tmp_path / "cli").config["run"]
+    assert record["backend"] == "rllib" and record["env_steps"] >= 600

@@ -285,7 +285,7 @@ def _add_sweep_parser(sub: Any) -> None:
     sweep.add_argument("--final-episodes", type=int, help="episodes of the final evaluation")
     sweep.add_argument("--address", help="Ray address (default: the cluster ray.init finds)")
     sweep.add_argument("--num-cpus", type=int, help="CPUs of a local Ray (no cluster)")
-    sweep.add_argument("--quiet", action="store_true", help="print only the table")
+    sweep.add_argument("--quiet", action="store_true", help="less of Tune's progress output")
 
 
 def _sweep(ns: argparse.Namespace) -> int:

@@ -439,6 +439,8 @@ def train_rllib(args: Any, num_env_runners: int = 1, iterations: int | None = No
     """
     import ray
 
+    if num_env_runners < 0:
+        raise ValueError(f"num_env_runners: expected 0 or more, got {num_env_runners}")
     for name in ("resume", "init", "checkpoint_every"):
         if getattr(args, name, None):
             raise ValueError(
