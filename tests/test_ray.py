@@ -132,6 +132,11 @@ def test_a_two_trial_sweep_runs_the_projects_trainer(local_ray, tmp_path, capsys
     obs = np.zeros((1, policies[0].model.observation_space.shape[0]), np.float32)
     first, second = (p.model.predict(obs, deterministic=True)[0] for p in policies)
     assert not np.allclose(first, second)
+    # Resumed, a finished sweep runs nothing again and gives the same table.
+    (tmp_path / "two" / "sweep.json").unlink()
+    assert main(["sweep", "other", "--resume", "--name", "two", "--storage", str(tmp_path)]) == 0
+    again = json.loads((tmp_path / "two" / "sweep.json").read_text())
+    assert again["trials"] == summary["trials"] and again["meta"]["task"] == "hover_fast"
 
 
 def test_the_sweep_command_line_rejects_bad_input(local_ray, tmp_path):

@@ -243,7 +243,9 @@ def sweep(
         name: The experiment's name under ``storage`` (default ``<config>-<UTC time>``).
         storage: Tune's storage: a local directory, or on a cluster one every node
             reaches (a shared file system, ``s3://...``).
-        resume: Continue the sweep ``storage/name`` (its unfinished and errored trials).
+        resume: Continue the sweep ``storage/name`` (its unfinished and errored trials)
+            with the arguments it was started with (saved in its ``sweep_setup.json``);
+            this call's task, seeds, overrides and trial settings are then not used.
         cpus_per_trial: CPUs Tune reserves per trial (its torch threads).
         max_failures: Times Tune restarts a trial whose process or node died.
         final_episodes: Episodes per scenario of each trial's final evaluation (default:
@@ -275,6 +277,18 @@ def sweep(
         raise ValueError(f"cpus_per_trial: expected at least 1, got {cpus_per_trial}")
     if max_failures < 0:
         raise ValueError(f"max_failures: expected 0 or more, got {max_failures}")
+    if resume and not name:
+        raise ValueError("resume: give the name of the sweep to continue (--resume --name NAME)")
+    storage = str(storage) if "://" in str(storage) else str(Path(storage).resolve())
+    if resume:
+        # The sweep goes on as it was started, whatever this call's other arguments.
+        saved = _load_setup(f"{storage}/{name}")
+        task, trainer, seeds = saved["task"], saved["trainer"], saved["seeds"]
+        from train.config import _merge
+
+        overrides = _merge(saved["fixed"], _nest(saved["axes"]))
+        timesteps, num_envs = saved["timesteps"], saved["num_envs"]
+        cpus_per_trial, final_episodes = saved["threads"], saved["final_episodes"]
     fixed, axes = grid(overrides or {})
     config = load_config(task, _merge_first(fixed, axes))
     if not config.get("criterion"):
@@ -282,10 +296,7 @@ def sweep(
             f"task: {task!r} has no criterion, which a sweep's trials stop on and report; "
             "add a criterion section or pick a config with one"
         )
-    if resume and not name:
-        raise ValueError("resume: give the name of the sweep to continue (--resume NAME)")
     name = name or f"{config['name']}-{time.strftime('%Y%m%d-%H%M%S', time.gmtime())}"
-    storage = str(storage) if "://" in str(storage) else str(Path(storage).resolve())
     setup = {
         "task": str(task),
         "trainer": trainer,
@@ -310,6 +321,7 @@ def sweep(
             raise ValueError(f"resume: no sweep to continue at {path}; check --name/--storage")
         tuner = tune.Tuner.restore(path, trainable=trainable, resume_errored=True)
     else:
+        _save_setup(path, {**setup, "seeds": list(seeds), "fixed": fixed, "axes": axes})
         space: dict[str, Any] = {k: tune.grid_search(v) for k, v in axes.items()}
         space["seed"] = tune.grid_search(list(seeds))
         tuner = tune.Tuner(
@@ -330,6 +342,8 @@ def sweep(
             trials.append({"params": _params(result), "error": str(result.error)})
             continue
         trials.append({"params": _params(result), **_plain_metrics(result.metrics)})
+    # Tune returns trials in the order they finished; the table lists them by the grid.
+    trials.sort(key=_order)
     summary = summarize(trials, list(axes))
     summary["meta"] = {
         "task": str(task),
@@ -352,11 +366,39 @@ def sweep(
     return summary
 
 
+#: What a sweep saves of its arguments beside Tune's state, for ``resume``.
+SETUP_FILE = "sweep_setup.json"
+
+
+def _save_setup(path: str, setup: dict[str, Any]) -> None:
+    if "://" in path:
+        return
+    Path(path).mkdir(parents=True, exist_ok=True)
+    (Path(path) / SETUP_FILE).write_text(json.dumps(setup, indent=1) + "\n")
+
+
+def _load_setup(path: str) -> dict[str, Any]:
+    if "://" in path:
+        raise ValueError(f"resume: continues sweeps in local or shared directories, not {path}")
+    file = Path(path) / SETUP_FILE
+    if not file.is_file():
+        raise ValueError(
+            f"resume: no sweep to continue at {path} (no {SETUP_FILE}); check --name/--storage"
+        )
+    return json.loads(file.read_text())
+
+
 def _merge_first(fixed: dict[str, Any], axes: dict[str, list[Any]]) -> dict[str, Any]:
     """The overrides of the grid's first combination (to check the config's keys)."""
     from train.config import _merge
 
     return _merge(fixed, _nest({k: v[0] for k, v in axes.items()}))
+
+
+def _order(trial: dict[str, Any]) -> tuple[str, int]:
+    params = trial["params"]
+    rest = {k: v for k, v in params.items() if k != "seed"}
+    return json.dumps(rest, sort_keys=True), int(params.get("seed", 0))
 
 
 def _params(result: Any) -> dict[str, Any]:
