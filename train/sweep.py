@@ -13,13 +13,14 @@ criterion's scenarios. Its policy directory goes to Tune's storage as the trial'
 checkpoint, so the policies of trials on other nodes are there too.
 
 Tune's fault tolerance restarts a trial whose process or node died (``--max-failures``
-times, from the start of its training), and ``--resume NAME`` continues a sweep whose
-driver stopped, re-running only the trials that had not finished.
+times, from the start of its training), and ``--resume --name NAME`` continues a sweep
+whose driver stopped, re-running only the trials that had not finished.
 
 The results table (:func:`summarize`, :func:`markdown`) has, per combination: how many
-seeds met the criterion, with a 95% Wilson interval; the median and range of the time and
-env steps to the criterion; and the final success rate of each scenario, median and range
-over seeds and pooled over all their episodes, with a 95% Wilson interval.
+seeds met the criterion, with a 95% Wilson interval; the median and range of the training
+time (seconds, the criterion's own checks excluded) and env steps to the criterion; and
+the final success rate of each scenario, median and range over seeds and pooled over all
+their episodes, with a 95% Wilson interval.
 """
 
 from __future__ import annotations
@@ -507,8 +508,8 @@ def _range(spread: dict[str, float] | None, scale: float = 1.0, fmt: str = "{:.0
 def markdown(summary: dict[str, Any]) -> str:
     """The results table of :func:`summarize`, one row per combination of the grid."""
     lines = [
-        "| combination | seeds met (95% CI) | median s to criterion (unmet = slowest) "
-        "| s to criterion, met: median [min, max] | M env steps, met "
+        "| combination | seeds met (95% CI) | median training s to criterion (unmet = slowest) "
+        "| training s to criterion, met: median [min, max] | M env steps to it, met "
         "| final success: median [min, max]; pooled (95% CI) |",
         "|---|---|---|---|---|---|",
     ]
