@@ -133,7 +133,7 @@ def main(argv: list[str] | None = None) -> int:
     config["ppo"]["n_steps"] = ns.steps
     per_round = ns.steps * ns.num_envs
     # Logical CPUs for all three runners at once (1 + 2), one set idle while another samples.
-    ray.init(num_cpus=3, include_dashboard=False, log_to_driver=False)
+    ray.init(address="local", num_cpus=3, include_dashboard=False, log_to_driver=False)
     single = _single_process(config, ns.num_envs, ns.steps)
     algos = {k: algorithm_config(config, 0, k).build_algo() for k in (1, 2)}
     rates: dict[str, list[float]] = {"single process": [], "rllib K=1": [], "rllib K=2": []}

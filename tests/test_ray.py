@@ -33,7 +33,8 @@ def local_ray():
     """A local Ray of 2 CPUs for the module's tests, shut down after them."""
     if ray.is_initialized():
         ray.shutdown()
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    # A new local Ray even where a cluster is running on this machine.
+    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False)
     yield
     ray.shutdown()
 
