@@ -151,6 +151,8 @@ def test_the_sweep_command_line_rejects_bad_input(local_ray, tmp_path):
         main(["sweep", "hover_fast", "--cpus-per-trial", "0"])
     with pytest.raises(SystemExit, match="num_env_runners: expected 0 or more"):
         main(["hover_fast", "--backend", "rllib", "--num-env-runners", "-1"])
+    with pytest.raises(SystemExit, match="stop_on_criterion: the rllib backend does not"):
+        main(["hover_fast", "--backend", "rllib", "--stop-on-criterion"])
 
 
 @pytest.mark.timeout(240)

@@ -424,8 +424,8 @@ def train_rllib(args: Any, num_env_runners: int = 1, iterations: int | None = No
 
     Args:
         args: A :class:`train.ppo.TrainArgs` (task, timesteps, seed, num_envs, out,
-            env_threads, torch_threads, overrides, verbose; criterion checks, resume,
-            init and checkpoints are not supported by this backend).
+            env_threads, torch_threads, overrides, verbose; ``stop_on_criterion``,
+            ``resume``, ``init`` and checkpoints are not supported by this backend).
         num_env_runners: Remote env runners (Ray actors of one CPU each), each with one
             native VectorEnv of ``num_envs`` instances; 0 samples in the driver.
         iterations: Stop after this many iterations (default: when ``timesteps`` env
@@ -441,7 +441,7 @@ def train_rllib(args: Any, num_env_runners: int = 1, iterations: int | None = No
 
     if num_env_runners < 0:
         raise ValueError(f"num_env_runners: expected 0 or more, got {num_env_runners}")
-    for name in ("resume", "init", "checkpoint_every"):
+    for name in ("resume", "init", "checkpoint_every", "stop_on_criterion"):
         if getattr(args, name, None):
             raise ValueError(
                 f"{name}: the rllib backend does not support it; use --backend sb3 (the default)"
