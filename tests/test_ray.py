@@ -261,3 +261,43 @@ def test_rllib_ppo_trains_on_the_native_vector_env_and_exports_a_policy(local_ra
     assert main(argv) == 0
     record = load_policy(tmp_path / "cli").config["run"]
     assert record["backend"] == "rllib" and record["env_steps"] >= 600
+
+
+@pytest.mark.parametrize("task", ["hover_fast", "waypoint"])
+def test_the_rllib_env_sees_what_the_sb3_chain_gives(task):
+    """The same actions into RLlib's env (native VectorEnv, next-step autoreset, through
+    InterfaceVectorEnv) and into the trainers' SB3 chain (same-step autoreset): equal
+    observations, rewards and final observations over three episodes, so the interface's
+    state (error integral, disturbance estimate) restarts where each episode does."""
+    from train.config import load_config
+    from train.ppo import make_vec_env
+    from train.rllib import make_env
+
+    config = load_config(task, {"env": {"max_episode_steps": 7}, "normalize": None})
+    n, close = 6, {"rtol": 1e-5, "atol": 1e-5}
+    chain = make_vec_env(config, n, 5, num_threads=1)
+    ours = make_env({"config": config, "seed": 5, "num_envs": n, "env_threads": 1})
+    ref = chain.reset()
+    obs, _ = ours.reset()
+    np.testing.assert_allclose(obs, ref, **close)
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        for t in range(7):
+            # Small actions: no crash, so every episode ends by truncation at step 7.
+            actions = rng.uniform(-0.2, 0.2, (n, 4)).astype(np.float32)
+            ref, ref_rewards, dones, infos = chain.step(actions)
+            obs, rewards, terminated, truncated, _ = ours.step(actions)
+            np.testing.assert_allclose(rewards, ref_rewards, **close)
+            assert not terminated.any()
+            if t < 6:
+                assert not dones.any() and not truncated.any()
+                np.testing.assert_allclose(obs, ref, **close)
+            else:
+                assert dones.all() and truncated.all()
+                final = np.stack([info["terminal_observation"] for info in infos])
+                np.testing.assert_allclose(obs, final, **close)
+        # The next-step reset: actions ignored, the new episodes' first observations.
+        obs, *_ = ours.step(rng.uniform(-1, 1, (n, 4)).astype(np.float32))
+        np.testing.assert_allclose(obs, ref, **close)
+    ours.close()
+    chain.close()
