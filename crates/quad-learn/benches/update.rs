@@ -30,13 +30,7 @@ fn bench(c: &mut Criterion) {
         learning_rate: 1e-6,
         n_epochs: 1,
         batch_size: 2048,
-        clip_range: 0.2,
-        ent_coef: 0.0,
-        vf_coef: 0.5,
-        max_grad_norm: 0.5,
-        normalize_advantage: true,
-        target_kl: None,
-        desired_kl: None,
+        ..Hyper::default()
     };
     let mut group = c.benchmark_group("ppo_epoch");
     group.throughput(Throughput::Elements(n as u64));

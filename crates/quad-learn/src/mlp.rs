@@ -78,26 +78,12 @@ impl Mlp {
             let input: &[f32] = if l == 0 { x } else { &before[l - 1] };
             let out = &mut after[0];
             // out (rows, n) = input (rows, k) * W^T, W stored (n, k).
-            // SAFETY: the strides describe `input` (rows x k), `W` read as its transpose
-            // (k x n) and `out` (rows x n), all within their slices.
-            unsafe {
-                matrixmultiply::sgemm(
-                    rows,
-                    k,
-                    n,
-                    1.0,
-                    input.as_ptr(),
-                    k as isize,
-                    1,
-                    params[w..].as_ptr(),
-                    1,
-                    k as isize,
-                    0.0,
-                    out.as_mut_ptr(),
-                    n as isize,
-                    1,
-                );
-            }
+            gemm(
+                View::plain(input, rows, k),
+                View::transposed(&params[w..w + n * k], k, n),
+                0.0,
+                out,
+            );
             let bias = &params[b..b + n];
             if l + 1 < n_layers {
                 bias_tanh(out, bias);
@@ -132,25 +118,12 @@ impl Mlp {
             let input: &[f32] = if l == 0 { x } else { &acts.layers[l - 1] };
             let dz = &acts.grads[l];
             // dW (n, k) += dz^T (n, rows) * input (rows, k).
-            // SAFETY: dz is (rows x n) read transposed, input (rows x k), dW (n x k).
-            unsafe {
-                matrixmultiply::sgemm(
-                    n,
-                    rows,
-                    k,
-                    1.0,
-                    dz.as_ptr(),
-                    1,
-                    n as isize,
-                    input.as_ptr(),
-                    k as isize,
-                    1,
-                    1.0,
-                    grad[w..].as_mut_ptr(),
-                    k as isize,
-                    1,
-                );
-            }
+            gemm(
+                View::transposed(dz, n, rows),
+                View::plain(input, rows, k),
+                1.0,
+                &mut grad[w..w + n * k],
+            );
             let db = &mut grad[b..b + n];
             for row in dz.chunks_exact(n) {
                 db.iter_mut().zip(row).for_each(|(g, d)| *g += d);
@@ -160,31 +133,79 @@ impl Mlp {
                 let dz = &upper[0];
                 let dh = &mut lower[l - 1];
                 // dh (rows, k) = dz (rows, n) * W (n, k).
-                // SAFETY: dz (rows x n), W (n x k), dh (rows x k), all within bounds.
-                unsafe {
-                    matrixmultiply::sgemm(
-                        rows,
-                        n,
-                        k,
-                        1.0,
-                        dz.as_ptr(),
-                        n as isize,
-                        1,
-                        params[w..].as_ptr(),
-                        k as isize,
-                        1,
-                        0.0,
-                        dh.as_mut_ptr(),
-                        k as isize,
-                        1,
-                    );
-                }
+                gemm(
+                    View::plain(dz, rows, n),
+                    View::plain(&params[w..w + n * k], n, k),
+                    0.0,
+                    dh,
+                );
                 // Through tanh: d/dz tanh(z) = 1 - tanh(z)^2.
                 dh.iter_mut()
                     .zip(&acts.layers[l - 1])
                     .for_each(|(g, h)| *g *= 1.0 - h * h);
             }
         }
+    }
+}
+
+/// A `rows x cols` matrix read from a row-major slice, as stored or transposed.
+#[derive(Clone, Copy)]
+struct View<'a> {
+    data: &'a [f32],
+    rows: usize,
+    cols: usize,
+    /// Row and column strides.
+    strides: (isize, isize),
+}
+
+impl<'a> View<'a> {
+    /// `data` holds the matrix row-major.
+    fn plain(data: &'a [f32], rows: usize, cols: usize) -> Self {
+        Self {
+            data,
+            rows,
+            cols,
+            strides: (cols as isize, 1),
+        }
+    }
+
+    /// `data` holds the transpose (`cols x rows`) row-major.
+    fn transposed(data: &'a [f32], rows: usize, cols: usize) -> Self {
+        Self {
+            data,
+            rows,
+            cols,
+            strides: (1, rows as isize),
+        }
+    }
+}
+
+/// `c = beta * c + a * b`, `c` row-major `a.rows x b.cols`.
+///
+/// # Panics
+/// If the shapes do not agree or a slice is shorter than its matrix.
+fn gemm(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) {
+    let (m, k, n) = (a.rows, a.cols, b.cols);
+    assert_eq!(b.rows, k, "inner dimensions");
+    assert!(a.data.len() >= m * k && b.data.len() >= k * n && c.len() >= m * n);
+    // SAFETY: each view's strides address only elements within its asserted length.
+    unsafe {
+        matrixmultiply::sgemm(
+            m,
+            k,
+            n,
+            1.0,
+            a.data.as_ptr(),
+            a.strides.0,
+            a.strides.1,
+            b.data.as_ptr(),
+            b.strides.0,
+            b.strides.1,
+            beta,
+            c.as_mut_ptr(),
+            n as isize,
+            1,
+        );
     }
 }
 

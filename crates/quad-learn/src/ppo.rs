@@ -112,6 +112,24 @@ pub struct Hyper {
     pub desired_kl: Option<f32>,
 }
 
+impl Default for Hyper {
+    /// stable-baselines3's `PPO` defaults.
+    fn default() -> Self {
+        Self {
+            learning_rate: 3e-4,
+            n_epochs: 10,
+            batch_size: 64,
+            clip_range: 0.2,
+            ent_coef: 0.0,
+            vf_coef: 0.5,
+            max_grad_norm: 0.5,
+            normalize_advantage: true,
+            target_kl: None,
+            desired_kl: None,
+        }
+    }
+}
+
 /// Adam's moment estimates (torch's `Adam` with betas 0.9 / 0.999).
 #[derive(Clone, Debug)]
 pub struct Adam {

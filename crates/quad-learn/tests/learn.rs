@@ -12,13 +12,8 @@ fn hyper() -> Hyper {
         learning_rate: 1e-3,
         n_epochs: 3,
         batch_size: 600,
-        clip_range: 0.2,
         ent_coef: 0.01,
-        vf_coef: 0.5,
-        max_grad_norm: 0.5,
-        normalize_advantage: true,
-        target_kl: None,
-        desired_kl: None,
+        ..Hyper::default()
     }
 }
 

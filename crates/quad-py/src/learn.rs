@@ -1,6 +1,8 @@
 //! `PpoLearner`: the native PPO update of `quad-learn` on numpy arrays.
 
-use numpy::{PyArray1, PyArray2, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{
+    PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quad_learn::{ActorCritic, Hyper, Learner, Mlp, Rollout};
@@ -49,7 +51,7 @@ fn column<'py>(
     key: &str,
     v: &Bound<'py, PyAny>,
     n: usize,
-) -> PyResult<numpy::PyReadonlyArray1<'py, f32>> {
+) -> PyResult<PyReadonlyArray1<'py, f32>> {
     let a = v.cast::<PyArray1<f32>>().map_err(|_| {
         type_error(
             py,
@@ -73,7 +75,7 @@ fn matrix<'py>(
     key: &str,
     v: &Bound<'py, PyAny>,
     cols: usize,
-) -> PyResult<numpy::PyReadonlyArray2<'py, f32>> {
+) -> PyResult<PyReadonlyArray2<'py, f32>> {
     let a = v.cast::<PyArray2<f32>>().map_err(|_| {
         type_error(
             py,
@@ -118,18 +120,7 @@ fn finite<'a>(
 
 /// The hyperparameters, each checked and named.
 fn hyper(py: Python<'_>, kw: Option<&Bound<'_, PyDict>>) -> PyResult<Hyper> {
-    let mut h = Hyper {
-        learning_rate: 3e-4,
-        n_epochs: 10,
-        batch_size: 64,
-        clip_range: 0.2,
-        ent_coef: 0.0,
-        vf_coef: 0.5,
-        max_grad_norm: 0.5,
-        normalize_advantage: true,
-        target_kl: None,
-        desired_kl: None,
-    };
+    let mut h = Hyper::default();
     let Some(kw) = kw else { return Ok(h) };
     let positive = |key: &str, v: &Bound<'_, PyAny>| -> PyResult<f32> {
         let x = number(py, key, v)?;
@@ -208,6 +199,57 @@ fn hyper(py: Python<'_>, kw: Option<&Bound<'_, PyDict>>) -> PyResult<Hyper> {
         }
     }
     Ok(h)
+}
+
+/// The rollout arrays of `update` and `loss_and_gradient`, each checked by name.
+struct Arrays<'py> {
+    obs: PyReadonlyArray2<'py, f32>,
+    actions: PyReadonlyArray2<'py, f32>,
+    columns: [PyReadonlyArray1<'py, f32>; 3],
+}
+
+impl<'py> Arrays<'py> {
+    const COLUMNS: [&'static str; 3] = ["logp_old", "advantages", "returns"];
+
+    fn read(py: Python<'py>, net: &ActorCritic, args: [&Bound<'py, PyAny>; 5]) -> PyResult<Self> {
+        let [obs, actions, columns @ ..] = args;
+        let obs = matrix(py, "obs", obs, net.obs_dim())?;
+        let n = obs.shape()[0];
+        let actions = matrix(py, "actions", actions, net.act_dim())?;
+        if actions.shape()[0] != n {
+            return Err(value_error(
+                py,
+                format!(
+                    "actions: expected {n} rows as obs has, got {}",
+                    actions.shape()[0]
+                ),
+            ));
+        }
+        let [a, b, c] = columns;
+        let [ka, kb, kc] = Self::COLUMNS;
+        let columns = [
+            column(py, ka, a, n)?,
+            column(py, kb, b, n)?,
+            column(py, kc, c, n)?,
+        ];
+        Ok(Self {
+            obs,
+            actions,
+            columns,
+        })
+    }
+
+    fn rollout(&self, py: Python<'_>) -> PyResult<Rollout<'_>> {
+        let [a, b, c] = &self.columns;
+        let [ka, kb, kc] = Self::COLUMNS;
+        Ok(Rollout {
+            obs: finite(py, "obs", self.obs.as_slice())?,
+            actions: finite(py, "actions", self.actions.as_slice())?,
+            logp_old: finite(py, ka, a.as_slice())?,
+            advantages: finite(py, kb, b.as_slice())?,
+            returns: finite(py, kc, c.as_slice())?,
+        })
+    }
 }
 
 #[pymethods]
@@ -304,22 +346,11 @@ impl PyPpoLearner {
             Some(s) => integer_in(py, "seed", s, 0, i64::MAX)? as u64,
         };
         let stats = entry_mut(slf, "PpoLearner.update", |s| {
-            let (od, ad) = (s.learner.net().obs_dim(), s.learner.net().act_dim());
-            let o = matrix(py, "obs", obs, od)?;
-            let n = o.shape()[0];
-            let a = matrix(py, "actions", actions, ad)?;
-            if a.shape()[0] != n {
-                return Err(value_error(
-                    py,
-                    format!(
-                        "actions: expected {n} rows as obs has, got {}",
-                        a.shape()[0]
-                    ),
-                ));
-            }
-            let lp = column(py, "logp_old", logp_old, n)?;
-            let adv = column(py, "advantages", advantages, n)?;
-            let ret = column(py, "returns", returns, n)?;
+            let arrays = Arrays::read(
+                py,
+                s.learner.net(),
+                [obs, actions, logp_old, advantages, returns],
+            )?;
             let np_ = s.learner.net().n_params();
             let p = params.cast::<PyArray1<f32>>().map_err(|_| {
                 type_error(
@@ -342,13 +373,7 @@ impl PyPpoLearner {
                     "params: the array is not writeable or is borrowed elsewhere",
                 )
             })?;
-            let rollout = Rollout {
-                obs: finite(py, "obs", o.as_slice())?,
-                actions: finite(py, "actions", a.as_slice())?,
-                logp_old: finite(py, "logp_old", lp.as_slice())?,
-                advantages: finite(py, "advantages", adv.as_slice())?,
-                returns: finite(py, "returns", ret.as_slice())?,
-            };
+            let rollout = arrays.rollout(py)?;
             let p = p
                 .as_slice_mut()
                 .map_err(|_| value_error(py, "params: expected a C-contiguous array"))?;
@@ -441,31 +466,14 @@ impl PyPpoLearner {
         let py = slf.py();
         let h = hyper(py, settings)?;
         let (loss, grad) = entry_mut(slf, "PpoLearner.loss_and_gradient", |s| {
-            let (od, ad) = (s.learner.net().obs_dim(), s.learner.net().act_dim());
-            let o = matrix(py, "obs", obs, od)?;
-            let n = o.shape()[0];
-            let a = matrix(py, "actions", actions, ad)?;
-            let lp = column(py, "logp_old", logp_old, n)?;
-            let adv = column(py, "advantages", advantages, n)?;
-            let ret = column(py, "returns", returns, n)?;
+            let arrays = Arrays::read(
+                py,
+                s.learner.net(),
+                [obs, actions, logp_old, advantages, returns],
+            )?;
             let p = column(py, "params", params, s.learner.net().n_params())?;
-            let rollout = Rollout {
-                obs: finite(py, "obs", o.as_slice())?,
-                actions: finite(py, "actions", a.as_slice())?,
-                logp_old: finite(py, "logp_old", lp.as_slice())?,
-                advantages: finite(py, "advantages", adv.as_slice())?,
-                returns: finite(py, "returns", ret.as_slice())?,
-            };
-            if a.shape()[0] != n {
-                return Err(value_error(
-                    py,
-                    format!(
-                        "actions: expected {n} rows as obs has, got {}",
-                        a.shape()[0]
-                    ),
-                ));
-            }
             let p = finite(py, "params", p.as_slice())?;
+            let rollout = arrays.rollout(py)?;
             Ok(s.learner.loss_and_gradient(p, &rollout, &h))
         })?;
         Ok((loss, PyArray1::from_vec(py, grad)))
