@@ -103,7 +103,14 @@ def test_the_stepper_sees_what_sb3s_wrappers_give(task):
     )
 
 
-def _run(out: Path, timesteps: int, seed: int = 0, init: Path | None = None, **overrides) -> Path:
+def _run(
+    out: Path,
+    timesteps: int,
+    seed: int = 0,
+    init: Path | None = None,
+    torch_threads: int | None = None,
+    **overrides,
+) -> Path:
     fast = {"num_envs": 32, "ppo": {"n_steps": 16, "batch_size": 256, "n_epochs": 2}}
     fast.update(overrides.pop("fast", {}))
     args = TrainArgs(
@@ -117,6 +124,7 @@ def _run(out: Path, timesteps: int, seed: int = 0, init: Path | None = None, **o
         verbose=0,
         overrides={"fast": fast, "criterion": {"always": False}, **overrides},
         init=init,
+        torch_threads=torch_threads,
     )
     return train_fast(args)
 
@@ -142,6 +150,17 @@ def test_the_same_seed_gives_the_same_weights(tmp_path):
     for key in state_a:
         assert torch.equal(state_a[key], state_b[key]), key
     assert any(not torch.equal(state_a[k], state_c[k]) for k in state_a)
+
+
+def test_the_weights_do_not_depend_on_the_thread_count(tmp_path):
+    """The policy's initialisation, the native learner and its rollouts all give the same
+    bits on one thread as on two."""
+    one, two = (
+        load_weights(_run(tmp_path / str(t), 1536, seed=2, torch_threads=t) / POLICY_FILE)
+        for t in (1, 2)
+    )
+    for key, value in one["state_dict"].items():
+        assert torch.equal(value, two["state_dict"][key]), key
 
 
 def test_init_starts_from_a_saved_policy(tmp_path):

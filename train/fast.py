@@ -47,7 +47,14 @@ from train.policy import (
     policy_kwargs,
     save_policy,
 )
-from train.ppo import TrainArgs, _start_from, criterion_record, learner_device, make_vec_env
+from train.ppo import (
+    TrainArgs,
+    _start_from,
+    criterion_record,
+    learner_device,
+    make_vec_env,
+    one_torch_thread,
+)
 
 #: Keys of the ``ppo`` section this trainer reads (SB3 ``PPO`` meanings), with SB3's
 #: defaults.
@@ -260,18 +267,19 @@ def train_fast(args: TrainArgs) -> Path:
     kwargs = policy_kwargs(config.get("policy", {}))
     if kwargs["activation_fn"] is torch.nn.Tanh:
         kwargs["activation_fn"] = fast_tanh_module()
-    model = PPO(
-        "MlpPolicy",
-        venv,
-        learning_rate=float(ppo["learning_rate"]),
-        n_steps=1,
-        batch_size=num_envs,
-        gamma=gamma,
-        policy_kwargs=kwargs,
-        seed=args.seed,
-        device=learner_device(),
-        verbose=0,
-    )
+    with one_torch_thread():
+        model = PPO(
+            "MlpPolicy",
+            venv,
+            learning_rate=float(ppo["learning_rate"]),
+            n_steps=1,
+            batch_size=num_envs,
+            gamma=gamma,
+            policy_kwargs=kwargs,
+            seed=args.seed,
+            device=learner_device(),
+            verbose=0,
+        )
     if args.init is not None:
         _start_from(model, venv, Path(args.init), args.trust_pickle)
     policy = model.policy

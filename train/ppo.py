@@ -25,6 +25,8 @@ fields of :class:`TrainArgs`; the YAML keys are described in ``docs/training.md`
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -152,6 +154,21 @@ def _lr_schedule(ppo: dict[str, Any]) -> Any:
 
 
 # ----------------------------------------------------------------------------- envs
+
+
+@contextmanager
+def one_torch_thread() -> Iterator[None]:
+    """torch on one thread within the block: a policy's orthogonal initialisation (a QR
+    factorisation) differs in its last bits with torch's thread count, and the same seed
+    must give the same weights whatever ``--torch-threads`` says."""
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
 
 
 def learner_device() -> str:
@@ -364,22 +381,23 @@ def train(args: TrainArgs) -> Path:
         out = Path("runs") / config["name"] / f"seed{args.seed}"
     out.mkdir(parents=True, exist_ok=True)
 
-    torch.set_num_threads(args.torch_threads or 1)
     set_random_seed(args.seed)
     ppo_kwargs = dict(config.get("ppo", {}))
     learning_rate = _lr_schedule(ppo_kwargs)
     venv = make_vec_env(config, num_envs, args.seed, num_threads=args.env_threads)
-    model = PPO(
-        "MlpPolicy",
-        venv,
-        learning_rate=learning_rate,
-        policy_kwargs=_policy_kwargs(config.get("policy", {})),
-        tensorboard_log=str(out / "tb") if args.tensorboard else None,
-        seed=args.seed,
-        device=learner_device(),
-        verbose=1 if args.verbose >= 2 else 0,
-        **ppo_kwargs,
-    )
+    with one_torch_thread():
+        model = PPO(
+            "MlpPolicy",
+            venv,
+            learning_rate=learning_rate,
+            policy_kwargs=_policy_kwargs(config.get("policy", {})),
+            tensorboard_log=str(out / "tb") if args.tensorboard else None,
+            seed=args.seed,
+            device=learner_device(),
+            verbose=1 if args.verbose >= 2 else 0,
+            **ppo_kwargs,
+        )
+    torch.set_num_threads(args.torch_threads or 1)
     if args.init is not None:
         _start_from(model, venv, Path(args.init), args.trust_pickle)
     if source is not None:
