@@ -1,4 +1,4 @@
-"""Command line: ``python -m train {hover,waypoint,evaluate,render,demo,timing} ...``.
+"""Command line: ``python -m train {hover,waypoint,evaluate,render,export,demo,timing} ...``.
 
 Examples::
 
@@ -6,6 +6,7 @@ Examples::
     python -m train waypoint --set ppo.learning_rate=5e-4
     python -m train evaluate --hover models/hover --waypoint models/waypoint --out results
     python -m train render models/hover --out hover.mp4   # watch a policy fly
+    python -m train export models/hover --format all       # ONNX and C for the drone
     python -m train demo                 # train hover_fast to the criterion, then evaluate it
     python -m train timing --seeds 4 5 6 # time to the hover criterion, median of seeds
 """
@@ -215,6 +216,11 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
     render.add_argument("--fps", type=float, help="frame rate (default: the control rate)")
     _add_trust_arg(render)
 
+    export = sub.add_parser("export", help="write a policy as ONNX and C99, checked against torch")
+    export.add_argument("policy", type=Path, metavar="RUN", help="policy directory (a run)")
+    export.add_argument("--format", choices=["onnx", "c", "all"], default="all")
+    export.add_argument("--out", type=Path, help="output directory (default RUN/export)")
+
     demo = sub.add_parser(
         "demo", help=f"train {DEMO_CONFIG} until the hover criterion is met, then evaluate it"
     )
@@ -279,6 +285,11 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
             ns.policy, ns.out, ns.seconds, ns.seed, ns.fps, trusted=ns.trust_pickle
         )
         print(f"wrote {ns.out} ({frames} frames)")
+        return 0
+    if ns.command == "export":
+        from train.export import export, summary
+
+        print(summary(export(ns.policy, ns.out, ns.format)))
         return 0
     if ns.command == "demo":
         return _demo(ns)

@@ -1,0 +1,164 @@
+"""Policy export (train/export.py): C99 and ONNX against torch on real episodes, the C
+on-board pipeline against ``Policy.predict``, sizes against the Crazyflie's STM32F405."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("stable_baselines3")
+pytest.importorskip("yaml")
+
+from train import export as ex
+from train.policy import Policy, load_policy
+
+pytestmark = [
+    pytest.mark.usefixtures("one_torch_thread"),
+    pytest.mark.skipif(ex.compiler() is None, reason="no C compiler"),
+]
+
+ROOT = Path(__file__).resolve().parents[1]
+#: Observations the C and ONNX functions are checked on (the issue's count).
+COUNT = 10_000
+
+
+@pytest.fixture(scope="module", params=["hover", "waypoint"])
+def flown(request):
+    """A shipped policy and 10,000 observations of its own episodes (wind, gusts and
+    randomised airframes of its training env)."""
+    policy = load_policy(ROOT / "models" / request.param)
+    return policy, ex.episode_inputs(policy, COUNT, num_envs=50, seed=7)
+
+
+def _inputs(episodes: ex.Episodes) -> np.ndarray:
+    return episodes.inputs.reshape(-1, episodes.inputs.shape[-1])[:COUNT]
+
+
+def test_c_compiles_cleanly_with_strict_flags(tmp_path):
+    for name in ("hover", "waypoint", "hover_residual"):
+        c_path, _, _ = ex.to_c(load_policy(ROOT / "models" / name), tmp_path)
+        ex.compile_c(c_path, tmp_path / f"{name}.o", "-pedantic", "-c")
+        text = c_path.read_text()
+        assert "malloc" not in text and "#include <math.h>" in text
+        # Only the C standard library: no other header than math.h and its own.
+        assert set(re.findall(r"#include\s+(\S+)", text)) == {"<math.h>", '"policy.h"'}
+
+
+def test_c_matches_torch_on_episode_observations(flown, tmp_path):
+    policy, episodes = flown
+    inputs = _inputs(episodes)
+    assert inputs.shape[0] == COUNT
+    c_path, _, _ = ex.to_c(policy, tmp_path)
+    got = ex.CPolicy(c_path, tmp_path).eval(inputs)
+    want = ex.reference_actions(policy, inputs)
+    assert np.max(np.abs(got - want)) <= 1e-5
+    # The episodes reach beyond the deterministic hover: the check covers saturation too.
+    assert np.ptp(want) > 0.5
+
+
+def test_onnx_matches_torch_on_episode_observations(flown, tmp_path):
+    pytest.importorskip("onnxruntime")
+    policy, episodes = flown
+    inputs = _inputs(episodes)
+    path = ex.to_onnx(policy, tmp_path / "policy.onnx")
+    got = ex.onnx_actions(path, inputs)
+    assert np.max(np.abs(got - ex.reference_actions(policy, inputs))) <= 1e-5
+
+
+def test_c_pipeline_reproduces_policy_predict(flown, tmp_path):
+    """policy_step (interface + network, float32, one state per vehicle) flies the
+    recorded episodes with the commands Policy.predict gave, from the env observations."""
+    policy, episodes = flown
+    c_path, _, _ = ex.to_c(policy, tmp_path)
+    built = ex.CPolicy(c_path, tmp_path)
+    assert built.has_step
+    # The network inputs agree to float32 rounding (m, m/s, m/s^2, m s) ...
+    inputs = built.fly(episodes, observe=True)
+    assert np.max(np.abs(inputs - episodes.inputs)) <= 1e-5
+    # ... and so the commands, within 1e-3 of the full speed (docs/deployment.md: the
+    # heading-frame R21 input is rounding noise with a tiny training variance).
+    commands = built.fly(episodes)
+    w_max = policy.interface.w_max
+    assert np.max(np.abs(commands - episodes.commands)) <= 1e-3 * w_max
+    assert np.median(np.abs(commands - episodes.commands)) <= 1e-6 * w_max
+
+
+def test_c_pipeline_state_matters(flown, tmp_path):
+    """A state the firmware forgets to carry (reset every step) changes the commands:
+    the pipeline check above can fail."""
+    policy, episodes = flown
+    c_path, _, _ = ex.to_c(policy, tmp_path)
+    always = ex.Episodes(
+        episodes.env_obs, np.ones_like(episodes.starts), episodes.inputs, episodes.commands
+    )
+    commands = ex.CPolicy(c_path, tmp_path).fly(always)
+    assert np.max(np.abs(commands - episodes.commands)) > 1e-2 * policy.interface.w_max
+
+
+def test_residual_policy_exports_the_network_only(tmp_path):
+    policy = load_policy(ROOT / "models" / "hover_residual")
+    c_path, h_path, _ = ex.to_c(policy, tmp_path)
+    assert "policy_step" not in h_path.read_text()
+    built = ex.CPolicy(c_path, tmp_path)
+    assert not built.has_step
+    x = np.random.default_rng(0).normal(size=(500, 25)).astype(np.float32)
+    assert np.max(np.abs(built.eval(x) - ex.reference_actions(policy, x))) <= 1e-5
+
+
+@pytest.mark.parametrize("activation", ["relu", "elu", "leaky_relu", "tanh"])
+def test_every_activation_and_no_normalization(activation, tmp_path):
+    """A network with three hidden layers of uneven width, unnormalized inputs."""
+    pytest.importorskip("onnxruntime")
+    import torch
+    from gymnasium import spaces
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    from train.policy import policy_kwargs
+
+    torch.manual_seed(0)
+    net = ActorCriticPolicy(
+        spaces.Box(-np.inf, np.inf, (22,), np.float32),
+        spaces.Box(-1.0, 1.0, (4,), np.float32),
+        lambda _: 0.0,
+        **policy_kwargs({"net_arch": [48, 16, 40], "activation_fn": activation}),
+    )
+    with torch.no_grad():
+        # SB3 starts the head at gain 0.01: scaled and offset, some actions pass +-1.
+        net.action_net.weight.mul_(50.0)
+        net.action_net.bias[:2] = torch.tensor([1.0, -1.0])
+    policy = Policy(net, None, None, config={})
+    x = np.random.default_rng(1).normal(size=(2000, 22)).astype(np.float32) * 3.0
+    want = ex.reference_actions(policy, x)
+    c_path, _, _ = ex.to_c(policy, tmp_path)
+    assert np.max(np.abs(ex.CPolicy(c_path, tmp_path).eval(x) - want)) <= 1e-5
+    got = ex.onnx_actions(ex.to_onnx(policy, tmp_path / "p.onnx"), x)
+    assert np.max(np.abs(got - want)) <= 1e-5
+    assert np.mean(np.abs(want) == 1.0) > 0.005  # the clip to the bounds is exercised
+
+
+def test_export_command_writes_checks_and_prints_sizes(tmp_path, capsys):
+    pytest.importorskip("onnxruntime")
+    from train.__main__ import main
+
+    assert main(["export", str(ROOT / "models" / "hover"), "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    print(out)
+    assert {p.name for p in tmp_path.iterdir()} == {
+        "policy.onnx",
+        "policy.c",
+        "policy.h",
+        "export.json",
+    }
+    flash = int(re.search(r"flash ([\d,]+) bytes", out).group(1).replace(",", ""))
+    ram = int(re.search(r"RAM ([\d,]+) bytes", out).group(1).replace(",", ""))
+    # The shipped policies fit with room to spare: under a tenth of each.
+    assert 0 < flash < ex.FLASH_BYTES / 10 and 0 < ram < ex.RAM_BYTES / 10
+    assert "max |onnxruntime - torch|" in out and "policy_step vs Policy.predict" in out
+
+
+def test_export_rejects_an_unknown_format(tmp_path):
+    with pytest.raises(ValueError, match="format: expected one of"):
+        ex.export(ROOT / "models" / "hover", tmp_path, "tflite")
