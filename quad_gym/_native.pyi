@@ -65,6 +65,17 @@ class QuadParams:
         """Linear body drag, N s/m."""
     @property
     def layout(self) -> Literal["plus", "x"]: ...
+    @property
+    def ground_effect(self) -> float:
+        """Ground-effect strength k (1 = Cheeseman-Bennett, 0 = off)."""
+    @property
+    def rotor_radius(self) -> float:
+        """m (the ground effect's length scale)."""
+    @property
+    def rotor_drag(self) -> tuple[float, float, float]:
+        """Rotor drag (c1, c2, c3), N s/m per rad/s of summed rotor speed (0 = off)."""
+    def ground_effect_gain(self, z: float) -> float:
+        """Thrust gain of the ground effect at height z (m) over z = 0."""
 
 class Sim:
     """A batch of n quadcopters (see docs/sim-api.md)."""

@@ -53,6 +53,8 @@ _PARAM_KEYS = (
     "layout",
 )
 _OPTIONAL_KEYS = ("motor_time_constant", "drag")
+#: Air effects the baselines do not model: kept and passed on, None = the core's default.
+_AIR_KEYS = ("ground_effect", "rotor_radius", "rotor_drag")
 
 
 @dataclass(frozen=True, eq=False)
@@ -70,6 +72,8 @@ class VehicleParams:
         layout: ``"plus"`` or ``"x"`` (see ``docs/conventions.md``).
         motor_time_constant: First-order motor lag tau_m, s (0 = none).
         drag: Linear body-frame drag diagonal D, N s/m, shape (3,).
+        ground_effect, rotor_radius, rotor_drag: The air effects of ``quad_gym.QuadParams``
+            (None: its default), which the baselines ignore.
     """
 
     mass: float
@@ -82,6 +86,9 @@ class VehicleParams:
     layout: str
     motor_time_constant: float = 0.0
     drag: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    ground_effect: float | None = None
+    rotor_radius: float | None = None
+    rotor_drag: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
         """Convert fields to floats and arrays, and validate them with the simulator's own
@@ -97,6 +104,11 @@ class VehicleParams:
         object.__setattr__(self, "inertia", inertia)
         object.__setattr__(self, "drag", drag)
         object.__setattr__(self, "layout", str(self.layout).lower())
+        if self.rotor_drag is not None:
+            object.__setattr__(self, "rotor_drag", tuple(float(x) for x in self.rotor_drag))
+        for name in ("ground_effect", "rotor_radius"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, float(getattr(self, name)))
         for name in (*_PARAM_KEYS, *_OPTIONAL_KEYS):
             if name not in ("inertia", "drag", "layout"):
                 object.__setattr__(self, name, float(getattr(self, name)))
@@ -127,11 +139,12 @@ class VehicleParams:
         values = {name: getattr(self, name) for name in _PARAM_KEYS + _OPTIONAL_KEYS}
         values["inertia"] = tuple(float(x) for x in self.inertia)
         values["drag"] = tuple(float(x) for x in self.drag)
+        values.update({k: getattr(self, k) for k in _AIR_KEYS if getattr(self, k) is not None})
         return values
 
     def replace(self, **changes: Any) -> VehicleParams:
         """Return a copy with some fields changed (e.g. ``mass=1.2``)."""
-        values = {name: getattr(self, name) for name in _PARAM_KEYS + _OPTIONAL_KEYS}
+        values = {name: getattr(self, name) for name in _PARAM_KEYS + _OPTIONAL_KEYS + _AIR_KEYS}
         values.update(changes)
         return VehicleParams(**values)
 
@@ -169,7 +182,7 @@ def as_params(params: Any) -> VehicleParams:
         return _preset(params)
     if isinstance(params, Mapping):
         values = dict(params)
-        unknown = set(values) - set(_PARAM_KEYS + _OPTIONAL_KEYS + ("preset",))
+        unknown = set(values) - set(_PARAM_KEYS + _OPTIONAL_KEYS + _AIR_KEYS + ("preset",))
         if unknown:
             raise ValueError(f"params: unknown keys {sorted(unknown)}")
         base = values.pop("preset", None)
@@ -186,7 +199,7 @@ def as_params(params: Any) -> VehicleParams:
             f"got {type(params).__name__} without {missing}"
         )
     values = {key: getattr(params, key) for key in _PARAM_KEYS}
-    for key in _OPTIONAL_KEYS:
+    for key in _OPTIONAL_KEYS + _AIR_KEYS:
         if hasattr(params, key):
             values[key] = getattr(params, key)
     return VehicleParams(**values)

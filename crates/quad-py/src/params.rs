@@ -20,6 +20,9 @@ pub const KEYS: &[&str] = &[
     "motor_time_constant",
     "drag",
     "layout",
+    "ground_effect",
+    "rotor_radius",
+    "rotor_drag",
 ];
 
 /// Physical parameters of one quadcopter (SI units; see docs/conventions.md).
@@ -59,6 +62,9 @@ fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) 
         "max_motor_speed" => p.max_motor_speed = f(v)?,
         "motor_time_constant" => p.motor_time_constant = f(v)?,
         "drag" => p.drag = f3(v)?,
+        "ground_effect" => p.ground_effect = f(v)?,
+        "rotor_radius" => p.rotor_radius = f(v)?,
+        "rotor_drag" => p.rotor_drag = f3(v)?,
         "layout" => {
             let s: String = v
                 .extract()
@@ -142,6 +148,9 @@ pub fn to_dict<'py>(py: Python<'py>, p: &QuadParams) -> PyResult<Bound<'py, PyDi
     d.set_item("motor_time_constant", p.motor_time_constant)?;
     d.set_item("drag", p.drag.to_vec())?;
     d.set_item("layout", p.layout.name())?;
+    d.set_item("ground_effect", p.ground_effect)?;
+    d.set_item("rotor_radius", p.rotor_radius)?;
+    d.set_item("rotor_drag", p.rotor_drag.to_vec())?;
     Ok(d)
 }
 
@@ -170,7 +179,8 @@ impl PyQuadParams {
         })
     }
 
-    /// A preset by name: "generic" (1 kg, 0.23 m arms, plus layout) or "crazyflie".
+    /// A preset by name: "generic" (1 kg, 0.23 m arms, plus layout), "crazyflie" or
+    /// "crazyflie_aero" (the Crazyflie with its ground effect and rotor drag on).
     #[staticmethod]
     #[pyo3(signature = (name))]
     fn preset(py: Python<'_>, name: &Bound<'_, PyAny>) -> PyResult<Self> {
@@ -289,13 +299,33 @@ impl PyQuadParams {
     fn layout(&self) -> &'static str {
         self.inner.layout.name()
     }
+    /// Ground-effect strength k (1 = Cheeseman-Bennett, 0 = off).
+    #[getter]
+    fn ground_effect(&self) -> f64 {
+        self.inner.ground_effect
+    }
+    /// Rotor radius R, m (the ground effect's length scale).
+    #[getter]
+    fn rotor_radius(&self) -> f64 {
+        self.inner.rotor_radius
+    }
+    /// Rotor drag (c1, c2, c3), N s/m per rad/s of summed rotor speed (0 = off).
+    #[getter]
+    fn rotor_drag(&self) -> (f64, f64, f64) {
+        let [a, b, c] = self.inner.rotor_drag;
+        (a, b, c)
+    }
+    /// Thrust gain of the ground effect at height z (m) over z = 0.
+    fn ground_effect_gain(&self, z: f64) -> f64 {
+        self.inner.ground_effect_gain(z)
+    }
 
     fn __repr__(&self) -> String {
         let p = &self.inner;
         format!(
-            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={}, drag={:?}, layout='{}')",
+            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={}, drag={:?}, layout='{}', ground_effect={}, rotor_radius={}, rotor_drag={:?})",
             p.mass, p.inertia, p.arm_length, p.k1, p.k2, p.gravity, p.max_motor_speed,
-            p.motor_time_constant, p.drag, p.layout
+            p.motor_time_constant, p.drag, p.layout, p.ground_effect, p.rotor_radius, p.rotor_drag
         )
     }
 

@@ -6,6 +6,12 @@
 //! Both: `M dv/dt = T R e3 - M g e3 + F_ext - R D R^T v` (eqs. 47-49 plus optional drag and
 //! external force), `dR/dt = R hat(Omega)`, thrust and torques from `s_i = |w_i| w_i`
 //! (eqs. 3-14, 37-42; the paper's `|phi_i| phidot_i` is a typo for `|phidot_i| phidot_i`).
+//!
+//! Optional air effects (`AIR`; `params.rs` cites the sources):
+//! * rotor drag: `D` above becomes `D + diag(c) sum_i |w_i|` (Faessler et al. 2018, eq. 3);
+//! * ground effect: thrust and the roll and pitch torques (the rotors' thrust) times
+//!   `1 / (1 - k R^2 / (16 z^2))`, `z >= R / 2` the height of the centre of mass over `z = 0`
+//!   (Cheeseman and Bennett 1955); the yaw reaction torque is left as it is.
 
 use crate::lanes::Real;
 use crate::params::QuadParams;
@@ -57,7 +63,7 @@ impl fmt::Display for Model {
 }
 
 /// Number of per-instance coefficients stored by the batch (see [`Coeffs::to_array`]).
-pub const NUM_COEFFS: usize = 30;
+pub const NUM_COEFFS: usize = 35;
 /// Index of the motor speed limit (`Coeffs::max_speed`, rad/s) in [`Coeffs::to_array`].
 pub const MAX_SPEED_COEF: usize = 29;
 
@@ -82,6 +88,12 @@ pub struct Coeffs<T> {
     pub lag_half: T,
     /// Motor speed limit, rad/s.
     pub max_speed: T,
+    /// Ground effect `k R^2 / 16`, m^2 (0 without it).
+    pub ground_k: T,
+    /// Lowest height the ground effect is evaluated at, `R / 2`, m.
+    pub ground_z_min: T,
+    /// Rotor drag per unit summed rotor speed, N s/m per rad/s.
+    pub rotor_drag: V3<T>,
 }
 
 impl Coeffs<f64> {
@@ -105,6 +117,9 @@ impl Coeffs<f64> {
             lag,
             lag_half,
             max_speed: p.max_motor_speed,
+            ground_k: p.ground_effect * p.rotor_radius * p.rotor_radius / 16.0,
+            ground_z_min: 0.5 * p.rotor_radius,
+            rotor_drag: p.rotor_drag,
         }
     }
 
@@ -122,6 +137,9 @@ impl Coeffs<f64> {
         a[27] = self.lag;
         a[28] = self.lag_half;
         a[MAX_SPEED_COEF] = self.max_speed;
+        a[30] = self.ground_k;
+        a[31] = self.ground_z_min;
+        a[32..35].copy_from_slice(&self.rotor_drag);
         a
     }
 }
@@ -148,6 +166,9 @@ impl<T: Real> Coeffs<T> {
             lag: get(27),
             lag_half: get(28),
             max_speed: get(MAX_SPEED_COEF),
+            ground_k: get(30),
+            ground_z_min: get(31),
+            rotor_drag: [get(32), get(33), get(34)],
         }
     }
 }
@@ -192,20 +213,56 @@ pub fn thrust_torque<T: Real>(c: &Coeffs<T>, s: [T; 4]) -> (T, V3<T>) {
     )
 }
 
-/// Linear acceleration in the world frame, m/s^2 (paper eqs. 47-49 with drag and `F_ext`).
+/// Ground-effect thrust gain at height `z` (m) of the centre of mass:
+/// `1 / (1 - ground_k / z^2) = z^2 / (z^2 - ground_k)` with `z` clamped to `>= ground_z_min`
+/// (and below `1e150` m, so that `z^2` stays finite): exactly 1 without ground effect.
 #[inline(always)]
-pub fn linear_acceleration<T: Real, const DRAG: bool>(
+pub fn ground_gain<T: Real>(c: &Coeffs<T>, z: T) -> T {
+    let z = z.max(c.ground_z_min).min(T::splat(1e150));
+    let z2 = z * z;
+    z2 / (z2 - c.ground_k)
+}
+
+/// Thrust (N) and body torque (N m) `s` of the rotors at height `z` (m): with `AIR`, the
+/// thrust and the roll and pitch torques times [`ground_gain`].
+#[inline(always)]
+pub fn at_height<T: Real, const AIR: bool>(c: &Coeffs<T>, s: (T, V3<T>), z: T) -> (T, V3<T>) {
+    let (t, tau) = s;
+    if AIR {
+        let g = ground_gain(c, z);
+        (t * g, [tau[0] * g, tau[1] * g, tau[2]])
+    } else {
+        (t, tau)
+    }
+}
+
+/// `sum_i |w_i|`, rad/s: what rotor drag is proportional to.
+#[inline(always)]
+pub fn speed_sum<T: Real>(m: [T; 4]) -> T {
+    m[0].abs() + m[1].abs() + m[2].abs() + m[3].abs()
+}
+
+/// Linear acceleration in the world frame, m/s^2 (paper eqs. 47-49 with `F_ext` and, with
+/// `AIR`, body drag and rotor drag for rotor speeds summing to `speeds` rad/s).
+#[inline(always)]
+pub fn linear_acceleration<T: Real, const AIR: bool>(
     c: &Coeffs<T>,
     r: &M3<T>,
     v: V3<T>,
     thrust: T,
     fext: V3<T>,
+    speeds: T,
 ) -> V3<T> {
     let tm = thrust * c.inv_mass;
     let mut f = fext;
-    if DRAG {
+    if AIR {
         let vb = matvec_t(r, v);
-        let d = matvec(r, [c.drag[0] * vb[0], c.drag[1] * vb[1], c.drag[2] * vb[2]]);
+        let k = [
+            c.drag[0] + c.rotor_drag[0] * speeds,
+            c.drag[1] + c.rotor_drag[1] * speeds,
+            c.drag[2] + c.rotor_drag[2] * speeds,
+        ];
+        let d = matvec(r, [k[0] * vb[0], k[1] * vb[1], k[2] * vb[2]]);
         f = [f[0] - d[0], f[1] - d[1], f[2] - d[2]];
     }
     [
@@ -266,7 +323,7 @@ mod tests {
         assert!((t - p.hover_thrust()).abs() < 1e-12);
         assert_eq!(tau, [0.0; 3]);
         let id = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
-        let a = linear_acceleration::<f64, false>(&c, &id, [0.0; 3], t, [0.0; 3]);
+        let a = linear_acceleration::<f64, false>(&c, &id, [0.0; 3], t, [0.0; 3], 0.0);
         assert!(a.iter().all(|x| x.abs() < 1e-12), "{a:?}");
     }
 

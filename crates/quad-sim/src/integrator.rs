@@ -12,7 +12,8 @@
 //! whose angle needs the trigonometric form (see `batch/`).
 
 use crate::dynamics::{
-    angular_acceleration, linear_acceleration, signed_squares, thrust_torque, Coeffs, State,
+    angular_acceleration, at_height, linear_acceleration, signed_squares, speed_sum, thrust_torque,
+    Coeffs, State,
 };
 use crate::error::{Result, SimError};
 use crate::lanes::Real;
@@ -90,7 +91,7 @@ fn motor_profile<T: Real>(c: &Coeffs<T>, m: [T; 4], cmd: [T; 4]) -> ([T; 4], [T;
 /// Advances `st` by `dt` with the paper's scheme. `exp` maps `Omega dt` to `exp(hat(.))` and
 /// returns the squared angle, which this returns so callers can check the series range.
 #[inline(always)]
-pub fn step_euler<T: Real, const GYRO: bool, const DRAG: bool>(
+pub fn step_euler<T: Real, const GYRO: bool, const AIR: bool>(
     c: &Coeffs<T>,
     st: &mut State<T>,
     cmd: [T; 4],
@@ -99,8 +100,10 @@ pub fn step_euler<T: Real, const GYRO: bool, const DRAG: bool>(
     exp: impl Fn(V3<T>) -> (M3<T>, T),
 ) -> T {
     let (m0, _, m1) = motor_profile(c, st.m, cmd);
-    let (t0, tau0) = thrust_torque(c, signed_squares(m0));
-    let (t1, tau1) = thrust_torque(c, signed_squares(m1));
+    // The ground effect at the start and at the predicted end height.
+    let z1 = st.p[2] + dt * st.v[2];
+    let (t0, tau0) = at_height::<T, AIR>(c, thrust_torque(c, signed_squares(m0)), st.p[2]);
+    let (t1, tau1) = at_height::<T, AIR>(c, thrust_torque(c, signed_squares(m1)), z1);
     let half = T::splat(0.5) * dt;
 
     // Body rates: Heun (paper's "improved Newton's method" on eqs. 50-52).
@@ -123,9 +126,9 @@ pub fn step_euler<T: Real, const GYRO: bool, const DRAG: bool>(
     let r1 = matmul(&st.r, &e);
 
     // Translation: Heun with the acceleration at both attitudes.
-    let a0 = linear_acceleration::<T, DRAG>(c, &st.r, st.v, t0, fext);
+    let a0 = linear_acceleration::<T, AIR>(c, &st.r, st.v, t0, fext, speed_sum(m0));
     let v_pred = axpy(st.v, dt, a0);
-    let a1 = linear_acceleration::<T, DRAG>(c, &r1, v_pred, t1, fext);
+    let a1 = linear_acceleration::<T, AIR>(c, &r1, v_pred, t1, fext, speed_sum(m1));
     let v1 = [
         st.v[0] + half * (a0[0] + a1[0]),
         st.v[1] + half * (a0[1] + a1[1]),
@@ -160,7 +163,7 @@ fn dexpinv<T: Real>(u: V3<T>, w: V3<T>) -> V3<T> {
 /// Advances `st` by `dt` with RKMK4 (see module docs). Returns the largest squared angle
 /// passed to `exp`.
 #[inline(always)]
-pub fn step_rk4<T: Real, const GYRO: bool, const DRAG: bool>(
+pub fn step_rk4<T: Real, const GYRO: bool, const AIR: bool>(
     c: &Coeffs<T>,
     st: &mut State<T>,
     cmd: [T; 4],
@@ -172,18 +175,21 @@ pub fn step_rk4<T: Real, const GYRO: bool, const DRAG: bool>(
     let s0 = thrust_torque(c, signed_squares(m0));
     let sh = thrust_torque(c, signed_squares(mh));
     let s1 = thrust_torque(c, signed_squares(m1));
+    let (n0, nh, n1) = (speed_sum(m0), speed_sum(mh), speed_sum(m1));
     let half = T::splat(0.5) * dt;
 
-    // Stage k: derivative of (p, v, Omega) and the Lie-algebra increment at (R_k, y_k).
-    let deriv = |r: &M3<T>, v: V3<T>, w: V3<T>, s: (T, V3<T>)| {
+    // Stage k: derivative of (p, v, Omega) at (R_k, y_k), the rotors' thrust at the stage's
+    // height (the ground effect), and the Lie-algebra increment.
+    let deriv = |r: &M3<T>, z: T, v: V3<T>, w: V3<T>, s: (T, V3<T>), n: T| {
+        let s = at_height::<T, AIR>(c, s, z);
         (
-            linear_acceleration::<T, DRAG>(c, r, v, s.0, fext),
+            linear_acceleration::<T, AIR>(c, r, v, s.0, fext, n),
             angular_acceleration::<T, GYRO>(c, w, s.1),
         )
     };
 
     // Stage 1 at (R0, y0).
-    let (a1, al1) = deriv(&st.r, st.v, st.w, s0);
+    let (a1, al1) = deriv(&st.r, st.p[2], st.v, st.w, s0, n0);
     let (dp1, dv1, dw1) = (st.v, a1, al1);
     let k1 = scale(dt, st.w);
 
@@ -193,7 +199,7 @@ pub fn step_rk4<T: Real, const GYRO: bool, const DRAG: bool>(
     let r2 = matmul(&st.r, &e2);
     let v2 = axpy(st.v, half, dv1);
     let w2 = axpy(st.w, half, dw1);
-    let (a2, al2) = deriv(&r2, v2, w2, sh);
+    let (a2, al2) = deriv(&r2, st.p[2] + half * st.v[2], v2, w2, sh, nh);
     let (dp2, dv2, dw2) = (v2, a2, al2);
     let k2 = scale(dt, dexpinv(u2, w2));
 
@@ -203,7 +209,7 @@ pub fn step_rk4<T: Real, const GYRO: bool, const DRAG: bool>(
     let r3 = matmul(&st.r, &e3);
     let v3 = axpy(st.v, half, dv2);
     let w3 = axpy(st.w, half, dw2);
-    let (a3, al3) = deriv(&r3, v3, w3, sh);
+    let (a3, al3) = deriv(&r3, st.p[2] + half * v2[2], v3, w3, sh, nh);
     let (dp3, dv3, dw3) = (v3, a3, al3);
     let k3 = scale(dt, dexpinv(u3, w3));
 
@@ -212,7 +218,7 @@ pub fn step_rk4<T: Real, const GYRO: bool, const DRAG: bool>(
     let r4 = matmul(&st.r, &e4);
     let v4 = axpy(st.v, dt, dv3);
     let w4 = axpy(st.w, dt, dw3);
-    let (a4, al4) = deriv(&r4, v4, w4, s1);
+    let (a4, al4) = deriv(&r4, st.p[2] + dt * v3[2], v4, w4, s1, n1);
     let (dp4, dv4, dw4) = (v4, a4, al4);
     let k4 = scale(dt, dexpinv(k3, w4));
 

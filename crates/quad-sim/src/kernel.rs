@@ -23,9 +23,10 @@ pub(crate) struct BlockRefs<'a> {
 
 pub(crate) type Kernel = fn(BlockRefs<'_>, usize, f64);
 
-/// The block kernel for one integrator, model and drag setting.
-pub(crate) fn select_kernel(integ: Integrator, gyro: bool, drag: bool) -> Kernel {
-    match (integ, gyro, drag) {
+/// The block kernel for one integrator, model and air-effect setting (`air`: body drag,
+/// rotor drag or ground effect on, [`QuadParams::has_air_effects`]).
+pub(crate) fn select_kernel(integ: Integrator, gyro: bool, air: bool) -> Kernel {
+    match (integ, gyro, air) {
         (Integrator::Euler, true, false) => block::<false, true, false>,
         (Integrator::Euler, true, true) => block::<false, true, true>,
         (Integrator::Euler, false, false) => block::<false, false, false>,
@@ -131,7 +132,7 @@ unsafe fn restore(saved: &Saved, l: usize) -> State<f64> {
 /// The first substep keeps the start state for the redo.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool>(
     p: &mut [f64; 3 * LANES],
     v: &mut [f64; 3 * LANES],
     r: &mut [f64; 9 * LANES],
@@ -149,7 +150,7 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
     // A function, not a closure: it must be inlined into both lane loops to vectorise them,
     // and LLVM's cost model declines to inline a closure this large that is called twice.
     #[inline(always)]
-    fn step<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+    fn step<const RK4: bool, const GYRO: bool, const AIR: bool>(
         c: &Coeffs<f64>,
         s: &mut State<f64>,
         cmd: [f64; 4],
@@ -157,9 +158,9 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
         dt: f64,
     ) -> f64 {
         if RK4 {
-            step_rk4::<f64, GYRO, DRAG>(c, s, cmd, fe, dt, exp_series)
+            step_rk4::<f64, GYRO, AIR>(c, s, cmd, fe, dt, exp_series)
         } else {
-            step_euler::<f64, GYRO, DRAG>(c, s, cmd, fe, dt, exp_series)
+            step_euler::<f64, GYRO, AIR>(c, s, cmd, fe, dt, exp_series)
         }
     }
     let mut saved: Saved = [[MaybeUninit::uninit(); LANES]; STATE_DIM];
@@ -170,7 +171,7 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
             save(&mut saved, l, &s);
             // `max` from 0, as in later substeps: a NaN angle (a diverged lane, NaN whichever
             // exponential steps it) stays on the series path instead of a pointless redo.
-            let g = step::<RK4, GYRO, DRAG>(&coeffs(l), &mut s, cmd(l), fext(l), dt);
+            let g = step::<RK4, GYRO, AIR>(&coeffs(l), &mut s, cmd(l), fext(l), dt);
             worst[l] = worst[l].max(g);
             put_lane(p, v, r, w, m, l, &s);
         }
@@ -178,7 +179,7 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
     for _ in 1..substeps {
         for l in 0..LANES {
             let mut s = lane_state(p, v, r, w, m, l);
-            let g = step::<RK4, GYRO, DRAG>(&coeffs(l), &mut s, cmd(l), fext(l), dt);
+            let g = step::<RK4, GYRO, AIR>(&coeffs(l), &mut s, cmd(l), fext(l), dt);
             worst[l] = worst[l].max(g);
             put_lane(p, v, r, w, m, l, &s);
         }
@@ -193,9 +194,9 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
             let mut s = unsafe { restore(&saved, l) };
             for _ in 0..substeps {
                 if RK4 {
-                    step_rk4::<f64, GYRO, DRAG>(&cl, &mut s, cmd(l), fext(l), dt, exact);
+                    step_rk4::<f64, GYRO, AIR>(&cl, &mut s, cmd(l), fext(l), dt, exact);
                 } else {
-                    step_euler::<f64, GYRO, DRAG>(&cl, &mut s, cmd(l), fext(l), dt, exact);
+                    step_euler::<f64, GYRO, AIR>(&cl, &mut s, cmd(l), fext(l), dt, exact);
                 }
             }
             put_lane(p, v, r, w, m, l, &s);
@@ -205,7 +206,7 @@ fn block_body<const RK4: bool, const GYRO: bool, const DRAG: bool>(
 
 /// The kernel behind every [`Kernel`]: [`block_body`] compiled for AVX2 where the CPU has it,
 /// else the portable build (SSE2 on x86-64).
-fn block<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+fn block<const RK4: bool, const GYRO: bool, const AIR: bool>(
     b: BlockRefs<'_>,
     substeps: usize,
     dt: f64,
@@ -224,17 +225,17 @@ fn block<const RK4: bool, const GYRO: bool, const DRAG: bool>(
     {
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { block_avx2::<RK4, GYRO, DRAG>(p, v, r, w, m, c, u, f, substeps, dt) };
+            unsafe { block_avx2::<RK4, GYRO, AIR>(p, v, r, w, m, c, u, f, substeps, dt) };
             return;
         }
     }
-    block_portable::<RK4, GYRO, DRAG>(p, v, r, w, m, c, u, f, substeps, dt)
+    block_portable::<RK4, GYRO, AIR>(p, v, r, w, m, c, u, f, substeps, dt)
 }
 
 /// [`block_body`] not inlined, so that its reference parameters keep their `noalias`.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
-fn block_portable<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+fn block_portable<const RK4: bool, const GYRO: bool, const AIR: bool>(
     p: &mut [f64; 3 * LANES],
     v: &mut [f64; 3 * LANES],
     r: &mut [f64; 9 * LANES],
@@ -246,7 +247,7 @@ fn block_portable<const RK4: bool, const GYRO: bool, const DRAG: bool>(
     substeps: usize,
     dt: f64,
 ) {
-    block_body::<RK4, GYRO, DRAG>(p, v, r, w, m, c, u, f, substeps, dt)
+    block_body::<RK4, GYRO, AIR>(p, v, r, w, m, c, u, f, substeps, dt)
 }
 
 /// [`block_body`] compiled for AVX2. FMA stays off, so results are bitwise those of the
@@ -254,7 +255,7 @@ fn block_portable<const RK4: bool, const GYRO: bool, const DRAG: bool>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[allow(clippy::too_many_arguments)]
-unsafe fn block_avx2<const RK4: bool, const GYRO: bool, const DRAG: bool>(
+unsafe fn block_avx2<const RK4: bool, const GYRO: bool, const AIR: bool>(
     p: &mut [f64; 3 * LANES],
     v: &mut [f64; 3 * LANES],
     r: &mut [f64; 9 * LANES],
@@ -266,7 +267,7 @@ unsafe fn block_avx2<const RK4: bool, const GYRO: bool, const DRAG: bool>(
     substeps: usize,
     dt: f64,
 ) {
-    block_body::<RK4, GYRO, DRAG>(p, v, r, w, m, c, u, f, substeps, dt)
+    block_body::<RK4, GYRO, AIR>(p, v, r, w, m, c, u, f, substeps, dt)
 }
 
 /// Steps one instance in scalar form (the reference the SIMD path must match bitwise).
@@ -282,7 +283,7 @@ pub fn step_single(
     let c = Coeffs::new(params, dt);
     let cmd = cmd.map(|w| w.clamp(-params.max_motor_speed, params.max_motor_speed));
     let exact = |w: [f64; 3]| (exp_exact(w), 0.0);
-    let drag = params.drag.iter().any(|&d| d > 0.0);
+    let drag = params.has_air_effects();
     macro_rules! go {
         ($f:ident, $g:literal) => {
             if drag {

@@ -1,6 +1,21 @@
 //! Physical parameters of one airframe (`QuadParams`), its presets and derived values.
 //!
 //! Units are SI throughout; motor speeds are signed, in rad/s (see `docs/conventions.md`).
+//!
+//! Two aerodynamic effects beyond the paper's ideal rotor are airframe options, each off
+//! (zero) by default and applied per physics step (`dynamics.rs` gives the equations):
+//!
+//! * **ground effect** (`ground_effect`, `rotor_radius`): the thrust gain of a rotor at
+//!   height `z` over the ground, `T / T_inf = 1 / (1 - k (R / 4z)^2)` (Cheeseman and Bennett,
+//!   "The effect of the ground on a helicopter rotor in forward flight", ARC R&M 3021, 1955;
+//!   `k = 1` is their image-vortex result), with `z` the height of the centre of mass over
+//!   the plane `z = 0`, clamped to `z >= R / 2` (gain at most `1 / (1 - k / 4)`) where the
+//!   model no longer holds near contact;
+//! * **rotor drag** (`rotor_drag`): the blade-flapping and induced drag of the rotors, a
+//!   force linear in the body-frame velocity and proportional to the sum of the rotor
+//!   speeds, `F = -R diag(c) R^T v sum_i |w_i|` (Faessler, Franchi and Scaramuzza,
+//!   "Differential flatness of quadrotor dynamics subject to rotor drag", IEEE RA-L 2018,
+//!   eq. 3; the same lumped form identified for the Crazyflie by Foerster 2015, sec. 3.4).
 
 use crate::error::{Result, SimError};
 use std::fmt;
@@ -66,6 +81,10 @@ pub const THRUST_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
 /// RPM to rad/s.
 pub const RPM: f64 = std::f64::consts::PI / 30.0;
 
+/// Crazyflie 2.x propeller radius, m: `prop_radius` of the `cf2x` model of
+/// gym-pybullet-drones (Panerati et al. 2021), its 46 mm propellers.
+pub const CRAZYFLIE_ROTOR_RADIUS: f64 = 2.31348e-2;
+
 /// Physical parameters of one quadcopter. Plain data; derived values are methods.
 #[derive(Debug, Clone, PartialEq)]
 pub struct QuadParams {
@@ -89,6 +108,13 @@ pub struct QuadParams {
     pub drag: [f64; 3],
     /// Motor arrangement.
     pub layout: Layout,
+    /// Ground-effect strength `k` (1 = Cheeseman-Bennett), dimensionless; `0` = none.
+    pub ground_effect: f64,
+    /// Rotor radius `R`, m (the ground effect's length scale).
+    pub rotor_radius: f64,
+    /// Rotor-drag coefficients `(c1, c2, c3)` along the body axes, N s/m per rad/s of the
+    /// summed rotor speeds: `F = -R diag(c) R^T v sum_i |w_i|`; `0` = none.
+    pub rotor_drag: [f64; 3],
 }
 
 impl Default for QuadParams {
@@ -99,7 +125,7 @@ impl Default for QuadParams {
 
 impl QuadParams {
     /// A generic 1 kg quadcopter with 0.23 m arms in the paper's plus layout: hover at about
-    /// 700 rad/s, thrust-to-weight about 2.9.
+    /// 700 rad/s, thrust-to-weight about 2.9; 10-inch propellers (0.127 m radius).
     pub fn generic() -> Self {
         Self {
             mass: 1.0,
@@ -112,6 +138,9 @@ impl QuadParams {
             motor_time_constant: 0.0,
             drag: [0.0; 3],
             layout: Layout::Plus,
+            ground_effect: 0.0,
+            rotor_radius: 0.127,
+            rotor_drag: [0.0; 3],
         }
     }
 
@@ -132,23 +161,57 @@ impl QuadParams {
             motor_time_constant: 0.0,
             drag: [0.0; 3],
             layout: Layout::X,
+            ground_effect: 0.0,
+            rotor_radius: CRAZYFLIE_ROTOR_RADIUS,
+            rotor_drag: [0.0; 3],
+        }
+    }
+
+    /// [`QuadParams::crazyflie`] with its published aerodynamic effects on: the
+    /// Cheeseman-Bennett ground effect (`k = 1`) over its [`CRAZYFLIE_ROTOR_RADIUS`] rotors,
+    /// and the rotor drag Foerster identified in flight ("System identification of the
+    /// Crazyflie 2.0 nano quadrocopter", ETH Zurich 2015, sec. 3.4: `K_aero =
+    /// diag(-9.1785e-7, -9.1785e-7, -10.311e-7)` kg/rad times `sum_i w_i` times the body
+    /// velocity; the `drag_coeff_xy`/`drag_coeff_z` of gym-pybullet-drones' `cf2x` model).
+    pub fn crazyflie_aero() -> Self {
+        Self {
+            ground_effect: 1.0,
+            rotor_drag: [9.1785e-7, 9.1785e-7, 10.311e-7],
+            ..Self::crazyflie()
         }
     }
 
     /// Names accepted by [`QuadParams::preset`].
-    pub const PRESETS: &'static [&'static str] = &["generic", "crazyflie"];
+    pub const PRESETS: &'static [&'static str] = &["generic", "crazyflie", "crazyflie_aero"];
 
-    /// A preset by name (`"generic"` or `"crazyflie"`).
+    /// A preset by name (`"generic"`, `"crazyflie"` or `"crazyflie_aero"`).
     pub fn preset(name: &str) -> Result<Self> {
         match name {
             "generic" => Ok(Self::generic()),
             "crazyflie" | "cf2" => Ok(Self::crazyflie()),
+            "crazyflie_aero" => Ok(Self::crazyflie_aero()),
             _ => Err(SimError::UnknownName {
                 arg: "preset",
-                expected: "'generic', 'crazyflie'",
+                expected: "'generic', 'crazyflie', 'crazyflie_aero'",
                 got: name.to_owned(),
             }),
         }
+    }
+
+    /// True when any effect beyond the ideal rotor and gravity acts (body drag, rotor drag,
+    /// ground effect): the kernel then takes its slower path.
+    pub fn has_air_effects(&self) -> bool {
+        self.drag.iter().any(|&d| d > 0.0)
+            || self.rotor_drag.iter().any(|&d| d > 0.0)
+            || self.ground_effect > 0.0
+    }
+
+    /// Thrust gain of the ground effect at height `z` (m) of the centre of mass over the
+    /// ground plane: `1 / (1 - k (R / 4z)^2)` with `z` clamped to `>= R / 2` (module docs).
+    pub fn ground_effect_gain(&self, z: f64) -> f64 {
+        let z = z.max(0.5 * self.rotor_radius);
+        let x = self.rotor_radius / (4.0 * z);
+        1.0 / (1.0 - self.ground_effect * x * x)
     }
 
     /// Motor speed magnitude at which the four rotors carry the weight, rad/s:
@@ -231,6 +294,18 @@ impl QuadParams {
         non_negative("motor_time_constant", self.motor_time_constant)?;
         for (i, &v) in self.drag.iter().enumerate() {
             non_negative(["drag[0]", "drag[1]", "drag[2]"][i], v)?;
+        }
+        for (i, &v) in self.rotor_drag.iter().enumerate() {
+            non_negative(["rotor_drag[0]", "rotor_drag[1]", "rotor_drag[2]"][i], v)?;
+        }
+        positive("rotor_radius", self.rotor_radius)?;
+        // k = 4 would make the clamped gain infinite at z = R / 2.
+        if !(self.ground_effect.is_finite() && (0.0..=2.0).contains(&self.ground_effect)) {
+            return Err(SimError::InvalidParam {
+                field: "ground_effect",
+                expected: "a value in [0, 2] (1 = Cheeseman-Bennett, 0 = off)",
+                got: format!("{}", self.ground_effect),
+            });
         }
         let [a, b, c] = self.inertia;
         if a + b < c || b + c < a || a + c < b {

@@ -190,7 +190,7 @@ impl QuadBatch {
     /// is in L1; once every block is stepped it calls [`advance_time`](Self::advance_time).
     #[inline]
     pub(crate) fn step_block(&mut self, b: usize, substeps: usize) {
-        let kernel = select_kernel(self.integrator, self.model == Model::Rigid, self.any_drag);
+        let kernel = select_kernel(self.integrator, self.model == Model::Rigid, self.any_air);
         let mut all = whole_chunks!(self, &[]);
         all.step_block(kernel, &self.coef, self.shared, 0, b, substeps, self.dt);
     }

@@ -9,7 +9,7 @@
 //!
 //! Shared parameters: while every instance has the same airframe (no domain randomisation),
 //! the batch keeps one copy of the parameters and one block of coefficients, read by every
-//! block: 352 bytes less per instance and coefficient loads that stay in L1. The first
+//! block: 432 bytes less per instance and coefficient loads that stay in L1. The first
 //! [`QuadBatch::set_params`] with different parameters gives every instance its own copy.
 //! Both layouts hold the same numbers, so trajectories do not depend on which is in use.
 //!
@@ -106,7 +106,7 @@ pub struct QuadBatch {
     params: Vec<QuadParams>,
     /// All instances have `params[0]`; `coef` is then a single block.
     shared: bool,
-    any_drag: bool,
+    any_air: bool,
     /// Some instance was given an external force other than +0.0 (see `blocks::forces`).
     any_force: bool,
     pos: Vec<f64>,
@@ -163,7 +163,7 @@ impl QuadBatch {
             integrator,
             params: vec![params.clone()],
             shared: true,
-            any_drag: params.drag.iter().any(|&d| d > 0.0),
+            any_air: params.has_air_effects(),
             any_force: false,
             pos: len(3)?,
             vel: len(3)?,
@@ -316,7 +316,7 @@ impl QuadBatch {
             }
             self.unshare()?;
         }
-        self.any_drag |= params.drag.iter().any(|&d| d > 0.0);
+        self.any_air |= params.has_air_effects();
         self.write_coeffs(i, params);
         self.params[i] = params.clone();
         Ok(())
@@ -618,8 +618,8 @@ impl QuadBatch {
 
     /// `step`, first holding the commands `rows` unless empty (already checked).
     fn step_rows(&mut self, rows: &[f64], substeps: usize) {
-        let (dt, gyro, drag) = (self.dt, self.model == Model::Rigid, self.any_drag);
-        let kernel = select_kernel(self.integrator, gyro, drag);
+        let (dt, gyro, air) = (self.dt, self.model == Model::Rigid, self.any_air);
+        let kernel = select_kernel(self.integrator, gyro, air);
         let chunk = CHUNK_BLOCKS * LANES;
         let (coef, shared) = (&self.coef[..], self.shared);
         let run = move |first: usize, mut c: Chunks<'_>| -> std::result::Result<(), ()> {
