@@ -112,3 +112,28 @@ def test_near_the_ground_the_effects_change_the_flight():
     # At 3 cm (1.3 rotor radii) the gain is about 1.04: the hover action climbs.
     assert heights[0] == pytest.approx(0.03, abs=1e-9)
     assert heights[1] > 0.03 + 1e-3
+
+
+def test_the_transfer_scenario_puts_every_effect_into_the_env():
+    pytest.importorskip("stable_baselines3")
+    from train import evaluate as ev
+
+    group = ev.TRANSFER_SCENARIOS["hover"]["transfer"][0]
+    config = ev._scenario_config("hover", group, "generic", 10)
+    p = config["params"]
+    assert p["ground_effect"] == 1.0 and p["rotor_drag"][0] == ev.GENERIC_ROTOR_DRAG
+    assert p["mass"] == quad_gym.QuadParams("generic").mass  # the nominal airframe otherwise
+    assert config["action_delay"] == 2 and config["motor_time_constant"] == 0.03
+    assert config["wind_speed"] == 2.0 and config["obs_noise"]["position"] == 0.005
+    # The drag is the Crazyflie's relative to the weight at hover: 2.1% per m/s.
+    generic = quad_gym.QuadParams("generic")
+    ratio = ev.GENERIC_ROTOR_DRAG * 4 * generic.hover_speed() / generic.hover_thrust()
+    assert ratio == pytest.approx(0.021, rel=0.01)
+    # Flown, it differs from the same starts without the effects.
+    ctrl = ev.Geometric("hover")
+    plain = ev.fly(
+        ctrl, "hover", ev.TRANSFER_SCENARIOS["hover"]["offsets + wind 2"], 8, 5, steps=50
+    )
+    real = ev.fly(ctrl, "hover", [group], 8, 5, steps=50)
+    np.testing.assert_array_equal(plain.position[0], real.position[0])
+    assert np.max(np.abs(plain.position[-1] - real.position[-1])) > 1e-3

@@ -155,8 +155,9 @@ def section_keys() -> dict[str, frozenset[str]]:
         "policy": frozenset(policy),
         "criterion": frozenset({*CRITERION_KEYS, *CRITERION_RUN_KEYS}),
         "criterion.confirm": frozenset(CONFIRM_KEYS),
-        # Scenario overrides are env config keys, plus a scale of the nominal airframe.
-        "scenario": frozenset({*config_keys(), "params_scale"}),
+        # Scenario overrides are env config keys, plus a scale of the nominal airframe's
+        # fields or values set on it.
+        "scenario": frozenset({*config_keys(), "params_scale", "params_set"}),
     }
 
 

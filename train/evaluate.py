@@ -17,6 +17,11 @@ Tasks and scenarios (:data:`SCENARIOS`):
   two are the hover success criterion.
 * ``square`` (the paper's 1 m square at 1 m altitude, 17 s): the same disturbances, with
   offsets of up to 1 m and 30 deg from the start, plus ``wind 2 + mass +-20%``.
+* ``transfer`` (both tasks; :data:`TRANSFER`): what a real flight adds at once, on the
+  criterion's starts and wind: rotor drag and ground effect (the airframe's air effects),
+  motor lag, 20 ms latency and sensor noise. The controllers still act on the nominal,
+  ideal airframe. Not in :data:`SCENARIOS`, so the committed tables are unchanged; run it
+  with :func:`transfer`.
 
 Metrics per controller and scenario (:func:`hover_metrics`, :func:`square_metrics`):
 success rate, crash rate (the env's termination: ground or tilt beyond 90 deg), final
@@ -68,6 +73,25 @@ def _model_error(scale: dict[str, float]) -> dict[str, Any]:
     return {"params_scale": scale}
 
 
+#: Rotor drag of the generic airframe in the transfer scenario, N s/m per rad/s: the
+#: Crazyflie's measured drag relative to its weight (2.1% per m/s at hover, Foerster 2015)
+#: scaled to the generic hover speed and mass, ``0.021 M g / (4 w_h)``.
+GENERIC_ROTOR_DRAG = 7.35e-5
+#: The real-flight effects of the transfer scenario (env config keys, plus ``params_set``:
+#: airframe fields set on the nominal airframe): the air effects, a 30 ms first-order motor
+#: lag, 20 ms latency (2 steps at the evaluation's 100 Hz) and sensor noise of the order of
+#: an on-board estimator's (mm and cm/s, milliradians, a gyroscope's 0.02 rad/s).
+TRANSFER = {
+    "params_set": {
+        "ground_effect": 1.0,
+        "rotor_drag": (GENERIC_ROTOR_DRAG, GENERIC_ROTOR_DRAG, GENERIC_ROTOR_DRAG),
+    },
+    "motor_time_constant": 0.03,
+    "action_delay": 2,
+    "obs_noise": {"position": 0.005, "velocity": 0.02, "rotation": 0.005, "body_rates": 0.02},
+}
+
+
 #: Scenario name -> list of config groups (episodes are split evenly over the groups).
 #: ``params_scale`` multiplies fields of the nominal airframe; other keys are env config.
 SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
@@ -100,6 +124,21 @@ SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
     },
 }
 
+#: Scenarios of :func:`transfer`: each task's nominal case and ``transfer`` (the criterion
+#: case plus :data:`TRANSFER`).
+TRANSFER_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
+    "hover": {
+        "nominal": [_AT_REST],
+        "offsets + wind 2": [{**_HOVER_STARTS, "wind_speed": 2.0}],
+        "transfer": [{**_HOVER_STARTS, "wind_speed": 2.0, **TRANSFER}],
+    },
+    "square": {
+        "nominal": [{}],
+        "wind 2 + mass +-20%": SCENARIOS["square"]["wind 2 + mass +-20%"],
+        "transfer": [{**group, **TRANSFER} for group in SCENARIOS["square"]["wind 2 + mass +-20%"]],
+    },
+}
+
 
 # -------------------------------------------------------------------------- rollouts
 
@@ -127,15 +166,17 @@ class Flight:
 
 
 def _scenario_config(task: str, group: dict[str, Any], params: Any, steps: int) -> dict:
-    """Env config of one scenario group; ``params_scale`` scales nominal airframe fields."""
+    """Env config of one scenario group; ``params_scale`` scales nominal airframe fields,
+    ``params_set`` sets them."""
     from quad_gym.baselines import as_params
 
-    config = {k: v for k, v in group.items() if k != "params_scale"}
+    config = {k: v for k, v in group.items() if k not in ("params_scale", "params_set")}
     config["params"] = params
-    if "params_scale" in group:
+    if "params_scale" in group or "params_set" in group:
         nominal = as_params(params).to_dict()
-        for key, factor in group["params_scale"].items():
+        for key, factor in group.get("params_scale", {}).items():
             nominal[key] = nominal[key] * factor
+        nominal.update(group.get("params_set", {}))
         config["params"] = nominal
     config["task"] = task
     config["max_episode_steps"] = steps
@@ -513,4 +554,38 @@ def evaluate(
     if verbose:
         print(table)
         print(f"wrote {out / 'evaluation.md'}, evaluation.json and plots in {elapsed:.0f} s")
+    return results
+
+
+def transfer(
+    hover_policy: str | Path | None = "models/hover",
+    waypoint_policy: str | Path | None = "models/waypoint",
+    hover_episodes: int = 1000,
+    square_episodes: int = 100,
+    seed: int = 20_000,
+    tasks: tuple[str, ...] = ("hover", "square"),
+    num_threads: int | None = None,
+) -> dict[str, Any]:
+    """The geometric controller and the learned policies on :data:`TRANSFER_SCENARIOS`.
+
+    Returns:
+        ``{task: {scenario: {controller: metrics}}}`` as :func:`evaluate` gives them.
+    """
+    from train.policy import has_policy, load_policy
+
+    results: dict[str, Any] = {}
+    for task in tasks:
+        path = hover_policy if task == "hover" else waypoint_policy
+        controllers: list[Controller] = [Geometric(task)]
+        if path is not None and has_policy(path):
+            controllers.append(Learned(load_policy(path)))
+        episodes = hover_episodes if task == "hover" else square_episodes
+        metric = hover_metrics if task == "hover" else square_metrics
+        results[task] = {
+            scenario: {
+                ctrl.name: metric(fly(ctrl, task, groups, episodes, seed, num_threads=num_threads))
+                for ctrl in controllers
+            }
+            for scenario, groups in TRANSFER_SCENARIOS[task].items()
+        }
     return results
