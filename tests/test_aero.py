@@ -137,3 +137,47 @@ def test_the_transfer_scenario_puts_every_effect_into_the_env():
     real = ev.fly(ctrl, "hover", [group], 8, 5, steps=50)
     np.testing.assert_array_equal(plain.position[0], real.position[0])
     assert np.max(np.abs(plain.position[-1] - real.position[-1])) > 1e-3
+
+
+def test_domain_randomization_scales_the_effects():
+    from quad_gym import _native
+
+    dr = {"ground_effect": 0.5, "rotor_drag": 0.4}
+    core = _native.VecCore(64, {"params": "crazyflie_aero", "domain_randomization": dr})
+    core.reset(seed=0)
+    base = quad_gym.QuadParams("crazyflie_aero")
+    ks = np.array([core.params_of(i)["ground_effect"] for i in range(64)])
+    drags = np.array([core.params_of(i)["rotor_drag"] for i in range(64)])
+    assert np.all(np.abs(ks / base.ground_effect - 1) <= 0.5) and np.ptp(ks) > 0.3
+    factor = drags / np.array(base.rotor_drag)
+    # One factor for the three coefficients, within the range.
+    np.testing.assert_allclose(factor, factor[:, :1].repeat(3, axis=1), rtol=1e-12)
+    assert np.all(np.abs(factor - 1) <= 0.4) and np.ptp(factor) > 0.2
+    assert core.params_of(0)["mass"] == base.mass  # nothing else drawn
+
+
+def test_a_uniform_domain_randomization_leaves_the_effects_fixed():
+    from quad_gym import _native
+
+    a = _native.VecCore(8, {"params": "crazyflie_aero", "domain_randomization": 0.2})
+    b = _native.VecCore(8, {"params": "crazyflie", "domain_randomization": 0.2})
+    a.reset(seed=1)
+    b.reset(seed=1)
+    for i in range(8):
+        pa, pb = a.params_of(i), b.params_of(i)
+        assert pa["ground_effect"] == 1.0 and pa["rotor_drag"] == [9.1785e-7, 9.1785e-7, 10.311e-7]
+        # The same draws of the five other fields as without the effects.
+        assert (pa["mass"], pa["k2"]) == (pb["mass"], pb["k2"])
+
+
+def test_a_ground_effect_range_beyond_two_is_rejected():
+    from quad_gym import _native
+
+    with pytest.raises(ValueError, match="domain_randomization: expected a ground_effect range"):
+        _native.VecCore(
+            1,
+            {
+                "params": {"preset": "crazyflie", "ground_effect": 1.5},
+                "domain_randomization": {"ground_effect": 0.5},
+            },
+        )

@@ -14,6 +14,7 @@ fn domain_randomization_draws_params_within_range() {
         k1: 0.1,
         k2: 0.05,
         arm_length: 0.05,
+        ..Default::default()
     };
     let cfg = EnvConfig {
         domain_randomization: dr,

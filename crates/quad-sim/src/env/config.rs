@@ -420,6 +420,14 @@ impl EnvConfig {
                 p.k1 *= 1.0 + s * dr.k1;
                 p.k2 *= 1.0 - s * dr.k2;
                 p.arm_length *= 1.0 + s * dr.arm_length;
+                let ground_effect = p.ground_effect * (1.0 + s * dr.ground_effect);
+                if !(0.0..=2.0).contains(&ground_effect) {
+                    return Err(invalid(
+                        "domain_randomization",
+                        "a ground_effect range that stays within [0, 2]",
+                        format!("ground_effect {ground_effect} at the range's end"),
+                    ));
+                }
                 if p.check_can_hover().is_err() {
                     return Err(invalid(
                         "domain_randomization",

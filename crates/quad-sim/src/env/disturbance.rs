@@ -10,8 +10,9 @@ use std::f64::consts::PI;
 
 /// Draws an airframe around `base`: each parameter scaled by `1 + u`, `u` uniform in
 /// `[-h, h)` with `h` its half-range; one factor for the whole inertia tensor so the principal
-/// moments keep their triangle inequality. Draw order: mass, inertia, k1, k2, arm length
-/// (each skipped when its half-range is zero).
+/// moments keep their triangle inequality, one for the three rotor-drag coefficients. Draw
+/// order: mass, inertia, k1, k2, arm length, ground effect, rotor drag (each skipped when its
+/// half-range is zero).
 pub fn randomize_params(
     base: &QuadParams,
     dr: &DomainRandomization,
@@ -31,6 +32,9 @@ pub fn randomize_params(
     p.k1 *= scale(dr.k1);
     p.k2 *= scale(dr.k2);
     p.arm_length *= scale(dr.arm_length);
+    p.ground_effect *= scale(dr.ground_effect);
+    let fd = scale(dr.rotor_drag);
+    p.rotor_drag = p.rotor_drag.map(|c| c * fd);
     p
 }
 

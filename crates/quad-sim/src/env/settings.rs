@@ -207,20 +207,35 @@ pub struct DomainRandomization {
     pub k2: f64,
     /// Arm length.
     pub arm_length: f64,
+    /// Ground-effect strength `k` (an airframe without ground effect keeps none).
+    pub ground_effect: f64,
+    /// Rotor drag: one factor scales all three coefficients.
+    pub rotor_drag: f64,
 }
 
 impl DomainRandomization {
     /// Key names, in the order of [`DomainRandomization::values`].
-    pub const KEYS: [&'static str; 5] = ["mass", "inertia", "k1", "k2", "arm_length"];
-    pub(crate) const ARGS: [&'static str; 5] = [
+    pub const KEYS: [&'static str; 7] = [
+        "mass",
+        "inertia",
+        "k1",
+        "k2",
+        "arm_length",
+        "ground_effect",
+        "rotor_drag",
+    ];
+    pub(crate) const ARGS: [&'static str; 7] = [
         "domain_randomization.mass",
         "domain_randomization.inertia",
         "domain_randomization.k1",
         "domain_randomization.k2",
         "domain_randomization.arm_length",
+        "domain_randomization.ground_effect",
+        "domain_randomization.rotor_drag",
     ];
 
-    /// The same half-range for all five parameters.
+    /// The same half-range for the five rigid-body and rotor parameters (mass, inertia,
+    /// k1, k2, arm length); the air effects stay fixed.
     pub fn uniform(v: f64) -> Self {
         Self {
             mass: v,
@@ -228,12 +243,22 @@ impl DomainRandomization {
             k1: v,
             k2: v,
             arm_length: v,
+            ground_effect: 0.0,
+            rotor_drag: 0.0,
         }
     }
 
     /// The half-ranges in the order of [`DomainRandomization::KEYS`].
-    pub fn values(&self) -> [f64; 5] {
-        [self.mass, self.inertia, self.k1, self.k2, self.arm_length]
+    pub fn values(&self) -> [f64; 7] {
+        [
+            self.mass,
+            self.inertia,
+            self.k1,
+            self.k2,
+            self.arm_length,
+            self.ground_effect,
+            self.rotor_drag,
+        ]
     }
 
     /// Sets the half-range named `key` (one of [`DomainRandomization::KEYS`]).
@@ -244,10 +269,13 @@ impl DomainRandomization {
             "k1" => &mut self.k1,
             "k2" => &mut self.k2,
             "arm_length" => &mut self.arm_length,
+            "ground_effect" => &mut self.ground_effect,
+            "rotor_drag" => &mut self.rotor_drag,
             _ => {
                 return Err(SimError::UnknownName {
                     arg: "domain_randomization",
-                    expected: "'mass', 'inertia', 'k1', 'k2', 'arm_length'",
+                    expected: "'mass', 'inertia', 'k1', 'k2', 'arm_length', 'ground_effect', \
+                               'rotor_drag'",
                     got: key.to_owned(),
                 })
             }
