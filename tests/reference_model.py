@@ -57,6 +57,9 @@ _FIELDS = (
     "motor_time_constant",
     "drag",
     "layout",
+    "ground_effect",
+    "rotor_radius",
+    "rotor_drag",
 )
 
 
@@ -74,6 +77,9 @@ class RefParams:
     motor_time_constant: float = 0.0
     drag: np.ndarray = field(default_factory=lambda: np.zeros(3))
     layout: str = "plus"
+    ground_effect: float = 0.0
+    rotor_radius: float = 0.1
+    rotor_drag: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
     def hover_speed(self) -> float:
         """Magnitude of each motor's hover speed, rad/s: ``sqrt(M g / (4 k2))``."""
@@ -110,6 +116,8 @@ def as_params(params: Any) -> RefParams:
     if layout not in ARMS:
         raise ValueError(f"layout: expected 'plus' or 'x', got {layout!r}")
     tau_m = get("motor_time_constant")
+    rotor_drag = get("rotor_drag")
+    rotor_drag = np.zeros(3) if rotor_drag is None else np.asarray(rotor_drag, float).reshape(3)
     return RefParams(
         mass=float(get("mass")),
         inertia=inertia,
@@ -121,6 +129,9 @@ def as_params(params: Any) -> RefParams:
         motor_time_constant=0.0 if tau_m is None else float(tau_m),
         drag=drag,
         layout=layout,
+        ground_effect=float(get("ground_effect") or 0.0),
+        rotor_radius=float(get("rotor_radius") or 0.1),
+        rotor_drag=rotor_drag,
     )
 
 
@@ -217,8 +228,16 @@ def derivative(
     v = y[V]
     omega = y[OMEGA]
     thrust, tau = thrust_and_torque(p, w)
+    # Ground effect (Cheeseman-Bennett, conventions.md "Air effects"): every rotor's
+    # thrust, so the collective and the roll and pitch torques, at the clamped height.
+    height = max(y[2], 0.5 * p.rotor_radius)
+    gain = 1.0 / (1.0 - p.ground_effect * (p.rotor_radius / (4.0 * height)) ** 2)
+    thrust *= gain
+    tau = np.array([tau[0] * gain, tau[1] * gain, tau[2]])
     force = thrust * rot[:, 2] - p.mass * p.gravity * np.array([0.0, 0.0, 1.0])
-    force -= rot @ (p.drag * (rot.T @ v))
+    # Body drag plus rotor drag, proportional to the summed rotor speeds.
+    drag = p.drag + p.rotor_drag * np.abs(w).sum()
+    force -= rot @ (drag * (rot.T @ v))
     if external_force is not None:
         force += np.asarray(external_force, dtype=np.float64)
     dy[P] = v

@@ -240,13 +240,22 @@ REFERENCE_CASES = {
         (0.3, -0.2, 0.1),
         0.02,
     ),
+    # From the ground (the clamp) up through the ground effect, with rotor drag and lag.
+    "crazyflie-air-lag-wind": (
+        {"preset": "crazyflie_aero", "motor_time_constant": 0.02},
+        (3e-3, -2e-3, 0.0),
+        0.005,
+    ),
 }
 #: Bounds on the position error (m) after 2 s at dt = 2 ms: the measured figure (see the
 #: printout; euler 8e-6, 6e-6, 2.8e-4 m and rk4 2.2e-11, 4.6e-11, 3.3e-8 m) times about 10.
+#: With air effects, rk4 is held near euler's error by the ground-effect clamp at z = R / 2,
+#: a kink in the force that no fixed step resolves (euler 1.5e-4 m, rk4 3e-5 m).
 REFERENCE_BOUNDS = {
     "crazyflie-x": {"euler": 1e-4, "rk4": 3e-10},
     "generic-plus": {"euler": 6e-5, "rk4": 5e-10},
     "generic-x-drag-lag-wind": {"euler": 3e-3, "rk4": 3e-7},
+    "crazyflie-air-lag-wind": {"euler": 1.5e-3, "rk4": 3e-4},
 }
 #: Motor speeds relative to hover: the lag has a closed form over a step (measured 7e-14).
 MOTOR_BOUND = 1e-9
