@@ -162,3 +162,23 @@ def test_export_command_writes_checks_and_prints_sizes(tmp_path, capsys):
 def test_export_rejects_an_unknown_format(tmp_path):
     with pytest.raises(ValueError, match="format: expected one of"):
         ex.export(ROOT / "models" / "hover", tmp_path, "tflite")
+
+
+def test_without_a_compiler_the_c_files_are_written_unchecked(tmp_path, monkeypatch):
+    monkeypatch.setattr(ex, "compiler", lambda: None)
+    report = ex.export(ROOT / "models" / "hover", tmp_path, "c", count=100)
+    assert "unchecked" in report["c"] and (tmp_path / "policy.c").is_file()
+    assert "not checked (no C compiler" in ex.summary(report)
+
+
+def test_onnx_without_onnx_installed_names_the_fix(tmp_path, monkeypatch):
+    import importlib.util
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda m, *a: None if m == "onnxruntime" else real(m, *a)
+    )
+    with pytest.raises(
+        ImportError, match=r"onnx needs onnxruntime: pip install 'quad_gym\[export\]'"
+    ):
+        ex.export(ROOT / "models" / "hover", tmp_path, "onnx", count=100)

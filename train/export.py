@@ -682,11 +682,18 @@ def export(run: Path, out: Path | None = None, fmt: str = "all", count: int = 10
         "checked_observations": int(inputs.shape[0]),
     }
     if fmt in ("onnx", "all"):
+        _need_onnx()
         path = to_onnx(policy, out / "policy.onnx")
         diff = float(np.max(np.abs(onnx_actions(path, inputs) - torch_actions)))
         report["onnx"] = {"file": path.name, "bytes": path.stat().st_size, "max_abs_diff": diff}
     if fmt in ("c", "all"):
         c_path, h_path, info = to_c(policy, out)
+        info["files"] = [c_path.name, h_path.name]
+        info["stack_bytes"] = 4 * info.pop("stack_floats")
+        if compiler() is None:
+            report["c"] = {**info, "unchecked": "no C compiler (cc, gcc or clang) on PATH"}
+            (out / "export.json").write_text(json.dumps(report, indent=1) + "\n")
+            return report
         with tempfile.TemporaryDirectory() as tmp:
             built = CPolicy(c_path, Path(tmp))
             diff = float(np.max(np.abs(built.eval(inputs) - torch_actions)))
@@ -696,11 +703,21 @@ def export(run: Path, out: Path | None = None, fmt: str = "all", count: int = 10
                 info["pipeline_max_abs_diff_rad_s"] = float(np.max(np.abs(cmd - episodes.commands)))
             sizes = c_sizes(c_path, Path(tmp))
         info["sizes"] = sizes
-        info["stack_bytes"] = 4 * info.pop("stack_floats")
-        info["files"] = [c_path.name, h_path.name]
         report["c"] = info
     (out / "export.json").write_text(json.dumps(report, indent=1) + "\n")
     return report
+
+
+def _need_onnx() -> None:
+    """Raises ImportError with the fix when onnx or onnxruntime is missing."""
+    import importlib.util
+
+    missing = [m for m in ("onnx", "onnxruntime") if importlib.util.find_spec(m) is None]
+    if missing:
+        raise ImportError(
+            f"format: onnx needs {' and '.join(missing)}: pip install 'quad_gym[export]' "
+            "(or the pins of requirements.lock), or export with --format c"
+        )
 
 
 def summary(report: dict[str, Any]) -> str:
@@ -713,7 +730,9 @@ def summary(report: dict[str, Any]) -> str:
             f"policy.onnx: {o['bytes']:,} bytes; "
             f"max |onnxruntime - torch| = {o['max_abs_diff']:.2e}"
         )
-    if "c" in report:
+    if "c" in report and "unchecked" in report["c"]:
+        lines.append(f"policy.c, policy.h: written, not checked ({report['c']['unchecked']})")
+    elif "c" in report:
         c = report["c"]
         s = c["sizes"]
         ram = s["static_ram"] + c["stack_bytes"]
