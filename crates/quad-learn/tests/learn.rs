@@ -179,13 +179,17 @@ fn update_is_bitwise_the_same_on_any_thread_count() {
     );
 }
 
+/// Data of `n` rows, start parameters and a one-thread learner for a 5-input, 2-action net.
+fn setup(n: usize) -> (Data, Vec<f32>, Learner) {
+    let net = net(5, 2);
+    let learner = Learner::new(net.clone(), 1, 1e-5).unwrap();
+    (Data::new(n, 5, 2), start_params(&net), learner)
+}
+
 #[test]
 fn the_update_lowers_the_loss_it_steps_on() {
-    let (od, ad, n) = (5, 2, 1200);
-    let net = net(od, ad);
-    let data = Data::new(n, od, ad);
-    let mut params = start_params(&net);
-    let mut learner = Learner::new(net.clone(), 1, 1e-5).unwrap();
+    let n = 1200;
+    let (data, mut params, mut learner) = setup(n);
     let h = Hyper {
         batch_size: n,
         n_epochs: 20,
@@ -199,16 +203,13 @@ fn the_update_lowers_the_loss_it_steps_on() {
 
 #[test]
 fn target_kl_stops_the_update_before_a_large_step() {
-    let (od, ad, n) = (5, 2, 1200);
-    let net = net(od, ad);
-    let data = Data::new(n, od, ad);
-    let mut params = start_params(&net);
-    let mut learner = Learner::new(net.clone(), 1, 1e-5).unwrap();
+    let n = 1200;
+    let (data, mut params, mut learner) = setup(n);
     let h = Hyper {
         target_kl: Some(1e-9),
         ..hyper()
     };
     let stats = learner.update(&mut params, &data.rollout(), &h, 3);
     assert_eq!(stats.minibatches, 0);
-    assert_eq!(params, start_params(&net));
+    assert_eq!(params, start_params(learner.net()));
 }

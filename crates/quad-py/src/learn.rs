@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quad_learn::{ActorCritic, Hyper, Learner, Mlp, Rollout};
 
-use crate::convert::{integer_in, number, threads, type_name};
+use crate::convert::{integer_in, number, shape_str, threads, type_name};
 use crate::errors::{entry_mut, type_error, value_error};
 
 /// PPO's update for a tanh MLP actor-critic whose parameters are one flat float32 array.
@@ -46,28 +46,53 @@ fn sizes(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Vec<usize>
         .collect()
 }
 
+/// A float32 array of `shape` (`None`: any length), named `key` in errors.
+fn array<'py, D: numpy::ndarray::Dimension>(
+    py: Python<'py>,
+    key: &str,
+    v: &Bound<'py, PyAny>,
+    shape: &[Option<usize>],
+) -> PyResult<numpy::PyReadonlyArray<'py, f32, D>> {
+    let want = shape
+        .iter()
+        .map(|d| d.map_or("n".to_string(), |d| d.to_string()))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let want = if shape.len() == 1 {
+        format!("({want},)")
+    } else {
+        format!("({want})")
+    };
+    let a = v.cast::<numpy::PyArray<f32, D>>().map_err(|_| {
+        type_error(
+            py,
+            format!(
+                "{key}: expected a float32 numpy array of shape {want}, got {}",
+                type_name(v)
+            ),
+        )
+    })?;
+    let got = a.shape();
+    if got
+        .iter()
+        .zip(shape)
+        .any(|(g, w)| w.is_some_and(|w| w != *g))
+    {
+        return Err(value_error(
+            py,
+            format!("{key}: expected shape {want}, got {}", shape_str(got)),
+        ));
+    }
+    Ok(a.readonly())
+}
+
 fn column<'py>(
     py: Python<'py>,
     key: &str,
     v: &Bound<'py, PyAny>,
     n: usize,
 ) -> PyResult<PyReadonlyArray1<'py, f32>> {
-    let a = v.cast::<PyArray1<f32>>().map_err(|_| {
-        type_error(
-            py,
-            format!(
-                "{key}: expected a float32 numpy array of shape ({n},), got {}",
-                type_name(v)
-            ),
-        )
-    })?;
-    if a.shape()[0] != n {
-        return Err(value_error(
-            py,
-            format!("{key}: expected shape ({n},), got ({},)", a.shape()[0]),
-        ));
-    }
-    Ok(a.readonly())
+    array(py, key, v, &[Some(n)])
 }
 
 fn matrix<'py>(
@@ -76,26 +101,7 @@ fn matrix<'py>(
     v: &Bound<'py, PyAny>,
     cols: usize,
 ) -> PyResult<PyReadonlyArray2<'py, f32>> {
-    let a = v.cast::<PyArray2<f32>>().map_err(|_| {
-        type_error(
-            py,
-            format!(
-                "{key}: expected a float32 numpy array of shape (n, {cols}), got {}",
-                type_name(v)
-            ),
-        )
-    })?;
-    let shape = a.shape();
-    if shape[1] != cols {
-        return Err(value_error(
-            py,
-            format!(
-                "{key}: expected shape (n, {cols}), got ({}, {})",
-                shape[0], shape[1]
-            ),
-        ));
-    }
-    Ok(a.readonly())
+    array(py, key, v, &[None, Some(cols)])
 }
 
 fn finite<'a>(
