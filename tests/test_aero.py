@@ -125,7 +125,7 @@ def test_the_transfer_scenario_puts_every_effect_into_the_env():
     assert p["mass"] == quad_gym.QuadParams("generic").mass  # the nominal airframe otherwise
     assert config["action_delay"] == 2 and config["motor_time_constant"] == 0.03
     assert config["wind_speed"] == 2.0 and config["obs_noise"]["position"] == 0.005
-    # The drag is the Crazyflie's relative to the weight at hover: 2.1% per m/s.
+    # The drag relative to the weight at hover is the Crazyflie's.
     generic = quad_gym.QuadParams("generic")
     ratio = ev.GENERIC_ROTOR_DRAG * 4 * generic.hover_speed() / generic.hover_thrust()
     assert ratio == pytest.approx(0.021, rel=0.01)

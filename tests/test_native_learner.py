@@ -1,4 +1,4 @@
-"""The native PPO update (``quad_gym._native.PpoLearner``, train.fast.NativeLearner).
+"""The native PPO update (``quad_gym._native.PpoLearner``, train.native.NativeLearner).
 
 Pinned against torch autograd on an SB3 ``ActorCriticPolicy``: the loss and its gradient,
 then whole updates of the fast trainer's torch path; independent of the thread count; its
@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from quad_gym._native import PpoLearner
-from train.fast import PPO_DEFAULTS, NativeLearner, _native_learner, _update
+from train.fast import PPO_DEFAULTS, _update
+from train.native import NativeLearner, _native_learner
 
 torch = pytest.importorskip("torch")
 

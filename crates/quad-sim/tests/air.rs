@@ -77,7 +77,7 @@ fn rotor_drag_force_at_a_known_speed() {
         a[0] * p.mass
     );
     assert!((a[2] * p.mass - fz).abs() < 1e-15);
-    // About 2% of the weight per m/s at hover (Foerster's coefficients).
+    // Foerster's coefficients: a drag per m/s that is a small share of the hover thrust.
     assert!(
         (fx / p.hover_thrust() + 0.021).abs() < 0.002,
         "{}",
