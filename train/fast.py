@@ -185,15 +185,25 @@ class _Stepper:
             last = raw.copy()
             last[done] = self.core.final_obs()[done]
         rewards = self.interface.shape_rewards(rewards, last).astype(np.float32)
-        out, memory = self.interface.observe(last, self.memory)
-        self.memory = memory
+        n = raw.shape[0]
+        if done.size:
+            # One pass over the last observations and, appended, the new episodes' first
+            # ones: the interface's cost is mostly per call.
+            rows = np.concatenate([last, raw[done]])
+            starts = np.arange(rows.shape[0]) >= n
+            memory = None if self.memory is None else self.memory.with_rows(done)
+            both, memory = self.interface.observe(rows, memory, starts)
+            out, fresh = both[:n], both[n:]
+        else:
+            out, memory = self.interface.observe(last, self.memory)
         cut = np.flatnonzero(truncated & ~terminated)
         final = out[cut].copy()
         if done.size:
-            fresh, start = self.interface.observe(raw[done])
             out[done] = fresh
-            if self.memory is not None and start is not None:
-                self.memory.set_rows(done, start)
+            if memory is not None:
+                memory, start = memory.head(n), memory.tail(n)
+                memory.set_rows(done, start)
+        self.memory = memory
         self._record(rewards, dones, done)
         norm = self.norm
         if norm is not None:

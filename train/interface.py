@@ -68,6 +68,20 @@ class Memory:
     def _fields(self) -> tuple:
         return tuple(getattr(self, f.name) for f in fields(self))
 
+    def with_rows(self, rows: np.ndarray) -> Memory:
+        """A copy with copies of the rows ``rows`` appended: (n + len(rows)) rows."""
+        return Memory(
+            *(None if x is None else np.concatenate([x, x[rows]]) for x in self._fields())
+        )
+
+    def head(self, n: int) -> Memory:
+        """The first ``n`` rows (views)."""
+        return Memory(*(None if x is None else x[:n] for x in self._fields()))
+
+    def tail(self, n: int) -> Memory:
+        """The rows from ``n`` on (views)."""
+        return Memory(*(None if x is None else x[n:] for x in self._fields()))
+
     def set_rows(self, rows: np.ndarray, other: Memory) -> None:
         """Overwrite the rows ``rows`` with ``other``'s (one row per selected instance)."""
         for mine, theirs in zip(self._fields(), other._fields(), strict=True):
@@ -174,6 +188,7 @@ class Interface:
         # Rotor thrust over k2 (rad^2/s^2) at hover and at full speed.
         self.u_hover, self.u_max = self.w_hover**2, self.w_max**2
         self.heading_frame = bool(heading_frame)
+        self._turn_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         if acceleration not in (False, True, "measured", "external"):
             raise ValueError(
                 f"acceleration: expected false, true, 'measured' or 'external', "
@@ -394,26 +409,29 @@ class Interface:
     def _turn_obs(self, obs: np.ndarray) -> None:
         """Heading-frame transform, in place, of (n, d) observations."""
         n, d = obs.shape
-        r = obs[:, ROTATION].reshape(n, 3, 3)
-        psi = np.arctan2(r[:, 1, 0], r[:, 0, 0])
-        c, s = np.cos(psi), np.sin(psi)
-        vectors = [POSITION, VELOCITY]
-        env_dim = d - self.extra_dims()
-        if env_dim >= NEXT_WAYPOINT.stop:
-            vectors.append(NEXT_WAYPOINT)
-        vectors += [slice(k, k + 3) for k in range(env_dim, d, 3)]
-        for cols in vectors:
-            obs[:, cols] = _turn(obs[:, cols], c, s)
-        # Rz^T R turns each column of R (the body axes in world coordinates).
-        columns = _turn(np.swapaxes(r, -1, -2), c[:, None], s[:, None])
-        obs[:, ROTATION] = np.swapaxes(columns, -1, -2).reshape(n, 9)
+        psi = np.arctan2(obs[:, 9], obs[:, 6])
+        c, s = np.cos(psi)[:, None], np.sin(psi)[:, None]
+        xs, ys = self._turn_columns(d)
+        x, y = obs[:, xs], obs[:, ys]
+        obs[:, xs] = c * x + s * y
+        obs[:, ys] = c * y - s * x
 
-
-def _turn(x: np.ndarray, c: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """``Rz(psi)^T x`` for vectors ``x`` (..., 3), with ``c, s = cos psi, sin psi`` (...)."""
-    return np.stack(
-        [c * x[..., 0] + s * x[..., 1], c * x[..., 1] - s * x[..., 0], x[..., 2]], axis=-1
-    )
+    def _turn_columns(self, d: int) -> tuple[np.ndarray, np.ndarray]:
+        """The x and y columns that ``Rz(psi)^T`` mixes in a (n, d) observation: those of
+        every world-frame vector, and R's first two rows (``Rz^T R`` turns each of R's
+        columns, the body axes in world coordinates)."""
+        cached = self._turn_cache.get(d)
+        if cached is None:
+            env_dim = d - self.extra_dims()
+            starts = [POSITION.start, VELOCITY.start]
+            if env_dim >= NEXT_WAYPOINT.stop:
+                starts.append(NEXT_WAYPOINT.start)
+            starts += list(range(env_dim, d, 3))
+            rows = [ROTATION.start + j for j in range(3)]
+            xs = np.array(starts + rows)
+            ys = np.array([k + 1 for k in starts] + [k + 3 for k in rows])
+            cached = self._turn_cache[d] = (xs, ys)
+        return cached
 
 
 def interface_wrapper(venv: Any, interface: Interface) -> Any:
