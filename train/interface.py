@@ -408,7 +408,7 @@ class Interface:
 
     def _turn_obs(self, obs: np.ndarray) -> None:
         """Heading-frame transform, in place, of (n, d) observations."""
-        n, d = obs.shape
+        d = obs.shape[1]
         psi = np.arctan2(obs[:, 9], obs[:, 6])
         c, s = np.cos(psi)[:, None], np.sin(psi)[:, None]
         xs, ys = self._turn_columns(d)
