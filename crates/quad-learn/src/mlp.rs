@@ -188,6 +188,11 @@ fn gemm(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) {
     let (m, k, n) = (a.rows, a.cols, b.cols);
     assert_eq!(b.rows, k, "inner dimensions");
     assert!(a.data.len() >= m * k && b.data.len() >= k * n && c.len() >= m * n);
+    // An output layer's products (a side of at most NARROW) waste most of a packed
+    // kernel's tile; plain loops over the wide side vectorise instead.
+    if n.min(m).min(k) <= NARROW && narrow(a, b, beta, c) {
+        return;
+    }
     // SAFETY: each view's strides address only elements within its asserted length.
     unsafe {
         matrixmultiply::sgemm(
@@ -207,6 +212,94 @@ fn gemm(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) {
             1,
         );
     }
+}
+
+/// Widest side the loops of [`narrow`] take.
+const NARROW: usize = 8;
+
+/// `c = beta * c + a * b` by plain loops for the three shapes an output layer gives,
+/// with AVX2 and FMA where the CPU has them; false (nothing done) for other shapes.
+fn narrow(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the features this function is compiled for were just detected.
+        return unsafe { narrow_avx2(a, b, beta, c) };
+    }
+    narrow_plain(a, b, beta, c)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn narrow_avx2(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) -> bool {
+    narrow_plain(a, b, beta, c)
+}
+
+#[inline(always)]
+fn narrow_plain(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) -> bool {
+    let (m, k, n) = (a.rows, a.cols, b.cols);
+    let row_major = |v: View<'_>| v.strides == (v.cols as isize, 1);
+    let col_major = |v: View<'_>| v.strides == (1, v.rows as isize);
+    let c = &mut c[..m * n];
+    if n <= NARROW && row_major(a) && col_major(b) {
+        // Forward through an output layer: each output is a dot product of two rows.
+        for (x, out) in a.data[..m * k].chunks_exact(k).zip(c.chunks_exact_mut(n)) {
+            for (o, w) in out.iter_mut().zip(b.data[..k * n].chunks_exact(k)) {
+                let d = dot(x, w);
+                *o = if beta == 0.0 { d } else { beta * *o + d };
+            }
+        }
+    } else if m <= NARROW && col_major(a) && row_major(b) {
+        // An output layer's weight gradient: a sum over rows of outer products.
+        scale(c, beta);
+        for (d, x) in a.data[..k * m]
+            .chunks_exact(m)
+            .zip(b.data[..k * n].chunks_exact(n))
+        {
+            for (out, &s) in c.chunks_exact_mut(n).zip(d) {
+                out.iter_mut().zip(x).for_each(|(o, v)| *o += s * v);
+            }
+        }
+    } else if k <= NARROW && row_major(a) && row_major(b) {
+        // The gradient into an output layer's input: rows of a few scaled weight rows.
+        for (d, out) in a.data[..m * k].chunks_exact(k).zip(c.chunks_exact_mut(n)) {
+            scale(out, beta);
+            for (&s, w) in d.iter().zip(b.data[..k * n].chunks_exact(n)) {
+                out.iter_mut().zip(w).for_each(|(o, v)| *o += s * v);
+            }
+        }
+    } else {
+        return false;
+    }
+    true
+}
+
+/// `c *= beta`, with `beta == 0` clearing `c` whatever it held (as BLAS does).
+#[inline(always)]
+fn scale(c: &mut [f32], beta: f32) {
+    if beta == 0.0 {
+        c.fill(0.0);
+    } else if beta != 1.0 {
+        c.iter_mut().for_each(|v| *v *= beta);
+    }
+}
+
+/// `x . y` in eight lanes summed at the end (a fixed order, so a fixed result).
+#[inline(always)]
+fn dot(x: &[f32], y: &[f32]) -> f32 {
+    let mut lanes = [0.0f32; 8];
+    let (xs, ys) = (x.chunks_exact(8), y.chunks_exact(8));
+    let tail: f32 = xs
+        .remainder()
+        .iter()
+        .zip(ys.remainder())
+        .map(|(a, b)| a * b)
+        .sum();
+    for (a, b) in xs.zip(ys) {
+        for i in 0..8 {
+            lanes[i] += a[i] * b[i];
+        }
+    }
+    lanes.iter().sum::<f32>() + tail
 }
 
 impl Activations {
@@ -280,4 +373,86 @@ pub fn tanh(x: f32) -> f32 {
     q = x2 * q + B2;
     q = x2 * q + B0;
     p / q
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn filled(n: usize, s: f32) -> Vec<f32> {
+        (0..n).map(|i| ((i as f32) * s).sin()).collect()
+    }
+
+    /// `c = beta * c + a * b` through matrixmultiply alone.
+    fn packed(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) {
+        let (m, k, n) = (a.rows, a.cols, b.cols);
+        // SAFETY: the views come from slices of exactly their matrices' sizes.
+        unsafe {
+            matrixmultiply::sgemm(
+                m,
+                k,
+                n,
+                1.0,
+                a.data.as_ptr(),
+                a.strides.0,
+                a.strides.1,
+                b.data.as_ptr(),
+                b.strides.0,
+                b.strides.1,
+                beta,
+                c.as_mut_ptr(),
+                n as isize,
+                1,
+            );
+        }
+    }
+
+    #[test]
+    fn narrow_products_match_the_packed_kernel() {
+        // (m, k, n, a as stored or transposed, b as stored or transposed): the forward,
+        // weight-gradient and input-gradient products of output layers 1 to 8 wide.
+        let mut cases = vec![];
+        for w in [1, 3, 4, 8] {
+            cases.push((37, 29, w, false, true));
+            cases.push((w, 37, 29, true, false));
+            cases.push((37, w, 29, false, false));
+        }
+        for (m, k, n, at, bt) in cases {
+            let (ad, bd) = (filled(m * k, 0.37), filled(k * n, 0.71));
+            let a = if at {
+                View::transposed(&ad, m, k)
+            } else {
+                View::plain(&ad, m, k)
+            };
+            let b = if bt {
+                View::transposed(&bd, k, n)
+            } else {
+                View::plain(&bd, k, n)
+            };
+            for beta in [0.0, 1.0, 0.5] {
+                let start = filled(m * n, 0.13);
+                let (mut want, mut got) = (start.clone(), start.clone());
+                if beta == 0.0 {
+                    // BLAS semantics: with beta 0 whatever c held is ignored.
+                    got.fill(f32::NAN);
+                }
+                packed(a, b, beta, &mut want);
+                assert!(narrow(a, b, beta, &mut got), "shape {m}x{k}x{n} not taken");
+                for (x, y) in want.iter().zip(&got) {
+                    assert!(
+                        (x - y).abs() <= 1e-5 * (1.0 + x.abs()),
+                        "{m}x{k}x{n}: {x} vs {y}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn wide_products_are_left_to_the_packed_kernel() {
+        let (ad, bd) = (filled(16 * 16, 0.3), filled(16 * 16, 0.5));
+        let mut c = vec![0.0; 16 * 16];
+        let (a, b) = (View::plain(&ad, 16, 16), View::plain(&bd, 16, 16));
+        assert!(!narrow(a, b, 0.0, &mut c));
+    }
 }
