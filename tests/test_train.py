@@ -62,6 +62,7 @@ CONFIGS = [
     "hover_observer",
     "hover_residual",
     "waypoint",
+    "waypoint_fast",
     "waypoint_observer",
     "waypoint_residual",
 ]
@@ -130,8 +131,24 @@ def test_a_config_with_a_base_is_the_base_with_its_changes(tmp_path):
         "ppo": {"n_epochs": 2},
     }
     fast, observer = load_config("hover_fast"), load_config("hover_observer")
-    assert fast["env"]["control_hz"] == 25 and observer["env"]["control_hz"] == 50
+    assert fast["env"]["control_hz"] == 20 and observer["env"]["control_hz"] == 50
     assert fast["criterion"] == observer["criterion"] and fast["policy"] == observer["policy"]
+    # The fast recipes change only the control rate (keeping the physics step, the episode
+    # duration and the discount horizon) and the schedule.
+    for name, base_name in (
+        ("hover_fast", "hover_observer"),
+        ("waypoint_fast", "waypoint_observer"),
+    ):
+        recipe, base = load_config(name), load_config(base_name)
+        env, env0 = recipe["env"], base["env"]
+        hz0 = env0.get("control_hz", 100)
+        assert env["control_hz"] * env["substeps"] == hz0 * env0.get("substeps", 5) == 500
+        default_steps = 500 if env0["task"] == "hover" else 1500
+        seconds0 = env0.get("max_episode_steps", default_steps) / hz0
+        assert env["max_episode_steps"] / env["control_hz"] == seconds0
+        horizon = np.log(recipe["ppo"]["gamma"]) * env["control_hz"]
+        assert horizon == pytest.approx(np.log(base["ppo"]["gamma"]) * hz0, rel=0.03)
+        assert recipe["criterion"] == base["criterion"] and recipe["policy"] == base["policy"]
 
 
 @pytest.mark.parametrize("name", ["/tmp/x", "../..", "a/b", ".", "..", ".hidden", "", 3, "-x"])
