@@ -6,6 +6,8 @@ Closed- and open-loop flights run in ``quad_gym.Sim`` (rigid model, dt = 0.002 s
 
 from __future__ import annotations
 
+from unittest import mock
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -15,6 +17,7 @@ import quad_gym
 from quad_gym.baselines import (
     MOTOR_SPINS,
     PATTERNS,
+    TUNED_GAINS,
     GeometricController,
     Pattern,
     as_params,
@@ -22,12 +25,13 @@ from quad_gym.baselines import (
     fit_open_loop_schedule,
     flatness_schedule,
     flatness_wrench,
+    geometric,
     motor_speeds_to_wrench,
     sim_rollout,
     wrench_to_motor_speeds,
     wrench_to_rotor_thrusts,
 )
-from quad_gym.baselines.geometric import vee
+from quad_gym.baselines.geometric import limit_force, vee
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -432,6 +436,108 @@ def test_geometric_single_and_batched_agree():
     )
     assert single.shape == (4,) and batched.shape == (3, 4)
     np.testing.assert_allclose(batched, np.broadcast_to(single, (3, 4)))
+
+
+def far_starts():
+    """Starts (offset from the target, m; velocity, m/s): 1.5-3 m above it at rest,
+    falling and climbing at 2 m/s, and 3-5 m beside it."""
+    starts = [([0, 0, dz], [0, 0, vz]) for dz in (1.5, 2.0, 3.0) for vz in (-2.0, 0.0, 2.0)]
+    starts += [([3, 0, 0], [0, 0, 0]), ([3, -3, 1.5], [0, 0, 0]), ([5, 0, 0], [0, 3, 0])]
+    offsets, velocities = (np.array(x, dtype=float) for x in zip(*starts, strict=True))
+    return offsets, velocities
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+def test_geometric_from_far_away_stays_upright_and_arrives(preset):
+    """Far from the target the unbounded desired force points down or sideways and the
+    controller would steer towards an inverted attitude; bounded, it never tilts past
+    max_tilt_deg (plus the attitude loop's lag), stays well above the ground and arrives."""
+    p = as_params(preset)
+    offsets, velocities = far_starts()
+    target = np.array([0.0, 0.0, 2.0])
+    sim = make_sim(p, n=len(offsets))
+    # A small tilt, since an exactly level start hides the flip (eR is 0 at 180 deg).
+    sim.set_state(
+        position=target + offsets,
+        velocity=velocities,
+        rotation=rotation_about([1, 0, 0], np.deg2rad(5)),
+        motor_speeds=p.hover_motor_speeds(),
+    )
+    controller = GeometricController(p, **TUNED_GAINS)
+    positions, tilts = fly(controller, sim, 8.0, target)
+    assert np.cos(tilts).min() > np.cos(np.deg2rad(controller.max_tilt_deg + 10))
+    assert positions[..., 2].min() > 1.0
+    assert np.linalg.norm(positions[-1] - target, axis=-1).max() < 0.01
+
+
+vectors = st.lists(st.floats(-20.0, 20.0), min_size=3, max_size=3)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    preset=st.sampled_from(PRESETS),
+    position=vectors,
+    velocity=vectors,
+    axis=vectors.filter(lambda v: np.linalg.norm(v) > 1e-3),
+    angle=st.floats(0.0, np.pi),
+    rates=vectors,
+    acceleration=vectors,
+    ki=st.sampled_from([0.0, TUNED_GAINS["ki"]]),
+)
+def test_geometric_thrust_is_never_negative_nor_the_desired_tilt_beyond_the_limit(
+    preset, position, velocity, axis, angle, rates, acceleration, ki
+):
+    p = as_params(preset)
+    controller = GeometricController(p, ki=ki, integral_limit=5.0)
+    forces = []
+
+    def recorded(*args):
+        forces.append(limit_force(*args))
+        return forces[-1]
+
+    with mock.patch.object(geometric, "limit_force", recorded):
+        for _ in range(2):  # the second call with a wound-up integrator
+            thrust, torque = controller.wrench(
+                np.array([position]),
+                velocity,
+                rotation_about(axis, angle),
+                rates,
+                np.zeros(3),
+                target_acc=acceleration,
+            )
+            assert thrust.shape == (1,) and thrust[0] >= 0.0
+            assert np.all(np.isfinite(torque))
+    for force in forces:
+        tilt = np.arctan2(np.linalg.norm(force[:, :2], axis=-1), force[:, 2])
+        assert np.all(tilt <= np.deg2rad(controller.max_tilt_deg) + 1e-9)
+        assert np.all(force[:, 2] >= p.mass * controller.min_lift)
+
+
+@settings(max_examples=200, deadline=None)
+@given(force=vectors, max_tilt=st.floats(1.0, 89.0), min_lift=st.floats(0.1, 5.0))
+def test_limit_force_keeps_the_horizontal_direction_and_what_is_within_bounds(
+    force, max_tilt, min_lift
+):
+    force = np.array([force])
+    out = limit_force(force, 0.5, max_tilt, min_lift)
+    assert out[0, 2] == max(force[0, 2], 0.5 * min_lift)
+    tilt = np.arctan2(np.linalg.norm(out[0, :2]), out[0, 2])
+    assert tilt <= np.deg2rad(max_tilt) + 1e-9
+    # Shortened along itself: the horizontal direction is kept.
+    (x, y), (fx, fy) = out[0, :2], force[0, :2]
+    assert abs(x * fy - y * fx) <= 1e-9 * max(1.0, np.abs(force).max()) ** 2
+    assert np.dot(out[0, :2], force[0, :2]) >= 0.0
+    if force[0, 2] >= 0.5 * min_lift and np.linalg.norm(force[0, :2]) < force[0, 2] * np.tan(
+        np.deg2rad(max_tilt)
+    ):
+        np.testing.assert_array_equal(out, force)
+
+
+def test_geometric_rejects_bounds_out_of_range():
+    with pytest.raises(ValueError, match="max_tilt_deg: expected in"):
+        GeometricController("generic", max_tilt_deg=90.0)
+    with pytest.raises(ValueError, match="min_lift: expected > 0"):
+        GeometricController("generic", min_lift=0.0)
 
 
 # --------------------------------------------------------------------------- open loop

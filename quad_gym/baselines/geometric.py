@@ -18,6 +18,15 @@ paper's moment law are dropped).
 Thrust and torque go through the saturating inverse mixer
 (:func:`quad_gym.baselines.mixer.wrench_to_motor_speeds`).
 
+The paper leaves ``f_d`` unbounded. Far above the target (``kx ez + kv vz > g``; at rest
+``g / kx`` = 0.91 m above it with :data:`TUNED_GAINS`) it points down, ``b3d`` with it, and
+the controller steers towards an inverted attitude. So, as implemented controllers do
+(PX4's multicopter position controller: a tilt limit and a minimum thrust), ``f_d`` is
+bounded before ``b3d`` is taken from it (:func:`limit_force`): its vertical component to
+at least ``M min_lift`` and its angle from ``e3`` to at most ``max_tilt_deg``, by
+shortening its horizontal part. The thrust ``T`` is clipped at 0 (rotors only push).
+Within the bounds, which ordinary flight stays in, nothing changes.
+
 Gains are given per unit mass and per unit inertia (the applied gains are
 ``M kx``, ``M kv``, ``M ki`` and ``I_ii kR``, ``I_ii kOmega``), so the closed loop has
 the same natural frequencies on every airframe and one set of defaults serves both
@@ -65,10 +74,45 @@ def _unit(vectors: np.ndarray, fallback: np.ndarray) -> np.ndarray:
     return np.where(ok, vectors / np.where(ok, norm, 1.0), fallback)
 
 
+def limit_force(force: np.ndarray, mass: float, max_tilt_deg: float, min_lift: float) -> np.ndarray:
+    """The desired force with its vertical part raised and its tilt bounded.
+
+    The vertical component is raised to at least ``mass * min_lift``; then, if the
+    force leans more than ``max_tilt_deg`` from ``e3``, its horizontal part is shortened
+    (its direction kept) until it leans exactly that much. Vertical first, as in PX4's
+    multicopter position controller: holding height wins over correcting position.
+    A force within both bounds is returned unchanged, bit for bit.
+
+    Args:
+        force: Desired force, world frame, N, shape (n, 3).
+        mass: Vehicle mass, kg.
+        max_tilt_deg: Largest angle from ``e3``, deg, in (0, 90).
+        min_lift: Smallest vertical component per unit mass, m/s^2, > 0.
+
+    Returns:
+        The bounded force, N, shape (n, 3).
+    """
+    lift = np.maximum(force[:, 2], mass * min_lift)
+    horizontal = force[:, :2]
+    length = np.linalg.norm(horizontal, axis=-1)
+    room = lift * np.tan(np.deg2rad(max_tilt_deg))
+    over = length > room
+    scale = np.where(over, room / np.where(over, length, 1.0), 1.0)
+    return np.concatenate([horizontal * scale[:, None], lift[:, None]], axis=-1)
+
+
 #: Gains placed for this project's hover and square comparison (train/evaluate.py,
 #: docs/training.md): position poles at 2.5 rad/s with damping 0.9 and an integrator pole
 #: at 1 rad/s, per unit mass; the integral may command up to 5 m/s^2 per axis.
 TUNED_GAINS = {"kx": 10.75, "kv": 5.5, "ki": 6.25, "integral_limit": 5.0}
+
+#: Default largest tilt of the desired thrust axis from e3, deg: beyond every tilt the
+#: evaluation's nominal, wind and model-error flights ask for.
+MAX_TILT_DEG = 60.0
+#: Default smallest vertical component of the desired force per unit mass, m/s^2 (about
+#: g / 10): enough to keep the desired thrust axis in the upper half-space, small since
+#: the mixer keeps roll and pitch authority even at zero thrust.
+MIN_LIFT = 1.0
 
 
 class GeometricController:
@@ -91,6 +135,10 @@ class GeometricController:
             world axis, m/s^2 (anti-windup: the integrated error is clamped to
             ``integral_limit / ki``).
         dt: Control period used to integrate the position error, s (only with ki).
+        max_tilt_deg: Largest angle between the desired thrust axis ``b3d`` and ``e3``,
+            deg, in (0, 90) (see :func:`limit_force`).
+        min_lift: Smallest vertical component of the desired force per unit mass,
+            m/s^2, > 0.
 
     Example:
         >>> import numpy as np
@@ -112,6 +160,8 @@ class GeometricController:
         ki: float = 0.0,
         integral_limit: float = 2.0,
         dt: float = 0.01,
+        max_tilt_deg: float = MAX_TILT_DEG,
+        min_lift: float = MIN_LIFT,
     ) -> None:
         """Store the parameters and gains (see the class docstring)."""
         self.params = as_params(params)
@@ -123,6 +173,12 @@ class GeometricController:
         self.ki = float(ki)
         self.integral_limit = float(integral_limit)
         self.dt = float(dt)
+        if not 0.0 < max_tilt_deg < 90.0:
+            raise ValueError(f"max_tilt_deg: expected in (0, 90) deg, got {max_tilt_deg!r}")
+        if not min_lift > 0.0:
+            raise ValueError(f"min_lift: expected > 0 m/s^2, got {min_lift!r}")
+        self.max_tilt_deg = float(max_tilt_deg)
+        self.min_lift = float(min_lift)
         self._integral: np.ndarray | None = None
 
     def reset(self) -> None:
@@ -188,6 +244,7 @@ class GeometricController:
             bound = self.integral_limit / self.ki
             self._integral = np.clip(self._integral + ex * self.dt, -bound, bound)
             force -= p.mass * self.ki * self._integral
+        force = limit_force(force, p.mass, self.max_tilt_deg, self.min_lift)
 
         b3d = _unit(force, _E3)
         b1c = np.stack([np.cos(yaw), np.sin(yaw), np.zeros(n)], axis=-1)
@@ -206,7 +263,8 @@ class GeometricController:
             - self.kOmega * inertia * e_omega
             + np.cross(body_rates, inertia * body_rates)
         )
-        thrust = np.einsum("ni,ni->n", force, rotation[:, :, 2])
+        # Rotors cannot push down; the mixer would clip a negative request anyway.
+        thrust = np.maximum(np.einsum("ni,ni->n", force, rotation[:, :, 2]), 0.0)
         return thrust, torque
 
     def __call__(
