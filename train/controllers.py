@@ -3,16 +3,50 @@ controller and learned policies, behind one interface (:class:`Controller`).
 
 Each acts on a batch of instances of a ``quad_gym._native.VecCore`` at the control period
 :data:`CONTROL_DT`; the baselines command rad/s motor speeds from the nominal airframe.
+Every feedback controller measures the vehicle through the env's observation, with its
+``obs_noise`` (:func:`measured_state`), as a learned policy does.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
+from train.interface import BODY_RATES, POSITION, ROTATION, VELOCITY
+
 #: Control period of every scenario, s (the env's default 100 Hz).
 CONTROL_DT = 0.01
+
+
+def measured_state(obs: np.ndarray, core: Any) -> dict[str, np.ndarray]:
+    """What a controller measures of the vehicle: the env's observation as a state.
+
+    The observation (docs/env-core.md, "Observation") holds the position error, the
+    velocity, the rotation matrix (row-major) and the body rates, each with the scenario's
+    ``obs_noise``; the position is the error plus the instance's target. Without noise the
+    observation is the state rounded to float32, so the state itself (float64) is
+    returned then: the same measurement, with noiseless results as before.
+
+    Args:
+        obs: The env's observations, (n, obs_dim) float32.
+        core: The ``VecCore`` they came from (for the targets and the noise setting).
+
+    Returns:
+        ``position`` (n, 3) m, ``velocity`` (n, 3) m/s, ``rotation`` (n, 3, 3) and
+        ``body_rates`` (n, 3) rad/s, float64.
+    """
+    noise = core.config["obs_noise"]
+    if not any(float(v) for v in (noise.values() if isinstance(noise, Mapping) else [noise])):
+        return core.get_state()
+    obs = np.asarray(obs, dtype=np.float64)
+    return {
+        "position": obs[:, POSITION] + core.targets(),
+        "velocity": obs[:, VELOCITY],
+        "rotation": obs[:, ROTATION].reshape(-1, 3, 3),
+        "body_rates": obs[:, BODY_RATES],
+    }
 
 
 class Controller:
@@ -97,8 +131,9 @@ class Geometric(Controller):
         self.ctrl.reset()
 
     def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
-        """SE(3) control towards the target (hover) or the reference at ``step``."""
-        s = core.get_state()
+        """SE(3) control towards the target (hover) or the reference at ``step``, from the
+        measured state (:func:`measured_state`)."""
+        s = measured_state(obs, core)
         if self.pattern is None:
             ref_pos, ref_vel, ref_acc = core.targets(), None, None
         else:

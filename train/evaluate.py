@@ -19,7 +19,8 @@ Tasks and scenarios (:data:`SCENARIOS`):
   offsets of up to 1 m and 30 deg from the start, plus ``wind 2 + mass +-20%``.
 * ``transfer`` (both tasks; :data:`TRANSFER`): what a real flight adds at once, on the
   criterion's starts and wind: rotor drag and ground effect (the airframe's air effects),
-  motor lag, 20 ms latency and sensor noise. The controllers still act on the nominal,
+  motor lag, 20 ms latency and sensor noise (which every controller measures through,
+  :func:`train.controllers.measured_state`). The controllers still act on the nominal,
   ideal airframe. Not in :data:`SCENARIOS`, so the committed tables are unchanged; run it
   with :func:`transfer`.
 
