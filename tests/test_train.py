@@ -16,6 +16,7 @@ import types
 import warnings
 import zipfile
 from pathlib import Path
+from unittest import mock
 
 import numpy as np
 import pytest
@@ -24,6 +25,7 @@ import yaml
 pytest.importorskip("stable_baselines3")
 pytest.importorskip("yaml")
 
+from quad_gym.baselines import geometric
 from train import evaluate as ev
 from train.config import CONFIG_DIR, ConfigError, check_config, config_names, load_config
 from train.policy import FORMAT, UntrustedFileError, load_statistics, save_policy
@@ -738,9 +740,15 @@ def test_shipped_policies_load_without_trust_and_act_as_their_pickles_did(name):
     reference = np.load(ROOT / "tests" / "data" / "shipped_policy_actions.npz")
     policy = load_policy(run)
     state = None
-    for obs, expected in zip(reference[f"{name}/obs"], reference[f"{name}/actions"], strict=True):
-        actions, state = policy.predict(obs, state, deterministic=True)
-        np.testing.assert_allclose(actions, expected, rtol=1e-6, atol=1e-4)
+    # The residual policies' actions were recorded while the base controller's desired
+    # force was unbounded, and some of these flights start far enough off to reach a bound.
+    unbounded = mock.patch.object(geometric, "limit_force", lambda force, *_: force)
+    with unbounded if name.endswith("_residual") else contextlib.nullcontext():
+        for obs, expected in zip(
+            reference[f"{name}/obs"], reference[f"{name}/actions"], strict=True
+        ):
+            actions, state = policy.predict(obs, state, deterministic=True)
+            np.testing.assert_allclose(actions, expected, rtol=1e-6, atol=1e-4)
 
 
 def _pickle_run(tmp_path):
