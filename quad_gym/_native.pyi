@@ -8,6 +8,16 @@ import numpy.typing as npt
 
 __version__: str
 LANES: int
+#: Flight spin direction of motors 1-4, +1 counter-clockwise seen from above (the sign of
+#: each motor's speed, and of its thrust per unit |w| w, when it lifts).
+MOTOR_SPINS: tuple[float, float, float, float]
+#: Keys of a parameter dict (``QuadParams.to_dict``), in field order.
+PARAM_KEYS: tuple[str, ...]
+#: The keys that describe the airframe itself: needed unless a preset supplies them.
+REQUIRED_PARAM_KEYS: tuple[str, ...]
+#: The keys of the effects beyond the ideal rotor (motor lag, drag, ground effect, rotor
+#: drag), each off unless given.
+OPTIONAL_PARAM_KEYS: tuple[str, ...]
 
 def _panic_in(method: str | None) -> None:
     """For tests: calls of ``method`` ("Sim.set_state", ...) panic inside their guard."""
@@ -33,9 +43,14 @@ class QuadParams:
         """Signed hover speeds (+wh, -wh, +wh, -wh), rad/s."""
     def hover_thrust(self) -> float:
         """Thrust needed to hover, N."""
+    def max_rotor_thrust(self) -> float:
+        """Largest thrust of one rotor, at max_motor_speed, N."""
     def thrust_to_weight(self) -> float: ...
     def mixer(self) -> list[list[float]]:
         """Rows (T, tau_x, tau_y, tau_z) per unit |w_i| w_i, columns motors 1..4."""
+    def allocation(self) -> list[list[float]]:
+        """Rows (T, tau_x, tau_y, tau_z) per unit rotor thrust k2 sigma_i |w_i| w_i (N),
+        sigma = MOTOR_SPINS, columns motors 1..4."""
     @property
     def mass(self) -> float:
         """kg."""

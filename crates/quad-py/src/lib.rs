@@ -3,6 +3,7 @@
 //! arrays; Rust panics are caught and raised as `QuadGymInternalError`.
 
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 
 mod convert;
 mod env;
@@ -20,6 +21,21 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<learn::PyPpoLearner>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("LANES", quad_sim::lanes::LANES)?;
+    // The model's conventions, defined in the core, so that Python reads rather than repeats them.
+    let py = m.py();
+    m.add(
+        "MOTOR_SPINS",
+        PyTuple::new(py, quad_sim::params::THRUST_SIGN)?,
+    )?;
+    m.add("PARAM_KEYS", PyTuple::new(py, quad_sim::QuadParams::KEYS)?)?;
+    m.add(
+        "REQUIRED_PARAM_KEYS",
+        PyTuple::new(py, params::required_keys())?,
+    )?;
+    m.add(
+        "OPTIONAL_PARAM_KEYS",
+        PyTuple::new(py, quad_sim::QuadParams::OPTIONAL_KEYS)?,
+    )?;
     m.add_function(wrap_pyfunction!(errors::_panic_in, m)?)?;
     Ok(())
 }

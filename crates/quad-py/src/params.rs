@@ -7,23 +7,13 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 use quad_sim::{Layout, QuadParams};
 
-/// Keys a params dict may hold.
-pub const KEYS: &[&str] = &[
-    "preset",
-    "mass",
-    "inertia",
-    "arm_length",
-    "k1",
-    "k2",
-    "gravity",
-    "max_motor_speed",
-    "motor_time_constant",
-    "drag",
-    "layout",
-    "ground_effect",
-    "rotor_radius",
-    "rotor_drag",
-];
+/// Keys of `QuadParams::KEYS` a parameter set must give when no preset supplies them.
+pub fn required_keys() -> Vec<&'static str> {
+    QuadParams::KEYS
+        .into_iter()
+        .filter(|k| !QuadParams::OPTIONAL_KEYS.contains(k))
+        .collect()
+}
 
 /// Physical parameters of one quadcopter (SI units; see docs/conventions.md).
 ///
@@ -75,8 +65,8 @@ fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) 
             return Err(value_error(
                 py,
                 format!(
-                    "params: unknown key {key:?}; expected one of {}",
-                    KEYS.join(", ")
+                    "params: unknown key {key:?}; expected one of preset, {}",
+                    QuadParams::KEYS.join(", ")
                 ),
             ))
         }
@@ -237,6 +227,11 @@ impl PyQuadParams {
         self.inner.hover_thrust()
     }
 
+    /// Largest thrust of one rotor, at max_motor_speed, N.
+    fn max_rotor_thrust(&self) -> f64 {
+        self.inner.max_rotor_thrust()
+    }
+
     /// Maximum total thrust over weight.
     fn thrust_to_weight(&self) -> f64 {
         self.inner.thrust_to_weight()
@@ -245,6 +240,12 @@ impl PyQuadParams {
     /// Rows (T, tau_x, tau_y, tau_z) per unit s_i = |w_i| w_i, columns motors 1..4.
     fn mixer(&self) -> [[f64; 4]; 4] {
         self.inner.mixer()
+    }
+
+    /// Rows (T, tau_x, tau_y, tau_z) per unit rotor thrust u_i = k2 sigma_i |w_i| w_i (N),
+    /// sigma = MOTOR_SPINS, columns motors 1..4: `mixer()` with column i over k2 sigma_i.
+    fn allocation(&self) -> [[f64; 4]; 4] {
+        self.inner.allocation()
     }
 
     /// Mass, kg.

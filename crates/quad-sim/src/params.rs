@@ -75,7 +75,9 @@ impl fmt::Display for Layout {
 }
 
 /// Sign of each motor's thrust for a positive (counter-clockwise) speed: rotors 1 and 3 push
-/// along `+b3` when spinning counter-clockwise, 2 and 4 along `-b3` (paper eqs. 3-6).
+/// along `+b3` when spinning counter-clockwise, 2 and 4 along `-b3` (paper eqs. 3-6). It is
+/// also each motor's flight spin direction (`+1` counter-clockwise seen from above), the sign
+/// of its speed when it lifts; Python reads it as `quad_gym._native.MOTOR_SPINS`.
 pub const THRUST_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
 
 /// RPM to rad/s.
@@ -181,6 +183,35 @@ impl QuadParams {
         }
     }
 
+    /// The fields by the names Python dicts use (`to_dict`, `from_dict`), in declaration
+    /// order.
+    pub const KEYS: [&'static str; 13] = [
+        "mass",
+        "inertia",
+        "arm_length",
+        "k1",
+        "k2",
+        "gravity",
+        "max_motor_speed",
+        "motor_time_constant",
+        "drag",
+        "layout",
+        "ground_effect",
+        "rotor_radius",
+        "rotor_drag",
+    ];
+
+    /// The keys of [`QuadParams::KEYS`] a parameter set may leave out: the effects beyond
+    /// the paper's ideal rotor (motor lag, body drag, ground effect, rotor drag), each off
+    /// unless given. The others describe the airframe itself, which has no neutral default.
+    pub const OPTIONAL_KEYS: [&'static str; 5] = [
+        "motor_time_constant",
+        "drag",
+        "ground_effect",
+        "rotor_radius",
+        "rotor_drag",
+    ];
+
     /// Names accepted by [`QuadParams::preset`].
     pub const PRESETS: &'static [&'static str] = &["generic", "crazyflie", "crazyflie_aero"];
 
@@ -231,6 +262,11 @@ impl QuadParams {
         self.mass * self.gravity
     }
 
+    /// Largest thrust of one rotor, at `max_motor_speed`, N.
+    pub fn max_rotor_thrust(&self) -> f64 {
+        self.k2 * (self.max_motor_speed * self.max_motor_speed)
+    }
+
     /// Largest total thrust over weight, with all motors at `max_motor_speed`.
     pub fn thrust_to_weight(&self) -> f64 {
         4.0 * self.k2 * self.max_motor_speed * self.max_motor_speed / self.hover_thrust()
@@ -254,6 +290,26 @@ impl QuadParams {
             m[1][i] = y * f;
             m[2][i] = -x * f;
             m[3][i] = -self.k1;
+        }
+        m
+    }
+
+    /// Collective thrust and body torque per unit rotor thrust `u_i = k2 sigma_i s_i` (N), with
+    /// `sigma` = [`THRUST_SIGN`]: rows `(T, tau_x, tau_y, tau_z)`, columns motors 1..4. It is
+    /// [`QuadParams::mixer`] with column `i` divided by `k2 sigma_i`, the coordinates in which
+    /// a rotor turning its flight direction has `u_i >= 0` (the baselines' mixer works in them).
+    pub fn allocation(&self) -> [[f64; 4]; 4] {
+        let pos = self.layout.motor_positions();
+        let yaw = -self.k1 / self.k2;
+        let mut m = [[0.0; 4]; 4];
+        for i in 0..4 {
+            let (x, y) = (self.arm_length * pos[i][0], self.arm_length * pos[i][1]);
+            m[0][i] = 1.0;
+            // r x (u b3) = (y u, -x u, 0); `0 - x` keeps +0, not -0, for the plus layout's
+            // side arms.
+            m[1][i] = y;
+            m[2][i] = 0.0 - x;
+            m[3][i] = yaw * THRUST_SIGN[i];
         }
         m
     }
@@ -397,6 +453,28 @@ mod tests {
         );
         p.max_motor_speed *= 1.01;
         p.validate().unwrap();
+    }
+
+    #[test]
+    fn optional_keys_are_keys() {
+        for k in QuadParams::OPTIONAL_KEYS {
+            assert!(QuadParams::KEYS.contains(&k), "{k}");
+        }
+    }
+
+    #[test]
+    fn allocation_is_the_mixer_per_unit_rotor_thrust() {
+        for name in QuadParams::PRESETS {
+            let p = QuadParams::preset(name).unwrap();
+            let (a, m) = (p.allocation(), p.mixer());
+            for r in 0..4 {
+                for c in 0..4 {
+                    let want = m[r][c] / (p.k2 * THRUST_SIGN[c]);
+                    let tol = 1e-15 * want.abs().max(1.0);
+                    assert!((a[r][c] - want).abs() <= tol, "{name} row {r} col {c}");
+                }
+            }
+        }
     }
 
     #[test]
