@@ -149,7 +149,7 @@ _PIPELINE_H = [
 
 def _pipeline_c(policy: Any, dim: int) -> list[str]:
     """C of :class:`train.interface.Interface` (not residual) around ``policy_eval``."""
-    from train.interface import _DISTURBANCE_GAIN
+    from train.interface import _DISTURBANCE_GAIN, SPINS
 
     f = policy.interface
     env_dim = dim - f.extra_dims()
@@ -172,7 +172,7 @@ def _pipeline_c(policy: Any, dim: int) -> list[str]:
         f"#define ERROR_LIMIT {num(f.error_integral)}",
         f"#define INTEGRAL_RADIUS {num(f.integral_radius)}",
         f"#define OBSERVER_GAIN {num(_DISTURBANCE_GAIN)}",
-        "static const float spins[4] = {1.0f, -1.0f, 1.0f, -1.0f};",
+        "static const float spins[4] = {" + ", ".join(f"{s:.1f}f" for s in SPINS) + "};",
         "",
         "static float clampf(float x, float lo, float hi)",
         "{",

@@ -23,6 +23,8 @@ from typing import Any
 
 import numpy as np
 
+from quad_gym.baselines import MOTOR_SPINS
+
 #: Observation columns (docs/env-core.md, "Observation").
 POSITION, VELOCITY, ROTATION, BODY_RATES, PREV_ACTION, NEXT_WAYPOINT = (
     slice(0, 3),
@@ -35,8 +37,8 @@ POSITION, VELOCITY, ROTATION, BODY_RATES, PREV_ACTION, NEXT_WAYPOINT = (
 #: Gain of the first-order low-pass on the external-acceleration estimate, per step
 #: (time constant about 4 steps = 40 ms at 100 Hz).
 _DISTURBANCE_GAIN = 0.25
-#: Flight spin direction of motors 1-4 (docs/conventions.md).
-SPINS = np.array([1.0, -1.0, 1.0, -1.0], dtype=np.float32)
+#: Flight spin direction of motors 1-4 (docs/conventions.md), as the simulator defines it.
+SPINS = MOTOR_SPINS
 
 
 @dataclass
@@ -177,7 +179,7 @@ class Interface:
 
         p = as_params(params)
         self.w_max = float(p.max_motor_speed)
-        self.w_hover = float(np.sqrt(p.mass * p.gravity / (4.0 * p.k2)))
+        self.w_hover = p.hover_speed()
         if nominal_actions not in (False, True, "speed", "thrust"):
             raise ValueError(
                 f"nominal_actions: expected false, true, 'speed' or 'thrust', "

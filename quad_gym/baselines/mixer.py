@@ -34,27 +34,22 @@ the signs ``(+, -, +, -)``.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
 
-#: Flight spin direction of motors 1-4 (+1 counter-clockwise seen from above).
-MOTOR_SPINS = np.array([1.0, -1.0, 1.0, -1.0])
+from quad_gym import _native
 
-_PARAM_KEYS = (
-    "mass",
-    "inertia",
-    "arm_length",
-    "k1",
-    "k2",
-    "gravity",
-    "max_motor_speed",
-    "layout",
-)
-_OPTIONAL_KEYS = ("motor_time_constant", "drag")
-#: Air effects the baselines do not model: kept and passed on, None = the core's default.
-_AIR_KEYS = ("ground_effect", "rotor_radius", "rotor_drag")
+#: Flight spin direction of motors 1-4 (+1 counter-clockwise seen from above), as the
+#: simulator defines it; read-only because every module shares it.
+MOTOR_SPINS = np.array(_native.MOTOR_SPINS)
+MOTOR_SPINS.flags.writeable = False
+
+#: Parameter keys a parameter set must give (unless a preset supplies them), and those it
+#: may leave out, both as the simulator defines them.
+_REQUIRED_KEYS = _native.REQUIRED_PARAM_KEYS
+_OPTIONAL_KEYS = _native.OPTIONAL_PARAM_KEYS
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,7 +88,7 @@ class VehicleParams:
     def __post_init__(self) -> None:
         """Convert fields to floats and arrays, and validate them with the simulator's own
         rules (``quad_gym.QuadParams``), so the baselines accept exactly the airframes the
-        simulator does."""
+        simulator does; the simulator's parameters are kept for the derived values."""
         inertia = np.asarray(self.inertia, dtype=np.float64).reshape(-1)
         drag = np.asarray(self.drag, dtype=np.float64).reshape(-1)
         if inertia.shape != (3,) or drag.shape != (3,):
@@ -104,57 +99,56 @@ class VehicleParams:
         object.__setattr__(self, "inertia", inertia)
         object.__setattr__(self, "drag", drag)
         object.__setattr__(self, "layout", str(self.layout).lower())
-        if self.rotor_drag is not None:
-            object.__setattr__(self, "rotor_drag", tuple(float(x) for x in self.rotor_drag))
-        for name in ("ground_effect", "rotor_radius"):
-            if getattr(self, name) is not None:
-                object.__setattr__(self, name, float(getattr(self, name)))
-        for name in (*_PARAM_KEYS, *_OPTIONAL_KEYS):
-            if name not in ("inertia", "drag", "layout"):
-                object.__setattr__(self, name, float(getattr(self, name)))
-        # Imported here for the same reason as in `_preset`. Raises QuadGymInputError
-        # (a ValueError) naming the first bad field.
-        from quad_gym import QuadParams
-
-        QuadParams.from_dict(self.to_dict())
+        for f in fields(self):
+            value = getattr(self, f.name)
+            # None stands for the core's default only where it is the field's default.
+            if f.name in ("inertia", "drag", "layout") or (value is None and f.default is None):
+                continue
+            try:
+                if f.name == "rotor_drag":
+                    value = tuple(float(x) for x in value)
+                else:
+                    value = float(value)
+            except (TypeError, ValueError) as error:
+                expected = "3 numbers" if f.name == "rotor_drag" else "a number"
+                raise type(error)(f"{f.name}: expected {expected}, got {value!r}") from None
+            object.__setattr__(self, f.name, value)
+        # Raises QuadGymInputError (a ValueError) naming the first bad field.
+        object.__setattr__(self, "_core", _native.QuadParams.from_dict(self.to_dict()))
 
     def hover_speed(self) -> float:
-        """Magnitude of each motor's hover speed, sqrt(M g / (4 k2)), rad/s."""
-        return float(np.sqrt(self.mass * self.gravity / (4.0 * self.k2)))
+        """Magnitude of each motor's hover speed, rad/s (the simulator's ``hover_speed``)."""
+        return self._core.hover_speed()
 
     def hover_thrust(self) -> float:
         """Collective thrust that balances gravity, M g, N."""
-        return self.mass * self.gravity
+        return self._core.hover_thrust()
 
     def max_rotor_thrust(self) -> float:
         """Largest thrust of one rotor, k2 w_max^2, N."""
-        return self.k2 * self.max_motor_speed**2
+        return self._core.max_rotor_thrust()
 
     def hover_motor_speeds(self) -> np.ndarray:
         """Signed hover command (+wh, -wh, +wh, -wh), rad/s, shape (4,)."""
-        return MOTOR_SPINS * self.hover_speed()
+        return np.array(self._core.hover_speeds())
 
     def to_dict(self) -> dict[str, Any]:
         """Plain-Python dict accepted by ``quad_gym.Sim(params=...)``."""
-        values = {name: getattr(self, name) for name in _PARAM_KEYS + _OPTIONAL_KEYS}
+        values = {name: getattr(self, name) for name in _native.PARAM_KEYS}
         values["inertia"] = tuple(float(x) for x in self.inertia)
         values["drag"] = tuple(float(x) for x in self.drag)
-        values.update({k: getattr(self, k) for k in _AIR_KEYS if getattr(self, k) is not None})
-        return values
+        return {k: v for k, v in values.items() if v is not None}
 
     def replace(self, **changes: Any) -> VehicleParams:
         """Return a copy with some fields changed (e.g. ``mass=1.2``)."""
-        values = {name: getattr(self, name) for name in _PARAM_KEYS + _OPTIONAL_KEYS + _AIR_KEYS}
+        values = {f.name: getattr(self, f.name) for f in fields(self)}
         values.update(changes)
         return VehicleParams(**values)
 
 
 def _preset(name: str) -> VehicleParams:
-    # Imported here, not at module level, so that quad_gym/__init__.py may import the
-    # baselines without a cycle; presets live in the Rust core only.
-    from quad_gym import QuadParams
-
-    return as_params(QuadParams.preset(name))
+    # Presets live in the Rust core only.
+    return as_params(_native.QuadParams.preset(name))
 
 
 def as_params(params: Any) -> VehicleParams:
@@ -164,9 +158,10 @@ def as_params(params: Any) -> VehicleParams:
         params: A :class:`VehicleParams`; a preset name (``"generic"``,
             ``"crazyflie"``); a ``quad_gym.QuadParams`` or any object with the
             attributes ``mass, inertia, arm_length, k1, k2, gravity,
-            max_motor_speed, layout`` (``motor_time_constant`` and ``drag`` are read
-            when present); or a mapping with those keys, optionally with ``preset``
-            naming a base preset that the other keys override.
+            max_motor_speed, layout`` (``quad_gym._native.REQUIRED_PARAM_KEYS``; the
+            optional ones, such as ``motor_time_constant`` and ``drag``, are read when
+            present); or a mapping with those keys, optionally with ``preset`` naming a
+            base preset that the other keys override.
 
     Returns:
         The parameters as a frozen :class:`VehicleParams`.
@@ -182,24 +177,27 @@ def as_params(params: Any) -> VehicleParams:
         return _preset(params)
     if isinstance(params, Mapping):
         values = dict(params)
-        unknown = set(values) - set(_PARAM_KEYS + _OPTIONAL_KEYS + _AIR_KEYS + ("preset",))
+        unknown = set(values) - {*_native.PARAM_KEYS, "preset"}
         if unknown:
-            raise ValueError(f"params: unknown keys {sorted(unknown)}")
+            raise ValueError(
+                f"params: unknown keys {sorted(unknown, key=str)}; expected some of "
+                f"preset, {', '.join(_native.PARAM_KEYS)}"
+            )
         base = values.pop("preset", None)
         if base is not None:
             return _preset(base).replace(**values)
-        missing = [key for key in _PARAM_KEYS if key not in values]
+        missing = [key for key in _REQUIRED_KEYS if key not in values]
         if missing:
             raise ValueError(f"params: missing keys {missing} (or give 'preset')")
         return VehicleParams(**values)
-    missing = [key for key in _PARAM_KEYS if not hasattr(params, key)]
+    missing = [key for key in _REQUIRED_KEYS if not hasattr(params, key)]
     if missing:
         raise TypeError(
             f"params: expected VehicleParams, QuadParams, a preset name or a dict, "
             f"got {type(params).__name__} without {missing}"
         )
-    values = {key: getattr(params, key) for key in _PARAM_KEYS}
-    for key in _OPTIONAL_KEYS + _AIR_KEYS:
+    values = {key: getattr(params, key) for key in _REQUIRED_KEYS}
+    for key in _OPTIONAL_KEYS:
         if hasattr(params, key):
             values[key] = getattr(params, key)
     return VehicleParams(**values)
@@ -215,18 +213,7 @@ def allocation_matrix(params: Any) -> np.ndarray:
         ``B`` of shape (4, 4) with ``(T, tau_x, tau_y, tau_z) = B @ u``, where
         ``u_i = k2 sigma_i |w_i| w_i`` is rotor i's thrust in N, T in N, tau in N m.
     """
-    p = as_params(params)
-    length = p.arm_length
-    yaw = -(p.k1 / p.k2) * MOTOR_SPINS  # eq. 42: tau_z = -k1 sum_i s_i
-    if p.layout == "plus":
-        roll = length * np.array([0.0, 1.0, 0.0, -1.0])  # eq. 40
-        pitch = length * np.array([-1.0, 0.0, 1.0, 0.0])  # eq. 41
-    else:
-        c = length / np.sqrt(2.0)
-        # tau = sum_i r_i x (u_i b3), r_i = l(+-c, +-c, 0) as in conventions.md.
-        roll = c * np.array([1.0, 1.0, -1.0, -1.0])
-        pitch = c * np.array([-1.0, 1.0, 1.0, -1.0])
-    return np.stack([np.ones(4), roll, pitch, yaw])
+    return np.array(as_params(params)._core.allocation())
 
 
 def motor_speeds_to_wrench(motor_speeds: np.ndarray, params: Any) -> tuple[np.ndarray, np.ndarray]:
