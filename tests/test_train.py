@@ -751,7 +751,9 @@ SHIPPED = ["hover", "hover_residual", "waypoint", "waypoint_residual"]
 @pytest.mark.parametrize("name", SHIPPED)
 def test_shipped_policies_load_without_trust_and_act_as_their_pickles_did(name):
     """Each shipped policy loads from policy.pt and normalize.json, and gives the actions
-    its pickle version gave (recorded before the conversion) on 12 steps of 8 flights."""
+    recorded for it on 12 steps of 8 flights: for the policies converted from pickles,
+    those their pickle version gave; for models/waypoint, trained in the safe format,
+    those it gave when it was shipped."""
     run = MODELS / name
     assert not list(run.rglob("*.zip")) and not list(run.rglob("*.pkl")), "pickles shipped"
     reference = np.load(ROOT / "tests" / "data" / "shipped_policy_actions.npz")

@@ -1,4 +1,4 @@
-timesteps: 16000000
+timesteps: 6000000
 num_envs: 256
 checkpoint_every: 1000000
 env:
@@ -20,7 +20,11 @@ env:
     pos: 1.0
     rate: 0.25
     waypoint_bonus: 100.0
+  control_hz: 25
+  substeps: 20
+  max_episode_steps: 375
 nominal_actions: thrust
+acceleration: external
 heading_frame: true
 error_integral: 0.3
 error_clip: 0.1
@@ -33,11 +37,12 @@ ppo:
   batch_size: 2048
   n_epochs: 10
   learning_rate: 0.0005
-  gamma: 0.99
+  gamma: 0.96
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
   max_grad_norm: 0.5
+  lr_final: 1.0e-05
 policy:
   net_arch:
   - 64
@@ -59,12 +64,11 @@ criterion:
     - wind_speed: 2.0
       params_scale:
         mass: 1.2
-name: waypoint_observer
-acceleration: external
+name: waypoint_fast
 best:
-  timesteps: 4500224
+  timesteps: 507904
   success:
     nominal: 1.0
-    wind2_mass20: 0.96875
+    wind2_mass20: 1.0
   passed: true
-  train_seconds: 161.35
+  train_seconds: 26.02
