@@ -316,6 +316,45 @@ def test_heading_frame_removes_yaw():
     assert abs(r[1, 0]) < 1e-6 and r[0, 0] > 0, "the heading of b1 is along the first axis"
 
 
+@pytest.mark.parametrize("task", ["hover_fast", "waypoint_observer", "hover_residual"])
+def test_one_observe_of_last_and_first_rows_equals_two(task):
+    """The fast trainer's stepper observes the last rows of every instance and, appended,
+    the first rows of the episodes that start (``Memory.with_rows``, ``starts``): bitwise
+    what observing them in two calls gives, outputs and state."""
+    from scipy.spatial.transform import Rotation
+
+    interface = Interface.from_config(load_config(task))
+    rng = np.random.default_rng(1)
+    n, width = 12, 25 if task.startswith("waypoint") else 22
+
+    def rows(k):
+        obs = rng.normal(0.0, 0.5, (k, width)).astype(np.float32)
+        obs[:, 6:15] = (
+            Rotation.random(k, random_state=rng.integers(1 << 30)).as_matrix().reshape(k, 9)
+        )
+        obs[:, 18:22] = rng.uniform(-1, 1, (k, 4))
+        return obs
+
+    _, memory = interface.observe(rows(n))
+    for _ in range(3):
+        last, done = rows(n), np.array([1, 4, 5, 11])
+        first = rows(done.size)
+        want, want_memory = interface.observe(last, memory)
+        want_first, first_memory = interface.observe(first)
+        starts = np.arange(n + done.size) >= n
+        both, got = interface.observe(np.concatenate([last, first]), memory.with_rows(done), starts)
+        np.testing.assert_array_equal(both[:n], want)
+        np.testing.assert_array_equal(both[n:], want_first)
+        for mine, theirs in zip(got.head(n)._fields(), want_memory._fields(), strict=True):
+            if theirs is not None:
+                np.testing.assert_array_equal(mine, theirs)
+        for mine, theirs in zip(got.tail(n)._fields(), first_memory._fields(), strict=True):
+            if theirs is not None:
+                np.testing.assert_array_equal(mine, theirs)
+        memory = want_memory
+        memory.set_rows(done, first_memory)
+
+
 # ---------------------------------------------------------------------- metrics
 
 
