@@ -27,6 +27,7 @@ pytest.importorskip("yaml")
 
 from quad_gym.baselines import geometric
 from train import evaluate as ev
+from train import metrics
 from train.config import CONFIG_DIR, ConfigError, check_config, config_names, load_config
 from train.policy import FORMAT, UntrustedFileError, load_statistics, save_policy
 from train.ppo import (
@@ -388,11 +389,11 @@ def test_corner_passes_respect_the_order():
     corners = np.array([[1.0, 0.0, 1.0], [0.0, 0.0, 1.0]])
     # Start at the last corner, go to the first, come back: both passed exactly.
     path = np.array([[0.0, 0.0, 1.0], [0.5, 0.0, 1.0], [1.0, 0.0, 1.0], [0.5, 0.0, 1.0], [0, 0, 1]])
-    errors, when = ev.corner_passes(_flight(path[:, None, :], corners[-1]), corners)
+    errors, when = metrics.corner_passes(_flight(path[:, None, :], corners[-1]), corners)
     np.testing.assert_allclose(errors, [[0.0, 0.0]], atol=1e-6)
     np.testing.assert_array_equal(when, [[2, 4]])
     # Stopping at the first corner never passes the last one after it.
-    errors, _ = ev.corner_passes(_flight(path[:3, None, :], corners[-1]), corners)
+    errors, _ = metrics.corner_passes(_flight(path[:3, None, :], corners[-1]), corners)
     assert errors[0, 1] == pytest.approx(1.0)
 
 

@@ -48,13 +48,13 @@ from train.policy import (
     policy_kwargs,
     save_policy,
 )
-from train.ppo import (
+from train.session import (
     TrainArgs,
-    _start_from,
     criterion_record,
     learner_device,
     make_vec_env,
     one_torch_thread,
+    start_from,
 )
 
 #: Keys of the ``ppo`` section this trainer reads (SB3 ``PPO`` meanings), with SB3's
@@ -289,7 +289,7 @@ def train_fast(args: TrainArgs) -> Path:
             verbose=0,
         )
     if args.init is not None:
-        _start_from(model, venv, Path(args.init), args.trust_pickle)
+        start_from(model, venv, Path(args.init), args.trust_pickle)
     policy = model.policy
     # SB3's Adam settings (eps 1e-5) with the fused step, a few kernels instead of
     # several per parameter tensor.

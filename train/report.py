@@ -1,4 +1,5 @@
-"""Markdown tables and PNG plots of :func:`train.evaluate.evaluate` results."""
+"""Markdown tables and PNG plots of :func:`train.evaluate.evaluate` results (it imports
+this module; this one reads only :mod:`train.metrics`)."""
 
 from __future__ import annotations
 
@@ -8,14 +9,8 @@ from typing import Any
 
 import numpy as np
 
-from train.evaluate import (
-    CONTROL_DT,
-    CORNER_RADIUS,
-    HOVER_RADIUS,
-    Flight,
-    alive_mask,
-    path_distance,
-)
+from train.controllers import CONTROL_DT
+from train.metrics import CORNER_RADIUS, HOVER_RADIUS, Flight, alive_mask, path_distance
 
 _COLUMNS = (
     ("success", "success_rate", lambda v: f"{100 * v:.1f}%"),

@@ -1,0 +1,180 @@
+"""Metrics of recorded flights: what :func:`train.evaluate.fly` records
+(:class:`Flight`), and success, errors, time to reach and effort per episode.
+
+:func:`hover_metrics` and :func:`square_metrics` summarise a flight as the evaluation's
+tables and the training criterion read it; :mod:`train.report` plots flights.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from train.controllers import CONTROL_DT
+
+#: Hover success: no crash and the final distance to the target below this, m.
+HOVER_RADIUS = 0.05
+#: Square success: no crash and every corner passed within this distance, m.
+CORNER_RADIUS = 0.10
+
+
+@dataclass
+class Flight:
+    """Recorded flights of one controller in one scenario (n episodes, T steps).
+
+    Attributes:
+        position: World positions at steps 0..T, m, (T + 1, n, 3).
+        target: The env's current target at steps 0..T, m, (T + 1, n, 3).
+        motor_speeds: Commanded motor speeds actually applied, rad/s, (T, n, 4).
+        end: Number of steps each episode ran before it ended (T if it never ended).
+        crashed: The episode ended by the env's termination, (n,).
+        w_hover: Nominal hover speed, rad/s (for the effort metric).
+    """
+
+    position: np.ndarray
+    target: np.ndarray
+    motor_speeds: np.ndarray
+    end: np.ndarray
+    crashed: np.ndarray
+    w_hover: float
+    groups: list[str] = field(default_factory=list)
+
+
+def alive_mask(flight: Flight) -> np.ndarray:
+    """(T + 1, n) True while an episode is running (steps 0..end)."""
+    steps = np.arange(flight.position.shape[0])[:, None]
+    return steps <= flight.end[None, :]
+
+
+def _effort(flight: Flight) -> np.ndarray:
+    """Per episode: mean over motors and live steps of (w / w_hover)^2."""
+    alive = alive_mask(flight)[1:]
+    ratio = (flight.motor_speeds.astype(np.float64) / flight.w_hover) ** 2
+    per_step = ratio.mean(axis=-1)
+    return (per_step * alive).sum(axis=0) / np.maximum(alive.sum(axis=0), 1)
+
+
+def _summary(
+    success: np.ndarray,
+    crashed: np.ndarray,
+    final: np.ndarray,
+    rms: np.ndarray,
+    reach: np.ndarray,
+    effort: np.ndarray,
+    extra: dict[str, float] | None = None,
+) -> dict[str, float]:
+    ok = ~crashed
+
+    def mean(values: np.ndarray) -> float:
+        values = values[np.isfinite(values)]
+        return float(values.mean()) if values.size else float("nan")
+
+    def median(values: np.ndarray) -> float:
+        values = values[np.isfinite(values)]
+        return float(np.median(values)) if values.size else float("nan")
+
+    out = {
+        "episodes": int(success.size),
+        "success_rate": float(success.mean()),
+        "crash_rate": float(crashed.mean()),
+        "final_error_m": median(final[ok]),
+        "final_error_p95_m": float(np.percentile(final[ok], 95)) if ok.any() else float("nan"),
+        "rms_error_m": median(rms[ok]),
+        "time_to_reach_s": median(reach[ok]),
+        "reached_rate": float(np.isfinite(reach).mean()),
+        "motor_effort": mean(effort[ok]),
+    }
+    out.update(extra or {})
+    return out
+
+
+def hover_metrics(flight: Flight, radius: float = HOVER_RADIUS) -> dict[str, float]:
+    """Success (no crash, final distance < ``radius``), errors, time to reach 0.1 m.
+
+    Final error: distance at the last step; RMS error: over the whole episode; time to
+    reach: first time within 0.1 m of the target (medians over episodes without a crash).
+    """
+    dist = np.linalg.norm(flight.position - flight.target, axis=-1).astype(np.float64)
+    n = dist.shape[1]
+    final = dist[flight.end, np.arange(n)]
+    alive = alive_mask(flight)
+    rms = np.sqrt((dist**2 * alive).sum(axis=0) / alive.sum(axis=0))
+    within = (dist < CORNER_RADIUS) & alive
+    reach = np.where(within.any(axis=0), within.argmax(axis=0) * CONTROL_DT, np.inf)
+    success = ~flight.crashed & (final < radius)
+    return _summary(success, flight.crashed, final, rms, reach, _effort(flight))
+
+
+def path_distance(points: np.ndarray, path: np.ndarray) -> np.ndarray:
+    """Distance from points (..., 3) to the polyline ``path`` (k, 3)."""
+    a, b = path[:-1], path[1:]
+    ab = b - a
+    rel = points[..., None, :] - a
+    s = np.clip(np.sum(rel * ab, axis=-1) / np.sum(ab * ab, axis=-1), 0.0, 1.0)
+    nearest = a + s[..., None] * ab
+    return np.linalg.norm(points[..., None, :] - nearest, axis=-1).min(axis=-1)
+
+
+def corner_passes(flight: Flight, corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Closest approach to each corner, in order.
+
+    Corner j's window starts at the step of the closest approach to corner j - 1 (step
+    0 for the first), so the corners must be visited in order, and the last corner of
+    the square (the start) is not counted as passed at the start.
+
+    Returns:
+        ``(errors, steps)``: distance (m) and step of each closest approach, (n, k).
+    """
+    pos = flight.position.astype(np.float64)
+    alive = alive_mask(flight)
+    n = pos.shape[1]
+    errors = np.empty((n, len(corners)))
+    when = np.empty((n, len(corners)), dtype=np.int64)
+    start = np.zeros(n, dtype=np.int64)
+    steps = np.arange(pos.shape[0])[:, None]
+    for j, corner in enumerate(corners):
+        dist = np.linalg.norm(pos - corner, axis=-1)
+        dist = np.where(alive & (steps >= start[None, :]), dist, np.inf)
+        when[:, j] = dist.argmin(axis=0)
+        errors[:, j] = dist[when[:, j], np.arange(n)]
+        start = when[:, j]
+    return errors, when
+
+
+def square_metrics(flight: Flight, pattern: str = "square") -> dict[str, float]:
+    """Success (no crash, every corner within 10 cm, in order), errors, time to finish.
+
+    Final error: distance to the last corner at the end; RMS error: distance to the
+    square's path (start -> corners), over the flight; time to reach: first time within
+    10 cm of the last corner after passing the others (successful flights).
+    """
+    from quad_gym.baselines import get_pattern
+
+    pat = get_pattern(pattern)
+    corners = np.asarray(pat.waypoints)
+    errors, when = corner_passes(flight, corners)
+    n = errors.shape[0]
+    final = np.linalg.norm(flight.position[flight.end, np.arange(n)] - corners[-1], axis=-1)
+    path = np.vstack([pat.start, corners])
+    alive = alive_mask(flight)
+    cross = path_distance(flight.position.astype(np.float64), path)
+    rms = np.sqrt((cross**2 * alive).sum(axis=0) / alive.sum(axis=0))
+    worst = errors.max(axis=1)
+    success = ~flight.crashed & (worst <= CORNER_RADIUS)
+    # Time to reach: first step within the corner radius of the last corner, after the
+    # pass of the one before it.
+    dist_last = np.linalg.norm(flight.position.astype(np.float64) - corners[-1], axis=-1)
+    steps = np.arange(dist_last.shape[0])[:, None]
+    inside = (dist_last <= CORNER_RADIUS) & alive & (steps >= when[:, -2][None, :])
+    first = np.where(inside.any(axis=0), inside.argmax(axis=0), -1)
+    reach = np.where(success & (first >= 0), first * CONTROL_DT, np.inf)
+    # Corner errors count every flight: a crashed one by its approach before the crash.
+    worst = np.where(np.isfinite(worst), worst, np.nan)
+    extra = {
+        "max_corner_error_m": float(np.nanmedian(worst)) if np.isfinite(worst).any() else np.nan,
+        "max_corner_error_p95_m": float(np.nanpercentile(worst, 95))
+        if np.isfinite(worst).any()
+        else np.nan,
+    }
+    return _summary(success, flight.crashed, final, rms, reach, _effort(flight), extra)
