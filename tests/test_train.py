@@ -624,9 +624,9 @@ def test_shipped_residual_waypoint_policy_meets_the_square_criterion():
 def test_shipped_waypoint_policy_flies_the_square():
     """models/waypoint passes every corner within 10 cm on the nominal square.
 
-    Under 2 m/s wind and +-20% mass (the target: every corner within 10 cm) 96 of the
-    evaluation's 100 flights succeed, none crashes (docs/training.md); this guards that
-    level, with room for platform rounding.
+    Under 2 m/s wind and +-20% mass (the target: every corner within 10 cm) all of the
+    evaluation's 100 flights succeed (docs/training.md); this guards that level, with room
+    for platform rounding.
     """
     policy = load_policy(MODELS / "waypoint")
     nominal = ev.square_metrics(
@@ -635,7 +635,7 @@ def test_shipped_waypoint_policy_flies_the_square():
     assert nominal["success_rate"] == 1.0, nominal
     groups = ev.SCENARIOS["square"]["wind 2 + mass +-20%"]
     m = ev.square_metrics(ev.fly(ev.Learned(policy), "square", groups, 100, 20_000))
-    assert m["success_rate"] >= 0.93 and m["crash_rate"] == 0.0, m
+    assert m["success_rate"] >= 0.98 and m["crash_rate"] == 0.0, m
 
 
 # ------------------------------------------------------------------ learnability
