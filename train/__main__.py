@@ -5,6 +5,7 @@ Examples::
     python -m train hover --timesteps 1000000 --seed 0 --out runs/hover
     python -m train waypoint --set ppo.learning_rate=5e-4
     python -m train evaluate --hover models/hover --waypoint models/waypoint --out results
+    python -m train robustness           # geometric vs learned beyond the training range
     python -m train render models/hover --out hover.mp4   # watch a policy fly
     python -m train export models/hover --format all       # ONNX and C for the drone
     python -m train demo                 # train hover_fast to the criterion, then evaluate it
@@ -178,14 +179,37 @@ def _train_args(task: str, ns: argparse.Namespace, **changes: Any) -> TrainArgs:
     return args
 
 
+def _add_policy_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--hover", type=Path, default=Path("models/hover"), help="hover policy dir")
+    p.add_argument(
+        "--waypoint", type=Path, default=Path("models/waypoint"), help="waypoint policy dir"
+    )
+    p.add_argument(
+        "--hover-residual",
+        type=Path,
+        default=Path("models/hover_residual"),
+        help="residual hover policy dir (geometric controller + learned correction)",
+    )
+    p.add_argument(
+        "--waypoint-residual",
+        type=Path,
+        default=Path("models/waypoint_residual"),
+        help="residual waypoint policy dir, flown on the square",
+    )
+    p.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
+
+
 def _add_eval_args(
-    p: argparse.ArgumentParser, out: str = "runs/evaluate", seed: str = "--seed"
+    p: argparse.ArgumentParser,
+    out: str = "runs/evaluate",
+    seed: str = "--seed",
+    default_seed: int = 20_000,
 ) -> None:
     p.add_argument("--out", type=Path, default=Path(out), help=f"results dir (default {out})")
     p.add_argument("--episodes", type=int, default=1000, help="episodes per hover scenario")
     p.add_argument("--square-episodes", type=int, default=100, help="flights per square scenario")
     p.add_argument(
-        seed, dest="eval_seed", type=int, default=20_000, help="base seed of the scenarios"
+        seed, dest="eval_seed", type=int, default=default_seed, help="base seed of the scenarios"
     )
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
 
@@ -202,25 +226,15 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
         _add_backend_args(task_parser)
 
     ev = sub.add_parser("evaluate", help="open-loop vs geometric vs learned, table and plots")
-    ev.add_argument("--hover", type=Path, default=Path("models/hover"), help="hover policy dir")
-    ev.add_argument(
-        "--waypoint", type=Path, default=Path("models/waypoint"), help="waypoint policy dir"
-    )
-    ev.add_argument(
-        "--hover-residual",
-        type=Path,
-        default=Path("models/hover_residual"),
-        help="residual hover policy dir (geometric controller + learned correction)",
-    )
-    ev.add_argument(
-        "--waypoint-residual",
-        type=Path,
-        default=Path("models/waypoint_residual"),
-        help="residual waypoint policy dir, flown on the square",
-    )
-    ev.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
+    _add_policy_args(ev)
     _add_eval_args(ev)
     _add_trust_arg(ev)
+
+    robust = sub.add_parser(
+        "robustness", help="geometric vs learned beyond the training range (train/robust.py)"
+    )
+    _add_policy_args(robust)
+    _add_eval_args(robust, out="runs/robustness", default_seed=40_000)
 
     render = sub.add_parser("render", help="fly a trained policy once and save it as a video")
     render.add_argument("policy", type=Path, metavar="RUN", help="policy directory (a run)")
@@ -379,6 +393,21 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
             tasks=tuple(ns.tasks),
             plots=not ns.no_plots,
             trusted=ns.trust_pickle,
+        )
+        return 0
+    if ns.command == "robustness":
+        from train.robust import robustness
+
+        robustness(
+            hover_policy=ns.hover,
+            waypoint_policy=ns.waypoint,
+            hover_residual_policy=ns.hover_residual,
+            waypoint_residual_policy=ns.waypoint_residual,
+            out=ns.out,
+            hover_episodes=ns.episodes,
+            square_episodes=ns.square_episodes,
+            seed=ns.eval_seed,
+            tasks=tuple(ns.tasks),
         )
         return 0
     if ns.command == "render":

@@ -159,7 +159,11 @@ def _scenario_config(task: str, group: dict[str, Any], params: Any, steps: int) 
     if "params_scale" in group or "params_set" in group:
         nominal = as_params(params).to_dict()
         for key, factor in group.get("params_scale", {}).items():
-            nominal[key] = nominal[key] * factor
+            value = nominal[key]
+            # Vector fields (inertia, drag) scale per component.
+            nominal[key] = (
+                [v * factor for v in value] if isinstance(value, list | tuple) else value * factor
+            )
         nominal.update(group.get("params_set", {}))
         config["params"] = nominal
     config["task"] = task

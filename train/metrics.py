@@ -7,6 +7,7 @@ tables and the training criterion read it; :mod:`train.report` plots flights.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -178,3 +179,24 @@ def square_metrics(flight: Flight, pattern: str = "square") -> dict[str, float]:
         else np.nan,
     }
     return _summary(success, flight.crashed, final, rms, reach, _effort(flight), extra)
+
+
+#: The standard normal quantile of a two-sided 95% interval.
+Z95 = 1.959963984540054
+
+
+def wilson(successes: float, n: int, z: float = Z95) -> tuple[float, float]:
+    """The Wilson score interval of a success rate ``successes / n`` (95% by default).
+
+    Raises:
+        ValueError: ``n`` is below 1, or ``successes`` is outside ``[0, n]``.
+    """
+    if n < 1:
+        raise ValueError(f"n: expected at least one trial, got {n}")
+    if not 0 <= successes <= n:
+        raise ValueError(f"successes: expected between 0 and n = {n}, got {successes}")
+    p = successes / n
+    denominator = 1.0 + z * z / n
+    centre = (p + z * z / (2 * n)) / denominator
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denominator
+    return max(0.0, centre - half), min(1.0, centre + half)

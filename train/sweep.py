@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import itertools
 import json
-import math
 import os
 import re
 import statistics
@@ -35,10 +34,11 @@ import time
 from pathlib import Path
 from typing import Any
 
+# `train.sweep.wilson` still works; the interval is the evaluation's too.
+from train.metrics import wilson
+
 #: Default storage of sweeps: ``runs/sweeps/<name>``.
 DEFAULT_STORAGE = Path("runs") / "sweeps"
-#: z of a two-sided 95% interval.
-Z95 = 1.959963984540054
 _NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 
 
@@ -417,23 +417,6 @@ def _plain_metrics(metrics: dict[str, Any]) -> dict[str, Any]:
 
 
 # --------------------------------------------------------------------------- table
-
-
-def wilson(successes: float, n: int, z: float = Z95) -> tuple[float, float]:
-    """The Wilson score interval of a success rate ``successes / n`` (95% by default).
-
-    Raises:
-        ValueError: ``n`` is below 1, or ``successes`` is outside ``[0, n]``.
-    """
-    if n < 1:
-        raise ValueError(f"n: expected at least one trial, got {n}")
-    if not 0 <= successes <= n:
-        raise ValueError(f"successes: expected between 0 and n = {n}, got {successes}")
-    p = successes / n
-    denominator = 1.0 + z * z / n
-    centre = (p + z * z / (2 * n)) / denominator
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denominator
-    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def _spread(values: list[float]) -> dict[str, float] | None:

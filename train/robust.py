@@ -1,0 +1,181 @@
+"""The robustness suite: every controller beyond the range the policies were trained on.
+
+:data:`ROBUST_SCENARIOS` broadens :data:`train.evaluate.SCENARIOS` the way a real vehicle
+departs from its training distribution. The learned policies were trained with wind of
+0-3 m/s, gusts of 0.4 m/s, mass and k2 within +-20%, inertia and k1 within +-10%, no motor
+lag, no latency and starts within 1 m / 30 deg / 0.5 m/s; the suite goes 1.5-2x past
+each, one at a time, on the hover criterion's starts:
+
+* steady wind of 4.5 and 6 m/s, and 2 m/s with gusts of 0.8 m/s;
+* mass and k2 +-40%, inertia and k1 +-20% (a quarter of the episodes at each end of
+  each);
+* a first-order motor lag of 60 and 80 ms;
+* 40 ms of latency (4 steps at 100 Hz) with the transfer scenario's sensor noise;
+* starts up to 2 m away, 60 deg of tilt and 2 m/s (body rates as the criterion's), any yaw.
+
+The square gets wind of 4 m/s, 3 m/s wind with 25% more mass, a 60 ms motor lag, and the
+40 ms latency with noise. Each success rate comes with its 95% Wilson interval.
+
+Run ``python -m train robustness --help``; results go to ``runs/robustness/`` (``--out``)
+as ``robustness.md`` and ``robustness.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+from train.controllers import Controller, Geometric, Learned
+from train.evaluate import TRANSFER, fly
+from train.metrics import hover_metrics, square_metrics, wilson
+
+_STARTS = {
+    "init_pos_range": 1.0,
+    "init_vel_range": 0.5,
+    "init_tilt_deg": 30.0,
+    "init_rate_range": 1.0,
+}
+_NOISE = {"obs_noise": TRANSFER["obs_noise"]}
+
+
+def _both_ends(base: dict[str, Any], key: str, spread: float) -> list[dict[str, Any]]:
+    """Two groups: ``key`` of the nominal airframe scaled by ``1 - spread`` and
+    ``1 + spread``."""
+    return [{**base, "params_scale": {key: 1.0 + sign * spread}} for sign in (-1.0, 1.0)]
+
+
+#: Task -> scenario name -> config groups (as :data:`train.evaluate.SCENARIOS`).
+ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
+    "hover": {
+        "wind 4.5 m/s": [{**_STARTS, "wind_speed": 4.5}],
+        "wind 6 m/s": [{**_STARTS, "wind_speed": 6.0}],
+        "wind 2 + gusts 0.8": [{**_STARTS, "wind_speed": 2.0, "gust_std": 0.8}],
+        "mass/k2 +-40%": _both_ends(_STARTS, "mass", 0.4) + _both_ends(_STARTS, "k2", 0.4),
+        "inertia/k1 +-20%": _both_ends(_STARTS, "inertia", 0.2) + _both_ends(_STARTS, "k1", 0.2),
+        "motor lag 60 ms": [{**_STARTS, "motor_time_constant": 0.06}],
+        "motor lag 80 ms": [{**_STARTS, "motor_time_constant": 0.08}],
+        "latency 40 ms + noise": [{**_STARTS, "action_delay": 4, **_NOISE}],
+        "starts 2 m / 60 deg / 2 m/s": [
+            {**_STARTS, "init_pos_range": 2.0, "init_tilt_deg": 60.0, "init_vel_range": 2.0}
+        ],
+    },
+    "square": {
+        "wind 4 m/s": [{"wind_speed": 4.0}],
+        "wind 3 + mass +25%": [{"wind_speed": 3.0, "params_scale": {"mass": 1.25}}],
+        "motor lag 60 ms": [{"motor_time_constant": 0.06}],
+        "latency 40 ms + noise": [{"action_delay": 4, **_NOISE}],
+    },
+}
+
+
+def robustness(
+    hover_policy: str | Path | None = "models/hover",
+    waypoint_policy: str | Path | None = "models/waypoint",
+    hover_residual_policy: str | Path | None = "models/hover_residual",
+    waypoint_residual_policy: str | Path | None = "models/waypoint_residual",
+    out: str | Path = "runs/robustness",
+    hover_episodes: int = 1000,
+    square_episodes: int = 100,
+    seed: int = 40_000,
+    tasks: tuple[str, ...] = ("hover", "square"),
+    num_threads: int | None = None,
+    verbose: bool = True,
+) -> dict[str, Any]:
+    """The geometric controller and the learned policies on :data:`ROBUST_SCENARIOS`.
+
+    Args:
+        hover_policy, waypoint_policy: Run directories of the policies flying alone
+            (None or missing: skipped).
+        hover_residual_policy, waypoint_residual_policy: Residual policies (likewise).
+        out: Results directory (``robustness.md``, ``robustness.json``).
+        hover_episodes: Episodes per hover scenario.
+        square_episodes: Flights per square scenario.
+        seed: Base seed of the scenarios, the same for every controller (another range
+            than the evaluation's 20000 and the criterion's 10000 and 30000).
+        tasks: Which of ``"hover"``, ``"square"`` to run.
+        num_threads: Rust worker threads.
+        verbose: Print the table.
+
+    Returns:
+        ``{task: {scenario: {controller: metrics}}}``; each metrics dict also holds
+        ``success_ci``, the 95% Wilson interval of ``success_rate``.
+    """
+    from train.policy import has_policy, load_policy
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    results: dict[str, Any] = {}
+    for task in tasks:
+        controllers: list[Controller] = [Geometric(task)]
+        alone = hover_policy if task == "hover" else waypoint_policy
+        residual = hover_residual_policy if task == "hover" else waypoint_residual_policy
+        for path, name in ((alone, "learned"), (residual, "residual")):
+            if path is not None and has_policy(path):
+                controllers.append(Learned(load_policy(path), name=name))
+        episodes = hover_episodes if task == "hover" else square_episodes
+        metric = hover_metrics if task == "hover" else square_metrics
+        results[task] = {}
+        for scenario, groups in ROBUST_SCENARIOS[task].items():
+            results[task][scenario] = {}
+            for ctrl in controllers:
+                flight = fly(ctrl, task, groups, episodes, seed, num_threads=num_threads)
+                m = metric(flight)
+                m["success_ci"] = wilson(round(m["success_rate"] * m["episodes"]), m["episodes"])
+                results[task][scenario][ctrl.name] = m
+    meta = {
+        "seed": seed,
+        "hover_episodes": hover_episodes,
+        "square_episodes": square_episodes,
+        "seconds": round(time.perf_counter() - started, 1),
+    }
+    (out / "robustness.json").write_text(json.dumps({"meta": meta, **results}, indent=2))
+    table = markdown(results, meta)
+    (out / "robustness.md").write_text(table)
+    if verbose:
+        print(table)
+        print(f"wrote {out / 'robustness.md'} and robustness.json in {meta['seconds']:.0f} s")
+    return results
+
+
+def markdown(results: dict[str, Any], meta: dict[str, Any]) -> str:
+    """One table per task: success (95% interval), crashes, final and RMS error, time to
+    reach, per scenario and controller."""
+    lines = [
+        "# Robustness: beyond the training range",
+        "",
+        "Success as in the evaluation (hover: no crash and within 5 cm at 5 s; square: every "
+        "corner within 10 cm, in order), with its 95% Wilson interval. Errors and time to "
+        f"reach: medians over episodes without a crash. Seed {meta['seed']}; "
+        f"{meta['hover_episodes']} hover episodes and {meta['square_episodes']} square "
+        "flights per scenario and controller; scenarios in `train/robust.py`.",
+    ]
+    for task, scenarios in results.items():
+        lines += [
+            "",
+            f"## {task}",
+            "",
+            "| scenario | controller | success (95% CI) | crash | final err (cm) "
+            "| RMS err (cm) | time to reach (s) |",
+            "|---|---|---:|---:|---:|---:|---:|",
+        ]
+        for scenario, by_ctrl in scenarios.items():
+            for name, m in by_ctrl.items():
+                lo, hi = m["success_ci"]
+                lines.append(
+                    f"| {scenario} | {name} | {100 * m['success_rate']:.1f}% "
+                    f"({100 * lo:.1f}-{100 * hi:.1f}) | {100 * m['crash_rate']:.1f}% "
+                    f"| {_cm(m['final_error_m'])} | {_cm(m['rms_error_m'])} "
+                    f"| {_s(m['time_to_reach_s'])} |"
+                )
+    return "\n".join(lines) + "\n"
+
+
+def _cm(value: float) -> str:
+    return "-" if value != value else f"{100 * value:.1f}"
+
+
+def _s(value: float) -> str:
+    return "-" if value != value else f"{value:.2f}"
