@@ -89,6 +89,9 @@ class QuadParams:
     @property
     def rotor_drag(self) -> tuple[float, float, float]:
         """Rotor drag (c1, c2, c3), N s/m per rad/s of summed rotor speed (0 = off)."""
+    @property
+    def motor_scale(self) -> tuple[float, float, float, float]:
+        """Per-motor thrust and torque multipliers (1 = nominal rotor)."""
     def ground_effect_gain(self, z: float) -> float:
         """Thrust gain of the ground effect at height z (m) over z = 0."""
 

@@ -60,6 +60,7 @@ _FIELDS = (
     "ground_effect",
     "rotor_radius",
     "rotor_drag",
+    "motor_scale",
 )
 
 
@@ -80,6 +81,7 @@ class RefParams:
     ground_effect: float = 0.0
     rotor_radius: float = 0.1
     rotor_drag: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    motor_scale: np.ndarray = field(default_factory=lambda: np.ones(4))
 
     def hover_speed(self) -> float:
         """Magnitude of each motor's hover speed, rad/s: ``sqrt(M g / (4 k2))``."""
@@ -118,6 +120,8 @@ def as_params(params: Any) -> RefParams:
     tau_m = get("motor_time_constant")
     rotor_drag = get("rotor_drag")
     rotor_drag = np.zeros(3) if rotor_drag is None else np.asarray(rotor_drag, float).reshape(3)
+    motor_scale = get("motor_scale")
+    motor_scale = np.ones(4) if motor_scale is None else np.asarray(motor_scale, float).reshape(4)
     return RefParams(
         mass=float(get("mass")),
         inertia=inertia,
@@ -132,6 +136,7 @@ def as_params(params: Any) -> RefParams:
         ground_effect=float(get("ground_effect") or 0.0),
         rotor_radius=float(get("rotor_radius") or 0.1),
         rotor_drag=rotor_drag,
+        motor_scale=motor_scale,
     )
 
 
@@ -172,7 +177,8 @@ def thrust_and_torque(params: Any, w: np.ndarray) -> tuple[float, np.ndarray]:
     """
     p = as_params(params)
     w = np.asarray(w, dtype=np.float64)
-    s = np.abs(w) * w
+    # A scaled rotor gives motor_scale times its nominal thrust and torque.
+    s = p.motor_scale * np.abs(w) * w
     thrust = p.k2 * (s[0] - s[1] + s[2] - s[3])  # eqs. 3-6
     tau_z = -p.k1 * (s[0] + s[1] + s[2] + s[3])  # eqs. 7-10, 42
     if p.layout == "plus":

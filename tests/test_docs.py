@@ -53,6 +53,24 @@ def test_doc_block_runs(name, code, monkeypatch):
     exec(compile(code, name, "exec"), {"__name__": "__docs__"})
 
 
+def _table_keys(path: Path, heading: str) -> set[str]:
+    """The backticked names in the first column of the table under ``heading``."""
+    text = path.read_text().split(heading, 1)[1]
+    rows = re.findall(r"^\|([^|]*)\|", text.split("\n## ", 1)[0], re.MULTILINE)
+    return {name for cell in rows for name in re.findall(r"`([a-z_]+)`", cell)}
+
+
+def test_config_tables_list_every_core_key():
+    """The config tables of docs/env-core.md and docs/environment.md name exactly the keys
+    the core accepts (the environment's also the wrapper arguments)."""
+    from quad_gym._config import WRAPPER_KEYS, config_keys
+
+    core = _table_keys(ROOT / "docs" / "env-core.md", "## Config keys")
+    assert core == set(config_keys())
+    env = _table_keys(ROOT / "docs" / "environment.md", "## Arguments")
+    assert env == set(config_keys()) | set(WRAPPER_KEYS)
+
+
 def test_the_python_version_claimed_is_what_the_lock_needs():
     """README, pyproject and setup.sh claim the oldest Python every pinned package takes."""
     from importlib import metadata

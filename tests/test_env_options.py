@@ -179,6 +179,71 @@ def test_no_noise_observation_is_the_state():
     np.testing.assert_allclose(obs[:, :18], clean_obs(env.core), atol=1e-5)
 
 
+# -- per-motor scale ----------------------------------------------------------------------
+
+
+def test_motor_scale_weak_rotor_first_step_matches_the_mixer():
+    """Hovering in rad_s mode with motor 1 at 85%: the first env step's body-rate change is
+    the torque the mixer gives for the lost 15% (to the gyroscopic term), and the nominal
+    airframe's hover command is the one offered."""
+    scale = (0.85, 1.0, 1.0, 1.0)
+    env = QuadVectorEnv(
+        2, motor_scale=scale, action_mode="rad_s", control_hz=1000.0, substeps=1, **CALM
+    )
+    env.reset(seed=0)
+    p = quad_gym.QuadParams("generic", motor_scale=scale)
+    nominal = quad_gym.QuadParams("generic")
+    assert env.core.params_of(0)["motor_scale"] == list(scale)
+    assert env.core.config["motor_scale"] == list(scale)
+    np.testing.assert_array_equal(env.core.hover_action(), np.float32(nominal.hover_speeds()))
+    hover = np.tile(env.core.hover_action(), (2, 1))
+    env.step(hover)
+    w = env.core.get_state()["body_rates"][0]
+    s = np.abs(hover[0].astype(np.float64)) * hover[0]
+    _, *tau = np.array(p.mixer()) @ s
+    np.testing.assert_allclose(w[1:], np.array(tau[1:]) / np.array(p.inertia[1:]) * 1e-3, rtol=1e-6)
+    assert tau[1] == pytest.approx(0.15 * p.arm_length * p.k2 * s[0], rel=1e-6)
+    assert tau[2] == pytest.approx(0.15 * p.k1 * s[0], rel=1e-6)
+
+
+def test_motor_scale_default_and_ones_are_the_nominal_airframe():
+    def run(**kw):
+        env = QuadVectorEnv(4, **kw)
+        env.reset(seed=3)
+        return [env.step(np.full((4, 4), 0.2, np.float32))[0] for _ in range(5)]
+
+    for a, b in zip(run(), run(motor_scale=[1, 1, 1, 1]), strict=True):
+        np.testing.assert_array_equal(a, b)
+    assert QuadVectorEnv(1).core.config["motor_scale"] is None
+
+
+@pytest.mark.parametrize(
+    ("value", "error", "message"),
+    [
+        ((1.0, 1.0, 1.0), ValueError, r"motor_scale: expected 4 numbers, one per motor"),
+        ((1.0, 0.0, 1.0, 1.0), ValueError, r"motor_scale\[1\]: expected .*\(0, 2\]"),
+        ((1.0, 1.0, 2.5, 1.0), ValueError, r"motor_scale\[2\]: expected"),
+        ((1.0, 1.0, 1.0, float("nan")), ValueError, r"motor_scale: expected finite"),
+        ("abcd", TypeError, r"motor_scale: expected an array of real numbers"),
+    ],
+)
+def test_motor_scale_bad_values_name_the_key(value, error, message):
+    with pytest.raises(error, match=message):
+        QuadVectorEnv(1, motor_scale=value)
+
+
+def test_motor_scale_airframe_field_round_trips_and_is_validated():
+    p = quad_gym.QuadParams("crazyflie", motor_scale=(1.0, 0.5, 1.0, 1.0))
+    assert p.motor_scale == (1.0, 0.5, 1.0, 1.0)
+    assert quad_gym.QuadParams.from_dict(p.to_dict()) == p
+    nominal = np.array(quad_gym.QuadParams("crazyflie").mixer())
+    np.testing.assert_array_equal(np.array(p.mixer()), nominal * [1.0, 0.5, 1.0, 1.0])
+    with pytest.raises(ValueError, match=r"motor_scale\[0\]: expected"):
+        quad_gym.QuadParams("generic", motor_scale=(0.0, 1.0, 1.0, 1.0))
+    with pytest.raises(ValueError, match="motor_scale: expected 4 numbers, one per motor, got 3"):
+        quad_gym.QuadParams("generic", motor_scale=(1.0, 1.0, 1.0))
+
+
 # -- action delay -------------------------------------------------------------------------
 
 

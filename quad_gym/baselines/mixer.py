@@ -69,6 +69,8 @@ class VehicleParams:
         drag: Linear body-frame drag diagonal D, N s/m, shape (3,).
         ground_effect, rotor_radius, rotor_drag: The air effects of ``quad_gym.QuadParams``
             (None: its default), which the baselines ignore.
+        motor_scale: Per-motor thrust and torque multipliers of ``quad_gym.QuadParams``
+            (None: all 1), which :func:`allocation_matrix` includes.
     """
 
     mass: float
@@ -84,6 +86,7 @@ class VehicleParams:
     ground_effect: float | None = None
     rotor_radius: float | None = None
     rotor_drag: tuple[float, float, float] | None = None
+    motor_scale: tuple[float, float, float, float] | None = None
 
     def __post_init__(self) -> None:
         """Convert fields to floats and arrays, and validate them with the simulator's own
@@ -104,13 +107,14 @@ class VehicleParams:
             # None stands for the core's default only where it is the field's default.
             if f.name in ("inertia", "drag", "layout") or (value is None and f.default is None):
                 continue
+            vector = {"rotor_drag": "3 numbers", "motor_scale": "4 numbers"}
             try:
-                if f.name == "rotor_drag":
+                if f.name in vector:
                     value = tuple(float(x) for x in value)
                 else:
                     value = float(value)
             except (TypeError, ValueError) as error:
-                expected = "3 numbers" if f.name == "rotor_drag" else "a number"
+                expected = vector.get(f.name, "a number")
                 raise type(error)(f"{f.name}: expected {expected}, got {value!r}") from None
             object.__setattr__(self, f.name, value)
         # Raises QuadGymInputError (a ValueError) naming the first bad field.

@@ -42,6 +42,24 @@ fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) 
             value_error(py, format!("{key}: expected 3 numbers, got {}", xs.len()))
         })
     };
+    let f4 = |v: &Bound<'_, PyAny>| -> PyResult<[f64; 4]> {
+        if v.is_instance_of::<PyString>() {
+            return Err(type_error(
+                py,
+                format!("{key}: expected 4 numbers, one per motor, got str"),
+            ));
+        }
+        let xs: Vec<f64> = v
+            .extract()
+            .or_else(|_| v.call_method0("tolist").and_then(|l| l.extract()))
+            .map_err(|_| type_error(py, format!("{key}: expected 4 numbers, one per motor")))?;
+        xs.try_into().map_err(|xs: Vec<f64>| {
+            value_error(
+                py,
+                format!("{key}: expected 4 numbers, one per motor, got {}", xs.len()),
+            )
+        })
+    };
     match key {
         "mass" => p.mass = f(v)?,
         "inertia" => p.inertia = f3(v)?,
@@ -55,6 +73,7 @@ fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) 
         "ground_effect" => p.ground_effect = f(v)?,
         "rotor_radius" => p.rotor_radius = f(v)?,
         "rotor_drag" => p.rotor_drag = f3(v)?,
+        "motor_scale" => p.motor_scale = f4(v)?,
         "layout" => {
             let s: String = v
                 .extract()
@@ -141,6 +160,7 @@ pub fn to_dict<'py>(py: Python<'py>, p: &QuadParams) -> PyResult<Bound<'py, PyDi
     d.set_item("ground_effect", p.ground_effect)?;
     d.set_item("rotor_radius", p.rotor_radius)?;
     d.set_item("rotor_drag", p.rotor_drag.to_vec())?;
+    d.set_item("motor_scale", p.motor_scale.to_vec())?;
     Ok(d)
 }
 
@@ -316,6 +336,12 @@ impl PyQuadParams {
         let [a, b, c] = self.inner.rotor_drag;
         (a, b, c)
     }
+    /// Per-motor thrust and torque multipliers (1 = nominal rotor).
+    #[getter]
+    fn motor_scale(&self) -> (f64, f64, f64, f64) {
+        let [a, b, c, d] = self.inner.motor_scale;
+        (a, b, c, d)
+    }
     /// Thrust gain of the ground effect at height z (m) over z = 0.
     fn ground_effect_gain(&self, z: f64) -> f64 {
         self.inner.ground_effect_gain(z)
@@ -324,9 +350,10 @@ impl PyQuadParams {
     fn __repr__(&self) -> String {
         let p = &self.inner;
         format!(
-            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={}, drag={:?}, layout='{}', ground_effect={}, rotor_radius={}, rotor_drag={:?})",
+            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={}, drag={:?}, layout='{}', ground_effect={}, rotor_radius={}, rotor_drag={:?}, motor_scale={:?})",
             p.mass, p.inertia, p.arm_length, p.k1, p.k2, p.gravity, p.max_motor_speed,
-            p.motor_time_constant, p.drag, p.layout, p.ground_effect, p.rotor_radius, p.rotor_drag
+            p.motor_time_constant, p.drag, p.layout, p.ground_effect, p.rotor_radius, p.rotor_drag,
+            p.motor_scale
         )
     }
 

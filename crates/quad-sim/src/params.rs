@@ -16,6 +16,11 @@
 //!   speeds, `F = -R diag(c) R^T v sum_i |w_i|` (Faessler, Franchi and Scaramuzza,
 //!   "Differential flatness of quadrotor dynamics subject to rotor drag", IEEE RA-L 2018,
 //!   eq. 3; the same lumped form identified for the Crazyflie by Foerster 2015, sec. 3.4).
+//!
+//! A third, `motor_scale`, describes a rotor that is weaker (or stronger) than the others: it
+//! multiplies motor `i`'s thrust and reaction torque, i.e. column `i` of the mixer, so it costs
+//! the kernel nothing. The hover speed and the normalized action map ignore it: they describe
+//! the nominal airframe a controller believes it flies.
 
 use crate::error::{Result, SimError};
 use std::fmt;
@@ -83,6 +88,9 @@ pub const THRUST_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
 /// RPM to rad/s.
 pub const RPM: f64 = std::f64::consts::PI / 30.0;
 
+/// Largest accepted `motor_scale` entry: a rotor at most twice as strong as its nominal.
+pub const MAX_MOTOR_SCALE: f64 = 2.0;
+
 /// Crazyflie 2.x propeller radius, m: `prop_radius` of the `cf2x` model of
 /// gym-pybullet-drones (Panerati et al. 2021), its 46 mm propellers.
 pub const CRAZYFLIE_ROTOR_RADIUS: f64 = 2.31348e-2;
@@ -117,6 +125,10 @@ pub struct QuadParams {
     /// Rotor-drag coefficients `(c1, c2, c3)` along the body axes, N s/m per rad/s of the
     /// summed rotor speeds: `F = -R diag(c) R^T v sum_i |w_i|`; `0` = none.
     pub rotor_drag: [f64; 3],
+    /// Per-motor multiplier of thrust and reaction torque, in `(0, MAX_MOTOR_SCALE]`
+    /// (`0.85` = a rotor giving 85% of its nominal thrust and torque at the same speed);
+    /// `[1; 4]` = all nominal.
+    pub motor_scale: [f64; 4],
 }
 
 impl Default for QuadParams {
@@ -143,6 +155,7 @@ impl QuadParams {
             ground_effect: 0.0,
             rotor_radius: 0.127,
             rotor_drag: [0.0; 3],
+            motor_scale: [1.0; 4],
         }
     }
 
@@ -166,6 +179,7 @@ impl QuadParams {
             ground_effect: 0.0,
             rotor_radius: CRAZYFLIE_ROTOR_RADIUS,
             rotor_drag: [0.0; 3],
+            motor_scale: [1.0; 4],
         }
     }
 
@@ -185,7 +199,7 @@ impl QuadParams {
 
     /// The fields by the names Python dicts use (`to_dict`, `from_dict`), in declaration
     /// order.
-    pub const KEYS: [&'static str; 13] = [
+    pub const KEYS: [&'static str; 14] = [
         "mass",
         "inertia",
         "arm_length",
@@ -199,17 +213,20 @@ impl QuadParams {
         "ground_effect",
         "rotor_radius",
         "rotor_drag",
+        "motor_scale",
     ];
 
     /// The keys of [`QuadParams::KEYS`] a parameter set may leave out: the effects beyond
-    /// the paper's ideal rotor (motor lag, body drag, ground effect, rotor drag), each off
-    /// unless given. The others describe the airframe itself, which has no neutral default.
-    pub const OPTIONAL_KEYS: [&'static str; 5] = [
+    /// the paper's ideal rotor (motor lag, body drag, ground effect, rotor drag, per-motor
+    /// scale), each off unless given. The others describe the airframe itself, which has no
+    /// neutral default.
+    pub const OPTIONAL_KEYS: [&'static str; 6] = [
         "motor_time_constant",
         "drag",
         "ground_effect",
         "rotor_radius",
         "rotor_drag",
+        "motor_scale",
     ];
 
     /// Names accepted by [`QuadParams::preset`].
@@ -246,7 +263,7 @@ impl QuadParams {
     }
 
     /// Motor speed magnitude at which the four rotors carry the weight, rad/s:
-    /// `sqrt(M g / (4 k2))`.
+    /// `sqrt(M g / (4 k2))`. Nominal rotors: `motor_scale` is ignored (module docs).
     pub fn hover_speed(&self) -> f64 {
         (self.mass * self.gravity / (4.0 * self.k2)).sqrt()
     }
@@ -262,14 +279,17 @@ impl QuadParams {
         self.mass * self.gravity
     }
 
-    /// Largest thrust of one rotor, at `max_motor_speed`, N.
+    /// Largest thrust of one nominal rotor (`motor_scale` ignored), at `max_motor_speed`, N.
     pub fn max_rotor_thrust(&self) -> f64 {
         self.k2 * (self.max_motor_speed * self.max_motor_speed)
     }
 
-    /// Largest total thrust over weight, with all motors at `max_motor_speed`.
+    /// Largest total thrust over weight, with all motors at `max_motor_speed` (each rotor
+    /// scaled by its `motor_scale`).
     pub fn thrust_to_weight(&self) -> f64 {
-        4.0 * self.k2 * self.max_motor_speed * self.max_motor_speed / self.hover_thrust()
+        let [a, b, c, d] = self.motor_scale;
+        (a + b + c + d) * self.k2 * self.max_motor_speed * self.max_motor_speed
+            / self.hover_thrust()
     }
 
     /// Inverse of the inertia diagonal, 1/(kg m^2).
@@ -278,18 +298,20 @@ impl QuadParams {
     }
 
     /// Body torque and thrust per unit `s_i = |w_i| w_i` of each motor: rows
-    /// `(T, tau_x, tau_y, tau_z)`, columns motors 1..4 (paper eqs. 3-14 and 37-42).
+    /// `(T, tau_x, tau_y, tau_z)`, columns motors 1..4 (paper eqs. 3-14 and 37-42), column
+    /// `i` times `motor_scale[i]`.
     pub fn mixer(&self) -> [[f64; 4]; 4] {
         let pos = self.layout.motor_positions();
         let mut m = [[0.0; 4]; 4];
         for i in 0..4 {
-            let f = self.k2 * THRUST_SIGN[i];
+            let c = self.motor_scale[i];
+            let f = self.k2 * THRUST_SIGN[i] * c;
             let (x, y) = (self.arm_length * pos[i][0], self.arm_length * pos[i][1]);
             m[0][i] = f;
             // r x (f b3) = (y f, -x f, 0)
             m[1][i] = y * f;
             m[2][i] = -x * f;
-            m[3][i] = -self.k1;
+            m[3][i] = -self.k1 * c;
         }
         m
     }
@@ -298,18 +320,20 @@ impl QuadParams {
     /// `sigma` = [`THRUST_SIGN`]: rows `(T, tau_x, tau_y, tau_z)`, columns motors 1..4. It is
     /// [`QuadParams::mixer`] with column `i` divided by `k2 sigma_i`, the coordinates in which
     /// a rotor turning its flight direction has `u_i >= 0` (the baselines' mixer works in them).
+    /// `u_i` is the nominal rotor's thrust: column `i` is scaled by `motor_scale[i]`.
     pub fn allocation(&self) -> [[f64; 4]; 4] {
         let pos = self.layout.motor_positions();
         let yaw = -self.k1 / self.k2;
         let mut m = [[0.0; 4]; 4];
         for i in 0..4 {
+            let c = self.motor_scale[i];
             let (x, y) = (self.arm_length * pos[i][0], self.arm_length * pos[i][1]);
-            m[0][i] = 1.0;
+            m[0][i] = c;
             // r x (u b3) = (y u, -x u, 0); `0 - x` keeps +0, not -0, for the plus layout's
             // side arms.
-            m[1][i] = y;
-            m[2][i] = 0.0 - x;
-            m[3][i] = yaw * THRUST_SIGN[i];
+            m[1][i] = y * c;
+            m[2][i] = (0.0 - x) * c;
+            m[3][i] = yaw * THRUST_SIGN[i] * c;
         }
         m
     }
@@ -355,6 +379,7 @@ impl QuadParams {
             non_negative(["rotor_drag[0]", "rotor_drag[1]", "rotor_drag[2]"][i], v)?;
         }
         positive("rotor_radius", self.rotor_radius)?;
+        check_motor_scale(&self.motor_scale)?;
         // k = 4 would make the clamped gain infinite at z = R / 2.
         if !(self.ground_effect.is_finite() && (0.0..=2.0).contains(&self.ground_effect)) {
             return Err(SimError::InvalidParam {
@@ -394,6 +419,27 @@ impl QuadParams {
             ),
         })
     }
+}
+
+/// Checks a `motor_scale` (the airframe field or the env key of that name): four finite
+/// values in `(0, MAX_MOTOR_SCALE]`.
+pub fn check_motor_scale(scale: &[f64; 4]) -> Result<()> {
+    const NAMES: [&str; 4] = [
+        "motor_scale[0]",
+        "motor_scale[1]",
+        "motor_scale[2]",
+        "motor_scale[3]",
+    ];
+    for (field, &v) in NAMES.into_iter().zip(scale) {
+        if !(v.is_finite() && v > 0.0 && v <= MAX_MOTOR_SCALE) {
+            return Err(SimError::InvalidParam {
+                field,
+                expected: "a thrust and torque multiplier in (0, 2] (1 = nominal rotor)",
+                got: format!("{v}"),
+            });
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -44,6 +44,20 @@ fn vec3(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
     Ok([f.data[0], f.data[1], f.data[2]])
 }
 
+fn vec4(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
+    let f = floats(py, v, key)?;
+    if f.shape != [4] {
+        return Err(value_error(
+            py,
+            format!(
+                "{key}: expected 4 numbers, one per motor, got shape {}",
+                shape_str(&f.shape)
+            ),
+        ));
+    }
+    Ok([f.data[0], f.data[1], f.data[2], f.data[3]])
+}
+
 fn points(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 3]>> {
     let f = floats(py, v, key)?;
     if f.shape.len() != 2 || f.shape[1] != 3 || f.shape[0] == 0 {
@@ -187,6 +201,13 @@ pub(super) fn parse_config(
             "motor_time_constant" => {
                 cfg.motor_time_constant = opt_number(py, "motor_time_constant", v)?
             }
+            "motor_scale" => {
+                cfg.motor_scale = if v.is_none() {
+                    None
+                } else {
+                    Some(vec4(py, "motor_scale", v)?)
+                }
+            }
             "wind_speed" => {
                 let f = floats(py, v, "wind_speed")?;
                 cfg.wind_speed = match f.shape.as_slice() {
@@ -282,6 +303,7 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
         d.set_item("domain_randomization", py.None())?;
     }
     d.set_item("motor_time_constant", c.motor_time_constant)?;
+    d.set_item("motor_scale", c.motor_scale.map(|s| s.to_vec()))?;
     let [lo, hi] = c.wind_speed;
     if lo == hi {
         d.set_item("wind_speed", lo)?;

@@ -10,7 +10,7 @@ use super::task::TaskKind;
 use crate::dynamics::Model;
 use crate::error::{Result, SimError};
 use crate::integrator::Integrator;
-use crate::params::QuadParams;
+use crate::params::{check_motor_scale, QuadParams};
 use std::fmt;
 
 /// Every setting of the environment core (see `docs/env-core.md`). Units are SI; angles in
@@ -70,6 +70,10 @@ pub struct EnvConfig {
     pub domain_randomization: DomainRandomization,
     /// Overrides the airframe's first-order motor time constant, s.
     pub motor_time_constant: Option<f64>,
+    /// Overrides the airframe's per-motor thrust and torque multipliers
+    /// ([`QuadParams::motor_scale`]): a weak or failing rotor that the action map and the
+    /// hover commands do not know about.
+    pub motor_scale: Option<[f64; 4]>,
     /// Constant wind speed `(lo, hi)`, m/s, drawn uniformly per episode with a uniform
     /// horizontal direction; `lo == hi` for a fixed speed.
     pub wind_speed: [f64; 2],
@@ -113,6 +117,7 @@ impl Default for EnvConfig {
             ground: true,
             domain_randomization: DomainRandomization::default(),
             motor_time_constant: None,
+            motor_scale: None,
             wind_speed: [0.0, 0.0],
             gust_std: 0.0,
             gust_tau: 0.5,
@@ -169,7 +174,7 @@ fn positive(arg: &'static str, v: f64) -> Result<()> {
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 30] = [
+    pub const KEYS: [&'static str; 31] = [
         "task",
         "params",
         "model",
@@ -194,6 +199,7 @@ impl EnvConfig {
         "ground",
         "domain_randomization",
         "motor_time_constant",
+        "motor_scale",
         "wind_speed",
         "gust_std",
         "gust_tau",
@@ -266,11 +272,14 @@ impl EnvConfig {
             })
     }
 
-    /// The nominal airframe with `motor_time_constant` applied.
+    /// The nominal airframe with `motor_time_constant` and `motor_scale` applied.
     pub fn effective_params(&self) -> QuadParams {
         let mut p = self.params.clone();
         if let Some(tau) = self.motor_time_constant {
             p.motor_time_constant = tau;
+        }
+        if let Some(scale) = self.motor_scale {
+            p.motor_scale = scale;
         }
         p
     }
@@ -388,6 +397,9 @@ impl EnvConfig {
         if let Some(tau) = self.motor_time_constant {
             non_negative("motor_time_constant", tau)?;
         }
+        if let Some(scale) = &self.motor_scale {
+            check_motor_scale(scale)?;
+        }
         let [lo, hi] = self.wind_speed;
         if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo <= hi) {
             return Err(invalid(
@@ -501,6 +513,6 @@ mod tests {
         let mut k: Vec<_> = EnvConfig::KEYS.to_vec();
         k.sort_unstable();
         k.dedup();
-        assert_eq!(k.len(), 30);
+        assert_eq!(k.len(), 31);
     }
 }
