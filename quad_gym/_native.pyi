@@ -179,9 +179,15 @@ class VecCore:
     @property
     def autoreset(self) -> str: ...
     def reset(
-        self, seed: int | None = None, mask: npt.NDArray[np.bool_] | None = None
+        self,
+        seed: int | None = None,
+        mask: npt.NDArray[np.bool_] | None = None,
+        state: dict[str, _ArrayLike] | None = None,
     ) -> npt.NDArray[np.float32]:
-        """Fresh (num_envs, obs_dim) float32 observations; instance i is seeded with seed + i."""
+        """Fresh (num_envs, obs_dim) float32 observations; instance i is seeded with seed + i.
+
+        `state` gives any of position, velocity, rotation, body_rates, motor_speeds of the
+        instances reset (one row each, or one row for all) instead of drawing them."""
     def step(
         self, actions: npt.NDArray[np.float32]
     ) -> tuple[

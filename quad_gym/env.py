@@ -69,7 +69,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     yaw; body rates uniform in a ball of ``init_rate_range`` (1 rad/s); motors at hover
     speed. Task ``"waypoint"`` starts about ``target`` too; ``"square"`` starts hovering at
     (0, 0, 1) and ``"takeoff-forward"`` at rest, level, on the ground at the origin, both
-    without randomization unless ``init_*`` are given.
+    without randomization unless ``init_*`` are given. ``reset(options={"state": {...}})``
+    starts from a given state instead (see :meth:`reset`).
 
     ## Episode End
     Termination (a crash): a state the observation cannot represent (NaN, inf, or a
@@ -156,16 +157,20 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ) -> tuple[np.ndarray, dict[str, Any]]:
         """Start a new episode; ``seed`` reseeds the vehicle's random stream.
 
-        ``options`` must be None or empty (QuadEnv takes no reset options).
+        ``options`` is None or ``{"state": {...}}``: the start state's ``position``,
+        ``velocity``, ``rotation``, ``body_rates`` and/or ``motor_speeds`` (the frames and
+        units of ``core.get_state()``, one row) instead of drawn ones; every random draw still
+        happens, so the rest of the episode is that of the same seed's plain reset.
         """
         self._life.check_open("reset")
         options = _config.check_options("QuadEnv", options)
-        if options:
+        unknown = sorted(set(options) - {"state"})
+        if unknown:
             raise QuadGymInputError(
-                f"options: QuadEnv.reset takes no options, got keys {sorted(options)}"
+                f"options: QuadEnv.reset takes only 'state', got unknown keys {unknown}"
             )
         seed = _config.check_seed(seed)
-        obs = self.core.reset(seed=seed)
+        obs = self.core.reset(seed=seed, state=options.get("state"))
         super().reset(seed=seed)
         self._life.was_reset = True
         if self._history is not None:

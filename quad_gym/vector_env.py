@@ -45,6 +45,13 @@ class QuadVectorEnv(VectorEnv):
     autoreset); the returned observation still covers all N, the info only the reset
     ones.
 
+    Exact start: ``reset(options={"state": {...}})`` starts the instances reset from the
+    given ``position``, ``velocity``, ``rotation``, ``body_rates`` and/or ``motor_speeds``
+    (world frame and units of ``core.get_state()``; one row per instance reset, in index
+    order, or one row for all) instead of drawing them; parts left out are drawn as usual.
+    Every random draw still happens, so the rest of the episode (airframe, wind, noise) is
+    that of the same seed's plain reset.
+
     Info (``reset`` and ``step``): arrays of shape (N,) with a ``_key`` bool mask each,
     Gymnasium's vector convention: ``success``, ``crashed``, ``distance`` (float32, m),
     ``waypoint_index`` (int32), ``episode_step`` (int32) and ``reset`` (the instance was
@@ -88,11 +95,12 @@ class QuadVectorEnv(VectorEnv):
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
-        """Reset all instances, or those of ``options["reset_mask"]``; see the class docs."""
+        """Reset all instances, or those of ``options["reset_mask"]``, from
+        ``options["state"]`` where given; see the class docs."""
         self._life.check_open("reset")
-        mask = self._reset_mask(options)
+        mask, state = self._reset_options(options)
         seed = _config.check_seed(seed, self.num_envs)
-        obs = self.core.reset(seed=seed, mask=mask)
+        obs = self.core.reset(seed=seed, mask=mask, state=state)
         super().reset(seed=seed)
         self._life.was_reset = True
         info = self.core.info()
@@ -101,15 +109,16 @@ class QuadVectorEnv(VectorEnv):
             self._history.append(self.core.get_state()["position"], restart)
         return obs, _with_masks(info, mask)
 
-    def _reset_mask(self, options: dict[str, Any] | None) -> np.ndarray | None:
+    def _reset_options(self, options: dict[str, Any] | None) -> tuple[np.ndarray | None, Any]:
         options = _config.check_options("QuadVectorEnv", options)
-        if not options:
-            return None
-        unknown = sorted(set(options) - {"reset_mask"})
+        unknown = sorted(set(options) - {"reset_mask", "state"})
         if unknown:
             raise QuadGymInputError(
-                f"options: expected only 'reset_mask', got unknown keys {unknown}"
+                f"options: expected any of 'reset_mask', 'state', got unknown keys {unknown}"
             )
+        state = options.get("state")
+        if "reset_mask" not in options:
+            return None, state
         mask = options["reset_mask"]
         if not isinstance(mask, np.ndarray) or mask.dtype != np.bool_:
             raise QuadGymTypeError(
@@ -126,7 +135,7 @@ class QuadVectorEnv(VectorEnv):
             raise QuadGymInputError(
                 "options['reset_mask']: expected at least one True value, got all False"
             )
-        return mask
+        return mask, state
 
     def step(
         self, actions: Any

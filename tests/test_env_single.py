@@ -305,6 +305,8 @@ def test_reset_rejects_unknown_options():
     env.reset(options={})
     env.reset(options=None)
     with pytest.raises(ValueError, match="options"):
+        env.reset(options={"start": 1})
+    with pytest.raises(TypeError, match="state: expected a dict"):
         env.reset(options={"state": 1})
 
 

@@ -292,6 +292,114 @@ def test_unknown_reset_option():
         env.reset(options={"reset_masks": np.ones(2, bool)})
 
 
+# -- exact start states -------------------------------------------------------------------
+
+
+def _tilted(n):
+    """n rotations about different axes (Rodrigues), and matching positions, velocities
+    and body rates."""
+    rng = np.random.default_rng(5)
+    axis = rng.normal(size=(n, 3))
+    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
+    angle = rng.uniform(0.1, 1.0, n)
+    k = np.zeros((n, 3, 3))
+    k[:, 0, 1], k[:, 0, 2], k[:, 1, 2] = -axis[:, 2], axis[:, 1], -axis[:, 0]
+    k -= k.transpose(0, 2, 1)
+    s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
+    rot = np.eye(3) + s * k + (1 - c) * k @ k
+    return {
+        "position": rng.uniform(-1, 1, (n, 3)) + np.array([0.0, 0.0, 2.0]),
+        "velocity": rng.uniform(-1, 1, (n, 3)),
+        "rotation": rot,
+        "body_rates": rng.uniform(-2, 2, (n, 3)),
+    }
+
+
+def test_reset_to_a_given_state_observes_it():
+    env = QuadVectorEnv(6, action_mode="rad_s")
+    env.reset(seed=0)
+    before = env.core.get_state()
+    mask = np.array([True, False, True, True, False, True])
+    state = _tilted(4)
+    obs, info = env.reset(seed=1, options={"reset_mask": mask, "state": state})
+    after = env.core.get_state()
+    target = env.core.targets()[mask]
+    for key, rows in state.items():
+        np.testing.assert_array_equal(after[key][mask], rows)
+        np.testing.assert_array_equal(after[key][~mask], before[key][~mask])
+    o = obs[mask]
+    np.testing.assert_array_equal(o[:, 0:3], np.float32(state["position"] - target))
+    np.testing.assert_array_equal(o[:, 3:6], np.float32(state["velocity"]))
+    np.testing.assert_array_equal(o[:, 6:15], np.float32(state["rotation"].reshape(4, 9)))
+    np.testing.assert_array_equal(o[:, 15:18], np.float32(state["body_rates"]))
+    assert info["_distance"].tolist() == mask.tolist()
+
+
+def test_stepping_from_a_given_state_equals_a_sim_from_it():
+    import quad_gym
+
+    env = QuadVectorEnv(3, action_mode="rad_s", motor_time_constant=0.02, substeps=4)
+    state = {**_tilted(3), "motor_speeds": [650.0, -700.0, 720.0, -690.0]}
+    env.reset(seed=2, options={"state": state})
+    cfg = env.core.config
+    sim = quad_gym.Sim(env.core.params_of(0), n=3, dt=1.0 / (cfg["control_hz"] * 4))
+    sim.set_state(**env.core.get_state())
+    actions = np.float32([[600.0, -710.0, 730.0, -650.0], [700, -700, 700, -700], [0, 0, 0, 0]])
+    for _ in range(3):
+        env.step(actions)
+        sim.step(actions.astype(np.float64), substeps=4)
+        for key, value in sim.get_state().items():
+            np.testing.assert_array_equal(env.core.get_state()[key], value, err_msg=key)
+
+
+def test_single_env_reset_to_a_given_state():
+    env = QuadEnv(**CALM)
+    state = {k: v[0] for k, v in _tilted(1).items()}
+    obs, _ = env.reset(seed=0, options={"state": state})
+    np.testing.assert_array_equal(obs[6:15], np.float32(state["rotation"].ravel()))
+    np.testing.assert_array_equal(env.core.get_state()["position"][0], state["position"])
+    with pytest.raises(ValueError, match=r"QuadEnv\.reset takes only 'state'"):
+        env.reset(options={"reset_mask": np.ones(1, bool)})
+
+
+def test_a_given_state_keeps_every_other_draw():
+    kw = {"domain_randomization": 0.2, "wind_speed": (1.0, 2.0)}
+    plain, given = QuadVectorEnv(4, **kw), QuadVectorEnv(4, **kw)
+    a, _ = plain.reset(seed=7)
+    b, _ = given.reset(seed=7, options={"state": {"body_rates": [0.0, 0.0, 0.0]}})
+    np.testing.assert_array_equal(a[:, :15], b[:, :15])
+    assert (b[:, 15:18] == 0).all() and (a[:, 15:18] != 0).any()
+    np.testing.assert_array_equal(plain.core.wind(), given.core.wind())
+    assert [plain.core.params_of(i) for i in range(4)] == [
+        given.core.params_of(i) for i in range(4)
+    ]
+
+
+@pytest.mark.parametrize(
+    ("state", "error", "match"),
+    [
+        ({"positon": [0.0, 0.0, 1.0]}, ValueError, r"state: unknown key 'positon'"),
+        (
+            {"position": np.zeros((3, 3))},
+            ValueError,
+            r"state\['position'\]: expected shape \(2, 3\)",
+        ),
+        ({"velocity": [0.0, np.nan, 0.0]}, ValueError, r"state\['velocity'\]: expected finite"),
+        ({"rotation": np.eye(3) * 2}, ValueError, r"state\['rotation'\]: expected a rotation"),
+        ({"body_rates": "fast"}, TypeError, r"state\['body_rates'\]: expected an array"),
+        ([1, 2, 3], TypeError, r"state: expected a dict"),
+    ],
+)
+def test_bad_given_state_raises_and_changes_nothing(state, error, match):
+    env = QuadVectorEnv(2)
+    env.reset(seed=0)
+    before = env.core.get_state()
+    with pytest.raises(error, match=match):
+        env.reset(seed=1, options={"state": state})
+    for key, value in env.core.get_state().items():
+        np.testing.assert_array_equal(value, before[key])
+
+
 # -- seeding ------------------------------------------------------------------------------
 
 

@@ -21,7 +21,7 @@ use numpy::{
 use pyo3::prelude::*;
 use pyo3::sync::Interned;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
-use quad_sim::env::{AutoReset, InfoRows, StepInfo, VecEnvCore};
+use quad_sim::env::{AutoReset, GivenStart, InfoRows, StepInfo, VecEnvCore};
 use quad_sim::{Finite, Quantity};
 use recycle::{slice_mut, Ring};
 
@@ -96,6 +96,63 @@ fn parse_mask(
         ));
     }
     Ok(Some(arr.call_method0("tolist")?.extract()?))
+}
+
+/// The start-state dict of `reset(state=...)`: for each quantity of `get_state` it gives,
+/// `k` rows (one per instance reset) of float64 values, a single row broadcast to all `k`.
+/// Unknown keys raise ValueError naming them.
+fn parse_state(
+    py: Python<'_>,
+    state: &Bound<'_, PyAny>,
+    k: usize,
+) -> PyResult<[Option<Vec<f64>>; 5]> {
+    const QUANTITIES: [Quantity; 5] = [
+        Quantity::Position,
+        Quantity::Velocity,
+        Quantity::Rotation,
+        Quantity::BodyRates,
+        Quantity::MotorSpeeds,
+    ];
+    let names = QUANTITIES.map(|q| q.name());
+    let d = state.cast::<PyDict>().map_err(|_| {
+        type_error(
+            py,
+            format!(
+                "state: expected a dict with any of {}, got {}",
+                names.join(", "),
+                type_name(state)
+            ),
+        )
+    })?;
+    for key in d.keys() {
+        let known = key
+            .extract::<String>()
+            .is_ok_and(|k| names.contains(&k.as_str()));
+        if !known {
+            return Err(value_error(
+                py,
+                format!(
+                    "state: unknown key {}; expected any of {}",
+                    key.repr()?,
+                    names.join(", ")
+                ),
+            ));
+        }
+    }
+    let mut out: [Option<Vec<f64>>; 5] = Default::default();
+    for (q, slot) in QUANTITIES.iter().zip(out.iter_mut()) {
+        let Some(v) = d.get_item(q.name())?.filter(|v| !v.is_none()) else {
+            continue;
+        };
+        let dims: &[usize] = if *q == Quantity::Rotation {
+            &[3, 3]
+        } else {
+            &[q.dim()]
+        };
+        let arg = format!("state['{}']", q.name());
+        *slot = Some(crate::convert::rows(py, &v, &arg, k, dims, true)?);
+    }
+    Ok(out)
 }
 
 fn rows_f32<'py>(py: Python<'py>, v: Vec<f32>, n: usize, d: usize) -> Bound<'py, PyArray2<f32>> {
@@ -361,22 +418,46 @@ impl PyVecCore {
     /// (num_envs, obs_dim). `seed`: instance i is reseeded with seed + i (only the instances
     /// reset), so seed + num_envs - 1 must stay below 2^64; None continues each instance's
     /// stream (seeded from OS entropy at creation). `mask`: bool (num_envs,), only those
-    /// instances are reset.
-    #[pyo3(signature = (seed = None, mask = None))]
+    /// instances are reset. `state`: a dict giving any of the start state's `position`,
+    /// `velocity`, `rotation`, `body_rates` and `motor_speeds` (as `get_state` names and
+    /// shapes them, one row per instance reset, or one row for all) instead of drawing them.
+    #[pyo3(signature = (seed = None, mask = None, state = None))]
     fn reset<'py>(
         slf: &Bound<'py, Self>,
         seed: Option<&Bound<'py, PyAny>>,
         mask: Option<&Bound<'py, PyAny>>,
+        state: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
         let py = slf.py();
         entry_mut(slf, "VecCore.reset", |s| {
             let (n, d) = (s.core.num_envs(), s.core.obs_dim());
             let seed = parse_seed(py, seed, n)?;
             let mask = parse_mask(py, mask, n)?;
+            let state = match state.filter(|v| !v.is_none()) {
+                Some(v) => {
+                    let k = mask
+                        .as_ref()
+                        .map_or(n, |m| m.iter().filter(|&&b| b).count());
+                    Some(parse_state(py, v, k)?)
+                }
+                None => None,
+            };
             let mut obs = alloc(py, "VecCore.reset", n * d, 0.0f32)?;
             let core = &mut s.core;
-            py.detach(|| core.reset(seed, mask.as_deref(), &mut obs))
-                .py_err(py)?;
+            match &state {
+                Some([p, v, r, w, m]) => {
+                    let given = GivenStart {
+                        position: p.as_deref(),
+                        velocity: v.as_deref(),
+                        rotation: r.as_deref(),
+                        body_rates: w.as_deref(),
+                        motor_speeds: m.as_deref(),
+                    };
+                    py.detach(|| core.reset_from(seed, mask.as_deref(), &given, &mut obs))
+                }
+                None => py.detach(|| core.reset(seed, mask.as_deref(), &mut obs)),
+            }
+            .py_err(py)?;
             Ok(rows_f32(py, obs, n, d))
         })
     }

@@ -657,7 +657,7 @@ fn put_commands(cmd: &mut [f64], w: &[f64], coef: &[f64], shared: bool, b0: usiz
     }
 }
 
-fn check_rotation(arg: &'static str, r: &[f64; 9], env: usize) -> Result<()> {
+pub(crate) fn check_rotation(arg: &'static str, r: &[f64; 9], env: usize) -> Result<()> {
     let err = orthonormality_error(r);
     let d = det(r);
     if err <= ROTATION_TOL && d > 0.0 {

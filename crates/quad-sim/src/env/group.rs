@@ -9,7 +9,7 @@
 //! (the lane path's AVX2 loops, `block.rs`, hold the only intrinsics).
 
 use super::slot::{Ctx, ObsRows, Slot, SlotInfo};
-use super::InfoRows;
+use super::{GivenStart, InfoRows};
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
@@ -44,6 +44,8 @@ pub(super) struct ResetRows<'a> {
     pub(super) obs: &'a mut [f32],
     pub(super) last: &'a mut [f32],
     pub(super) mask: Option<&'a [bool]>,
+    /// Given start-state parts and each instance's row in them.
+    pub(super) given: Option<(&'a GivenStart<'a>, &'a [usize])>,
 }
 
 /// Splits optional rows (empty when the core keeps none) after `at` values.
@@ -121,6 +123,13 @@ impl Split for ResetRows<'_> {
             }
             None => (None, None),
         };
+        let (g0, g1) = match self.given {
+            Some((g, rank)) => {
+                let (a, b) = rank.split_at(mid);
+                (Some((g, a)), Some((g, b)))
+            }
+            None => (None, None),
+        };
         (
             ResetRows {
                 batches: b0,
@@ -128,6 +137,7 @@ impl Split for ResetRows<'_> {
                 obs: o0,
                 last: l0,
                 mask: m0,
+                given: g0,
             },
             ResetRows {
                 batches: b1,
@@ -135,6 +145,7 @@ impl Split for ResetRows<'_> {
                 obs: o1,
                 last: l1,
                 mask: m1,
+                given: g1,
             },
         )
     }
@@ -312,7 +323,8 @@ fn rows_at(rows: &mut [f32], at: std::ops::Range<usize>) -> &mut [f32] {
 }
 
 /// Resets the instances of `r` selected by its mask (all without one); instance `start + k`
-/// is reseeded with `seed + start + k` when `seed` is given.
+/// is reseeded with `seed + start + k` when `seed` is given. Given start-state parts replace
+/// the drawn ones.
 pub(super) fn reset(
     ctx: &Ctx<'_>,
     start: usize,
@@ -332,7 +344,13 @@ pub(super) fn reset(
                 if let Some(s) = seed {
                     slot.rng = crate::rng::stream(s, start + k);
                 }
-                ctx.start_episode(batch, j, slot, (row, last), false)?;
+                match r.given {
+                    Some((g, rank)) => {
+                        let edit = |s: &mut State<f64>| g.apply(rank[k], s);
+                        ctx.start_episode_with(batch, j, slot, (row, last), false, edit)?
+                    }
+                    None => ctx.start_episode(batch, j, slot, (row, last), false)?,
+                }
             } else if last.is_empty() {
                 ctx.observe_again(slot, &batch.state(j), row);
             } else {

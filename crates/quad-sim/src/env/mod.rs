@@ -23,11 +23,13 @@ mod group;
 mod info;
 pub mod settings;
 mod slot;
+mod start;
 pub mod task;
 
 pub use config::{ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise, RewardWeights};
 pub use disturbance::{Noise, Wind};
 pub use info::{InfoRows, StepInfo};
+pub use start::GivenStart;
 pub use task::{Outcome, Task, TaskKind, OBS_DIM_HOVER, OBS_DIM_WAYPOINT};
 
 use crate::batch::{QuadBatch, Quantity};
@@ -364,6 +366,42 @@ impl VecEnvCore {
         mask: Option<&[bool]>,
         obs: &mut [f32],
     ) -> Result<()> {
+        self.check_reset(seed, mask, obs)?;
+        self.reset_rows(seed, mask, None, obs)
+    }
+
+    /// [`VecEnvCore::reset`] with parts of the start state given instead of drawn: for
+    /// scripted starts (one row of each given part per instance reset, in index order). Every
+    /// random draw of a reset still happens, in the same order, so the rest of the episode
+    /// (airframe, wind, gusts, noise) is that of a plain reset with the same seed. The given
+    /// rows are checked (lengths, finite values, rotations) before anything changes.
+    pub fn reset_from(
+        &mut self,
+        seed: Option<u64>,
+        mask: Option<&[bool]>,
+        given: &GivenStart<'_>,
+        obs: &mut [f32],
+    ) -> Result<()> {
+        self.check_reset(seed, mask, obs)?;
+        let n = self.num_envs();
+        let selected = |i: usize| mask.map_or(true, |m| m[i]);
+        let ids: Vec<usize> = (0..n).filter(|&i| selected(i)).collect();
+        given.check(&ids)?;
+        // Each instance's row in `given`: its rank among the instances reset.
+        let mut rank = try_vec(n, 0usize).map_err(|_| SimError::OutOfMemory {
+            arg: "state",
+            got: format!("{n} instances"),
+            bytes: (n * std::mem::size_of::<usize>()) as u128,
+        })?;
+        let mut next = 0;
+        for (i, r) in rank.iter_mut().enumerate() {
+            *r = next;
+            next += selected(i) as usize;
+        }
+        self.reset_rows(seed, mask, Some((given, &rank)), obs)
+    }
+
+    fn check_reset(&self, seed: Option<u64>, mask: Option<&[bool]>, obs: &[f32]) -> Result<()> {
         let (n, od) = (self.num_envs(), self.obs_dim());
         if let Some(m) = mask {
             Self::check_len("mask", m, n, format!("(num_envs,) = ({n},)"))?;
@@ -371,7 +409,17 @@ impl VecEnvCore {
         if let Some(s) = seed {
             Self::check_seed(s, n)?;
         }
-        Self::check_len("obs", obs, n * od, format!("({n}, {od})"))?;
+        Self::check_len("obs", obs, n * od, format!("({n}, {od})"))
+    }
+
+    /// The checked reset: [`group::reset`] on every group.
+    fn reset_rows(
+        &mut self,
+        seed: Option<u64>,
+        mask: Option<&[bool]>,
+        given: Option<(&GivenStart<'_>, &[usize])>,
+        obs: &mut [f32],
+    ) -> Result<()> {
         let ctx = ctx!(self);
         let rows = ResetRows {
             batches: &mut self.batches,
@@ -379,6 +427,7 @@ impl VecEnvCore {
             obs,
             last: &mut self.last_obs,
             mask,
+            given,
         };
         let work = |start: usize, r: ResetRows<'_>| group::reset(&ctx, start, seed, r);
         self.pool.run(rows, GROUP, &work)

@@ -327,10 +327,25 @@ impl Ctx<'_> {
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
-        (row, last): (&mut [f32], &mut [f32]),
+        rows: (&mut [f32], &mut [f32]),
         reset_flag: bool,
     ) -> Result<()> {
-        let start = self.begin_episode(slot);
+        self.start_episode_with(batch, j, slot, rows, reset_flag, |_| {})
+    }
+
+    /// [`Ctx::start_episode`] with the drawn start state changed by `edit` (checked by the
+    /// caller to stay finite and a rotation) before it is observed and installed.
+    pub(super) fn start_episode_with(
+        &self,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &mut Slot,
+        (row, last): (&mut [f32], &mut [f32]),
+        reset_flag: bool,
+        edit: impl FnOnce(&mut State<f64>),
+    ) -> Result<()> {
+        let mut start = self.begin_episode(slot);
+        edit(&mut start);
         self.first_obs(slot, &start, row, last, reset_flag);
         self.install(batch, j, slot, &start)
     }
