@@ -4,7 +4,7 @@
 mod common;
 
 use common::{action, exact_start, Env};
-use quad_sim::env::{AutoReset, DomainRandomization, EnvConfig, ObsNoise};
+use quad_sim::env::{ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise};
 
 #[test]
 fn domain_randomization_draws_params_within_range() {
@@ -228,4 +228,53 @@ fn action_delay_delays() {
     let (wh, wm) = (p.hover_speed(), p.max_motor_speed);
     assert_eq!(commands(0), vec![wm, wh, wh, wh, wh]);
     assert_eq!(commands(2), vec![wh, wh, wm, wh, wh]);
+}
+
+#[test]
+fn a_randomised_airframe_leaves_no_trace_in_the_first_observation() {
+    // rad_s mode: the previous-action columns and the delay line start at the nominal
+    // airframe's hover speeds, the same for every instance whatever its mass.
+    let mode = |action_mode| EnvConfig {
+        action_mode,
+        action_delay: 2,
+        domain_randomization: DomainRandomization {
+            mass: 0.2,
+            ..DomainRandomization::default()
+        },
+        ..EnvConfig::default()
+    };
+    let n = 16;
+    let nominal = EnvConfig::default().params;
+    let (wh, wm) = (nominal.hover_speed(), nominal.max_motor_speed);
+    let mut env = Env::new(mode(ActionMode::RadS), n, AutoReset::NextStep, 1);
+    env.reset(3);
+    let own: Vec<f64> = (0..n)
+        .map(|i| env.core.params_of(i).unwrap().hover_speed())
+        .collect();
+    assert!(
+        own.iter().all(|&w| w != wh),
+        "the airframes differ from the nominal"
+    );
+    let want = nominal.hover_speeds().map(|w| (w / wm) as f32);
+    for i in 0..n {
+        assert_eq!(env.row(i)[18..22], want, "instance {i}");
+    }
+    let sent = env.core.hover_action().map(|w| 1.5 * w);
+    for _ in 0..2 {
+        env.step_all(sent);
+        for i in 0..n {
+            assert_eq!(env.core.command(i), nominal.hover_speeds(), "instance {i}");
+            // The columns hold the command sent, not the one in effect.
+            assert_eq!(env.row(i)[18..22], sent.map(|w| (w as f64 / wm) as f32));
+        }
+    }
+    // Normalized mode: the hover action 0 maps to each airframe's own hover speeds, and the
+    // delay line holds those.
+    let mut env = Env::new(mode(ActionMode::Normalized), n, AutoReset::NextStep, 1);
+    env.reset(3);
+    assert!(env.obs.chunks(22).all(|row| row[18..22] == [0.0; 4]));
+    env.step_all([0.5; 4]);
+    for (i, &w) in own.iter().enumerate() {
+        assert_eq!(env.core.command(i)[0], w, "instance {i}");
+    }
 }

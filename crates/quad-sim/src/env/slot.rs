@@ -131,11 +131,22 @@ impl Ctx<'_> {
         slot.ended = false;
         slot.a_cur = [0.0; 4];
         slot.a_prev = [0.0; 4];
-        slot.obs_action = match self.cfg.action_mode {
-            ActionMode::Normalized => [0.0; 4],
-            ActionMode::RadS => hover.map(|w| (w / self.w_max) as f32),
+        // Before the episode the policy "sent" the hover action, mapped as any action is: in
+        // rad_s mode the nominal airframe's hover speeds, which reveal nothing of a
+        // randomised airframe; in normalized mode 0, this airframe's own hover speeds.
+        let sent = match self.cfg.action_mode {
+            ActionMode::Normalized => hover,
+            ActionMode::RadS => self.base.hover_speeds(),
         };
-        slot.ring.fill(hover);
+        match self.cfg.action_mode {
+            ActionMode::Normalized => slot.obs_action = [0.0; 4],
+            ActionMode::RadS => {
+                slot.obs_action = sent.map(|w| (w / self.w_max) as f32);
+                let wh = slot.hover_speed;
+                slot.a_prev = std::array::from_fn(|k| (THRUST_SIGN[k] * sent[k] - wh) / self.w_max);
+            }
+        }
+        slot.ring.fill(sent);
         slot.head = 0;
         start
     }
