@@ -263,6 +263,25 @@ def test_action_delay_shifts_the_command():
     assert np.allclose(late[[0, 1, 3, 4]], wh) and late[2] == pytest.approx(now[0])
 
 
+@pytest.mark.parametrize("mode", ["normalized", "rad_s"])
+def test_action_delay_observes_the_action_sent_not_the_one_in_effect(mode):
+    """The previous-action columns hold the last action sent (docs/env-core.md), while the
+    motors run the one sent action_delay steps before."""
+    env = QuadVectorEnv(2, action_mode=mode, action_delay=2, **CALM)
+    env.reset(seed=0)
+    wm = env.core.params_of(0)["max_motor_speed"]
+    step = 0.2 if mode == "normalized" else 100.0
+    sent = [np.tile(env.core.hover_action() + step * (t + 1), (2, 1)) for t in range(4)]
+    nominal = np.array(quad_gym.QuadParams("generic").hover_speeds())
+    for t, a in enumerate(sent):
+        obs, *_ = env.step(a)
+        want = a if mode == "normalized" else np.float32(a.astype(np.float64) / wm)
+        np.testing.assert_array_equal(obs[:, 18:22], want)
+        if mode == "rad_s":
+            applied = sent[t - 2].astype(np.float64) if t >= 2 else np.tile(nominal, (2, 1))
+            np.testing.assert_array_equal(env.core.get_state()["motor_speeds"], applied)
+
+
 # -- reward -------------------------------------------------------------------------------
 
 
