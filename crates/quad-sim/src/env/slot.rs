@@ -131,11 +131,22 @@ impl Ctx<'_> {
         slot.ended = false;
         slot.a_cur = [0.0; 4];
         slot.a_prev = [0.0; 4];
-        slot.obs_action = match self.cfg.action_mode {
-            ActionMode::Normalized => [0.0; 4],
-            ActionMode::RadS => hover.map(|w| (w / self.w_max) as f32),
+        // Before the episode the policy "sent" the hover action, mapped as any action is: in
+        // rad_s mode the nominal airframe's hover speeds, which reveal nothing of a
+        // randomised airframe; in normalized mode 0, this airframe's own hover speeds.
+        let sent = match self.cfg.action_mode {
+            ActionMode::Normalized => hover,
+            ActionMode::RadS => self.base.hover_speeds(),
         };
-        slot.ring.fill(hover);
+        match self.cfg.action_mode {
+            ActionMode::Normalized => slot.obs_action = [0.0; 4],
+            ActionMode::RadS => {
+                slot.obs_action = sent.map(|w| (w / self.w_max) as f32);
+                let wh = slot.hover_speed;
+                slot.a_prev = std::array::from_fn(|k| (THRUST_SIGN[k] * sent[k] - wh) / self.w_max);
+            }
+        }
+        slot.ring.fill(sent);
         slot.head = 0;
         start
     }
@@ -327,10 +338,25 @@ impl Ctx<'_> {
         batch: &mut QuadBatch,
         j: usize,
         slot: &mut Slot,
-        (row, last): (&mut [f32], &mut [f32]),
+        rows: (&mut [f32], &mut [f32]),
         reset_flag: bool,
     ) -> Result<()> {
-        let start = self.begin_episode(slot);
+        self.start_episode_with(batch, j, slot, rows, reset_flag, |_| {})
+    }
+
+    /// [`Ctx::start_episode`] with the drawn start state changed by `edit` (checked by the
+    /// caller to stay finite and a rotation) before it is observed and installed.
+    pub(super) fn start_episode_with(
+        &self,
+        batch: &mut QuadBatch,
+        j: usize,
+        slot: &mut Slot,
+        (row, last): (&mut [f32], &mut [f32]),
+        reset_flag: bool,
+        edit: impl FnOnce(&mut State<f64>),
+    ) -> Result<()> {
+        let mut start = self.begin_episode(slot);
+        edit(&mut start);
         self.first_obs(slot, &start, row, last, reset_flag);
         self.install(batch, j, slot, &start)
     }
