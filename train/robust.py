@@ -11,10 +11,11 @@ each, one at a time, on the hover criterion's starts:
   each);
 * a first-order motor lag of 60 and 80 ms;
 * 40 ms of latency (4 steps at 100 Hz) with the transfer scenario's sensor noise;
+* one rotor 15% weaker in thrust and torque (each rotor for a quarter of the episodes);
 * starts up to 2 m away, 60 deg of tilt and 2 m/s (body rates as the criterion's), any yaw.
 
-The square gets wind of 4 m/s, 3 m/s wind with 25% more mass, a 60 ms motor lag, and the
-40 ms latency with noise. Each success rate comes with its 95% Wilson interval.
+The square gets wind of 4 m/s, 3 m/s wind with 25% more mass, a 60 ms motor lag, the
+40 ms latency with noise and the weak rotor. Each success rate comes with its 95% Wilson interval.
 
 Run ``python -m train robustness --help``; results go to ``runs/robustness/`` (``--out``)
 as ``robustness.md`` and ``robustness.json``.
@@ -46,6 +47,11 @@ def _both_ends(base: dict[str, Any], key: str, spread: float) -> list[dict[str, 
     return [{**base, "params_scale": {key: 1.0 + sign * spread}} for sign in (-1.0, 1.0)]
 
 
+def _weak_rotor(base: dict[str, Any], scale: float) -> list[dict[str, Any]]:
+    """Four groups: each motor in turn at ``scale`` of its thrust and torque."""
+    return [{**base, "motor_scale": [scale if j == i else 1.0 for j in range(4)]} for i in range(4)]
+
+
 #: Task -> scenario name -> config groups (as :data:`train.evaluate.SCENARIOS`).
 ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
     "hover": {
@@ -57,6 +63,7 @@ ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
         "motor lag 60 ms": [{**_STARTS, "motor_time_constant": 0.06}],
         "motor lag 80 ms": [{**_STARTS, "motor_time_constant": 0.08}],
         "latency 40 ms + noise": [{**_STARTS, "action_delay": 4, **_NOISE}],
+        "one rotor 15% weaker": _weak_rotor(_STARTS, 0.85),
         "starts 2 m / 60 deg / 2 m/s": [
             {**_STARTS, "init_pos_range": 2.0, "init_tilt_deg": 60.0, "init_vel_range": 2.0}
         ],
@@ -66,6 +73,7 @@ ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
         "wind 3 + mass +25%": [{"wind_speed": 3.0, "params_scale": {"mass": 1.25}}],
         "motor lag 60 ms": [{"motor_time_constant": 0.06}],
         "latency 40 ms + noise": [{"action_delay": 4, **_NOISE}],
+        "one rotor 15% weaker": _weak_rotor({}, 0.85),
     },
 }
 

@@ -1,0 +1,85 @@
+"""The robustness suite (train/robust.py): its scenarios are valid env configs that go
+past the training range, and a run reports rates with their Wilson intervals."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from train import evaluate as ev
+from train import robust
+from train.config import load_config
+from train.metrics import wilson
+
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
+
+
+@pytest.mark.parametrize("task", ["hover", "square"])
+def test_every_scenario_builds_an_env(task):
+    from quad_gym import _native
+
+    for name, groups in robust.ROBUST_SCENARIOS[task].items():
+        for group in groups:
+            config = ev._scenario_config(task, group, "generic", 10)
+            core = _native.VecCore(2, config, "disabled", 1)
+            core.reset(seed=0)
+            obs = core.step(np.zeros((2, 4), np.float32))[0]
+            assert np.isfinite(obs).all(), name
+
+
+def test_scenarios_lie_past_the_training_range():
+    """Each scaled airframe field and the wind go beyond what hover_observer.yaml trained on."""
+    env = load_config("hover_observer")["env"]
+    spread = env["domain_randomization"]
+    hover = robust.ROBUST_SCENARIOS["hover"]
+    for name, groups in hover.items():
+        for group in groups:
+            for key, factor in group.get("params_scale", {}).items():
+                assert abs(factor - 1.0) >= 1.5 * spread[key] - 1e-12, (name, key)
+    winds = [g["wind_speed"] for gs in hover.values() for g in gs if "wind_speed" in g]
+    assert min(w for w in winds if w > 2.0) >= 1.5 * env["wind_speed"][1]
+    gusts = [g["gust_std"] for gs in hover.values() for g in gs if "gust_std" in g]
+    assert min(gusts) >= 1.5 * env["gust_std"]
+    weak = hover["one rotor 15% weaker"]
+    assert sorted(int(np.argmin(g["motor_scale"])) for g in weak) == [0, 1, 2, 3]
+
+
+def test_vector_fields_scale_per_component():
+    group = {"params_scale": {"inertia": 1.2}}
+    config = ev._scenario_config("hover", group, "generic", 10)
+    from quad_gym.baselines import as_params
+
+    nominal = as_params("generic").to_dict()["inertia"]
+    np.testing.assert_allclose(config["params"]["inertia"], np.multiply(nominal, 1.2))
+
+
+def test_a_run_reports_rates_with_intervals(tmp_path, monkeypatch):
+    scenarios = {
+        "hover": {"wind 6 m/s": robust.ROBUST_SCENARIOS["hover"]["wind 6 m/s"]},
+        "square": {"wind 4 m/s": robust.ROBUST_SCENARIOS["square"]["wind 4 m/s"]},
+    }
+    monkeypatch.setattr(robust, "ROBUST_SCENARIOS", scenarios)
+    results = robust.robustness(
+        hover_policy=None,
+        waypoint_policy="models/waypoint",
+        hover_residual_policy=None,
+        waypoint_residual_policy=None,
+        out=tmp_path,
+        hover_episodes=8,
+        square_episodes=2,
+        verbose=False,
+    )
+    assert set(results["square"]["wind 4 m/s"]) == {"geometric", "learned"}
+    for by_scenario in results.values():
+        for metrics in by_scenario.values():
+            for m in metrics.values():
+                lo, hi = m["success_ci"]
+                assert lo <= m["success_rate"] <= hi
+                wins = round(m["success_rate"] * m["episodes"])
+                assert (lo, hi) == wilson(wins, m["episodes"])
+    saved = json.loads((tmp_path / "robustness.json").read_text())
+    assert saved["hover"]["wind 6 m/s"]["geometric"]["episodes"] == 8
+    table = (tmp_path / "robustness.md").read_text()
+    assert "| wind 6 m/s | geometric |" in table and "95% CI" in table
