@@ -83,3 +83,16 @@ def test_a_run_reports_rates_with_intervals(tmp_path, monkeypatch):
     assert saved["hover"]["wind 6 m/s"]["geometric"]["episodes"] == 8
     table = (tmp_path / "robustness.md").read_text()
     assert "| wind 6 m/s | geometric |" in table and "95% CI" in table
+
+
+def test_the_command_line_reaches_the_suite(monkeypatch, tmp_path):
+    from train.__main__ import build_parser, main
+
+    ns = build_parser([]).parse_args(["robustness"])
+    assert ns.eval_seed == 40_000 and ns.out.as_posix() == "runs/robustness"
+    seen = {}
+    monkeypatch.setattr(robust, "robustness", lambda **kwargs: seen.update(kwargs))
+    argv = ["robustness", "--tasks", "square", "--square-episodes", "3", "--out", str(tmp_path)]
+    assert main(argv) == 0
+    assert seen["tasks"] == ("square",) and seen["square_episodes"] == 3
+    assert seen["out"] == tmp_path and seen["seed"] == 40_000

@@ -204,6 +204,7 @@ def _add_eval_args(
     out: str = "runs/evaluate",
     seed: str = "--seed",
     default_seed: int = 20_000,
+    plots: bool = True,
 ) -> None:
     p.add_argument("--out", type=Path, default=Path(out), help=f"results dir (default {out})")
     p.add_argument("--episodes", type=int, default=1000, help="episodes per hover scenario")
@@ -211,7 +212,8 @@ def _add_eval_args(
     p.add_argument(
         seed, dest="eval_seed", type=int, default=default_seed, help="base seed of the scenarios"
     )
-    p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    if plots:
+        p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
 
 
 def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
@@ -234,7 +236,7 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
         "robustness", help="geometric vs learned beyond the training range (train/robust.py)"
     )
     _add_policy_args(robust)
-    _add_eval_args(robust, out="runs/robustness", default_seed=40_000)
+    _add_eval_args(robust, out="runs/robustness", default_seed=40_000, plots=False)
 
     render = sub.add_parser("render", help="fly a trained policy once and save it as a video")
     render.add_argument("policy", type=Path, metavar="RUN", help="policy directory (a run)")
