@@ -64,6 +64,7 @@ CONFIGS = [
     "hover_long",
     "hover_observer",
     "hover_residual",
+    "hover_robust",
     "waypoint",
     "waypoint_fast",
     "waypoint_observer",
