@@ -179,6 +179,21 @@ def _train_args(task: str, ns: argparse.Namespace, **changes: Any) -> TrainArgs:
     return args
 
 
+def _suite_args(ns: argparse.Namespace) -> dict[str, Any]:
+    """The keyword arguments of ``evaluate`` and ``robustness`` that their commands share."""
+    return {
+        "hover_policy": ns.hover,
+        "waypoint_policy": ns.waypoint,
+        "hover_residual_policy": ns.hover_residual,
+        "waypoint_residual_policy": ns.waypoint_residual,
+        "out": ns.out,
+        "hover_episodes": ns.episodes,
+        "square_episodes": ns.square_episodes,
+        "seed": ns.eval_seed,
+        "tasks": tuple(ns.tasks),
+    }
+
+
 def _add_policy_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--hover", type=Path, default=Path("models/hover"), help="hover policy dir")
     p.add_argument(
@@ -383,34 +398,12 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
     if ns.command == "evaluate":
         from train.evaluate import evaluate
 
-        evaluate(
-            hover_policy=ns.hover,
-            waypoint_policy=ns.waypoint,
-            hover_residual_policy=ns.hover_residual,
-            waypoint_residual_policy=ns.waypoint_residual,
-            out=ns.out,
-            hover_episodes=ns.episodes,
-            square_episodes=ns.square_episodes,
-            seed=ns.eval_seed,
-            tasks=tuple(ns.tasks),
-            plots=not ns.no_plots,
-            trusted=ns.trust_pickle,
-        )
+        evaluate(**_suite_args(ns), plots=not ns.no_plots, trusted=ns.trust_pickle)
         return 0
     if ns.command == "robustness":
         from train.robust import robustness
 
-        robustness(
-            hover_policy=ns.hover,
-            waypoint_policy=ns.waypoint,
-            hover_residual_policy=ns.hover_residual,
-            waypoint_residual_policy=ns.waypoint_residual,
-            out=ns.out,
-            hover_episodes=ns.episodes,
-            square_episodes=ns.square_episodes,
-            seed=ns.eval_seed,
-            tasks=tuple(ns.tasks),
-        )
+        robustness(**_suite_args(ns))
         return 0
     if ns.command == "render":
         from train.video import render_policy

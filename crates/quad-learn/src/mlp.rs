@@ -193,6 +193,13 @@ fn gemm(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) {
     if n.min(m).min(k) <= NARROW && narrow(a, b, beta, c) {
         return;
     }
+    packed(a, b, beta, c);
+}
+
+/// [`gemm`] through matrixmultiply's packed kernel, whatever the shape.
+fn packed(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) {
+    let (m, k, n) = (a.rows, a.cols, b.cols);
+    assert!(a.data.len() >= m * k && b.data.len() >= k * n && c.len() >= m * n);
     // SAFETY: each view's strides address only elements within its asserted length.
     unsafe {
         matrixmultiply::sgemm(
@@ -381,30 +388,6 @@ mod tests {
 
     fn filled(n: usize, s: f32) -> Vec<f32> {
         (0..n).map(|i| ((i as f32) * s).sin()).collect()
-    }
-
-    /// `c = beta * c + a * b` through matrixmultiply alone.
-    fn packed(a: View<'_>, b: View<'_>, beta: f32, c: &mut [f32]) {
-        let (m, k, n) = (a.rows, a.cols, b.cols);
-        // SAFETY: the views come from slices of exactly their matrices' sizes.
-        unsafe {
-            matrixmultiply::sgemm(
-                m,
-                k,
-                n,
-                1.0,
-                a.data.as_ptr(),
-                a.strides.0,
-                a.strides.1,
-                b.data.as_ptr(),
-                b.strides.0,
-                b.strides.1,
-                beta,
-                c.as_mut_ptr(),
-                n as isize,
-                1,
-            );
-        }
     }
 
     #[test]
