@@ -50,14 +50,6 @@ fn quantity_array<'py>(
     })
 }
 
-const QUANTITIES: [Quantity; 5] = [
-    Quantity::Position,
-    Quantity::Velocity,
-    Quantity::Rotation,
-    Quantity::BodyRates,
-    Quantity::MotorSpeeds,
-];
-
 /// The most `substeps` one `step` call takes.
 const MAX_SUBSTEPS: i64 = 1_000_000;
 
@@ -198,7 +190,7 @@ impl PySim {
         let py = slf.py();
         entry(slf, "Sim.get_state", |s| {
             let d = PyDict::new(py);
-            for q in QUANTITIES {
+            for q in Quantity::ALL {
                 d.set_item(q.name(), quantity_array(py, "Sim.get_state", &s.batch, q)?)?;
             }
             Ok(d)
@@ -281,7 +273,7 @@ impl PySim {
             let k = ids.as_ref().map_or(s.batch.len(), Vec::len);
             let inputs = [position, velocity, rotation, body_rates, motor_speeds];
             let mut staged = Vec::new();
-            for (q, obj) in QUANTITIES.iter().zip(inputs) {
+            for (q, obj) in Quantity::ALL.iter().zip(inputs) {
                 let Some(obj) = obj.filter(|o| !o.is_none()) else {
                     continue;
                 };

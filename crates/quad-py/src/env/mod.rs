@@ -106,14 +106,7 @@ fn parse_state(
     state: &Bound<'_, PyAny>,
     k: usize,
 ) -> PyResult<[Option<Vec<f64>>; 5]> {
-    const QUANTITIES: [Quantity; 5] = [
-        Quantity::Position,
-        Quantity::Velocity,
-        Quantity::Rotation,
-        Quantity::BodyRates,
-        Quantity::MotorSpeeds,
-    ];
-    let names = QUANTITIES.map(|q| q.name());
+    let names = Quantity::ALL.map(|q| q.name());
     let d = state.cast::<PyDict>().map_err(|_| {
         type_error(
             py,
@@ -140,7 +133,7 @@ fn parse_state(
         }
     }
     let mut out: [Option<Vec<f64>>; 5] = Default::default();
-    for (q, slot) in QUANTITIES.iter().zip(out.iter_mut()) {
+    for (q, slot) in Quantity::ALL.iter().zip(out.iter_mut()) {
         let Some(v) = d.get_item(q.name())?.filter(|v| !v.is_none()) else {
             continue;
         };

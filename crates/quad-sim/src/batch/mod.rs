@@ -75,6 +75,15 @@ pub enum Quantity {
 }
 
 impl Quantity {
+    /// Every quantity, in the order of the state's layout and of `get_state`.
+    pub const ALL: [Quantity; 5] = [
+        Quantity::Position,
+        Quantity::Velocity,
+        Quantity::Rotation,
+        Quantity::BodyRates,
+        Quantity::MotorSpeeds,
+    ];
+
     /// Components per instance.
     pub fn dim(self) -> usize {
         match self {
