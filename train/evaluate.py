@@ -355,7 +355,6 @@ def evaluate(
     Returns:
         ``{task: {scenario: {controller: metrics}}}`` (also in ``evaluation.json``).
     """
-    from train.policy import has_policy, load_policy
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -364,24 +363,16 @@ def evaluate(
     started = time.perf_counter()
     for task in tasks:
         policy_path = hover_policy if task == "hover" else waypoint_policy
-        controllers: list[Controller] = [OpenLoop(task), Geometric(task)]
-        if policy_path is not None and has_policy(policy_path):
-            controllers.append(Learned(load_policy(policy_path, trusted=trusted)))
-        elif verbose:
-            print(f"{task}: no learned policy at {policy_path}, skipping it")
         residual = hover_residual_policy if task == "hover" else waypoint_residual_policy
-        if residual is not None and has_policy(residual):
-            policy = load_policy(residual, trusted=trusted)
-            controllers.append(Learned(policy, name="residual"))
+        learned = learned_controllers({"learned": policy_path, "residual": residual}, trusted)
+        if verbose and not any(c.name == "learned" for c in learned):
+            print(f"{task}: no learned policy at {policy_path}, skipping it")
+        controllers = [OpenLoop(task), Geometric(task), *learned]
         episodes = hover_episodes if task == "hover" else square_episodes
-        metric = hover_metrics if task == "hover" else square_metrics
-        results[task], flights[task] = {}, {}
-        for scenario, groups in SCENARIOS[task].items():
-            results[task][scenario], flights[task][scenario] = {}, {}
-            for ctrl in controllers:
-                flight = fly(ctrl, task, groups, episodes, seed, num_threads=num_threads)
-                results[task][scenario][ctrl.name] = metric(flight)
-                flights[task][scenario][ctrl.name] = flight
+        flights[task] = {}
+        results[task] = fly_scenarios(
+            task, SCENARIOS[task], controllers, episodes, seed, num_threads, flights[task]
+        )
     elapsed = time.perf_counter() - started
     meta = {
         "seed": seed,
@@ -416,21 +407,54 @@ def transfer(
     Returns:
         ``{task: {scenario: {controller: metrics}}}`` as :func:`evaluate` gives them.
     """
-    from train.policy import has_policy, load_policy
-
     results: dict[str, Any] = {}
     for task in tasks:
         path = hover_policy if task == "hover" else waypoint_policy
-        controllers: list[Controller] = [Geometric(task)]
-        if path is not None and has_policy(path):
-            controllers.append(Learned(load_policy(path)))
+        controllers = [Geometric(task), *learned_controllers({"learned": path})]
         episodes = hover_episodes if task == "hover" else square_episodes
-        metric = hover_metrics if task == "hover" else square_metrics
-        results[task] = {
-            scenario: {
-                ctrl.name: metric(fly(ctrl, task, groups, episodes, seed, num_threads=num_threads))
-                for ctrl in controllers
-            }
-            for scenario, groups in TRANSFER_SCENARIOS[task].items()
-        }
+        results[task] = fly_scenarios(
+            task, TRANSFER_SCENARIOS[task], controllers, episodes, seed, num_threads
+        )
+    return results
+
+
+def learned_controllers(
+    policies: dict[str, str | Path | None], trusted: bool = False
+) -> list[Controller]:
+    """A :class:`Learned` controller, named by its key, for each policy directory of
+    ``policies`` that holds a policy (None or missing ones are left out)."""
+    from train.policy import has_policy, load_policy
+
+    return [
+        Learned(load_policy(path, trusted=trusted), name=name)
+        for name, path in policies.items()
+        if path is not None and has_policy(path)
+    ]
+
+
+def fly_scenarios(
+    task: str,
+    scenarios: dict[str, list[dict[str, Any]]],
+    controllers: list[Controller],
+    episodes: int,
+    seed: int,
+    num_threads: int | None = None,
+    flights: dict[str, dict[str, Flight]] | None = None,
+) -> dict[str, dict[str, dict[str, float]]]:
+    """Every controller over every scenario of one task, on the same seeds.
+
+    Returns:
+        ``{scenario: {controller name: metrics}}`` (:func:`hover_metrics` or
+        :func:`square_metrics`); with ``flights``, each :class:`Flight` is also put there
+        as ``flights[scenario][name]`` (kept only when asked: they are large).
+    """
+    metric = hover_metrics if task == "hover" else square_metrics
+    results: dict[str, dict[str, dict[str, float]]] = {}
+    for scenario, groups in scenarios.items():
+        results[scenario] = {}
+        for ctrl in controllers:
+            flight = fly(ctrl, task, groups, episodes, seed, num_threads=num_threads)
+            results[scenario][ctrl.name] = metric(flight)
+            if flights is not None:
+                flights.setdefault(scenario, {})[ctrl.name] = flight
     return results

@@ -28,9 +28,9 @@ import time
 from pathlib import Path
 from typing import Any
 
-from train.controllers import Controller, Geometric, Learned
-from train.evaluate import TRANSFER, fly
-from train.metrics import hover_metrics, square_metrics, wilson
+from train.controllers import Geometric
+from train.evaluate import TRANSFER, fly_scenarios, learned_controllers
+from train.metrics import wilson
 
 _STARTS = {
     "init_pos_range": 1.0,
@@ -110,29 +110,21 @@ def robustness(
         ``{task: {scenario: {controller: metrics}}}``; each metrics dict also holds
         ``success_ci``, the 95% Wilson interval of ``success_rate``.
     """
-    from train.policy import has_policy, load_policy
-
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     results: dict[str, Any] = {}
     for task in tasks:
-        controllers: list[Controller] = [Geometric(task)]
         alone = hover_policy if task == "hover" else waypoint_policy
         residual = hover_residual_policy if task == "hover" else waypoint_residual_policy
-        for path, name in ((alone, "learned"), (residual, "residual")):
-            if path is not None and has_policy(path):
-                controllers.append(Learned(load_policy(path), name=name))
+        learned = learned_controllers({"learned": alone, "residual": residual})
         episodes = hover_episodes if task == "hover" else square_episodes
-        metric = hover_metrics if task == "hover" else square_metrics
-        results[task] = {}
-        for scenario, groups in ROBUST_SCENARIOS[task].items():
-            results[task][scenario] = {}
-            for ctrl in controllers:
-                flight = fly(ctrl, task, groups, episodes, seed, num_threads=num_threads)
-                m = metric(flight)
+        results[task] = fly_scenarios(
+            task, ROBUST_SCENARIOS[task], [Geometric(task), *learned], episodes, seed, num_threads
+        )
+        for by_ctrl in results[task].values():
+            for m in by_ctrl.values():
                 m["success_ci"] = wilson(round(m["success_rate"] * m["episodes"]), m["episodes"])
-                results[task][scenario][ctrl.name] = m
     meta = {
         "seed": seed,
         "hover_episodes": hover_episodes,
