@@ -445,6 +445,25 @@ def test_train_save_load_predict(tmp_path):
     assert load_policy(checkpoint).predict(obs)[0].shape == (3, 4)
 
 
+@pytest.mark.skipif(not (MODELS / "hover" / "policy.pt").is_file(), reason="no shipped policy")
+def test_deterministic_actions_equal_sb3_predict_bit_for_bit():
+    from train.policy import _mean_actions, _mean_path
+
+    model = load_policy(MODELS / "hover").model
+    assert _mean_path(model)
+    rng = np.random.default_rng(0)
+    rows = rng.normal(scale=3.0, size=(64, model.observation_space.shape[0]))
+    for obs in (rows.astype(np.float32), rows, rows[0].astype(np.float32)):
+        expected, _ = model.predict(obs, deterministic=True)
+        got = _mean_actions(model, obs)
+        assert got.shape == expected.shape and got.dtype == expected.dtype
+        assert np.array_equal(got, expected)
+    # Means beyond the action bounds come back clipped, as predict clips them.
+    assert np.abs(_mean_actions(model, rows * 100)).max() <= model.action_space.high.max()
+    model.set_training_mode(True)
+    assert not _mean_path(model)
+
+
 @needs_core
 def test_evaluate_writes_table_json_and_plots(tmp_path):
     results = ev.evaluate(

@@ -153,9 +153,13 @@ class _Stepper:
         self.finished: list[tuple[float, int, bool]] = []
 
     def _normalize_obs(self, obs: np.ndarray) -> np.ndarray:
-        if self.norm is None:
+        norm = self.norm
+        if norm is None or not norm.norm_obs:
             return obs.astype(np.float32)
-        return self.norm.normalize_obs(obs).astype(np.float32)
+        # VecNormalize.normalize_obs's arithmetic, without its defensive deep copy.
+        rms = norm.obs_rms
+        scaled = (obs - rms.mean) / np.sqrt(rms.var + norm.epsilon)
+        return np.clip(scaled, -norm.clip_obs, norm.clip_obs).astype(np.float32)
 
     def reset(self) -> np.ndarray:
         raw = self.qvec.reset()

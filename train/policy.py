@@ -162,12 +162,45 @@ class Policy:
             state to pass to the next call.
         """
         inputs, state = self.interface.observe(obs, state, episode_start)
-        actions, _ = self.model.predict(self.normalize(inputs), deterministic=deterministic)
+        if deterministic and _mean_path(self.model):
+            actions = _mean_actions(self.model, self.normalize(inputs))
+        else:
+            actions, _ = self.model.predict(self.normalize(inputs), deterministic=deterministic)
         return self.interface.act(actions, state), state
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         """Deterministic actions for the first observations of episodes."""
         return self.predict(obs)[0]
+
+
+def _mean_path(model: Any) -> bool:
+    """True when :func:`_mean_actions` computes ``model.predict(obs, deterministic=True)``:
+    an SB3 ``ActorCriticPolicy`` with a diagonal Gaussian on a Box, not squashed."""
+    from gymnasium import spaces
+    from stable_baselines3.common.distributions import DiagGaussianDistribution
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    return (
+        isinstance(model, ActorCriticPolicy)
+        and isinstance(model.action_dist, DiagGaussianDistribution)
+        and isinstance(model.action_space, spaces.Box)
+        and not model.squash_output
+        and not model.training
+    )
+
+
+def _mean_actions(model: Any, obs: np.ndarray) -> np.ndarray:
+    """``model.predict(obs, deterministic=True)[0]`` by the same operations, without the
+    distribution object and the per-call mode switch, which cost more than the network."""
+    import torch
+
+    tensor, vectorized = model.obs_to_tensor(obs)
+    with torch.no_grad():
+        features = model.extract_features(tensor, model.pi_features_extractor)
+        mean = model.action_net(model.mlp_extractor.forward_actor(features))
+    actions = mean.cpu().numpy().reshape((-1, *model.action_space.shape))
+    actions = np.clip(actions, model.action_space.low, model.action_space.high)
+    return actions if vectorized else actions.squeeze(axis=0)
 
 
 # ----------------------------------------------------------------------------- saving

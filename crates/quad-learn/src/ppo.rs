@@ -16,6 +16,9 @@ use crate::mlp::{Activations, Mlp};
 /// Rows per unit of parallel work.
 pub const CHUNK: usize = 256;
 
+/// Fewest rows per worker for which [`Learner::act`] splits its rows.
+const ACT_ROWS: usize = 64;
+
 const HALF_LN_2PI: f64 = 0.918_938_533_204_672_8;
 
 /// Actor and critic MLPs and the layout of their parameters in one flat slice:
@@ -212,9 +215,10 @@ pub struct Stats {
     pub minibatches: usize,
 }
 
-/// Per-chunk scratch: activations, a gradient, and partial sums.
+/// Per-chunk scratch: its rows of the minibatch, activations, a gradient, and partial sums.
 #[derive(Clone, Debug, Default)]
 struct Chunk {
+    rows: Batch,
     actor: Activations,
     critic: Activations,
     d_mean: Vec<f32>,
@@ -230,7 +234,6 @@ pub struct Learner {
     pool: Option<rayon::ThreadPool>,
     chunks: Vec<Chunk>,
     grad: Vec<f32>,
-    batch: Batch,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -265,7 +268,6 @@ impl Learner {
             pool,
             chunks: Vec::new(),
             grad: vec![0.0; n],
-            batch: Batch::default(),
         })
     }
 
@@ -308,8 +310,7 @@ impl Learner {
         'epochs: for _ in 0..hyper.n_epochs {
             order.shuffle(&mut rng);
             for idx in order.chunks_exact(batch) {
-                self.gather(data, idx);
-                let (pl, vl, kl, cf) = self.gradient(params, hyper);
+                let (pl, vl, kl, cf) = self.gradient(params, data, idx, hyper);
                 if hyper.target_kl.is_some_and(|t| kl > 1.5 * f64::from(t)) {
                     break 'epochs;
                 }
@@ -364,29 +365,45 @@ impl Learner {
         assert_eq!(actions.len(), rows * ad, "actions length");
         assert_eq!(values.len(), rows, "values length");
         assert_eq!(logp.len(), rows, "logp length");
-        if self.chunks.is_empty() {
-            self.chunks.push(Chunk::default());
-        }
-        let (ra, rc, rl) = self.net.ranges();
-        let log_std = &params[rl];
-        let logp_const =
-            log_std.iter().map(|&l| f64::from(l)).sum::<f64>() + ad as f64 * HALF_LN_2PI;
-        let chunk = &mut self.chunks[0];
-        let mean = self.net.actor.forward(&params[ra], obs, &mut chunk.actor);
-        actions.copy_from_slice(mean);
-        let mut sq = vec![0.0f32; rows];
         if let Some(noise) = noise {
             assert_eq!(noise.len(), rows * ad, "noise length");
-            for ((a, z), i) in actions.iter_mut().zip(noise).zip(0..) {
-                *a += log_std[i % ad].exp() * z;
-                sq[i / ad] += z * z;
+        }
+        // Rows are independent: split them over the workers, one chunk of scratch each.
+        let threads = self
+            .pool
+            .as_ref()
+            .map_or(1, rayon::ThreadPool::current_num_threads);
+        let per = if rows >= threads * ACT_ROWS {
+            rows.div_ceil(threads)
+        } else {
+            rows.max(1)
+        };
+        let pieces = rows.div_ceil(per).max(1);
+        if self.chunks.len() < pieces {
+            self.chunks.resize_with(pieces, Chunk::default);
+        }
+        let net = &self.net;
+        let work = self.chunks[..pieces]
+            .iter_mut()
+            .zip(obs.chunks(per * od))
+            .zip(actions.chunks_mut(per * ad))
+            .zip(values.chunks_mut(per))
+            .zip(logp.chunks_mut(per))
+            .enumerate();
+        #[allow(clippy::type_complexity)]
+        let run = |(i, ((((chunk, o), a), v), l)): (
+            usize,
+            ((((&mut Chunk, &[f32]), &mut [f32]), &mut [f32]), &mut [f32]),
+        )| {
+            let z = noise.map(|n| &n[i * per * ad..(i * per + l.len()) * ad]);
+            act_rows(net, params, o, z, a, v, l, chunk);
+        };
+        match &self.pool {
+            Some(pool) if pieces > 1 => {
+                pool.install(|| work.collect::<Vec<_>>().into_par_iter().for_each(run));
             }
+            _ => work.for_each(run),
         }
-        for (lp, q) in logp.iter_mut().zip(&sq) {
-            *lp = -0.5 * q - logp_const as f32;
-        }
-        let v = self.net.critic.forward(&params[rc], obs, &mut chunk.critic);
-        values.copy_from_slice(v);
     }
 
     /// The loss and its gradient over all of `data` as one minibatch, in row order
@@ -400,8 +417,7 @@ impl Learner {
     ) -> (f64, Vec<f32>) {
         let n = data.logp_old.len();
         let idx: Vec<usize> = (0..n).collect();
-        self.gather(data, &idx);
-        let (pl, vl, _, _) = self.gradient(params, hyper);
+        let (pl, vl, _, _) = self.gradient(params, data, &idx, hyper);
         let (_, _, log_std) = self.net.ranges();
         let entropy: f64 = params[log_std]
             .iter()
@@ -411,41 +427,32 @@ impl Learner {
         (loss, self.grad.clone())
     }
 
-    fn gather(&mut self, data: &Rollout<'_>, idx: &[usize]) {
-        let (od, ad) = (self.net.obs_dim(), self.net.act_dim());
-        let b = &mut self.batch;
-        b.obs.clear();
-        b.actions.clear();
-        b.logp_old.clear();
-        b.advantages.clear();
-        b.returns.clear();
-        for &i in idx {
-            b.obs.extend_from_slice(&data.obs[i * od..(i + 1) * od]);
-            b.actions
-                .extend_from_slice(&data.actions[i * ad..(i + 1) * ad]);
-            b.logp_old.push(data.logp_old[i]);
-            b.advantages.push(data.advantages[i]);
-            b.returns.push(data.returns[i]);
-        }
-    }
-
-    /// The minibatch's loss gradient into `self.grad`; returns the minibatch's policy loss,
-    /// value loss, approximate KL and clip fraction.
-    fn gradient(&mut self, params: &[f32], hyper: &Hyper) -> (f64, f64, f64, f64) {
-        let rows = self.batch.logp_old.len();
-        if hyper.normalize_advantage && rows > 1 {
-            normalize(&mut self.batch.advantages);
-        }
+    /// The loss gradient of minibatch rows `idx` of `data` into `self.grad`; returns the
+    /// minibatch's policy loss, value loss, approximate KL and clip fraction.
+    fn gradient(
+        &mut self,
+        params: &[f32],
+        data: &Rollout<'_>,
+        idx: &[usize],
+        hyper: &Hyper,
+    ) -> (f64, f64, f64, f64) {
+        let rows = idx.len();
+        let (mean, scale) = if hyper.normalize_advantage && rows > 1 {
+            moments(data.advantages, idx)
+        } else {
+            (0.0, 1.0)
+        };
         let n_chunks = rows.div_ceil(CHUNK);
         if self.chunks.len() < n_chunks {
             self.chunks.resize_with(n_chunks, Chunk::default);
         }
         let net = &self.net;
-        let batch = &self.batch;
         let inv_b = 1.0 / rows as f32;
+        // Each chunk copies its own rows, so the gather runs on the workers too.
         let run = |(c, chunk): (usize, &mut Chunk)| {
             let r = c * CHUNK..((c + 1) * CHUNK).min(rows);
-            chunk_gradient(net, params, batch, r, inv_b, hyper, chunk);
+            chunk.rows.gather(net, data, &idx[r], mean, scale);
+            chunk_gradient(net, params, inv_b, hyper, chunk);
         };
         let chunks = &mut self.chunks[..n_chunks];
         match &self.pool {
@@ -473,22 +480,74 @@ impl Learner {
     }
 }
 
-/// Rows `r` of the minibatch: the gradient of the summed per-row losses, each scaled by
-/// `inv_b`, into `chunk.grad`, and the rows' loss sums into `chunk.sums`.
-fn chunk_gradient(
+impl Batch {
+    /// Rows `idx` of `data`, advantages as `(a - mean) / scale`.
+    fn gather(
+        &mut self,
+        net: &ActorCritic,
+        data: &Rollout<'_>,
+        idx: &[usize],
+        mean: f32,
+        scale: f32,
+    ) {
+        let (od, ad) = (net.obs_dim(), net.act_dim());
+        self.obs.clear();
+        self.actions.clear();
+        self.logp_old.clear();
+        self.advantages.clear();
+        self.returns.clear();
+        for &i in idx {
+            self.obs.extend_from_slice(&data.obs[i * od..(i + 1) * od]);
+            self.actions
+                .extend_from_slice(&data.actions[i * ad..(i + 1) * ad]);
+            self.logp_old.push(data.logp_old[i]);
+            self.advantages.push((data.advantages[i] - mean) / scale);
+            self.returns.push(data.returns[i]);
+        }
+    }
+}
+
+/// [`Learner::act`] on some of the rows, with `chunk` as scratch.
+#[allow(clippy::too_many_arguments)]
+fn act_rows(
     net: &ActorCritic,
     params: &[f32],
-    batch: &Batch,
-    r: std::ops::Range<usize>,
-    inv_b: f32,
-    hyper: &Hyper,
+    obs: &[f32],
+    noise: Option<&[f32]>,
+    actions: &mut [f32],
+    values: &mut [f32],
+    logp: &mut [f32],
     chunk: &mut Chunk,
 ) {
-    let (od, ad) = (net.obs_dim(), net.act_dim());
+    let ad = net.act_dim();
     let (ra, rc, rl) = net.ranges();
-    let obs = &batch.obs[r.start * od..r.end * od];
-    let actions = &batch.actions[r.start * ad..r.end * ad];
-    let rows = r.len();
+    let log_std = &params[rl];
+    let logp_const = log_std.iter().map(|&l| f64::from(l)).sum::<f64>() + ad as f64 * HALF_LN_2PI;
+    let mean = net.actor.forward(&params[ra], obs, &mut chunk.actor);
+    actions.copy_from_slice(mean);
+    let mut sq = vec![0.0f32; logp.len()];
+    if let Some(noise) = noise {
+        for ((a, z), i) in actions.iter_mut().zip(noise).zip(0..) {
+            *a += log_std[i % ad].exp() * z;
+            sq[i / ad] += z * z;
+        }
+    }
+    for (lp, q) in logp.iter_mut().zip(&sq) {
+        *lp = -0.5 * q - logp_const as f32;
+    }
+    let v = net.critic.forward(&params[rc], obs, &mut chunk.critic);
+    values.copy_from_slice(v);
+}
+
+/// The chunk's rows: the gradient of the summed per-row losses, each scaled by `inv_b`,
+/// into `chunk.grad`, and the rows' loss sums into `chunk.sums`.
+fn chunk_gradient(net: &ActorCritic, params: &[f32], inv_b: f32, hyper: &Hyper, chunk: &mut Chunk) {
+    let ad = net.act_dim();
+    let (ra, rc, rl) = net.ranges();
+    let batch = &chunk.rows;
+    let obs = &batch.obs[..];
+    let actions = &batch.actions[..];
+    let rows = batch.logp_old.len();
     chunk.grad.clear();
     chunk.grad.resize(params.len(), 0.0);
     chunk.d_mean.resize(rows * ad, 0.0);
@@ -504,7 +563,7 @@ fn chunk_gradient(
             .actor
             .forward(&params[ra.clone()], obs, &mut chunk.actor);
         for i in 0..rows {
-            let row = r.start + i;
+            let row = i;
             let mut sq = 0.0f32;
             for j in 0..ad {
                 let z = (actions[i * ad + j] - mean[i * ad + j]) * inv_sigma[j];
@@ -542,7 +601,7 @@ fn chunk_gradient(
         let value = net
             .critic
             .forward(&params[rc.clone()], obs, &mut chunk.critic);
-        let targets = &batch.returns[r.clone()];
+        let targets = &batch.returns[..];
         for ((d, v), t) in chunk.d_value.iter_mut().zip(value).zip(targets) {
             let err = v - t;
             *d = hyper.vf_coef * 2.0 * err * inv_b;
@@ -560,17 +619,17 @@ fn chunk_gradient(
     chunk.sums = sums;
 }
 
-/// `(x - mean) / (std + 1e-8)` with torch's unbiased standard deviation.
-fn normalize(x: &mut [f32]) {
-    let n = x.len() as f64;
-    let mean = x.iter().map(|&v| f64::from(v)).sum::<f64>() / n;
-    let var = x
+/// Mean and `std + 1e-8` of `x[idx]`, with torch's unbiased standard deviation, for
+/// normalising as `(x - mean) / scale`.
+fn moments(x: &[f32], idx: &[usize]) -> (f32, f32) {
+    let n = idx.len() as f64;
+    let mean = idx.iter().map(|&i| f64::from(x[i])).sum::<f64>() / n;
+    let var = idx
         .iter()
-        .map(|&v| (f64::from(v) - mean).powi(2))
+        .map(|&i| (f64::from(x[i]) - mean).powi(2))
         .sum::<f64>()
         / (n - 1.0);
-    let (mean, scale) = (mean as f32, (var.sqrt() + 1e-8) as f32);
-    x.iter_mut().for_each(|v| *v = (*v - mean) / scale);
+    (mean as f32, (var.sqrt() + 1e-8) as f32)
 }
 
 /// Scales `grad` to global L2 norm `max_norm` when above it, as

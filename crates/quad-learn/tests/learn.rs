@@ -179,6 +179,47 @@ fn update_is_bitwise_the_same_on_any_thread_count() {
     );
 }
 
+#[test]
+fn act_is_bitwise_the_same_on_any_thread_count() {
+    let (od, ad) = (6, 3);
+    let net = net(od, ad);
+    let params = start_params(&net);
+    // Fewer rows than a split needs, an even split and an uneven one.
+    for rows in [5, 256, 301] {
+        let obs = wave(rows * od, 0.37, 0.2);
+        let noise = wave(rows * ad, 0.91, 1.3);
+        let results: Vec<[Vec<f32>; 3]> = [1, 2, 3]
+            .into_iter()
+            .map(|threads| {
+                let mut learner = Learner::new(net.clone(), threads, 1e-5).unwrap();
+                let mut out = [vec![0.0; rows * ad], vec![0.0; rows], vec![0.0; rows]];
+                let [a, v, l] = &mut out;
+                learner.act(&params, &obs, Some(&noise), a, v, l);
+                out
+            })
+            .collect();
+        for r in &results[1..] {
+            assert_eq!(r, &results[0], "{rows} rows");
+        }
+        // Each row's action is its own mean plus its own noise: a row's output does not
+        // depend on the other rows.
+        let mut one = Learner::new(net.clone(), 1, 1e-5).unwrap();
+        let last = rows - 1;
+        let (mut a, mut v, mut l) = (vec![0.0; ad], vec![0.0; 1], vec![0.0; 1]);
+        one.act(
+            &params,
+            &obs[last * od..],
+            Some(&noise[last * ad..]),
+            &mut a,
+            &mut v,
+            &mut l,
+        );
+        assert_eq!(a, results[0][0][last * ad..]);
+        assert_eq!(v[0], results[0][1][last]);
+        assert_eq!(l[0], results[0][2][last]);
+    }
+}
+
 /// Data of `n` rows, start parameters and a one-thread learner for a 5-input, 2-action net.
 fn setup(n: usize) -> (Data, Vec<f32>, Learner) {
     let net = net(5, 2);
