@@ -572,7 +572,7 @@ def test_geometric_controller_meets_the_hover_criterion():
 @needs_core
 @pytest.mark.skipif(not (MODELS / "hover" / "policy.pt").is_file(), reason="no shipped policy")
 def test_shipped_hover_policy_keeps_its_measured_success():
-    """Regression guard for models/hover at its measured level (docs/training.md).
+    """Regression guard for models/hover at its measured level (docs/experiments.md).
 
     The policy flies alone (no controller in the loop; `train/configs/hover_observer.yaml`,
     acting at 50 Hz in these 100 Hz scenarios) and meets the target, >= 99% within 5 cm in
@@ -645,7 +645,7 @@ def test_shipped_waypoint_policy_flies_the_square():
     """models/waypoint passes every corner within 10 cm on the nominal square.
 
     Under 2 m/s wind and +-20% mass (the target: every corner within 10 cm) all of the
-    evaluation's 100 flights succeed (docs/training.md); this guards that level, with room
+    evaluation's 100 flights succeed (docs/experiments.md); this guards that level, with room
     for platform rounding.
     """
     policy = load_policy(MODELS / "waypoint")

@@ -1,5 +1,5 @@
 # PPO on task hover, the recipe of the shipped models/hover: hover.yaml with 10 s training
-# episodes, 256 envs and minibatches of 2048 (docs/training.md). Slower to start than
+# episodes, 256 envs and minibatches of 2048 (docs/experiments.md). Slower to start than
 # hover.yaml (the demo's quick recipe) but better in wind; results vary a lot by seed.
 # Keys are described in docs/training.md.
 timesteps: 8000000

@@ -1,7 +1,7 @@
 # PPO on task hover with a disturbance observer: hover_long.yaml (10 s training episodes, 256
 # envs, minibatches of 2048) plus the observation input `acceleration: external`, the
 # low-passed difference between the measured acceleration and the one the nominal model
-# predicts for the commanded thrust (docs/training.md). With it the policy flying alone holds
+# predicts for the commanded thrust (docs/experiments.md). With it the policy flying alone holds
 # 5 cm in 2 m/s wind far more often (criterion 0.93 against 0.79 for hover_long, seed 4).
 # The policy acts at 50 Hz (the evaluation's 100 Hz scenarios hold each action for two
 # steps): per env step it sees twice the flight time, and reaches the criterion in half the
@@ -59,7 +59,7 @@ policy:
   activation_fn: tanh
   # Initial action std 0.14 (hover_long.yaml: 0.37). Seeds 4-7 within 16 M steps met the
   # criterion: with -1.0 none of two, with -1.5 one of four, with -2.0 three of four, at
-  # 14.2-15.6 M steps (docs/training.md).
+  # 14.2-15.6 M steps (docs/experiments.md).
   log_std_init: -2.0
 
 # The hover success criterion, checked during training with --stop-on-criterion:

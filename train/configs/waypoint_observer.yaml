@@ -4,7 +4,7 @@
 # `acceleration: external` (the low-passed difference between the measured acceleration and
 # the nominal model's for the commanded thrust), 256 envs and minibatches of 2048, the
 # changes that let the hover policy hold 5 cm in wind (hover_observer.yaml,
-# docs/training.md). Keys are described in docs/training.md.
+# docs/experiments.md). Keys are described in docs/training.md.
 timesteps: 10000000
 num_envs: 256
 checkpoint_every: 1000000

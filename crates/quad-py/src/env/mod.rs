@@ -1,7 +1,8 @@
 //! `quad_gym._native.VecCore`: the environment core (`quad_sim::env::VecEnvCore`) with the
 //! Python API of docs/env-core.md. Inputs are checked and copied while attached; the GIL is
-//! released around each core call; outputs are fresh arrays the core wrote in place (Rust
-//! buffers moved into numpy, no copy). Panics surface as `QuadGymInternalError`.
+//! released around each core call; the core writes the outputs straight into numpy arrays,
+//! which are recycled once Python drops them (`recycle.rs`): the caller never sees an array it
+//! holds change. Panics surface as `QuadGymInternalError`.
 //!
 //! Threading: `num_threads` (None = one per core) sizes the core's worker pools; results do
 //! not depend on it. After `fork` (SB3 subprocess envs) the pools are rebuilt on first use.

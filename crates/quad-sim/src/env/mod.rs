@@ -12,7 +12,8 @@
 //!    written into the group's batch. For task hover without observation noise all of this
 //!    runs block by block of eight instances (`block.rs`), each block in L1 throughout.
 //!
-//! Outputs go into caller-provided slices, so the binding hands in fresh numpy buffers.
+//! Outputs go into caller-provided slices, so the binding can hand in the numpy arrays it
+//! recycles (no copy out of the core).
 //! Nothing is allocated per step. Instance `i` draws only from its own stream, in an order
 //! fixed by its own history, so results are bitwise independent of N and the thread count.
 
