@@ -27,8 +27,8 @@ import yaml
 from train.config import ConfigError, config_names
 from train.ppo import TRAINERS, TrainArgs
 
-#: What ``python -m train demo`` trains: the fastest recipe to the hover criterion (six of
-#: eight seeds meet it within 6 M env steps; seeds 0-2: median 4.4 M steps, 118 s here).
+#: What ``python -m train demo`` trains: the fastest recipe to the hover criterion (its
+#: measured times are in the README and benchmarks/README.md).
 DEMO_CONFIG = "hover_fast"
 
 

@@ -258,9 +258,9 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
             (``episodes``, ``seed``, ...) for a second, larger evaluation, run only when
             every rate of the first reaches ``confirm["above"]`` (default
             ``success_rate``); it then decides ``passed``. A small first check screens
-            cheaply; the confirmation measures the criterion at its full size (issue 4:
-            1000 episodes), where 256 episodes at 99% pass a policy that truly succeeds
-            99.3% of the time only about half the time.
+            cheaply; the confirmation measures the criterion at its full size (1000
+            episodes), since 256 episodes at a 99% bar pass a policy just above it only
+            about half the time.
 
     Returns:
         ``{"success": {scenario: rate}, "passed": bool}``: passed = all rates >=

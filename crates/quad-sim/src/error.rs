@@ -133,8 +133,7 @@ const FINITE_CHUNK: usize = 32;
 /// The first NaN or infinite value of `v`: its index and value.
 ///
 /// Checks chunks with a reduction the compiler vectorises and scans only a failing chunk; a
-/// plain `position` branches on every value (about 6 us for the 16,384 actions at N = 4096,
-/// on the serial path of every step).
+/// plain `position` would branch on every value, on the serial path of every step.
 pub fn first_non_finite<T: Copy + Into<f64>>(v: &[T]) -> Option<(usize, f64)> {
     v.chunks(FINITE_CHUNK).enumerate().find_map(|(c, chunk)| {
         if chunk.iter().fold(true, |ok, &x| ok & x.into().is_finite()) {
@@ -179,8 +178,7 @@ fn copy_finite_body<T: Float>(src: &[T], dst: &mut [T]) -> bool {
     let mut z = [zero; 8];
     let (mut s8, mut d8) = (src.chunks_exact(8), dst.chunks_exact_mut(8));
     for (s, d) in (&mut s8).zip(&mut d8) {
-        // One loop for both: `copy_from_slice` here became a `memcpy` call per chunk
-        // (8% slower `Sim.step` at N = 4096).
+        // One loop for both: `copy_from_slice` here becomes a `memcpy` call per chunk.
         #[allow(clippy::manual_memcpy)]
         for k in 0..8 {
             d[k] = s[k];

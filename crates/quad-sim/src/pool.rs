@@ -4,11 +4,11 @@
 //! Work runs on `num_threads` threads of which the calling thread is one: the pool holds
 //! `num_threads - 1` workers. A pool of `num_threads` workers with the caller blocked beside
 //! them puts three busy threads on two cores while the workers spin down after each step, at
-//! the moment the caller goes back to Python; that cost a quarter of the step time there.
+//! the moment the caller goes back to Python.
 //!
 //! Between runs each worker stays awake for [`STAY_AWAKE`], so that the next run finds it
-//! running: a worker that rayon has put to sleep starts about 45 us late at N = 4096,
-//! about a sixth of a step, while the caller spends 25-50 us in Python between steps.
+//! running: a worker that rayon has put to sleep wakes later than the caller comes back from
+//! Python between steps.
 
 use rayon::{ThreadPool, ThreadPoolBuilder};
 use std::sync::atomic::{AtomicUsize, Ordering};

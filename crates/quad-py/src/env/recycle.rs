@@ -1,7 +1,6 @@
 //! Output arrays of `VecCore.step` that Python no longer references, written again instead of
-//! allocated: a fresh array costs an allocation, a memset and a Python object per step (at
-//! N = 4096 the memset alone is a sixth of a step, done serially while the workers wait; at
-//! N = 1 the objects are a third of a step).
+//! allocated: a fresh array costs an allocation, a memset done serially while the workers wait,
+//! and a Python object, per step.
 //!
 //! An array is reused only while this ring holds the sole reference to it (reference count 1):
 //! then no Python object, view or buffer export can reach its memory, so rewriting it cannot

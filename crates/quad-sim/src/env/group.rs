@@ -157,8 +157,8 @@ pub(super) fn step(ctx: &Ctx<'_>, r: StepRows<'_>) -> Result<()> {
 }
 
 /// A group's state, read in bulk for the scalar path (one call per quantity instead of one
-/// per instance): about 35 KB per thread, allocated and zeroed once per thread, not per step
-/// (zeroing them each step was a quarter of a step at N = 1).
+/// per instance): about 35 KB per thread, allocated and zeroed once per thread, not per step,
+/// since zeroing it would dominate small batches.
 struct Scratch {
     p: Vec<f64>,
     v: Vec<f64>,

@@ -74,8 +74,7 @@ impl<'a> InfoRows<'a> {
     }
 
     /// [`InfoRows::set`] for the instances `k0 ..` of `slots`, field by field: one loop per
-    /// row without bounds checks (a `set` per instance costs 3.7% more instructions on a
-    /// hover step with info).
+    /// row without bounds checks, which a `set` per instance would repeat.
     #[inline(always)]
     pub(super) fn set_block(&mut self, k0: usize, slots: &[Slot]) {
         let k = k0..k0 + slots.len();

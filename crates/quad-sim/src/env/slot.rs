@@ -428,8 +428,8 @@ mod tests {
 
     #[test]
     fn slot_is_four_cache_lines() {
-        // Memory at N = 1e6 (issue 5's 1 GiB budget) depends on it; a new field that
-        // pushes it to five lines costs 64 MB there.
+        // The memory of a large batch scales with it: a fifth line is 64 bytes more per
+        // instance.
         assert_eq!(std::mem::size_of::<Slot>(), 256);
         assert_eq!(std::mem::align_of::<Slot>(), 64);
     }

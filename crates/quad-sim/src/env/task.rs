@@ -394,8 +394,8 @@ impl Task {
                 copy[..OBS_DIM_WAYPOINT].copy_from_slice(&o);
             }
         } else {
-            // Two branches with fixed lengths: a copy of `obs_dim()` values, one branch for
-            // both, was a call to memcpy and 5% slower per env step.
+            // Two branches with fixed lengths, which compile to inline moves; one copy of
+            // `obs_dim()` values would call memcpy.
             row[..OBS_DIM_HOVER].copy_from_slice(&o[..OBS_DIM_HOVER]);
             if !copy.is_empty() {
                 copy[..OBS_DIM_HOVER].copy_from_slice(&o[..OBS_DIM_HOVER]);
