@@ -182,3 +182,32 @@ def test_onnx_without_onnx_installed_names_the_fix(tmp_path, monkeypatch):
         ImportError, match=r"onnx needs onnxruntime: pip install 'quad_gym\[export\]'"
     ):
         ex.export(ROOT / "models" / "hover", tmp_path, "onnx", count=100)
+
+
+@pytest.mark.skipif(ex.arm_compiler() is None, reason=f"no {ex.ARM_CC} (gcc-arm-none-eabi)")
+@pytest.mark.parametrize("name", ["hover", "waypoint", "hover_residual"])
+def test_c_cross_compiles_for_the_crazyflies_cortex_m4_and_fits(name, tmp_path):
+    """The exported C builds warning-free for the STM32F405's Cortex-M4F (hard float), and
+    the shipped policies fit it with room to spare: flash, static RAM and the deepest stack
+    (policy_step calls policy_eval) each under a tenth of the chip's."""
+    c_path, _, info = ex.to_c(load_policy(ROOT / "models" / name), tmp_path)
+    arm = ex.c_sizes(c_path, tmp_path, "cortex-m4")
+    host = ex.c_sizes(c_path, tmp_path)
+    assert 0 < arm["flash"] < ex.FLASH_BYTES / 10
+    # The weights are most of the flash on either target.
+    assert arm["flash"] >= 4 * info["weights"] and host["flash"] >= 4 * info["weights"]
+    assert arm["static_ram"] < ex.RAM_BYTES / 10
+    stack = arm["stack"]
+    assert stack["policy_eval"] >= 4 * info["stack_floats"] // 2
+    deepest = stack["policy_eval"] + stack.get("policy_step", 0)
+    assert 0 < deepest < ex.RAM_BYTES / 10
+
+
+def test_c_sizes_names_its_target_and_the_missing_cross_compiler(tmp_path, monkeypatch):
+    with pytest.raises(ValueError, match="target: expected 'host' or 'cortex-m4'"):
+        ex.c_sizes(tmp_path / "policy.c", tmp_path, "avr")
+    from train import export_c
+
+    monkeypatch.setattr(export_c, "arm_compiler", lambda: None)
+    with pytest.raises(RuntimeError, match="apt install gcc-arm-none-eabi"):
+        ex.c_sizes(tmp_path / "policy.c", tmp_path, "cortex-m4")

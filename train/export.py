@@ -34,10 +34,12 @@ from typing import Any
 import numpy as np
 
 from train.export_c import (
+    ARM_CC,
     C_FLAGS,
     FLASH_BYTES,
     RAM_BYTES,
     CPolicy,
+    arm_compiler,
     c_sizes,
     c_source,
     compile_c,
@@ -57,6 +59,7 @@ from train.export_net import (
 )
 
 __all__ = [
+    "ARM_CC",
     "C_FLAGS",
     "FLASH_BYTES",
     "FORMATS",
@@ -66,6 +69,7 @@ __all__ = [
     "Layer",
     "Normalization",
     "action_bounds",
+    "arm_compiler",
     "c_sizes",
     "c_source",
     "compile_c",
@@ -202,6 +206,8 @@ def export(run: Path, out: Path | None = None, fmt: str = "all", count: int = 10
                 cmd = built.fly(episodes)
                 info["pipeline_max_abs_diff_rad_s"] = float(np.max(np.abs(cmd - episodes.commands)))
             sizes = c_sizes(c_path, Path(tmp))
+            if arm_compiler() is not None:
+                info["sizes_cortex_m4"] = c_sizes(c_path, Path(tmp), "cortex-m4")
         info["sizes"] = sizes
         report["c"] = info
     (out / "export.json").write_text(json.dumps(report, indent=1) + "\n")
@@ -250,4 +256,12 @@ def summary(report: dict[str, Any]) -> str:
             f"({100 * ram / RAM_BYTES:.2f}% of 192 KB: {c['stack_bytes']} stack, "
             f"{s['static_ram']} static), compiled -Os for this host"
         )
+        if "sizes_cortex_m4" in c:
+            m = c["sizes_cortex_m4"]
+            frames = ", ".join(f"{k} {v}" for k, v in sorted(m["stack"].items()))
+            lines.append(
+                f"  Cortex-M4 ({ARM_CC} -Os, hard float): flash {m['flash']:,} bytes "
+                f"({100 * m['flash'] / FLASH_BYTES:.1f}% of 1 MB), static RAM "
+                f"{m['static_ram']:,} bytes, stack frames (bytes): {frames}"
+            )
     return "\n".join(lines)

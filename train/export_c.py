@@ -26,6 +26,11 @@ C_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-Werror")
 #: The Crazyflie 2.x flight controller (STM32F405RG).
 FLASH_BYTES = 1024 * 1024
 RAM_BYTES = 192 * 1024
+#: The GNU Arm cross compiler (Debian/Ubuntu package ``gcc-arm-none-eabi`` with
+#: ``libnewlib-arm-none-eabi`` for ``math.h``) and the STM32F405's core: a Cortex-M4 with its
+#: single-precision FPU, the flags of the Crazyflie firmware's build.
+ARM_CC = "arm-none-eabi-gcc"
+ARM_FLAGS = ("-mcpu=cortex-m4", "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard")
 
 
 def _floats(values: np.ndarray) -> str:
@@ -346,13 +351,19 @@ def compiler() -> str | None:
     return shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
 
 
-def compile_c(c_path: Path, out: Path, *flags: str) -> Path:
-    """Compile ``c_path`` with :data:`C_FLAGS` plus ``flags`` into ``out``.
+def arm_compiler() -> str | None:
+    """:data:`ARM_CC` on PATH, or None."""
+    return shutil.which(ARM_CC)
+
+
+def compile_c(c_path: Path, out: Path, *flags: str, cc: str | None = None) -> Path:
+    """Compile ``c_path`` with :data:`C_FLAGS` plus ``flags`` into ``out``, with ``cc``
+    (default: the system compiler).
 
     Raises:
         RuntimeError: No compiler, or it reported an error or warning (the message).
     """
-    cc = compiler()
+    cc = cc or compiler()
     if cc is None:
         raise RuntimeError("no C compiler (cc, gcc or clang) on PATH")
     cmd = [cc, *C_FLAGS, *flags, str(c_path), "-o", str(out)]
@@ -408,11 +419,46 @@ class CPolicy:
         return out
 
 
-def c_sizes(c_path: Path, workdir: Path) -> dict[str, int]:
-    """Sizes of ``policy.c`` compiled for size (``-Os``) on this machine, bytes: ``flash``
-    (code and constants: text + data), ``static_ram`` (data + bss) and the whole
-    object's ``text``/``data``/``bss`` as ``size`` reports them."""
-    obj = compile_c(c_path, workdir / "policy.o", "-Os", "-c")
-    done = subprocess.run(["size", str(obj)], capture_output=True, text=True, check=True)
+def c_sizes(c_path: Path, workdir: Path, target: str = "host") -> dict[str, Any]:
+    """Sizes of ``policy.c`` compiled for size (``-Os``), bytes: ``flash`` (code and
+    constants: text + data), ``static_ram`` (data + bss) and the whole object's
+    ``text``/``data``/``bss`` as ``size`` reports them.
+
+    ``target`` ``"host"`` compiles for this machine; ``"cortex-m4"`` cross-compiles for the
+    Crazyflie's STM32F405 with :data:`ARM_CC` and :data:`ARM_FLAGS`, and adds ``stack``: the
+    stack frame gcc reports (``-fstack-usage``) for each exported function, bytes.
+
+    Raises:
+        RuntimeError: The compiler is missing or reported an error or warning.
+    """
+    if target not in ("host", "cortex-m4"):
+        raise ValueError(f"target: expected 'host' or 'cortex-m4', got {target!r}")
+    obj = workdir / f"policy-{target}.o"
+    if target == "host":
+        compile_c(c_path, obj, "-Os", "-c")
+        size = "size"
+    else:
+        cc = arm_compiler()
+        if cc is None:
+            raise RuntimeError(
+                f"target: cortex-m4 needs {ARM_CC} on PATH (Debian/Ubuntu: apt install "
+                "gcc-arm-none-eabi libnewlib-arm-none-eabi)"
+            )
+        compile_c(c_path, obj, *ARM_FLAGS, "-Os", "-fstack-usage", "-c", cc=cc)
+        size = str(Path(cc).with_name("arm-none-eabi-size"))
+    done = subprocess.run([size, str(obj)], capture_output=True, text=True, check=True)
     text, data, bss = (int(v) for v in done.stdout.splitlines()[1].split()[:3])
-    return {"text": text, "data": data, "bss": bss, "flash": text + data, "static_ram": data + bss}
+    sizes: dict[str, Any] = {
+        "text": text,
+        "data": data,
+        "bss": bss,
+        "flash": text + data,
+        "static_ram": data + bss,
+    }
+    if target == "cortex-m4":
+        # gcc writes one "file:line:col:function<TAB>bytes<TAB>kind" line per function.
+        usage = obj.with_suffix(".su").read_text().splitlines()
+        sizes["stack"] = {
+            line.split("\t")[0].rsplit(":", 1)[-1]: int(line.split("\t")[1]) for line in usage
+        }
+    return sizes
