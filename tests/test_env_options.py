@@ -66,6 +66,33 @@ def test_domain_randomization_dict_scales_only_named_fields():
     assert all(env.core.params_of(i)["k2"] == BASE["k2"] for i in range(16))
 
 
+def test_domain_randomization_of_motor_scale_draws_each_rotor_alone():
+    env = QuadVectorEnv(64, domain_randomization={"motor_scale": 0.3})
+    env.reset(seed=4)
+    params = [env.core.params_of(i) for i in range(64)]
+    scales = np.array([p["motor_scale"] for p in params])
+    assert scales.shape == (64, 4)
+    assert np.all(np.abs(scales - 1) <= 0.3) and np.all(scales.std(axis=0) > 0.1)
+    # Independent per rotor: within an airframe the four differ.
+    assert np.all(np.ptp(scales, axis=1) > 0)
+    assert all(p["mass"] == BASE["mass"] and p["k2"] == BASE["k2"] for p in params)
+    # The default uniform float leaves the rotors balanced.
+    env = QuadVectorEnv(8, domain_randomization=0.2)
+    env.reset(seed=4)
+    assert all(env.core.params_of(i)["motor_scale"] == [1.0] * 4 for i in range(8))
+
+
+def test_domain_randomization_of_motor_scale_is_checked_at_its_ends():
+    with pytest.raises(ValueError, match=r"domain_randomization\.motor_scale: expected"):
+        QuadVectorEnv(4, domain_randomization={"motor_scale": 1.0})
+    with pytest.raises(ValueError, match="motor_scale range that keeps every rotor"):
+        QuadVectorEnv(
+            4,
+            params={"motor_scale": [1.8, 1.0, 1.0, 1.0]},
+            domain_randomization={"motor_scale": 0.2},
+        )
+
+
 def test_domain_randomization_changes_the_flight():
     def fall(dr):
         env = QuadEnv(domain_randomization=dr, **CALM)

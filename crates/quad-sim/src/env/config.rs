@@ -432,6 +432,14 @@ impl EnvConfig {
                 p.k1 *= 1.0 + s * dr.k1;
                 p.k2 *= 1.0 - s * dr.k2;
                 p.arm_length *= 1.0 + s * dr.arm_length;
+                p.motor_scale = p.motor_scale.map(|c| c * (1.0 - s * dr.motor_scale));
+                if check_motor_scale(&p.motor_scale).is_err() {
+                    return Err(invalid(
+                        "domain_randomization",
+                        "a motor_scale range that keeps every rotor's scale in (0, 2]",
+                        format!("motor_scale {:?} at the range's end", p.motor_scale),
+                    ));
+                }
                 let ground_effect = p.ground_effect * (1.0 + s * dr.ground_effect);
                 if !(0.0..=2.0).contains(&ground_effect) {
                     return Err(invalid(

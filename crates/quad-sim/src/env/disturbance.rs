@@ -10,9 +10,9 @@ use std::f64::consts::PI;
 
 /// Draws an airframe around `base`: each parameter scaled by `1 + u`, `u` uniform in
 /// `[-h, h)` with `h` its half-range; one factor for the whole inertia tensor so the principal
-/// moments keep their triangle inequality, one for the three rotor-drag coefficients. Draw
-/// order: mass, inertia, k1, k2, arm length, ground effect, rotor drag (each skipped when its
-/// half-range is zero).
+/// moments keep their triangle inequality, one for the three rotor-drag coefficients, one per
+/// rotor for `motor_scale`. Draw order: mass, inertia, k1, k2, arm length, ground effect,
+/// rotor drag, motor scale of motors 1-4 (each skipped when its half-range is zero).
 pub fn randomize_params(
     base: &QuadParams,
     dr: &DomainRandomization,
@@ -35,6 +35,7 @@ pub fn randomize_params(
     p.ground_effect *= scale(dr.ground_effect);
     let fd = scale(dr.rotor_drag);
     p.rotor_drag = p.rotor_drag.map(|c| c * fd);
+    p.motor_scale = p.motor_scale.map(|c| c * scale(dr.motor_scale));
     p
 }
 
@@ -208,6 +209,38 @@ mod tests {
             seen_low |= p.mass < 0.85;
         }
         assert!(seen_low);
+    }
+
+    #[test]
+    fn motor_scale_is_drawn_per_rotor_and_alone() {
+        let base = QuadParams::generic();
+        let dr = DomainRandomization {
+            motor_scale: 0.3,
+            ..DomainRandomization::default()
+        };
+        let mut rng = stream(9, 3);
+        let draws: Vec<[f64; 4]> = (0..400)
+            .map(|_| {
+                let p = randomize_params(&base, &dr, &mut rng);
+                assert_eq!(
+                    (p.mass, p.k2, p.inertia),
+                    (base.mass, base.k2, base.inertia)
+                );
+                p.motor_scale
+            })
+            .collect();
+        for m in 0..4 {
+            let col: Vec<f64> = draws.iter().map(|d| d[m]).collect();
+            assert!(col.iter().all(|&c| (c - 1.0).abs() <= 0.3));
+            let lo = col.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = col.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            assert!(
+                lo < 0.75 && hi > 1.25,
+                "motor {m} spans its range: {lo}..{hi}"
+            );
+        }
+        // Independent rotors: motors 1 and 3 never drew the same factor here.
+        assert!(draws.iter().filter(|d| (d[0] - d[2]).abs() < 1e-9).count() == 0);
     }
 
     #[test]

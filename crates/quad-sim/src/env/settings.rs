@@ -211,11 +211,14 @@ pub struct DomainRandomization {
     pub ground_effect: f64,
     /// Rotor drag: one factor scales all three coefficients.
     pub rotor_drag: f64,
+    /// Each rotor's `motor_scale`: four independent factors, so one rotor may come out
+    /// weaker than another (a worn or damaged propeller).
+    pub motor_scale: f64,
 }
 
 impl DomainRandomization {
     /// Key names, in the order of [`DomainRandomization::values`].
-    pub const KEYS: [&'static str; 7] = [
+    pub const KEYS: [&'static str; 8] = [
         "mass",
         "inertia",
         "k1",
@@ -223,8 +226,9 @@ impl DomainRandomization {
         "arm_length",
         "ground_effect",
         "rotor_drag",
+        "motor_scale",
     ];
-    pub(crate) const ARGS: [&'static str; 7] = [
+    pub(crate) const ARGS: [&'static str; 8] = [
         "domain_randomization.mass",
         "domain_randomization.inertia",
         "domain_randomization.k1",
@@ -232,10 +236,11 @@ impl DomainRandomization {
         "domain_randomization.arm_length",
         "domain_randomization.ground_effect",
         "domain_randomization.rotor_drag",
+        "domain_randomization.motor_scale",
     ];
 
     /// The same half-range for the five rigid-body and rotor parameters (mass, inertia,
-    /// k1, k2, arm length); the air effects stay fixed.
+    /// k1, k2, arm length); the air effects and the rotors' balance stay fixed.
     pub fn uniform(v: f64) -> Self {
         Self {
             mass: v,
@@ -245,11 +250,12 @@ impl DomainRandomization {
             arm_length: v,
             ground_effect: 0.0,
             rotor_drag: 0.0,
+            motor_scale: 0.0,
         }
     }
 
     /// The half-ranges in the order of [`DomainRandomization::KEYS`].
-    pub fn values(&self) -> [f64; 7] {
+    pub fn values(&self) -> [f64; 8] {
         [
             self.mass,
             self.inertia,
@@ -258,6 +264,7 @@ impl DomainRandomization {
             self.arm_length,
             self.ground_effect,
             self.rotor_drag,
+            self.motor_scale,
         ]
     }
 
@@ -271,11 +278,12 @@ impl DomainRandomization {
             "arm_length" => &mut self.arm_length,
             "ground_effect" => &mut self.ground_effect,
             "rotor_drag" => &mut self.rotor_drag,
+            "motor_scale" => &mut self.motor_scale,
             _ => {
                 return Err(SimError::UnknownName {
                     arg: "domain_randomization",
                     expected: "'mass', 'inertia', 'k1', 'k2', 'arm_length', 'ground_effect', \
-                               'rotor_drag'",
+                               'rotor_drag', 'motor_scale'",
                     got: key.to_owned(),
                 })
             }
