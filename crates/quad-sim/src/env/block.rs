@@ -45,7 +45,7 @@ pub(super) fn step_blocks(
         let j0 = b * LANES;
         prefetch_slots(next, len, j0 + LANES);
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
-        ctx.pre_block(batch, b, block, rows, &mut x)?;
+        ctx.pre_block(batch, lo, b, block, rows, &mut x)?;
         batch.step_block(b, ctx.cfg.substeps);
         let lanes = HoverLanes {
             state: batch.state_block(b),
@@ -99,17 +99,20 @@ fn prefetch_slots(slots: *const Slot, len: usize, j: usize) {
 }
 
 /// [`Ctx::pre`] instance by instance for block `b` of `batch` (its slots `block`, its
-/// `(len, 4)` action rows `actions`), its commands and forces written into the batch: for
-/// what [`Ctx::pre_block`]'s lane-wise map does not cover, and for the scalar path
-/// (`group.rs`), which steps the whole batch afterwards.
+/// `(len, 4)` action rows `actions`; the group's first instance is `lo`), its commands and
+/// forces (wind plus the external force set) written into the batch: for what
+/// [`Ctx::pre_block`]'s lane-wise map does not cover, and for the scalar path (`group.rs`),
+/// which steps the whole batch afterwards.
 pub(super) fn pre_each(
     ctx: &Ctx<'_>,
     batch: &mut QuadBatch,
+    lo: usize,
     b: usize,
     block: &mut [Slot],
     actions: &[f32],
 ) -> Result<()> {
     let wind = ctx.wind.enabled();
+    let ext = !ctx.ext_force.is_empty();
     let mut cmd = [[0.0; LANES]; 4];
     for (l, slot) in block.iter_mut().enumerate() {
         let j = b * LANES + l;
@@ -117,7 +120,16 @@ pub(super) fn pre_each(
         // The velocity at the start of the step: this block is not stepped yet.
         let v = if wind { batch.velocity(j) } else { [0.0; 3] };
         ctx.pre(v, slot, &actions[4 * l..4 * l + 4], &mut c, &mut f);
-        if wind {
+        if ext {
+            // Set again each step: a reset clears the batch's force.
+            let e = ctx.ext_force[lo + j];
+            f = if wind {
+                [f[0] + e[0], f[1] + e[1], f[2] + e[2]]
+            } else {
+                e
+            };
+        }
+        if wind || ext {
             batch.set_external_force(j, f)?;
         }
         for q in 0..4 {
@@ -131,11 +143,12 @@ pub(super) fn pre_each(
 
 impl Ctx<'_> {
     /// True when a step may map its actions lane-wise ([`Ctx::pre_block`]):
-    /// normalized actions, no delay line, no wind.
+    /// normalized actions, no delay line, no wind, no external force.
     pub(super) fn lane_pre(&self) -> bool {
         self.cfg.action_mode == ActionMode::Normalized
             && self.cfg.action_delay == 0
             && !self.wind.enabled()
+            && self.ext_force.is_empty()
     }
 
     /// [`Ctx::pre`] for block `b` of `batch` (its slots `block`, its `(len, 4)` action rows
@@ -146,6 +159,7 @@ impl Ctx<'_> {
     fn pre_block(
         &self,
         batch: &mut QuadBatch,
+        lo: usize,
         b: usize,
         block: &mut [Slot],
         actions: &[f32],
@@ -163,7 +177,7 @@ impl Ctx<'_> {
                 return Ok(());
             }
         }
-        pre_each(self, batch, b, block, actions)?;
+        pre_each(self, batch, lo, b, block, actions)?;
         let (mut a, mut a_prev) = ([[0.0; LANES]; 4], [[0.0; LANES]; 4]);
         for (l, slot) in block.iter().enumerate() {
             for q in 0..4 {

@@ -5,7 +5,9 @@
 //! dict into this struct field by field. Settings whose default depends on the task are
 //! `Option`s resolved by the `*_resolved` methods.
 
+pub use super::schedule::{GustBurst, WindKnot};
 pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
+use super::schedule::{check_bursts, check_schedule};
 use super::task::TaskKind;
 use crate::dynamics::Model;
 use crate::error::{Result, SimError};
@@ -84,10 +86,18 @@ pub struct EnvConfig {
     /// Wind force `F = c M g (v_wind - v)`, `c` in 1/(m/s). Applied only when wind or gusts
     /// are configured, so the default environment has no aerodynamic force.
     pub wind_coefficient: f64,
+    /// Wind added to the constant wind and gusts over episode time (empty: none); see
+    /// [`super::schedule::wind_at`].
+    pub wind_schedule: Vec<WindKnot>,
+    /// Intervals of episode time with stronger gusts (empty: none).
+    pub gust_bursts: Vec<GustBurst>,
     /// Gaussian observation noise.
     pub obs_noise: ObsNoise,
     /// Actions take effect this many env steps later (hover commands before).
     pub action_delay: usize,
+    /// Sensor latency: the measured part of each observation (all but the previous action)
+    /// is the one made this many env steps earlier, the episode's first before its start.
+    pub obs_delay: usize,
 }
 
 impl Default for EnvConfig {
@@ -122,21 +132,26 @@ impl Default for EnvConfig {
             gust_std: 0.0,
             gust_tau: 0.5,
             wind_coefficient: 0.05,
+            wind_schedule: Vec::new(),
+            gust_bursts: Vec::new(),
             obs_noise: ObsNoise::default(),
             action_delay: 0,
+            obs_delay: 0,
         }
     }
 }
 
-/// Largest accepted `substeps`, `num_waypoints`, waypoint list length and `action_delay`.
+/// Largest accepted `substeps`, `num_waypoints`, waypoint list length, `action_delay`,
+/// `obs_delay`, wind-schedule knots and gust bursts.
 pub const MAX_COUNT: usize = 10_000;
 
 /// Largest magnitude of a reward weight: with every observed value within f32's range
 /// (larger ones end the episode), a reward of such weights is always finite.
 pub const MAX_REWARD_WEIGHT: f64 = 1e12;
 
-/// Largest `num_envs * action_delay` and `num_envs * num_waypoints` (drawn waypoints): 4 GiB
-/// of delay line, 3 GiB of waypoints. Each maximum alone is small, but their product with a
+/// Largest `num_envs * action_delay`, `num_envs * obs_delay` and `num_envs * num_waypoints`
+/// (drawn waypoints): 4 GiB of delay line, 3 GiB of waypoints, 13 GiB of delayed
+/// observations. Each maximum alone is small, but their product with a
 /// large `num_envs` is not.
 pub const MAX_ENTRIES: usize = 1 << 27;
 
@@ -174,7 +189,7 @@ fn positive(arg: &'static str, v: f64) -> Result<()> {
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 31] = [
+    pub const KEYS: [&'static str; 34] = [
         "task",
         "params",
         "model",
@@ -204,8 +219,11 @@ impl EnvConfig {
         "gust_std",
         "gust_tau",
         "wind_coefficient",
+        "wind_schedule",
+        "gust_bursts",
         "obs_noise",
         "action_delay",
+        "obs_delay",
     ];
 
     /// The default config of `task`.
@@ -284,9 +302,13 @@ impl EnvConfig {
         p
     }
 
-    /// True when a wind force acts (a wind speed or gusts are configured).
+    /// True when a wind force acts (a wind speed, gusts, a wind schedule or gust bursts are
+    /// configured).
     pub fn wind_enabled(&self) -> bool {
-        self.wind_speed[1] > 0.0 || self.gust_std > 0.0
+        self.wind_speed[1] > 0.0
+            || self.gust_std > 0.0
+            || !self.wind_schedule.is_empty()
+            || !self.gust_bursts.is_empty()
     }
 
     /// Checks every setting; the error names the first bad key.
@@ -411,15 +433,18 @@ impl EnvConfig {
         non_negative("gust_std", self.gust_std)?;
         positive("gust_tau", self.gust_tau)?;
         non_negative("wind_coefficient", self.wind_coefficient)?;
+        check_schedule(&self.wind_schedule, MAX_COUNT)?;
+        check_bursts(&self.gust_bursts, MAX_COUNT)?;
         for (arg, v) in ObsNoise::ARGS.iter().zip(self.obs_noise.values()) {
             non_negative(arg, v)?;
         }
-        if self.action_delay > MAX_COUNT {
-            return Err(invalid(
-                "action_delay",
-                "an integer in 0..=10000",
-                self.action_delay,
-            ));
+        for (arg, v) in [
+            ("action_delay", self.action_delay),
+            ("obs_delay", self.obs_delay),
+        ] {
+            if v > MAX_COUNT {
+                return Err(invalid(arg, "an integer in 0..=10000", v));
+            }
         }
         // Randomized airframes must stay valid: check the extremes of every range (the
         // nominal airframe passed `params.validate` above, so a failure here is the ranges').
@@ -461,12 +486,13 @@ impl EnvConfig {
     }
 
     /// Checks that `num_envs` instances of this config stay within the bounds on per-instance
-    /// storage that grows with a setting: `num_envs * action_delay` and
-    /// `num_envs * num_waypoints` (drawn waypoints) each at most [`MAX_ENTRIES`].
+    /// storage that grows with a setting: `num_envs * action_delay`, `num_envs * obs_delay`
+    /// and `num_envs * num_waypoints` (drawn waypoints) each at most [`MAX_ENTRIES`].
     pub fn check_size(&self, num_envs: usize) -> Result<()> {
         let drawn = self.task == TaskKind::Waypoint && self.waypoints.is_none();
         for (key, per, on) in [
             ("action_delay", self.action_delay, true),
+            ("obs_delay", self.obs_delay, true),
             ("num_waypoints", self.num_waypoints, drawn),
         ] {
             let total = num_envs.saturating_mul(per);
@@ -513,6 +539,6 @@ mod tests {
         let mut k: Vec<_> = EnvConfig::KEYS.to_vec();
         k.sort_unstable();
         k.dedup();
-        assert_eq!(k.len(), 31);
+        assert_eq!(k.len(), EnvConfig::KEYS.len());
     }
 }

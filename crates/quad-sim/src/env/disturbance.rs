@@ -1,8 +1,10 @@
 //! Realism options: domain randomization of the airframe per reset, wind with
-//! Ornstein-Uhlenbeck gusts applied as a world-frame force, Gaussian observation noise, and
-//! the action delay line. Every draw comes from the instance's own stream.
+//! Ornstein-Uhlenbeck gusts (plus a wind schedule and gust bursts over episode time,
+//! `schedule.rs`) applied as a world-frame force, Gaussian observation noise, and the action
+//! delay line. Every draw comes from the instance's own stream.
 
 use super::config::{DomainRandomization, EnvConfig, ObsNoise};
+use super::schedule::{gust_variance, wind_at, GustBurst, WindKnot};
 use super::task::OBS_STATE_DIM;
 use crate::params::QuadParams;
 use crate::rng::{normal, symmetric, uniform, unit, EnvRng};
@@ -38,16 +40,21 @@ pub fn randomize_params(
     p
 }
 
-/// Wind model: a constant horizontal wind per episode plus an Ornstein-Uhlenbeck gust per
-/// axis, pushing with `F = c M g (v_wind - v)` (world frame, N).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Wind model: a constant horizontal wind per episode, plus the scheduled wind of the
+/// episode time, plus an Ornstein-Uhlenbeck gust per axis (stronger during gust bursts),
+/// pushing with `F = c M g (v_wind - v)` (world frame, N).
+#[derive(Debug, Clone, PartialEq)]
 pub struct Wind {
     enabled: bool,
     speed: [f64; 2],
     gust_std: f64,
     decay: f64,
     kick: f64,
+    /// `sqrt(1 - a^2)`: the kick per unit of standard deviation.
+    unit_kick: f64,
     coefficient: f64,
+    schedule: Vec<WindKnot>,
+    bursts: Vec<GustBurst>,
 }
 
 impl Wind {
@@ -55,14 +62,47 @@ impl Wind {
     /// `g <- a g + std sqrt(1 - a^2) n`, `a = exp(-dt / tau)`, `n` standard normal.
     pub fn new(cfg: &EnvConfig) -> Self {
         let a = (-cfg.control_dt() / cfg.gust_tau).exp();
+        let unit_kick = (1.0 - a * a).sqrt();
         Self {
             enabled: cfg.wind_enabled(),
             speed: cfg.wind_speed,
             gust_std: cfg.gust_std,
             decay: a,
-            kick: cfg.gust_std * (1.0 - a * a).sqrt(),
+            kick: cfg.gust_std * unit_kick,
+            unit_kick,
             coefficient: cfg.wind_coefficient,
+            schedule: cfg.wind_schedule.clone(),
+            bursts: cfg.gust_bursts.clone(),
         }
+    }
+
+    /// True when the wind depends on episode time (a schedule or gust bursts).
+    #[inline]
+    pub fn timed(&self) -> bool {
+        !self.schedule.is_empty() || !self.bursts.is_empty()
+    }
+
+    /// Gust standard deviation per axis at episode time `t` (s), m/s: `gust_std`, or
+    /// with bursts active the root of the summed variances.
+    #[inline]
+    pub fn gust_std_at(&self, t: f64) -> f64 {
+        if self.bursts.iter().any(|b| b.active(t)) {
+            gust_variance(self.gust_std, &self.bursts, t).sqrt()
+        } else {
+            self.gust_std
+        }
+    }
+
+    /// The wind velocity of an instance with mean wind `mean` and gust `gust` at episode
+    /// time `t` (s): `mean + gust`, with a schedule `mean + schedule(t) + gust` (world
+    /// frame, m/s).
+    #[inline]
+    pub fn velocity(&self, mean: [f64; 3], gust: [f64; 3], t: f64) -> [f64; 3] {
+        if self.schedule.is_empty() {
+            return [mean[0] + gust[0], mean[1] + gust[1], mean[2] + gust[2]];
+        }
+        let s = wind_at(&self.schedule, t);
+        std::array::from_fn(|c| (mean[c] + s[c]) + gust[c])
     }
 
     /// True when a wind force acts.
@@ -84,25 +124,39 @@ impl Wind {
     }
 
     /// Gust at the start of an episode: drawn from the stationary distribution
-    /// `N(0, gust_std^2)` per axis (no draws without gusts).
+    /// `N(0, std^2)` per axis, `std` the gusts' deviation at episode time 0 (no draws
+    /// without gusts then).
     pub fn initial_gust(&self, rng: &mut EnvRng) -> [f64; 3] {
-        if self.gust_std > 0.0 {
-            [
-                self.gust_std * normal(rng),
-                self.gust_std * normal(rng),
-                self.gust_std * normal(rng),
-            ]
+        let sd = self.gust_std_at(0.0);
+        if sd > 0.0 {
+            [sd * normal(rng), sd * normal(rng), sd * normal(rng)]
         } else {
             [0.0; 3]
         }
     }
 
-    /// Advances the gust by one env step (no draws without gusts).
+    /// Advances the gust by one env step whose wind holds from episode time `t` (s), with
+    /// the deviation in effect at `t`: no draws while it is zero, and the gust left by a
+    /// burst decays as `g <- a g`.
     #[inline]
-    pub fn advance_gust(&self, gust: &mut [f64; 3], rng: &mut EnvRng) {
-        if self.gust_std > 0.0 {
+    pub fn advance_gust(&self, gust: &mut [f64; 3], rng: &mut EnvRng, t: f64) {
+        if self.bursts.is_empty() {
+            if self.gust_std > 0.0 {
+                for g in gust.iter_mut() {
+                    *g = self.decay * *g + self.kick * normal(rng);
+                }
+            }
+            return;
+        }
+        let sd = self.gust_std_at(t);
+        if sd > 0.0 {
+            let kick = sd * self.unit_kick;
             for g in gust.iter_mut() {
-                *g = self.decay * *g + self.kick * normal(rng);
+                *g = self.decay * *g + kick * normal(rng);
+            }
+        } else {
+            for g in gust.iter_mut() {
+                *g *= self.decay;
             }
         }
     }
@@ -221,11 +275,70 @@ mod tests {
         let mut g = w.initial_gust(&mut rng);
         let (mut s2, n) = (0.0, 20_000);
         for _ in 0..n {
-            w.advance_gust(&mut g, &mut rng);
+            w.advance_gust(&mut g, &mut rng, 0.0);
             s2 += g[0] * g[0];
         }
         let sd = (s2 / n as f64).sqrt();
         assert!((sd - 0.7).abs() < 0.1, "gust std {sd}");
+    }
+
+    #[test]
+    fn a_burst_raises_the_gusts_while_it_lasts_and_they_decay_after() {
+        let cfg = EnvConfig {
+            gust_bursts: vec![GustBurst {
+                start: 1.0,
+                duration: 50.0,
+                std: 0.5,
+            }],
+            ..EnvConfig::default()
+        };
+        let w = Wind::new(&cfg);
+        assert!(w.enabled() && w.timed());
+        let mut rng = stream(3, 0);
+        let mut g = w.initial_gust(&mut rng);
+        assert_eq!(g, [0.0; 3], "no gusts before the burst");
+        let dt = cfg.control_dt();
+        let (mut s2, mut n) = (0.0, 0);
+        for k in 0..5100 {
+            let t = k as f64 * dt;
+            w.advance_gust(&mut g, &mut rng, t);
+            if t < 1.0 {
+                assert_eq!(g, [0.0; 3]);
+            } else if t >= 5.0 && t < 51.0 {
+                s2 += g[1] * g[1];
+                n += 1;
+            }
+        }
+        let sd = (s2 / n as f64).sqrt();
+        assert!((sd - 0.5).abs() < 0.1, "burst gust std {sd}");
+        // After the burst: decay without draws.
+        let before = g;
+        let mut probe = rng.clone();
+        w.advance_gust(&mut g, &mut rng, 60.0);
+        assert_eq!(g, before.map(|x| x * w.decay));
+        assert_eq!(normal(&mut probe), normal(&mut rng), "nothing drawn");
+    }
+
+    #[test]
+    fn the_schedule_adds_to_the_mean_and_the_gust() {
+        let cfg = EnvConfig {
+            wind_schedule: vec![
+                WindKnot {
+                    time: 1.0,
+                    wind: [0.0; 3],
+                },
+                WindKnot {
+                    time: 2.0,
+                    wind: [2.0, 0.0, -1.0],
+                },
+            ],
+            ..EnvConfig::default()
+        };
+        let w = Wind::new(&cfg);
+        let (mean, gust) = ([1.0, 1.0, 0.0], [0.25, 0.0, 0.0]);
+        assert_eq!(w.velocity(mean, gust, 0.5), [1.25, 1.0, 0.0]);
+        assert_eq!(w.velocity(mean, gust, 1.5), [2.25, 1.0, -0.5]);
+        assert_eq!(w.velocity(mean, gust, 9.0), [3.25, 1.0, -1.0]);
     }
 
     #[test]

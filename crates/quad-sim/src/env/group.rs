@@ -198,7 +198,7 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
         for (b, block) in slots.chunks_mut(LANES).enumerate() {
             let j0 = b * LANES;
             let rows = &actions[4 * j0..4 * (j0 + block.len())];
-            super::block::pre_each(ctx, batch, b, block, rows)?;
+            super::block::pre_each(ctx, batch, lo, b, block, rows)?;
         }
         batch.step(ctx.cfg.substeps);
         batch.read(Quantity::Position, &mut p[..3 * m]);

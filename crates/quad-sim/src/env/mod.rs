@@ -6,7 +6,8 @@
 //! 2. then, group by group (`group.rs`: 256 instances with their own [`QuadBatch`]), the
 //!    groups in parallel: per instance the next-step autoreset of instances that ended on the
 //!    previous step, action clipping and mapping to motor commands, the delay line, the gust
-//!    update and the wind force from the velocity at the start of the step; the group's
+//!    update and the wind force (plus any external force set) from the velocity at the start
+//!    of the step; the group's
 //!    physics (`substeps` steps); per instance the reward, crash, success, waypoint
 //!    advancement, truncation, the observation row and same-step autoreset; new start states
 //!    written into the group's batch. For task hover without observation noise all of this
@@ -19,14 +20,20 @@
 mod block;
 pub mod config;
 pub mod disturbance;
+mod force;
 mod group;
 mod info;
+mod latency;
+pub mod schedule;
 pub mod settings;
 mod slot;
 mod start;
 pub mod task;
 
-pub use config::{ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise, RewardWeights};
+pub use config::{
+    ActionMode, AutoReset, DomainRandomization, EnvConfig, GustBurst, ObsNoise, RewardWeights,
+    WindKnot,
+};
 pub use disturbance::{Noise, Wind};
 pub use info::{InfoRows, StepInfo};
 pub use start::GivenStart;
@@ -51,6 +58,7 @@ macro_rules! ctx {
             task: &$s.task,
             wind: &$s.wind,
             noise: &$s.noise,
+            ext_force: if $s.ext_on { &$s.ext_force } else { &[] },
             autoreset: $s.autoreset,
             max_steps: $s.max_steps,
             w_max: $s.base.max_motor_speed,
@@ -80,6 +88,10 @@ pub struct VecEnvCore {
     task: Task,
     wind: Wind,
     noise: Noise,
+    /// The external force set on each instance, world frame, N (empty until one is set).
+    ext_force: Vec<[f64; 3]>,
+    /// Some instance has an external force other than zero.
+    ext_on: bool,
     autoreset: AutoReset,
     /// One single-threaded batch per group of `GROUP` instances (see `group.rs`).
     batches: Vec<QuadBatch>,
@@ -151,6 +163,7 @@ impl VecEnvCore {
         slots
             .try_reserve_exact(num_envs)
             .map_err(|_| oom(AllocFailed))?;
+        let obs_delay = config.obs_delay;
         for i in 0..num_envs {
             let mut waypoints = Vec::new();
             if task.fixed_waypoints().is_none() {
@@ -178,13 +191,23 @@ impl VecEnvCore {
                     .into_boxed_slice(),
                 waypoints,
                 params: None,
+                obs_delay: if obs_delay > 0 {
+                    Some(latency::ObsDelay::new(obs_delay, obs_dim).map_err(oom)?)
+                } else {
+                    None
+                },
             });
         }
-        let keep_last = config.obs_noise.enabled() || autoreset == AutoReset::SameStep;
+        // Noisy or delayed observations cannot be recomputed from the state.
+        let keep_last = config.obs_noise.enabled()
+            || config.obs_delay > 0
+            || autoreset == AutoReset::SameStep;
         let rows = |on: bool| try_vec(if on { num_envs * obs_dim } else { 0 }, 0.0f32);
         let mut core = Self {
             wind: Wind::new(&config),
             noise: Noise::new(&config.obs_noise),
+            ext_force: Vec::new(),
+            ext_on: false,
             max_steps: config.max_episode_steps_resolved(),
             cfg: config,
             base,
@@ -203,8 +226,9 @@ impl VecEnvCore {
         Ok(core)
     }
 
-    /// Bytes `num_envs` instances of `config` take in the core (state, slots, delay lines,
-    /// drawn waypoints, randomized airframes, kept observations), or an error naming
+    /// Bytes `num_envs` instances of `config` take in the core (state, slots, delay lines of
+    /// commands and observations, drawn waypoints, randomized airframes, kept observations),
+    /// or an error naming
     /// `num_envs` when that does not fit in the address space.
     pub fn footprint(config: &EnvConfig, num_envs: usize, autoreset: AutoReset) -> Result<usize> {
         let obs_row = config.task.obs_dim() * std::mem::size_of::<f32>();
@@ -220,7 +244,11 @@ impl VecEnvCore {
             per += 2 * std::mem::size_of::<QuadParams>()
                 + crate::dynamics::NUM_COEFFS * std::mem::size_of::<f64>();
         }
-        if config.obs_noise.enabled() || autoreset == AutoReset::SameStep {
+        if config.obs_delay > 0 {
+            per += latency::ObsDelay::bytes(config.obs_delay, config.task.obs_dim());
+        }
+        if config.obs_noise.enabled() || config.obs_delay > 0 || autoreset == AutoReset::SameStep
+        {
             per += obs_row;
         }
         if autoreset == AutoReset::SameStep {
@@ -322,7 +350,8 @@ impl VecEnvCore {
         self.batches[i / GROUP].command(i % GROUP)
     }
 
-    /// External (wind) force on instance `i`, world frame, N (panics when `i >= num_envs`).
+    /// External force on instance `i` in the last step (wind plus the force set with
+    /// [`VecEnvCore::set_external_force`]), world frame, N (panics when `i >= num_envs`).
     pub fn external_force(&self, i: usize) -> [f64; 3] {
         self.batches[i / GROUP].external_force(i % GROUP)
     }
@@ -624,14 +653,15 @@ impl VecEnvCore {
         slot::waypoints(&self.task, &self.slots[i].waypoints)
     }
 
-    /// Current wind velocity (mean plus gust) of every instance, `(n, 3)` world frame, m/s.
+    /// Current wind velocity of every instance, `(n, 3)` world frame, m/s: mean plus gust,
+    /// plus the scheduled wind of the last step's start (the episode's start after a reset).
     pub fn wind(&self, out: &mut [f64]) -> Result<()> {
         let n = self.num_envs();
         Self::check_len("out", out, n * 3, format!("({n}, 3)"))?;
         for (i, slot) in self.slots.iter().enumerate() {
-            for c in 0..3 {
-                out[3 * i + c] = slot.wind_mean[c] + slot.gust[c];
-            }
+            let t = slot.step.saturating_sub(1) as f64 / self.cfg.control_hz;
+            let w = self.wind.velocity(slot.wind_mean, slot.gust, t);
+            out[3 * i..3 * i + 3].copy_from_slice(&w);
         }
         Ok(())
     }

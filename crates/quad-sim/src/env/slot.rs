@@ -5,6 +5,7 @@
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
 use super::group::Rows;
+use super::latency::ObsDelay;
 use super::task::{Outcome, Task};
 use crate::batch::QuadBatch;
 use crate::dynamics::State;
@@ -60,6 +61,8 @@ pub(super) struct Slot {
     pub(super) waypoints: Vec<[f64; 3]>,
     /// This episode's airframe under domain randomisation (None: the base airframe).
     pub(super) params: Option<Box<QuadParams>>,
+    /// The delay line of observations under `obs_delay` (None without).
+    pub(super) obs_delay: Option<Box<ObsDelay>>,
 }
 
 /// The waypoint list an instance flies: the task's fixed list, or its own `drawn` one (only
@@ -96,6 +99,8 @@ pub(super) struct Ctx<'a> {
     pub(super) task: &'a Task,
     pub(super) wind: &'a Wind,
     pub(super) noise: &'a Noise,
+    /// The external force set on each instance, world frame, N (empty: none set).
+    pub(super) ext_force: &'a [[f64; 3]],
     pub(super) autoreset: AutoReset,
     pub(super) max_steps: u64,
     pub(super) w_max: f64,
@@ -185,6 +190,9 @@ impl Ctx<'_> {
         let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
         self.noise.apply(&mut o, &mut slot.rng);
         self.task.write_obs(row, last, &o, slot.obs_action, wps, 0);
+        if let Some(d) = slot.obs_delay.as_deref_mut() {
+            d.fill(row);
+        }
         slot.info = SlotInfo {
             success: false,
             crashed: false,
@@ -257,12 +265,14 @@ impl Ctx<'_> {
             cmd.copy_from_slice(&c);
         }
         if self.wind.enabled() {
-            self.wind.advance_gust(&mut slot.gust, &mut slot.rng);
-            let w = [
-                slot.wind_mean[0] + slot.gust[0],
-                slot.wind_mean[1] + slot.gust[1],
-                slot.wind_mean[2] + slot.gust[2],
-            ];
+            // The wind of this step holds from its start, episode time `step / control_hz`.
+            let t = if self.wind.timed() {
+                slot.step as f64 / self.cfg.control_hz
+            } else {
+                0.0
+            };
+            self.wind.advance_gust(&mut slot.gust, &mut slot.rng, t);
+            let w = self.wind.velocity(slot.wind_mean, slot.gust, t);
             force.copy_from_slice(&self.wind.force(slot.weight, w, v));
         }
     }
@@ -291,8 +301,19 @@ impl Ctx<'_> {
             let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
             self.noise.apply(&mut o, &mut slot.rng);
             let r = rows.obs_rows(k, self.obs_dim);
-            self.task
-                .write_obs(r.row, r.last, &o, slot.obs_action, wps, reached);
+            match slot.obs_delay.as_deref_mut() {
+                None => self
+                    .task
+                    .write_obs(r.row, r.last, &o, slot.obs_action, wps, reached),
+                Some(d) => {
+                    self.task
+                        .write_obs(r.row, &mut [], &o, slot.obs_action, wps, reached);
+                    d.shift(r.row);
+                    if !r.last.is_empty() {
+                        r.last.copy_from_slice(r.row);
+                    }
+                }
+            }
             (out, distance, wps.len())
         })
     }
@@ -412,13 +433,13 @@ impl Ctx<'_> {
     }
 
     /// True when a step may run block by block (`block.rs`): task hover without observation
-    /// noise.
+    /// noise or delay.
     pub(super) fn lane_scoring(&self) -> bool {
         #[cfg(test)]
         if SCALAR_ONLY.load(std::sync::atomic::Ordering::Relaxed) {
             return false;
         }
-        self.task.lane_scoring() && !self.noise.enabled()
+        self.task.lane_scoring() && !self.noise.enabled() && self.cfg.obs_delay == 0
     }
 }
 
