@@ -190,6 +190,19 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
                 self.render()
         return obs[0], reward.item(0), terminated.item(0), truncated.item(0), self._info()
 
+    def set_external_force(self, forces: Any) -> None:
+        """Push the vehicle with a world-frame force, N: shape (3,) (or (1, 3)), any real
+        dtype, finite. It acts on every physics step, added to the wind force, through
+        resets, until set again (zeros remove it). Through wrappers:
+        ``env.unwrapped.set_external_force(f)``.
+
+        Raises:
+            QuadGymInputError: A wrong shape or a non-finite value (nothing changes).
+            QuadGymTypeError: Not real numbers.
+        """
+        self._life.check_open("set_external_force")
+        self.core.set_external_force(forces)
+
     def _info(self) -> dict[str, Any]:
         # item(0) gives Python scalars; "reset" is always False without autoreset
         return {k: v.item(0) for k, v in self.core.info().items() if k != "reset"}

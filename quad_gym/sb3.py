@@ -160,6 +160,19 @@ class QuadVecEnv(VecEnv):
 
         return [self._renderer.frame(s) for s in scenes(self.core, self._history, indices)]
 
+    def set_external_force(self, forces: Any) -> None:
+        """Push each instance with a world-frame force, N: shape (N, 3), or (3,) for all,
+        any real dtype, finite. It acts on every physics step, added to the wind force,
+        through resets, until set again (zeros remove it). ``VecNormalize`` and
+        ``VecMonitor`` pass the call through.
+
+        Raises:
+            QuadGymInputError: A wrong shape or a non-finite value (nothing changes).
+            QuadGymTypeError: Not real numbers.
+        """
+        self._life.check_open("set_external_force")
+        self.core.set_external_force(forces)
+
     def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
         """Attribute of the adapter (or ``"params"`` per instance), one per index."""
         idx = list(self._get_indices(indices))

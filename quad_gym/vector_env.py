@@ -148,6 +148,19 @@ class QuadVectorEnv(VectorEnv):
             self._history.append(self.core.get_state()["position"], info["reset"])
         return obs, reward, terminated, truncated, info
 
+    def set_external_force(self, forces: Any) -> None:
+        """Push each instance with a world-frame force, N: shape (N, 3), or (3,) for all,
+        any real dtype, finite. It acts on every physics step, added to the wind force,
+        through resets, until set again (zeros remove it). Through wrappers:
+        ``envs.unwrapped.set_external_force(f)``.
+
+        Raises:
+            QuadGymInputError: A wrong shape or a non-finite value (nothing changes).
+            QuadGymTypeError: Not real numbers.
+        """
+        self._life.check_open("set_external_force")
+        self.core.set_external_force(forces)
+
     def render(self) -> tuple[np.ndarray, ...] | None:
         """A tuple of N (480, 480, 3) uint8 frames in ``"rgb_array"`` mode, else None."""
         if self._renderer is None:

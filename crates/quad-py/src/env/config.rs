@@ -8,7 +8,8 @@ use crate::params::{parse as parse_params, to_dict};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyTuple};
 use quad_sim::env::{
-    ActionMode, DomainRandomization, EnvConfig, ObsNoise, RewardWeights, TaskKind,
+    ActionMode, DomainRandomization, EnvConfig, GustBurst, ObsNoise, RewardWeights, TaskKind,
+    WindKnot,
 };
 use quad_sim::{Integrator, Model};
 
@@ -227,6 +228,8 @@ pub(super) fn parse_config(
             "gust_std" => cfg.gust_std = number(py, "gust_std", v)?,
             "gust_tau" => cfg.gust_tau = number(py, "gust_tau", v)?,
             "wind_coefficient" => cfg.wind_coefficient = number(py, "wind_coefficient", v)?,
+            "wind_schedule" => cfg.wind_schedule = super::timed::wind_schedule(py, v)?,
+            "gust_bursts" => cfg.gust_bursts = super::timed::gust_bursts(py, v)?,
             "obs_noise" => {
                 cfg.obs_noise = if v.is_none() {
                     ObsNoise::default()
@@ -239,6 +242,7 @@ pub(super) fn parse_config(
                 }
             }
             "action_delay" => cfg.action_delay = integer(py, "action_delay", v, 0)? as usize,
+            "obs_delay" => cfg.obs_delay = integer(py, "obs_delay", v, 0)? as usize,
             _ => {
                 return Err(value_error(
                     py,
@@ -313,6 +317,20 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
     d.set_item("gust_std", c.gust_std)?;
     d.set_item("gust_tau", c.gust_tau)?;
     d.set_item("wind_coefficient", c.wind_coefficient)?;
+    d.set_item(
+        "wind_schedule",
+        c.wind_schedule
+            .iter()
+            .map(|k: &WindKnot| (k.time, k.wind.to_vec()))
+            .collect::<Vec<_>>(),
+    )?;
+    d.set_item(
+        "gust_bursts",
+        c.gust_bursts
+            .iter()
+            .map(|b: &GustBurst| (b.start, b.duration, b.std))
+            .collect::<Vec<_>>(),
+    )?;
     let n = c.obs_noise.values();
     if n.iter().all(|&x| x == n[0]) {
         d.set_item("obs_noise", n[0])?;
@@ -324,5 +342,6 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
         d.set_item("obs_noise", r)?;
     }
     d.set_item("action_delay", c.action_delay)?;
+    d.set_item("obs_delay", c.obs_delay)?;
     Ok(d)
 }

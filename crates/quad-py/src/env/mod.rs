@@ -7,12 +7,15 @@
 //! not depend on it. After `fork` (SB3 subprocess envs) the pools are rebuilt on first use.
 
 mod config;
+mod inputs;
 mod recycle;
+mod timed;
 
 use crate::convert::{alloc, index, integer, name, shape_str, threads, type_name, Arg};
 use crate::errors::{entry, entry_mut, guard, type_error, value_error, IntoPy};
 use crate::params::to_dict;
 use config::{config_dict, parse_config};
+use inputs::{parse_mask, parse_seed, parse_state};
 use numpy::ndarray::{Array, Ix1, Ix2};
 use numpy::{
     dtype, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDescrMethods, PyArrayMethods,
@@ -24,129 +27,6 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
 use quad_sim::env::{AutoReset, GivenStart, InfoRows, StepInfo, VecEnvCore};
 use quad_sim::{Finite, Quantity};
 use recycle::{slice_mut, Ring};
-
-fn parse_seed(py: Python<'_>, seed: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Option<u64>> {
-    let Some(s) = seed.filter(|s| !s.is_none()) else {
-        return Ok(None);
-    };
-    let bad_type = || {
-        type_error(
-            py,
-            format!(
-                "seed: expected a non-negative int or None, got {}",
-                type_name(s)
-            ),
-        )
-    };
-    if s.is_instance_of::<PyBool>() || s.is_instance_of::<PyFloat>() {
-        return Err(bad_type());
-    }
-    if let Ok(v) = s.extract::<u64>() {
-        VecEnvCore::check_seed(v, n).py_err(py)?;
-        return Ok(Some(v));
-    }
-    match s.extract::<i64>() {
-        Ok(v) => Err(value_error(
-            py,
-            format!("seed: expected a non-negative int, got {v}"),
-        )),
-        Err(_) if s.is_instance_of::<PyInt>() => Err(value_error(
-            py,
-            format!("seed: expected an int in 0..2^64, got {s}"),
-        )),
-        Err(_) => Err(bad_type()),
-    }
-}
-
-fn parse_mask(
-    py: Python<'_>,
-    mask: Option<&Bound<'_, PyAny>>,
-    n: usize,
-) -> PyResult<Option<Vec<bool>>> {
-    let Some(m) = mask.filter(|m| !m.is_none()) else {
-        return Ok(None);
-    };
-    let np = py.import("numpy")?;
-    let arr = np.call_method1("asarray", (m,)).map_err(|_| {
-        type_error(
-            py,
-            format!(
-                "mask: expected a bool array of shape ({n},), got {}",
-                type_name(m)
-            ),
-        )
-    })?;
-    let arr = arr
-        .cast_into::<PyUntypedArray>()
-        .map_err(|_| type_error(py, format!("mask: expected a bool array of shape ({n},)")))?;
-    if arr.dtype().kind() != b'b' {
-        let dt: String = arr.dtype().str()?.extract()?;
-        return Err(type_error(
-            py,
-            format!("mask: expected a bool array of shape ({n},), got dtype {dt}"),
-        ));
-    }
-    if arr.shape() != [n] {
-        return Err(value_error(
-            py,
-            format!(
-                "mask: expected shape (num_envs,) = ({n},), got {}",
-                shape_str(arr.shape())
-            ),
-        ));
-    }
-    Ok(Some(arr.call_method0("tolist")?.extract()?))
-}
-
-/// The start-state dict of `reset(state=...)`: for each quantity of `get_state` it gives,
-/// `k` rows (one per instance reset) of float64 values, a single row broadcast to all `k`.
-/// Unknown keys raise ValueError naming them.
-fn parse_state(
-    py: Python<'_>,
-    state: &Bound<'_, PyAny>,
-    k: usize,
-) -> PyResult<[Option<Vec<f64>>; 5]> {
-    let names = Quantity::ALL.map(|q| q.name());
-    let d = state.cast::<PyDict>().map_err(|_| {
-        type_error(
-            py,
-            format!(
-                "state: expected a dict with any of {}, got {}",
-                names.join(", "),
-                type_name(state)
-            ),
-        )
-    })?;
-    for key in d.keys() {
-        let known = key
-            .extract::<String>()
-            .is_ok_and(|k| names.contains(&k.as_str()));
-        if !known {
-            return Err(value_error(
-                py,
-                format!(
-                    "state: unknown key {}; expected any of {}",
-                    key.repr()?,
-                    names.join(", ")
-                ),
-            ));
-        }
-    }
-    let mut out: [Option<Vec<f64>>; 5] = Default::default();
-    for (q, slot) in Quantity::ALL.iter().zip(out.iter_mut()) {
-        let Some(v) = d.get_item(q.name())?.filter(|v| !v.is_none()) else {
-            continue;
-        };
-        let dims: &[usize] = if *q == Quantity::Rotation {
-            &[3, 3]
-        } else {
-            &[q.dim()]
-        };
-        let arg = format!("state['{}']", q.name());
-        *slot = Some(crate::convert::rows(py, &v, &arg, k, dims, true)?);
-    }
-    Ok(out)
-}
 
 fn rows_f32<'py>(py: Python<'py>, v: Vec<f32>, n: usize, d: usize) -> Bound<'py, PyArray2<f32>> {
     Array::from_shape_vec((n, d), v)
@@ -612,8 +492,32 @@ impl PyVecCore {
         })
     }
 
-    /// Current wind velocity (mean plus gust) per instance, fresh (num_envs, 3) float64,
-    /// world frame, m/s.
+    /// Sets a world-frame external force per instance, N: `forces` (num_envs, 3), or (3,)
+    /// for all, any real dtype, finite. Applied on every physics step, added to the wind
+    /// force, through resets, until set again (zeros remove it). Checked before anything
+    /// changes; errors name `forces`.
+    fn set_external_force(slf: &Bound<'_, Self>, forces: &Bound<'_, PyAny>) -> PyResult<()> {
+        let py = slf.py();
+        entry_mut(slf, "VecCore.set_external_force", |s| {
+            let f = inputs::parse_forces(py, forces, s.core.num_envs())?;
+            s.core.set_external_force(&f).py_err(py)
+        })
+    }
+
+    /// The external force set per instance (`set_external_force`), fresh (num_envs, 3)
+    /// float64, world frame, N; zeros when none is set.
+    fn external_force<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let py = slf.py();
+        entry(slf, "VecCore.external_force", |s| {
+            let n = s.core.num_envs();
+            let mut out = alloc(py, "VecCore.external_force", n * 3, 0.0)?;
+            s.core.external_forces(&mut out).py_err(py)?;
+            Ok(rows_f64(py, out, n, 3))
+        })
+    }
+
+    /// Current wind velocity per instance (mean plus gust, plus the scheduled wind of the
+    /// last step's start), fresh (num_envs, 3) float64, world frame, m/s.
     fn wind<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let py = slf.py();
         entry(slf, "VecCore.wind", |s| {

@@ -25,13 +25,15 @@ struct BlockActions {
     obs_action: [[f32; LANES]; 4],
 }
 
-/// One group's step (its first instance is `lo`, `actions` its `(m, 4)` rows) block by
-/// block (see the module docs). Phase by phase over the whole group, each phase fetched the
+/// One group's step (its first instance is row `lo` of `r`, `actions` its `(m, 4)` rows,
+/// `ext` its external forces, empty when none is set) block by block (see the module
+/// docs). Phase by phase over the whole group, each phase fetched the
 /// slots and state again from L2.
 pub(super) fn step_blocks(
     ctx: &Ctx<'_>,
     batch: &mut QuadBatch,
     lo: usize,
+    ext: &[[f64; 3]],
     slots: &mut [Slot],
     actions: &[f32],
     mut r: Rows<'_, '_>,
@@ -45,7 +47,7 @@ pub(super) fn step_blocks(
         let j0 = b * LANES;
         prefetch_slots(next, len, j0 + LANES);
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
-        ctx.pre_block(batch, lo, b, block, rows, &mut x)?;
+        ctx.pre_block(batch, ext, b, block, rows, &mut x)?;
         batch.step_block(b, ctx.cfg.substeps);
         let lanes = HoverLanes {
             state: batch.state_block(b),
@@ -99,20 +101,20 @@ fn prefetch_slots(slots: *const Slot, len: usize, j: usize) {
 }
 
 /// [`Ctx::pre`] instance by instance for block `b` of `batch` (its slots `block`, its
-/// `(len, 4)` action rows `actions`; the group's first instance is `lo`), its commands and
-/// forces (wind plus the external force set) written into the batch: for what
+/// `(len, 4)` action rows `actions`; `ext` the group's external forces, empty when none is
+/// set), its commands and forces (wind plus the external force) written into the batch: for
+/// what
 /// [`Ctx::pre_block`]'s lane-wise map does not cover, and for the scalar path (`group.rs`),
 /// which steps the whole batch afterwards.
 pub(super) fn pre_each(
     ctx: &Ctx<'_>,
     batch: &mut QuadBatch,
-    lo: usize,
+    ext: &[[f64; 3]],
     b: usize,
     block: &mut [Slot],
     actions: &[f32],
 ) -> Result<()> {
     let wind = ctx.wind.enabled();
-    let ext = !ctx.ext_force.is_empty();
     let mut cmd = [[0.0; LANES]; 4];
     for (l, slot) in block.iter_mut().enumerate() {
         let j = b * LANES + l;
@@ -120,16 +122,15 @@ pub(super) fn pre_each(
         // The velocity at the start of the step: this block is not stepped yet.
         let v = if wind { batch.velocity(j) } else { [0.0; 3] };
         ctx.pre(v, slot, &actions[4 * l..4 * l + 4], &mut c, &mut f);
-        if ext {
+        if let Some(&e) = ext.get(j) {
             // Set again each step: a reset clears the batch's force.
-            let e = ctx.ext_force[lo + j];
             f = if wind {
                 [f[0] + e[0], f[1] + e[1], f[2] + e[2]]
             } else {
                 e
             };
         }
-        if wind || ext {
+        if wind || !ext.is_empty() {
             batch.set_external_force(j, f)?;
         }
         for q in 0..4 {
@@ -159,7 +160,7 @@ impl Ctx<'_> {
     fn pre_block(
         &self,
         batch: &mut QuadBatch,
-        lo: usize,
+        ext: &[[f64; 3]],
         b: usize,
         block: &mut [Slot],
         actions: &[f32],
@@ -177,7 +178,7 @@ impl Ctx<'_> {
                 return Ok(());
             }
         }
-        pre_each(self, batch, lo, b, block, actions)?;
+        pre_each(self, batch, ext, b, block, actions)?;
         let (mut a, mut a_prev) = ([[0.0; LANES]; 4], [[0.0; LANES]; 4]);
         for (l, slot) in block.iter().enumerate() {
             for q in 0..4 {

@@ -151,9 +151,9 @@ impl Split for ResetRows<'_> {
     }
 }
 
-/// One env step of the groups in `r`.
-pub(super) fn step(ctx: &Ctx<'_>, r: StepRows<'_>) -> Result<()> {
-    SCRATCH.with(|s| step_with(ctx, r, &mut s.borrow_mut()))
+/// One env step of the groups in `r`, whose first instance is instance `start` of the core.
+pub(super) fn step(ctx: &Ctx<'_>, start: usize, r: StepRows<'_>) -> Result<()> {
+    SCRATCH.with(|s| step_with(ctx, start, r, &mut s.borrow_mut()))
 }
 
 /// A group's state, read in bulk for the scalar path (one call per quantity instead of one
@@ -175,13 +175,19 @@ thread_local! {
     });
 }
 
-fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Result<()> {
+fn step_with(
+    ctx: &Ctx<'_>,
+    start: usize,
+    mut r: StepRows<'_>,
+    scratch: &mut Scratch,
+) -> Result<()> {
     let Scratch { p, v, rot, w } = scratch;
     for (g, batch) in r.batches.iter_mut().enumerate() {
         let lo = g * GROUP;
         let m = batch.len();
         let slots = &mut r.slots[lo..lo + m];
         let actions = &r.actions[4 * lo..4 * (lo + m)];
+        let ext = ctx.group_forces(start + lo, m);
         let mut rows = Rows {
             obs: r.obs,
             last: r.last,
@@ -192,13 +198,13 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
             info: r.info.as_mut(),
         };
         if ctx.lane_scoring() {
-            super::block::step_blocks(ctx, batch, lo, slots, actions, rows)?;
+            super::block::step_blocks(ctx, batch, lo, ext, slots, actions, rows)?;
             continue;
         }
         for (b, block) in slots.chunks_mut(LANES).enumerate() {
             let j0 = b * LANES;
             let rows = &actions[4 * j0..4 * (j0 + block.len())];
-            super::block::pre_each(ctx, batch, lo, b, block, rows)?;
+            super::block::pre_each(ctx, batch, ext, b, block, rows)?;
         }
         batch.step(ctx.cfg.substeps);
         batch.read(Quantity::Position, &mut p[..3 * m]);

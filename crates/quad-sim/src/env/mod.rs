@@ -585,7 +585,7 @@ impl VecEnvCore {
             truncated,
             info,
         };
-        let work = |_start: usize, r: StepRows<'_>| group::step(&ctx, r);
+        let work = |start: usize, r: StepRows<'_>| group::step(&ctx, start, r);
         self.pool.run(rows, GROUP, &work)
     }
 

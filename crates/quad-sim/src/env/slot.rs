@@ -432,6 +432,17 @@ impl Ctx<'_> {
         Ok(())
     }
 
+    /// The external forces of the `m` instances from instance `first` of the core (empty
+    /// when none is set).
+    #[inline]
+    pub(super) fn group_forces(&self, first: usize, m: usize) -> &[[f64; 3]] {
+        if self.ext_force.is_empty() {
+            &[]
+        } else {
+            &self.ext_force[first..first + m]
+        }
+    }
+
     /// True when a step may run block by block (`block.rs`): task hover without observation
     /// noise or delay.
     pub(super) fn lane_scoring(&self) -> bool {

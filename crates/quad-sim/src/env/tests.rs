@@ -4,8 +4,9 @@ use super::slot::SCALAR_ONLY;
 use super::*;
 use std::sync::atomic::Ordering;
 
-/// Everything a run of `steps` steps returns, as bits.
-fn run(cfg: &EnvConfig, autoreset: AutoReset, scalar: bool, steps: usize) -> Vec<u64> {
+/// Everything a run of `steps` steps returns, as bits; with `push`, every instance under an
+/// external force of its own.
+fn run(cfg: &EnvConfig, autoreset: AutoReset, scalar: bool, steps: usize, push: bool) -> Vec<u64> {
     SCALAR_ONLY.store(scalar, Ordering::Relaxed);
     let n = 37;
     let mut core = VecEnvCore::new(cfg.clone(), n, autoreset, 1).unwrap();
@@ -14,6 +15,10 @@ fn run(cfg: &EnvConfig, autoreset: AutoReset, scalar: bool, steps: usize) -> Vec
     let (mut r, mut te, mut tr) = (vec![0.0; n], vec![false; n], vec![false; n]);
     let mut fin = vec![0.0f32; n * od];
     core.reset(Some(11), None, &mut obs).unwrap();
+    if push {
+        let f: Vec<f64> = (0..3 * n).map(|k| (k % 7) as f64 - 3.0).collect();
+        core.set_external_force(&f).unwrap();
+    }
     let mut out: Vec<u64> = obs.iter().map(|x| x.to_bits() as u64).collect();
     let mut x = 0x2545_f491_4f6c_dd1d_u64;
     for _ in 0..steps {
@@ -152,8 +157,12 @@ fn lane_scoring_matches_the_scalar_path_bitwise() {
             AutoReset::SameStep,
             AutoReset::Disabled,
         ] {
-            let lanes = run(&cfg, autoreset, false, 120);
-            assert_eq!(lanes, run(&cfg, autoreset, true, 120), "{autoreset:?}");
+            let lanes = run(&cfg, autoreset, false, 120, false);
+            assert_eq!(lanes, run(&cfg, autoreset, true, 120, false), "{autoreset:?}");
         }
     }
+    // An external force: the block path maps actions instance by instance then.
+    let lanes = run(&EnvConfig::default(), AutoReset::NextStep, false, 120, true);
+    assert_eq!(lanes, run(&EnvConfig::default(), AutoReset::NextStep, true, 120, true));
+    assert_ne!(lanes, run(&EnvConfig::default(), AutoReset::NextStep, false, 120, false));
 }
