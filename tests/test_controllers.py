@@ -101,3 +101,28 @@ def test_measured_state_reads_the_observation_layout():
     for key in ("position", "velocity", "rotation", "body_rates"):
         assert s[key].dtype == np.float64
         np.testing.assert_allclose(s[key], truth[key], atol=1e-5, err_msg=key)
+
+
+def test_geometric_measures_through_sensor_latency_across_waypoint_switches():
+    """With obs_delay = k the geometric controller flies on the position of k steps
+    earlier, relative to that step's target: no jump when the square's target moves."""
+    from quad_gym import _native
+
+    k, steps = 4, 700
+    config = ev._scenario_config("square", {"obs_delay": k}, "generic", steps)
+    config["action_mode"] = "rad_s"
+    core = _native.VecCore(2, config, "disabled")
+    obs = core.reset(seed=0)
+    geo = ev.Geometric("square")
+    geo.reset(core)
+    seen, truth = [], []
+    ctrl = geo.ctrl
+    geo.ctrl = lambda position, *rest: seen.append(position) or ctrl(position, *rest)
+    targets = [core.targets()]
+    for step in range(steps):
+        truth.append(core.get_state()["position"])
+        obs, *_ = core.step(geo.act(obs, core, step))
+        targets.append(core.targets())
+    assert len({tuple(t[0]) for t in targets}) > 1, "the target should move"
+    for step, position in enumerate(seen):
+        np.testing.assert_allclose(position, truth[max(step - k, 0)], atol=1e-5, err_msg=step)

@@ -9,6 +9,7 @@ Every feedback controller measures the vehicle through the env's observation, wi
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Mapping
 from typing import Any
 
@@ -20,29 +21,37 @@ from train.interface import BODY_RATES, POSITION, ROTATION, VELOCITY
 CONTROL_DT = 0.01
 
 
-def measured_state(obs: np.ndarray, core: Any) -> dict[str, np.ndarray]:
+def measured_state(
+    obs: np.ndarray, core: Any, targets: np.ndarray | None = None
+) -> dict[str, np.ndarray]:
     """What a controller measures of the vehicle: the env's observation as a state.
 
     The observation (docs/env-core.md, "Observation") holds the position error, the
     velocity, the rotation matrix (row-major) and the body rates, each with the scenario's
     ``obs_noise``; the position is the error plus the instance's target. Without noise the
     observation is the state rounded to float32, so the state itself (float64) is
-    returned then: the same measurement, with noiseless results as before.
+    returned then: the same measurement, with noiseless results as before. With sensor
+    latency (``obs_delay``) the observation is an earlier state's, so it is read, and its
+    position error is relative to that time's target (``targets``).
 
     Args:
         obs: The env's observations, (n, obs_dim) float32.
         core: The ``VecCore`` they came from (for the targets and the noise setting).
+        targets: The targets (n, 3) the observed position errors are relative to, m;
+            None: the current ones.
 
     Returns:
         ``position`` (n, 3) m, ``velocity`` (n, 3) m/s, ``rotation`` (n, 3, 3) and
         ``body_rates`` (n, 3) rad/s, float64.
     """
-    noise = core.config["obs_noise"]
-    if not any(float(v) for v in (noise.values() if isinstance(noise, Mapping) else [noise])):
+    config = core.config
+    noise = config["obs_noise"]
+    noisy = any(float(v) for v in (noise.values() if isinstance(noise, Mapping) else [noise]))
+    if not noisy and not config["obs_delay"]:
         return core.get_state()
     obs = np.asarray(obs, dtype=np.float64)
     return {
-        "position": obs[:, POSITION] + core.targets(),
+        "position": obs[:, POSITION] + (core.targets() if targets is None else targets),
         "velocity": obs[:, VELOCITY],
         "rotation": obs[:, ROTATION].reshape(-1, 3, 3),
         "body_rates": obs[:, BODY_RATES],
@@ -127,13 +136,16 @@ class Geometric(Controller):
         self.ctrl = GeometricController(params, dt=CONTROL_DT, **{**TUNED_GAINS, **gains})
 
     def reset(self, core: Any) -> None:
-        """Clear the integrator."""
+        """Clear the integrator and the targets kept for sensor latency."""
         self.ctrl.reset()
+        self._targets: deque[np.ndarray] = deque(maxlen=int(core.config["obs_delay"]) + 1)
 
     def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
         """SE(3) control towards the target (hover) or the reference at ``step``, from the
         measured state (:func:`measured_state`)."""
-        s = measured_state(obs, core)
+        # With obs_delay = k the observation is of step max(step - k, 0): the oldest kept.
+        self._targets.append(core.targets())
+        s = measured_state(obs, core, self._targets[0])
         if self.pattern is None:
             ref_pos, ref_vel, ref_acc = core.targets(), None, None
         else:

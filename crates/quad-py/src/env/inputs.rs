@@ -2,7 +2,7 @@
 //! masks and start states, and the external forces of `set_external_force`; each error
 //! names the argument and what it expects.
 
-use crate::convert::{rows, shape_str, type_name};
+use crate::convert::{floats, rows, shape_str, type_name};
 use crate::errors::{type_error, value_error, IntoPy};
 use numpy::{PyArrayDescrMethods, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -135,6 +135,24 @@ pub(super) fn parse_state(
 
 /// The forces of `set_external_force`: `(n, 3)` or one `(3,)` row for every instance, real
 /// and finite, world frame, N.
-pub(super) fn parse_forces(py: Python<'_>, forces: &Bound<'_, PyAny>, n: usize) -> PyResult<Vec<f64>> {
-    rows(py, forces, "forces", n, &[3], true)
+pub(super) fn parse_forces(
+    py: Python<'_>,
+    forces: &Bound<'_, PyAny>,
+    n: usize,
+) -> PyResult<Vec<f64>> {
+    let f = floats(py, forces, "forces")?;
+    if f.shape == [n, 3] {
+        return Ok(f.data);
+    }
+    if f.shape == [3] {
+        return Ok(f.data.repeat(n));
+    }
+    Err(value_error(
+        py,
+        format!(
+            "forces: expected shape (num_envs, 3) = ({n}, 3), or (3,) for every instance \
+             (world frame, N), got {}",
+            shape_str(&f.shape)
+        ),
+    ))
 }

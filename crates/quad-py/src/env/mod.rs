@@ -23,7 +23,7 @@ use numpy::{
 };
 use pyo3::prelude::*;
 use pyo3::sync::Interned;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
+use pyo3::types::PyDict;
 use quad_sim::env::{AutoReset, GivenStart, InfoRows, StepInfo, VecEnvCore};
 use quad_sim::{Finite, Quantity};
 use recycle::{slice_mut, Ring};
