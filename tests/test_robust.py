@@ -96,3 +96,31 @@ def test_the_command_line_reaches_the_suite(monkeypatch, tmp_path):
     assert main(argv) == 0
     assert seen["tasks"] == ("square",) and seen["square_episodes"] == 3
     assert seen["out"] == tmp_path and seen["seed"] == 40_000
+
+
+def test_a_push_acts_during_its_interval_in_its_own_direction():
+    """``push`` groups (the external-force hook): the flights equal the unpushed ones until
+    the push starts, then each moves away along its direction (spread evenly)."""
+    from train.controllers import OpenLoop
+
+    calm = {"init_pos_range": 0.0, "init_vel_range": 0.0, "init_tilt_deg": 0.0}
+    calm["init_rate_range"] = 0.0
+    push = {"start": 0.5, "duration": 0.2, "weight": 0.5}
+    pushed = ev.fly(OpenLoop("hover"), "hover", [{**calm, "push": push}], 4, 0, steps=100)
+    plain = ev.fly(OpenLoop("hover"), "hover", [calm], 4, 0, steps=100)
+    np.testing.assert_array_equal(pushed.position[:51], plain.position[:51])
+    moved = pushed.position[100, :, :2] - plain.position[100, :, :2]
+    distance = np.linalg.norm(moved, axis=1)
+    angle = 2 * np.pi * np.arange(4) / 4
+    np.testing.assert_allclose(
+        moved / distance[:, None], np.c_[np.cos(angle), np.sin(angle)], atol=1e-6
+    )
+    # 0.5 g for 0.2 s, then coasting for 0.3 s: 0.5 g 0.2 (0.1 + 0.3) m.
+    np.testing.assert_allclose(distance, 0.5 * 9.81 * 0.2 * 0.4, rtol=0.01)
+
+
+def test_the_wind_step_blows_each_way_for_a_quarter():
+    step = robust.ROBUST_SCENARIOS["hover"]["wind step 0 -> 4 m/s at 2 s"]
+    after = sorted(tuple(g["wind_schedule"][1][1]) for g in step)
+    assert after == [(-4.0, 0.0, 0.0), (0.0, -4.0, 0.0), (0.0, 4.0, 0.0), (4.0, 0.0, 0.0)]
+    assert all(g["wind_schedule"][0] == (2.0, (0.0, 0.0, 0.0)) for g in step)

@@ -149,12 +149,16 @@ TRANSFER_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
 # -------------------------------------------------------------------------- rollouts
 
 
+#: Scenario group keys that are not env config (see :func:`_scenario_config`, :func:`fly`).
+_GROUP_KEYS = ("params_scale", "params_set", "push")
+
+
 def _scenario_config(task: str, group: dict[str, Any], params: Any, steps: int) -> dict:
     """Env config of one scenario group; ``params_scale`` scales nominal airframe fields,
-    ``params_set`` sets them."""
+    ``params_set`` sets them (``push`` is :func:`fly`'s)."""
     from quad_gym.baselines import as_params
 
-    config = {k: v for k, v in group.items() if k not in ("params_scale", "params_set")}
+    config = {k: v for k, v in group.items() if k not in _GROUP_KEYS}
     config["params"] = params
     if "params_scale" in group or "params_set" in group:
         nominal = as_params(params).to_dict()
@@ -174,6 +178,17 @@ def _scenario_config(task: str, group: dict[str, Any], params: Any, steps: int) 
     return config
 
 
+def _push(push: dict[str, float], count: int, params: Any) -> np.ndarray:
+    """The external forces of a ``push`` (``weight``: its size in nominal weights), world
+    frame, N, (count, 3): horizontal, in directions spread evenly over the episodes."""
+    from quad_gym.baselines import as_params
+
+    p = as_params(params)
+    angle = 2.0 * np.pi * np.arange(count) / count
+    size = push["weight"] * p.mass * p.gravity
+    return size * np.stack([np.cos(angle), np.sin(angle), np.zeros(count)], axis=1)
+
+
 def fly(
     controller: Controller,
     task: str,
@@ -190,7 +205,10 @@ def fly(
         controller: The controller.
         task: Env task (``"hover"``, ``"square"``, ...).
         groups: The scenario's config groups (see :data:`SCENARIOS`); the episodes are
-            split evenly over them and group g is seeded with ``seed + g * episodes``.
+            split evenly over them and group g is seeded with ``seed + g * episodes``. A
+            group's ``push`` (``start`` s, ``duration`` s, ``weight``) pushes every
+            episode horizontally for that while with that many nominal weights
+            (``set_external_force``), each in its own direction.
         episodes: Total episodes.
         seed: Base seed; episode i of a group is instance i seeded with its seed + i.
         params: Nominal airframe (preset name or dict).
@@ -214,6 +232,11 @@ def fly(
         core = _native.VecCore(int(count), config, "disabled", num_threads)
         obs = core.reset(seed=seed + g * episodes)
         controller.reset(core)
+        push = group.get("push")
+        if push is not None:
+            dt = 1.0 / core.config["control_hz"]
+            on, off = round(push["start"] / dt), round((push["start"] + push["duration"]) / dt)
+            force = _push(push, int(count), config["params"])
         pos = np.empty((steps + 1, count, 3), dtype=np.float32)
         tgt = np.empty((steps + 1, count, 3), dtype=np.float32)
         cmd = np.empty((steps, count, 4), dtype=np.float32)
@@ -222,6 +245,8 @@ def fly(
         crashed = np.zeros(count, dtype=bool)
         live = np.ones(count, dtype=bool)
         for k in range(steps):
+            if push is not None and k in (on, off):
+                core.set_external_force(force if k == on else np.zeros_like(force))
             actions = controller.act(obs, core, k)
             obs, _, terminated, truncated = core.step(actions)
             cmd[k] = core.get_state()["motor_speeds"]

@@ -11,11 +11,18 @@ each, one at a time, on the hover criterion's starts:
   each);
 * a first-order motor lag of 60 and 80 ms;
 * 40 ms of latency (4 steps at 100 Hz) with the transfer scenario's sensor noise;
+* 40 ms of sensor latency alone (``obs_delay``: every controller measures the state of 4
+  steps earlier, its commands act at once);
+* a wind step from calm to 4 m/s at 2 s (``wind_schedule``; +x, +y, -x, -y for a quarter
+  of the episodes each);
+* a push at 2 s of half the weight for 0.2 s (about 1 m/s; ``set_external_force``),
+  horizontal, each episode in its own direction;
 * one rotor 15% weaker in thrust and torque (each rotor for a quarter of the episodes);
 * starts up to 2 m away, 60 deg of tilt and 2 m/s (body rates as the criterion's), any yaw.
 
 The square gets wind of 4 m/s, 3 m/s wind with 25% more mass, a 60 ms motor lag, the
-40 ms latency with noise and the weak rotor. Each success rate comes with its 95% Wilson interval.
+40 ms latency with noise, the 40 ms sensor latency, a wind step from calm to 3 m/s at 5 s
+and the weak rotor. Each success rate comes with its 95% Wilson interval.
 
 Run ``python -m train robustness --help``; results go to ``runs/robustness/`` (``--out``)
 as ``robustness.md`` and ``robustness.json``.
@@ -47,6 +54,15 @@ def _both_ends(base: dict[str, Any], key: str, spread: float) -> list[dict[str, 
     return [{**base, "params_scale": {key: 1.0 + sign * spread}} for sign in (-1.0, 1.0)]
 
 
+def _wind_step(base: dict[str, Any], at: float, speed: float) -> list[dict[str, Any]]:
+    """Four groups: calm until ``at`` s, then ``speed`` m/s along +x, +y, -x, -y."""
+    dirs = ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))
+    return [
+        {**base, "wind_schedule": [(at, (0.0, 0.0, 0.0)), (at, (speed * x, speed * y, 0.0))]}
+        for x, y in dirs
+    ]
+
+
 def _weak_rotor(base: dict[str, Any], scale: float) -> list[dict[str, Any]]:
     """Four groups: each motor in turn at ``scale`` of its thrust and torque."""
     return [{**base, "motor_scale": [scale if j == i else 1.0 for j in range(4)]} for i in range(4)]
@@ -63,6 +79,11 @@ ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
         "motor lag 60 ms": [{**_STARTS, "motor_time_constant": 0.06}],
         "motor lag 80 ms": [{**_STARTS, "motor_time_constant": 0.08}],
         "latency 40 ms + noise": [{**_STARTS, "action_delay": 4, **_NOISE}],
+        "sensor latency 40 ms": [{**_STARTS, "obs_delay": 4}],
+        "wind step 0 -> 4 m/s at 2 s": _wind_step(_STARTS, 2.0, 4.0),
+        "push 0.5 weight x 0.2 s at 2 s": [
+            {**_STARTS, "push": {"start": 2.0, "duration": 0.2, "weight": 0.5}}
+        ],
         "one rotor 15% weaker": _weak_rotor(_STARTS, 0.85),
         "starts 2 m / 60 deg / 2 m/s": [
             {**_STARTS, "init_pos_range": 2.0, "init_tilt_deg": 60.0, "init_vel_range": 2.0}
@@ -73,6 +94,8 @@ ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
         "wind 3 + mass +25%": [{"wind_speed": 3.0, "params_scale": {"mass": 1.25}}],
         "motor lag 60 ms": [{"motor_time_constant": 0.06}],
         "latency 40 ms + noise": [{"action_delay": 4, **_NOISE}],
+        "sensor latency 40 ms": [{"obs_delay": 4}],
+        "wind step 0 -> 3 m/s at 5 s": _wind_step({}, 5.0, 3.0),
         "one rotor 15% weaker": _weak_rotor({}, 0.85),
     },
 }
