@@ -25,8 +25,10 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     physics). Tasks: ``"hover"`` (reach and hold a fixed target), ``"waypoint"`` (visit
     a list of waypoints, random by default), ``"square"`` and ``"takeoff-forward"`` (the
     paper's flight patterns as fixed waypoint lists). Optional realism: domain
-    randomization of the airframe, first-order motor lag, constant wind and gusts,
-    observation noise and action delay.
+    randomization of the airframe, first-order motor lag, constant wind and gusts, wind
+    over episode time (``wind_schedule``, ``gust_bursts``), an external force
+    (:meth:`set_external_force`), observation noise, action delay and sensor latency
+    (``obs_delay``).
 
     ## Action Space
     ``Box(-1, 1, (4,), float32)``, one entry per motor (motor numbering in
@@ -54,6 +56,9 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     | 15-17 | body rates Omega | body | rad/s | unbounded |
     | 18-21 | previous action (rad_s mode: command / w_max) | - | - | [-1, 1] |
     | 22-24 | waypoint tasks: next waypoint minus target (0 at the last) | world | m | unbounded |
+
+    With ``obs_delay=k`` every entry but the previous action is the one observed k steps
+    earlier in the episode (noise included), the episode's first before that.
 
     ## Rewards
     Per step ``r = alive - pos |e| - vel |v| - rate |Omega| - action |a|^2
@@ -108,8 +113,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ``init_*``, ``waypoints``, ``num_waypoints``, ``waypoint_range``,
     ``waypoint_radius``, ``success_radius``, ``reward``, ``max_tilt_deg``,
     ``max_distance``, ``ground``, ``domain_randomization``, ``motor_time_constant``,
-    ``wind_speed``, ``gust_std``, ``gust_tau``, ``wind_coefficient``, ``obs_noise``,
-    ``action_delay``) plus ``num_threads`` (core worker threads, None = all cores) and
+    ``motor_scale``, ``wind_speed``, ``gust_std``, ``gust_tau``, ``wind_coefficient``,
+    ``wind_schedule``, ``gust_bursts``, ``obs_noise``, ``action_delay``, ``obs_delay``) plus ``num_threads`` (core worker threads, None = all cores) and
     ``render_mode`` (None, ``"rgb_array"`` or ``"human"``). An unknown name raises
     ``TypeError`` naming it; a bad value raises ``ValueError``. ``step`` before the first
     ``reset`` raises ``QuadGymResetNeeded``, ``step`` or ``reset`` after ``close``
