@@ -5,9 +5,7 @@
 mod common;
 
 use common::{action, exact_start, Env};
-use quad_sim::env::{
-    AutoReset, EnvConfig, GustBurst, ObsNoise, TaskKind, VecEnvCore, WindKnot,
-};
+use quad_sim::env::{AutoReset, EnvConfig, GustBurst, ObsNoise, TaskKind, VecEnvCore, WindKnot};
 
 /// The observation columns the policy knows without a sensor (the previous action).
 const KNOWN: std::ops::Range<usize> = 18..22;
@@ -53,12 +51,19 @@ fn obs_delay_shifts_the_measured_stream_by_k_steps_noise_included() {
                 60,
                 3,
             );
-            assert!(physics == physics_late, "latency must not change the flight");
+            assert!(
+                physics == physics_late,
+                "latency must not change the flight"
+            );
             for (t, row) in late.iter().enumerate() {
                 // The episode's first observation until k steps have passed.
                 let seen = &now[t.saturating_sub(k)];
                 for c in 0..row.len() {
-                    let want = if KNOWN.contains(&c) { now[t][c] } else { seen[c] };
+                    let want = if KNOWN.contains(&c) {
+                        now[t][c]
+                    } else {
+                        seen[c]
+                    };
                     assert_eq!(row[c].to_bits(), want.to_bits(), "{task} k={k} t={t} c={c}");
                 }
             }
@@ -183,7 +188,10 @@ fn a_gust_burst_shakes_only_while_it_lasts() {
     };
     assert!(spread(0.0, 1.0) < 1e-9, "calm before the burst");
     assert!(spread(1.2, 2.0) > 0.5, "gusts during the burst");
-    assert!(spread(4.0, 5.0) < 0.05 * spread(1.2, 2.0), "decayed after it");
+    assert!(
+        spread(4.0, 5.0) < 0.05 * spread(1.2, 2.0),
+        "decayed after it"
+    );
 }
 
 #[test]
@@ -208,9 +216,15 @@ fn a_constant_external_force_accelerates_a_hover_by_f_over_m() {
             let a = f[c] / m;
             // Thrust balances weight at hover, so the force alone accelerates: v = a T,
             // p = a T^2 / 2 (the hover without force moves only by rounding).
-            assert!((s1.v[c] - s0.v[c] - a * dt).abs() < 1e-12, "{integrator} v[{c}]");
+            assert!(
+                (s1.v[c] - s0.v[c] - a * dt).abs() < 1e-12,
+                "{integrator} v[{c}]"
+            );
             let dp = s1.p[c] - p0[c] - (s0.p[c] - p0[c]);
-            assert!((dp - 0.5 * a * dt * dt).abs() < 1e-12, "{integrator} p[{c}]");
+            assert!(
+                (dp - 0.5 * a * dt * dt).abs() < 1e-12,
+                "{integrator} p[{c}]"
+            );
         }
         assert_eq!(env.core.external_force(1), f);
         // Held through resets, and added to the wind force.
@@ -351,8 +365,10 @@ fn bad_values_name_their_key() {
         ..EnvConfig::default()
     };
     assert!(cfg.check_size(1 << 10).is_err());
-    assert!(VecEnvCore::new(EnvConfig::default(), 2, AutoReset::NextStep, 1)
-        .unwrap()
-        .set_external_force(&[1.0; 5])
-        .is_err());
+    assert!(
+        VecEnvCore::new(EnvConfig::default(), 2, AutoReset::NextStep, 1)
+            .unwrap()
+            .set_external_force(&[1.0; 5])
+            .is_err()
+    );
 }

@@ -10,7 +10,11 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
 use quad_sim::env::VecEnvCore;
 use quad_sim::Quantity;
 
-pub(super) fn parse_seed(py: Python<'_>, seed: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Option<u64>> {
+pub(super) fn parse_seed(
+    py: Python<'_>,
+    seed: Option<&Bound<'_, PyAny>>,
+    n: usize,
+) -> PyResult<Option<u64>> {
     let Some(s) = seed.filter(|s| !s.is_none()) else {
         return Ok(None);
     };

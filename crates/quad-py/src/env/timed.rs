@@ -25,7 +25,9 @@ pub(super) fn wind_schedule(py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<Ve
             ),
         )
     };
-    if v.is_instance_of::<PyString>() || v.is_instance_of::<PyBytes>() || v.is_instance_of::<PyDict>()
+    if v.is_instance_of::<PyString>()
+        || v.is_instance_of::<PyBytes>()
+        || v.is_instance_of::<PyDict>()
     {
         return Err(not_a_list());
     }
@@ -33,7 +35,8 @@ pub(super) fn wind_schedule(py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<Ve
     for (k, item) in v.try_iter().map_err(|_| not_a_list())?.enumerate() {
         let item = item?;
         let key = format!("wind_schedule[{k}]");
-        let bad = |got: String| value_error(py, format!("{key}: expected a knot {KNOT}, got {got}"));
+        let bad =
+            |got: String| value_error(py, format!("{key}: expected a knot {KNOT}, got {got}"));
         let len = item.len().map_err(|_| {
             type_error(
                 py,

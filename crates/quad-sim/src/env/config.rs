@@ -5,9 +5,9 @@
 //! dict into this struct field by field. Settings whose default depends on the task are
 //! `Option`s resolved by the `*_resolved` methods.
 
+use super::schedule::{check_bursts, check_schedule};
 pub use super::schedule::{GustBurst, WindKnot};
 pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
-use super::schedule::{check_bursts, check_schedule};
 use super::task::TaskKind;
 use crate::dynamics::Model;
 use crate::error::{Result, SimError};

@@ -78,7 +78,11 @@ mod tests {
             line.shift(&mut r);
             let seen = row(t.saturating_sub(3));
             for c in 0..d {
-                let want = if KNOWN.contains(&c) { row(t)[c] } else { seen[c] };
+                let want = if KNOWN.contains(&c) {
+                    row(t)[c]
+                } else {
+                    seen[c]
+                };
                 assert_eq!(r[c], want, "step {t}, column {c}");
             }
         }

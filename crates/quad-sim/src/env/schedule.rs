@@ -126,10 +126,7 @@ pub fn check_bursts(bursts: &[GustBurst], max: usize) -> Result<()> {
             return Err(invalid(
                 "gust_bursts",
                 "(start >= 0 s, duration > 0 s, std >= 0 m/s), all finite",
-                format!(
-                    "({}, {}, {}) at burst {k}",
-                    b.start, b.duration, b.std
-                ),
+                format!("({}, {}, {}) at burst {k}", b.start, b.duration, b.std),
             ));
         }
     }

@@ -158,11 +158,27 @@ fn lane_scoring_matches_the_scalar_path_bitwise() {
             AutoReset::Disabled,
         ] {
             let lanes = run(&cfg, autoreset, false, 120, false);
-            assert_eq!(lanes, run(&cfg, autoreset, true, 120, false), "{autoreset:?}");
+            assert_eq!(
+                lanes,
+                run(&cfg, autoreset, true, 120, false),
+                "{autoreset:?}"
+            );
         }
     }
     // An external force: the block path maps actions instance by instance then.
     let lanes = run(&EnvConfig::default(), AutoReset::NextStep, false, 120, true);
-    assert_eq!(lanes, run(&EnvConfig::default(), AutoReset::NextStep, true, 120, true));
-    assert_ne!(lanes, run(&EnvConfig::default(), AutoReset::NextStep, false, 120, false));
+    assert_eq!(
+        lanes,
+        run(&EnvConfig::default(), AutoReset::NextStep, true, 120, true)
+    );
+    assert_ne!(
+        lanes,
+        run(
+            &EnvConfig::default(),
+            AutoReset::NextStep,
+            false,
+            120,
+            false
+        )
+    );
 }
