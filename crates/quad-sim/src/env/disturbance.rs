@@ -304,7 +304,7 @@ mod tests {
             w.advance_gust(&mut g, &mut rng, t);
             if t < 1.0 {
                 assert_eq!(g, [0.0; 3]);
-            } else if t >= 5.0 && t < 51.0 {
+            } else if (5.0..51.0).contains(&t) {
                 s2 += g[1] * g[1];
                 n += 1;
             }
