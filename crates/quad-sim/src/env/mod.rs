@@ -6,7 +6,8 @@
 //! 2. then, group by group (`group.rs`: 256 instances with their own [`QuadBatch`]), the
 //!    groups in parallel: per instance the next-step autoreset of instances that ended on the
 //!    previous step, action clipping and mapping to motor commands, the delay line, the gust
-//!    update and the wind force from the velocity at the start of the step; the group's
+//!    update and the wind force (plus any external force set) from the velocity at the start
+//!    of the step; the group's
 //!    physics (`substeps` steps); per instance the reward, crash, success, waypoint
 //!    advancement, truncation, the observation row and same-step autoreset; new start states
 //!    written into the group's batch. For task hover without observation noise all of this
@@ -20,14 +21,20 @@
 mod block;
 pub mod config;
 pub mod disturbance;
+mod force;
 mod group;
 mod info;
+mod latency;
+pub mod schedule;
 pub mod settings;
 mod slot;
 mod start;
 pub mod task;
 
-pub use config::{ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise, RewardWeights};
+pub use config::{
+    ActionMode, AutoReset, DomainRandomization, EnvConfig, GustBurst, ObsNoise, RewardWeights,
+    WindKnot,
+};
 pub use disturbance::{Noise, Wind};
 pub use info::{InfoRows, StepInfo};
 pub use start::GivenStart;
@@ -52,6 +59,7 @@ macro_rules! ctx {
             task: &$s.task,
             wind: &$s.wind,
             noise: &$s.noise,
+            ext_force: if $s.ext_on { &$s.ext_force } else { &[] },
             autoreset: $s.autoreset,
             max_steps: $s.max_steps,
             w_max: $s.base.max_motor_speed,
@@ -59,6 +67,9 @@ macro_rules! ctx {
         }
     };
 }
+
+// After `ctx!`, which it uses.
+mod outputs;
 
 /// N instances of one task: reset, step, observations, rewards and autoreset, all in Rust,
 /// on [`QuadBatch`]es of up to 256 instances stepped in parallel.
@@ -81,6 +92,10 @@ pub struct VecEnvCore {
     task: Task,
     wind: Wind,
     noise: Noise,
+    /// The external force set on each instance, world frame, N (empty until one is set).
+    ext_force: Vec<[f64; 3]>,
+    /// Some instance has an external force other than zero.
+    ext_on: bool,
     autoreset: AutoReset,
     /// One single-threaded batch per group of `GROUP` instances (see `group.rs`).
     batches: Vec<QuadBatch>,
@@ -152,6 +167,7 @@ impl VecEnvCore {
         slots
             .try_reserve_exact(num_envs)
             .map_err(|_| oom(AllocFailed))?;
+        let obs_delay = config.obs_delay;
         for i in 0..num_envs {
             let mut waypoints = Vec::new();
             if task.fixed_waypoints().is_none() {
@@ -179,13 +195,22 @@ impl VecEnvCore {
                     .into_boxed_slice(),
                 waypoints,
                 params: None,
+                obs_delay: if obs_delay > 0 {
+                    Some(latency::ObsDelay::new(obs_delay, obs_dim).map_err(oom)?)
+                } else {
+                    None
+                },
             });
         }
-        let keep_last = config.obs_noise.enabled() || autoreset == AutoReset::SameStep;
+        // Noisy or delayed observations cannot be recomputed from the state.
+        let keep_last =
+            config.obs_noise.enabled() || config.obs_delay > 0 || autoreset == AutoReset::SameStep;
         let rows = |on: bool| try_vec(if on { num_envs * obs_dim } else { 0 }, 0.0f32);
         let mut core = Self {
             wind: Wind::new(&config),
             noise: Noise::new(&config.obs_noise),
+            ext_force: Vec::new(),
+            ext_on: false,
             max_steps: config.max_episode_steps_resolved(),
             cfg: config,
             base,
@@ -204,8 +229,9 @@ impl VecEnvCore {
         Ok(core)
     }
 
-    /// Bytes `num_envs` instances of `config` take in the core (state, slots, delay lines,
-    /// drawn waypoints, randomized airframes, kept observations), or an error naming
+    /// Bytes `num_envs` instances of `config` take in the core (state, slots, delay lines of
+    /// commands and observations, drawn waypoints, randomized airframes, kept observations),
+    /// or an error naming
     /// `num_envs` when that does not fit in the address space.
     pub fn footprint(config: &EnvConfig, num_envs: usize, autoreset: AutoReset) -> Result<usize> {
         let obs_row = config.task.obs_dim() * std::mem::size_of::<f32>();
@@ -221,7 +247,10 @@ impl VecEnvCore {
             per += 2 * std::mem::size_of::<QuadParams>()
                 + crate::dynamics::NUM_COEFFS * std::mem::size_of::<f64>();
         }
-        if config.obs_noise.enabled() || autoreset == AutoReset::SameStep {
+        if config.obs_delay > 0 {
+            per += latency::ObsDelay::bytes(config.obs_delay, config.task.obs_dim());
+        }
+        if config.obs_noise.enabled() || config.obs_delay > 0 || autoreset == AutoReset::SameStep {
             per += obs_row;
         }
         if autoreset == AutoReset::SameStep {
@@ -323,7 +352,8 @@ impl VecEnvCore {
         self.batches[i / GROUP].command(i % GROUP)
     }
 
-    /// External (wind) force on instance `i`, world frame, N (panics when `i >= num_envs`).
+    /// External force on instance `i` in the last step (wind plus the force set with
+    /// [`VecEnvCore::set_external_force`]), world frame, N (panics when `i >= num_envs`).
     pub fn external_force(&self, i: usize) -> [f64; 3] {
         self.batches[i / GROUP].external_force(i % GROUP)
     }
@@ -557,84 +587,8 @@ impl VecEnvCore {
             truncated,
             info,
         };
-        let work = |_start: usize, r: StepRows<'_>| group::step(&ctx, r);
+        let work = |start: usize, r: StepRows<'_>| group::step(&ctx, start, r);
         self.pool.run(rows, GROUP, &work)
-    }
-
-    /// The observations of the last step with the rows of instances whose episode ended on
-    /// it replaced by their terminal observation (same-step mode; in the other modes the
-    /// returned observation already is the terminal one). `out` is `(n, obs_dim)`.
-    pub fn final_obs(&self, out: &mut [f32]) -> Result<()> {
-        let (n, od) = (self.num_envs(), self.obs_dim());
-        Self::check_len("out", out, n * od, format!("({n}, {od})"))?;
-        if self.last_obs.is_empty() {
-            let ctx = ctx!(self);
-            for (i, (slot, row)) in self.slots.iter().zip(out.chunks_exact_mut(od)).enumerate() {
-                ctx.observe_again(slot, &self.state(i), row);
-            }
-        } else {
-            out.copy_from_slice(&self.last_obs);
-        }
-        for (i, slot) in self.slots.iter().enumerate() {
-            if slot.has_terminal {
-                out[i * od..(i + 1) * od].copy_from_slice(&self.terminal_obs[i * od..(i + 1) * od]);
-            }
-        }
-        Ok(())
-    }
-
-    /// Diagnostics of the last step (or reset).
-    pub fn info(&self) -> StepInfo {
-        let n = self.slots.len();
-        let mut out = StepInfo {
-            success: vec![false; n],
-            crashed: vec![false; n],
-            distance: vec![0.0; n],
-            waypoint_index: vec![0; n],
-            episode_step: vec![0; n],
-            reset: vec![false; n],
-        };
-        self.write_info(InfoRows::of(&mut out))
-            .expect("rows of num_envs");
-        out
-    }
-
-    /// [`VecEnvCore::info`] written into the caller's rows (`(n,)` each).
-    pub fn write_info(&self, mut rows: InfoRows<'_>) -> Result<()> {
-        rows.check(self.num_envs())?;
-        // One pass over the slots (each four cache lines) rather than one per field.
-        for (k, x) in self.slots.iter().enumerate() {
-            rows.set(k, &x.info);
-        }
-        Ok(())
-    }
-
-    /// Current target of every instance, `(n, 3)` world frame, m.
-    pub fn targets(&self, out: &mut [f64]) -> Result<()> {
-        let n = self.num_envs();
-        Self::check_len("out", out, n * 3, format!("({n}, 3)"))?;
-        for (i, slot) in self.slots.iter().enumerate() {
-            let wps = slot::waypoints(&self.task, &slot.waypoints);
-            out[3 * i..3 * i + 3].copy_from_slice(&self.task.target(wps, slot.reached as usize));
-        }
-        Ok(())
-    }
-
-    /// Waypoint list of instance `i` (the hover task's is `[target]`).
-    pub fn waypoints_of(&self, i: usize) -> &[[f64; 3]] {
-        slot::waypoints(&self.task, &self.slots[i].waypoints)
-    }
-
-    /// Current wind velocity (mean plus gust) of every instance, `(n, 3)` world frame, m/s.
-    pub fn wind(&self, out: &mut [f64]) -> Result<()> {
-        let n = self.num_envs();
-        Self::check_len("out", out, n * 3, format!("({n}, 3)"))?;
-        for (i, slot) in self.slots.iter().enumerate() {
-            for c in 0..3 {
-                out[3 * i + c] = slot.wind_mean[c] + slot.gust[c];
-            }
-        }
-        Ok(())
     }
 }
 
