@@ -12,8 +12,12 @@
 //! * ground effect: thrust and the roll and pitch torques (the rotors' thrust) times
 //!   `1 / (1 - k R^2 / (16 z^2))`, `z >= R / 2` the height of the centre of mass over `z = 0`
 //!   (Cheeseman and Bennett 1955); the yaw reaction torque is left as it is.
+//!
+//! The motor model (`MOTOR`; `motor.rs` gives the equations and sources): `s_i` times the
+//! thrust curve's factor `f(|w_i|)`, thrust and all three torques alike.
 
 use crate::lanes::Real;
+use crate::motor::{curve_coefficients, curve_factors, OCV_POINTS};
 use crate::params::QuadParams;
 use crate::so3::{cross, matvec, matvec_t, M3, V3};
 use std::fmt;
@@ -63,7 +67,7 @@ impl fmt::Display for Model {
 }
 
 /// Number of per-instance coefficients stored by the batch (see [`Coeffs::to_array`]).
-pub const NUM_COEFFS: usize = 35;
+pub const NUM_COEFFS: usize = 54;
 /// Index of the motor speed limit (`Coeffs::max_speed`, rad/s) in [`Coeffs::to_array`].
 pub const MAX_SPEED_COEF: usize = 29;
 
@@ -94,6 +98,18 @@ pub struct Coeffs<T> {
     pub ground_z_min: T,
     /// Rotor drag per unit summed rotor speed, N s/m per rad/s.
     pub rotor_drag: V3<T>,
+    /// Thrust-curve factor `f = a0 + a1 |w| + a2 w^2` as `(a0, a1, a2)`, w in rad/s.
+    pub curve: [T; 3],
+    /// Speed per volt of the voltage cap, rad/s/V (+inf without a cap).
+    pub kv: T,
+    /// Open-circuit voltage at charge 0 (V), then the rise over each tenth of charge (V).
+    pub ocv: [T; OCV_POINTS],
+    /// `1 / battery_capacity`, 1/C (0 when the charge never drains).
+    pub inv_capacity: T,
+    /// Battery internal resistance, ohm.
+    pub resistance: T,
+    /// Electrical power `(P0, kappa k2)`: W, and W per unit `f w^2` of a rotor.
+    pub power: [T; 2],
 }
 
 impl Coeffs<f64> {
@@ -120,6 +136,27 @@ impl Coeffs<f64> {
             ground_k: p.ground_effect * p.rotor_radius * p.rotor_radius / 16.0,
             ground_z_min: 0.5 * p.rotor_radius,
             rotor_drag: p.rotor_drag,
+            curve: curve_coefficients(p),
+            kv: if p.motor_kv > 0.0 {
+                p.motor_kv
+            } else {
+                f64::INFINITY
+            },
+            ocv: std::array::from_fn(|k| {
+                let v = p.battery_ocv;
+                if k == 0 {
+                    v[0]
+                } else {
+                    v[k] - v[k - 1]
+                }
+            }),
+            inv_capacity: if p.battery_capacity > 0.0 {
+                1.0 / p.battery_capacity
+            } else {
+                0.0
+            },
+            resistance: p.battery_resistance,
+            power: [p.power_draw[0], p.power_draw[1] * p.k2],
         }
     }
 
@@ -140,6 +177,12 @@ impl Coeffs<f64> {
         a[30] = self.ground_k;
         a[31] = self.ground_z_min;
         a[32..35].copy_from_slice(&self.rotor_drag);
+        a[35..38].copy_from_slice(&self.curve);
+        a[38] = self.kv;
+        a[39..50].copy_from_slice(&self.ocv);
+        a[50] = self.inv_capacity;
+        a[51] = self.resistance;
+        a[52..54].copy_from_slice(&self.power);
         a
     }
 }
@@ -169,6 +212,12 @@ impl<T: Real> Coeffs<T> {
             ground_k: get(30),
             ground_z_min: get(31),
             rotor_drag: [get(32), get(33), get(34)],
+            curve: [get(35), get(36), get(37)],
+            kv: get(38),
+            ocv: std::array::from_fn(|k| get(39 + k)),
+            inv_capacity: get(50),
+            resistance: get(51),
+            power: [get(52), get(53)],
         }
     }
 }
@@ -197,6 +246,18 @@ pub fn signed_squares<T: Real>(m: [T; 4]) -> [T; 4] {
         m[2].abs() * m[2],
         m[3].abs() * m[3],
     ]
+}
+
+/// `s_i = |w_i| w_i`, with `MOTOR` times each rotor's thrust-curve factor (module docs).
+#[inline(always)]
+pub fn rotor_squares<T: Real, const MOTOR: bool>(c: &Coeffs<T>, m: [T; 4]) -> [T; 4] {
+    let s = signed_squares(m);
+    if MOTOR {
+        let f = curve_factors(c, m);
+        [s[0] * f[0], s[1] * f[1], s[2] * f[2], s[3] * f[3]]
+    } else {
+        s
+    }
 }
 
 #[inline(always)]

@@ -8,11 +8,14 @@
 //!   `R = R0 exp(hat(u))`, `u' = dexp^-1_{-u}(Omega) = Omega + u x Omega / 2 + u x (u x Omega) / 12`
 //!   (truncated where the next term is O(dt^5)). Fourth order; four exponentials per step.
 //!
+//! With `MOTOR` each rotor's thrust and torque follow the thrust curve (`motor.rs`); the
+//! command arrives already capped by the supply.
+//!
 //! The exponential is passed in so the SIMD path can use the series form and report lanes
 //! whose angle needs the trigonometric form (see `batch/`).
 
 use crate::dynamics::{
-    angular_acceleration, at_height, linear_acceleration, signed_squares, speed_sum, thrust_torque,
+    angular_acceleration, at_height, linear_acceleration, rotor_squares, speed_sum, thrust_torque,
     Coeffs, State,
 };
 use crate::error::{Result, SimError};
@@ -91,7 +94,7 @@ fn motor_profile<T: Real>(c: &Coeffs<T>, m: [T; 4], cmd: [T; 4]) -> ([T; 4], [T;
 /// Advances `st` by `dt` with the paper's scheme. `exp` maps `Omega dt` to `exp(hat(.))` and
 /// returns the squared angle, which this returns so callers can check the series range.
 #[inline(always)]
-pub fn step_euler<T: Real, const GYRO: bool, const AIR: bool>(
+pub fn step_euler<T: Real, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
     c: &Coeffs<T>,
     st: &mut State<T>,
     cmd: [T; 4],
@@ -102,8 +105,8 @@ pub fn step_euler<T: Real, const GYRO: bool, const AIR: bool>(
     let (m0, _, m1) = motor_profile(c, st.m, cmd);
     // The ground effect at the start and at the predicted end height.
     let z1 = st.p[2] + dt * st.v[2];
-    let (t0, tau0) = at_height::<T, AIR>(c, thrust_torque(c, signed_squares(m0)), st.p[2]);
-    let (t1, tau1) = at_height::<T, AIR>(c, thrust_torque(c, signed_squares(m1)), z1);
+    let (t0, tau0) = at_height::<T, AIR>(c, thrust_torque(c, rotor_squares::<T, MOTOR>(c, m0)), st.p[2]);
+    let (t1, tau1) = at_height::<T, AIR>(c, thrust_torque(c, rotor_squares::<T, MOTOR>(c, m1)), z1);
     let half = T::splat(0.5) * dt;
 
     // Body rates: Heun (paper's "improved Newton's method" on eqs. 50-52).
@@ -163,7 +166,7 @@ fn dexpinv<T: Real>(u: V3<T>, w: V3<T>) -> V3<T> {
 /// Advances `st` by `dt` with RKMK4 (see module docs). Returns the largest squared angle
 /// passed to `exp`.
 #[inline(always)]
-pub fn step_rk4<T: Real, const GYRO: bool, const AIR: bool>(
+pub fn step_rk4<T: Real, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
     c: &Coeffs<T>,
     st: &mut State<T>,
     cmd: [T; 4],
@@ -172,9 +175,9 @@ pub fn step_rk4<T: Real, const GYRO: bool, const AIR: bool>(
     exp: impl Fn(V3<T>) -> (M3<T>, T),
 ) -> T {
     let (m0, mh, m1) = motor_profile(c, st.m, cmd);
-    let s0 = thrust_torque(c, signed_squares(m0));
-    let sh = thrust_torque(c, signed_squares(mh));
-    let s1 = thrust_torque(c, signed_squares(m1));
+    let s0 = thrust_torque(c, rotor_squares::<T, MOTOR>(c, m0));
+    let sh = thrust_torque(c, rotor_squares::<T, MOTOR>(c, mh));
+    let s1 = thrust_torque(c, rotor_squares::<T, MOTOR>(c, m1));
     let (n0, nh, n1) = (speed_sum(m0), speed_sum(mh), speed_sum(m1));
     let half = T::splat(0.5) * dt;
 

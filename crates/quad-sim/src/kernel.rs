@@ -4,6 +4,7 @@
 use crate::dynamics::{Coeffs, Model, State, NUM_COEFFS};
 use crate::integrator::{step_euler, step_rk4, Integrator};
 use crate::lanes::LANES;
+use crate::motor::supply;
 use crate::params::QuadParams;
 use crate::so3::{exp_exact, exp_series, SERIES_MAX_ANGLE2};
 use std::mem::MaybeUninit;
@@ -16,6 +17,8 @@ pub(crate) struct BlockRefs<'a> {
     pub(crate) r: &'a mut [f64; 9 * LANES],
     pub(crate) w: &'a mut [f64; 3 * LANES],
     pub(crate) m: &'a mut [f64; 4 * LANES],
+    /// Battery state of charge, one per lane.
+    pub(crate) q: &'a mut [f64; LANES],
     pub(crate) c: &'a [f64; NUM_COEFFS * LANES],
     pub(crate) u: &'a [f64; 4 * LANES],
     pub(crate) f: &'a [f64; 3 * LANES],
@@ -23,18 +26,54 @@ pub(crate) struct BlockRefs<'a> {
 
 pub(crate) type Kernel = fn(BlockRefs<'_>, usize, f64);
 
-/// The block kernel for one integrator, model and air-effect setting (`air`: body drag,
-/// rotor drag or ground effect on, [`QuadParams::has_air_effects`]).
-pub(crate) fn select_kernel(integ: Integrator, gyro: bool, air: bool) -> Kernel {
-    match (integ, gyro, air) {
-        (Integrator::Euler, true, false) => block::<false, true, false>,
-        (Integrator::Euler, true, true) => block::<false, true, true>,
-        (Integrator::Euler, false, false) => block::<false, false, false>,
-        (Integrator::Euler, false, true) => block::<false, false, true>,
-        (Integrator::Rk4, true, false) => block::<true, true, false>,
-        (Integrator::Rk4, true, true) => block::<true, true, true>,
-        (Integrator::Rk4, false, false) => block::<true, false, false>,
-        (Integrator::Rk4, false, true) => block::<true, false, true>,
+/// The block kernel for one integrator, model, air-effect setting (`air`: body drag, rotor
+/// drag or ground effect on, [`QuadParams::has_air_effects`]) and motor-model setting
+/// (`motor`: [`QuadParams::has_motor_effects`]).
+pub(crate) fn select_kernel(integ: Integrator, gyro: bool, air: bool, motor: bool) -> Kernel {
+    macro_rules! pick {
+        ($rk4:literal) => {
+            match (gyro, air, motor) {
+                (true, false, false) => block::<$rk4, true, false, false>,
+                (true, true, false) => block::<$rk4, true, true, false>,
+                (true, false, true) => block::<$rk4, true, false, true>,
+                (true, true, true) => block::<$rk4, true, true, true>,
+                (false, false, false) => block::<$rk4, false, false, false>,
+                (false, true, false) => block::<$rk4, false, true, false>,
+                (false, false, true) => block::<$rk4, false, false, true>,
+                (false, true, true) => block::<$rk4, false, true, true>,
+            }
+        };
+    }
+    match integ {
+        Integrator::Euler => pick!(false),
+        Integrator::Rk4 => pick!(true),
+    }
+}
+
+/// One physics step of one instance: with `MOTOR`, the supply first (it caps the command and
+/// drains the charge `q`), then the integrator. Returns the integrator's squared angle.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn substep<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
+    c: &Coeffs<f64>,
+    s: &mut State<f64>,
+    q: &mut f64,
+    cmd: [f64; 4],
+    fe: [f64; 3],
+    dt: f64,
+    exp: impl Fn([f64; 3]) -> ([f64; 9], f64),
+) -> f64 {
+    let cmd = if MOTOR {
+        let (cmd, q1, _, _) = supply(c, s.m, *q, cmd, dt);
+        *q = q1;
+        cmd
+    } else {
+        cmd
+    };
+    if RK4 {
+        step_rk4::<f64, GYRO, AIR, MOTOR>(c, s, cmd, fe, dt, exp)
+    } else {
+        step_euler::<f64, GYRO, AIR, MOTOR>(c, s, cmd, fe, dt, exp)
     }
 }
 
@@ -132,12 +171,13 @@ unsafe fn restore(saved: &Saved, l: usize) -> State<f64> {
 /// The first substep keeps the start state for the redo.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool>(
+fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
     p: &mut [f64; 3 * LANES],
     v: &mut [f64; 3 * LANES],
     r: &mut [f64; 9 * LANES],
     w: &mut [f64; 3 * LANES],
     m: &mut [f64; 4 * LANES],
+    q: &mut [f64; LANES],
     c: &[f64; NUM_COEFFS * LANES],
     u: &[f64; 4 * LANES],
     f: &[f64; 3 * LANES],
@@ -150,38 +190,45 @@ fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool>(
     // A function, not a closure: it must be inlined into both lane loops to vectorise them,
     // and LLVM's cost model declines to inline a closure this large that is called twice.
     #[inline(always)]
-    fn step<const RK4: bool, const GYRO: bool, const AIR: bool>(
+    fn step<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
         c: &Coeffs<f64>,
         s: &mut State<f64>,
+        q: &mut f64,
         cmd: [f64; 4],
         fe: [f64; 3],
         dt: f64,
     ) -> f64 {
-        if RK4 {
-            step_rk4::<f64, GYRO, AIR>(c, s, cmd, fe, dt, exp_series)
-        } else {
-            step_euler::<f64, GYRO, AIR>(c, s, cmd, fe, dt, exp_series)
-        }
+        substep::<RK4, GYRO, AIR, MOTOR>(c, s, q, cmd, fe, dt, exp_series)
     }
+    // The charge the block starts from, for the exact redo.
+    let q0 = *q;
     let mut saved: Saved = [[MaybeUninit::uninit(); LANES]; STATE_DIM];
     let mut worst = [0.0f64; LANES];
     if substeps > 0 {
         for l in 0..LANES {
             let mut s = lane_state(p, v, r, w, m, l);
             save(&mut saved, l, &s);
+            let mut ql = q[l];
             // `max` from 0, as in later substeps: a NaN angle (a diverged lane, NaN whichever
             // exponential steps it) stays on the series path instead of a pointless redo.
-            let g = step::<RK4, GYRO, AIR>(&coeffs(l), &mut s, cmd(l), fext(l), dt);
+            let g = step::<RK4, GYRO, AIR, MOTOR>(&coeffs(l), &mut s, &mut ql, cmd(l), fext(l), dt);
             worst[l] = worst[l].max(g);
             put_lane(p, v, r, w, m, l, &s);
+            if MOTOR {
+                q[l] = ql;
+            }
         }
     }
     for _ in 1..substeps {
         for l in 0..LANES {
             let mut s = lane_state(p, v, r, w, m, l);
-            let g = step::<RK4, GYRO, AIR>(&coeffs(l), &mut s, cmd(l), fext(l), dt);
+            let mut ql = q[l];
+            let g = step::<RK4, GYRO, AIR, MOTOR>(&coeffs(l), &mut s, &mut ql, cmd(l), fext(l), dt);
             worst[l] = worst[l].max(g);
             put_lane(p, v, r, w, m, l, &s);
+            if MOTOR {
+                q[l] = ql;
+            }
         }
     }
     for l in 0..LANES {
@@ -192,21 +239,21 @@ fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool>(
             // SAFETY: a lane out of range was stepped, so the first substep saved it (with
             // no substeps, `worst` stays 0).
             let mut s = unsafe { restore(&saved, l) };
+            let mut ql = q0[l];
             for _ in 0..substeps {
-                if RK4 {
-                    step_rk4::<f64, GYRO, AIR>(&cl, &mut s, cmd(l), fext(l), dt, exact);
-                } else {
-                    step_euler::<f64, GYRO, AIR>(&cl, &mut s, cmd(l), fext(l), dt, exact);
-                }
+                substep::<RK4, GYRO, AIR, MOTOR>(&cl, &mut s, &mut ql, cmd(l), fext(l), dt, exact);
             }
             put_lane(p, v, r, w, m, l, &s);
+            if MOTOR {
+                q[l] = ql;
+            }
         }
     }
 }
 
 /// The kernel behind every [`Kernel`]: [`block_body`] compiled for AVX2 where the CPU has it,
 /// else the portable build (SSE2 on x86-64).
-fn block<const RK4: bool, const GYRO: bool, const AIR: bool>(
+fn block<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
     b: BlockRefs<'_>,
     substeps: usize,
     dt: f64,
@@ -217,6 +264,7 @@ fn block<const RK4: bool, const GYRO: bool, const AIR: bool>(
         r,
         w,
         m,
+        q,
         c,
         u,
         f,
@@ -225,29 +273,30 @@ fn block<const RK4: bool, const GYRO: bool, const AIR: bool>(
     {
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { block_avx2::<RK4, GYRO, AIR>(p, v, r, w, m, c, u, f, substeps, dt) };
+            unsafe { block_avx2::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, substeps, dt) };
             return;
         }
     }
-    block_portable::<RK4, GYRO, AIR>(p, v, r, w, m, c, u, f, substeps, dt)
+    block_portable::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, substeps, dt)
 }
 
 /// [`block_body`] not inlined, so that its reference parameters keep their `noalias`.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
-fn block_portable<const RK4: bool, const GYRO: bool, const AIR: bool>(
+fn block_portable<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
     p: &mut [f64; 3 * LANES],
     v: &mut [f64; 3 * LANES],
     r: &mut [f64; 9 * LANES],
     w: &mut [f64; 3 * LANES],
     m: &mut [f64; 4 * LANES],
+    q: &mut [f64; LANES],
     c: &[f64; NUM_COEFFS * LANES],
     u: &[f64; 4 * LANES],
     f: &[f64; 3 * LANES],
     substeps: usize,
     dt: f64,
 ) {
-    block_body::<RK4, GYRO, AIR>(p, v, r, w, m, c, u, f, substeps, dt)
+    block_body::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, substeps, dt)
 }
 
 /// [`block_body`] compiled for AVX2. FMA stays off, so results are bitwise those of the
@@ -255,22 +304,24 @@ fn block_portable<const RK4: bool, const GYRO: bool, const AIR: bool>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[allow(clippy::too_many_arguments)]
-unsafe fn block_avx2<const RK4: bool, const GYRO: bool, const AIR: bool>(
+unsafe fn block_avx2<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
     p: &mut [f64; 3 * LANES],
     v: &mut [f64; 3 * LANES],
     r: &mut [f64; 9 * LANES],
     w: &mut [f64; 3 * LANES],
     m: &mut [f64; 4 * LANES],
+    q: &mut [f64; LANES],
     c: &[f64; NUM_COEFFS * LANES],
     u: &[f64; 4 * LANES],
     f: &[f64; 3 * LANES],
     substeps: usize,
     dt: f64,
 ) {
-    block_body::<RK4, GYRO, AIR>(p, v, r, w, m, c, u, f, substeps, dt)
+    block_body::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, substeps, dt)
 }
 
-/// Steps one instance in scalar form (the reference the SIMD path must match bitwise).
+/// Steps one instance in scalar form (the reference the SIMD path must match bitwise), with
+/// a full battery that is not kept: [`step_single_charged`] keeps it.
 pub fn step_single(
     params: &QuadParams,
     state: &mut State<f64>,
@@ -280,23 +331,40 @@ pub fn step_single(
     model: Model,
     integrator: Integrator,
 ) {
+    let mut charge = 1.0;
+    step_single_charged(params, state, &mut charge, cmd, fext, dt, model, integrator);
+}
+
+/// [`step_single`] with the battery's state of charge `charge` (in `[0, 1]`) stepped too.
+#[allow(clippy::too_many_arguments)]
+pub fn step_single_charged(
+    params: &QuadParams,
+    state: &mut State<f64>,
+    charge: &mut f64,
+    cmd: [f64; 4],
+    fext: [f64; 3],
+    dt: f64,
+    model: Model,
+    integrator: Integrator,
+) {
     let c = Coeffs::new(params, dt);
     let cmd = cmd.map(|w| w.clamp(-params.max_motor_speed, params.max_motor_speed));
     let exact = |w: [f64; 3]| (exp_exact(w), 0.0);
-    let drag = params.has_air_effects();
+    let (air, motor) = (params.has_air_effects(), params.has_motor_effects());
     macro_rules! go {
-        ($f:ident, $g:literal) => {
-            if drag {
-                $f::<f64, $g, true>(&c, state, cmd, fext, dt, exact)
-            } else {
-                $f::<f64, $g, false>(&c, state, cmd, fext, dt, exact)
+        ($rk4:literal, $g:literal) => {
+            match (air, motor) {
+                (false, false) => substep::<$rk4, $g, false, false>(&c, state, charge, cmd, fext, dt, exact),
+                (true, false) => substep::<$rk4, $g, true, false>(&c, state, charge, cmd, fext, dt, exact),
+                (false, true) => substep::<$rk4, $g, false, true>(&c, state, charge, cmd, fext, dt, exact),
+                (true, true) => substep::<$rk4, $g, true, true>(&c, state, charge, cmd, fext, dt, exact),
             }
         };
     }
     match (integrator, model) {
-        (Integrator::Euler, Model::Rigid) => go!(step_euler, true),
-        (Integrator::Euler, Model::Seed) => go!(step_euler, false),
-        (Integrator::Rk4, Model::Rigid) => go!(step_rk4, true),
-        (Integrator::Rk4, Model::Seed) => go!(step_rk4, false),
+        (Integrator::Euler, Model::Rigid) => go!(false, true),
+        (Integrator::Euler, Model::Seed) => go!(false, false),
+        (Integrator::Rk4, Model::Rigid) => go!(true, true),
+        (Integrator::Rk4, Model::Seed) => go!(true, false),
     };
 }

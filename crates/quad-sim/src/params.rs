@@ -17,12 +17,16 @@
 //!   "Differential flatness of quadrotor dynamics subject to rotor drag", IEEE RA-L 2018,
 //!   eq. 3; the same lumped form identified for the Crazyflie by Foerster 2015, sec. 3.4).
 //!
-//! A third, `motor_scale`, describes a rotor that is weaker (or stronger) than the others: it
+//! The motors and their supply (thrust curve, voltage cap, battery) are options too, off by
+//! default; `motor.rs` gives their equations and sources.
+//!
+//! A further option, `motor_scale`, describes a rotor that is weaker (or stronger) than the others: it
 //! multiplies motor `i`'s thrust and reaction torque, i.e. column `i` of the mixer, so it costs
 //! the kernel nothing. The hover speed and the normalized action map ignore it: they describe
 //! the nominal airframe a controller believes it flies.
 
 use crate::error::{Result, SimError};
+use crate::motor::{self, OCV_POINTS};
 use std::fmt;
 use std::str::FromStr;
 
@@ -129,6 +133,23 @@ pub struct QuadParams {
     /// (`0.85` = a rotor giving 85% of its nominal thrust and torque at the same speed);
     /// `[1; 4]` = all nominal.
     pub motor_scale: [f64; 4],
+    /// Thrust-curve shape `(c1, c2)`, dimensionless: the thrust and reaction-torque
+    /// coefficients times `(1 + c1 x + c2 x^2) / (1 + c1 + c2)` at `x = |w| /
+    /// max_motor_speed` (so `k1`, `k2` hold at `max_motor_speed`); `(0, 0)` = constant.
+    pub thrust_curve: [f64; 2],
+    /// Motor speed per volt `K_v`, rad/s/V: speeds are capped to `K_v V` at the battery's
+    /// terminal voltage `V`; `0` = no voltage cap.
+    pub motor_kv: f64,
+    /// Battery charge when full, C (A s; 250 mAh = 900 C); `0` = the charge never drains.
+    pub battery_capacity: f64,
+    /// Battery internal resistance `R`, ohm: `V = V_oc - I R`; `0` = no sag under load.
+    pub battery_resistance: f64,
+    /// Battery open-circuit voltage at states of charge `0, 0.1, ..., 1`, V, non-decreasing
+    /// (linear between).
+    pub battery_ocv: [f64; OCV_POINTS],
+    /// Electrical power drawn `(P0, kappa)`: `P = P0 + kappa sum_i F_i`, in W and W per N
+    /// of rotor thrust.
+    pub power_draw: [f64; 2],
 }
 
 impl Default for QuadParams {
@@ -156,6 +177,13 @@ impl QuadParams {
             rotor_radius: 0.127,
             rotor_drag: [0.0; 3],
             motor_scale: [1.0; 4],
+            thrust_curve: [0.0; 2],
+            motor_kv: 0.0,
+            battery_capacity: 0.0,
+            battery_resistance: 0.0,
+            // A 4S LiPo (four Crazyflie cells), inert while the cap and capacity are 0.
+            battery_ocv: motor::CRAZYFLIE_OCV.map(|v| 4.0 * v),
+            power_draw: [0.0; 2],
         }
     }
 
@@ -180,6 +208,12 @@ impl QuadParams {
             rotor_radius: CRAZYFLIE_ROTOR_RADIUS,
             rotor_drag: [0.0; 3],
             motor_scale: [1.0; 4],
+            thrust_curve: [0.0; 2],
+            motor_kv: 0.0,
+            battery_capacity: 0.0,
+            battery_resistance: motor::CRAZYFLIE_RESISTANCE,
+            battery_ocv: motor::CRAZYFLIE_OCV,
+            power_draw: motor::CRAZYFLIE_POWER_DRAW,
         }
     }
 
@@ -197,9 +231,24 @@ impl QuadParams {
         }
     }
 
+    /// [`QuadParams::crazyflie_aero`] with its motors and battery modelled too (`motor.rs`
+    /// gives the sources): Bitcraze's measured thrust curve, a voltage cap that reaches
+    /// `max_motor_speed` at the full 4.2 V, and the 250 mAh cell with its measured power
+    /// draw and supply resistance (the last two are the [`QuadParams::crazyflie`] values,
+    /// inert there).
+    pub fn crazyflie_full() -> Self {
+        let base = Self::crazyflie_aero();
+        Self {
+            thrust_curve: motor::CRAZYFLIE_THRUST_CURVE,
+            motor_kv: base.max_motor_speed / motor::CRAZYFLIE_FULL_VOLTAGE,
+            battery_capacity: motor::CRAZYFLIE_CAPACITY,
+            ..base
+        }
+    }
+
     /// The fields by the names Python dicts use (`to_dict`, `from_dict`), in declaration
     /// order.
-    pub const KEYS: [&'static str; 14] = [
+    pub const KEYS: [&'static str; 20] = [
         "mass",
         "inertia",
         "arm_length",
@@ -214,33 +263,48 @@ impl QuadParams {
         "rotor_radius",
         "rotor_drag",
         "motor_scale",
+        "thrust_curve",
+        "motor_kv",
+        "battery_capacity",
+        "battery_resistance",
+        "battery_ocv",
+        "power_draw",
     ];
 
     /// The keys of [`QuadParams::KEYS`] a parameter set may leave out: the effects beyond
     /// the paper's ideal rotor (motor lag, body drag, ground effect, rotor drag, per-motor
-    /// scale), each off unless given. The others describe the airframe itself, which has no
-    /// neutral default.
-    pub const OPTIONAL_KEYS: [&'static str; 6] = [
+    /// scale, thrust curve, voltage cap, battery), each off unless given. The others
+    /// describe the airframe itself, which has no neutral default.
+    pub const OPTIONAL_KEYS: [&'static str; 12] = [
         "motor_time_constant",
         "drag",
         "ground_effect",
         "rotor_radius",
         "rotor_drag",
         "motor_scale",
+        "thrust_curve",
+        "motor_kv",
+        "battery_capacity",
+        "battery_resistance",
+        "battery_ocv",
+        "power_draw",
     ];
 
     /// Names accepted by [`QuadParams::preset`].
-    pub const PRESETS: &'static [&'static str] = &["generic", "crazyflie", "crazyflie_aero"];
+    pub const PRESETS: &'static [&'static str] =
+        &["generic", "crazyflie", "crazyflie_aero", "crazyflie_full"];
 
-    /// A preset by name (`"generic"`, `"crazyflie"` or `"crazyflie_aero"`).
+    /// A preset by name (`"generic"`, `"crazyflie"`, `"crazyflie_aero"` or
+    /// `"crazyflie_full"`).
     pub fn preset(name: &str) -> Result<Self> {
         match name {
             "generic" => Ok(Self::generic()),
             "crazyflie" | "cf2" => Ok(Self::crazyflie()),
             "crazyflie_aero" => Ok(Self::crazyflie_aero()),
+            "crazyflie_full" => Ok(Self::crazyflie_full()),
             _ => Err(SimError::UnknownName {
                 arg: "preset",
-                expected: "'generic', 'crazyflie', 'crazyflie_aero'",
+                expected: "'generic', 'crazyflie', 'crazyflie_aero', 'crazyflie_full'",
                 got: name.to_owned(),
             }),
         }
@@ -254,6 +318,38 @@ impl QuadParams {
             || self.ground_effect > 0.0
     }
 
+    /// True when the motor model acts (thrust curve, voltage cap, draining battery): the
+    /// kernel then evaluates the supply every physics step.
+    pub fn has_motor_effects(&self) -> bool {
+        self.thrust_curve != [0.0; 2] || self.motor_kv > 0.0 || self.battery_capacity > 0.0
+    }
+
+    /// Thrust of one nominal rotor at speed `w` (rad/s), N: `k2 f(x) w^2` with the thrust
+    /// curve's factor `f` (1 without a curve).
+    pub fn rotor_thrust(&self, w: f64) -> f64 {
+        motor::curve_factor(self.thrust_curve, self.max_motor_speed, w) * self.k2 * (w * w)
+    }
+
+    /// Largest motor speed magnitude at supply voltage `v` (V), rad/s:
+    /// `min(max_motor_speed, motor_kv v)`, or `max_motor_speed` without a voltage cap.
+    pub fn reachable_speed(&self, v: f64) -> f64 {
+        if self.motor_kv > 0.0 {
+            self.max_motor_speed.min(self.motor_kv * v)
+        } else {
+            self.max_motor_speed
+        }
+    }
+
+    /// Battery terminal voltage at state of charge `q` with the rotors at speeds `w`
+    /// (rad/s), V, and the current drawn, A (`motor.rs`).
+    pub fn battery_voltage(&self, q: f64, w: [f64; 4]) -> (f64, f64) {
+        let thrust: f64 = w.iter().map(|&w| self.rotor_thrust(w)).sum();
+        let power = self.power_draw[0] + self.power_draw[1] * thrust;
+        let v_oc = motor::open_circuit_voltage(&self.battery_ocv, q);
+        let v = motor::terminal_voltage(v_oc, self.battery_resistance, power);
+        (v, power / v)
+    }
+
     /// Thrust gain of the ground effect at height `z` (m) of the centre of mass over the
     /// ground plane: `1 / (1 - k (R / 4z)^2)` with `z` clamped to `>= R / 2` (module docs).
     pub fn ground_effect_gain(&self, z: f64) -> f64 {
@@ -263,9 +359,14 @@ impl QuadParams {
     }
 
     /// Motor speed magnitude at which the four rotors carry the weight, rad/s:
-    /// `sqrt(M g / (4 k2))`. Nominal rotors: `motor_scale` is ignored (module docs).
+    /// `sqrt(M g / (4 k2))`, or with a thrust curve the speed whose curved thrust does.
+    /// Nominal rotors: `motor_scale` is ignored (module docs).
     pub fn hover_speed(&self) -> f64 {
-        (self.mass * self.gravity / (4.0 * self.k2)).sqrt()
+        if self.thrust_curve == [0.0; 2] {
+            (self.mass * self.gravity / (4.0 * self.k2)).sqrt()
+        } else {
+            motor::hover_speed_with_curve(self)
+        }
     }
 
     /// Signed hover speeds `(+wh, -wh, +wh, -wh)`, rad/s.
@@ -380,6 +481,7 @@ impl QuadParams {
         }
         positive("rotor_radius", self.rotor_radius)?;
         check_motor_scale(&self.motor_scale)?;
+        motor::check(self)?;
         // k = 4 would make the clamped gain infinite at z = R / 2.
         if !(self.ground_effect.is_finite() && (0.0..=2.0).contains(&self.ground_effect)) {
             return Err(SimError::InvalidParam {

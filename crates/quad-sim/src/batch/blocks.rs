@@ -101,6 +101,7 @@ pub(super) struct Chunks<'a> {
     pub(super) r: &'a mut [f64],
     pub(super) w: &'a mut [f64],
     pub(super) m: &'a mut [f64],
+    pub(super) q: &'a mut [f64],
     pub(super) u: &'a mut [f64],
     /// External forces; empty when every force is zero (see [`forces`]).
     pub(super) f: &'a [f64],
@@ -130,6 +131,7 @@ impl Chunks<'_> {
                 r: block_mut(self.r, b),
                 w: block_mut(self.w, b),
                 m: block_mut(self.m, b),
+                q: block_mut(self.q, b),
                 c: block_of(coef_block(coef, shared, b0 + b), 0),
                 u: block_of(self.u, b),
                 f: if self.f.is_empty() {
@@ -155,6 +157,7 @@ impl Split for Chunks<'_> {
         let (r0, r1) = self.r.split_at_mut(9 * mid);
         let (w0, w1) = self.w.split_at_mut(3 * mid);
         let (m0, m1) = self.m.split_at_mut(4 * mid);
+        let (q0, q1) = self.q.split_at_mut(mid);
         let (u0, u1) = self.u.split_at_mut(4 * mid);
         let (f0, f1) = self.f.split_at((3 * mid).min(self.f.len()));
         // The rows stop at the last real instance; `mid` can fall in the padding.
@@ -165,6 +168,7 @@ impl Split for Chunks<'_> {
             r: r0,
             w: w0,
             m: m0,
+            q: q0,
             u: u0,
             f: f0,
             rows: c0,
@@ -175,6 +179,7 @@ impl Split for Chunks<'_> {
             r: r1,
             w: w1,
             m: m1,
+            q: q1,
             u: u1,
             f: f1,
             rows: c1,
@@ -190,7 +195,8 @@ impl QuadBatch {
     /// is in L1; once every block is stepped it calls [`advance_time`](Self::advance_time).
     #[inline]
     pub(crate) fn step_block(&mut self, b: usize, substeps: usize) {
-        let kernel = select_kernel(self.integrator, self.model == Model::Rigid, self.any_air);
+        let gyro = self.model == Model::Rigid;
+        let kernel = select_kernel(self.integrator, gyro, self.any_air, self.any_motor);
         let mut all = whole_chunks!(self, &[]);
         all.step_block(kernel, &self.coef, self.shared, 0, b, substeps, self.dt);
     }

@@ -1,7 +1,7 @@
 //! `QuadBatch`: N quadcopters as struct-of-arrays, stepped in parallel.
 //!
 //! Storage: one contiguous `Vec<f64>` per quantity (position, velocity, rotation, body rates,
-//! motor speeds, commands, external force, coefficients). Inside each buffer instances are
+//! motor speeds, battery state of charge, commands, external force, coefficients). Inside each buffer instances are
 //! grouped in blocks of [`LANES`]: component `c` of instance `i` lives at
 //! `((i / LANES) * dim + c) * LANES + i % LANES`, so one component of eight neighbouring
 //! instances is one contiguous SIMD vector. The tail of the last block is padding that holds a
@@ -28,6 +28,7 @@ macro_rules! whole_chunks {
             r: &mut $s.rot,
             w: &mut $s.omega,
             m: &mut $s.motor,
+            q: &mut $s.charge,
             u: &mut $s.cmd,
             f: $crate::batch::blocks::forces(&$s.force, $s.any_force),
             rows: $rows,
@@ -53,8 +54,8 @@ use blocks::{at, limit_block, transpose, Chunks};
 const CHUNK_BLOCKS: usize = 16;
 
 /// Components per instance of the state, command and force buffers (position, velocity,
-/// rotation, body rates, motor speeds, command, force).
-const STATE_COMPONENTS: usize = 3 + 3 + 9 + 3 + 4 + 4 + 3;
+/// rotation, body rates, motor speeds, state of charge, command, force).
+const STATE_COMPONENTS: usize = 3 + 3 + 9 + 3 + 4 + 1 + 4 + 3;
 
 /// Tolerance on `|R^T R - I|` for rotations given by users.
 pub const ROTATION_TOL: f64 = 1e-6;
@@ -116,6 +117,8 @@ pub struct QuadBatch {
     /// All instances have `params[0]`; `coef` is then a single block.
     shared: bool,
     any_air: bool,
+    /// Some instance has the motor model on ([`QuadParams::has_motor_effects`]).
+    any_motor: bool,
     /// Some instance was given an external force other than +0.0 (see `blocks::forces`).
     any_force: bool,
     pos: Vec<f64>,
@@ -123,6 +126,8 @@ pub struct QuadBatch {
     rot: Vec<f64>,
     omega: Vec<f64>,
     motor: Vec<f64>,
+    /// Battery state of charge in `[0, 1]`, one component per instance.
+    charge: Vec<f64>,
     /// Coefficients: one block of `NUM_COEFFS * LANES` when `shared`, else per instance.
     coef: Vec<f64>,
     cmd: Vec<f64>,
@@ -173,12 +178,14 @@ impl QuadBatch {
             params: vec![params.clone()],
             shared: true,
             any_air: params.has_air_effects(),
+            any_motor: params.has_motor_effects(),
             any_force: false,
             pos: len(3)?,
             vel: len(3)?,
             rot: len(9)?,
             omega: len(3)?,
             motor: len(4)?,
+            charge: try_vec(nb * LANES, 1.0).map_err(oom)?,
             coef: vec![0.0; NUM_COEFFS * LANES],
             cmd: len(4)?,
             force: len(3)?,
@@ -326,6 +333,7 @@ impl QuadBatch {
             self.unshare()?;
         }
         self.any_air |= params.has_air_effects();
+        self.any_motor |= params.has_motor_effects();
         self.write_coeffs(i, params);
         self.params[i] = params.clone();
         Ok(())
@@ -397,16 +405,51 @@ impl QuadBatch {
         self.put_state(i, s);
         self.put_cmd(i, s.m);
         self.put_force(i, [0.0; 3]);
+        self.charge[i] = 1.0;
     }
 
-    /// Puts instance `i` back to [`QuadBatch::hover_state`] with hover commands and no force.
+    /// Puts instance `i` back to [`QuadBatch::hover_state`] with hover commands, no force and
+    /// a full battery.
     pub fn reset_env(&mut self, i: usize) -> Result<()> {
         self.check_env(i)?;
         let p = self.params(i).clone();
         self.put_state(i, &Self::hover_state(&p));
         self.put_cmd(i, p.hover_speeds());
         self.put_force(i, [0.0; 3]);
+        self.charge[i] = 1.0;
         Ok(())
+    }
+
+    /// Battery state of charge of instance `i`, in `[0, 1]` (1 = full; it drains only with a
+    /// `battery_capacity`, see `motor.rs`).
+    pub fn charge(&self, i: usize) -> f64 {
+        self.charge[i]
+    }
+
+    /// Copies every instance's state of charge into `out` (`n` long).
+    pub fn read_charge(&self, out: &mut [f64]) {
+        assert_eq!(out.len(), self.n, "out: wrong length");
+        out.copy_from_slice(&self.charge[..self.n]);
+    }
+
+    /// Sets the state of charge of instance `i` (in `[0, 1]`); resets refill it.
+    pub fn set_charge(&mut self, i: usize, q: f64) -> Result<()> {
+        self.check_env(i)?;
+        if !(q.is_finite() && (0.0..=1.0).contains(&q)) {
+            return Err(SimError::InvalidValue {
+                arg: "charge",
+                expected: "a state of charge in [0, 1] (1 = full battery)".into(),
+                got: format!("{q}"),
+            });
+        }
+        self.charge[i] = q;
+        Ok(())
+    }
+
+    /// Battery terminal voltage of instance `i` under the load of its current motor speeds,
+    /// V, and the current drawn, A ([`QuadParams::battery_voltage`]).
+    pub fn battery_voltage(&self, i: usize) -> (f64, f64) {
+        self.params(i).battery_voltage(self.charge[i], self.state(i).m)
     }
 
     /// Copies quantity `q` of all instances, row-major `(n, dim)`, into `out`.
@@ -627,8 +670,8 @@ impl QuadBatch {
 
     /// `step`, first holding the commands `rows` unless empty (already checked).
     fn step_rows(&mut self, rows: &[f64], substeps: usize) {
-        let (dt, gyro, air) = (self.dt, self.model == Model::Rigid, self.any_air);
-        let kernel = select_kernel(self.integrator, gyro, air);
+        let (dt, gyro) = (self.dt, self.model == Model::Rigid);
+        let kernel = select_kernel(self.integrator, gyro, self.any_air, self.any_motor);
         let chunk = CHUNK_BLOCKS * LANES;
         let (coef, shared) = (&self.coef[..], self.shared);
         let run = move |first: usize, mut c: Chunks<'_>| -> std::result::Result<(), ()> {
