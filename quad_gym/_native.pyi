@@ -94,6 +94,32 @@ class QuadParams:
         """Per-motor thrust and torque multipliers (1 = nominal rotor)."""
     def ground_effect_gain(self, z: float) -> float:
         """Thrust gain of the ground effect at height z (m) over z = 0."""
+    @property
+    def thrust_curve(self) -> tuple[float, float]:
+        """Thrust-curve shape (c1, c2), dimensionless ((0, 0) = constant coefficients)."""
+    @property
+    def motor_kv(self) -> float:
+        """Motor speed per volt of the voltage cap, rad/s/V (0 = no cap)."""
+    @property
+    def battery_capacity(self) -> float:
+        """Battery charge when full, C (A s; 0 = never drains)."""
+    @property
+    def battery_resistance(self) -> float:
+        """Battery internal resistance, ohm (0 = no sag)."""
+    @property
+    def battery_ocv(self) -> list[float]:
+        """Open-circuit voltage at states of charge 0, 0.1, ..., 1, V (11 values)."""
+    @property
+    def power_draw(self) -> tuple[float, float]:
+        """Electrical power (P0 W, kappa W/N): P = P0 + kappa * total rotor thrust."""
+    def rotor_thrust(self, w: float) -> float:
+        """Thrust of one nominal rotor at speed w (rad/s), N, with the thrust curve."""
+    def reachable_speed(self, v: float) -> float:
+        """Largest motor speed magnitude at supply voltage v (V), rad/s."""
+    def battery_voltage(
+        self, charge: float, motor_speeds: tuple[float, float, float, float] | list[float]
+    ) -> tuple[float, float]:
+        """(terminal voltage V, current A) at state of charge `charge` and rotor speeds."""
 
 class Sim:
     """A batch of n quadcopters (see docs/sim-api.md)."""
@@ -141,6 +167,14 @@ class Sim:
     def motor_speeds(self) -> npt.NDArray[np.float64]: ...
     def finite(self) -> npt.NDArray[np.bool_]:
         """bool (n,): each instance's state is finite (stepping never checks it)."""
+    @property
+    def battery_charge(self) -> npt.NDArray[np.float64]:
+        """(n,) state of charge in [0, 1] (1 = full; `reset` refills it)."""
+    @property
+    def battery_voltage(self) -> npt.NDArray[np.float64]:
+        """(n,) battery terminal voltage, V, under the load of the current motor speeds."""
+    def set_battery_charge(self, charge: float | _ArrayLike, env_ids: _EnvIds = None) -> None:
+        """State of charge in [0, 1] for `env_ids` (all by default): one number or one each."""
     def set_state(
         self,
         position: _ArrayLike | None = None,

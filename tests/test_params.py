@@ -64,8 +64,12 @@ def assert_reads_the_core(params):
     np.testing.assert_allclose(
         b * (core.k2 * MOTOR_SPINS), core.mixer(), rtol=1e-15, atol=1e-15 * core.k2
     )
-    # The forward mixer gives the core's hover balance: weight carried, no torque.
-    thrust, torque = motor_speeds_to_wrench(np.array(core.hover_speeds()), p)
+    # The forward mixer gives the core's hover balance: weight carried, no torque. It keeps
+    # k2 constant, so with a thrust curve it balances at the curve-free hover speed.
+    speeds = np.array(core.hover_speeds())
+    if core.thrust_curve != (0.0, 0.0):
+        speeds = np.sqrt(core.hover_thrust() / (4.0 * core.k2)) * MOTOR_SPINS
+    thrust, torque = motor_speeds_to_wrench(speeds, p)
     assert thrust == pytest.approx(core.hover_thrust(), rel=1e-12)
     np.testing.assert_allclose(torque, 0.0, atol=1e-12 * core.hover_thrust())
 

@@ -71,6 +71,9 @@ class VehicleParams:
             (None: its default), which the baselines ignore.
         motor_scale: Per-motor thrust and torque multipliers of ``quad_gym.QuadParams``
             (None: all 1), which :func:`allocation_matrix` includes.
+        thrust_curve, motor_kv, battery_capacity, battery_resistance, battery_ocv,
+            power_draw: The motor and battery model of ``quad_gym.QuadParams`` (None: its
+            default), which the baselines ignore (their mixer keeps ``k2`` constant).
     """
 
     mass: float
@@ -87,6 +90,12 @@ class VehicleParams:
     rotor_radius: float | None = None
     rotor_drag: tuple[float, float, float] | None = None
     motor_scale: tuple[float, float, float, float] | None = None
+    thrust_curve: tuple[float, float] | None = None
+    motor_kv: float | None = None
+    battery_capacity: float | None = None
+    battery_resistance: float | None = None
+    battery_ocv: tuple[float, ...] | None = None
+    power_draw: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         """Convert fields to floats and arrays, and validate them with the simulator's own
@@ -107,7 +116,13 @@ class VehicleParams:
             # None stands for the core's default only where it is the field's default.
             if f.name in ("inertia", "drag", "layout") or (value is None and f.default is None):
                 continue
-            vector = {"rotor_drag": "3 numbers", "motor_scale": "4 numbers"}
+            vector = {
+                "rotor_drag": "3 numbers",
+                "motor_scale": "4 numbers",
+                "thrust_curve": "2 numbers",
+                "battery_ocv": "11 numbers",
+                "power_draw": "2 numbers",
+            }
             try:
                 if f.name in vector:
                     value = tuple(float(x) for x in value)

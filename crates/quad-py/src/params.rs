@@ -25,41 +25,29 @@ pub struct PyQuadParams {
     pub inner: QuadParams,
 }
 
+/// `N` numbers for key `key` from a sequence or array; `what` says what is expected.
+fn numbers<const N: usize>(
+    py: Python<'_>,
+    key: &str,
+    v: &Bound<'_, PyAny>,
+    what: &str,
+) -> PyResult<[f64; N]> {
+    if v.is_instance_of::<PyString>() {
+        return Err(type_error(py, format!("{key}: expected {what}, got str")));
+    }
+    let xs: Vec<f64> = v
+        .extract()
+        .or_else(|_| v.call_method0("tolist").and_then(|l| l.extract()))
+        .map_err(|_| type_error(py, format!("{key}: expected {what}")))?;
+    xs.try_into().map_err(|xs: Vec<f64>| {
+        value_error(py, format!("{key}: expected {what}, got {}", xs.len()))
+    })
+}
+
 fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
     let f = |v: &Bound<'_, PyAny>| -> PyResult<f64> { number(py, key, v) };
-    let f3 = |v: &Bound<'_, PyAny>| -> PyResult<[f64; 3]> {
-        if v.is_instance_of::<PyString>() {
-            return Err(type_error(
-                py,
-                format!("{key}: expected 3 numbers, got str"),
-            ));
-        }
-        let xs: Vec<f64> = v
-            .extract()
-            .or_else(|_| v.call_method0("tolist").and_then(|l| l.extract()))
-            .map_err(|_| type_error(py, format!("{key}: expected 3 numbers")))?;
-        xs.try_into().map_err(|xs: Vec<f64>| {
-            value_error(py, format!("{key}: expected 3 numbers, got {}", xs.len()))
-        })
-    };
-    let f4 = |v: &Bound<'_, PyAny>| -> PyResult<[f64; 4]> {
-        if v.is_instance_of::<PyString>() {
-            return Err(type_error(
-                py,
-                format!("{key}: expected 4 numbers, one per motor, got str"),
-            ));
-        }
-        let xs: Vec<f64> = v
-            .extract()
-            .or_else(|_| v.call_method0("tolist").and_then(|l| l.extract()))
-            .map_err(|_| type_error(py, format!("{key}: expected 4 numbers, one per motor")))?;
-        xs.try_into().map_err(|xs: Vec<f64>| {
-            value_error(
-                py,
-                format!("{key}: expected 4 numbers, one per motor, got {}", xs.len()),
-            )
-        })
-    };
+    let f3 = |v: &Bound<'_, PyAny>| numbers::<3>(py, key, v, "3 numbers");
+    let f4 = |v: &Bound<'_, PyAny>| numbers::<4>(py, key, v, "4 numbers, one per motor");
     match key {
         "mass" => p.mass = f(v)?,
         "inertia" => p.inertia = f3(v)?,
@@ -74,6 +62,19 @@ fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) 
         "rotor_radius" => p.rotor_radius = f(v)?,
         "rotor_drag" => p.rotor_drag = f3(v)?,
         "motor_scale" => p.motor_scale = f4(v)?,
+        "thrust_curve" => p.thrust_curve = numbers::<2>(py, key, v, "2 numbers (c1, c2)")?,
+        "motor_kv" => p.motor_kv = f(v)?,
+        "battery_capacity" => p.battery_capacity = f(v)?,
+        "battery_resistance" => p.battery_resistance = f(v)?,
+        "battery_ocv" => {
+            p.battery_ocv = numbers::<11>(
+                py,
+                key,
+                v,
+                "11 numbers, the open-circuit voltage at charge 0, 0.1, ..., 1",
+            )?
+        }
+        "power_draw" => p.power_draw = numbers::<2>(py, key, v, "2 numbers (P0, kappa)")?,
         "layout" => {
             let s: String = v
                 .extract()
@@ -161,6 +162,12 @@ pub fn to_dict<'py>(py: Python<'py>, p: &QuadParams) -> PyResult<Bound<'py, PyDi
     d.set_item("rotor_radius", p.rotor_radius)?;
     d.set_item("rotor_drag", p.rotor_drag.to_vec())?;
     d.set_item("motor_scale", p.motor_scale.to_vec())?;
+    d.set_item("thrust_curve", p.thrust_curve.to_vec())?;
+    d.set_item("motor_kv", p.motor_kv)?;
+    d.set_item("battery_capacity", p.battery_capacity)?;
+    d.set_item("battery_resistance", p.battery_resistance)?;
+    d.set_item("battery_ocv", p.battery_ocv.to_vec())?;
+    d.set_item("power_draw", p.power_draw.to_vec())?;
     Ok(d)
 }
 
@@ -189,8 +196,9 @@ impl PyQuadParams {
         })
     }
 
-    /// A preset by name: "generic" (1 kg, 0.23 m arms, plus layout), "crazyflie" or
-    /// "crazyflie_aero" (the Crazyflie with its ground effect and rotor drag on).
+    /// A preset by name: "generic" (1 kg, 0.23 m arms, plus layout), "crazyflie",
+    /// "crazyflie_aero" (the Crazyflie with its ground effect and rotor drag on) or
+    /// "crazyflie_full" (those, its thrust curve, voltage cap and battery too).
     #[staticmethod]
     #[pyo3(signature = (name))]
     fn preset(py: Python<'_>, name: &Bound<'_, PyAny>) -> PyResult<Self> {
@@ -346,14 +354,61 @@ impl PyQuadParams {
     fn ground_effect_gain(&self, z: f64) -> f64 {
         self.inner.ground_effect_gain(z)
     }
+    /// Thrust-curve shape (c1, c2): coefficients times (1 + c1 x + c2 x^2) / (1 + c1 + c2),
+    /// x = |w| / max_motor_speed ((0, 0) = constant).
+    #[getter]
+    fn thrust_curve(&self) -> (f64, f64) {
+        let [a, b] = self.inner.thrust_curve;
+        (a, b)
+    }
+    /// Motor speed per volt of the voltage cap, rad/s/V (0 = no cap).
+    #[getter]
+    fn motor_kv(&self) -> f64 {
+        self.inner.motor_kv
+    }
+    /// Battery charge when full, C (A s; 0 = never drains).
+    #[getter]
+    fn battery_capacity(&self) -> f64 {
+        self.inner.battery_capacity
+    }
+    /// Battery internal resistance, ohm (0 = no sag under load).
+    #[getter]
+    fn battery_resistance(&self) -> f64 {
+        self.inner.battery_resistance
+    }
+    /// Open-circuit voltage at states of charge 0, 0.1, ..., 1, V (11 values).
+    #[getter]
+    fn battery_ocv(&self) -> Vec<f64> {
+        self.inner.battery_ocv.to_vec()
+    }
+    /// Electrical power (P0, kappa): P = P0 + kappa * total rotor thrust, W and W/N.
+    #[getter]
+    fn power_draw(&self) -> (f64, f64) {
+        let [a, b] = self.inner.power_draw;
+        (a, b)
+    }
+    /// Thrust of one nominal rotor at speed w (rad/s), N, with the thrust curve.
+    fn rotor_thrust(&self, w: f64) -> f64 {
+        self.inner.rotor_thrust(w)
+    }
+    /// Largest motor speed magnitude at supply voltage v (V), rad/s.
+    fn reachable_speed(&self, v: f64) -> f64 {
+        self.inner.reachable_speed(v)
+    }
+    /// (terminal voltage V, current A) of the battery at state of charge `charge` with the
+    /// rotors at signed speeds `motor_speeds` (4 values, rad/s).
+    fn battery_voltage(&self, charge: f64, motor_speeds: [f64; 4]) -> (f64, f64) {
+        self.inner.battery_voltage(charge, motor_speeds)
+    }
 
     fn __repr__(&self) -> String {
         let p = &self.inner;
         format!(
-            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={}, drag={:?}, layout='{}', ground_effect={}, rotor_radius={}, rotor_drag={:?}, motor_scale={:?})",
+            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={}, drag={:?}, layout='{}', ground_effect={}, rotor_radius={}, rotor_drag={:?}, motor_scale={:?}, thrust_curve={:?}, motor_kv={}, battery_capacity={}, battery_resistance={}, battery_ocv={:?}, power_draw={:?})",
             p.mass, p.inertia, p.arm_length, p.k1, p.k2, p.gravity, p.max_motor_speed,
             p.motor_time_constant, p.drag, p.layout, p.ground_effect, p.rotor_radius, p.rotor_drag,
-            p.motor_scale
+            p.motor_scale, p.thrust_curve, p.motor_kv, p.battery_capacity, p.battery_resistance,
+            p.battery_ocv, p.power_draw
         )
     }
 

@@ -238,6 +238,67 @@ impl PySim {
         })
     }
 
+    /// Fresh float64 (n,): each instance's battery state of charge in [0, 1] (1 = full).
+    /// It drains only with a `battery_capacity`; `reset` refills it.
+    #[getter]
+    fn battery_charge<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let py = slf.py();
+        entry(slf, "Sim.battery_charge", |s| {
+            let mut out = alloc(py, "Sim.battery_charge", s.batch.len(), 0.0)?;
+            s.batch.read_charge(&mut out);
+            Ok(out.into_pyarray(py))
+        })
+    }
+
+    /// Fresh float64 (n,): each instance's battery terminal voltage, V, under the load of
+    /// its current motor speeds (see docs/conventions.md, "Motors and battery").
+    #[getter]
+    fn battery_voltage<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let py = slf.py();
+        entry(slf, "Sim.battery_voltage", |s| {
+            let mut out = alloc(py, "Sim.battery_voltage", s.batch.len(), 0.0)?;
+            for (i, v) in out.iter_mut().enumerate() {
+                *v = s.batch.battery_voltage(i).0;
+            }
+            Ok(out.into_pyarray(py))
+        })
+    }
+
+    /// Sets the battery state of charge of `env_ids` (all by default): `charge` is one
+    /// number in [0, 1] or one per selected env. Checked before anything is written.
+    #[pyo3(signature = (charge, env_ids = None))]
+    fn set_battery_charge(
+        slf: &Bound<'_, Self>,
+        charge: &Bound<'_, PyAny>,
+        env_ids: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let py = slf.py();
+        entry_mut(slf, "Sim.set_battery_charge", |s| {
+            let ids = crate::convert::env_ids(py, env_ids, s.batch.len())?;
+            if let Some(e) = &ids {
+                s.batch.check_env_list(e).py_err(py)?;
+            }
+            let ids = ids.unwrap_or_else(|| (0..s.batch.len()).collect());
+            let values = if charge.is_instance_of::<pyo3::types::PyFloat>()
+                || charge.is_instance_of::<pyo3::types::PyInt>()
+            {
+                vec![number(py, "charge", charge)?; ids.len()]
+            } else {
+                rows(py, charge, "charge", ids.len(), &[], false)?
+            };
+            if let Some(bad) = values.iter().find(|q| !(q.is_finite() && (0.0..=1.0).contains(*q))) {
+                return Err(value_error(
+                    py,
+                    format!("charge: expected a state of charge in [0, 1] (1 = full battery), got {bad}"),
+                ));
+            }
+            for (&i, &q) in ids.iter().zip(&values) {
+                s.batch.set_charge(i, q).py_err(py)?;
+            }
+            Ok(())
+        })
+    }
+
     /// Fresh bool (n,): whether each instance's state (position, velocity, rotation, body
     /// rates, motor speeds) is finite. `step` never checks: commands the airframe cannot
     /// follow at a large `dt` diverge to inf and NaN without an error.
@@ -294,7 +355,7 @@ impl PySim {
     }
 
     /// Puts the selected envs (all by default) back to rest at the origin: level, motors at
-    /// hover speed, commands at hover, no external force.
+    /// hover speed, commands at hover, no external force, a full battery.
     #[pyo3(signature = (env_ids = None))]
     fn reset(slf: &Bound<'_, Self>, env_ids: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
         let py = slf.py();
