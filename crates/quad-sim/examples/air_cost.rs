@@ -1,4 +1,4 @@
-//! Physics steps per second of `QuadBatch::step` with each air effect off and on:
+//! Physics steps per second of `QuadBatch::step` with each air and motor effect off and on:
 //! `cargo run --release -p quad-sim --example air_cost [N] [reps]` (N = 4096, one thread,
 //! 10 substeps, both integrators, the Crazyflie near the ground so the ground effect acts).
 //!
@@ -13,6 +13,7 @@ const SUBSTEPS: usize = 10;
 fn settings() -> Vec<(&'static str, QuadParams)> {
     let off = QuadParams::crazyflie();
     let aero = QuadParams::crazyflie_aero();
+    let full = QuadParams::crazyflie_full();
     vec![
         ("off", off.clone()),
         (
@@ -36,7 +37,29 @@ fn settings() -> Vec<(&'static str, QuadParams)> {
                 ..off.clone()
             },
         ),
-        ("all (crazyflie_aero)", aero),
+        ("all air (crazyflie_aero)", aero),
+        (
+            "thrust curve",
+            QuadParams {
+                thrust_curve: full.thrust_curve,
+                ..off.clone()
+            },
+        ),
+        (
+            "voltage cap",
+            QuadParams {
+                motor_kv: full.motor_kv,
+                ..off.clone()
+            },
+        ),
+        (
+            "battery",
+            QuadParams {
+                battery_capacity: full.battery_capacity,
+                ..off.clone()
+            },
+        ),
+        ("all (crazyflie_full)", full),
     ]
 }
 

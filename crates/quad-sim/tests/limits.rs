@@ -34,14 +34,14 @@ fn a_batch_that_cannot_be_allocated_is_an_error_with_the_bytes_needed() {
         SimError::OutOfMemory {
             arg: "n", bytes, ..
         } => {
-            assert_eq!(*bytes, (1u128 << 42) * 232)
+            assert_eq!(*bytes, (1u128 << 42) * 240)
         }
         _ => panic!("{e}"),
     }
     let msg = e.to_string();
     assert!(
         msg.starts_with("n: expected a size that fits in memory, got 4398046511104 quadcopters")
-            && msg.contains("1020346790576128 bytes (1020.3 TB)")
+            && msg.contains("1055531162664960 bytes (1055.5 TB)")
             && msg.ends_with("use a smaller n"),
         "{msg}"
     );
