@@ -105,7 +105,7 @@ def test_charge_after_a_known_constant_current_for_a_known_time():
         ({"battery_capacity": float("nan")}, ValueError, "battery_capacity: expected"),
         ({"battery_resistance": -0.1}, ValueError, "battery_resistance: expected"),
         ({"battery_ocv": [4.0] * 10}, ValueError, r"battery_ocv: expected 11 numbers.*got 10"),
-        ({"battery_ocv": [3.0 + 0.1 * k for k in range(11)][::-1]}, ValueError, r"battery_ocv\[1\]"),
+        ({"battery_ocv": [4.0 - 0.1 * k for k in range(11)]}, ValueError, r"battery_ocv\[1\]"),
         ({"power_draw": (1.0, -2.0)}, ValueError, r"power_draw\[1\]: expected"),
     ],
 )

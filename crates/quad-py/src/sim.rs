@@ -286,7 +286,10 @@ impl PySim {
             } else {
                 rows(py, charge, "charge", ids.len(), &[], false)?
             };
-            if let Some(bad) = values.iter().find(|q| !(q.is_finite() && (0.0..=1.0).contains(*q))) {
+            if let Some(bad) = values
+                .iter()
+                .find(|q| !(q.is_finite() && (0.0..=1.0).contains(*q)))
+            {
                 return Err(value_error(
                     py,
                     format!("charge: expected a state of charge in [0, 1] (1 = full battery), got {bad}"),

@@ -105,8 +105,12 @@ pub fn step_euler<T: Real, const GYRO: bool, const AIR: bool, const MOTOR: bool>
     let (m0, _, m1) = motor_profile(c, st.m, cmd);
     // The ground effect at the start and at the predicted end height.
     let z1 = st.p[2] + dt * st.v[2];
-    let (t0, tau0) = at_height::<T, AIR>(c, thrust_torque(c, rotor_squares::<T, MOTOR>(c, m0)), st.p[2]);
-    let (t1, tau1) = at_height::<T, AIR>(c, thrust_torque(c, rotor_squares::<T, MOTOR>(c, m1)), z1);
+    let (s0, s1) = (
+        rotor_squares::<T, MOTOR>(c, m0),
+        rotor_squares::<T, MOTOR>(c, m1),
+    );
+    let (t0, tau0) = at_height::<T, AIR>(c, thrust_torque(c, s0), st.p[2]);
+    let (t1, tau1) = at_height::<T, AIR>(c, thrust_torque(c, s1), z1);
     let half = T::splat(0.5) * dt;
 
     // Body rates: Heun (paper's "improved Newton's method" on eqs. 50-52).

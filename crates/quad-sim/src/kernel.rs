@@ -354,10 +354,18 @@ pub fn step_single_charged(
     macro_rules! go {
         ($rk4:literal, $g:literal) => {
             match (air, motor) {
-                (false, false) => substep::<$rk4, $g, false, false>(&c, state, charge, cmd, fext, dt, exact),
-                (true, false) => substep::<$rk4, $g, true, false>(&c, state, charge, cmd, fext, dt, exact),
-                (false, true) => substep::<$rk4, $g, false, true>(&c, state, charge, cmd, fext, dt, exact),
-                (true, true) => substep::<$rk4, $g, true, true>(&c, state, charge, cmd, fext, dt, exact),
+                (false, false) => {
+                    substep::<$rk4, $g, false, false>(&c, state, charge, cmd, fext, dt, exact)
+                }
+                (true, false) => {
+                    substep::<$rk4, $g, true, false>(&c, state, charge, cmd, fext, dt, exact)
+                }
+                (false, true) => {
+                    substep::<$rk4, $g, false, true>(&c, state, charge, cmd, fext, dt, exact)
+                }
+                (true, true) => {
+                    substep::<$rk4, $g, true, true>(&c, state, charge, cmd, fext, dt, exact)
+                }
             }
         };
     }

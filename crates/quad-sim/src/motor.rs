@@ -51,18 +51,18 @@ pub const CRAZYFLIE_CAPACITY: f64 = 0.250 * 3600.0;
 
 /// Crazyflie thrust-curve shape `(c1, c2)`: the least-squares fit of
 /// `k2 (1 + c1 x + c2 x^2)` to the thrust per rotor over speed squared of the 15 rows
-/// with the rotors turning in Bitcraze's 2015 table (`x` = RPM / 21,702), within 2.4% of
-/// each row.
+/// with the rotors turning in Bitcraze's 2015 table (`x` = RPM / 21,702; docs/conventions.md
+/// gives the fit's residuals).
 pub const CRAZYFLIE_THRUST_CURVE: [f64; 2] = [0.8524, -0.3892];
 
 /// Crazyflie electrical power `(P0, kappa)`: the straight-line fit of voltage times current
-/// against total thrust in Bitcraze's 2015 table, 1.07 W with the rotors at rest and
-/// 23.96 W per N of thrust (within 0.16 W of each row).
+/// against total thrust in Bitcraze's 2015 table: W with the rotors at rest, W per N of
+/// thrust.
 pub const CRAZYFLIE_POWER_DRAW: [f64; 2] = [1.07, 23.96];
 
 /// Crazyflie supply resistance, ohm: the slope of voltage against current in Bitcraze's 2015
-/// table (4.03 V at no load, within 0.03 V of each row). That rig ran on a bench supply, so
-/// this is its leads' resistance, of the order of a 250 mAh cell's.
+/// table. That rig ran on a bench supply, so this is its leads' resistance, which stands in
+/// for the cell's (no published figure for the 250 mAh cell).
 pub const CRAZYFLIE_RESISTANCE: f64 = 0.163;
 
 /// Full-charge open-circuit voltage the Crazyflie's `max_motor_speed` is taken to be reached
@@ -169,7 +169,11 @@ pub fn check(p: &QuadParams) -> Result<()> {
     // Thrust x^2 f(x) rises on (0, 1] iff 2 + 3 c1 x + 4 c2 x^2 > 0 there: at both ends and,
     // when the parabola opens upward, at its vertex.
     let q = |x: f64| 2.0 + 3.0 * c1 * x + 4.0 * c2 * x * x;
-    let vertex = if c2 > 0.0 { -3.0 * c1 / (8.0 * c2) } else { -1.0 };
+    let vertex = if c2 > 0.0 {
+        -3.0 * c1 / (8.0 * c2)
+    } else {
+        -1.0
+    };
     let rising = q(1.0) > 0.0 && (!(0.0..=1.0).contains(&vertex) || q(vertex) > 0.0);
     if !(c1.is_finite() && c2.is_finite() && rising) {
         return Err(SimError::InvalidParam {
@@ -308,7 +312,10 @@ mod tests {
         let (k_ref, f_ref) = (k(ROWS[12]), f(ROWS[12].0));
         for row in ROWS {
             let (measured, model) = (k(row) / k_ref, f(row.0) / f_ref);
-            assert!((model / measured - 1.0).abs() < 0.05, "{row:?}: {model} vs {measured}");
+            assert!(
+                (model / measured - 1.0).abs() < 0.05,
+                "{row:?}: {model} vs {measured}"
+            );
         }
     }
 

@@ -31,7 +31,11 @@ fn thrust_at_a_known_speed_with_the_curve() {
         assert!((p.rotor_thrust(w) - want).abs() <= 1e-15 * want);
         // The reaction torque follows the same factor.
         let yaw = -p.k1 * want / p.k2;
-        assert!((tau[2] - yaw).abs() <= 1e-14 * yaw.abs(), "{} vs {yaw}", tau[2]);
+        assert!(
+            (tau[2] - yaw).abs() <= 1e-14 * yaw.abs(),
+            "{} vs {yaw}",
+            tau[2]
+        );
     }
     let wm = p.max_motor_speed;
     assert!((p.rotor_thrust(wm) - p.max_rotor_thrust()).abs() < 1e-17);
@@ -78,9 +82,21 @@ fn speed_cap_at_a_known_voltage() {
         let mut s = QuadBatch::hover_state(&p);
         let mut q = 0.5;
         let full = p.hover_speeds().map(|w| w.signum() * p.max_motor_speed);
-        step_single_charged(&p, &mut s, &mut q, full, [0.0; 3], 1e-6, Model::Rigid, integ);
+        step_single_charged(
+            &p,
+            &mut s,
+            &mut q,
+            full,
+            [0.0; 3],
+            1e-6,
+            Model::Rigid,
+            integ,
+        );
         for w in s.m {
-            assert!((w.abs() - cap).abs() <= 1e-12 * cap, "{integ}: {w} vs {cap}");
+            assert!(
+                (w.abs() - cap).abs() <= 1e-12 * cap,
+                "{integ}: {w} vs {cap}"
+            );
         }
         // Below the cap a command passes unchanged.
         let low = p.hover_speeds();
@@ -103,7 +119,11 @@ fn sag_at_a_known_current() {
     assert!((v - (v_oc - i * p.battery_resistance)).abs() < 1e-14, "{v}");
     // Hover draws P = P0 + kappa M g.
     let power = p.power_draw[0] + p.power_draw[1] * p.hover_thrust();
-    assert!((v * i - power).abs() < 1e-12 * power, "{} vs {power}", v * i);
+    assert!(
+        (v * i - power).abs() < 1e-12 * power,
+        "{} vs {power}",
+        v * i
+    );
 }
 
 #[test]
@@ -149,7 +169,8 @@ fn crazyflie_full_hover_speed_and_thrust_to_weight_match_published_figures() {
     let twr = 4.0 * p.rotor_thrust(wf) / p.hover_thrust();
     assert!((twr - 2.25).abs() < 0.01, "thrust-to-weight {twr}");
     // Curve shape: Bitcraze's table has 7.9 g and 46.0 g (four rotors) at 9,374 and 21,692
-    // RPM; the fit, within 2.4% of each row, gives their coefficients' ratio within 5%.
+    // RPM; the least-squares fit leaves each row a small residual, so their ratio is kept to
+    // within 5%.
     let k = |rpm: f64| curve_factor(p.thrust_curve, p.max_motor_speed, rpm * RPM);
     let measured = (7.9 / 9_374f64.powi(2)) / (46.0 / 21_692f64.powi(2));
     assert!((k(9_374.0) / k(21_692.0) / measured - 1.0).abs() < 0.05);
@@ -192,7 +213,11 @@ fn simd_path_matches_scalar_reference_bitwise_with_the_motor_model() {
             .map(|i| {
                 let mut s = QuadBatch::hover_state(&p);
                 s.p[2] = 0.01 * i as f64;
-                s.w = if i == 5 || i == 6 { [60.0, -40.0, 30.0] } else { [0.0; 3] };
+                s.w = if i == 5 || i == 6 {
+                    [60.0, -40.0, 30.0]
+                } else {
+                    [0.0; 3]
+                };
                 b.set_state(i, &s).unwrap();
                 b.set_charge(i, 0.2 + 0.07 * i as f64).unwrap();
                 (s, 0.2 + 0.07 * i as f64)
@@ -245,7 +270,10 @@ fn set_charge_rejects_values_outside_zero_to_one() {
     let mut b = QuadBatch::new(&p, 2, 0.002, Model::Rigid, Integrator::Euler, 1).unwrap();
     for bad in [-0.1, 1.5, f64::NAN] {
         let e = b.set_charge(0, bad).unwrap_err().to_string();
-        assert!(e.starts_with("charge: expected a state of charge in [0, 1]"), "{e}");
+        assert!(
+            e.starts_with("charge: expected a state of charge in [0, 1]"),
+            "{e}"
+        );
     }
     assert!(b.set_charge(2, 0.5).is_err());
     assert_eq!(b.charge(0), 1.0);

@@ -9,7 +9,7 @@
 //!
 //! Shared parameters: while every instance has the same airframe (no domain randomisation),
 //! the batch keeps one copy of the parameters and one block of coefficients, read by every
-//! block: 432 bytes less per instance and coefficient loads that stay in L1. The first
+//! block: 760 bytes less per instance and coefficient loads that stay in L1. The first
 //! [`QuadBatch::set_params`] with different parameters gives every instance its own copy.
 //! Both layouts hold the same numbers, so trajectories do not depend on which is in use.
 //!
@@ -449,7 +449,8 @@ impl QuadBatch {
     /// Battery terminal voltage of instance `i` under the load of its current motor speeds,
     /// V, and the current drawn, A ([`QuadParams::battery_voltage`]).
     pub fn battery_voltage(&self, i: usize) -> (f64, f64) {
-        self.params(i).battery_voltage(self.charge[i], self.state(i).m)
+        self.params(i)
+            .battery_voltage(self.charge[i], self.state(i).m)
     }
 
     /// Copies quantity `q` of all instances, row-major `(n, dim)`, into `out`.
