@@ -240,7 +240,7 @@ pub fn hover_speed_with_curve(p: &QuadParams) -> f64 {
     let w = p.max_motor_speed;
     let need = p.mass * p.gravity / (4.0 * p.k2 * w * w);
     let thrust = |x: f64| curve_factor(p.thrust_curve, 1.0, x) * x * x;
-    if !(need < 1.0) {
+    if need >= 1.0 || need.is_nan() {
         return (p.mass * p.gravity / (4.0 * p.k2)).sqrt();
     }
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
