@@ -114,11 +114,12 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ``waypoint_radius``, ``success_radius``, ``reward``, ``max_tilt_deg``,
     ``max_distance``, ``ground``, ``domain_randomization``, ``motor_time_constant``,
     ``motor_scale``, ``wind_speed``, ``gust_std``, ``gust_tau``, ``wind_coefficient``,
-    ``wind_schedule``, ``gust_bursts``, ``obs_noise``, ``action_delay``, ``obs_delay``) plus ``num_threads`` (core worker threads, None = all cores) and
-    ``render_mode`` (None, ``"rgb_array"`` or ``"human"``). An unknown name raises
-    ``TypeError`` naming it; a bad value raises ``ValueError``. ``step`` before the first
-    ``reset`` raises ``QuadGymResetNeeded``, ``step`` or ``reset`` after ``close``
-    ``QuadGymClosedError`` (docs/reliability.md lists every error).
+    ``wind_schedule``, ``gust_bursts``, ``obs_noise``, ``action_delay``, ``obs_delay``)
+    plus ``num_threads`` (core worker threads, None = all cores) and ``render_mode``
+    (None, ``"rgb_array"`` or ``"human"``). An unknown name raises ``TypeError`` naming
+    it; a bad value raises ``ValueError``. ``step`` before the first ``reset`` raises
+    ``QuadGymResetNeeded``, ``step`` or ``reset`` after ``close`` ``QuadGymClosedError``
+    (docs/reliability.md lists every error).
 
     ## Version History
     * v0: initial release.

@@ -262,6 +262,13 @@ config_values = {
         ),
     ),
     "action_delay": st.integers(0, 10_001),
+    "obs_delay": st.integers(0, 10_001),
+    "wind_schedule": st.one_of(
+        st.none(), hnp.arrays(np.float64, st.tuples(st.integers(0, 3), st.integers(3, 5)))
+    ),
+    "gust_bursts": st.one_of(
+        st.none(), hnp.arrays(np.float64, st.tuples(st.integers(0, 3), st.integers(2, 4)))
+    ),
     "num_threads": st.one_of(st.none(), st.integers(0, 3)),
     "render_mode": st.sampled_from([None, None, None, "human", 3]),
 }
@@ -298,8 +305,11 @@ actions = st.one_of(
         junk, st.dictionaries(st.sampled_from(["reset_mask", "x"]), junk, max_size=1)
     ),
     act=actions,
+    force=st.one_of(junk, arrays, hnp.arrays(np.float64, (3, 3), elements=floats)),
 )
-def test_make_vec_raises_clean_errors_and_changes_nothing(num_envs, kwargs, seed, options, act):
+def test_make_vec_raises_clean_errors_and_changes_nothing(
+    num_envs, kwargs, seed, options, act, force
+):
     try:
         env = gym.make_vec(
             "Quad-v0", num_envs=num_envs, vectorization_mode="vector_entry_point", **kwargs
@@ -326,6 +336,12 @@ def test_make_vec_raises_clean_errors_and_changes_nothing(num_envs, kwargs, seed
     except Exception as e:
         check_clean(e)
         assert same(snapshot_core(core), before)
+    before = [*snapshot_core(core), core.external_force()]
+    try:
+        env.unwrapped.set_external_force(force)
+    except Exception as e:
+        check_clean(e)
+        assert same([*snapshot_core(core), core.external_force()], before)
     env.close()
 
 

@@ -32,6 +32,9 @@ REALISM = {
     "gust_std": 0.3,
     "obs_noise": 0.01,
     "action_delay": 2,
+    "obs_delay": 2,
+    "wind_schedule": [(0.0, (0.0, 0.0, 0.0)), (1.0, (2.0, 0.0, 0.0))],
+    "gust_bursts": [(0.5, 1.0, 0.5)],
 }
 STEPS = 2000
 IO = Path("/proc/self/io")
