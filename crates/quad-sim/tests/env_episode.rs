@@ -19,8 +19,8 @@ fn hover_holds(mode: ActionMode) {
     // rad_s actions are float32: the hover speed rounds to about 1e-7 relative, so the quad
     // drifts by a fraction of a millimetre over 10 s; normalized hover (0) is exact.
     let tol = match mode {
-        ActionMode::Normalized => 1e-9,
         ActionMode::RadS => 1e-3,
+        _ => 1e-9,
     };
     for t in 0..1000 {
         env.step_all(a);
@@ -42,7 +42,7 @@ fn hover_holds(mode: ActionMode) {
     // The previous-action observation is the hover action in observation units.
     let row = env.row(0);
     let expect: [f32; 4] = match mode {
-        ActionMode::Normalized => [0.0; 4],
+        ActionMode::Normalized | ActionMode::Ctbr | ActionMode::ThrustTorque => [0.0; 4],
         ActionMode::RadS => {
             let p = env.core.params_of(0).unwrap();
             p.hover_speeds().map(|w| (w / p.max_motor_speed) as f32)

@@ -58,6 +58,22 @@ fn vec4(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 4]> {
     Ok([f.data[0], f.data[1], f.data[2], f.data[3]])
 }
 
+/// A number for all three body axes, or one per axis (roll, pitch, yaw).
+fn per_axis(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
+    let f = floats(py, v, key)?;
+    match f.shape.as_slice() {
+        [] => Ok([f.data[0]; 3]),
+        [3] => Ok([f.data[0], f.data[1], f.data[2]]),
+        s => Err(value_error(
+            py,
+            format!(
+                "{key}: expected a number or 3 numbers (roll, pitch, yaw), got shape {}",
+                shape_str(s)
+            ),
+        )),
+    }
+}
+
 fn points(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 3]>> {
     let f = floats(py, v, key)?;
     if f.shape.len() != 2 || f.shape[1] != 3 || f.shape[0] == 0 {
@@ -154,6 +170,15 @@ pub(super) fn parse_config(
                 cfg.action_mode = name(py, "action_mode", v)?
                     .parse::<ActionMode>()
                     .py_err(py)?
+            }
+            "max_body_rate" => cfg.action_options.max_body_rate = per_axis(py, "max_body_rate", v)?,
+            "rate_gain" => cfg.action_options.rate_gain = per_axis(py, "rate_gain", v)?,
+            "max_torque" => {
+                cfg.action_options.max_torque = if v.is_none() {
+                    None
+                } else {
+                    Some(per_axis(py, "max_torque", v)?)
+                }
             }
             "target" => cfg.target = vec3(py, "target", v)?,
             "init_pos_range" => cfg.init_pos_range = opt_number(py, "init_pos_range", v)?,
@@ -266,6 +291,11 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
     d.set_item("substeps", c.substeps)?;
     d.set_item("max_episode_steps", c.max_episode_steps_resolved())?;
     d.set_item("action_mode", c.action_mode.name())?;
+    let a = &c.action_options;
+    d.set_item("max_body_rate", PyTuple::new(py, a.max_body_rate)?)?;
+    d.set_item("rate_gain", PyTuple::new(py, a.rate_gain)?)?;
+    let max_torque = a.max_torque_resolved(&c.effective_params());
+    d.set_item("max_torque", PyTuple::new(py, max_torque)?)?;
     d.set_item("target", PyTuple::new(py, c.target)?)?;
     d.set_item("init_pos_range", c.init_pos_range_resolved())?;
     d.set_item("init_vel_range", c.init_vel_range_resolved())?;

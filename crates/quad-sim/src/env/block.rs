@@ -4,6 +4,8 @@
 //! arithmetic on lanes runs in loops compiled for AVX2 when the CPU has it (no FMA), so every
 //! lane is bitwise what the scalar path (`group.rs`) gives its instance.
 
+#[cfg(doc)]
+use super::action::ActionMap;
 use super::config::{ActionMode, AutoReset};
 use super::group::{BlockOut, Rows};
 use super::slot::{Ctx, Slot};
@@ -46,7 +48,9 @@ pub(super) fn step_blocks(
         prefetch_slots(next, len, j0 + LANES);
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
         ctx.pre_block(batch, b, block, rows, &mut x)?;
-        batch.step_block(b, ctx.cfg.substeps);
+        if !ctx.action.steps_physics() {
+            batch.step_block(b, ctx.cfg.substeps);
+        }
         let lanes = HoverLanes {
             state: batch.state_block(b),
             a2: &x.a2,
@@ -101,7 +105,8 @@ fn prefetch_slots(slots: *const Slot, len: usize, j: usize) {
 /// [`Ctx::pre`] instance by instance for block `b` of `batch` (its slots `block`, its
 /// `(len, 4)` action rows `actions`), its commands and forces written into the batch: for
 /// what [`Ctx::pre_block`]'s lane-wise map does not cover, and for the scalar path
-/// (`group.rs`), which steps the whole batch afterwards.
+/// (`group.rs`), which steps the whole batch afterwards. In ctbr mode the rate loop steps
+/// the block's physics here ([`ActionMap::command_block`]).
 pub(super) fn pre_each(
     ctx: &Ctx<'_>,
     batch: &mut QuadBatch,
@@ -125,7 +130,8 @@ pub(super) fn pre_each(
         }
     }
     // Finite: mapped from the checked actions (`Ctx::pre`).
-    batch.set_command_block(b, &cmd, block.len());
+    ctx.action
+        .command_block(batch, b, &cmd, block.len(), ctx.cfg.substeps);
     Ok(())
 }
 

@@ -5,6 +5,7 @@
 //! dict into this struct field by field. Settings whose default depends on the task are
 //! `Option`s resolved by the `*_resolved` methods.
 
+pub use super::action::ActionOptions;
 pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
 use super::task::TaskKind;
 use crate::dynamics::Model;
@@ -34,6 +35,9 @@ pub struct EnvConfig {
     pub max_episode_steps: Option<u64>,
     /// How actions map to motor commands.
     pub action_mode: ActionMode,
+    /// Options of the `ctbr` and `thrust_torque` action modes (keys `max_body_rate`,
+    /// `rate_gain`, `max_torque`).
+    pub action_options: ActionOptions,
     /// Hover target, world frame, m (also the centre of the start ball of task `waypoint`).
     pub target: [f64; 3],
     /// Start position offset from the nominal start: uniform in a ball of this radius, m.
@@ -101,6 +105,7 @@ impl Default for EnvConfig {
             substeps: 5,
             max_episode_steps: None,
             action_mode: ActionMode::Normalized,
+            action_options: ActionOptions::default(),
             target: [0.0, 0.0, 2.0],
             init_pos_range: None,
             init_vel_range: None,
@@ -174,7 +179,7 @@ fn positive(arg: &'static str, v: f64) -> Result<()> {
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 31] = [
+    pub const KEYS: [&'static str; 34] = [
         "task",
         "params",
         "model",
@@ -183,6 +188,9 @@ impl EnvConfig {
         "substeps",
         "max_episode_steps",
         "action_mode",
+        "max_body_rate",
+        "rate_gain",
+        "max_torque",
         "target",
         "init_pos_range",
         "init_vel_range",
@@ -308,6 +316,8 @@ impl EnvConfig {
                 format!("{} (physics step {dt} s)", self.control_hz),
             ));
         }
+        self.action_options
+            .validate(self.action_mode, self.physics_dt())?;
         if let Some(m) = self.max_episode_steps {
             if m > u32::MAX as u64 {
                 return Err(invalid("max_episode_steps", "at most 2^32 - 1 steps", m));
@@ -513,6 +523,6 @@ mod tests {
         let mut k: Vec<_> = EnvConfig::KEYS.to_vec();
         k.sort_unstable();
         k.dedup();
-        assert_eq!(k.len(), 31);
+        assert_eq!(k.len(), EnvConfig::KEYS.len());
     }
 }

@@ -200,7 +200,11 @@ fn step_with(ctx: &Ctx<'_>, mut r: StepRows<'_>, scratch: &mut Scratch) -> Resul
             let rows = &actions[4 * j0..4 * (j0 + block.len())];
             super::block::pre_each(ctx, batch, b, block, rows)?;
         }
-        batch.step(ctx.cfg.substeps);
+        if ctx.action.steps_physics() {
+            batch.advance_time(ctx.cfg.substeps);
+        } else {
+            batch.step(ctx.cfg.substeps);
+        }
         batch.read(Quantity::Position, &mut p[..3 * m]);
         batch.read(Quantity::Velocity, &mut v[..3 * m]);
         batch.read(Quantity::Rotation, &mut rot[..9 * m]);

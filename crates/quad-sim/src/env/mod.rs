@@ -17,6 +17,7 @@
 //! Nothing is allocated per step. Instance `i` draws only from its own stream, in an order
 //! fixed by its own history, so results are bitwise independent of N and the thread count.
 
+mod action;
 mod block;
 pub mod config;
 pub mod disturbance;
@@ -27,6 +28,7 @@ mod slot;
 mod start;
 pub mod task;
 
+pub use action::ActionOptions;
 pub use config::{ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise, RewardWeights};
 pub use disturbance::{Noise, Wind};
 pub use info::{InfoRows, StepInfo};
@@ -49,6 +51,7 @@ macro_rules! ctx {
         Ctx {
             cfg: &$s.cfg,
             base: &$s.base,
+            action: &$s.action,
             task: &$s.task,
             wind: &$s.wind,
             noise: &$s.noise,
@@ -78,6 +81,7 @@ macro_rules! ctx {
 pub struct VecEnvCore {
     cfg: EnvConfig,
     base: QuadParams,
+    action: action::ActionMap,
     task: Task,
     wind: Wind,
     noise: Noise,
@@ -187,6 +191,12 @@ impl VecEnvCore {
             wind: Wind::new(&config),
             noise: Noise::new(&config.obs_noise),
             max_steps: config.max_episode_steps_resolved(),
+            action: action::ActionMap::new(
+                config.action_mode,
+                &config.action_options,
+                &base,
+                config.model,
+            ),
             cfg: config,
             base,
             task,
@@ -339,7 +349,7 @@ impl VecEnvCore {
     /// randomization each instance's own hover speed differs; normalized zeros still hover.
     pub fn hover_action(&self) -> [f32; 4] {
         match self.cfg.action_mode {
-            ActionMode::Normalized => [0.0; 4],
+            ActionMode::Normalized | ActionMode::Ctbr | ActionMode::ThrustTorque => [0.0; 4],
             ActionMode::RadS => self.base.hover_speeds().map(|w| w as f32),
         }
     }

@@ -15,6 +15,12 @@ pub enum ActionMode {
     Normalized,
     /// Raw signed motor speeds, rad/s.
     RadS,
+    /// Collective thrust and body rates, tracked by a rate loop at the physics rate
+    /// (`action/ctbr.rs`).
+    Ctbr,
+    /// Collective thrust and body torques through the inverse mixer
+    /// (`action/thrust_torque.rs`).
+    ThrustTorque,
 }
 
 impl ActionMode {
@@ -23,6 +29,8 @@ impl ActionMode {
         match self {
             ActionMode::Normalized => "normalized",
             ActionMode::RadS => "rad_s",
+            ActionMode::Ctbr => "ctbr",
+            ActionMode::ThrustTorque => "thrust_torque",
         }
     }
 }
@@ -33,9 +41,11 @@ impl FromStr for ActionMode {
         match s {
             "normalized" => Ok(ActionMode::Normalized),
             "rad_s" => Ok(ActionMode::RadS),
+            "ctbr" => Ok(ActionMode::Ctbr),
+            "thrust_torque" => Ok(ActionMode::ThrustTorque),
             _ => Err(SimError::UnknownName {
                 arg: "action_mode",
-                expected: "'normalized', 'rad_s'",
+                expected: "'normalized', 'rad_s', 'ctbr', 'thrust_torque'",
                 got: s.to_owned(),
             }),
         }

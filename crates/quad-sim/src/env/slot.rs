@@ -2,6 +2,7 @@
 //! episode, the first observation, the command and wind force before physics, and scoring,
 //! observing and autoresetting after it. Nothing here touches another instance.
 
+use super::action::ActionMap;
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
 use super::group::Rows;
@@ -93,6 +94,7 @@ pub(super) static SCALAR_ONLY: std::sync::atomic::AtomicBool =
 pub(super) struct Ctx<'a> {
     pub(super) cfg: &'a EnvConfig,
     pub(super) base: &'a QuadParams,
+    pub(super) action: &'a ActionMap,
     pub(super) task: &'a Task,
     pub(super) wind: &'a Wind,
     pub(super) noise: &'a Noise,
@@ -137,9 +139,12 @@ impl Ctx<'_> {
         let sent = match self.cfg.action_mode {
             ActionMode::Normalized => hover,
             ActionMode::RadS => self.base.hover_speeds(),
+            ActionMode::Ctbr | ActionMode::ThrustTorque => self.action.hover_setpoint(),
         };
         match self.cfg.action_mode {
-            ActionMode::Normalized => slot.obs_action = [0.0; 4],
+            ActionMode::Normalized | ActionMode::Ctbr | ActionMode::ThrustTorque => {
+                slot.obs_action = [0.0; 4]
+            }
             ActionMode::RadS => {
                 slot.obs_action = sent.map(|w| (w / self.w_max) as f32);
                 let wh = slot.hover_speed;
@@ -207,8 +212,9 @@ impl Ctx<'_> {
             .write_obs(row, &mut [], &o, slot.obs_action, wps, reached);
     }
 
-    /// Before physics: the motor command and external force of one instance moving at `v`
-    /// (world frame, m/s; read only when wind is on).
+    /// Before physics: the motor command (in the setpoint modes the setpoint, `action/`)
+    /// and external force of one instance moving at `v` (world frame, m/s; read only when
+    /// wind is on).
     #[inline(always)]
     pub(super) fn pre(
         &self,
@@ -223,7 +229,10 @@ impl Ctx<'_> {
             // the physics step made of this instance.
             slot.info.reset = true;
             let wh = slot.hover_speed;
-            cmd.copy_from_slice(&THRUST_SIGN.map(|s| s * wh));
+            cmd.copy_from_slice(&match self.cfg.action_mode {
+                ActionMode::Ctbr | ActionMode::ThrustTorque => self.action.hover_setpoint(),
+                _ => THRUST_SIGN.map(|s| s * wh),
+            });
             force.fill(0.0);
             return;
         }
@@ -248,6 +257,12 @@ impl Ctx<'_> {
                     c[k] = x.clamp(-wm, wm);
                     slot.a_cur[k] = (THRUST_SIGN[k] * c[k] - wh) / wm;
                     slot.obs_action[k] = (c[k] / wm) as f32;
+                }
+                ActionMode::Ctbr | ActionMode::ThrustTorque => {
+                    let a = x.clamp(-1.0, 1.0);
+                    c[k] = self.action.setpoint(k, a);
+                    slot.a_cur[k] = a;
+                    slot.obs_action[k] = a as f32;
                 }
             }
         }

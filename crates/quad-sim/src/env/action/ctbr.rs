@@ -1,0 +1,90 @@
+//! Action mode `ctbr`: collective thrust and body rates, tracked by a proportional rate
+//! loop at the physics rate. At every physics step the loop reads the body rates `Omega`
+//! and asks for the torque
+//!
+//! `tau = I k (Omega_cmd - Omega) + Omega x (I Omega)`
+//!
+//! (`I` the nominal inertia diagonal, `k` = `rate_gain` per axis, the gyroscopic term only
+//! under model `rigid`, whose dynamics `I dOmega/dt = tau - Omega x (I Omega)` it cancels),
+//! so that without saturation and motor lag `dOmega/dt = k (Omega_cmd - Omega)`: a
+//! first-order response with time constant `1 / k` (10-90% rise time `ln(9) / k`). The
+//! inverse mixer (`allocate.rs`) turns thrust and torque into motor commands and handles
+//! saturation.
+
+use super::allocate::Allocator;
+use crate::batch::QuadBatch;
+use crate::dynamics::Model;
+use crate::lanes::LANES;
+use crate::params::QuadParams;
+
+/// The rate loop's constants.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct RateController {
+    /// Nominal inertia diagonal, kg m^2.
+    inertia: [f64; 3],
+    /// Bandwidth per axis, 1/s.
+    gain: [f64; 3],
+    /// Cancel the gyroscopic term (model `rigid`).
+    gyro: bool,
+}
+
+impl RateController {
+    /// The loop for the nominal airframe `params` with gains `gain` (1/s) under `model`.
+    pub(super) fn new(params: &QuadParams, gain: [f64; 3], model: Model) -> Self {
+        Self {
+            inertia: params.inertia,
+            gain,
+            gyro: model == Model::Rigid,
+        }
+    }
+
+    /// Body torque (N m) that drives body rates `w` toward `w_cmd` (rad/s, body frame);
+    /// zero for rates that are not finite, so the commands stay finite.
+    #[inline(always)]
+    pub(super) fn torque(&self, w: [f64; 3], w_cmd: [f64; 3]) -> [f64; 3] {
+        let i = self.inertia;
+        let mut tau: [f64; 3] = std::array::from_fn(|c| i[c] * (self.gain[c] * (w_cmd[c] - w[c])));
+        if self.gyro {
+            let h = [i[0] * w[0], i[1] * w[1], i[2] * w[2]];
+            tau[0] += w[1] * h[2] - w[2] * h[1];
+            tau[1] += w[2] * h[0] - w[0] * h[2];
+            tau[2] += w[0] * h[1] - w[1] * h[0];
+        }
+        if tau.iter().all(|t| t.is_finite()) {
+            tau
+        } else {
+            [0.0; 3]
+        }
+    }
+}
+
+/// Steps block `b` of `batch` by `substeps` physics steps, its first `lanes` instances
+/// flying the lane-major setpoints `sp` (thrust N in `sp[0]`, body rates rad/s in
+/// `sp[1..4]`) with the rate loop setting their commands before each step; padding lanes
+/// keep their held commands.
+pub(super) fn fly_block(
+    ctl: &RateController,
+    alloc: &Allocator,
+    batch: &mut QuadBatch,
+    b: usize,
+    sp: &[[f64; LANES]; 4],
+    lanes: usize,
+    substeps: usize,
+) {
+    let mut wrench = [[0.0; LANES]; 4];
+    wrench[0] = sp[0];
+    let mut cmd = [[0.0; LANES]; 4];
+    for _ in 0..substeps {
+        let w = batch.state_block(b).w;
+        for l in 0..lanes {
+            let rates = [w[l], w[LANES + l], w[2 * LANES + l]];
+            let tau = ctl.torque(rates, [sp[1][l], sp[2][l], sp[3][l]]);
+            for c in 0..3 {
+                wrench[c + 1][l] = tau[c];
+            }
+        }
+        alloc.speeds_block(&wrench, lanes, &mut cmd);
+        batch.set_command_block(b, &cmd, lanes);
+        batch.step_block(b, 1);
+    }
+}

@@ -1,0 +1,193 @@
+//! The setpoint action modes, `ctbr` (collective thrust and body rates, `ctbr.rs`) and
+//! `thrust_torque` (collective thrust and body torques, `thrust_torque.rs`): their options,
+//! the map from a normalized action to a setpoint, and from setpoints to motor commands
+//! through the inverse mixer (`allocate.rs`). The default modes, `normalized` and `rad_s`,
+//! map straight to motor commands in `slot.rs` (and lane-wise in `block.rs`).
+//!
+//! Both modes take `a` in `[-1, 1]^4`. Component 0 is the collective thrust, with hover at 0
+//! as in `normalized` mode: `T = Th (1 + a)` for `a < 0` and `Th + a (Tmax - Th)` for
+//! `a >= 0` (-1 = no thrust, 0 = the weight `Th = M g`, +1 = all rotors at
+//! `max_motor_speed`). Components 1-3 are per body axis (roll, pitch, yaw): `a` times
+//! `max_body_rate` (ctbr, rad/s) or `max_torque` (thrust_torque, N m). The controller
+//! knows the nominal airframe: domain randomization and `motor_scale` are what it does not
+//! know, as a flight controller does not.
+
+pub(crate) mod allocate;
+mod ctbr;
+mod thrust_torque;
+
+use super::settings::ActionMode;
+use crate::batch::QuadBatch;
+use crate::dynamics::Model;
+use crate::error::{Result, SimError};
+use crate::lanes::LANES;
+use crate::params::QuadParams;
+use allocate::Allocator;
+use ctbr::RateController;
+
+/// Options of the setpoint action modes, config keys named as the fields; per-axis values
+/// are `(roll, pitch, yaw)` about body `b1`, `b2`, `b3`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActionOptions {
+    /// `ctbr`: body rate commanded by action +1, per axis, rad/s.
+    pub max_body_rate: [f64; 3],
+    /// `ctbr`: rate-loop bandwidth per axis, 1/s: the controller asks for the angular
+    /// acceleration `k (Omega_cmd - Omega)`, so an unsaturated rate follows its command with
+    /// time constant `1 / k` (plus the motor lag).
+    pub rate_gain: [f64; 3],
+    /// `thrust_torque`: body torque commanded by action +1, per axis, N m. `None`: per axis
+    /// the largest torque the nominal rotors can add at hover thrust.
+    pub max_torque: Option<[f64; 3]>,
+}
+
+impl Default for ActionOptions {
+    fn default() -> Self {
+        Self {
+            max_body_rate: [6.0, 6.0, 3.0],
+            rate_gain: [20.0, 20.0, 10.0],
+            max_torque: None,
+        }
+    }
+}
+
+fn invalid(arg: &'static str, expected: String, got: [f64; 3]) -> SimError {
+    SimError::InvalidValue {
+        arg,
+        expected,
+        got: format!("({}, {}, {})", got[0], got[1], got[2]),
+    }
+}
+
+fn per_axis_positive(arg: &'static str, unit: &str, v: [f64; 3]) -> Result<()> {
+    if v.iter().all(|x| x.is_finite() && *x > 0.0) {
+        Ok(())
+    } else {
+        Err(invalid(
+            arg,
+            format!("finite values > 0 {unit}, a number or one per axis (roll, pitch, yaw)"),
+            v,
+        ))
+    }
+}
+
+impl ActionOptions {
+    /// Checks every option; `rate_gain` times the physics step `physics_dt` (s) must not
+    /// exceed 1 in `ctbr` mode, beyond which the loop overshoots within one physics step.
+    pub fn validate(&self, mode: ActionMode, physics_dt: f64) -> Result<()> {
+        per_axis_positive("max_body_rate", "rad/s", self.max_body_rate)?;
+        per_axis_positive("rate_gain", "1/s", self.rate_gain)?;
+        if let Some(t) = self.max_torque {
+            per_axis_positive("max_torque", "N m", t)?;
+        }
+        let top = 1.0 / physics_dt;
+        if mode == ActionMode::Ctbr && self.rate_gain.iter().any(|&k| k > top) {
+            return Err(invalid(
+                "rate_gain",
+                format!(
+                    "gains in (0, 1 / physics_dt] = (0, {top}] 1/s in ctbr mode (a larger one \
+                     overshoots within a physics step); lower it or raise control_hz * substeps"
+                ),
+                self.rate_gain,
+            ));
+        }
+        Ok(())
+    }
+
+    /// `max_torque` with its default filled in for the nominal airframe `params`, N m.
+    pub fn max_torque_resolved(&self, params: &QuadParams) -> [f64; 3] {
+        self.max_torque
+            .unwrap_or_else(|| thrust_torque::default_max_torque(&Allocator::new(params), params))
+    }
+}
+
+/// A core's map from normalized actions to setpoints and from setpoints to motor commands,
+/// built once from its config and nominal airframe.
+#[derive(Debug, Clone)]
+pub(super) struct ActionMap {
+    mode: ActionMode,
+    /// Weight of the nominal airframe, `M g`, N (the thrust of action 0).
+    hover_thrust: f64,
+    /// Collective thrust with every rotor at `max_motor_speed`, N.
+    max_thrust: f64,
+    /// Setpoint per unit action of components 1-3: rad/s (ctbr) or N m (thrust_torque).
+    scale: [f64; 3],
+    alloc: Allocator,
+    rates: RateController,
+}
+
+impl ActionMap {
+    /// The map of `mode` with `options` for the nominal airframe `params` under rotational
+    /// model `model`.
+    pub(super) fn new(
+        mode: ActionMode,
+        options: &ActionOptions,
+        params: &QuadParams,
+        model: Model,
+    ) -> Self {
+        let alloc = Allocator::new(params);
+        let scale = match mode {
+            ActionMode::ThrustTorque => options.max_torque_resolved(params),
+            _ => options.max_body_rate,
+        };
+        Self {
+            mode,
+            hover_thrust: params.hover_thrust(),
+            max_thrust: alloc.max_thrust(),
+            scale,
+            rates: RateController::new(params, options.rate_gain, model),
+            alloc,
+        }
+    }
+
+    /// Setpoint component `k` of the clipped action component `a` (module docs): thrust (N)
+    /// for `k = 0`, else the body rate (rad/s) or torque (N m) about axis `k - 1`.
+    #[inline(always)]
+    pub(super) fn setpoint(&self, k: usize, a: f64) -> f64 {
+        if k == 0 {
+            let th = self.hover_thrust;
+            if a >= 0.0 {
+                th + a * (self.max_thrust - th)
+            } else {
+                th * (1.0 + a)
+            }
+        } else {
+            a * self.scale[k - 1]
+        }
+    }
+
+    /// The setpoint of the hover action (all zeros): the weight and no rate or torque.
+    pub(super) fn hover_setpoint(&self) -> [f64; 4] {
+        [self.hover_thrust, 0.0, 0.0, 0.0]
+    }
+
+    /// True when the mode's controller steps the physics itself ([`ActionMap::command_block`]).
+    #[inline(always)]
+    pub(super) fn steps_physics(&self) -> bool {
+        self.mode == ActionMode::Ctbr
+    }
+
+    /// Holds the commands of the first `lanes` instances of block `b` of `batch` from their
+    /// lane-major mapped actions `x` (after the delay line): motor commands as they are in
+    /// the default modes, or setpoints of this map's mode. In `ctbr` mode the rate loop
+    /// also steps the block's `substeps` physics steps, since it sets the commands at every
+    /// one of them; the caller then steps only the other modes.
+    #[inline(always)]
+    pub(super) fn command_block(
+        &self,
+        batch: &mut QuadBatch,
+        b: usize,
+        x: &[[f64; LANES]; 4],
+        lanes: usize,
+        substeps: usize,
+    ) {
+        match self.mode {
+            ActionMode::Normalized | ActionMode::RadS => batch.set_command_block(b, x, lanes),
+            ActionMode::ThrustTorque => {
+                thrust_torque::command_block(&self.alloc, batch, b, x, lanes)
+            }
+            ActionMode::Ctbr => {
+                ctbr::fly_block(&self.rates, &self.alloc, batch, b, x, lanes, substeps)
+            }
+        }
+    }
+}

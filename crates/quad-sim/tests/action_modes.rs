@@ -1,0 +1,201 @@
+//! Action modes `ctbr` and `thrust_torque`: hover holds, the rate loop's step response,
+//! commands within the motor limits, independence of batch size and threads, config errors.
+
+mod common;
+
+use common::{action, exact_start, Env};
+use quad_sim::env::{ActionMode, ActionOptions, AutoReset, EnvConfig};
+use quad_sim::QuadParams;
+
+const SETPOINT_MODES: [ActionMode; 2] = [ActionMode::Ctbr, ActionMode::ThrustTorque];
+
+#[test]
+fn hover_action_holds_hover_exactly() {
+    for mode in SETPOINT_MODES {
+        for params in [QuadParams::generic(), QuadParams::crazyflie()] {
+            let cfg = exact_start(EnvConfig {
+                action_mode: mode,
+                params: params.clone(),
+                ..EnvConfig::default()
+            });
+            let mut env = Env::new(cfg, 2, AutoReset::Disabled, 1);
+            env.reset(0);
+            for _ in 0..300 {
+                env.step_all([0.0; 4]);
+            }
+            let s = env.core.state(1);
+            assert_eq!(s.m, params.hover_speeds(), "{mode}");
+            assert_eq!(s.w, [0.0; 3], "{mode}");
+            assert!((s.p[2] - 2.0).abs() < 1e-9, "{mode}: z = {}", s.p[2]);
+        }
+    }
+}
+
+/// 10-90% rise time of samples `y` (every `dt` s, from 0) toward `target`, interpolated.
+fn rise_time(y: &[f64], target: f64, dt: f64) -> f64 {
+    let cross = |level: f64| {
+        let k = y.iter().position(|&v| v >= level * target).unwrap();
+        (k - 1) as f64 * dt + (level * target - y[k - 1]) / (y[k] - y[k - 1]) * dt
+    };
+    cross(0.9) - cross(0.1)
+}
+
+#[test]
+fn roll_rate_step_rises_in_ln9_over_gain() {
+    for params in [QuadParams::generic(), QuadParams::crazyflie()] {
+        for (axis, gain) in [(0, 20.0), (1, 40.0), (2, 8.0)] {
+            let mut rate_gain = ActionOptions::default().rate_gain;
+            rate_gain[axis] = gain;
+            let cfg = exact_start(EnvConfig {
+                action_mode: ActionMode::Ctbr,
+                params: params.clone(),
+                control_hz: 1000.0,
+                substeps: 1,
+                max_episode_steps: Some(0),
+                action_options: ActionOptions {
+                    rate_gain,
+                    ..ActionOptions::default()
+                },
+                ..EnvConfig::default()
+            });
+            let target = 0.1 * cfg.action_options.max_body_rate[axis];
+            let mut env = Env::new(cfg, 1, AutoReset::Disabled, 1);
+            env.reset(0);
+            let mut a = [0.0; 4];
+            a[axis + 1] = 0.1;
+            let mut y = vec![0.0];
+            for _ in 0..(8e3 / gain) as usize {
+                env.step_all(a);
+                y.push(env.core.state(0).w[axis]);
+            }
+            // The loop is discrete at the physics step dt: time constant -dt / ln(1 - k dt),
+            // within k dt / 2 of 1 / k.
+            let dt = 1e-3;
+            let want = 9f64.ln() * dt / -(1.0 - gain * dt).ln();
+            let got = rise_time(&y, target, dt);
+            assert!(
+                (got / want - 1.0).abs() < 0.005,
+                "axis {axis}: {got} s vs {want} s"
+            );
+            assert!((got * gain / 9f64.ln() - 1.0).abs() < gain * dt, "{got} s");
+            assert!(
+                y.iter().all(|&v| v <= target * (1.0 + 1e-9)),
+                "no overshoot"
+            );
+        }
+    }
+}
+
+#[test]
+fn commands_stay_within_motor_limits() {
+    for mode in SETPOINT_MODES {
+        let cfg = EnvConfig {
+            action_mode: mode,
+            ..EnvConfig::default()
+        };
+        let w_max = cfg.params.max_motor_speed;
+        let mut env = Env::new(cfg, 64, AutoReset::NextStep, 1);
+        env.reset(3);
+        for t in 0..50 {
+            let a: Vec<f32> = (0..64)
+                .flat_map(|i| action(i, t).map(|x| 5.0 * x))
+                .collect();
+            env.step(&a);
+            for i in 0..64 {
+                let c = env.core.command(i);
+                assert!(c.iter().all(|w| w.is_finite() && w.abs() <= w_max), "{c:?}");
+                assert!(c[0] >= 0.0 && c[1] <= 0.0 && c[2] >= 0.0 && c[3] <= 0.0);
+            }
+        }
+    }
+}
+
+#[test]
+fn results_do_not_depend_on_batch_size_or_threads() {
+    for mode in SETPOINT_MODES {
+        let cfg = EnvConfig {
+            action_mode: mode,
+            wind_speed: [0.0, 2.0],
+            ..EnvConfig::default()
+        };
+        let n = 300;
+        let run = |n: usize, threads: usize, seed: u64, first: usize| {
+            let mut env = Env::new(cfg.clone(), n, AutoReset::NextStep, threads);
+            env.reset(seed);
+            let mut out = Vec::new();
+            for t in 0..30 {
+                let a: Vec<f32> = (0..n).flat_map(|i| action(first + i, t)).collect();
+                env.step(&a);
+                out.push(env.obs.clone());
+            }
+            out
+        };
+        let one = run(n, 1, 5, 0);
+        assert_eq!(one, run(n, 2, 5, 0), "{mode}");
+        let od = one[0].len() / n;
+        for i in [0, 7, 299] {
+            let single = run(1, 1, 5 + i as u64, i);
+            for (t, row) in single.iter().enumerate() {
+                assert_eq!(row[..], one[t][i * od..(i + 1) * od], "{mode} instance {i}");
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_options_name_their_key() {
+    let bad = |o: ActionOptions, mode: ActionMode| {
+        EnvConfig {
+            action_mode: mode,
+            action_options: o,
+            ..EnvConfig::default()
+        }
+        .validate()
+        .unwrap_err()
+        .to_string()
+    };
+    let d = ActionOptions::default();
+    let e = bad(
+        ActionOptions {
+            max_body_rate: [1.0, 0.0, 1.0],
+            ..d
+        },
+        ActionMode::Ctbr,
+    );
+    assert!(
+        e.starts_with("max_body_rate: expected finite values > 0 rad/s"),
+        "{e}"
+    );
+    let e = bad(
+        ActionOptions {
+            rate_gain: [f64::NAN; 3],
+            ..d
+        },
+        ActionMode::Normalized,
+    );
+    assert!(e.starts_with("rate_gain:"), "{e}");
+    let e = bad(
+        ActionOptions {
+            max_torque: Some([-1.0; 3]),
+            ..d
+        },
+        ActionMode::ThrustTorque,
+    );
+    assert!(e.starts_with("max_torque:"), "{e}");
+    let big = ActionOptions {
+        rate_gain: [600.0; 3],
+        ..d
+    };
+    let e = bad(big, ActionMode::Ctbr);
+    assert!(
+        e.contains("(0, 500] 1/s") && e.contains("control_hz"),
+        "{e}"
+    );
+    // Unused outside ctbr mode, the gain bound does not apply.
+    EnvConfig {
+        action_options: big,
+        ..EnvConfig::default()
+    }
+    .validate()
+    .unwrap();
+}
