@@ -34,7 +34,13 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     -1 stopped and +1 full speed: the speed magnitude is ``wh + a (w_max - wh)`` for
     ``a >= 0`` and ``wh (1 + a)`` for ``a < 0``, with spin signs (+, -, +, -) applied for
     you. In ``action_mode="rad_s"`` the space is ``Box(-w_max, w_max, (4,), float32)``
-    and the action is the signed motor speed in rad/s. Any numeric dtype, stride and
+    and the action is the signed motor speed in rad/s. ``action_mode="ctbr"``:
+    ``Box(-1, 1, (4,), float32)`` of collective thrust (-1 none, 0 hover thrust ``M g``,
+    +1 all rotors at ``w_max``; N along body ``b3``) and body rates (roll, pitch, yaw)
+    ``a * max_body_rate`` (rad/s, body frame), tracked by a rate loop at the physics
+    rate; ``action_mode="thrust_torque"``: the same thrust and body torques
+    ``a * max_torque`` (N m, body frame); both through the inverse mixer with
+    saturation (docs/environment.md). Any numeric dtype, stride and
     memory order is accepted and gives the same result as a float32 C array; the
     caller's array is never modified; out-of-range values are clipped. A wrong shape,
     NaN/inf, strings, None or object arrays raise ``ValueError``/``TypeError`` naming
@@ -52,7 +58,7 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     | 3-5 | velocity ``v`` | world | m/s | unbounded |
     | 6-14 | rotation matrix R (body to world), row-major ``R11 R12 ... R33`` | - | - | [-1, 1] |
     | 15-17 | body rates Omega | body | rad/s | unbounded |
-    | 18-21 | previous action (rad_s mode: command / w_max) | - | - | [-1, 1] |
+    | 18-21 | previous action as sent, clipped (rad_s mode: command / w_max) | - | - | [-1, 1] |
     | 22-24 | waypoint tasks: next waypoint minus target (0 at the last) | world | m | unbounded |
 
     ## Rewards
@@ -104,7 +110,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     Every entry point (``QuadEnv``, ``gymnasium.make``, ``gymnasium.make_vec``,
     ``quad_gym.sb3.QuadVecEnv``) takes the same keyword arguments: the core's config
     keys (docs/env-core.md: ``task``, ``params``, ``model``, ``integrator``,
-    ``control_hz``, ``substeps``, ``max_episode_steps``, ``action_mode``, ``target``,
+    ``control_hz``, ``substeps``, ``max_episode_steps``, ``action_mode``,
+    ``max_body_rate``, ``rate_gain``, ``max_torque``, ``target``,
     ``init_*``, ``waypoints``, ``num_waypoints``, ``waypoint_range``,
     ``waypoint_radius``, ``success_radius``, ``reward``, ``max_tilt_deg``,
     ``max_distance``, ``ground``, ``domain_randomization``, ``motor_time_constant``,

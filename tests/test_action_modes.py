@@ -95,7 +95,8 @@ def test_thrust_torque_produces_the_commanded_torque(params, layout):
     env.step(actions)
     got = wrench(env.core, env.core.get_state()["motor_speeds"])
     max_torque = np.array(env.core.config["max_torque"])
-    want = np.column_stack([thrust_of(env.core, actions[:, 0]), actions[:, 1:] * max_torque])
+    a = actions.astype(np.float64)
+    want = np.column_stack([thrust_of(env.core, a[:, 0]), a[:, 1:] * max_torque])
     np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-12 * want[:, 0].max())
 
 
@@ -167,8 +168,9 @@ def test_ctbr_rate_step_is_first_order_with_time_constant_one_over_gain(params, 
     t, y, target = roll_step(params, gain, axis=axis, steps=int(1.0 / gain * 8e3))
     # Discrete at the physics step dt: time constant -dt / ln(1 - k dt), near 1 / k.
     dt = 1e-3
-    assert rise_time(t, y, target) == pytest.approx(np.log(9) * dt / -np.log1p(-gain * dt), rel=5e-3)
-    assert rise_time(t, y, target) == pytest.approx(np.log(9) / gain, rel=gain * dt)
+    rise = rise_time(t, y, target)
+    assert rise == pytest.approx(np.log(9) * dt / -np.log1p(-gain * dt), rel=5e-3)
+    assert rise == pytest.approx(np.log(9) / gain, rel=gain * dt)
     assert y.max() <= target * (1 + 1e-9)  # first order: no overshoot
     assert y[-1] == pytest.approx(target, rel=1e-3)
 
@@ -178,7 +180,7 @@ def test_ctbr_rate_step_with_motor_lag_matches_the_second_order_loop():
     t, y, target = roll_step("crazyflie", gain, tau_m=tau)
     # tau w'' + w' = k (w_cmd - w), integrated finely.
     dt, w, dw, ref = 1e-6, 0.0, 0.0, [0.0]
-    for k in range(1, len(t)):
+    for _ in range(1, len(t)):
         for _ in range(1000):
             dw += dt * (gain * (target - w) - dw) / tau
             w += dt * dw
@@ -226,7 +228,8 @@ def test_config_reports_the_options():
         (
             {"action_mode": "ctbr", "rate_gain": 600.0},
             ValueError,
-            r"rate_gain: expected gains in \(0, 1 / physics_dt\] = \(0, 500\] 1/s.*raise control_hz",
+            r"rate_gain: expected gains in \(0, 1 / physics_dt\] = \(0, 500\] 1/s"
+            r".*raise control_hz",
         ),
     ],
 )

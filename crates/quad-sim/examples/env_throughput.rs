@@ -5,7 +5,9 @@
 //! Each figure is the best of 30 runs of 100 steps, so that other load on the machine
 //! inflates it as little as possible.
 
-use quad_sim::env::{AutoReset, DomainRandomization, EnvConfig, ObsNoise, TaskKind, VecEnvCore};
+use quad_sim::env::{
+    ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise, TaskKind, VecEnvCore,
+};
 use quad_sim::{Integrator, Model, QuadBatch};
 use std::time::Instant;
 
@@ -46,6 +48,20 @@ fn main() {
             },
         ),
         ("waypoint", EnvConfig::for_task(TaskKind::Waypoint)),
+        (
+            "hover ctbr",
+            EnvConfig {
+                action_mode: ActionMode::Ctbr,
+                ..EnvConfig::default()
+            },
+        ),
+        (
+            "hover thrust_torque",
+            EnvConfig {
+                action_mode: ActionMode::ThrustTorque,
+                ..EnvConfig::default()
+            },
+        ),
         (
             "hover, 1 substep",
             EnvConfig {

@@ -7,8 +7,8 @@
 //! (`I` the nominal inertia diagonal, `k` = `rate_gain` per axis, the gyroscopic term only
 //! under model `rigid`, whose dynamics `I dOmega/dt = tau - Omega x (I Omega)` it cancels),
 //! so that without saturation and motor lag `dOmega/dt = k (Omega_cmd - Omega)`: a
-//! first-order response with time constant `1 / k` (10-90% rise time `ln(9) / k`). The
-//! inverse mixer (`allocate.rs`) turns thrust and torque into motor commands and handles
+//! first-order response with time constant `1 / k` (10-90% rise time `ln(9) / k`); a motor
+//! lag `tau_m` makes it `tau_m Omega'' + Omega' = k (Omega_cmd - Omega)`. The inverse mixer (`allocate.rs`) turns thrust and torque into motor commands and handles
 //! saturation.
 
 use super::allocate::Allocator;

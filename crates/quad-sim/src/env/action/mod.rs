@@ -33,7 +33,7 @@ pub struct ActionOptions {
     pub max_body_rate: [f64; 3],
     /// `ctbr`: rate-loop bandwidth per axis, 1/s: the controller asks for the angular
     /// acceleration `k (Omega_cmd - Omega)`, so an unsaturated rate follows its command with
-    /// time constant `1 / k` (plus the motor lag).
+    /// time constant `1 / k` (second order with a motor lag).
     pub rate_gain: [f64; 3],
     /// `thrust_torque`: body torque commanded by action +1, per axis, N m. `None`: per axis
     /// the largest torque the nominal rotors can add at hover thrust.
