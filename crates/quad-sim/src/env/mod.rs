@@ -18,6 +18,7 @@
 //! Nothing is allocated per step. Instance `i` draws only from its own stream, in an order
 //! fixed by its own history, so results are bitwise independent of N and the thread count.
 
+mod action;
 mod block;
 pub mod config;
 pub mod disturbance;
@@ -31,6 +32,7 @@ mod slot;
 mod start;
 pub mod task;
 
+pub use action::ActionOptions;
 pub use config::{
     ActionMode, AutoReset, DomainRandomization, EnvConfig, GustBurst, ObsNoise, RewardWeights,
     WindKnot,
@@ -56,6 +58,7 @@ macro_rules! ctx {
         Ctx {
             cfg: &$s.cfg,
             base: &$s.base,
+            action: &$s.action,
             task: &$s.task,
             wind: &$s.wind,
             noise: &$s.noise,
@@ -89,6 +92,7 @@ mod outputs;
 pub struct VecEnvCore {
     cfg: EnvConfig,
     base: QuadParams,
+    action: action::ActionMap,
     task: Task,
     wind: Wind,
     noise: Noise,
@@ -212,6 +216,12 @@ impl VecEnvCore {
             ext_force: Vec::new(),
             ext_on: false,
             max_steps: config.max_episode_steps_resolved(),
+            action: action::ActionMap::new(
+                config.action_mode,
+                &config.action_options,
+                &base,
+                config.model,
+            ),
             cfg: config,
             base,
             task,
@@ -369,7 +379,7 @@ impl VecEnvCore {
     /// randomization each instance's own hover speed differs; normalized zeros still hover.
     pub fn hover_action(&self) -> [f32; 4] {
         match self.cfg.action_mode {
-            ActionMode::Normalized => [0.0; 4],
+            ActionMode::Normalized | ActionMode::Ctbr | ActionMode::ThrustTorque => [0.0; 4],
             ActionMode::RadS => self.base.hover_speeds().map(|w| w as f32),
         }
     }
