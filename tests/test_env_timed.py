@@ -289,3 +289,10 @@ def test_same_seed_same_flights_at_any_batch_size_and_thread_count():
         big = run(600, 2, config)
         np.testing.assert_array_equal(run(600, 1, config), big)
         np.testing.assert_array_equal(run(7, 1, config), big[:, :7])
+
+
+def test_a_delay_line_too_large_for_memory_is_refused_by_num_envs():
+    """Every row of a sensor delay line is written at reset, so its size is bounded before
+    allocation: 1000 instances x 10,000 rows (over 2^23) is refused, naming the fix."""
+    with pytest.raises(ValueError, match=r"num_envs: expected num_envs \* obs_delay <= 8388608"):
+        _native.VecCore(1000, {"obs_delay": 10_000})

@@ -154,11 +154,15 @@ pub const MAX_COUNT: usize = 10_000;
 /// (larger ones end the episode), a reward of such weights is always finite.
 pub const MAX_REWARD_WEIGHT: f64 = 1e12;
 
-/// Largest `num_envs * action_delay`, `num_envs * obs_delay` and `num_envs * num_waypoints`
-/// (drawn waypoints): 4 GiB of delay line, 3 GiB of waypoints, 13 GiB of delayed
-/// observations. Each maximum alone is small, but their product with a
+/// Largest `num_envs * action_delay` and `num_envs * num_waypoints` (drawn waypoints): 4 GiB
+/// of delay line, 3 GiB of waypoints. Each maximum alone is small, but their product with a
 /// large `num_envs` is not.
 pub const MAX_ENTRIES: usize = 1 << 27;
+
+/// Largest `num_envs * obs_delay`: each entry is a whole observation row, so this bounds the
+/// delayed observations to under 1 GiB (a reset writes every row, so none of it stays
+/// untouched virtual memory).
+pub const MAX_DELAYED_ROWS: usize = 1 << 23;
 
 fn invalid(arg: &'static str, expected: &str, got: impl fmt::Display) -> SimError {
     SimError::InvalidValue {
@@ -504,23 +508,24 @@ impl EnvConfig {
     }
 
     /// Checks that `num_envs` instances of this config stay within the bounds on per-instance
-    /// storage that grows with a setting: `num_envs * action_delay`, `num_envs * obs_delay`
-    /// and `num_envs * num_waypoints` (drawn waypoints) each at most [`MAX_ENTRIES`].
+    /// storage that grows with a setting: `num_envs * action_delay` and `num_envs *
+    /// num_waypoints` (drawn waypoints) each at most [`MAX_ENTRIES`], `num_envs * obs_delay`
+    /// at most [`MAX_DELAYED_ROWS`].
     pub fn check_size(&self, num_envs: usize) -> Result<()> {
         let drawn = self.task == TaskKind::Waypoint && self.waypoints.is_none();
-        for (key, per, on) in [
-            ("action_delay", self.action_delay, true),
-            ("obs_delay", self.obs_delay, true),
-            ("num_waypoints", self.num_waypoints, drawn),
+        for (key, per, on, cap) in [
+            ("action_delay", self.action_delay, true, MAX_ENTRIES),
+            ("obs_delay", self.obs_delay, true, MAX_DELAYED_ROWS),
+            ("num_waypoints", self.num_waypoints, drawn, MAX_ENTRIES),
         ] {
             let total = num_envs.saturating_mul(per);
-            if on && total > MAX_ENTRIES {
+            if on && total > cap {
                 return Err(SimError::InvalidValue {
                     arg: "num_envs",
                     expected: format!(
-                        "num_envs * {key} <= {MAX_ENTRIES} (each instance stores {key} \
+                        "num_envs * {key} <= {cap} (each instance stores {key} \
                          entries; {key} = {per} allows num_envs <= {})",
-                        MAX_ENTRIES / per
+                        cap / per
                     ),
                     got: format!("num_envs = {num_envs}, {total} entries; lower either"),
                 });
