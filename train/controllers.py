@@ -134,16 +134,19 @@ class Geometric(Controller):
         self.task = task
         self.pattern = None if task == "hover" else get_pattern(task)
         self.ctrl = GeometricController(params, dt=CONTROL_DT, **{**TUNED_GAINS, **gains})
+        self._targets: deque[np.ndarray] | None = None
 
     def reset(self, core: Any) -> None:
         """Clear the integrator and the targets kept for sensor latency."""
         self.ctrl.reset()
-        self._targets: deque[np.ndarray] = deque(maxlen=int(core.config["obs_delay"]) + 1)
+        self._targets = deque(maxlen=int(core.config["obs_delay"]) + 1)
 
     def act(self, obs: np.ndarray, core: Any, step: int) -> np.ndarray:
         """SE(3) control towards the target (hover) or the reference at ``step``, from the
         measured state (:func:`measured_state`)."""
         # With obs_delay = k the observation is of step max(step - k, 0): the oldest kept.
+        if self._targets is None:
+            self._targets = deque(maxlen=int(core.config["obs_delay"]) + 1)
         self._targets.append(core.targets())
         s = measured_state(obs, core, self._targets[0])
         if self.pattern is None:
