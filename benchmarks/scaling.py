@@ -8,7 +8,7 @@ Three ways to collect the same rollouts of the ``hover_fast`` recipe (policy inf
 one torch thread, the native env on one Rust thread, the policy interface and observation
 normalisation), interleaved round by round so a change of the machine's load hits all:
 
-* ``single process``: the fast trainer's rollout (``train.fast._Stepper`` and the SB3
+* ``single process``: the fast trainer's rollout (``train.rollout.Stepper`` and the SB3
   policy network), no Ray;
 * ``rllib K=1`` and ``rllib K=2``: ``sample()`` on K remote RLlib env runners in parallel,
   each holding one native ``Quad-v0`` VectorEnv of ``--num-envs`` instances.
@@ -39,9 +39,9 @@ def _single_process(config: dict[str, Any], num_envs: int, steps: int) -> Any:
     import torch
     from stable_baselines3 import PPO
 
-    from train.fast import _Stepper
     from train.policy import policy_kwargs
     from train.ppo import make_vec_env
+    from train.rollout import Stepper as _Stepper
 
     venv = make_vec_env(config, num_envs, 0, num_threads=1)
     model = PPO(

@@ -14,9 +14,11 @@ import pytest
 
 from train import evaluate as ev
 from train.config import ConfigError
-from train.fast import _gae, _Stepper, fast_config, fast_tanh_module, train_fast
+from train.fast import fast_config, fast_tanh_module, train_fast
 from train.policy import POLICY_FILE, find_normalize, load_policy, load_weights
 from train.ppo import TrainArgs, make_vec_env, run_record
+from train.rollout import Stepper as _Stepper
+from train.rollout import gae as _gae
 
 torch = pytest.importorskip("torch")
 

@@ -42,12 +42,12 @@ from train.interface import Interface
 from train.native import _native_learner
 from train.policy import (
     CONFIG_FILE,
-    find_normalize,
     plain,
     policy_from_training,
     policy_kwargs,
     save_policy,
 )
+from train.rollout import NativeRollout, PythonRollout
 from train.session import (
     TrainArgs,
     criterion_record,
@@ -75,6 +75,7 @@ PPO_DEFAULTS: dict[str, Any] = {
     "normalize_advantage": True,
     "desired_kl": None,
     "learner": None,
+    "rollout": None,
 }
 
 
@@ -126,112 +127,6 @@ def _lr(ppo: dict[str, Any], progress_done: float) -> float:
         return lr
     done = min(max(progress_done, 0.0), 1.0)
     return float(lr + done * (float(final) - lr))
-
-
-class _Stepper:
-    """The env seen through the interface and the normalisation, as arrays.
-
-    ``step`` returns what SB3's ``collect_rollouts`` would store: normalised observations,
-    normalised rewards with truncated episodes bootstrapped later from ``final``.
-    """
-
-    def __init__(self, venv: Any, config: dict[str, Any], gamma: float) -> None:
-        self.venv = venv
-        self.qvec = venv.unwrapped
-        self.core = self.qvec.core
-        self.interface = Interface.from_config(config)
-        self.norm = find_normalize(venv)
-        self.gamma = gamma
-        space = self.qvec.action_space
-        self.nominal = self.interface.nominal_actions
-        self.low = -1.0 if self.nominal else space.low
-        self.high = 1.0 if self.nominal else space.high
-        self.memory = None
-        n = self.core.num_envs
-        self.episode_return = np.zeros(n)
-        self.episode_length = np.zeros(n, dtype=np.int64)
-        self.finished: list[tuple[float, int, bool]] = []
-
-    def _normalize_obs(self, obs: np.ndarray) -> np.ndarray:
-        norm = self.norm
-        if norm is None or not norm.norm_obs:
-            return obs.astype(np.float32)
-        # VecNormalize.normalize_obs's arithmetic, without its defensive deep copy.
-        rms = norm.obs_rms
-        scaled = (obs - rms.mean) / np.sqrt(rms.var + norm.epsilon)
-        return np.clip(scaled, -norm.clip_obs, norm.clip_obs).astype(np.float32)
-
-    def reset(self) -> np.ndarray:
-        raw = self.qvec.reset()
-        obs, self.memory = self.interface.observe(raw)
-        if self.norm is not None:
-            self.norm.returns = np.zeros(self.core.num_envs)
-            if self.norm.norm_obs:
-                self.norm.obs_rms.update(obs)
-        return self._normalize_obs(obs)
-
-    def step(self, actions: np.ndarray) -> tuple[np.ndarray, ...]:
-        """Policy actions (n, 4) -> (obs, rewards, dones, truncated_ids, final_obs), all
-        normalised: ``final_obs`` (k, d) are the last observations of the ``k``
-        truncated (not terminated) episodes ``truncated_ids``."""
-        clipped = np.clip(actions, self.low, self.high)
-        if self.nominal or self.interface.residual:
-            env_actions = self.interface.act(clipped, self.memory)
-        else:
-            env_actions = clipped.astype(np.float32)
-        raw, rewards, terminated, truncated = self.core.step(
-            np.ascontiguousarray(env_actions, dtype=np.float32)
-        )
-        dones = terminated | truncated
-        done = np.flatnonzero(dones)
-        last = raw
-        if done.size:
-            last = raw.copy()
-            last[done] = self.core.final_obs()[done]
-        rewards = self.interface.shape_rewards(rewards, last).astype(np.float32)
-        n = raw.shape[0]
-        if done.size:
-            # One pass over the last observations and, appended, the new episodes' first
-            # ones: the interface's cost is mostly per call.
-            rows = np.concatenate([last, raw[done]])
-            starts = np.arange(rows.shape[0]) >= n
-            memory = None if self.memory is None else self.memory.with_rows(done)
-            both, memory = self.interface.observe(rows, memory, starts)
-            out, fresh = both[:n], both[n:]
-        else:
-            out, memory = self.interface.observe(last, self.memory)
-        cut = np.flatnonzero(truncated & ~terminated)
-        final = out[cut].copy()
-        if done.size:
-            out[done] = fresh
-            if memory is not None:
-                memory, start = memory.head(n), memory.tail(n)
-                memory.set_rows(done, start)
-        self.memory = memory
-        self._record(rewards, dones, done)
-        norm = self.norm
-        if norm is not None:
-            if norm.norm_obs:
-                norm.obs_rms.update(out)
-            if norm.norm_reward:
-                norm.returns = norm.returns * norm.gamma + rewards
-                norm.ret_rms.update(norm.returns)
-            scaled = norm.normalize_reward(rewards).astype(np.float32)
-            norm.returns[dones] = 0.0
-            rewards = scaled
-        return self._normalize_obs(out), rewards, dones, cut, self._normalize_obs(final)
-
-    def _record(self, rewards: np.ndarray, dones: np.ndarray, done: np.ndarray) -> None:
-        self.episode_return += rewards
-        self.episode_length += 1
-        if done.size:
-            success = self.core.info()["success"]
-            for i in done.tolist():
-                self.finished.append(
-                    (float(self.episode_return[i]), int(self.episode_length[i]), bool(success[i]))
-                )
-            self.episode_return[dones] = 0.0
-            self.episode_length[dones] = 0
 
 
 def train_fast(args: TrainArgs) -> Path:
@@ -305,20 +200,8 @@ def train_fast(args: TrainArgs) -> Path:
     if native is not None:
         # torch then only evaluates the criterion; its threads would wait on the learner's.
         torch.set_num_threads(args.torch_threads or 1)
-        noise = np.random.default_rng(np.random.SeedSequence([args.seed, 1]))
-    values_of = policy.predict_values if native is None else native.values
-    stepper = _Stepper(venv, config, gamma)
+    rollouts = _rollouts(venv, config, ppo, policy, native, gamma, lam, args.seed)
     (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
-
-    device = policy.device
-    obs_dim = int(np.prod(venv.observation_space.shape))
-    shape = (n_steps, num_envs)
-    buf_obs = torch.zeros((*shape, obs_dim), device=device)
-    buf_act = torch.zeros((*shape, 4), device=device)
-    buf_logp = torch.zeros(shape, device=device)
-    buf_val = torch.zeros(shape, device=device)
-    buf_rew = torch.zeros(shape, device=device)
-    buf_start = torch.zeros(shape, device=device)
 
     criterion = _Criterion(config, args, out) if _criterion_on(config, args) else None
     writer = _writer(out, args)
@@ -331,8 +214,7 @@ def train_fast(args: TrainArgs) -> Path:
     start = time.perf_counter()
     rollout_seconds = update_seconds = 0.0
     lr = float(ppo["learning_rate"])
-    obs = torch.as_tensor(stepper.reset(), device=device)
-    starts = torch.ones(num_envs, device=device)
+    rollouts.reset()
     steps = 0
     iteration = 0
     history: list[dict[str, Any]] = []
@@ -340,35 +222,12 @@ def train_fast(args: TrainArgs) -> Path:
     stopped = False
     while steps < timesteps and not stopped:
         t0 = time.perf_counter()
-        with torch.no_grad():
-            for t in range(n_steps):
-                if native is not None:
-                    actions, values, logp = native.act(obs, noise)
-                else:
-                    actions, values, logp = policy(obs)
-                buf_obs[t] = obs
-                buf_act[t] = actions
-                buf_val[t] = values.flatten()
-                buf_logp[t] = logp
-                buf_start[t] = starts
-                nxt, rewards, dones, cut, final = stepper.step(actions.cpu().numpy())
-                rewards_t = torch.as_tensor(rewards, device=device)
-                if cut.size:
-                    # Time limits are not failures: bootstrap from the final observation.
-                    tail = values_of(torch.as_tensor(final, device=device))
-                    rewards_t[torch.as_tensor(cut, device=device)] += gamma * tail.flatten()
-                buf_rew[t] = rewards_t
-                obs = torch.as_tensor(nxt, device=device)
-                starts = torch.as_tensor(dones, dtype=torch.float32, device=device)
-            last_values = values_of(obs).flatten()
-            advantages = _gae(buf_rew, buf_val, buf_start, starts, last_values, gamma, lam)
-            returns = advantages + buf_val
+        rollout = rollouts.collect()
         steps += n_steps * num_envs
         t1 = time.perf_counter()
         rollout_seconds += t1 - t0
         if ppo.get("desired_kl") is None:
             lr = _lr(ppo, steps / timesteps)
-        rollout = (buf_obs, buf_act, buf_logp, advantages, returns)
         if native is not None:
             stats = native.update(ppo, lr, batch, *rollout, seed=(args.seed, iteration))
         else:
@@ -378,7 +237,7 @@ def train_fast(args: TrainArgs) -> Path:
         iteration += 1
         if progress is not None:
             progress.update(n_steps * num_envs)
-        history.append(_summary(stepper, stats, steps))
+        history.append(_summary(rollouts, stats, steps))
         _log(writer, history[-1], stats, start, criterion)
         if criterion is not None and criterion.due(steps):
             stopped = criterion.check(model, venv, steps, time.perf_counter() - start)
@@ -418,26 +277,6 @@ def train_fast(args: TrainArgs) -> Path:
 
 def _cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-
-
-def _gae(
-    rewards: Any, values: Any, starts: Any, last_starts: Any, last_values: Any, gamma, lam
-) -> Any:
-    """Generalised advantage estimates (n_steps, n_envs), as SB3's rollout buffer: a step's
-    successor is cut off where the next step starts an episode."""
-    import torch
-
-    advantages = torch.zeros_like(rewards)
-    gae = torch.zeros_like(last_values)
-    for t in reversed(range(rewards.shape[0])):
-        if t == rewards.shape[0] - 1:
-            live, next_values = 1.0 - last_starts, last_values
-        else:
-            live, next_values = 1.0 - starts[t + 1], values[t + 1]
-        delta = rewards[t] + gamma * next_values * live - values[t]
-        gae = delta + gamma * lam * live * gae
-        advantages[t] = gae
-    return advantages
 
 
 def _update(policy, ppo, lr, batch, obs, actions, logp_old, advantages, returns) -> dict:
@@ -574,15 +413,34 @@ def _progress(args: TrainArgs, total: int) -> Any:
     return tqdm(total=total, unit="steps", unit_scale=True)
 
 
-def _summary(stepper: _Stepper, stats: dict, steps: int) -> dict[str, Any]:
+def _rollouts(venv, config, ppo, policy, native, gamma: float, lam: float, seed: int) -> Any:
+    """The run's rollouts: native (:class:`NativeRollout`) unless ``ppo.rollout`` says
+    ``python``, the learner is torch's, or the interface is one the collector lacks."""
+    mode = ppo.get("rollout")
+    if mode not in (None, "native", "python"):
+        raise ValueError(f"ppo.rollout: expected null, 'native' or 'python', got {mode!r}")
+    n_steps = int(ppo["n_steps"])
+    usable = native is not None and NativeRollout.supports(Interface.from_config(config))
+    if mode == "native" and not usable:
+        raise ValueError(
+            "ppo.rollout: 'native' needs the native learner and an interface without "
+            "residual; set ppo.rollout: python"
+        )
+    if usable and mode != "python":
+        mix = np.random.SeedSequence([seed, 2]).generate_state(1, np.uint64)
+        return NativeRollout(venv, config, native, n_steps, gamma, lam, int(mix[0] >> 1))
+    return PythonRollout(venv, config, policy, native, n_steps, gamma, lam, seed)
+
+
+def _summary(rollouts: Any, stats: dict, steps: int) -> dict[str, Any]:
     """One iteration's record: env steps, learning rate and the episodes that ended."""
     row: dict[str, Any] = {"steps": steps, "learning_rate": stats["learning_rate"]}
-    if stepper.finished:
-        returns, lengths, success = zip(*stepper.finished, strict=True)
+    if rollouts.finished:
+        returns, lengths, success = zip(*rollouts.finished, strict=True)
         row["ep_rew_mean"] = round(float(np.mean(returns)), 4)
         row["ep_len_mean"] = round(float(np.mean(lengths)), 2)
         row["success_rate"] = round(float(np.mean(success)), 4)
-        stepper.finished.clear()
+        rollouts.finished.clear()
     return row
 
 

@@ -21,6 +21,13 @@ pub struct PyPpoLearner {
     learner: Learner,
 }
 
+impl PyPpoLearner {
+    /// The learner, for rollouts collected natively.
+    pub(crate) fn learner_mut(&mut self) -> &mut Learner {
+        &mut self.learner
+    }
+}
+
 fn sizes(py: Python<'_>, key: &str, v: &Bound<'_, PyAny>) -> PyResult<Vec<usize>> {
     let items: Vec<Bound<'_, PyAny>> = v
         .try_iter()

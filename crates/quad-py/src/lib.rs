@@ -5,6 +5,7 @@
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
+mod collect;
 mod convert;
 mod env;
 mod errors;
@@ -19,6 +20,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<sim::PySim>()?;
     m.add_class::<env::PyVecCore>()?;
     m.add_class::<learn::PyPpoLearner>()?;
+    m.add_class::<collect::PyCollector>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("LANES", quad_sim::lanes::LANES)?;
     // The model's conventions, defined in the core, so that Python reads rather than repeats them.

@@ -166,6 +166,11 @@ struct Rings {
 }
 
 impl PyVecCore {
+    /// The core, for rollouts collected natively.
+    pub(crate) fn core_mut(&mut self) -> &mut VecEnvCore {
+        &mut self.core
+    }
+
     /// Checks `actions` (float32, C-contiguous, (n, 4), finite) and copies them into `buf`,
     /// which the core reads while the GIL is released: the values are checked in the pass
     /// that copies them ([`Finite::copy`]).

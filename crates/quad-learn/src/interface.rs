@@ -1,0 +1,403 @@
+//! What the policy network sees of the env and how its actions reach the env: the
+//! transforms of `train.interface.Interface` (Python), row by row, for rollouts collected
+//! without the interpreter. The Python class stays the reference and the deployment path;
+//! `tests/test_native_collector.py` holds the two together.
+//!
+//! Env observation columns (docs/env-core.md): position error 0-2, velocity 3-5, rotation
+//! 6-14 (row-major, body to world), body rates 15-17, previous action 18-21, then, for the
+//! waypoint tasks, the next waypoint's offset 22-24.
+
+const VELOCITY: usize = 3;
+const ROTATION: usize = 6;
+const PREV_ACTION: usize = 18;
+const NEXT_WAYPOINT: usize = 22;
+/// Gain of the external-acceleration estimate's low-pass, per step.
+const DISTURBANCE_GAIN: f64 = 0.25;
+
+/// How policy actions in [-1, 1] become motor speeds through the nominal airframe.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NominalMap {
+    /// Linear in speed either side of hover.
+    Speed,
+    /// Linear in rotor thrust (speed squared).
+    Thrust,
+}
+
+/// The acceleration input appended to the observation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Acceleration {
+    /// Finite difference of the velocity.
+    Measured,
+    /// Low-passed difference between the measured acceleration and the nominal model's.
+    External,
+}
+
+/// The interface's settings (meanings as `train.interface.Interface`'s arguments).
+#[derive(Clone, Debug)]
+pub struct Interface {
+    /// Nominal action map; None passes actions to the env unchanged (clipped to
+    /// `low`/`high`).
+    pub nominal: Option<NominalMap>,
+    /// Nominal hover and maximum motor speed, rad/s.
+    pub w_hover: f64,
+    /// See `w_hover`.
+    pub w_max: f64,
+    /// Flight spin direction of motors 1-4 (+1 / -1).
+    pub spins: [f64; 4],
+    /// Express the observation in the heading frame.
+    pub heading_frame: bool,
+    /// Acceleration input, if any.
+    pub acceleration: Option<Acceleration>,
+    /// Nominal rotor thrust coefficient over mass, m / rad^2.
+    pub k2_over_mass: f64,
+    /// Gravity, m/s^2.
+    pub gravity: f64,
+    /// Limit of the position-error integral, m s (0 = no integral input).
+    pub error_integral: f64,
+    /// Env step, s.
+    pub control_dt: f64,
+    /// The integrand's clip per axis, m.
+    pub error_clip: f64,
+    /// Integrate only within this distance of the target, m (0 = always).
+    pub integral_radius: f64,
+    /// Reward bonus at the target per step (0 = off).
+    pub precision_bonus: f64,
+    /// Width of that bonus, m.
+    pub precision_radius: f64,
+    /// Action bounds per column, before any mapping.
+    pub low: [f32; 4],
+    /// See `low`.
+    pub high: [f32; 4],
+}
+
+/// Per-instance state of a stateful interface (world frame).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Memory {
+    /// Velocity of the latest observation, m/s.
+    pub velocity: [f64; 3],
+    /// Integrated position error, m s.
+    pub integral: [f64; 3],
+    /// The acceleration input, m/s^2.
+    pub acceleration: [f64; 3],
+    /// Thrust axis of the latest observation.
+    pub b3: [f64; 3],
+}
+
+impl Interface {
+    /// Checks the settings against an env observation width.
+    ///
+    /// # Errors
+    /// A message naming the setting.
+    pub fn validate(&self, env_dim: usize) -> Result<(), String> {
+        if env_dim < NEXT_WAYPOINT {
+            return Err(format!(
+                "obs_dim: expected at least {NEXT_WAYPOINT} env columns, got {env_dim}"
+            ));
+        }
+        if self.acceleration == Some(Acceleration::External) && self.nominal.is_none() {
+            return Err("acceleration: 'external' needs nominal actions".into());
+        }
+        let positive = [
+            ("w_hover", self.w_hover),
+            ("w_max", self.w_max),
+            ("control_dt", self.control_dt),
+        ];
+        for (key, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("{key}: expected a finite value > 0, got {v}"));
+            }
+        }
+        if self.w_hover >= self.w_max {
+            return Err(format!(
+                "w_hover: expected below w_max = {}, got {}",
+                self.w_max, self.w_hover
+            ));
+        }
+        if self.precision_bonus != 0.0
+            && (self.precision_radius.is_nan() || self.precision_radius <= 0.0)
+        {
+            return Err(format!(
+                "precision_radius: expected > 0 m, got {}",
+                self.precision_radius
+            ));
+        }
+        Ok(())
+    }
+
+    /// True when observations depend on earlier steps.
+    pub fn stateful(&self) -> bool {
+        self.acceleration.is_some() || self.error_integral > 0.0
+    }
+
+    /// Columns appended after the env's.
+    pub fn extra_dims(&self) -> usize {
+        3 * usize::from(self.acceleration.is_some()) + 3 * usize::from(self.error_integral > 0.0)
+    }
+
+    /// One policy action row (4) to the env's action row (4): clipped to the bounds, then
+    /// mapped through the nominal airframe to signed rad/s when `nominal` is set.
+    pub fn act(&self, action: &[f32], out: &mut [f32]) {
+        for j in 0..4 {
+            let a = action[j].clamp(self.low[j], self.high[j]);
+            out[j] = match self.nominal {
+                None => a,
+                Some(map) => {
+                    let a = f64::from(a).clamp(-1.0, 1.0);
+                    let speed = match map {
+                        NominalMap::Thrust => {
+                            let (uh, um) = (self.w_hover * self.w_hover, self.w_max * self.w_max);
+                            (uh + a * (um - uh)).clamp(0.0, um).sqrt()
+                        }
+                        NominalMap::Speed => {
+                            let (wh, wm) = (self.w_hover, self.w_max);
+                            if a >= 0.0 {
+                                wh + a * (wm - wh)
+                            } else {
+                                wh * (1.0 + a)
+                            }
+                        }
+                    };
+                    (self.spins[j] * speed) as f32
+                }
+            };
+        }
+    }
+
+    /// The training reward's precision bonus for an env observation row, per step.
+    pub fn bonus(&self, env_obs: &[f32]) -> f64 {
+        if self.precision_bonus == 0.0 {
+            return 0.0;
+        }
+        let d2: f64 = env_obs[..3].iter().map(|&x| f64::from(x).powi(2)).sum();
+        self.precision_bonus * (-d2 / (self.precision_radius * self.precision_radius)).exp()
+    }
+
+    /// One env observation row to the policy's row (`env_obs.len() + extra_dims()`),
+    /// advancing `memory`; `fresh`: the row starts an episode.
+    pub fn observe(&self, env_obs: &[f32], memory: &mut Memory, fresh: bool, out: &mut [f32]) {
+        let d = env_obs.len();
+        out[..d].copy_from_slice(env_obs);
+        let mut thrust_acc = 0.0;
+        if self.nominal.is_some() {
+            let mut sum = 0.0;
+            for j in 0..4 {
+                let speed = self.spins[j] * f64::from(env_obs[PREV_ACTION + j]) * self.w_max;
+                sum += speed * speed.abs();
+                out[PREV_ACTION + j] = self.normalized(speed) as f32;
+            }
+            // Nominal thrust per unit mass of the command applied during the last step.
+            thrust_acc = self.k2_over_mass * sum;
+        }
+        if self.stateful() {
+            let extra = self.advance(env_obs, memory, fresh, thrust_acc);
+            let mut k = d;
+            if self.acceleration.is_some() {
+                for x in extra.acceleration {
+                    out[k] = x as f32;
+                    k += 1;
+                }
+            }
+            if self.error_integral > 0.0 {
+                for x in extra.integral {
+                    out[k] = x as f32;
+                    k += 1;
+                }
+            }
+        }
+        if self.heading_frame {
+            self.turn(out, d);
+        }
+    }
+
+    /// Inverse of the action map for a signed motor speed, clipped to [-1, 1].
+    fn normalized(&self, speed: f64) -> f64 {
+        let a = match self.nominal {
+            Some(NominalMap::Thrust) => {
+                let (uh, um) = (self.w_hover * self.w_hover, self.w_max * self.w_max);
+                (speed.signum() * speed * speed - uh) / (um - uh)
+            }
+            _ => {
+                let (wh, wm) = (self.w_hover, self.w_max);
+                if speed >= wh {
+                    (speed - wh) / (wm - wh)
+                } else {
+                    speed / wh - 1.0
+                }
+            }
+        };
+        a.clamp(-1.0, 1.0)
+    }
+
+    fn advance(&self, obs: &[f32], m: &mut Memory, fresh: bool, thrust_acc: f64) -> Memory {
+        let col = |k: usize| f64::from(obs[k]);
+        let velocity = [col(VELOCITY), col(VELOCITY + 1), col(VELOCITY + 2)];
+        let error = [col(0), col(1), col(2)];
+        let b3 = [col(ROTATION + 2), col(ROTATION + 5), col(ROTATION + 8)];
+        if fresh {
+            *m = Memory {
+                velocity,
+                integral: [0.0; 3],
+                acceleration: [0.0; 3],
+                b3,
+            };
+        }
+        for k in 0..3 {
+            let accel = (velocity[k] - m.velocity[k]) / self.control_dt;
+            m.acceleration[k] = match self.acceleration {
+                Some(Acceleration::External) => {
+                    if fresh {
+                        0.0
+                    } else {
+                        let mut predicted = thrust_acc * (0.5 * (b3[k] + m.b3[k]));
+                        if k == 2 {
+                            predicted -= self.gravity;
+                        }
+                        let estimate = accel - predicted;
+                        m.acceleration[k] + DISTURBANCE_GAIN * (estimate - m.acceleration[k])
+                    }
+                }
+                _ => accel,
+            };
+        }
+        let near = self.integral_radius <= 0.0
+            || error.iter().map(|e| e * e).sum::<f64>().sqrt() < self.integral_radius;
+        let limit = self.error_integral;
+        for (i, e) in m.integral.iter_mut().zip(error) {
+            let mut step = e.clamp(-self.error_clip, self.error_clip) * self.control_dt;
+            if !near {
+                step *= 0.0;
+            }
+            *i = (*i + step).clamp(-limit, limit);
+        }
+        m.velocity = velocity;
+        m.b3 = b3;
+        *m
+    }
+
+    /// The heading-frame turn `x -> Rz(psi)^T x` of a policy row in place: every
+    /// world-frame vector, and R's first two rows (each column of R is a world vector).
+    fn turn(&self, row: &mut [f32], env_dim: usize) {
+        let (r11, r21) = (f64::from(row[ROTATION]), f64::from(row[ROTATION + 3]));
+        let h = r11.hypot(r21);
+        // cos and sin of atan2(r21, r11), with atan2(0, 0) = 0.
+        let (c, s) = if h > 0.0 {
+            ((r11 / h) as f32, (r21 / h) as f32)
+        } else {
+            (1.0, 0.0)
+        };
+        let width = row.len();
+        let mut pair = |x: usize, y: usize| {
+            let (a, b) = (row[x], row[y]);
+            row[x] = c * a + s * b;
+            row[y] = c * b - s * a;
+        };
+        pair(0, 1);
+        pair(VELOCITY, VELOCITY + 1);
+        if env_dim >= NEXT_WAYPOINT + 3 {
+            pair(NEXT_WAYPOINT, NEXT_WAYPOINT + 1);
+        }
+        for k in (env_dim..width).step_by(3) {
+            pair(k, k + 1);
+        }
+        for j in 0..3 {
+            pair(ROTATION + j, ROTATION + 3 + j);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn interface() -> Interface {
+        Interface {
+            nominal: Some(NominalMap::Thrust),
+            w_hover: 600.0,
+            w_max: 800.0,
+            spins: [1.0, -1.0, 1.0, -1.0],
+            heading_frame: true,
+            acceleration: Some(Acceleration::External),
+            k2_over_mass: 1e-5,
+            gravity: 9.81,
+            error_integral: 0.3,
+            control_dt: 0.05,
+            error_clip: 0.1,
+            integral_radius: 0.0,
+            precision_bonus: 0.0,
+            precision_radius: 0.05,
+            low: [-1.0; 4],
+            high: [1.0; 4],
+        }
+    }
+
+    fn obs(psi: f32) -> Vec<f32> {
+        let (c, s) = (psi.cos(), psi.sin());
+        let mut o = vec![0.0f32; 22];
+        o[..3].copy_from_slice(&[0.03, -0.02, 0.01]);
+        o[3..6].copy_from_slice(&[1.0, 0.5, -0.25]);
+        o[6..15].copy_from_slice(&[c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0]);
+        o[18..22].copy_from_slice(&[0.5, -0.5, 0.5, -0.5]);
+        o
+    }
+
+    #[test]
+    fn the_action_map_inverts_on_the_previous_action_columns() {
+        let i = interface();
+        let mut env = [0.0f32; 4];
+        i.act(&[0.3, -0.4, 1.5, -2.0], &mut env);
+        assert!(env[0] > 0.0 && env[1] < 0.0, "spins applied: {env:?}");
+        assert_eq!(env[2], 800.0);
+        assert_eq!(
+            env[3],
+            -(80_000f64.sqrt() as f32),
+            "a = -1: w^2 = 2 wh^2 - wm^2"
+        );
+        for (j, want) in [0.3, -0.4, 1.0, -1.0].into_iter().enumerate() {
+            let back = i.normalized(i.spins[j] * f64::from(env[j]));
+            assert!((back - want).abs() < 1e-5, "motor {j}: {back} vs {want}");
+        }
+    }
+
+    #[test]
+    fn the_heading_turn_removes_the_yaw() {
+        let i = interface();
+        let mut m = Memory::default();
+        let mut a = vec![0.0; 28];
+        let mut b = vec![0.0; 28];
+        i.observe(&obs(0.0), &mut m, true, &mut a);
+        // The same scene turned by 0.7 rad about e3: world vectors turn with it.
+        let mut turned = obs(0.7);
+        let (c, s) = (0.7f32.cos(), 0.7f32.sin());
+        for k in [0, 3] {
+            let (x, y) = (turned[k], turned[k + 1]);
+            turned[k] = c * x - s * y;
+            turned[k + 1] = s * x + c * y;
+        }
+        i.observe(&turned, &mut Memory::default(), true, &mut b);
+        for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+            assert!((x - y).abs() < 1e-5, "column {k}: {x} vs {y}");
+        }
+    }
+
+    #[test]
+    fn the_integral_is_clipped_and_restarts_with_an_episode() {
+        let i = interface();
+        let mut m = Memory::default();
+        let mut out = vec![0.0; 28];
+        let o = obs(0.0);
+        i.observe(&o, &mut m, true, &mut out);
+        assert!(
+            (m.integral[0] - f64::from(0.03f32) * 0.05).abs() < 1e-12,
+            "{:?}",
+            m.integral
+        );
+        for _ in 0..400 {
+            i.observe(&o, &mut m, false, &mut out);
+        }
+        assert_eq!(m.integral[0], 0.3);
+        assert_eq!(m.integral[1], -0.3);
+        i.observe(&o, &mut m, true, &mut out);
+        assert!((m.integral[0] - f64::from(0.03f32) * 0.05).abs() < 1e-12);
+        assert_eq!(m.acceleration, [0.0; 3], "no acceleration on a first step");
+    }
+}
