@@ -34,7 +34,7 @@
 use crate::dynamics::Coeffs;
 use crate::error::{Result, SimError};
 use crate::lanes::Real;
-use crate::params::QuadParams;
+use crate::params::{self, QuadParams};
 
 /// States of charge at which `battery_ocv` gives the open-circuit voltage: `0, 0.1, ..., 1`.
 pub const OCV_POINTS: usize = 11;
@@ -154,17 +154,7 @@ pub fn supply<T: Real>(c: &Coeffs<T>, m: [T; 4], q: T, cmd: [T; 4], dt: T) -> ([
 
 /// Checks the motor and battery fields of `p`; the error names the first bad one.
 pub fn check(p: &QuadParams) -> Result<()> {
-    fn non_negative(field: &'static str, v: f64) -> Result<()> {
-        if v.is_finite() && v >= 0.0 {
-            Ok(())
-        } else {
-            Err(SimError::InvalidParam {
-                field,
-                expected: "a finite value >= 0 (0 = off)",
-                got: format!("{v}"),
-            })
-        }
-    }
+    let non_negative = |field, v| params::non_negative(field, v, "a finite value >= 0 (0 = off)");
     let [c1, c2] = p.thrust_curve;
     // Thrust x^2 f(x) rises on (0, 1] iff 2 + 3 c1 x + 4 c2 x^2 > 0 there: at both ends and,
     // when the parabola opens upward, at its vertex.

@@ -30,6 +30,38 @@ use crate::motor::{self, OCV_POINTS};
 use std::fmt;
 use std::str::FromStr;
 
+/// The names of `fields`, or of the optional ones only, in order; a count other than `N`
+/// fails to compile.
+const fn field_names<const N: usize, const M: usize>(
+    fields: &[(&'static str, bool); M],
+    optional_only: bool,
+) -> [&'static str; N] {
+    let mut out = [""; N];
+    let (mut i, mut k) = (0, 0);
+    while i < M {
+        if !optional_only || fields[i].1 {
+            out[k] = fields[i].0;
+            k += 1;
+        }
+        i += 1;
+    }
+    assert!(k == N, "the name count does not match the array length");
+    out
+}
+
+/// `Ok` when `v` is finite and `>= 0`, else the error for `field` with the `expected` text.
+pub(crate) fn non_negative(field: &'static str, v: f64, expected: &'static str) -> Result<()> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(SimError::InvalidParam {
+            field,
+            expected,
+            got: format!("{v}"),
+        })
+    }
+}
+
 /// Where the four motors sit on the frame, seen from above (see `docs/conventions.md`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Layout {
@@ -246,49 +278,39 @@ impl QuadParams {
         }
     }
 
-    /// The fields by the names Python dicts use (`to_dict`, `from_dict`), in declaration
-    /// order.
-    pub const KEYS: [&'static str; 20] = [
-        "mass",
-        "inertia",
-        "arm_length",
-        "k1",
-        "k2",
-        "gravity",
-        "max_motor_speed",
-        "motor_time_constant",
-        "drag",
-        "layout",
-        "ground_effect",
-        "rotor_radius",
-        "rotor_drag",
-        "motor_scale",
-        "thrust_curve",
-        "motor_kv",
-        "battery_capacity",
-        "battery_resistance",
-        "battery_ocv",
-        "power_draw",
+    /// Every field by the name Python dicts use (`to_dict`, `from_dict`), in declaration
+    /// order, and whether a parameter set may leave it out: the effects beyond the paper's
+    /// ideal rotor (motor lag, body drag, ground effect, rotor drag, per-motor scale, thrust
+    /// curve, voltage cap, battery) are each off unless given; the other fields describe
+    /// the airframe itself, which has no neutral default.
+    const FIELDS: [(&'static str, bool); 20] = [
+        ("mass", false),
+        ("inertia", false),
+        ("arm_length", false),
+        ("k1", false),
+        ("k2", false),
+        ("gravity", false),
+        ("max_motor_speed", false),
+        ("motor_time_constant", true),
+        ("drag", true),
+        ("layout", false),
+        ("ground_effect", true),
+        ("rotor_radius", true),
+        ("rotor_drag", true),
+        ("motor_scale", true),
+        ("thrust_curve", true),
+        ("motor_kv", true),
+        ("battery_capacity", true),
+        ("battery_resistance", true),
+        ("battery_ocv", true),
+        ("power_draw", true),
     ];
 
-    /// The keys of [`QuadParams::KEYS`] a parameter set may leave out: the effects beyond
-    /// the paper's ideal rotor (motor lag, body drag, ground effect, rotor drag, per-motor
-    /// scale, thrust curve, voltage cap, battery), each off unless given. The others
-    /// describe the airframe itself, which has no neutral default.
-    pub const OPTIONAL_KEYS: [&'static str; 12] = [
-        "motor_time_constant",
-        "drag",
-        "ground_effect",
-        "rotor_radius",
-        "rotor_drag",
-        "motor_scale",
-        "thrust_curve",
-        "motor_kv",
-        "battery_capacity",
-        "battery_resistance",
-        "battery_ocv",
-        "power_draw",
-    ];
+    /// The fields by the names Python dicts use, in declaration order.
+    pub const KEYS: [&'static str; 20] = field_names(&Self::FIELDS, false);
+
+    /// The keys of [`QuadParams::KEYS`] a parameter set may leave out (see `FIELDS`).
+    pub const OPTIONAL_KEYS: [&'static str; 12] = field_names(&Self::FIELDS, true);
 
     /// Names accepted by [`QuadParams::preset`].
     pub const PRESETS: &'static [&'static str] =
@@ -452,17 +474,7 @@ impl QuadParams {
                 })
             }
         }
-        fn non_negative(field: &'static str, v: f64) -> Result<()> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(SimError::InvalidParam {
-                    field,
-                    expected: "a finite value >= 0",
-                    got: format!("{v}"),
-                })
-            }
-        }
+        let non_negative = |field, v| non_negative(field, v, "a finite value >= 0");
         positive("mass", self.mass)?;
         for (i, &v) in self.inertia.iter().enumerate() {
             positive(["inertia[0]", "inertia[1]", "inertia[2]"][i], v)?;
