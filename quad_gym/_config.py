@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import difflib
 import functools
-import operator
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -199,7 +198,8 @@ def observation_space(core: Any) -> spaces.Box:
 
 
 def check_seed(seed: Any, num_envs: int = 1) -> int | None:
-    """A reset seed as a plain int (None stays None).
+    """A reset seed as a plain int (None stays None), checked by the core
+    (``quad_gym._native.check_seed``) as ``VecCore.reset`` checks it.
 
     Instance i gets ``seed + i``, so ``seed + num_envs - 1`` must stay below 2^64.
 
@@ -208,27 +208,9 @@ def check_seed(seed: Any, num_envs: int = 1) -> int | None:
             a bool.
         QuadGymInputError: Negative, or ``seed + num_envs - 1`` beyond 64 bits.
     """
-    if seed is None:
-        return None
-    bad = isinstance(seed, (bool, np.bool_))
-    try:
-        value = None if bad else operator.index(seed)
-    except TypeError:
-        bad = True
-    if bad or value is None:
-        raise QuadGymTypeError(
-            f"seed: expected a non-negative int or None (instance i gets seed + i), "
-            f"got {type(seed).__name__}"
-        ) from None
-    if value < 0:
-        raise QuadGymInputError(f"seed: expected a non-negative int or None, got {value}")
-    last = 2**64 - num_envs
-    if value > last:
-        raise QuadGymInputError(
-            f"seed: expected an int in 0..={last} (instance i gets seed + i, which must stay "
-            f"below 2^64 for num_envs = {num_envs}), got {value}"
-        )
-    return value
+    from quad_gym._native import check_seed as native_check
+
+    return native_check(seed, num_envs)
 
 
 def check_options(owner: str, options: Any) -> Mapping[str, Any]:

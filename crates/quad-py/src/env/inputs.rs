@@ -10,6 +10,24 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
 use quad_sim::env::VecEnvCore;
 use quad_sim::Quantity;
 
+/// ``check_seed(seed, num_envs=1)``: a reset seed as a plain int (None stays None), as every
+/// env's ``reset`` checks it: instance i gets ``seed + i``, which must stay below 2^64.
+/// Raises TypeError for anything but an int or None (bools included), ValueError for a
+/// negative seed or one too large for ``num_envs`` instances.
+#[pyfunction]
+#[pyo3(signature = (seed, num_envs = None), text_signature = "(seed, num_envs=1)")]
+pub fn check_seed(
+    py: Python<'_>,
+    seed: &Bound<'_, PyAny>,
+    num_envs: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Option<u64>> {
+    let n = match num_envs {
+        None => 1,
+        Some(v) => crate::convert::integer_in(py, "num_envs", v, 1, i64::MAX)? as usize,
+    };
+    parse_seed(py, Some(seed), n)
+}
+
 pub(super) fn parse_seed(
     py: Python<'_>,
     seed: Option<&Bound<'_, PyAny>>,
@@ -22,12 +40,16 @@ pub(super) fn parse_seed(
         type_error(
             py,
             format!(
-                "seed: expected a non-negative int or None, got {}",
+                "seed: expected a non-negative int or None (instance i gets seed + i), got {}",
                 type_name(s)
             ),
         )
     };
-    if s.is_instance_of::<PyBool>() || s.is_instance_of::<PyFloat>() {
+    let numpy_bool = py.import("numpy")?.getattr("bool_")?;
+    if s.is_instance_of::<PyBool>()
+        || s.is_instance_of::<PyFloat>()
+        || s.is_instance(&numpy_bool)?
+    {
         return Err(bad_type());
     }
     if let Ok(v) = s.extract::<u64>() {

@@ -16,6 +16,7 @@ use crate::convert::{alloc, index, integer, name, shape_str, threads, type_name,
 use crate::errors::{entry, entry_mut, guard, type_error, value_error, IntoPy};
 use crate::params::to_dict;
 use config::{config_dict, parse_config};
+pub use inputs::check_seed;
 use inputs::{parse_mask, parse_seed, parse_state};
 use numpy::ndarray::{Array, Ix1, Ix2};
 use numpy::{
