@@ -16,7 +16,7 @@ from quad_gym._errors import QuadGymInputError
 
 
 class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
-    """A quadcopter that must hover at a target or fly through waypoints.
+    """A quadcopter that must hover at a target, fly through waypoints or track a reference.
 
     ## Description
     A rigid-body quadcopter (docs/conventions.md: world z up, body x forward, plus or X
@@ -24,7 +24,9 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     motor command for ``substeps`` physics steps (default 100 Hz control, 500 Hz
     physics). Tasks: ``"hover"`` (reach and hold a fixed target), ``"waypoint"`` (visit
     a list of waypoints, random by default), ``"square"`` and ``"takeoff-forward"`` (the
-    paper's flight patterns as fixed waypoint lists). Optional realism: domain
+    paper's flight patterns as fixed waypoint lists) and ``"track"`` (follow a reference
+    trajectory over episode time: a figure-8, a circle or a smooth take-off-forward;
+    docs/environment.md, "Task track"). Optional realism: domain
     randomization of the airframe, first-order motor lag, constant wind and gusts, wind
     over episode time (``wind_schedule``, ``gust_bursts``), an external force
     (:meth:`set_external_force`), observation noise, action delay and sensor latency
@@ -49,10 +51,10 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ``actions`` and nothing is stepped.
 
     ## Observation Space
-    ``Box(float32)`` of 22 entries (hover) or 25 (waypoint tasks), world frame unless
-    stated. Unbounded fields use the largest float32 as bound (Gymnasium's check_env
-    warns about infinite bounds); with rotation noise the rotation entries are unbounded
-    too.
+    ``Box(float32)`` of 22 entries (hover), 25 (waypoint tasks) or 25 + 6 per
+    ``lookahead`` time (track: 43 by default), world frame unless stated. Unbounded
+    fields use the largest float32 as bound (Gymnasium's check_env warns about infinite
+    bounds); with rotation noise the rotation entries are unbounded too.
 
     | index | meaning | frame | unit | bounds |
     |---|---|---|---|---|
@@ -62,6 +64,11 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     | 15-17 | body rates Omega | body | rad/s | unbounded |
     | 18-21 | previous action as sent, clipped (rad_s mode: command / w_max) | - | - | [-1, 1] |
     | 22-24 | waypoint tasks: next waypoint minus target (0 at the last) | world | m | unbounded |
+    | 22-24 | track: reference velocity now | world | m/s | unbounded |
+    | 25-30, ... | track, each lookahead: ref. p_r minus p, ref. v_r | world | m, m/s | unbounded |
+
+    On task track ``target`` in 0-2 is the reference position at the episode time
+    ``t = step / control_hz``.
 
     With ``obs_delay=k`` every entry but the previous action is the one observed k steps
     earlier in the episode (noise included), the episode's first before that.
@@ -100,7 +107,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
 
     The info dict of ``reset`` and ``step`` holds Python scalars: ``success`` (bool:
     hover within ``success_radius`` of the target; waypoint tasks all waypoints
-    reached), ``crashed`` (bool), ``distance`` (float, m, to the current target),
+    reached; track: RMS position error so far within ``track_success_rms``),
+    ``crashed`` (bool), ``distance`` (float, m, to the current target),
     ``waypoint_index`` (int, index of the current target) and ``episode_step`` (int,
     steps taken in this episode). It never holds wall-clock times.
 
@@ -118,7 +126,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ``control_hz``, ``substeps``, ``max_episode_steps``, ``action_mode``,
     ``max_body_rate``, ``rate_gain``, ``max_torque``, ``target``,
     ``init_*``, ``waypoints``, ``num_waypoints``, ``waypoint_range``,
-    ``waypoint_radius``, ``success_radius``, ``reward``, ``max_tilt_deg``,
+    ``waypoint_radius``, ``success_radius``, ``trajectory``, ``trajectory_period``,
+    ``trajectory_size``, ``lookahead``, ``track_success_rms``, ``reward``, ``max_tilt_deg``,
     ``max_distance``, ``ground``, ``domain_randomization``, ``motor_time_constant``,
     ``motor_scale``, ``wind_speed``, ``gust_std``, ``gust_tau``, ``wind_coefficient``,
     ``wind_schedule``, ``gust_bursts``, ``obs_noise``, ``action_delay``, ``obs_delay``)

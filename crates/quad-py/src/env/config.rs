@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyTuple};
 use quad_sim::env::{
     ActionMode, DomainRandomization, EnvConfig, GustBurst, ObsNoise, RewardWeights, TaskKind,
-    WindKnot,
+    Trajectory, WindKnot,
 };
 use quad_sim::{Integrator, Model};
 
@@ -197,6 +197,28 @@ pub(super) fn parse_config(
             "waypoint_range" => cfg.waypoint_range = number(py, "waypoint_range", v)?,
             "waypoint_radius" => cfg.waypoint_radius = number(py, "waypoint_radius", v)?,
             "success_radius" => cfg.success_radius = number(py, "success_radius", v)?,
+            "trajectory" => {
+                cfg.track.trajectory = name(py, "trajectory", v)?
+                    .parse::<Trajectory>()
+                    .py_err(py)?
+            }
+            "trajectory_period" => cfg.track.period = number(py, "trajectory_period", v)?,
+            "trajectory_size" => cfg.track.size = number(py, "trajectory_size", v)?,
+            "lookahead" => {
+                let f = floats(py, v, "lookahead")?;
+                if f.shape.len() != 1 {
+                    return Err(value_error(
+                        py,
+                        format!(
+                            "lookahead: expected a list of times in s, e.g. [0.1, 0.2, 0.5], \
+                             got shape {}",
+                            shape_str(&f.shape)
+                        ),
+                    ));
+                }
+                cfg.track.lookahead = f.data;
+            }
+            "track_success_rms" => cfg.track.success_rms = number(py, "track_success_rms", v)?,
             "reward" => {
                 if !v.is_none() {
                     let mut w = RewardWeights::default();
@@ -316,6 +338,11 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
     d.set_item("waypoint_range", c.waypoint_range)?;
     d.set_item("waypoint_radius", c.waypoint_radius)?;
     d.set_item("success_radius", c.success_radius)?;
+    d.set_item("trajectory", c.track.trajectory.name())?;
+    d.set_item("trajectory_period", c.track.period)?;
+    d.set_item("trajectory_size", c.track.size)?;
+    d.set_item("lookahead", c.track.lookahead.clone())?;
+    d.set_item("track_success_rms", c.track.success_rms)?;
     let r = PyDict::new(py);
     for (k, v) in RewardWeights::KEYS.iter().zip(c.reward.values()) {
         r.set_item(k, v)?;

@@ -10,6 +10,7 @@ use super::schedule::{check_bursts, check_schedule};
 pub use super::schedule::{GustBurst, WindKnot};
 pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
 use super::task::TaskKind;
+pub use super::task::TrackOptions;
 use crate::dynamics::Model;
 use crate::error::{Result, SimError};
 use crate::integrator::Integrator;
@@ -20,7 +21,7 @@ use std::fmt;
 /// the config are degrees.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EnvConfig {
-    /// Task: hover, waypoint, square or takeoff-forward.
+    /// Task: hover, waypoint, square, takeoff-forward or track.
     pub task: TaskKind,
     /// Nominal airframe (randomized per reset by `domain_randomization`).
     pub params: QuadParams,
@@ -33,17 +34,18 @@ pub struct EnvConfig {
     /// Physics steps per env step; physics dt = `1 / (control_hz * substeps)` s.
     pub substeps: usize,
     /// Truncation after this many env steps; `Some(0)` = never, `None` = the task's default
-    /// (500 for hover, 1500 for the waypoint tasks).
+    /// (500 for hover, 1500 for the waypoint tasks and track).
     pub max_episode_steps: Option<u64>,
     /// How actions map to motor commands.
     pub action_mode: ActionMode,
     /// Options of the `ctbr` and `thrust_torque` action modes (keys `max_body_rate`,
     /// `rate_gain`, `max_torque`).
     pub action_options: ActionOptions,
-    /// Hover target, world frame, m (also the centre of the start ball of task `waypoint`).
+    /// Hover target, world frame, m (also the centre of the start ball of task `waypoint`
+    /// and of task track's lemniscate and circle).
     pub target: [f64; 3],
     /// Start position offset from the nominal start: uniform in a ball of this radius, m.
-    /// `None`: 1.0 for hover and waypoint, 0 for square and takeoff-forward.
+    /// `None`: 1.0 for hover and waypoint, 0 for square, takeoff-forward and track.
     pub init_pos_range: Option<f64>,
     /// Start velocity: uniform in a ball of this radius, m/s. `None`: 0.5 / 0.
     pub init_vel_range: Option<f64>,
@@ -64,6 +66,9 @@ pub struct EnvConfig {
     pub waypoint_radius: f64,
     /// Hover success: within this distance of the target, m.
     pub success_radius: f64,
+    /// Task track's reference, lookahead and success threshold (keys `trajectory`,
+    /// `trajectory_period`, `trajectory_size`, `lookahead`, `track_success_rms`).
+    pub track: TrackOptions,
     /// Reward weights.
     pub reward: RewardWeights,
     /// Tilt (angle between `b3` and `e3`) beyond which the episode ends as a crash, degrees.
@@ -126,6 +131,7 @@ impl Default for EnvConfig {
             waypoint_range: 2.0,
             waypoint_radius: 0.1,
             success_radius: 0.1,
+            track: TrackOptions::default(),
             reward: RewardWeights::default(),
             max_tilt_deg: 90.0,
             max_distance: 5.0,
@@ -198,7 +204,7 @@ fn positive(arg: &'static str, v: f64) -> Result<()> {
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 37] = [
+    pub const KEYS: [&'static str; 42] = [
         "task",
         "params",
         "model",
@@ -220,6 +226,11 @@ impl EnvConfig {
         "waypoint_range",
         "waypoint_radius",
         "success_radius",
+        "trajectory",
+        "trajectory_period",
+        "trajectory_size",
+        "lookahead",
+        "track_success_rms",
         "reward",
         "max_tilt_deg",
         "max_distance",
@@ -403,6 +414,7 @@ impl EnvConfig {
         non_negative("waypoint_range", self.waypoint_range)?;
         positive("waypoint_radius", self.waypoint_radius)?;
         positive("success_radius", self.success_radius)?;
+        self.track.validate()?;
         for (arg, v) in RewardWeights::ARGS.iter().zip(self.reward.values()) {
             if !(v.is_finite() && v.abs() <= MAX_REWARD_WEIGHT) {
                 return Err(invalid(arg, "a finite weight with |w| <= 1e12", v));

@@ -40,7 +40,10 @@ pub use config::{
 pub use disturbance::{Noise, Wind};
 pub use info::{InfoRows, StepInfo};
 pub use start::GivenStart;
-pub use task::{Outcome, Task, TaskKind, OBS_DIM_HOVER, OBS_DIM_WAYPOINT};
+pub use task::{
+    Outcome, Reference, Task, TaskKind, Track, TrackOptions, Trajectory, OBS_DIM_HOVER,
+    OBS_DIM_WAYPOINT,
+};
 
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
@@ -185,6 +188,7 @@ impl VecEnvCore {
                 reached: 0,
                 ended: false,
                 has_terminal: false,
+                err2: 0.0,
                 a_cur: [0.0; 4],
                 a_prev: [0.0; 4],
                 obs_action: [0.0; 4],
@@ -244,7 +248,7 @@ impl VecEnvCore {
     /// or an error naming
     /// `num_envs` when that does not fit in the address space.
     pub fn footprint(config: &EnvConfig, num_envs: usize, autoreset: AutoReset) -> Result<usize> {
-        let obs_row = config.task.obs_dim() * std::mem::size_of::<f32>();
+        let obs_row = Task::obs_dim_of(config) * std::mem::size_of::<f32>();
         let mut per = std::mem::size_of::<Slot>()
             + config.action_delay * std::mem::size_of::<[f64; 4]>()
             // the observation rows of the first reset
@@ -258,7 +262,7 @@ impl VecEnvCore {
                 + crate::dynamics::NUM_COEFFS * std::mem::size_of::<f64>();
         }
         if config.obs_delay > 0 {
-            per += latency::ObsDelay::bytes(config.obs_delay, config.task.obs_dim());
+            per += latency::ObsDelay::bytes(config.obs_delay, Task::obs_dim_of(config));
         }
         if config.obs_noise.enabled() || config.obs_delay > 0 || autoreset == AutoReset::SameStep {
             per += obs_row;
@@ -287,7 +291,8 @@ impl VecEnvCore {
         self.slots.len()
     }
 
-    /// Observation length (22 for hover, 25 for the waypoint tasks).
+    /// Observation length (22 for hover, 25 for the waypoint tasks, 25 + 6 per lookahead
+    /// time for track).
     pub fn obs_dim(&self) -> usize {
         self.task.obs_dim()
     }

@@ -54,13 +54,15 @@ impl VecEnvCore {
         Ok(())
     }
 
-    /// Current target of every instance, `(n, 3)` world frame, m.
+    /// Current target of every instance, `(n, 3)` world frame, m (task track: the reference
+    /// position at the current step's time).
     pub fn targets(&self, out: &mut [f64]) -> Result<()> {
         let n = self.num_envs();
         Self::check_len("out", out, n * 3, format!("({n}, 3)"))?;
         for (i, slot) in self.slots.iter().enumerate() {
             let wps = slot::waypoints(&self.task, &slot.waypoints);
-            out[3 * i..3 * i + 3].copy_from_slice(&self.task.target(wps, slot.reached as usize));
+            let target = self.task.target(wps, slot.reached as usize, slot.step);
+            out[3 * i..3 * i + 3].copy_from_slice(&target);
         }
         Ok(())
     }

@@ -51,6 +51,9 @@ pub(super) struct Slot {
     /// The core's terminal-observation row of this instance holds the last observation of
     /// an episode that ended on the last step (same-step mode).
     pub(super) has_terminal: bool,
+    /// Task track: sum of the squared position errors of the episode's steps, m^2 (f32 to
+    /// fit beside the flags in the second cache line).
+    pub(super) err2: f32,
     pub(super) rng: EnvRng,
     /// Weight `M g` of this instance's airframe, N.
     pub(super) weight: f64,
@@ -135,6 +138,7 @@ impl Ctx<'_> {
         slot.gust = self.wind.initial_gust(&mut slot.rng);
         slot.step = 0;
         slot.reached = 0;
+        slot.err2 = 0.0;
         slot.ended = false;
         slot.a_cur = [0.0; 4];
         slot.a_prev = [0.0; 4];
@@ -191,10 +195,11 @@ impl Ctx<'_> {
         reset_flag: bool,
     ) {
         let wps = waypoints(self.task, &slot.waypoints);
-        let mut o = self.task.observe(start, wps, 0);
+        let mut o = self.task.observe(start, wps, 0, 0);
         let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
         self.noise.apply(&mut o, &mut slot.rng);
-        self.task.write_obs(row, last, &o, slot.obs_action, wps, 0);
+        self.task
+            .write_obs(row, last, &o, slot.obs_action, wps, 0, 0);
         if let Some(d) = slot.obs_delay.as_deref_mut() {
             d.fill(row);
         }
@@ -215,9 +220,9 @@ impl Ctx<'_> {
         debug_assert!(!self.noise.enabled());
         let wps = waypoints(self.task, &slot.waypoints);
         let reached = slot.reached as usize;
-        let o = self.task.observe(s, wps, reached);
+        let o = self.task.observe(s, wps, reached, slot.step);
         self.task
-            .write_obs(row, &mut [], &o, slot.obs_action, wps, reached);
+            .write_obs(row, &mut [], &o, slot.obs_action, wps, reached, slot.step);
     }
 
     /// Before physics: the motor command (in the setpoint modes the setpoint, `action/`)
@@ -308,21 +313,28 @@ impl Ctx<'_> {
         self.finish(batch, j, slot, rows, k, |slot, rows| {
             let wps = waypoints(self.task, &slot.waypoints);
             let mut reached = slot.reached as usize;
-            let out = self
-                .task
-                .evaluate(s, wps, &mut reached, &slot.a_cur, &slot.a_prev);
+            let step = slot.step;
+            let out = self.task.evaluate(
+                s,
+                wps,
+                &mut reached,
+                step,
+                &mut slot.err2,
+                &slot.a_cur,
+                &slot.a_prev,
+            );
             slot.reached = reached as u32;
-            let mut o = self.task.observe(s, wps, reached);
+            let mut o = self.task.observe(s, wps, reached, step);
             let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
             self.noise.apply(&mut o, &mut slot.rng);
             let r = rows.obs_rows(k, self.obs_dim);
             match slot.obs_delay.as_deref_mut() {
                 None => self
                     .task
-                    .write_obs(r.row, r.last, &o, slot.obs_action, wps, reached),
+                    .write_obs(r.row, r.last, &o, slot.obs_action, wps, reached, step),
                 Some(d) => {
                     self.task
-                        .write_obs(r.row, &mut [], &o, slot.obs_action, wps, reached);
+                        .write_obs(r.row, &mut [], &o, slot.obs_action, wps, reached, step);
                     d.shift(r.row);
                     if !r.last.is_empty() {
                         r.last.copy_from_slice(r.row);

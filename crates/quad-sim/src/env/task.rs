@@ -1,10 +1,12 @@
-//! Tasks: hover, waypoint, square and takeoff-forward. A [`Task`] samples the start state and
-//! the goal of an episode, writes one observation row, and scores one step (reward, crash,
-//! success, waypoint advancement). Step-limit truncation and autoreset live in the core.
+//! Tasks: hover, waypoint, square, takeoff-forward and track. A [`Task`] samples the start
+//! state and the goal of an episode, writes one observation row, and scores one step (reward,
+//! crash, success, waypoint advancement). Step-limit truncation and autoreset live in the
+//! core.
 //!
-//! Every task is a list of waypoints the instance flies to in order: hover is the one-point
-//! list `[target]` (never advanced), square and takeoff-forward fixed lists, waypoint a
-//! configured list or one drawn per episode.
+//! Every task but track is a list of waypoints the instance flies to in order: hover is the
+//! one-point list `[target]` (never advanced), square and takeoff-forward fixed lists,
+//! waypoint a configured list or one drawn per episode. Track follows a reference over
+//! episode time (`task/track.rs`).
 
 use super::config::{EnvConfig, RewardWeights};
 use crate::dynamics::State;
@@ -16,7 +18,12 @@ use std::fmt;
 use std::str::FromStr;
 
 mod lanes;
+mod track;
 pub(super) use lanes::{action_sums, HoverBlock, HoverLanes};
+pub use track::{
+    min_jerk, Reference, Track, TrackOptions, Trajectory, LOOKAHEAD_COLUMNS, MAX_LOOKAHEAD,
+    OBS_DIM_TRACK_BASE,
+};
 
 /// Observation length of task hover.
 pub const OBS_DIM_HOVER: usize = 22;
@@ -56,6 +63,8 @@ pub enum TaskKind {
     Square,
     /// From rest on the ground, climb to 1 m and fly 2 m forward.
     TakeoffForward,
+    /// Follow a reference trajectory over episode time (`task/track.rs`).
+    Track,
 }
 
 impl TaskKind {
@@ -66,29 +75,24 @@ impl TaskKind {
             TaskKind::Waypoint => "waypoint",
             TaskKind::Square => "square",
             TaskKind::TakeoffForward => "takeoff-forward",
+            TaskKind::Track => "track",
         }
     }
 
     /// True for the tasks with waypoints (observation length 25).
     pub fn has_waypoints(self) -> bool {
-        self != TaskKind::Hover
-    }
-
-    /// Observation length.
-    pub fn obs_dim(self) -> usize {
-        if self.has_waypoints() {
-            OBS_DIM_WAYPOINT
-        } else {
-            OBS_DIM_HOVER
-        }
+        matches!(
+            self,
+            TaskKind::Waypoint | TaskKind::Square | TaskKind::TakeoffForward
+        )
     }
 
     /// Truncation limit when `max_episode_steps` is not set.
     pub fn default_max_episode_steps(self) -> u64 {
-        if self.has_waypoints() {
-            1500
-        } else {
+        if self == TaskKind::Hover {
             500
+        } else {
+            1500
         }
     }
 
@@ -108,9 +112,10 @@ impl FromStr for TaskKind {
             "waypoint" => Ok(TaskKind::Waypoint),
             "square" => Ok(TaskKind::Square),
             "takeoff-forward" | "takeoff_forward" => Ok(TaskKind::TakeoffForward),
+            "track" => Ok(TaskKind::Track),
             _ => Err(SimError::UnknownName {
                 arg: "task",
-                expected: "'hover', 'waypoint', 'square', 'takeoff-forward'",
+                expected: "'hover', 'waypoint', 'square', 'takeoff-forward', 'track'",
                 got: s.to_owned(),
             }),
         }
@@ -130,7 +135,8 @@ pub struct Outcome {
     pub reward: f64,
     /// The episode ends as a crash.
     pub crashed: bool,
-    /// Hover: within `success_radius` of the target; waypoint tasks: all waypoints reached.
+    /// Hover: within `success_radius` of the target; waypoint tasks: all waypoints reached;
+    /// track: RMS error so far within `track_success_rms`.
     pub success: bool,
 }
 
@@ -139,6 +145,8 @@ pub struct Outcome {
 pub struct Task {
     kind: TaskKind,
     start: [f64; 3],
+    /// Task track's reference (None for the other tasks).
+    track: Option<Track>,
     fixed_waypoints: Option<Vec<[f64; 3]>>,
     num_waypoints: usize,
     waypoint_range: f64,
@@ -158,17 +166,24 @@ pub struct Task {
 impl Task {
     /// Resolves the task of `cfg` (assumed validated).
     pub fn new(cfg: &EnvConfig) -> Self {
+        let track = (cfg.task == TaskKind::Track)
+            .then(|| Track::new(&cfg.track, cfg.target, cfg.control_hz));
         let (start, fixed) = match cfg.task {
             TaskKind::Hover => (cfg.target, Some(vec![cfg.target])),
             TaskKind::Waypoint => (cfg.target, cfg.waypoints.clone()),
             TaskKind::Square => (SQUARE_START, Some(SQUARE_WAYPOINTS.to_vec())),
             TaskKind::TakeoffForward => (TAKEOFF_START, Some(TAKEOFF_WAYPOINTS.to_vec())),
+            TaskKind::Track => {
+                let p = track.as_ref().map_or(cfg.target, |t| t.reference(0.0).p);
+                (p, Some(vec![p]))
+            }
         };
         let num_waypoints = fixed.as_ref().map_or(cfg.num_waypoints, Vec::len);
         let tilt = cfg.init_tilt_deg_resolved().to_radians();
         Self {
             kind: cfg.task,
             start,
+            track,
             fixed_waypoints: fixed,
             num_waypoints,
             waypoint_range: cfg.waypoint_range,
@@ -194,10 +209,28 @@ impl Task {
 
     /// Observation length.
     pub fn obs_dim(&self) -> usize {
-        self.kind.obs_dim()
+        match &self.track {
+            Some(t) => t.obs_dim(),
+            None if self.kind.has_waypoints() => OBS_DIM_WAYPOINT,
+            None => OBS_DIM_HOVER,
+        }
     }
 
-    /// Waypoints per episode (1 for hover).
+    /// Observation length of the task of `cfg`.
+    pub fn obs_dim_of(cfg: &EnvConfig) -> usize {
+        match cfg.task {
+            TaskKind::Track => cfg.track.obs_dim(),
+            k if k.has_waypoints() => OBS_DIM_WAYPOINT,
+            _ => OBS_DIM_HOVER,
+        }
+    }
+
+    /// Task track's reference (None for the other tasks).
+    pub fn track(&self) -> Option<&Track> {
+        self.track.as_ref()
+    }
+
+    /// Waypoints per episode (1 for hover and track).
     pub fn num_waypoints(&self) -> usize {
         self.num_waypoints
     }
@@ -249,10 +282,15 @@ impl Task {
     /// Draws a start state: position in a ball about the nominal start, velocity and body
     /// rates in balls, tilt uniform up to the configured angle about a uniform horizontal
     /// axis, then yaw uniform in `[-pi, pi)`; motors at `hover_speeds`. Draw order: position,
-    /// velocity, yaw, tilt, tilt axis, rates (each skipped when its range is zero).
+    /// velocity, yaw, tilt, tilt axis, rates (each skipped when its range is zero). Task
+    /// track starts on its reference: at its start, with its start velocity added.
     pub fn sample_start(&self, rng: &mut EnvRng, hover_speeds: [f64; 4]) -> State<f64> {
         let dp = in_ball(rng, self.init_pos);
-        let v = in_ball(rng, self.init_vel);
+        let mut v = in_ball(rng, self.init_vel);
+        if let Some(t) = &self.track {
+            let v0 = t.reference(0.0).v;
+            v = std::array::from_fn(|c| v0[c] + v[c]);
+        }
         let yaw = if self.random_yaw {
             symmetric(rng, PI)
         } else {
@@ -277,29 +315,41 @@ impl Task {
         }
     }
 
-    /// Current target: waypoint `reached`, or the last one once all are reached.
+    /// Current target at episode step `step`: waypoint `reached`, or the last one once all
+    /// are reached; task track's reference position at that step's time.
     #[inline]
-    pub fn target(&self, waypoints: &[[f64; 3]], reached: usize) -> [f64; 3] {
-        waypoints[reached.min(waypoints.len() - 1)]
+    pub fn target(&self, waypoints: &[[f64; 3]], reached: usize, step: u64) -> [f64; 3] {
+        match &self.track {
+            Some(t) => t.reference(t.time(step)).p,
+            None => waypoints[reached.min(waypoints.len() - 1)],
+        }
     }
 
-    /// Scores one step ending in state `s`. `a` and `a_prev` are this and the previous
-    /// action in normalized units (0 = hover). On a waypoint task, reaching the current target
+    /// Scores step `step` (>= 1) of an episode, ending in state `s`. `a` and `a_prev` are
+    /// this and the previous action in normalized units (0 = hover). Task track scores the
+    /// error to its reference at the step's time and sums its square into `err2`
+    /// ([`Task::evaluate_track`]). On a waypoint task, reaching the current target
     /// pays the bonus and advances `reached`; reward and crash distance use the target the
     /// step was flying to, so reaching a waypoint never ends the episode by itself.
     /// A state the observation cannot represent ([`representable`]: a non-finite value, or
     /// one beyond f32's range, as after the simulation diverged) is a crash with reward
     /// `-crash`: its shaping terms may overflow, and its observation would read 0.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     pub fn evaluate(
         &self,
         s: &State<f64>,
         waypoints: &[[f64; 3]],
         reached: &mut usize,
+        step: u64,
+        err2: &mut f32,
         a: &[f64; 4],
         a_prev: &[f64; 4],
     ) -> Outcome {
-        let t = self.target(waypoints, *reached);
+        if let Some(track) = &self.track {
+            return self.evaluate_track(track, s, step, err2, a, a_prev);
+        }
+        let t = waypoints[(*reached).min(waypoints.len() - 1)];
         let e = [s.p[0] - t[0], s.p[1] - t[1], s.p[2] - t[2]];
         if !representable(&e, s) {
             return Outcome {
@@ -340,16 +390,17 @@ impl Task {
         }
     }
 
-    /// The state part of an observation (before noise): position error to the current
-    /// target, velocity, rotation (row-major), body rates.
+    /// The state part of an observation (before noise) at episode step `step`: position
+    /// error to the current target, velocity, rotation (row-major), body rates.
     #[inline]
     pub fn observe(
         &self,
         s: &State<f64>,
         waypoints: &[[f64; 3]],
         reached: usize,
+        step: u64,
     ) -> [f64; OBS_STATE_DIM] {
-        let t = self.target(waypoints, reached);
+        let t = self.target(waypoints, reached, step);
         let mut o = [0.0; OBS_STATE_DIM];
         for c in 0..3 {
             o[c] = s.p[c] - t[c];
@@ -360,13 +411,15 @@ impl Task {
         o
     }
 
-    /// Writes one observation row into `row` and, unless it is empty, `copy` (the caller's
-    /// output and the core's record of it): the (possibly noisy) state part, the previous
-    /// action and, on waypoint tasks, the next waypoint minus the current target (zeros at
-    /// the last).
+    /// Writes one observation row of episode step `step` into `row` and, unless it is
+    /// empty, `copy` (the caller's output and the core's record of it): the (possibly noisy)
+    /// state part, the previous action and, on waypoint tasks, the next waypoint minus the
+    /// current target (zeros at the last); on task track the reference's columns
+    /// ([`Task::write_track_obs`]).
     /// Non-finite entries (only after a diverged state) are written as 0 so that running
     /// normalization statistics stay finite.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     pub fn write_obs(
         &self,
         row: &mut [f32],
@@ -375,7 +428,11 @@ impl Task {
         prev_action: [f32; 4],
         waypoints: &[[f64; 3]],
         reached: usize,
+        step: u64,
     ) {
+        if let Some(track) = &self.track {
+            return Self::write_track_obs(track, row, copy, state_part, prev_action, step);
+        }
         let mut o = [0.0f32; OBS_DIM_WAYPOINT];
         for (o, &x) in o.iter_mut().zip(state_part) {
             *o = obs_value(x);
@@ -528,12 +585,12 @@ mod tests {
         let mut s = task.sample_start(&mut stream(1, 0), [0.0; 4]);
         s.p = [1.0, 0.05, 1.0];
         let mut reached = 0;
-        let o = task.evaluate(&s, &wps, &mut reached, &[0.0; 4], &[0.0; 4]);
+        let o = task.evaluate(&s, &wps, &mut reached, 1, &mut 0.0, &[0.0; 4], &[0.0; 4]);
         assert_eq!(reached, 1);
         assert!(!o.success && !o.crashed);
         assert!((o.reward - (1.0 - 0.05 + 10.0)).abs() < 1e-12);
         // Not yet at the second corner: no advancement.
-        let o = task.evaluate(&s, &wps, &mut reached, &[0.0; 4], &[0.0; 4]);
+        let o = task.evaluate(&s, &wps, &mut reached, 1, &mut 0.0, &[0.0; 4], &[0.0; 4]);
         assert_eq!(reached, 1);
         assert!(o.reward < 1.0);
     }

@@ -255,14 +255,14 @@ mod tests {
             for (l, s) in states.iter().enumerate() {
                 let (al, pl) = (a.map(|c| c[l]), a_prev.map(|c| c[l]));
                 let mut reached = 0;
-                let out = task.evaluate(s, &wps, &mut reached, &al, &pl);
+                let out = task.evaluate(s, &wps, &mut reached, 1, &mut 0.0, &al, &pl);
                 assert_eq!(h.reward[l].to_bits(), out.reward.to_bits(), "lane {l}");
                 assert_eq!((h.crashed[l], h.success[l]), (out.crashed, out.success));
-                let o = task.observe(s, &wps, 0);
+                let o = task.observe(s, &wps, 0, 1);
                 let d = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
                 assert_eq!(h.distance[l].to_bits(), d.to_bits());
                 let mut row = [0.0f32; OBS_DIM_HOVER];
-                task.write_obs(&mut row, &mut [], &o, [0.0; 4], &wps, 0);
+                task.write_obs(&mut row, &mut [], &o, [0.0; 4], &wps, 0, 1);
                 for c in 0..OBS_STATE_DIM {
                     assert_eq!(h.obs[c][l].to_bits(), row[c].to_bits(), "lane {l}, {c}");
                 }
