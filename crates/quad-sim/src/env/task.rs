@@ -320,7 +320,7 @@ impl Task {
     #[inline]
     pub fn target(&self, waypoints: &[[f64; 3]], reached: usize, step: u64) -> [f64; 3] {
         match &self.track {
-            Some(t) => t.reference(t.time(step)).p,
+            Some(t) => t.position_at(step),
             None => waypoints[reached.min(waypoints.len() - 1)],
         }
     }
@@ -466,11 +466,18 @@ impl Task {
 /// when not, and the block path finds from the f32 values themselves.
 #[inline(always)]
 pub fn representable(e: &[f64; 3], s: &State<f64>) -> bool {
-    e.iter()
-        .chain(&s.v)
-        .chain(&s.r)
-        .chain(&s.w)
-        .fold(true, |ok, &x| ok & (x as f32).is_finite())
+    // Plain loops rather than an iterator chain, whose `fold` LLVM may leave out of line
+    // once two tasks call this.
+    let mut ok = true;
+    for part in [e, &s.v, &s.w] {
+        for &x in part {
+            ok &= (x as f32).is_finite();
+        }
+    }
+    for &x in &s.r {
+        ok &= (x as f32).is_finite();
+    }
+    ok
 }
 
 /// One observation value: `x` as f32, 0 where that is not finite (only in the observation of

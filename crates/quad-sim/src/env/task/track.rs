@@ -284,6 +284,12 @@ impl Track {
         }
     }
 
+    /// Reference position at episode step `step`, m.
+    #[inline(never)]
+    pub fn position_at(&self, step: u64) -> [f64; 3] {
+        self.reference(self.time(step)).p
+    }
+
     /// Whether an episode of `step` scored steps whose squared position errors sum to
     /// `err2` (m^2) has an RMS error within the success threshold.
     #[inline]
@@ -297,7 +303,8 @@ impl Task {
     /// reference at that step's time, the velocity term is on the velocity error, `err2`
     /// accumulates the squared position error, and success is an RMS error so far within
     /// `track_success_rms` without a crash.
-    #[inline]
+    // Out of line, so that the other tasks' inlined scoring stays as it was.
+    #[inline(never)]
     pub(super) fn evaluate_track(
         &self,
         track: &Track,
@@ -345,7 +352,7 @@ impl Task {
     /// position error to the reference now), the previous action, the reference velocity now
     /// and, per lookahead time `tau`, the reference position at `t + tau` minus the
     /// (observed) position and the reference velocity at `t + tau`.
-    #[inline]
+    #[inline(never)]
     pub(super) fn write_track_obs(
         track: &Track,
         row: &mut [f32],
