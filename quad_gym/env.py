@@ -87,7 +87,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     yaw; body rates uniform in a ball of ``init_rate_range`` (1 rad/s); motors at hover
     speed. Task ``"waypoint"`` starts about ``target`` too; ``"square"`` starts hovering at
     (0, 0, 1) and ``"takeoff-forward"`` at rest, level, on the ground at the origin, both
-    without randomization unless ``init_*`` are given. ``reset(options={"state": {...}})``
+    without randomization unless ``init_*`` are given; ``"track"`` likewise on its
+    reference, at its start position and velocity. ``reset(options={"state": {...}})``
     starts from a given state instead (see :meth:`reset`).
 
     ## Episode End

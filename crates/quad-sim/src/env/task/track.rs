@@ -391,7 +391,7 @@ impl Task {
 mod tests {
     use super::*;
     use crate::env::config::EnvConfig;
-    use crate::env::task::TaskKind;
+    use crate::env::task::{Task, TaskKind};
     use crate::env::{AutoReset, VecEnvCore};
 
     const ALL: [Trajectory; 3] = [
@@ -571,6 +571,59 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn success_is_an_rms_error_so_far_within_the_threshold() {
+        let cfg = EnvConfig {
+            task: TaskKind::Track,
+            ..EnvConfig::default()
+        };
+        let task = Task::new(&cfg);
+        let tr = task.track().unwrap();
+        let state_at = |k: u64, off: f64| {
+            let r = tr.reference(tr.time(k));
+            State {
+                p: [r.p[0] + off, r.p[1], r.p[2]],
+                v: r.v,
+                r: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+                w: [0.0; 3],
+                m: [0.0; 4],
+            }
+        };
+        let (mut reached, mut err2) = (0, 0.0f32);
+        let score = |k, off, err2: &mut f32, reached: &mut usize| {
+            task.evaluate(
+                &state_at(k, off),
+                &[[0.0; 3]],
+                reached,
+                k,
+                err2,
+                &[0.0; 4],
+                &[0.0; 4],
+            )
+        };
+        // Three steps 0.05 m off, then one 0.2 m off: RMS sqrt((3 * 0.0025 + 0.04) / 4) =
+        // 0.109 m, beyond the default 0.1 m; a fifth step on the reference brings it back
+        // under (0.0975 m).
+        for (k, off, success) in [
+            (1, 0.05, true),
+            (2, 0.05, true),
+            (3, 0.05, true),
+            (4, 0.2, false),
+            (5, 0.0, true),
+        ] {
+            let out = score(k, off, &mut err2, &mut reached);
+            assert_eq!(out.success, success, "step {k}");
+            assert!(!out.crashed);
+            // Reward: alive minus the position term only (no velocity error, rates, action).
+            assert!((out.reward - (1.0 - off)).abs() < 1e-12, "step {k}");
+        }
+        assert!((err2 as f64 - (3.0 * 0.0025 + 0.04)).abs() < 1e-6);
+        assert_eq!(reached, 0);
+        assert!(TrackOptions::KEYS
+            .iter()
+            .all(|k| EnvConfig::KEYS.contains(k)));
     }
 
     #[test]
