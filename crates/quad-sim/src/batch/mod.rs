@@ -37,17 +37,22 @@ macro_rules! whole_chunks {
 }
 
 mod blocks;
+mod commands;
+mod quantity;
+mod state;
 pub(crate) use blocks::StateBlock;
+pub use quantity::Quantity;
+pub(crate) use state::check_rotation;
 
-use crate::dynamics::{Coeffs, Model, State, MAX_SPEED_COEF, NUM_COEFFS};
-use crate::error::{check_finite, try_vec, Finite, Result, SimError};
+use crate::dynamics::{Coeffs, Model, State, NUM_COEFFS};
+use crate::error::{try_vec, Finite, Result, SimError};
 use crate::integrator::Integrator;
 use crate::kernel::select_kernel;
 use crate::lanes::LANES;
 use crate::params::QuadParams;
 use crate::pool::Pool;
-use crate::so3::{det, orthonormality_error};
-use blocks::{at, limit_block, transpose, Chunks};
+use blocks::{at, Chunks};
+use commands::put_commands;
 
 /// Blocks per part of the parallel step (the pool's unit): 16 blocks = 128 instances, large
 /// enough to amortise handing a part to a thread.
@@ -59,51 +64,6 @@ const STATE_COMPONENTS: usize = 3 + 3 + 9 + 3 + 4 + 1 + 4 + 3;
 
 /// Tolerance on `|R^T R - I|` for rotations given by users.
 pub const ROTATION_TOL: f64 = 1e-6;
-
-/// A state quantity and its number of components per instance.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Quantity {
-    /// Position, world frame, m (3).
-    Position,
-    /// Velocity, world frame, m/s (3).
-    Velocity,
-    /// Rotation body to world, row-major (9).
-    Rotation,
-    /// Body rates, body frame, rad/s (3).
-    BodyRates,
-    /// Signed motor speeds, rad/s (4).
-    MotorSpeeds,
-}
-
-impl Quantity {
-    /// Every quantity, in the order of the state's layout and of `get_state`.
-    pub const ALL: [Quantity; 5] = [
-        Quantity::Position,
-        Quantity::Velocity,
-        Quantity::Rotation,
-        Quantity::BodyRates,
-        Quantity::MotorSpeeds,
-    ];
-
-    /// Components per instance.
-    pub fn dim(self) -> usize {
-        match self {
-            Quantity::Position | Quantity::Velocity | Quantity::BodyRates => 3,
-            Quantity::Rotation => 9,
-            Quantity::MotorSpeeds => 4,
-        }
-    }
-    /// Argument name used in errors.
-    pub fn name(self) -> &'static str {
-        match self {
-            Quantity::Position => "position",
-            Quantity::Velocity => "velocity",
-            Quantity::Rotation => "rotation",
-            Quantity::BodyRates => "body_rates",
-            Quantity::MotorSpeeds => "motor_speeds",
-        }
-    }
-}
 
 /// N quadcopters stepped together.
 #[derive(Debug)]
@@ -310,18 +270,6 @@ impl QuadBatch {
         }
     }
 
-    fn check_env(&self, i: usize) -> Result<()> {
-        if i < self.n {
-            Ok(())
-        } else {
-            Err(SimError::EnvIndex {
-                arg: "env_ids",
-                n: self.n,
-                got: i.to_string(),
-            })
-        }
-    }
-
     /// Replaces the parameters of instance `i` (domain randomisation); state is kept.
     pub fn set_params(&mut self, i: usize, params: &QuadParams) -> Result<()> {
         self.check_env(i)?;
@@ -345,303 +293,6 @@ impl QuadBatch {
             let j = self.coef_at(i, k);
             self.coef[j] = *v;
         }
-    }
-
-    /// State of instance `i`.
-    pub fn state(&self, i: usize) -> State<f64> {
-        let g = |buf: &[f64], c: usize, dim: usize| buf[at(i, c, dim)];
-        State {
-            p: std::array::from_fn(|c| g(&self.pos, c, 3)),
-            v: std::array::from_fn(|c| g(&self.vel, c, 3)),
-            r: std::array::from_fn(|c| g(&self.rot, c, 9)),
-            w: std::array::from_fn(|c| g(&self.omega, c, 3)),
-            m: std::array::from_fn(|c| g(&self.motor, c, 4)),
-        }
-    }
-
-    fn put_state(&mut self, i: usize, s: &State<f64>) {
-        for c in 0..3 {
-            self.pos[at(i, c, 3)] = s.p[c];
-            self.vel[at(i, c, 3)] = s.v[c];
-            self.omega[at(i, c, 3)] = s.w[c];
-        }
-        for c in 0..9 {
-            self.rot[at(i, c, 9)] = s.r[c];
-        }
-        for c in 0..4 {
-            self.motor[at(i, c, 4)] = s.m[c];
-        }
-    }
-
-    /// Checks a state before it enters the batch: finite values, `R` in SO(3).
-    pub fn check_state(s: &State<f64>, env: usize) -> Result<()> {
-        let fields: [(&'static str, &[f64]); 5] = [
-            ("position", &s.p),
-            ("velocity", &s.v),
-            ("rotation", &s.r),
-            ("body_rates", &s.w),
-            ("motor_speeds", &s.m),
-        ];
-        for (arg, v) in fields {
-            check_finite(arg, v)?;
-        }
-        check_rotation("rotation", &s.r, env)
-    }
-
-    /// Sets the full state of instance `i` (validated first; nothing changes on error).
-    pub fn set_state(&mut self, i: usize, s: &State<f64>) -> Result<()> {
-        self.check_env(i)?;
-        Self::check_state(s, i)?;
-        self.put_state(i, s);
-        Ok(())
-    }
-
-    /// Starts instance `i` (in range) in state `s`, finite and a rotation, with its motor
-    /// speeds `s.m` as the command and no external force: for the env core's resets, which
-    /// draw `s` from a validated config. [`set_state`](Self::set_state) checks what it is
-    /// given.
-    pub(crate) fn put_start(&mut self, i: usize, s: &State<f64>) {
-        debug_assert!(i < self.n && Self::check_state(s, i).is_ok());
-        self.put_state(i, s);
-        self.put_cmd(i, s.m);
-        self.put_force(i, [0.0; 3]);
-        self.charge[i] = 1.0;
-    }
-
-    /// Puts instance `i` back to [`QuadBatch::hover_state`] with hover commands, no force and
-    /// a full battery.
-    pub fn reset_env(&mut self, i: usize) -> Result<()> {
-        self.check_env(i)?;
-        let p = self.params(i).clone();
-        self.put_state(i, &Self::hover_state(&p));
-        self.put_cmd(i, p.hover_speeds());
-        self.put_force(i, [0.0; 3]);
-        self.charge[i] = 1.0;
-        Ok(())
-    }
-
-    /// Battery state of charge of instance `i`, in `[0, 1]` (1 = full; it drains only with a
-    /// `battery_capacity`, see `motor.rs`).
-    pub fn charge(&self, i: usize) -> f64 {
-        self.charge[i]
-    }
-
-    /// Copies every instance's state of charge into `out` (`n` long).
-    pub fn read_charge(&self, out: &mut [f64]) {
-        assert_eq!(out.len(), self.n, "out: wrong length");
-        out.copy_from_slice(&self.charge[..self.n]);
-    }
-
-    /// Sets the state of charge of instance `i` (in `[0, 1]`); resets refill it.
-    pub fn set_charge(&mut self, i: usize, q: f64) -> Result<()> {
-        self.check_env(i)?;
-        if !(q.is_finite() && (0.0..=1.0).contains(&q)) {
-            return Err(SimError::InvalidValue {
-                arg: "charge",
-                expected: "a state of charge in [0, 1] (1 = full battery)".into(),
-                got: format!("{q}"),
-            });
-        }
-        self.charge[i] = q;
-        Ok(())
-    }
-
-    /// Battery terminal voltage of instance `i` under the load of its current motor speeds,
-    /// V, and the current drawn, A ([`QuadParams::battery_voltage`]).
-    pub fn battery_voltage(&self, i: usize) -> (f64, f64) {
-        self.params(i)
-            .battery_voltage(self.charge[i], self.state(i).m)
-    }
-
-    /// Copies quantity `q` of all instances, row-major `(n, dim)`, into `out`.
-    pub fn read(&self, q: Quantity, out: &mut [f64]) {
-        let (buf, dim) = (self.buffer(q), q.dim());
-        assert_eq!(out.len(), self.n * dim, "out: wrong length");
-        match dim {
-            3 => transpose::<3>(buf, out),
-            4 => transpose::<4>(buf, out),
-            9 => transpose::<9>(buf, out),
-            _ => unreachable!("quantities have 3, 4 or 9 components"),
-        }
-    }
-
-    /// Checks what [`QuadBatch::write`] would be given, without writing anything.
-    pub fn check_write(&self, q: Quantity, envs: Option<&[usize]>, values: &[f64]) -> Result<()> {
-        let dim = q.dim();
-        let k = envs.map_or(self.n, <[usize]>::len);
-        if values.len() != k * dim {
-            return Err(SimError::Shape {
-                arg: q.name(),
-                expected: format!("{} values ({k}, {dim})", k * dim),
-                got: format!("{}", values.len()),
-            });
-        }
-        if let Some(e) = envs {
-            self.check_env_list(e)?;
-        }
-        check_finite(q.name(), values)?;
-        if q == Quantity::Rotation {
-            for j in 0..k {
-                let r: [f64; 9] = values[j * 9..j * 9 + 9].try_into().expect("length checked");
-                check_rotation("rotation", &r, envs.map_or(j, |e| e[j]))?;
-            }
-        }
-        if q == Quantity::MotorSpeeds {
-            for j in 0..k {
-                let lim = self.params(envs.map_or(j, |e| e[j])).max_motor_speed;
-                if let Some(w) = values[j * 4..j * 4 + 4].iter().find(|w| w.abs() > lim) {
-                    return Err(SimError::InvalidValue {
-                        arg: "motor_speeds",
-                        expected: format!("speeds within +-max_motor_speed = {lim} rad/s"),
-                        got: format!("{w}"),
-                    });
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// Overwrites quantity `q` of the instances `envs` (all when `None`) from row-major
-    /// `values` of shape `(k, dim)`. Validates everything before writing anything.
-    pub fn write(&mut self, q: Quantity, envs: Option<&[usize]>, values: &[f64]) -> Result<()> {
-        self.check_write(q, envs, values)?;
-        let dim = q.dim();
-        let k = envs.map_or(self.n, <[usize]>::len);
-        let buf = self.buffer_mut(q);
-        for j in 0..k {
-            let i = envs.map_or(j, |e| e[j]);
-            for c in 0..dim {
-                buf[at(i, c, dim)] = values[j * dim + c];
-            }
-        }
-        Ok(())
-    }
-
-    /// Validates a list of env indices: in range, no repeats.
-    pub fn check_env_list(&self, envs: &[usize]) -> Result<()> {
-        for &i in envs {
-            self.check_env(i)?;
-        }
-        // A sorted copy, not a flag per instance: its size is that of the list given.
-        let mut sorted = envs.to_vec();
-        sorted.sort_unstable();
-        match sorted.windows(2).find(|w| w[0] == w[1]) {
-            Some(w) => Err(SimError::EnvIndex {
-                arg: "env_ids",
-                n: self.n,
-                got: format!("{} twice", w[0]),
-            }),
-            None => Ok(()),
-        }
-    }
-
-    fn buffer(&self, q: Quantity) -> &[f64] {
-        match q {
-            Quantity::Position => &self.pos,
-            Quantity::Velocity => &self.vel,
-            Quantity::Rotation => &self.rot,
-            Quantity::BodyRates => &self.omega,
-            Quantity::MotorSpeeds => &self.motor,
-        }
-    }
-
-    fn buffer_mut(&mut self, q: Quantity) -> &mut [f64] {
-        match q {
-            Quantity::Position => &mut self.pos,
-            Quantity::Velocity => &mut self.vel,
-            Quantity::Rotation => &mut self.rot,
-            Quantity::BodyRates => &mut self.omega,
-            Quantity::MotorSpeeds => &mut self.motor,
-        }
-    }
-
-    fn put_cmd(&mut self, i: usize, w: [f64; 4]) {
-        // Padding lanes have the speed limit too.
-        let lim = self.coef[self.coef_at(i, MAX_SPEED_COEF)];
-        for (c, v) in w.iter().enumerate() {
-            self.cmd[at(i, c, 4)] = v.clamp(-lim, lim);
-        }
-    }
-
-    fn put_force(&mut self, i: usize, f: [f64; 3]) {
-        // Bits, not `!= 0.0`: a force of -0.0 is kept as it is.
-        self.any_force |= f.iter().any(|v| v.to_bits() != 0);
-        for (c, v) in f.iter().enumerate() {
-            self.force[at(i, c, 3)] = *v;
-        }
-    }
-
-    /// Sets the motor command of instance `i` (signed rad/s, clipped to the speed limit).
-    /// Non-finite commands are rejected.
-    pub fn set_command(&mut self, i: usize, w: [f64; 4]) -> Result<()> {
-        self.check_env(i)?;
-        check_finite("motor_speeds", &w)?;
-        self.put_cmd(i, w);
-        Ok(())
-    }
-
-    /// Sets all motor commands from row-major `(n, 4)` signed rad/s (clipped to the limit).
-    pub fn set_commands(&mut self, w: &[f64]) -> Result<()> {
-        self.check_commands(w)?;
-        put_commands(&mut self.cmd, w, &self.coef, self.shared, 0);
-        Ok(())
-    }
-
-    fn check_commands(&self, w: &[f64]) -> Result<()> {
-        if w.len() != self.n * 4 {
-            return Err(SimError::Shape {
-                arg: "motor_speeds",
-                expected: format!("(n, 4) = ({}, 4)", self.n),
-                got: format!("{} values", w.len()),
-            });
-        }
-        check_finite("motor_speeds", w)
-    }
-
-    /// Motor command of instance `i` after clipping, rad/s.
-    pub fn command(&self, i: usize) -> [f64; 4] {
-        std::array::from_fn(|c| self.cmd[at(i, c, 4)])
-    }
-
-    /// Sets the world-frame external force on instance `i` (N), held until changed.
-    pub fn set_external_force(&mut self, i: usize, f: [f64; 3]) -> Result<()> {
-        self.check_env(i)?;
-        check_finite("force", &f)?;
-        self.put_force(i, f);
-        Ok(())
-    }
-
-    /// External force on instance `i`, world frame, N.
-    pub fn external_force(&self, i: usize) -> [f64; 3] {
-        std::array::from_fn(|c| self.force[at(i, c, 3)])
-    }
-
-    /// Writes into `out` (`n` long) whether each instance's state (position, velocity,
-    /// rotation, body rates, motor speeds) is finite. Stepping never checks it: a raw batch
-    /// driven hard enough diverges to inf and NaN without an error.
-    pub fn finite(&self, out: &mut [bool]) -> Result<()> {
-        if out.len() != self.n {
-            return Err(SimError::Shape {
-                arg: "out",
-                expected: format!("(n,) = ({},)", self.n),
-                got: format!("{} values", out.len()),
-            });
-        }
-        out.fill(true);
-        for (buf, dim) in [
-            (&self.pos, 3),
-            (&self.vel, 3),
-            (&self.rot, 9),
-            (&self.omega, 3),
-            (&self.motor, 4),
-        ] {
-            for (i, ok) in out.iter_mut().enumerate() {
-                for c in 0..dim {
-                    *ok &= buf[at(i, c, dim)].is_finite();
-                }
-            }
-        }
-        Ok(())
     }
 
     /// Advances every instance by `substeps` physics steps of `dt` under the held commands.
@@ -690,38 +341,5 @@ impl QuadBatch {
         // costs more than their work.
         let _ = self.pool.run(chunks, chunk, &run);
         self.time += substeps as f64 * dt;
-    }
-}
-
-/// Writes command rows `w` (`(m, 4)`, rad/s, checked) into the lane blocks `cmd` starting
-/// at block `b0`, each clipped to its instance's speed limit. Block by block (see `read`).
-fn put_commands(cmd: &mut [f64], w: &[f64], coef: &[f64], shared: bool, b0: usize) {
-    for (b, (cmd, rows)) in cmd
-        .chunks_exact_mut(4 * LANES)
-        .zip(w.chunks(4 * LANES))
-        .enumerate()
-    {
-        let lim = limit_block(coef, shared, b0 + b);
-        for (l, row) in rows.chunks_exact(4).enumerate() {
-            for (c, v) in row.iter().enumerate() {
-                cmd[c * LANES + l] = v.clamp(-lim[l], lim[l]);
-            }
-        }
-    }
-}
-
-pub(crate) fn check_rotation(arg: &'static str, r: &[f64; 9], env: usize) -> Result<()> {
-    let err = orthonormality_error(r);
-    let d = det(r);
-    if err <= ROTATION_TOL && d > 0.0 {
-        Ok(())
-    } else {
-        Err(SimError::NotRotation {
-            arg,
-            env,
-            err,
-            det: d,
-            tol: ROTATION_TOL,
-        })
     }
 }

@@ -11,84 +11,21 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64;
 use rayon::prelude::*;
 
-use crate::mlp::{Activations, Mlp};
+mod actor_critic;
+mod adam;
+mod loss;
+
+pub use actor_critic::ActorCritic;
+pub use adam::Adam;
+
+use adam::clip_norm;
+use loss::{act_rows, chunk_gradient, moments, Chunk, HALF_LN_2PI};
 
 /// Rows per unit of parallel work.
 pub const CHUNK: usize = 256;
 
 /// Fewest rows per worker for which [`Learner::act`] splits its rows.
 const ACT_ROWS: usize = 64;
-
-const HALF_LN_2PI: f64 = 0.918_938_533_204_672_8;
-
-/// Actor and critic MLPs and the layout of their parameters in one flat slice:
-/// actor, then critic, then the action log standard deviations.
-#[derive(Clone, Debug)]
-pub struct ActorCritic {
-    actor: Mlp,
-    critic: Mlp,
-}
-
-impl ActorCritic {
-    /// `actor` maps observations to action means, `critic` observations to one value.
-    ///
-    /// # Errors
-    /// If the two inputs differ or the critic has more than one output.
-    pub fn new(actor: Mlp, critic: Mlp) -> Result<Self, String> {
-        if actor.input() != critic.input() {
-            return Err(format!(
-                "actor and critic must take the same observation width, not {} and {}",
-                actor.input(),
-                critic.input()
-            ));
-        }
-        if critic.output() != 1 {
-            return Err(format!(
-                "the critic must have one output, not {}",
-                critic.output()
-            ));
-        }
-        Ok(Self { actor, critic })
-    }
-
-    /// The actor network.
-    pub fn actor(&self) -> &Mlp {
-        &self.actor
-    }
-
-    /// The critic network.
-    pub fn critic(&self) -> &Mlp {
-        &self.critic
-    }
-
-    /// Observation width.
-    pub fn obs_dim(&self) -> usize {
-        self.actor.input()
-    }
-
-    /// Action width.
-    pub fn act_dim(&self) -> usize {
-        self.actor.output()
-    }
-
-    /// Length of the flat parameter slice.
-    pub fn n_params(&self) -> usize {
-        self.actor.n_params() + self.critic.n_params() + self.act_dim()
-    }
-
-    /// `(actor, critic, log_std)` ranges of the flat parameters.
-    pub fn ranges(
-        &self,
-    ) -> (
-        std::ops::Range<usize>,
-        std::ops::Range<usize>,
-        std::ops::Range<usize>,
-    ) {
-        let a = self.actor.n_params();
-        let c = a + self.critic.n_params();
-        (0..a, a..c, c..c + self.act_dim())
-    }
-}
 
 /// Settings of one update, with stable-baselines3's meanings.
 #[derive(Clone, Debug)]
@@ -133,56 +70,6 @@ impl Default for Hyper {
     }
 }
 
-/// Adam's moment estimates (torch's `Adam` with betas 0.9 / 0.999).
-#[derive(Clone, Debug)]
-pub struct Adam {
-    m: Vec<f32>,
-    v: Vec<f32>,
-    step: u64,
-    /// Denominator offset, `eps`.
-    pub eps: f32,
-}
-
-impl Adam {
-    const BETA1: f32 = 0.9;
-    const BETA2: f32 = 0.999;
-
-    /// Zero moments for `n` parameters.
-    pub fn new(n: usize, eps: f32) -> Self {
-        Self {
-            m: vec![0.0; n],
-            v: vec![0.0; n],
-            step: 0,
-            eps,
-        }
-    }
-
-    /// Steps taken so far.
-    pub fn steps(&self) -> u64 {
-        self.step
-    }
-
-    /// One step of size `lr` along `grad`, in torch's arithmetic.
-    pub fn step(&mut self, params: &mut [f32], grad: &[f32], lr: f32) {
-        self.step += 1;
-        let t = self.step as i32;
-        let bc1 = 1.0 - Self::BETA1.powi(t);
-        let bc2_sqrt = (1.0 - Self::BETA2.powi(t)).sqrt();
-        let step_size = lr / bc1;
-        for (((p, g), m), v) in params
-            .iter_mut()
-            .zip(grad)
-            .zip(&mut self.m)
-            .zip(&mut self.v)
-        {
-            *m = Self::BETA1 * *m + (1.0 - Self::BETA1) * g;
-            *v = Self::BETA2 * *v + (1.0 - Self::BETA2) * g * g;
-            let denom = v.sqrt() / bc2_sqrt + self.eps;
-            *p -= step_size * *m / denom;
-        }
-    }
-}
-
 /// One rollout, flattened to rows: `(n, obs_dim)`, `(n, act_dim)` and four `(n,)` columns.
 #[derive(Clone, Copy, Debug)]
 pub struct Rollout<'a> {
@@ -215,18 +102,6 @@ pub struct Stats {
     pub minibatches: usize,
 }
 
-/// Per-chunk scratch: its rows of the minibatch, activations, a gradient, and partial sums.
-#[derive(Clone, Debug, Default)]
-struct Chunk {
-    rows: Batch,
-    actor: Activations,
-    critic: Activations,
-    d_mean: Vec<f32>,
-    d_value: Vec<f32>,
-    grad: Vec<f32>,
-    sums: [f64; 4],
-}
-
 /// PPO updates of one actor-critic, with its optimiser state and scratch memory.
 pub struct Learner {
     net: ActorCritic,
@@ -234,15 +109,6 @@ pub struct Learner {
     pool: Option<rayon::ThreadPool>,
     chunks: Vec<Chunk>,
     grad: Vec<f32>,
-}
-
-#[derive(Clone, Debug, Default)]
-struct Batch {
-    obs: Vec<f32>,
-    actions: Vec<f32>,
-    logp_old: Vec<f32>,
-    advantages: Vec<f32>,
-    returns: Vec<f32>,
 }
 
 impl Learner {
@@ -477,171 +343,5 @@ impl Learner {
             .for_each(|g| *g -= hyper.ent_coef);
         let r = rows as f64;
         (sums[0] / r, sums[1] / r, sums[2] / r, sums[3] / r)
-    }
-}
-
-impl Batch {
-    /// Rows `idx` of `data`, advantages as `(a - mean) / scale`.
-    fn gather(
-        &mut self,
-        net: &ActorCritic,
-        data: &Rollout<'_>,
-        idx: &[usize],
-        mean: f32,
-        scale: f32,
-    ) {
-        let (od, ad) = (net.obs_dim(), net.act_dim());
-        self.obs.clear();
-        self.actions.clear();
-        self.logp_old.clear();
-        self.advantages.clear();
-        self.returns.clear();
-        for &i in idx {
-            self.obs.extend_from_slice(&data.obs[i * od..(i + 1) * od]);
-            self.actions
-                .extend_from_slice(&data.actions[i * ad..(i + 1) * ad]);
-            self.logp_old.push(data.logp_old[i]);
-            self.advantages.push((data.advantages[i] - mean) / scale);
-            self.returns.push(data.returns[i]);
-        }
-    }
-}
-
-/// [`Learner::act`] on some of the rows, with `chunk` as scratch.
-#[allow(clippy::too_many_arguments)]
-fn act_rows(
-    net: &ActorCritic,
-    params: &[f32],
-    obs: &[f32],
-    noise: Option<&[f32]>,
-    actions: &mut [f32],
-    values: &mut [f32],
-    logp: &mut [f32],
-    chunk: &mut Chunk,
-) {
-    let ad = net.act_dim();
-    let (ra, rc, rl) = net.ranges();
-    let log_std = &params[rl];
-    let logp_const = log_std.iter().map(|&l| f64::from(l)).sum::<f64>() + ad as f64 * HALF_LN_2PI;
-    let mean = net.actor.forward(&params[ra], obs, &mut chunk.actor);
-    actions.copy_from_slice(mean);
-    let mut sq = vec![0.0f32; logp.len()];
-    if let Some(noise) = noise {
-        for ((a, z), i) in actions.iter_mut().zip(noise).zip(0..) {
-            *a += log_std[i % ad].exp() * z;
-            sq[i / ad] += z * z;
-        }
-    }
-    for (lp, q) in logp.iter_mut().zip(&sq) {
-        *lp = -0.5 * q - logp_const as f32;
-    }
-    let v = net.critic.forward(&params[rc], obs, &mut chunk.critic);
-    values.copy_from_slice(v);
-}
-
-/// The chunk's rows: the gradient of the summed per-row losses, each scaled by `inv_b`,
-/// into `chunk.grad`, and the rows' loss sums into `chunk.sums`.
-fn chunk_gradient(net: &ActorCritic, params: &[f32], inv_b: f32, hyper: &Hyper, chunk: &mut Chunk) {
-    let ad = net.act_dim();
-    let (ra, rc, rl) = net.ranges();
-    let batch = &chunk.rows;
-    let obs = &batch.obs[..];
-    let actions = &batch.actions[..];
-    let rows = batch.logp_old.len();
-    chunk.grad.clear();
-    chunk.grad.resize(params.len(), 0.0);
-    chunk.d_mean.resize(rows * ad, 0.0);
-    chunk.d_value.resize(rows, 0.0);
-    let log_std = &params[rl.clone()];
-    let inv_sigma: Vec<f32> = log_std.iter().map(|l| (-l).exp()).collect();
-    let logp_const = log_std.iter().map(|&l| f64::from(l)).sum::<f64>() + ad as f64 * HALF_LN_2PI;
-    let clip = hyper.clip_range;
-    let mut sums = [0.0f64; 4];
-    let mut d_log_std = vec![0.0f32; ad];
-    {
-        let mean = net
-            .actor
-            .forward(&params[ra.clone()], obs, &mut chunk.actor);
-        for i in 0..rows {
-            let row = i;
-            let mut sq = 0.0f32;
-            for j in 0..ad {
-                let z = (actions[i * ad + j] - mean[i * ad + j]) * inv_sigma[j];
-                sq += z * z;
-            }
-            let logp = -0.5 * sq - logp_const as f32;
-            let log_ratio = logp - batch.logp_old[row];
-            let ratio = log_ratio.exp();
-            let adv = batch.advantages[row];
-            let s1 = adv * ratio;
-            let s2 = adv * ratio.clamp(1.0 - clip, 1.0 + clip);
-            let inside = (1.0 - clip..=1.0 + clip).contains(&ratio);
-            // The surrogate's gradient passes through the unclipped term where it is the
-            // smaller, and through clamp only inside the clip range.
-            let g_ratio = if inside || s1 < s2 { adv } else { 0.0 };
-            let d_logp = -g_ratio * ratio * inv_b;
-            for j in 0..ad {
-                let z = (actions[i * ad + j] - mean[i * ad + j]) * inv_sigma[j];
-                chunk.d_mean[i * ad + j] = d_logp * z * inv_sigma[j];
-                d_log_std[j] += d_logp * (z * z - 1.0);
-            }
-            sums[0] -= f64::from(s1.min(s2));
-            sums[2] += f64::from((ratio - 1.0) - log_ratio);
-            sums[3] += f64::from(u8::from((ratio - 1.0).abs() > clip));
-        }
-    }
-    net.actor.backward(
-        &params[ra.clone()],
-        obs,
-        &mut chunk.actor,
-        &chunk.d_mean,
-        &mut chunk.grad[ra],
-    );
-    {
-        let value = net
-            .critic
-            .forward(&params[rc.clone()], obs, &mut chunk.critic);
-        let targets = &batch.returns[..];
-        for ((d, v), t) in chunk.d_value.iter_mut().zip(value).zip(targets) {
-            let err = v - t;
-            *d = hyper.vf_coef * 2.0 * err * inv_b;
-            sums[1] += f64::from(err * err);
-        }
-    }
-    net.critic.backward(
-        &params[rc.clone()],
-        obs,
-        &mut chunk.critic,
-        &chunk.d_value,
-        &mut chunk.grad[rc],
-    );
-    chunk.grad[rl].copy_from_slice(&d_log_std);
-    chunk.sums = sums;
-}
-
-/// Mean and `std + 1e-8` of `x[idx]`, with torch's unbiased standard deviation, for
-/// normalising as `(x - mean) / scale`.
-fn moments(x: &[f32], idx: &[usize]) -> (f32, f32) {
-    let n = idx.len() as f64;
-    let mean = idx.iter().map(|&i| f64::from(x[i])).sum::<f64>() / n;
-    let var = idx
-        .iter()
-        .map(|&i| (f64::from(x[i]) - mean).powi(2))
-        .sum::<f64>()
-        / (n - 1.0);
-    (mean as f32, (var.sqrt() + 1e-8) as f32)
-}
-
-/// Scales `grad` to global L2 norm `max_norm` when above it, as
-/// `torch.nn.utils.clip_grad_norm_`.
-fn clip_norm(grad: &mut [f32], max_norm: f32) {
-    let norm = grad
-        .iter()
-        .map(|&g| f64::from(g) * f64::from(g))
-        .sum::<f64>()
-        .sqrt() as f32;
-    let coef = max_norm / (norm + 1e-6);
-    if coef < 1.0 {
-        grad.iter_mut().for_each(|g| *g *= coef);
     }
 }
