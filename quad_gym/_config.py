@@ -213,6 +213,19 @@ def check_seed(seed: Any, num_envs: int = 1) -> int | None:
     return native_check(seed, num_envs)
 
 
+def check_mask(mask: Any, num_envs: int, name: str = "mask") -> np.ndarray:
+    """A reset mask, checked by the core (``quad_gym._native.check_mask``) as
+    ``VecCore.reset`` checks it, and returned as given.
+
+    Raises:
+        QuadGymTypeError: Not a numpy bool array.
+        QuadGymInputError: Not of shape ``(num_envs,)``, or all False.
+    """
+    from quad_gym._native import check_mask as native_check
+
+    return native_check(mask, num_envs, name)
+
+
 def check_options(owner: str, options: Any) -> Mapping[str, Any]:
     """Reset ``options`` as a mapping (None is empty).
 

@@ -22,6 +22,13 @@ OPTIONAL_PARAM_KEYS: tuple[str, ...]
 def _panic_in(method: str | None) -> None:
     """For tests: calls of ``method`` ("Sim.set_state", ...) panic inside their guard."""
 
+def check_seed(seed: Any, num_envs: int = 1) -> int | None:
+    """A reset seed as a plain int (None stays None), as every env's ``reset`` checks it."""
+
+def check_mask(mask: Any, num_envs: int, name: str = "mask") -> npt.NDArray[np.bool_]:
+    """A reset mask as every env's ``reset`` checks it, returned as given: a numpy bool
+    array of shape (num_envs,) with at least one True; the messages name ``name``."""
+
 _ArrayLike = npt.ArrayLike
 _EnvIds = int | Sequence[int] | npt.NDArray[np.integer[Any]] | npt.NDArray[np.bool_] | None
 

@@ -17,7 +17,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from quad_gym import _config
-from quad_gym._errors import QuadGymInputError, QuadGymTypeError
+from quad_gym._errors import QuadGymInputError
 
 
 class QuadVectorEnv(VectorEnv):
@@ -119,22 +119,7 @@ class QuadVectorEnv(VectorEnv):
         state = options.get("state")
         if "reset_mask" not in options:
             return None, state
-        mask = options["reset_mask"]
-        if not isinstance(mask, np.ndarray) or mask.dtype != np.bool_:
-            raise QuadGymTypeError(
-                "options['reset_mask']: expected a numpy bool array of shape "
-                f"(num_envs,) = ({self.num_envs},), got "
-                f"{getattr(mask, 'dtype', type(mask).__name__)}"
-            )
-        if mask.shape != (self.num_envs,):
-            raise QuadGymInputError(
-                f"options['reset_mask']: expected shape (num_envs,) = ({self.num_envs},), "
-                f"got {mask.shape}"
-            )
-        if not mask.any():
-            raise QuadGymInputError(
-                "options['reset_mask']: expected at least one True value, got all False"
-            )
+        mask = _config.check_mask(options["reset_mask"], self.num_envs, "options['reset_mask']")
         return mask, state
 
     def step(

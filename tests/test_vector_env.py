@@ -9,6 +9,7 @@ import pytest
 from gymnasium.vector import AutoresetMode
 from gymnasium.wrappers import vector as vw
 
+from quad_gym import _native
 from quad_gym.env import QuadEnv
 from quad_gym.registration import register_envs
 from quad_gym.vector_env import QuadVectorEnv
@@ -284,6 +285,67 @@ def test_bad_reset_mask(mask, error, match):
     env.reset(seed=0)
     with pytest.raises(error, match=match):
         env.reset(options={"reset_mask": mask})
+
+
+BAD_MASKS = {
+    "not an array": (
+        [True, False],
+        "QuadGymTypeError",
+        "expected a numpy bool array of shape (num_envs,) = (2,), got list",
+    ),
+    "numpy scalar": (
+        np.bool_(True),
+        "QuadGymTypeError",
+        "expected a numpy bool array of shape (num_envs,) = (2,), got bool",
+    ),
+    "wrong dtype": (
+        np.array([1, 0]),
+        "QuadGymTypeError",
+        "expected a numpy bool array of shape (num_envs,) = (2,), got int64",
+    ),
+    "wrong shape": (
+        np.array([True, False, True]),
+        "QuadGymInputError",
+        "expected shape (num_envs,) = (2,), got (3,)",
+    ),
+    "two dimensions": (
+        np.array([[True, False]]),
+        "QuadGymInputError",
+        "expected shape (num_envs,) = (2,), got (1, 2)",
+    ),
+    "all False": (
+        np.array([False, False]),
+        "QuadGymInputError",
+        "expected at least one True value, got all False",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_MASKS))
+def test_reset_mask_checked_once_in_the_core(case):
+    """The VectorEnv, ``_native.check_mask`` and ``VecCore.reset`` raise one message."""
+    mask, kind, text = BAD_MASKS[case]
+    env = make(2)
+    env.reset(seed=0)
+    with pytest.raises(Exception) as from_env:
+        env.reset(options={"reset_mask": mask})
+    with pytest.raises(Exception) as from_check:
+        _native.check_mask(mask, 2, "options['reset_mask']")
+    with pytest.raises(Exception) as from_core:
+        env.unwrapped.core.reset(mask=mask)
+    assert type(from_env.value) is type(from_check.value) is type(from_core.value)
+    assert type(from_env.value).__name__ == kind
+    assert str(from_env.value) == str(from_check.value) == f"options['reset_mask']: {text}"
+    assert str(from_core.value) == f"mask: {text}"
+
+
+def test_check_mask_returns_the_mask():
+    mask = np.array([True, False])
+    assert _native.check_mask(mask, 2) is mask
+    with pytest.raises(ValueError, match=r"^mask: expected at least one True"):
+        _native.check_mask(np.zeros(2, bool), 2)
+    with pytest.raises(ValueError, match="num_envs"):
+        _native.check_mask(mask, 0)
 
 
 def test_unknown_reset_option():

@@ -39,6 +39,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         PyTuple::new(py, quad_sim::QuadParams::OPTIONAL_KEYS)?,
     )?;
     m.add_function(wrap_pyfunction!(env::check_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(env::check_mask, m)?)?;
     m.add_function(wrap_pyfunction!(errors::_panic_in, m)?)?;
     Ok(())
 }

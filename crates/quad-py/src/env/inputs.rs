@@ -1,10 +1,12 @@
 //! The arguments of `VecCore`'s methods that need more than a conversion: reset seeds,
 //! masks and start states, and the external forces of `set_external_force`; each error
-//! names the argument and what it expects.
+//! names the argument and what it expects. Seeds and masks are also checked for the Python
+//! envs through `check_seed` and `check_mask`, so every env raises the same messages.
 
 use crate::convert::{floats, rows, shape_str, type_name};
 use crate::errors::{type_error, value_error, IntoPy};
 use numpy::{PyArrayDescrMethods, PyUntypedArray, PyUntypedArrayMethods};
+use pyo3::exceptions::PyAttributeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt};
 use quad_sim::env::VecEnvCore;
@@ -69,6 +71,66 @@ pub(super) fn parse_seed(
     }
 }
 
+/// ``check_mask(mask, num_envs, name="mask")``: a reset mask as every env's ``reset`` checks
+/// it, returned as given: a numpy bool array of shape (num_envs,) with at least one True.
+/// Raises TypeError for anything but a numpy bool array, ValueError for another shape or an
+/// all-False mask; ``name`` is the argument the messages name.
+#[pyfunction]
+#[pyo3(signature = (mask, num_envs, name = "mask"))]
+pub fn check_mask<'py>(
+    py: Python<'py>,
+    mask: &Bound<'py, PyAny>,
+    num_envs: &Bound<'py, PyAny>,
+    name: &str,
+) -> PyResult<Bound<'py, PyAny>> {
+    let n = crate::convert::integer_in(py, "num_envs", num_envs, 1, i64::MAX)? as usize;
+    mask_array(py, mask, n, name)?;
+    Ok(mask.clone())
+}
+
+/// `m` as a numpy bool array of shape `(n,)` with at least one True, else the error naming
+/// `arg`.
+fn mask_array<'py>(
+    py: Python<'py>,
+    m: &Bound<'py, PyAny>,
+    n: usize,
+    arg: &str,
+) -> PyResult<Bound<'py, PyUntypedArray>> {
+    let arr = match m.cast::<PyUntypedArray>() {
+        Ok(a) if a.dtype().kind() == b'b' => a.clone(),
+        _ => {
+            // The dtype where there is one, so a wrong array names what it holds.
+            let got = match m.getattr("dtype") {
+                Ok(d) => d.str()?.to_string(),
+                Err(e) if e.is_instance_of::<PyAttributeError>(py) => type_name(m),
+                Err(e) => return Err(e),
+            };
+            return Err(type_error(
+                py,
+                format!(
+                    "{arg}: expected a numpy bool array of shape (num_envs,) = ({n},), got {got}"
+                ),
+            ));
+        }
+    };
+    if arr.shape() != [n] {
+        return Err(value_error(
+            py,
+            format!(
+                "{arg}: expected shape (num_envs,) = ({n},), got {}",
+                shape_str(arr.shape())
+            ),
+        ));
+    }
+    if !arr.call_method0("any")?.is_truthy()? {
+        return Err(value_error(
+            py,
+            format!("{arg}: expected at least one True value, got all False"),
+        ));
+    }
+    Ok(arr)
+}
+
 pub(super) fn parse_mask(
     py: Python<'_>,
     mask: Option<&Bound<'_, PyAny>>,
@@ -77,35 +139,7 @@ pub(super) fn parse_mask(
     let Some(m) = mask.filter(|m| !m.is_none()) else {
         return Ok(None);
     };
-    let np = py.import("numpy")?;
-    let arr = np.call_method1("asarray", (m,)).map_err(|_| {
-        type_error(
-            py,
-            format!(
-                "mask: expected a bool array of shape ({n},), got {}",
-                type_name(m)
-            ),
-        )
-    })?;
-    let arr = arr
-        .cast_into::<PyUntypedArray>()
-        .map_err(|_| type_error(py, format!("mask: expected a bool array of shape ({n},)")))?;
-    if arr.dtype().kind() != b'b' {
-        let dt: String = arr.dtype().str()?.extract()?;
-        return Err(type_error(
-            py,
-            format!("mask: expected a bool array of shape ({n},), got dtype {dt}"),
-        ));
-    }
-    if arr.shape() != [n] {
-        return Err(value_error(
-            py,
-            format!(
-                "mask: expected shape (num_envs,) = ({n},), got {}",
-                shape_str(arr.shape())
-            ),
-        ));
-    }
+    let arr = mask_array(py, m, n, "mask")?;
     Ok(Some(arr.call_method0("tolist")?.extract()?))
 }
 

@@ -16,7 +16,7 @@ use crate::convert::{alloc, index, integer, name, shape_str, threads, type_name,
 use crate::errors::{entry, entry_mut, guard, type_error, value_error, IntoPy};
 use crate::params::to_dict;
 use config::{config_dict, parse_config};
-pub use inputs::check_seed;
+pub use inputs::{check_mask, check_seed};
 use inputs::{parse_mask, parse_seed, parse_state};
 use numpy::ndarray::{Array, Ix1, Ix2};
 use numpy::{
@@ -297,8 +297,9 @@ impl PyVecCore {
     /// Starts new episodes and returns the observation of every instance, fresh float32
     /// (num_envs, obs_dim). `seed`: instance i is reseeded with seed + i (only the instances
     /// reset), so seed + num_envs - 1 must stay below 2^64; None continues each instance's
-    /// stream (seeded from OS entropy at creation). `mask`: bool (num_envs,), only those
-    /// instances are reset. `state`: a dict giving any of the start state's `position`,
+    /// stream (seeded from OS entropy at creation). `mask`: a numpy bool (num_envs,) array
+    /// with at least one True (as `check_mask` checks it), only those instances are reset.
+    /// `state`: a dict giving any of the start state's `position`,
     /// `velocity`, `rotation`, `body_rates` and `motor_speeds` (as `get_state` names and
     /// shapes them, one row per instance reset, or one row for all) instead of drawing them.
     #[pyo3(signature = (seed = None, mask = None, state = None))]
