@@ -219,6 +219,15 @@ pub(super) fn parse_config(
                 cfg.track.lookahead = f.data;
             }
             "track_success_rms" => cfg.track.success_rms = number(py, "track_success_rms", v)?,
+            "takeoff_height" => cfg.landing.height = number(py, "takeoff_height", v)?,
+            "climb_time" => cfg.landing.climb_time = number(py, "climb_time", v)?,
+            "hold_time" => cfg.landing.hold_time = number(py, "hold_time", v)?,
+            "land_time" => cfg.landing.land_time = number(py, "land_time", v)?,
+            "landing_speed" => cfg.landing.landing_speed = number(py, "landing_speed", v)?,
+            "landing_crash_speed" => {
+                cfg.landing.crash_speed = number(py, "landing_crash_speed", v)?
+            }
+            "landing_radius" => cfg.landing.radius = number(py, "landing_radius", v)?,
             "reward" => {
                 if !v.is_none() {
                     let mut w = RewardWeights::default();
@@ -343,6 +352,14 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
     d.set_item("trajectory_size", c.track.size)?;
     d.set_item("lookahead", c.track.lookahead.clone())?;
     d.set_item("track_success_rms", c.track.success_rms)?;
+    let l = &c.landing;
+    d.set_item("takeoff_height", l.height)?;
+    d.set_item("climb_time", l.climb_time)?;
+    d.set_item("hold_time", l.hold_time)?;
+    d.set_item("land_time", l.land_time)?;
+    d.set_item("landing_speed", l.landing_speed)?;
+    d.set_item("landing_crash_speed", l.crash_speed)?;
+    d.set_item("landing_radius", l.radius)?;
     let r = PyDict::new(py);
     for (k, v) in RewardWeights::KEYS.iter().zip(c.reward.values()) {
         r.set_item(k, v)?;

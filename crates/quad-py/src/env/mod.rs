@@ -499,6 +499,19 @@ impl PyVecCore {
         })
     }
 
+    /// Task takeoff_landing: the fastest touchdown of each instance's current episode (the
+    /// one that just ended, until it is reset), fresh (num_envs,) float32, m/s; 0 before any
+    /// touchdown and on the other tasks.
+    fn touchdown_speed<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray1<f32>>> {
+        let py = slf.py();
+        entry(slf, "VecCore.touchdown_speed", |s| {
+            let n = s.core.num_envs();
+            let mut out = alloc(py, "VecCore.touchdown_speed", n, 0.0f32)?;
+            s.core.touchdown_speeds(&mut out).py_err(py)?;
+            Ok(out.into_pyarray(py))
+        })
+    }
+
     /// Sets a world-frame external force per instance, N: `forces` (num_envs, 3), or (3,)
     /// for all, any real dtype, finite. Applied on every physics step, added to the wind
     /// force, through resets, until set again (zeros remove it). Checked before anything

@@ -10,7 +10,7 @@ use super::schedule::{check_bursts, check_schedule};
 pub use super::schedule::{GustBurst, WindKnot};
 pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
 use super::task::TaskKind;
-pub use super::task::TrackOptions;
+pub use super::task::{LandingOptions, TrackOptions};
 use crate::dynamics::Model;
 use crate::error::{Result, SimError};
 use crate::integrator::Integrator;
@@ -21,7 +21,7 @@ use std::fmt;
 /// the config are degrees.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EnvConfig {
-    /// Task: hover, waypoint, square, takeoff-forward or track.
+    /// Task: hover, waypoint, square, takeoff-forward, track or takeoff_landing.
     pub task: TaskKind,
     /// Nominal airframe (randomized per reset by `domain_randomization`).
     pub params: QuadParams,
@@ -69,6 +69,10 @@ pub struct EnvConfig {
     /// Task track's reference, lookahead and success threshold (keys `trajectory`,
     /// `trajectory_period`, `trajectory_size`, `lookahead`, `track_success_rms`).
     pub track: TrackOptions,
+    /// Task takeoff_landing's profile and landing thresholds (keys `takeoff_height`,
+    /// `climb_time`, `hold_time`, `land_time`, `landing_speed`, `landing_crash_speed`,
+    /// `landing_radius`).
+    pub landing: LandingOptions,
     /// Reward weights.
     pub reward: RewardWeights,
     /// Tilt (angle between `b3` and `e3`) beyond which the episode ends as a crash, degrees.
@@ -132,6 +136,7 @@ impl Default for EnvConfig {
             waypoint_radius: 0.1,
             success_radius: 0.1,
             track: TrackOptions::default(),
+            landing: LandingOptions::default(),
             reward: RewardWeights::default(),
             max_tilt_deg: 90.0,
             max_distance: 5.0,
@@ -204,7 +209,7 @@ fn positive(arg: &'static str, v: f64) -> Result<()> {
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 42] = [
+    pub const KEYS: [&'static str; 49] = [
         "task",
         "params",
         "model",
@@ -231,6 +236,13 @@ impl EnvConfig {
         "trajectory_size",
         "lookahead",
         "track_success_rms",
+        "takeoff_height",
+        "climb_time",
+        "hold_time",
+        "land_time",
+        "landing_speed",
+        "landing_crash_speed",
+        "landing_radius",
         "reward",
         "max_tilt_deg",
         "max_distance",
@@ -415,6 +427,7 @@ impl EnvConfig {
         positive("waypoint_radius", self.waypoint_radius)?;
         positive("success_radius", self.success_radius)?;
         self.track.validate()?;
+        self.landing.validate()?;
         for (arg, v) in RewardWeights::ARGS.iter().zip(self.reward.values()) {
             if !(v.is_finite() && v.abs() <= MAX_REWARD_WEIGHT) {
                 return Err(invalid(arg, "a finite weight with |w| <= 1e12", v));

@@ -52,7 +52,7 @@ use crate::params::QuadParams;
 use crate::pool::Pool;
 use crate::rng::{entropy_seed, stream};
 use group::{ResetRows, StepRows, GROUP};
-use slot::{Ctx, Slot, SlotInfo};
+use slot::{Ctx, Slot};
 
 /// The shared context of the per-instance work, built from field borrows so that the slots,
 /// batches and pool can be borrowed mutably beside it.
@@ -182,33 +182,19 @@ impl VecEnvCore {
                     .try_reserve_exact(task.num_waypoints())
                     .map_err(|_| oom(AllocFailed))?;
             }
-            slots.push(Slot {
-                rng: stream(seed, i),
-                step: 0,
-                reached: 0,
-                ended: false,
-                has_terminal: false,
-                err2: 0.0,
-                a_cur: [0.0; 4],
-                a_prev: [0.0; 4],
-                obs_action: [0.0; 4],
-                hover_speed: base.hover_speed(),
-                weight: base.mass * base.gravity,
-                wind_mean: [0.0; 3],
-                gust: [0.0; 3],
-                head: 0,
-                info: SlotInfo::default(),
-                ring: try_vec(config.action_delay, hover)
-                    .map_err(oom)?
-                    .into_boxed_slice(),
+            let ring = try_vec(config.action_delay, hover).map_err(oom)?;
+            let delay_line = if obs_delay > 0 {
+                Some(latency::ObsDelay::new(obs_delay, obs_dim).map_err(oom)?)
+            } else {
+                None
+            };
+            slots.push(Slot::new(
+                stream(seed, i),
+                &base,
+                ring,
                 waypoints,
-                params: None,
-                obs_delay: if obs_delay > 0 {
-                    Some(latency::ObsDelay::new(obs_delay, obs_dim).map_err(oom)?)
-                } else {
-                    None
-                },
-            });
+                delay_line,
+            ));
         }
         // Noisy or delayed observations cannot be recomputed from the state.
         let keep_last =

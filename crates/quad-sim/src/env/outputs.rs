@@ -67,6 +67,19 @@ impl VecEnvCore {
         Ok(())
     }
 
+    /// Task takeoff_landing: the fastest touchdown of every instance's current episode (the
+    /// one that just ended, until it is reset), `(n,)` m/s, 0 before any; zeros for the
+    /// other tasks.
+    pub fn touchdown_speeds(&self, out: &mut [f32]) -> Result<()> {
+        let n = self.num_envs();
+        Self::check_len("out", out, n, format!("({n},)"))?;
+        let on = self.task.landing().is_some();
+        for (o, slot) in out.iter_mut().zip(&self.slots) {
+            *o = if on { slot.err2 } else { 0.0 };
+        }
+        Ok(())
+    }
+
     /// Waypoint list of instance `i` (the hover task's is `[target]`).
     pub fn waypoints_of(&self, i: usize) -> &[[f64; 3]] {
         slot::waypoints(&self.task, &self.slots[i].waypoints)

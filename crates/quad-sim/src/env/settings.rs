@@ -126,6 +126,8 @@ pub struct RewardWeights {
     pub crash: f64,
     /// Bonus each time a waypoint is reached.
     pub waypoint_bonus: f64,
+    /// Task takeoff_landing: per m/s of touchdown speed, on the touchdown step, s/m.
+    pub touchdown: f64,
 }
 
 impl Default for RewardWeights {
@@ -139,13 +141,14 @@ impl Default for RewardWeights {
             smooth: 0.0,
             crash: 10.0,
             waypoint_bonus: 10.0,
+            touchdown: 10.0,
         }
     }
 }
 
 impl RewardWeights {
     /// Key names, in the order of [`RewardWeights::values`].
-    pub const KEYS: [&'static str; 8] = [
+    pub const KEYS: [&'static str; 9] = [
         "alive",
         "pos",
         "vel",
@@ -154,8 +157,9 @@ impl RewardWeights {
         "smooth",
         "crash",
         "waypoint_bonus",
+        "touchdown",
     ];
-    pub(crate) const ARGS: [&'static str; 8] = [
+    pub(crate) const ARGS: [&'static str; 9] = [
         "reward.alive",
         "reward.pos",
         "reward.vel",
@@ -164,10 +168,11 @@ impl RewardWeights {
         "reward.smooth",
         "reward.crash",
         "reward.waypoint_bonus",
+        "reward.touchdown",
     ];
 
     /// The weights in the order of [`RewardWeights::KEYS`].
-    pub fn values(&self) -> [f64; 8] {
+    pub fn values(&self) -> [f64; 9] {
         [
             self.alive,
             self.pos,
@@ -177,6 +182,7 @@ impl RewardWeights {
             self.smooth,
             self.crash,
             self.waypoint_bonus,
+            self.touchdown,
         ]
     }
 
@@ -191,10 +197,12 @@ impl RewardWeights {
             "smooth" => &mut self.smooth,
             "crash" => &mut self.crash,
             "waypoint_bonus" => &mut self.waypoint_bonus,
+            "touchdown" => &mut self.touchdown,
             _ => return Err(SimError::UnknownName {
                 arg: "reward",
                 expected:
-                    "'alive', 'pos', 'vel', 'rate', 'action', 'smooth', 'crash', 'waypoint_bonus'",
+                    "'alive', 'pos', 'vel', 'rate', 'action', 'smooth', 'crash', 'waypoint_bonus', \
+                     'touchdown'",
                 got: key.to_owned(),
             }),
         };

@@ -7,8 +7,8 @@ use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
 use super::group::Rows;
 use super::latency::ObsDelay;
-use super::task::{Outcome, Task};
-use crate::batch::QuadBatch;
+use super::task::{LandingMemory, Outcome, Task};
+use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
 use crate::params::{QuadParams, THRUST_SIGN};
@@ -51,8 +51,13 @@ pub(super) struct Slot {
     /// The core's terminal-observation row of this instance holds the last observation of
     /// an episode that ended on the last step (same-step mode).
     pub(super) has_terminal: bool,
-    /// Task track: sum of the squared position errors of the episode's steps, m^2 (f32 to
-    /// fit beside the flags in the second cache line).
+    /// Task takeoff_landing: the last step ended on the floor.
+    pub(super) on_floor: bool,
+    /// Task takeoff_landing: the hover point was reached during the hold.
+    pub(super) hover_reached: bool,
+    /// Task track: sum of the squared position errors of the episode's steps, m^2; task
+    /// takeoff_landing: the episode's fastest touchdown, m/s (f32 to fit beside the flags
+    /// in the second cache line).
     pub(super) err2: f32,
     pub(super) rng: EnvRng,
     /// Weight `M g` of this instance's airframe, N.
@@ -67,6 +72,42 @@ pub(super) struct Slot {
     pub(super) params: Option<Box<QuadParams>>,
     /// The delay line of observations under `obs_delay` (None without).
     pub(super) obs_delay: Option<Box<ObsDelay>>,
+}
+
+impl Slot {
+    /// A fresh slot drawing from `rng`, for airframe `base`, with its motor-command delay
+    /// line `ring`, its (empty) waypoint list and its observation delay line.
+    pub(super) fn new(
+        rng: EnvRng,
+        base: &QuadParams,
+        ring: Vec<[f64; 4]>,
+        waypoints: Vec<[f64; 3]>,
+        obs_delay: Option<Box<ObsDelay>>,
+    ) -> Self {
+        Self {
+            rng,
+            step: 0,
+            reached: 0,
+            ended: false,
+            has_terminal: false,
+            on_floor: false,
+            hover_reached: false,
+            err2: 0.0,
+            a_cur: [0.0; 4],
+            a_prev: [0.0; 4],
+            obs_action: [0.0; 4],
+            hover_speed: base.hover_speed(),
+            weight: base.mass * base.gravity,
+            wind_mean: [0.0; 3],
+            gust: [0.0; 3],
+            head: 0,
+            info: SlotInfo::default(),
+            ring: ring.into_boxed_slice(),
+            waypoints,
+            params: None,
+            obs_delay,
+        }
+    }
 }
 
 /// The waypoint list an instance flies: the task's fixed list, or its own `drawn` one (only
@@ -139,6 +180,8 @@ impl Ctx<'_> {
         slot.step = 0;
         slot.reached = 0;
         slot.err2 = 0.0;
+        slot.on_floor = start.p[2] <= 0.0;
+        slot.hover_reached = false;
         slot.ended = false;
         slot.a_cur = [0.0; 4];
         slot.a_prev = [0.0; 4];
@@ -310,19 +353,52 @@ impl Ctx<'_> {
         rows: &mut Rows<'_, '_>,
         k: usize,
     ) -> Result<(f64, bool, bool)> {
+        let mut floored = *s;
+        let contact = match self.task.landing() {
+            Some(l) if !slot.info.reset => {
+                let c = l.floor(&mut floored, slot.on_floor);
+                if c.clamped {
+                    Self::put_on_floor(batch, j, &floored)?;
+                }
+                slot.on_floor = c.on_floor;
+                Some(c)
+            }
+            _ => None,
+        };
+        let s = &floored;
         self.finish(batch, j, slot, rows, k, |slot, rows| {
             let wps = waypoints(self.task, &slot.waypoints);
             let mut reached = slot.reached as usize;
             let step = slot.step;
-            let out = self.task.evaluate(
-                s,
-                wps,
-                &mut reached,
-                step,
-                &mut slot.err2,
-                &slot.a_cur,
-                &slot.a_prev,
-            );
+            let out = match (self.task.landing(), contact) {
+                (Some(l), Some(c)) => {
+                    let mut mem = LandingMemory {
+                        hover_reached: slot.hover_reached,
+                        touchdown_max: slot.err2,
+                    };
+                    let out = self.task.evaluate_landing(
+                        l,
+                        s,
+                        step,
+                        &c,
+                        &mut mem,
+                        &slot.a_cur,
+                        &slot.a_prev,
+                    );
+                    slot.hover_reached = mem.hover_reached;
+                    slot.err2 = mem.touchdown_max;
+                    out
+                }
+                _ => self.task.evaluate(
+                    s,
+                    wps,
+                    &mut reached,
+                    step,
+                    &mut slot.err2,
+                    &slot.a_cur,
+                    &slot.a_prev,
+                ),
+            };
             slot.reached = reached as u32;
             let mut o = self.task.observe(s, wps, reached, step);
             let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
@@ -343,6 +419,15 @@ impl Ctx<'_> {
             }
             (out, distance, wps.len())
         })
+    }
+
+    /// Writes the floor's correction of instance `j`'s state `s` (finite: the floor only
+    /// moves finite states) into `batch`, motor speeds and attitude untouched.
+    #[inline(never)]
+    fn put_on_floor(batch: &mut QuadBatch, j: usize, s: &State<f64>) -> Result<()> {
+        batch.write(Quantity::Position, Some(&[j]), &s.p)?;
+        batch.write(Quantity::Velocity, Some(&[j]), &s.v)?;
+        batch.write(Quantity::BodyRates, Some(&[j]), &s.w)
     }
 
     /// The per-instance end of a step of instance `j` of `batch` (row `k` of `rows`), for the

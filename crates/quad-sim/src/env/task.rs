@@ -1,4 +1,4 @@
-//! Tasks: hover, waypoint, square, takeoff-forward and track. A [`Task`] samples the start
+//! Tasks: hover, waypoint, square, takeoff-forward, track and takeoff_landing. A [`Task`] samples the start
 //! state and the goal of an episode, writes one observation row, and scores one step (reward,
 //! crash, success, waypoint advancement). Step-limit truncation and autoreset live in the
 //! core.
@@ -6,7 +6,8 @@
 //! Every task but track is a list of waypoints the instance flies to in order: hover is the
 //! one-point list `[target]` (never advanced), square and takeoff-forward fixed lists,
 //! waypoint a configured list or one drawn per episode. Track follows a reference over
-//! episode time (`task/track.rs`).
+//! episode time (`task/track.rs`); takeoff_landing over episode time too, from and back
+//! onto a floor (`task/landing.rs`).
 
 use super::config::{EnvConfig, RewardWeights};
 use crate::dynamics::State;
@@ -17,8 +18,10 @@ use std::f64::consts::PI;
 use std::fmt;
 use std::str::FromStr;
 
+mod landing;
 mod lanes;
 mod track;
+pub use landing::{Contact, Landing, LandingMemory, LandingOptions, OBS_DIM_LANDING};
 pub(super) use lanes::{action_sums, HoverBlock, HoverLanes};
 pub use track::{
     min_jerk, Reference, Track, TrackOptions, Trajectory, LOOKAHEAD_COLUMNS, MAX_LOOKAHEAD,
@@ -65,6 +68,9 @@ pub enum TaskKind {
     TakeoffForward,
     /// Follow a reference trajectory over episode time (`task/track.rs`).
     Track,
+    /// From rest on the ground, climb to a hover point, hold it and land back softly
+    /// (`task/landing.rs`).
+    TakeoffLanding,
 }
 
 impl TaskKind {
@@ -76,6 +82,7 @@ impl TaskKind {
             TaskKind::Square => "square",
             TaskKind::TakeoffForward => "takeoff-forward",
             TaskKind::Track => "track",
+            TaskKind::TakeoffLanding => "takeoff_landing",
         }
     }
 
@@ -89,10 +96,10 @@ impl TaskKind {
 
     /// Truncation limit when `max_episode_steps` is not set.
     pub fn default_max_episode_steps(self) -> u64 {
-        if self == TaskKind::Hover {
-            500
-        } else {
-            1500
+        match self {
+            TaskKind::Hover => 500,
+            TaskKind::TakeoffLanding => 1200,
+            _ => 1500,
         }
     }
 
@@ -113,9 +120,11 @@ impl FromStr for TaskKind {
             "square" => Ok(TaskKind::Square),
             "takeoff-forward" | "takeoff_forward" => Ok(TaskKind::TakeoffForward),
             "track" => Ok(TaskKind::Track),
+            "takeoff_landing" | "takeoff-landing" => Ok(TaskKind::TakeoffLanding),
             _ => Err(SimError::UnknownName {
                 arg: "task",
-                expected: "'hover', 'waypoint', 'square', 'takeoff-forward', 'track'",
+                expected:
+                    "'hover', 'waypoint', 'square', 'takeoff-forward', 'track', 'takeoff_landing'",
                 got: s.to_owned(),
             }),
         }
@@ -147,6 +156,8 @@ pub struct Task {
     start: [f64; 3],
     /// Task track's reference (None for the other tasks).
     track: Option<Track>,
+    /// Task takeoff_landing's reference and floor (None for the other tasks).
+    landing: Option<Landing>,
     fixed_waypoints: Option<Vec<[f64; 3]>>,
     num_waypoints: usize,
     waypoint_range: f64,
@@ -168,6 +179,8 @@ impl Task {
     pub fn new(cfg: &EnvConfig) -> Self {
         let track = (cfg.task == TaskKind::Track)
             .then(|| Track::new(&cfg.track, cfg.target, cfg.control_hz));
+        let landing = (cfg.task == TaskKind::TakeoffLanding)
+            .then(|| Landing::new(&cfg.landing, cfg.control_hz));
         let (start, fixed) = match cfg.task {
             TaskKind::Hover => (cfg.target, Some(vec![cfg.target])),
             TaskKind::Waypoint => (cfg.target, cfg.waypoints.clone()),
@@ -177,6 +190,7 @@ impl Task {
                 let p = track.as_ref().map_or(cfg.target, |t| t.reference(0.0).p);
                 (p, Some(vec![p]))
             }
+            TaskKind::TakeoffLanding => (TAKEOFF_START, Some(vec![TAKEOFF_START])),
         };
         let num_waypoints = fixed.as_ref().map_or(cfg.num_waypoints, Vec::len);
         let tilt = cfg.init_tilt_deg_resolved().to_radians();
@@ -184,6 +198,7 @@ impl Task {
             kind: cfg.task,
             start,
             track,
+            landing,
             fixed_waypoints: fixed,
             num_waypoints,
             waypoint_range: cfg.waypoint_range,
@@ -211,6 +226,7 @@ impl Task {
     pub fn obs_dim(&self) -> usize {
         match &self.track {
             Some(t) => t.obs_dim(),
+            None if self.landing.is_some() => OBS_DIM_LANDING,
             None if self.kind.has_waypoints() => OBS_DIM_WAYPOINT,
             None => OBS_DIM_HOVER,
         }
@@ -220,6 +236,7 @@ impl Task {
     pub fn obs_dim_of(cfg: &EnvConfig) -> usize {
         match cfg.task {
             TaskKind::Track => cfg.track.obs_dim(),
+            TaskKind::TakeoffLanding => OBS_DIM_LANDING,
             k if k.has_waypoints() => OBS_DIM_WAYPOINT,
             _ => OBS_DIM_HOVER,
         }
@@ -230,7 +247,12 @@ impl Task {
         self.track.as_ref()
     }
 
-    /// Waypoints per episode (1 for hover and track).
+    /// Task takeoff_landing's reference and floor (None for the other tasks).
+    pub fn landing(&self) -> Option<&Landing> {
+        self.landing.as_ref()
+    }
+
+    /// Waypoints per episode (1 for hover, track and takeoff_landing).
     pub fn num_waypoints(&self) -> usize {
         self.num_waypoints
     }
@@ -283,7 +305,8 @@ impl Task {
     /// rates in balls, tilt uniform up to the configured angle about a uniform horizontal
     /// axis, then yaw uniform in `[-pi, pi)`; motors at `hover_speeds`. Draw order: position,
     /// velocity, yaw, tilt, tilt axis, rates (each skipped when its range is zero). Task
-    /// track starts on its reference: at its start, with its start velocity added.
+    /// track starts on its reference: at its start, with its start velocity added; task
+    /// takeoff_landing with its motors at rest and never below the floor.
     pub fn sample_start(&self, rng: &mut EnvRng, hover_speeds: [f64; 4]) -> State<f64> {
         let dp = in_ball(rng, self.init_pos);
         let mut v = in_ball(rng, self.init_vel);
@@ -302,6 +325,15 @@ impl Task {
             (0.0, 0.0)
         };
         let w = in_ball(rng, self.init_rate);
+        if self.landing.is_some() {
+            return State {
+                p: [dp[0], dp[1], dp[2].max(0.0)],
+                v,
+                r: attitude(yaw, tilt, axis),
+                w,
+                m: [0.0; 4],
+            };
+        }
         State {
             p: [
                 self.start[0] + dp[0],
@@ -319,9 +351,10 @@ impl Task {
     /// are reached; task track's reference position at that step's time.
     #[inline]
     pub fn target(&self, waypoints: &[[f64; 3]], reached: usize, step: u64) -> [f64; 3] {
-        match &self.track {
-            Some(t) => t.position_at(step),
-            None => waypoints[reached.min(waypoints.len() - 1)],
+        match (&self.track, &self.landing) {
+            (Some(t), _) => t.position_at(step),
+            (_, Some(l)) => l.position_at(step),
+            _ => waypoints[reached.min(waypoints.len() - 1)],
         }
     }
 
@@ -433,6 +466,9 @@ impl Task {
         if let Some(track) = &self.track {
             return Self::write_track_obs(track, row, copy, state_part, prev_action, step);
         }
+        if let Some(l) = &self.landing {
+            return Self::write_landing_obs(l, row, copy, state_part, prev_action, step);
+        }
         let mut o = [0.0f32; OBS_DIM_WAYPOINT];
         for (o, &x) in o.iter_mut().zip(state_part) {
             *o = obs_value(x);
@@ -521,84 +557,4 @@ pub fn attitude(yaw: f64, tilt: f64, axis: f64) -> [f64; 9] {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::rng::stream;
-    use crate::so3::{det, orthonormality_error};
-
-    #[test]
-    fn attitude_is_a_rotation_with_the_requested_tilt() {
-        for (yaw, tilt, axis) in [(0.3, 0.5, 1.0), (-3.0, 1.4, 5.0), (2.0, 0.0, 0.0)] {
-            let r = attitude(yaw, tilt, axis);
-            assert!(orthonormality_error(&r) < 1e-14);
-            assert!((det(&r) - 1.0).abs() < 1e-14);
-            assert!((r[8] - tilt.cos()).abs() < 1e-14);
-        }
-    }
-
-    #[test]
-    fn start_state_respects_ranges() {
-        let cfg = EnvConfig::default();
-        let task = Task::new(&cfg);
-        let mut rng = stream(3, 0);
-        let cos30 = 30f64.to_radians().cos();
-        for _ in 0..500 {
-            let s = task.sample_start(&mut rng, [1.0; 4]);
-            let dp: f64 = (0..3).map(|c| (s.p[c] - cfg.target[c]).powi(2)).sum();
-            assert!(dp <= 1.0 + 1e-12);
-            assert!(norm2(s.v) <= 0.25 + 1e-12 && norm2(s.w) <= 1.0 + 1e-12);
-            assert!(s.r[8] >= cos30 - 1e-12);
-        }
-    }
-
-    #[test]
-    fn preset_starts_are_exact() {
-        let task = Task::new(&EnvConfig::for_task(TaskKind::Square));
-        let s = task.sample_start(&mut stream(1, 0), [5.0; 4]);
-        assert_eq!(s.p, SQUARE_START);
-        assert_eq!(s.v, [0.0; 3]);
-        assert_eq!(s.r, [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
-        assert_eq!(s.m, [5.0; 4]);
-    }
-
-    #[test]
-    fn random_waypoints_stay_in_the_box() {
-        let cfg = EnvConfig::for_task(TaskKind::Waypoint);
-        let task = Task::new(&cfg);
-        let mut w = Vec::with_capacity(4);
-        let mut rng = stream(9, 0);
-        for _ in 0..200 {
-            task.sample_waypoints(&mut rng, &mut w);
-            assert_eq!(w.len(), 4);
-            for p in &w {
-                assert!(p[0].abs() <= 2.0 && p[1].abs() <= 2.0);
-                assert!((0.5..=4.0).contains(&p[2]));
-            }
-            for leg in w.windows(2) {
-                let d2: f64 = (0..3).map(|j| (leg[1][j] - leg[0][j]).powi(2)).sum();
-                assert!(
-                    d2.sqrt() <= 0.8 * cfg.max_distance + 1e-12,
-                    "leg {}",
-                    d2.sqrt()
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn reaching_a_waypoint_pays_and_advances() {
-        let task = Task::new(&EnvConfig::for_task(TaskKind::Square));
-        let wps = SQUARE_WAYPOINTS;
-        let mut s = task.sample_start(&mut stream(1, 0), [0.0; 4]);
-        s.p = [1.0, 0.05, 1.0];
-        let mut reached = 0;
-        let o = task.evaluate(&s, &wps, &mut reached, 1, &mut 0.0, &[0.0; 4], &[0.0; 4]);
-        assert_eq!(reached, 1);
-        assert!(!o.success && !o.crashed);
-        assert!((o.reward - (1.0 - 0.05 + 10.0)).abs() < 1e-12);
-        // Not yet at the second corner: no advancement.
-        let o = task.evaluate(&s, &wps, &mut reached, 1, &mut 0.0, &[0.0; 4], &[0.0; 4]);
-        assert_eq!(reached, 1);
-        assert!(o.reward < 1.0);
-    }
-}
+mod tests;
