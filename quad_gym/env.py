@@ -24,7 +24,9 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     motor command for ``substeps`` physics steps (default 100 Hz control, 500 Hz
     physics). Tasks: ``"hover"`` (reach and hold a fixed target), ``"waypoint"`` (visit
     a list of waypoints, random by default), ``"square"`` and ``"takeoff-forward"`` (the
-    paper's flight patterns as fixed waypoint lists) and ``"track"`` (follow a reference
+    paper's flight patterns as fixed waypoint lists), ``"takeoff_landing"`` (from rest on a
+    floor, climb to a hover point, hold it and land back softly; docs/environment.md, "Task
+    takeoff_landing") and ``"track"`` (follow a reference
     trajectory over episode time: a figure-8, a circle or a smooth take-off-forward;
     docs/environment.md, "Task track"). Optional realism: domain
     randomization of the airframe, first-order motor lag, constant wind and gusts, wind
@@ -51,8 +53,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ``actions`` and nothing is stepped.
 
     ## Observation Space
-    ``Box(float32)`` of 22 entries (hover), 25 (waypoint tasks) or 25 + 6 per
-    ``lookahead`` time (track: 43 by default), world frame unless stated. Unbounded
+    ``Box(float32)`` of 22 entries (hover), 25 (waypoint tasks), 30 (takeoff_landing) or
+    25 + 6 per ``lookahead`` time (track: 43 by default), world frame unless stated. Unbounded
     fields use the largest float32 as bound (Gymnasium's check_env warns about infinite
     bounds); with rotation noise the rotation entries are unbounded too.
 
@@ -66,6 +68,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     | 22-24 | waypoint tasks: next waypoint minus target (0 at the last) | world | m | unbounded |
     | 22-24 | track: reference velocity now | world | m/s | unbounded |
     | 25-30, ... | track, each lookahead: ref. p_r minus p, ref. v_r | world | m, m/s | unbounded |
+    | 22-27 | takeoff_landing: reference velocity, acceleration | world | m/s, m/s^2 | unbounded |
+    | 28-29 | takeoff_landing: height; time until the reference lands | - | m, s | unbounded |
 
     On task track ``target`` in 0-2 is the reference position at the episode time
     ``t = step / control_hz``.
@@ -87,7 +91,8 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     yaw; body rates uniform in a ball of ``init_rate_range`` (1 rad/s); motors at hover
     speed. Task ``"waypoint"`` starts about ``target`` too; ``"square"`` starts hovering at
     (0, 0, 1) and ``"takeoff-forward"`` at rest, level, on the ground at the origin, both
-    without randomization unless ``init_*`` are given; ``"track"`` likewise on its
+    without randomization unless ``init_*`` are given; ``"takeoff_landing"`` at rest on the
+    floor at the origin with its motors stopped; ``"track"`` likewise on its
     reference, at its start position and velocity. ``reset(options={"state": {...}})``
     starts from a given state instead (see :meth:`reset`).
 

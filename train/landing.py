@@ -1,7 +1,8 @@
 """Task ``takeoff_landing`` flown by the geometric controller: success rate and touchdown speed.
 
 ``python -m train.landing [--episodes 200] [--seed 0]`` prints one row per scenario
-(nominal, ground effect on, 2 m/s wind, both), the figures docs/environment.md reports.
+(:data:`SCENARIOS`: nominal, ground effect on, 2 m/s wind, both, ...), the figures
+docs/environment.md reports.
 
 The controller (:class:`LandingController`) tracks the task's reference (position from
 ``core.targets()``, velocity and acceleration from the observation's columns 22-27) and adds
@@ -32,6 +33,13 @@ SCENARIOS: dict[str, dict[str, Any]] = {
         "params": {"preset": "generic", "ground_effect": 1.0},
         "wind_speed": 2.0,
     },
+    "ground effect + wind 2 m/s + gusts 0.5 m/s": {
+        "params": {"preset": "generic", "ground_effect": 1.0},
+        "wind_speed": 2.0,
+        "gust_std": 0.5,
+    },
+    "mass +-20%": {"domain_randomization": {"mass": 0.2}},
+    "crazyflie_aero (ground effect, rotor drag)": {"params": "crazyflie_aero"},
 }
 
 
