@@ -67,15 +67,17 @@ def test_same_seed_same_trajectory_for_any_thread_count_and_batch_size():
         obs, _ = envs.reset(seed=5)
         rng = np.random.default_rng(0)
         out = [obs[:2].copy()]
-        for _ in range(200):
+        for k in range(200):
             a = np.zeros((n, 4), dtype=np.float32)
-            a[:2] = rng.uniform(-0.3, 0.6, (2, 4))
+            # Up, then down onto the floor: touchdowns are part of the trajectory.
+            a[:2] = rng.uniform(-0.3, 0.6, (2, 4)) if k < 60 else rng.uniform(-0.6, -0.2, (2, 4))
             out.append(envs.step(a)[0][:2].copy())
         td = envs.core.touchdown_speed()[:2]
         envs.close()
         return np.stack(out), td
 
     base, td = rollout(2, 1)
+    assert np.all(td > 0)
     for n, threads in [(2, 2), (300, 2), (300, 1)]:
         other, td2 = rollout(n, threads)
         assert np.array_equal(base, other) and np.array_equal(td, td2)

@@ -353,19 +353,21 @@ impl Ctx<'_> {
         rows: &mut Rows<'_, '_>,
         k: usize,
     ) -> Result<(f64, bool, bool)> {
-        let mut floored = *s;
-        let contact = match self.task.landing() {
+        // Only task takeoff_landing copies the state, to put it on the floor.
+        let floored;
+        let (s, contact) = match self.task.landing() {
             Some(l) if !slot.info.reset => {
-                let c = l.floor(&mut floored, slot.on_floor);
+                let mut f = *s;
+                let c = l.floor(&mut f, slot.on_floor);
                 if c.clamped {
-                    Self::put_on_floor(batch, j, &floored)?;
+                    Self::put_on_floor(batch, j, &f)?;
                 }
                 slot.on_floor = c.on_floor;
-                Some(c)
+                floored = f;
+                (&floored, Some(c))
             }
-            _ => None,
+            _ => (s, None),
         };
-        let s = &floored;
         self.finish(batch, j, slot, rows, k, |slot, rows| {
             let wps = waypoints(self.task, &slot.waypoints);
             let mut reached = slot.reached as usize;
