@@ -1,7 +1,7 @@
-//! Tasks: hover, waypoint, square, takeoff-forward, track and takeoff_landing. A [`Task`] samples the start
-//! state and the goal of an episode, writes one observation row, and scores one step (reward,
-//! crash, success, waypoint advancement). Step-limit truncation and autoreset live in the
-//! core.
+//! Tasks: hover, waypoint, square, takeoff-forward, track and takeoff_landing. A [`Task`]
+//! samples the start state and the goal of an episode, writes one observation row, and
+//! scores one step (reward, crash, success, waypoint advancement). Step-limit truncation and
+//! autoreset live in the core.
 //!
 //! Every task but track is a list of waypoints the instance flies to in order: hover is the
 //! one-point list `[target]` (never advanced), square and takeoff-forward fixed lists,
