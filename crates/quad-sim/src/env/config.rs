@@ -6,6 +6,7 @@
 //! `Option`s resolved by the `*_resolved` methods.
 
 pub use super::action::ActionOptions;
+use super::check::{finite, invalid, non_negative, positive};
 use super::schedule::{check_bursts, check_schedule};
 pub use super::schedule::{GustBurst, WindKnot};
 pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
@@ -15,7 +16,6 @@ use crate::dynamics::Model;
 use crate::error::{Result, SimError};
 use crate::integrator::Integrator;
 use crate::params::{check_motor_scale, QuadParams};
-use std::fmt;
 
 /// Every setting of the environment core (see `docs/env-core.md`). Units are SI; angles in
 /// the config are degrees.
@@ -174,38 +174,6 @@ pub const MAX_ENTRIES: usize = 1 << 27;
 /// delayed observations to under 1 GiB (a reset writes every row, so none of it stays
 /// untouched virtual memory).
 pub const MAX_DELAYED_ROWS: usize = 1 << 23;
-
-fn invalid(arg: &'static str, expected: &str, got: impl fmt::Display) -> SimError {
-    SimError::InvalidValue {
-        arg,
-        expected: expected.to_owned(),
-        got: got.to_string(),
-    }
-}
-
-fn finite(arg: &'static str, v: f64) -> Result<()> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(invalid(arg, "a finite number", v))
-    }
-}
-
-fn non_negative(arg: &'static str, v: f64) -> Result<()> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(arg, "a finite number >= 0", v))
-    }
-}
-
-fn positive(arg: &'static str, v: f64) -> Result<()> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(arg, "a finite number > 0", v))
-    }
-}
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.

@@ -20,6 +20,7 @@
 
 mod action;
 mod block;
+mod check;
 pub mod config;
 pub mod disturbance;
 mod force;

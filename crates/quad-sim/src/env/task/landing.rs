@@ -20,7 +20,8 @@
 use super::track::{min_jerk, Reference};
 use super::{norm2, obs_value, representable, Outcome, Task, OBS_STATE_DIM};
 use crate::dynamics::State;
-use crate::error::{Result, SimError};
+use crate::env::check::{invalid, positive};
+use crate::error::Result;
 
 /// Observation length of task takeoff_landing: hover's 22, the reference velocity and
 /// acceleration, the height above the floor and the time until the reference lands.
@@ -84,20 +85,14 @@ impl LandingOptions {
             ("landing_speed", self.landing_speed),
             ("landing_radius", self.radius),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(SimError::InvalidValue {
-                    arg,
-                    expected: "a finite number > 0".to_owned(),
-                    got: v.to_string(),
-                });
-            }
+            positive(arg, v)?;
         }
         if self.crash_speed.is_nan() || self.crash_speed <= 0.0 {
-            return Err(SimError::InvalidValue {
-                arg: "landing_crash_speed",
-                expected: "a speed > 0 m/s (inf = never a crash)".to_owned(),
-                got: self.crash_speed.to_string(),
-            });
+            return Err(invalid(
+                "landing_crash_speed",
+                "a speed > 0 m/s (inf = never a crash)",
+                self.crash_speed,
+            ));
         }
         Ok(())
     }

@@ -17,6 +17,7 @@
 use super::{norm2, obs_value, representable, Outcome, Task, OBS_STATE_DIM};
 use super::{TAKEOFF_START, TAKEOFF_WAYPOINTS};
 use crate::dynamics::State;
+use crate::env::check::{invalid, positive};
 use crate::error::{Result, SimError};
 use std::f64::consts::PI;
 use std::fmt;
@@ -105,14 +106,6 @@ impl Default for TrackOptions {
     }
 }
 
-fn invalid(arg: &'static str, expected: &str, got: impl fmt::Display) -> SimError {
-    SimError::InvalidValue {
-        arg,
-        expected: expected.to_owned(),
-        got: got.to_string(),
-    }
-}
-
 impl TrackOptions {
     /// The config keys of these options.
     pub const KEYS: [&'static str; 5] = [
@@ -130,9 +123,7 @@ impl TrackOptions {
             ("trajectory_size", self.size),
             ("track_success_rms", self.success_rms),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(invalid(arg, "a finite number > 0", v));
-            }
+            positive(arg, v)?;
         }
         if self.lookahead.len() > MAX_LOOKAHEAD {
             return Err(invalid(
