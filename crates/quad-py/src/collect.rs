@@ -1,10 +1,10 @@
 //! `Collector`: PPO rollouts of a `VecCore` by a `PpoLearner` policy, collected in Rust
 //! (`quad_learn::rollout`), for the fast trainer.
 
-use numpy::ndarray::Ix2;
+use numpy::ndarray::{Ix1, Ix2};
 use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadwriteArrayDyn,
-    PyUntypedArrayMethods,
+    IntoPyArray, PyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray,
+    PyReadwriteArrayDyn, PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -198,6 +198,42 @@ fn normalizer(
     Ok(norm)
 }
 
+/// A float32 C-contiguous array of `shape`, named `key` in errors.
+fn input<'py, D: numpy::ndarray::Dimension>(
+    py: Python<'py>,
+    key: &str,
+    v: &Bound<'py, PyAny>,
+    shape: &[usize],
+) -> PyResult<PyReadonlyArray<'py, f32, D>> {
+    let want = match shape {
+        [n] => format!("({n},)"),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    };
+    let a = v.cast::<PyArray<f32, D>>().map_err(|_| {
+        type_error(
+            py,
+            format!(
+                "{key}: expected a float32 array of shape {want}, got {}",
+                type_name(v)
+            ),
+        )
+    })?;
+    if a.shape() != shape || !a.is_c_contiguous() {
+        return Err(value_error(
+            py,
+            format!("{key}: expected a C-contiguous {want} array"),
+        ));
+    }
+    Ok(a.readonly())
+}
+
 /// A writable float32 C-contiguous array of `len` values, named `key` in errors.
 fn buffer<'py>(
     py: Python<'py>,
@@ -299,30 +335,8 @@ impl PyCollector {
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
         let py = slf.py();
         entry_mut(slf, "Collector.start", |s| {
-            let len = s.n * s.env_dim;
-            let a = obs.cast::<PyArray2<f32>>().map_err(|_| {
-                type_error(
-                    py,
-                    format!(
-                        "obs: expected a float32 array (num_envs, env_dim), got {}",
-                        type_name(obs)
-                    ),
-                )
-            })?;
-            let ro = a.readonly();
-            let raw = ro
-                .as_slice()
-                .ok()
-                .filter(|r| r.len() == len)
-                .ok_or_else(|| {
-                    value_error(
-                        py,
-                        format!(
-                            "obs: expected a C-contiguous ({}, {}) array",
-                            s.n, s.env_dim
-                        ),
-                    )
-                })?;
+            let ro = input::<Ix2>(py, "obs", obs, &[s.n, s.env_dim])?;
+            let raw = ro.as_slice().expect("checked C-contiguous");
             let d = s.inner.dim();
             let out = s.inner.start(raw).map_err(|e| value_error(py, e))?;
             Ok(rows(py, out, d))
@@ -330,7 +344,7 @@ impl PyCollector {
     }
 
     /// One step of ``core`` for policy actions float32 (num_envs, 4): ``(obs, rewards,
-    /// dones, cut, final_obs)`` as ``train.fast._Stepper.step`` returns them.
+    /// dones, cut, final_obs)`` as ``train.rollout.Stepper.step`` returns them.
     #[allow(clippy::type_complexity)]
     fn step<'py>(
         slf: &Bound<'py, Self>,
@@ -348,26 +362,8 @@ impl PyCollector {
             .try_borrow_mut()
             .map_err(|_| value_error(py, "core: in use"))?;
         entry_mut(slf, "Collector.step", |s| {
-            let a = actions.cast::<PyArray2<f32>>().map_err(|_| {
-                type_error(
-                    py,
-                    format!(
-                        "actions: expected a float32 array, got {}",
-                        type_name(actions)
-                    ),
-                )
-            })?;
-            let ro = a.readonly();
-            let acts = ro
-                .as_slice()
-                .ok()
-                .filter(|r| r.len() == s.n * 4)
-                .ok_or_else(|| {
-                    value_error(
-                        py,
-                        format!("actions: expected a C-contiguous ({}, 4) array", s.n),
-                    )
-                })?;
+            let ro = input::<Ix2>(py, "actions", actions, &[s.n, 4])?;
+            let acts = ro.as_slice().expect("checked C-contiguous");
             let d = s.inner.dim();
             let mut env = CoreEnv {
                 core: c.core_mut(),
@@ -428,26 +424,8 @@ impl PyCollector {
             let (n, d) = (s.n, s.inner.dim());
             let r = steps * n;
             let n_params = l.learner_mut().net().n_params();
-            let p = params.cast::<PyArray1<f32>>().map_err(|_| {
-                type_error(
-                    py,
-                    format!(
-                        "params: expected a float32 array, got {}",
-                        type_name(params)
-                    ),
-                )
-            })?;
-            let pro = p.readonly();
-            let params = pro
-                .as_slice()
-                .ok()
-                .filter(|x| x.len() == n_params)
-                .ok_or_else(|| {
-                    value_error(
-                        py,
-                        format!("params: expected a C-contiguous ({n_params},) array"),
-                    )
-                })?;
+            let pro = input::<Ix1>(py, "params", params, &[n_params])?;
+            let params = pro.as_slice().expect("checked C-contiguous");
             let mut arrays = [
                 buffer(py, "obs", obs, r * d)?,
                 buffer(py, "actions", actions, r * 4)?,
