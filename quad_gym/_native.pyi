@@ -18,6 +18,8 @@ REQUIRED_PARAM_KEYS: tuple[str, ...]
 #: The keys of the effects beyond the ideal rotor (motor lag, drag, ground effect, rotor
 #: drag), each off unless given.
 OPTIONAL_PARAM_KEYS: tuple[str, ...]
+#: The env config keys of an action mode: ``action_mode`` and its options.
+ACTION_KEYS: tuple[str, ...]
 
 def _panic_in(method: str | None) -> None:
     """For tests: calls of ``method`` ("Sim.set_state", ...) panic inside their guard."""

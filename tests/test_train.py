@@ -1077,6 +1077,50 @@ def test_learned_holds_a_slower_policys_action_over_its_control_period(policy_hz
     assert controller.policy.calls == 8 // hold
 
 
+class _ConstantPolicy:
+    """Acts ``action`` in every state, trained (as far as evaluation knows) in ``env``."""
+
+    def __init__(self, action, env) -> None:
+        self.action = np.asarray(action, dtype=np.float32)
+        self.env_kwargs = env
+        self.action_mode = env.get("action_mode", "normalized")
+        self.action_config = {k: env[k] for k in ("max_body_rate",) if k in env}
+
+    def predict(self, obs, state=None, deterministic=True):
+        return np.tile(self.action, (len(obs), 1)), state
+
+
+def test_a_policy_flies_in_the_action_mode_and_options_it_was_trained_in():
+    from train.policy import Policy
+
+    env = {"action_mode": "ctbr", "max_body_rate": [4.0, 4.0, 2.0], "control_hz": 100}
+    policy = Policy(None, None, None, config={"env": env})
+    assert policy.action_mode == "ctbr"
+    assert policy.action_config == {"action_mode": "ctbr", "max_body_rate": [4.0, 4.0, 2.0]}
+    assert ev.Learned(policy).action_config == policy.action_config
+    assert Policy(None, None, None, config={"env": {}}).action_config == {
+        "action_mode": "normalized"
+    }
+    assert Policy(None, None, None, config={"env": env, "nominal_actions": "speed"}).action_mode == (
+        "rad_s"
+    )
+
+
+def test_evaluation_flies_a_ctbr_policy_through_the_rate_loop():
+    from quad_gym.baselines import as_params
+
+    still = {"init_pos_range": 0.0, "init_vel_range": 0.0, "init_tilt_deg": 0.0}
+    still["init_rate_range"] = 0.0
+    controller = ev.Learned(_ConstantPolicy([0.5, 0.0, 0.0, 0.0], {"action_mode": "ctbr"}))
+    flight = ev.fly(controller, "hover", [still], 2, 0, steps=3)
+    p = as_params("generic")
+    weight = p.mass * p.gravity
+    top = 4 * p.k2 * p.max_motor_speed**2
+    # ctbr: collective thrust halfway from the weight to full thrust, shared equally.
+    speed = np.sqrt((weight + 0.5 * (top - weight)) / (4 * p.k2))
+    np.testing.assert_allclose(np.abs(flight.motor_speeds), speed, rtol=1e-5)
+
+
 def test_learned_rejects_a_rate_that_does_not_divide_the_envs():
     from quad_gym import _native
 

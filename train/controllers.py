@@ -69,6 +69,11 @@ class Controller:
     name = "controller"
     action_mode = "rad_s"
 
+    @property
+    def action_config(self) -> dict[str, Any]:
+        """Env keys the commands need: ``action_mode`` and its options."""
+        return {"action_mode": self.action_mode}
+
     def reset(self, core: Any) -> None:
         """Start of a batch of episodes (clears integrators and the like)."""
 
@@ -181,10 +186,16 @@ class Learned(Controller):
         self.name = name
         self.state: Any = None
         self.action_mode = getattr(policy, "action_mode", "normalized")
+        self._action_config = dict(getattr(policy, "action_config", None) or {})
         env = getattr(policy, "env_kwargs", None) or {}
         self.control_hz = float(env.get("control_hz", 100.0))
         self.hold = 1
         self.actions: np.ndarray | None = None
+
+    @property
+    def action_config(self) -> dict[str, Any]:
+        """The policy's training action mode and its options."""
+        return {**self._action_config, "action_mode": self.action_mode}
 
     def reset(self, core: Any) -> None:
         """Forget the policy's state (all episodes start together); match its rate to

@@ -228,7 +228,7 @@ def fly(
         if count == 0:
             continue
         config = _scenario_config(task, group, params, steps)
-        config["action_mode"] = controller.action_mode
+        config.update(controller.action_config)
         core = _native.VecCore(int(count), config, "disabled", num_threads)
         obs = core.reset(seed=seed + g * episodes)
         controller.reset(core)

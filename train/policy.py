@@ -82,7 +82,8 @@ class Policy:
     ``predict`` takes the observations of the env the policy was trained on, as that env
     returns them (``quad_gym.sb3.QuadVecEnv(**policy.env_kwargs)``), and returns actions
     for that env: with ``nominal_actions`` these are rad/s motor commands
-    (``action_mode == "rad_s"``), otherwise normalized actions.
+    (``action_mode == "rad_s"``), otherwise actions of the training env's action mode
+    (``normalized``, ``ctbr`` or ``thrust_torque``; :attr:`action_config`).
 
     Attributes:
         model: The network, an SB3 ``ActorCriticPolicy`` (``model.predict(obs,
@@ -121,7 +122,18 @@ class Policy:
     @property
     def action_mode(self) -> str:
         """The env action mode of the actions ``predict`` returns."""
-        return "rad_s" if self.interface.nominal_actions else "normalized"
+        return self.action_config["action_mode"]
+
+    @property
+    def action_config(self) -> dict[str, Any]:
+        """The env keys of the action mode the policy was trained in (``action_mode`` and
+        its options, ``quad_gym._native.ACTION_KEYS``), for any env it flies."""
+        from quad_gym import _native
+
+        env = self.env_kwargs
+        out = {key: env[key] for key in _native.ACTION_KEYS if key in env}
+        out["action_mode"] = env.get("action_mode", "normalized")
+        return out
 
     @property
     def stateful(self) -> bool:

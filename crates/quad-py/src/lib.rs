@@ -38,6 +38,10 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "OPTIONAL_PARAM_KEYS",
         PyTuple::new(py, quad_sim::QuadParams::OPTIONAL_KEYS)?,
     )?;
+    m.add(
+        "ACTION_KEYS",
+        PyTuple::new(py, quad_sim::env::ActionOptions::KEYS)?,
+    )?;
     m.add_function(wrap_pyfunction!(env::check_seed, m)?)?;
     m.add_function(wrap_pyfunction!(env::check_mask, m)?)?;
     m.add_function(wrap_pyfunction!(errors::_panic_in, m)?)?;

@@ -71,6 +71,9 @@ fn per_axis_positive(arg: &'static str, unit: &str, v: [f64; 3]) -> Result<()> {
 }
 
 impl ActionOptions {
+    /// The env config keys of an action mode: the mode itself and its options.
+    pub const KEYS: [&'static str; 4] = ["action_mode", "max_body_rate", "rate_gain", "max_torque"];
+
     /// Checks every option; `rate_gain` times the physics step `physics_dt` (s) must not
     /// exceed 1 in `ctbr` mode, beyond which the loop overshoots within one physics step.
     pub fn validate(&self, mode: ActionMode, physics_dt: f64) -> Result<()> {

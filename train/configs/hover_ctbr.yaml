@@ -1,0 +1,14 @@
+# hover_fast.yaml flown in the env's `ctbr` action mode: the policy commands collective
+# thrust and body rates, and the env's rate loop (at the physics rate, knowing the airframe
+# it flies) turns them into motor speeds. Thrust is relative to the weight and rates are
+# rates, so the policy does not depend on the airframe's size, and one policy flies the
+# `generic` and `crazyflie` presets and the airframes between them.
+base: hover_fast
+
+env:
+  action_mode: ctbr
+
+# The nominal thrust map and the external-acceleration input need rad/s commands; the
+# measured acceleration is the observer input here.
+nominal_actions: false
+acceleration: measured
