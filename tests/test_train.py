@@ -1101,9 +1101,8 @@ def test_a_policy_flies_in_the_action_mode_and_options_it_was_trained_in():
     assert Policy(None, None, None, config={"env": {}}).action_config == {
         "action_mode": "normalized"
     }
-    assert Policy(None, None, None, config={"env": env, "nominal_actions": "speed"}).action_mode == (
-        "rad_s"
-    )
+    nominal = Policy(None, None, None, config={"env": env, "nominal_actions": "speed"})
+    assert nominal.action_mode == "rad_s"
 
 
 def test_evaluation_flies_a_ctbr_policy_through_the_rate_loop():
