@@ -61,17 +61,21 @@ def test_a_run_reports_rates_with_intervals(tmp_path, monkeypatch):
         "square": {"wind 4 m/s": robust.ROBUST_SCENARIOS["square"]["wind 4 m/s"]},
     }
     monkeypatch.setattr(robust, "ROBUST_SCENARIOS", scenarios)
+    monkeypatch.setattr(robust, "AIRFRAMES", {"crazyflie": "crazyflie"})
     results = robust.robustness(
         hover_policy=None,
         waypoint_policy="models/waypoint",
         hover_residual_policy=None,
         waypoint_residual_policy=None,
+        hover_ctbr_policy=None,
+        waypoint_ctbr_policy=None,
         out=tmp_path,
         hover_episodes=8,
         square_episodes=2,
         verbose=False,
     )
     assert set(results["square"]["wind 4 m/s"]) == {"geometric", "learned"}
+    assert set(results["square airframes"]) == {"crazyflie, calm", "crazyflie, wind 2 m/s"}
     for by_scenario in results.values():
         for metrics in by_scenario.values():
             for m in metrics.values():
@@ -124,3 +128,48 @@ def test_the_wind_step_blows_each_way_for_a_quarter():
     after = sorted(tuple(g["wind_schedule"][1][1]) for g in step)
     assert after == [(-4.0, 0.0, 0.0), (0.0, -4.0, 0.0), (0.0, 4.0, 0.0), (4.0, 0.0, 0.0)]
     assert all(g["wind_schedule"][0] == (2.0, (0.0, 0.0, 0.0)) for g in step)
+
+
+def test_the_airframe_line_passes_through_both_presets():
+    from quad_gym.baselines import as_params
+
+    small, large = as_params("crazyflie").to_dict(), as_params("generic").to_dict()
+    for preset in (small, large):
+        frame = robust.airframe(preset["mass"])
+        for key in robust._SCALED_FIELDS:
+            np.testing.assert_allclose(frame[key], preset[key], rtol=1e-12, err_msg=key)
+        assert frame["layout"] == "plus"
+
+    def thrust_to_weight(p):
+        return 4 * p["k2"] * p["max_motor_speed"] ** 2 / (p["mass"] * p["gravity"])
+
+    masses = [0.02, 0.1, 0.5, 2.0]
+    frames = [robust.airframe(m) for m in masses]
+    # A power law in the mass: every field and the thrust-to-weight move monotonically.
+    for key in ("arm_length", "k2", "mass"):
+        values = [f[key] for f in frames]
+        assert values == sorted(values), key
+    assert 2.1 < thrust_to_weight(frames[0]) < thrust_to_weight(frames[-1]) < 3.2
+    np.testing.assert_allclose(thrust_to_weight(small), 2.25, atol=0.01)
+    for frame in frames:
+        as_params(frame)  # a valid airframe
+    for bad in (0.0, -1.0, float("nan")):
+        with pytest.raises(ValueError, match="mass: expected a mass > 0 kg"):
+            robust.airframe(bad)
+
+
+def test_the_geometric_controller_is_built_for_the_airframe_it_flies(monkeypatch):
+    """On the crazyflie the controller tuned for it holds; the one built for `generic`
+    (what a policy with the generic nominal map would be) does not."""
+    monkeypatch.setattr(robust, "AIRFRAMES", {"cf": "crazyflie"})
+    monkeypatch.setattr(
+        robust,
+        "AIRFRAME_SCENARIOS",
+        {"hover": {"calm": robust.AIRFRAME_SCENARIOS["hover"]["calm"]}},
+    )
+    wrong = ev.Geometric("hover", "generic")
+    wrong.name = "geometric for generic"
+    results = robust.fly_airframes("hover", [wrong], 16, 0)
+    assert set(results) == {"cf, calm"}
+    assert results["cf, calm"]["geometric"]["success_rate"] == 1.0
+    assert results["cf, calm"]["geometric for generic"]["success_rate"] == 0.0

@@ -186,6 +186,8 @@ def _suite_args(ns: argparse.Namespace) -> dict[str, Any]:
         "waypoint_policy": ns.waypoint,
         "hover_residual_policy": ns.hover_residual,
         "waypoint_residual_policy": ns.waypoint_residual,
+        "hover_ctbr_policy": ns.hover_ctbr,
+        "waypoint_ctbr_policy": ns.waypoint_ctbr,
         "out": ns.out,
         "hover_episodes": ns.episodes,
         "square_episodes": ns.square_episodes,
@@ -210,6 +212,18 @@ def _add_policy_args(p: argparse.ArgumentParser) -> None:
         type=Path,
         default=Path("models/waypoint_residual"),
         help="residual waypoint policy dir, flown on the square",
+    )
+    p.add_argument(
+        "--hover-ctbr",
+        type=Path,
+        default=Path("models/hover_ctbr"),
+        help="hover policy dir acting in ctbr mode (collective thrust and body rates)",
+    )
+    p.add_argument(
+        "--waypoint-ctbr",
+        type=Path,
+        default=Path("models/waypoint_ctbr"),
+        help="waypoint policy dir acting in ctbr mode, flown on the square",
     )
     p.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
 

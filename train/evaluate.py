@@ -348,6 +348,8 @@ def evaluate(
     out: str | Path = "runs/evaluate",
     hover_residual_policy: str | Path | None = "models/hover_residual",
     waypoint_residual_policy: str | Path | None = "models/waypoint_residual",
+    hover_ctbr_policy: str | Path | None = "models/hover_ctbr",
+    waypoint_ctbr_policy: str | Path | None = "models/waypoint_ctbr",
     hover_episodes: int = 1000,
     square_episodes: int = 100,
     seed: int = 20_000,
@@ -366,6 +368,8 @@ def evaluate(
             controller plus a learned correction; shown as "residual"; None or missing:
             skip).
         waypoint_residual_policy: The same for the waypoint policy, flown on the square.
+        hover_ctbr_policy, waypoint_ctbr_policy: Policies flying alone in the env's
+            ``ctbr`` action mode (shown as "ctbr"; None or missing: skip).
         out: Results directory.
         hover_episodes: Episodes per hover scenario.
         square_episodes: Flights per square scenario.
@@ -388,8 +392,15 @@ def evaluate(
     started = time.perf_counter()
     for task in tasks:
         policy_path = hover_policy if task == "hover" else waypoint_policy
-        residual = hover_residual_policy if task == "hover" else waypoint_residual_policy
-        learned = learned_controllers({"learned": policy_path, "residual": residual}, trusted)
+        learned = learned_controllers(
+            task_policies(
+                task,
+                (hover_policy, waypoint_policy),
+                (hover_residual_policy, waypoint_residual_policy),
+                (hover_ctbr_policy, waypoint_ctbr_policy),
+            ),
+            trusted,
+        )
         if verbose and not any(c.name == "learned" for c in learned):
             print(f"{task}: no learned policy at {policy_path}, skipping it")
         controllers = [OpenLoop(task), Geometric(task), *learned]
@@ -441,6 +452,18 @@ def transfer(
             task, TRANSFER_SCENARIOS[task], controllers, episodes, seed, num_threads
         )
     return results
+
+
+def task_policies(
+    task: str,
+    alone: tuple[Any, Any],
+    residual: tuple[Any, Any] = (None, None),
+    ctbr: tuple[Any, Any] = (None, None),
+) -> dict[str, Any]:
+    """The policy directories of one task (``"hover"``: each pair's first, else its
+    second), by controller name: "learned", "residual", "ctbr"."""
+    i = 0 if task == "hover" else 1
+    return {"learned": alone[i], "residual": residual[i], "ctbr": ctbr[i]}
 
 
 def learned_controllers(

@@ -20,6 +20,12 @@ each, one at a time, on the hover criterion's starts:
 * one rotor 15% weaker in thrust and torque (each rotor for a quarter of the episodes);
 * starts up to 2 m away, 60 deg of tilt and 2 m/s (body rates as the criterion's), any yaw.
 
+A second family flies every controller on other airframes (:data:`AIRFRAMES`): the
+``generic`` (1 kg) and ``crazyflie`` (27 g) presets and airframes of 0.02-2 kg on the line
+between them (:func:`airframe`), each in calm air and in 2 m/s wind. The geometric
+controller is built for the airframe it flies, as a flight controller is configured for its
+vehicle; a policy gets nothing but its observations.
+
 The square gets wind of 4 m/s, 3 m/s wind with 25% more mass, a 60 ms motor lag, the
 40 ms latency with noise, the 40 ms sensor latency, a wind step from calm to 3 m/s at 5 s
 and the weak rotor. Each success rate comes with its 95% Wilson interval.
@@ -35,9 +41,17 @@ import time
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from train.controllers import Geometric
-from train.evaluate import TRANSFER, fly_scenarios, learned_controllers
-from train.metrics import wilson
+from train.evaluate import (
+    TRANSFER,
+    fly,
+    fly_scenarios,
+    learned_controllers,
+    task_policies,
+)
+from train.metrics import hover_metrics, square_metrics, wilson
 
 _STARTS = {
     "init_pos_range": 1.0,
@@ -101,11 +115,83 @@ ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
 }
 
 
+#: Airframe fields that :func:`airframe` places on the line between the presets.
+_SCALED_FIELDS = ("mass", "inertia", "arm_length", "k1", "k2", "max_motor_speed", "rotor_radius")
+
+
+def airframe(mass: float) -> dict[str, Any]:
+    """An airframe of ``mass`` kg on the line through the ``crazyflie`` and ``generic``
+    presets: every field of :data:`_SCALED_FIELDS` is log-linear in the log of the mass
+    (a power law through both presets, extended beyond them), the rest as ``generic``
+    (the ``plus`` layout). Thrust-to-weight goes from 2.25 (27 g) to 2.94 (1 kg) this way.
+
+    Args:
+        mass: Total mass, kg, > 0.
+
+    Returns:
+        The airframe as a parameter dict (``QuadParams.from_dict``).
+    """
+    from quad_gym.baselines import as_params
+
+    if not mass > 0:
+        raise ValueError(f"mass: expected a mass > 0 kg, got {mass}")
+    small, large = as_params("crazyflie").to_dict(), as_params("generic").to_dict()
+    x = np.log(mass / small["mass"]) / np.log(large["mass"] / small["mass"])
+    out = dict(large)
+    for key in _SCALED_FIELDS:
+        lo, hi = np.asarray(small[key], float), np.asarray(large[key], float)
+        value = np.exp(np.log(lo) + x * (np.log(hi) - np.log(lo)))
+        out[key] = value.tolist() if value.ndim else float(value)
+    out["mass"] = float(mass)
+    return out
+
+
+#: The airframe family: name -> preset name or parameter dict.
+AIRFRAMES: dict[str, Any] = {
+    "generic (1 kg)": "generic",
+    "crazyflie (27 g, x)": "crazyflie",
+    **{f"{m:g} kg": airframe(m) for m in (0.02, 0.05, 0.1, 0.25, 0.5, 2.0)},
+}
+
+#: Scenarios flown on every airframe of :data:`AIRFRAMES`, by task.
+AIRFRAME_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
+    "hover": {"calm": [dict(_STARTS)], "wind 2 m/s": [{**_STARTS, "wind_speed": 2.0}]},
+    "square": {"calm": [{}], "wind 2 m/s": [{"wind_speed": 2.0}]},
+}
+
+
+def fly_airframes(
+    task: str,
+    learned: list[Any],
+    episodes: int,
+    seed: int,
+    num_threads: int | None = None,
+) -> dict[str, dict[str, dict[str, float]]]:
+    """The geometric controller, built for each airframe, and the ``learned``
+    controllers on every airframe of :data:`AIRFRAMES` and scenario of
+    :data:`AIRFRAME_SCENARIOS`.
+
+    Returns:
+        ``{"<airframe>, <scenario>": {controller name: metrics}}``.
+    """
+    metric = hover_metrics if task == "hover" else square_metrics
+    results: dict[str, dict[str, dict[str, float]]] = {}
+    for frame, params in AIRFRAMES.items():
+        for scenario, groups in AIRFRAME_SCENARIOS[task].items():
+            row = results[f"{frame}, {scenario}"] = {}
+            for ctrl in (Geometric(task, params), *learned):
+                flight = fly(ctrl, task, groups, episodes, seed, params, num_threads=num_threads)
+                row[ctrl.name] = metric(flight)
+    return results
+
+
 def robustness(
     hover_policy: str | Path | None = "models/hover",
     waypoint_policy: str | Path | None = "models/waypoint",
     hover_residual_policy: str | Path | None = "models/hover_residual",
     waypoint_residual_policy: str | Path | None = "models/waypoint_residual",
+    hover_ctbr_policy: str | Path | None = "models/hover_ctbr",
+    waypoint_ctbr_policy: str | Path | None = "models/waypoint_ctbr",
     out: str | Path = "runs/robustness",
     hover_episodes: int = 1000,
     square_episodes: int = 100,
@@ -120,17 +206,21 @@ def robustness(
         hover_policy, waypoint_policy: Run directories of the policies flying alone
             (None or missing: skipped).
         hover_residual_policy, waypoint_residual_policy: Residual policies (likewise).
+        hover_ctbr_policy, waypoint_ctbr_policy: Policies flying alone in the env's
+            ``ctbr`` action mode (likewise).
         out: Results directory (``robustness.md``, ``robustness.json``).
         hover_episodes: Episodes per hover scenario.
         square_episodes: Flights per square scenario.
         seed: Base seed of the scenarios, the same for every controller (another range
             than the evaluation's 20000 and the criterion's 10000 and 30000).
-        tasks: Which of ``"hover"``, ``"square"`` to run.
+        tasks: Which of ``"hover"``, ``"square"`` to run; each also runs on the airframe
+            family (results under ``"<task> airframes"``).
         num_threads: Rust worker threads.
         verbose: Print the table.
 
     Returns:
-        ``{task: {scenario: {controller: metrics}}}``; each metrics dict also holds
+        ``{task: {scenario: {controller: metrics}}}`` and ``{"<task> airframes":
+        {"<airframe>, <scenario>": {controller: metrics}}}``; each metrics dict also holds
         ``success_ci``, the 95% Wilson interval of ``success_rate``.
     """
     out = Path(out)
@@ -138,14 +228,21 @@ def robustness(
     started = time.perf_counter()
     results: dict[str, Any] = {}
     for task in tasks:
-        alone = hover_policy if task == "hover" else waypoint_policy
-        residual = hover_residual_policy if task == "hover" else waypoint_residual_policy
-        learned = learned_controllers({"learned": alone, "residual": residual})
+        policies = task_policies(
+            task,
+            (hover_policy, waypoint_policy),
+            (hover_residual_policy, waypoint_residual_policy),
+            (hover_ctbr_policy, waypoint_ctbr_policy),
+        )
+        learned = learned_controllers(policies)
         episodes = hover_episodes if task == "hover" else square_episodes
         results[task] = fly_scenarios(
             task, ROBUST_SCENARIOS[task], [Geometric(task), *learned], episodes, seed, num_threads
         )
-        for by_ctrl in results[task].values():
+        alone = [c for c in learned if c.name != "residual"]
+        results[f"{task} airframes"] = fly_airframes(task, alone, episodes, seed, num_threads)
+    for scenarios in results.values():
+        for by_ctrl in scenarios.values():
             for m in by_ctrl.values():
                 m["success_ci"] = wilson(round(m["success_rate"] * m["episodes"]), m["episodes"])
     meta = {

@@ -1,0 +1,12 @@
+# waypoint_fast.yaml flown in the env's `ctbr` action mode, as hover_ctbr.yaml is for hover:
+# collective thrust relative to the weight and body rates, which the env's rate loop turns
+# into motor speeds for the airframe it flies.
+base: waypoint_fast
+
+env:
+  action_mode: ctbr
+
+# The nominal thrust map and the external-acceleration input need rad/s commands; the
+# measured acceleration is the observer input here.
+nominal_actions: false
+acceleration: measured
