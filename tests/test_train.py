@@ -60,12 +60,14 @@ pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 CONFIGS = [
     "hover",
+    "hover_ctbr",
     "hover_fast",
     "hover_long",
     "hover_observer",
     "hover_residual",
     "hover_robust",
     "waypoint",
+    "waypoint_ctbr",
     "waypoint_fast",
     "waypoint_observer",
     "waypoint_residual",
@@ -470,6 +472,8 @@ def test_evaluate_writes_table_json_and_plots(tmp_path):
         hover_policy=None,
         waypoint_policy=None,
         hover_residual_policy=None,
+        hover_ctbr_policy=None,
+        waypoint_ctbr_policy=None,
         waypoint_residual_policy=None,
         out=tmp_path,
         hover_episodes=4,
@@ -656,6 +660,42 @@ def test_shipped_waypoint_policy_flies_the_square():
     groups = ev.SCENARIOS["square"]["wind 2 + mass +-20%"]
     m = ev.square_metrics(ev.fly(ev.Learned(policy), "square", groups, 100, 20_000))
     assert m["success_rate"] >= 0.98 and m["crash_rate"] == 0.0, m
+
+
+@needs_core
+@pytest.mark.skipif(not (MODELS / "hover_ctbr" / "policy.pt").is_file(), reason="no shipped policy")
+def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes():
+    """models/hover_ctbr (`train/configs/hover_ctbr.yaml`, seed 0), the policy flying alone
+    in ctbr mode, trained on `generic` only: on the criterion's 1000 starts (seed 20000)
+    it ends 100% (calm) and 99.1% (2 m/s wind) within 5 cm on `generic`, and 100% / 99.0%
+    on the crazyflie, 37 times lighter, without a crash (docs/experiments.md). The policy
+    with the generic nominal motor map crashes there in every episode."""
+    from train.robust import AIRFRAME_SCENARIOS
+
+    policy = load_policy(MODELS / "hover_ctbr")
+    assert policy.action_mode == "ctbr"
+    rates = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
+    assert rates["nominal"] >= 0.995 and rates["wind2"] >= 0.988, rates
+    groups = AIRFRAME_SCENARIOS["hover"]["wind 2 m/s"]
+    m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 1000, 20_000, "crazyflie"))
+    assert m["success_rate"] >= 0.987 and m["crash_rate"] == 0.0, m
+
+
+@needs_core
+@pytest.mark.skipif(
+    not (MODELS / "waypoint_ctbr" / "policy.pt").is_file(), reason="no shipped policy"
+)
+def test_shipped_ctbr_waypoint_policy_flies_the_square_on_other_airframes():
+    """models/waypoint_ctbr (`waypoint_ctbr.yaml`, seed 0) passes every corner within
+    10 cm in 2 m/s wind on `generic`, on the crazyflie and on a 2 kg airframe of the
+    robustness suite's family (all 20 flights each when measured)."""
+    from train.robust import AIRFRAME_SCENARIOS, airframe
+
+    controller = ev.Learned(load_policy(MODELS / "waypoint_ctbr"))
+    groups = AIRFRAME_SCENARIOS["square"]["wind 2 m/s"]
+    for params in ("generic", "crazyflie", airframe(2.0)):
+        m = ev.square_metrics(ev.fly(controller, "square", groups, 20, 20_000, params))
+        assert m["success_rate"] >= 0.95 and m["crash_rate"] == 0.0, m
 
 
 # ------------------------------------------------------------------ learnability

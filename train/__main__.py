@@ -459,6 +459,8 @@ def _demo(ns: argparse.Namespace) -> int:
         hover_policy=best if has_policy(best) else run,
         hover_residual_policy=None,
         waypoint_residual_policy=None,
+        hover_ctbr_policy=None,
+        waypoint_ctbr_policy=None,
         out=ns.out,
         hover_episodes=ns.episodes,
         square_episodes=ns.square_episodes,
