@@ -80,8 +80,8 @@ class QuadParams:
     def max_motor_speed(self) -> float:
         """rad/s."""
     @property
-    def motor_time_constant(self) -> float:
-        """s (0 = motors follow commands instantly)."""
+    def motor_time_constant(self) -> float | tuple[float, float, float, float]:
+        """s (0 = instant): one float when all four motors share it, else motors 1..4."""
     @property
     def drag(self) -> tuple[float, float, float]:
         """Linear body drag, N s/m."""
@@ -197,6 +197,9 @@ class Sim:
     def set_external_force(self, force: _ArrayLike) -> None:
         """World-frame force (n,3) or (3,), N."""
     def external_force(self) -> npt.NDArray[np.float64]: ...
+    def set_external_torque(self, torque: _ArrayLike) -> None:
+        """Body-frame torque (n,3) or (3,), N m, added to the rotors' torque."""
+    def external_torque(self) -> npt.NDArray[np.float64]: ...
 
 class VecCore:
     """N task instances on the native batch (see docs/env-core.md)."""
@@ -259,6 +262,10 @@ class VecCore:
         """World-frame force per instance, N: (num_envs, 3) or (3,) for all; held till set again."""
     def external_force(self) -> npt.NDArray[np.float64]:
         """(num_envs, 3) float64: the force set per instance (zeros when none)."""
+    def set_external_torque(self, torques: _ArrayLike) -> None:
+        """Body-frame torque per instance, N m: (num_envs, 3) or (3,) for all; held till set again."""
+    def external_torque(self) -> npt.NDArray[np.float64]:
+        """(num_envs, 3) float64: the torque set per instance (zeros when none)."""
     def params_of(self, i: int) -> dict[str, Any]: ...
     def hover_action(self) -> npt.NDArray[np.float32]: ...
 

@@ -231,6 +231,19 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
         self._life.check_open("set_external_force")
         self.core.set_external_force(forces)
 
+    def set_external_torque(self, torques: Any) -> None:
+        """Twist the vehicle with a body-frame torque, N m: shape (3,) (or (1, 3)), any real
+        dtype, finite. It is added to the rotors' torque on every physics step, through
+        resets, until set again (zeros remove it). Through wrappers:
+        ``env.unwrapped.set_external_torque(t)``.
+
+        Raises:
+            QuadGymInputError: A wrong shape or a non-finite value (nothing changes).
+            QuadGymTypeError: Not real numbers.
+        """
+        self._life.check_open("set_external_torque")
+        self.core.set_external_torque(torques)
+
     def _info(self) -> dict[str, Any]:
         # item(0) gives Python scalars; "reset" is always False without autoreset
         return {k: v.item(0) for k, v in self.core.info().items() if k != "reset"}

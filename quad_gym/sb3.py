@@ -173,6 +173,19 @@ class QuadVecEnv(VecEnv):
         self._life.check_open("set_external_force")
         self.core.set_external_force(forces)
 
+    def set_external_torque(self, torques: Any) -> None:
+        """Twist each instance with a body-frame torque, N m: shape (N, 3), or (3,) for all,
+        any real dtype, finite. It is added to the rotors' torque on every physics step,
+        through resets, until set again (zeros remove it). ``VecNormalize`` and
+        ``VecMonitor`` pass the call through.
+
+        Raises:
+            QuadGymInputError: A wrong shape or a non-finite value (nothing changes).
+            QuadGymTypeError: Not real numbers.
+        """
+        self._life.check_open("set_external_torque")
+        self.core.set_external_torque(torques)
+
     def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
         """Attribute of the adapter (or ``"params"`` per instance), one per index."""
         idx = list(self._get_indices(indices))

@@ -146,6 +146,19 @@ class QuadVectorEnv(VectorEnv):
         self._life.check_open("set_external_force")
         self.core.set_external_force(forces)
 
+    def set_external_torque(self, torques: Any) -> None:
+        """Twist each instance with a body-frame torque, N m: shape (N, 3), or (3,) for all,
+        any real dtype, finite. It is added to the rotors' torque on every physics step,
+        through resets, until set again (zeros remove it). Through wrappers:
+        ``envs.unwrapped.set_external_torque(t)``.
+
+        Raises:
+            QuadGymInputError: A wrong shape or a non-finite value (nothing changes).
+            QuadGymTypeError: Not real numbers.
+        """
+        self._life.check_open("set_external_torque")
+        self.core.set_external_torque(torques)
+
     def render(self) -> tuple[np.ndarray, ...] | None:
         """A tuple of N (480, 480, 3) uint8 frames in ``"rgb_array"`` mode, else None."""
         if self._renderer is None:

@@ -3,6 +3,7 @@ randomization, motor lag, wind, gusts, observation noise, action delay, reward w
 
 from __future__ import annotations
 
+import gymnasium
 import numpy as np
 import pytest
 
@@ -121,6 +122,86 @@ def test_motor_time_constant_lags_the_command():
     expected = w_max - (w_max - wh) * np.exp(-0.01 / 0.05)  # first order, 10 ms step
     assert wh < lagged < w_max
     assert lagged == pytest.approx(expected, rel=0.02)
+
+
+LAGS = (0.0, 0.02, 0.06, 0.08)
+
+
+def test_per_motor_time_constants_each_lag_their_own_motor():
+    """One lag per motor, as an airframe key and as the env option: after a full-throttle
+    step each motor's speed is its own first-order response (motor 1 without lag at once)."""
+    wh = np.sqrt(BASE["mass"] * BASE["gravity"] / (4 * BASE["k2"]))
+    w_max = BASE["max_motor_speed"]
+    spins = np.sign(quad_gym.QuadParams("generic").hover_speeds())
+    want = [w_max - (w_max - wh) * np.exp(-0.01 / t) if t > 0 else w_max for t in LAGS]
+    for kwargs in ({"params": {"preset": "generic", "motor_time_constant": list(LAGS)}},
+                   {"motor_time_constant": np.array(LAGS)}):
+        env = gymnasium.make("Quad-v0", **kwargs, **CALM)
+        env.reset(seed=0)
+        env.step(np.ones(4, np.float32))
+        w = env.unwrapped.core.get_state()["motor_speeds"][0] * spins
+        np.testing.assert_allclose(w, want, rtol=1e-12)
+        assert env.unwrapped.core.params_of(0)["motor_time_constant"] == list(LAGS)
+
+
+def test_four_equal_time_constants_are_the_scalar_bitwise():
+    def run(**kw):
+        env = QuadVectorEnv(4, **kw)
+        env.reset(seed=3)
+        return [env.step(np.full((4, 4), 0.2, np.float32))[0] for _ in range(10)]
+
+    scalar = run(motor_time_constant=0.03)
+    for same in (run(motor_time_constant=[0.03] * 4),
+                 run(params={"preset": "generic", "motor_time_constant": (0.03,) * 4})):
+        for a, b in zip(scalar, same, strict=True):
+            np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(scalar[-1], run(motor_time_constant=[0.03, 0.03, 0.03, 0.06])[-1])
+    # The scalar form is what reads back when all four agree.
+    assert QuadVectorEnv(1, motor_time_constant=[0.03] * 4).core.config["motor_time_constant"] == 0.03
+    p = quad_gym.QuadParams("generic", motor_time_constant=[0.03] * 4)
+    assert p.motor_time_constant == 0.03 and p == quad_gym.QuadParams("generic", motor_time_constant=0.03)
+
+
+def test_per_motor_time_constants_round_trip():
+    p = quad_gym.QuadParams("crazyflie", motor_time_constant=LAGS)
+    assert p.motor_time_constant == LAGS
+    assert p.to_dict()["motor_time_constant"] == list(LAGS)
+    assert quad_gym.QuadParams.from_dict(p.to_dict()) == p
+    assert "motor_time_constant=[0.0, 0.02, 0.06, 0.08]" in repr(p)
+    sim = quad_gym.Sim(params=p.to_dict())
+    assert sim.params.motor_time_constant == LAGS
+    env = QuadVectorEnv(2, params=p)
+    assert env.core.params_of(1)["motor_time_constant"] == list(LAGS)
+    env = QuadVectorEnv(2, motor_time_constant=LAGS)
+    assert env.core.config["motor_time_constant"] == list(LAGS)
+    assert QuadVectorEnv(1).core.config["motor_time_constant"] is None
+
+
+@pytest.mark.parametrize(
+    ("value", "error", "message"),
+    [
+        ((0.0, 0.02, -0.06, 0.08), ValueError, r"motor_time_constant\[2\]: expected a finite value >= 0"),
+        ((-0.01,) * 4, ValueError, r"motor_time_constant: expected a finite value >= 0"),
+        (-0.01, ValueError, r"motor_time_constant: expected a finite value >= 0"),
+        ((0.0, 0.02, 0.06), ValueError, r"motor_time_constant: expected 4 numbers, one per motor"),
+        ("fast", TypeError, r"motor_time_constant: expected a number"),
+        ([0.0, "a", 0.0, 0.0], TypeError, r"motor_time_constant: expected"),
+    ],
+)
+def test_per_motor_time_constants_bad_values_name_the_key(value, error, message):
+    with pytest.raises(error, match=message):
+        QuadVectorEnv(1, motor_time_constant=value)
+    with pytest.raises(error, match=message):
+        quad_gym.QuadParams("generic", motor_time_constant=value)
+    with pytest.raises(error, match=message):
+        gymnasium.make("Quad-v0", params={"preset": "generic", "motor_time_constant": value})
+
+
+def test_a_nan_time_constant_in_the_airframe_names_its_entry():
+    with pytest.raises(ValueError, match=r"motor_time_constant\[1\]: expected"):
+        quad_gym.QuadParams("generic", motor_time_constant=[0.0, np.nan, 0.0, 0.0])
+    with pytest.raises(ValueError, match=r"motor_time_constant: expected finite"):
+        QuadVectorEnv(1, motor_time_constant=[0.0, np.nan, 0.0, 0.0])
 
 
 # -- wind and gusts -----------------------------------------------------------------------

@@ -9,6 +9,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
+import quad_gym
 from quad_gym import _native
 from quad_gym.env import QuadEnv
 from quad_gym.registration import register_envs
@@ -255,6 +256,125 @@ def test_set_external_force_after_close_raises():
         env.set_external_force([0.0, 0.0, 1.0])
 
 
+# -- external torque ----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("integrator", ["euler", "rk4"])
+@pytest.mark.parametrize("model", ["rigid", "seed"])
+def test_a_constant_torque_spins_a_hover_up_at_tau_t_over_i(integrator, model):
+    env = QuadEnv(integrator=integrator, model=model, **CALM)
+    inertia = np.array(env.core.params_of(0)["inertia"])
+    for axis in (2, 0):
+        env.reset(seed=0)
+        torque = np.zeros(3)
+        torque[axis] = 0.003
+        env.set_external_torque(torque)
+        for _ in range(5):
+            env.step(np.zeros(4, np.float32))
+        w = env.core.get_state()["body_rates"][0]
+        # About one principal axis at hover: no gyroscopic term, no rotor torque.
+        assert w[axis] == pytest.approx(0.003 * 0.05 / inertia[axis], rel=1e-9)
+        assert np.count_nonzero(w) == 1
+        np.testing.assert_array_equal(env.core.external_torque(), [torque])
+    env.set_external_torque(np.zeros(3))
+    env.reset(seed=0)
+    env.step(np.zeros(4, np.float32))
+    np.testing.assert_array_equal(env.core.get_state()["body_rates"], 0.0)
+
+
+def test_a_zero_torque_changes_nothing_bitwise():
+    def run(torque):
+        env = QuadVectorEnv(5, **EVERYTHING)
+        env.reset(seed=4)
+        if torque is not None:
+            env.set_external_torque(torque)
+        rng = np.random.default_rng(2)
+        return np.array([env.step(rng.uniform(-0.4, 0.4, (5, 4)))[0] for _ in range(30)])
+
+    plain = run(None)
+    np.testing.assert_array_equal(run(np.zeros((5, 3))), plain)
+    np.testing.assert_array_equal(run([0.0, -0.0, 0.0]), plain)
+    assert not np.array_equal(run([0.0, 0.0, 1e-3]), plain)
+
+
+def test_vector_entry_points_take_one_torque_per_instance():
+    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+
+    from quad_gym.sb3 import QuadVecEnv
+
+    torques = np.array([[0.002, 0, 0], [0, -0.002, 0], [0, 0, 0]], np.float32)
+    vec = gym.make_vec("Quad-v0", num_envs=3, vectorization_mode="vector_entry_point", **CALM)
+    vec.reset(seed=1)
+    vec.unwrapped.set_external_torque(torques)
+    vec.step(np.zeros((3, 4), np.float32))
+    sb3 = VecNormalize(VecMonitor(QuadVecEnv(num_envs=3, **CALM)))
+    sb3.seed(1)
+    sb3.reset()
+    sb3.set_external_torque(torques)
+    sb3.step(np.zeros((3, 4), np.float32))
+    env = gym.make("Quad-v0", **CALM)
+    env.reset(seed=1)
+    env.unwrapped.set_external_torque(torques[0])
+    env.step(np.zeros(4, np.float32))
+    for core in (vec.unwrapped.core, sb3.unwrapped.core, env.unwrapped.core):
+        w = core.get_state()["body_rates"]
+        assert w[0, 0] > 0 and abs(w[0, 1:]).max() == 0
+        if core.num_envs == 3:
+            assert w[1, 1] < 0 and abs(w[2]).max() == 0
+            np.testing.assert_array_equal(core.external_torque(), torques.astype(np.float64))
+    # One row for every instance; held through resets.
+    vec.unwrapped.set_external_torque([0.0, 0.0, 2e-3])
+    vec.reset(seed=2)
+    np.testing.assert_array_equal(vec.unwrapped.core.external_torque()[:, 2], [2e-3] * 3)
+
+
+@pytest.mark.parametrize(
+    "torques, error, match",
+    [
+        (np.zeros((2, 3)), ValueError, r"torques: expected shape \(num_envs, 3\) = \(3, 3\)"),
+        (np.zeros(4), ValueError, r"torques: expected shape"),
+        ([[0, 0, np.inf]] * 3, ValueError, "torques: expected finite values"),
+        (np.full(3, np.nan), ValueError, "torques: expected finite values"),
+        ("spin", TypeError, "torques: expected an array of real numbers"),
+        (None, TypeError, "torques"),
+        (np.ones((3, 3), bool), TypeError, "torques: expected an array of real numbers"),
+        (np.ones((3, 3), complex), TypeError, "torques"),
+    ],
+)
+def test_bad_torques_raise_and_change_nothing(torques, error, match):
+    env = QuadVectorEnv(3)
+    env.reset(seed=0)
+    env.set_external_torque(np.ones((3, 3)))
+    with pytest.raises(error, match=match):
+        env.set_external_torque(torques)
+    np.testing.assert_array_equal(env.core.external_torque(), np.ones((3, 3)))
+
+
+def test_set_external_torque_after_close_raises():
+    env = QuadEnv()
+    env.close()
+    with pytest.raises(gym.error.ClosedEnvironmentError, match="set_external_torque"):
+        env.set_external_torque([0.0, 0.0, 1.0])
+
+
+def test_sim_takes_a_body_torque_too():
+    sim = quad_gym.Sim(n=2, params="generic")
+    sim.set_external_torque([[0.0, 0.0, 0.004], [0.0, 0.0, 0.0]])
+    sim.step(np.tile(sim.params.hover_speeds(), (2, 1)), substeps=10)
+    w = sim.get_state()["body_rates"]
+    i33 = sim.params.inertia[2]
+    assert w[0, 2] == pytest.approx(0.004 * 10 * sim.dt / i33, rel=1e-9)
+    np.testing.assert_array_equal(w[1], 0.0)
+    np.testing.assert_array_equal(sim.external_torque(), [[0.0, 0.0, 0.004], [0.0, 0.0, 0.0]])
+    with pytest.raises(ValueError, match="torque: expected"):
+        sim.set_external_torque([0.0, np.nan, 0.0])
+    with pytest.raises(TypeError, match="torque"):
+        sim.set_external_torque("twist")
+    np.testing.assert_array_equal(sim.external_torque()[0], [0.0, 0.0, 0.004])
+    sim.reset()
+    np.testing.assert_array_equal(sim.external_torque(), 0.0)
+
+
 # -- determinism --------------------------------------------------------------------------
 
 EVERYTHING = {
@@ -283,6 +403,7 @@ def test_same_seed_same_flights_at_any_batch_size_and_thread_count():
         env = QuadVectorEnv(n, num_threads=threads, **config)
         env.reset(seed=11)
         env.set_external_force(forces_for(n))
+        env.set_external_torque(1e-3 * forces_for(n)[:, ::-1])
         return np.array([env.step(a[:n])[0] for a in actions])
 
     for config in (EVERYTHING, {}):

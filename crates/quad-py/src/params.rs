@@ -4,7 +4,7 @@
 use crate::convert::{name, number, type_name, Arg};
 use crate::errors::{guard, type_error, value_error, IntoPy};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::{PyDict, PyFloat, PyList, PyString, PyTuple};
 use quad_sim::{Layout, QuadParams};
 
 /// Keys of `QuadParams::KEYS` a parameter set must give when no preset supplies them.
@@ -44,6 +44,24 @@ fn numbers<const N: usize>(
     })
 }
 
+/// True for what a key taking one number or a sequence reads as one number: anything
+/// without a length (a str is reported as "expected a number").
+pub fn is_scalar(v: &Bound<'_, PyAny>) -> bool {
+    v.is_instance_of::<PyString>() || v.len().is_err()
+}
+
+/// Per-motor values `v` as Python gets them back: one float when all four motors share it
+/// (the scalar form), else the four values, a list when `list` and a tuple otherwise.
+pub fn per_motor<'py>(py: Python<'py>, v: [f64; 4], list: bool) -> PyResult<Bound<'py, PyAny>> {
+    Ok(if v.iter().all(|&x| x == v[0]) {
+        PyFloat::new(py, v[0]).into_any()
+    } else if list {
+        PyList::new(py, v)?.into_any()
+    } else {
+        PyTuple::new(py, v)?.into_any()
+    })
+}
+
 fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) -> PyResult<()> {
     let f = |v: &Bound<'_, PyAny>| -> PyResult<f64> { number(py, key, v) };
     let f3 = |v: &Bound<'_, PyAny>| numbers::<3>(py, key, v, "3 numbers");
@@ -56,7 +74,9 @@ fn set_key(py: Python<'_>, p: &mut QuadParams, key: &str, v: &Bound<'_, PyAny>) 
         "k2" => p.k2 = f(v)?,
         "gravity" => p.gravity = f(v)?,
         "max_motor_speed" => p.max_motor_speed = f(v)?,
-        "motor_time_constant" => p.motor_time_constant = f(v)?,
+        "motor_time_constant" => {
+            p.motor_time_constant = if is_scalar(v) { [f(v)?; 4] } else { f4(v)? }
+        }
         "drag" => p.drag = f3(v)?,
         "ground_effect" => p.ground_effect = f(v)?,
         "rotor_radius" => p.rotor_radius = f(v)?,
@@ -155,7 +175,10 @@ pub fn to_dict<'py>(py: Python<'py>, p: &QuadParams) -> PyResult<Bound<'py, PyDi
     d.set_item("k2", p.k2)?;
     d.set_item("gravity", p.gravity)?;
     d.set_item("max_motor_speed", p.max_motor_speed)?;
-    d.set_item("motor_time_constant", p.motor_time_constant)?;
+    d.set_item(
+        "motor_time_constant",
+        per_motor(py, p.motor_time_constant, true)?,
+    )?;
     d.set_item("drag", p.drag.to_vec())?;
     d.set_item("layout", p.layout.name())?;
     d.set_item("ground_effect", p.ground_effect)?;
@@ -312,10 +335,11 @@ impl PyQuadParams {
     fn max_motor_speed(&self) -> f64 {
         self.inner.max_motor_speed
     }
-    /// First-order motor time constant, s (0 = none).
+    /// First-order motor time constant, s (0 = none): one float when the four motors share
+    /// it, else a tuple of four (motors 1..4).
     #[getter]
-    fn motor_time_constant(&self) -> f64 {
-        self.inner.motor_time_constant
+    fn motor_time_constant<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        per_motor(py, self.inner.motor_time_constant, false)
     }
     /// Linear body drag (d1, d2, d3), N s/m.
     #[getter]
@@ -403,10 +427,16 @@ impl PyQuadParams {
 
     fn __repr__(&self) -> String {
         let p = &self.inner;
+        let t = p.motor_time_constant;
+        let tau = if t.iter().all(|&x| x == t[0]) {
+            format!("{}", t[0])
+        } else {
+            format!("{t:?}")
+        };
         format!(
-            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={}, drag={:?}, layout='{}', ground_effect={}, rotor_radius={}, rotor_drag={:?}, motor_scale={:?}, thrust_curve={:?}, motor_kv={}, battery_capacity={}, battery_resistance={}, battery_ocv={:?}, power_draw={:?})",
+            "QuadParams(mass={}, inertia={:?}, arm_length={}, k1={:e}, k2={:e}, gravity={}, max_motor_speed={}, motor_time_constant={tau}, drag={:?}, layout='{}', ground_effect={}, rotor_radius={}, rotor_drag={:?}, motor_scale={:?}, thrust_curve={:?}, motor_kv={}, battery_capacity={}, battery_resistance={}, battery_ocv={:?}, power_draw={:?})",
             p.mass, p.inertia, p.arm_length, p.k1, p.k2, p.gravity, p.max_motor_speed,
-            p.motor_time_constant, p.drag, p.layout, p.ground_effect, p.rotor_radius, p.rotor_drag,
+            p.drag, p.layout, p.ground_effect, p.rotor_radius, p.rotor_drag,
             p.motor_scale, p.thrust_curve, p.motor_kv, p.battery_capacity, p.battery_resistance,
             p.battery_ocv, p.power_draw
         )

@@ -441,6 +441,38 @@ impl PySim {
         })
     }
 
+    /// Sets the body-frame external torque (n,3) or (3,), N m, held until changed and added
+    /// to the rotors' torque on every physics step; nothing changes when it raises.
+    fn set_external_torque(slf: &Bound<'_, Self>, torque: &Bound<'_, PyAny>) -> PyResult<()> {
+        let py = slf.py();
+        entry_mut(slf, "Sim.set_external_torque", |s| {
+            let n = s.batch.len();
+            let t = rows(py, torque, "torque", n, &[3], true)?;
+            // Only the call that allocates the torque buffer can fail, before it writes.
+            for (i, r) in t.chunks_exact(3).enumerate() {
+                s.batch
+                    .set_external_torque(i, [r[0], r[1], r[2]])
+                    .py_err(py)?;
+            }
+            Ok(())
+        })
+    }
+
+    /// External torque (n,3), N m, body frame.
+    fn external_torque<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let py = slf.py();
+        entry(slf, "Sim.external_torque", |s| {
+            let n = s.batch.len();
+            let mut v = alloc(py, "Sim.external_torque", 3 * n, 0.0)?;
+            for i in 0..n {
+                v[3 * i..3 * i + 3].copy_from_slice(&s.batch.external_torque(i));
+            }
+            Ok(Array::from_shape_vec((n, 3), v)
+                .expect("length")
+                .into_pyarray(py))
+        })
+    }
+
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         entry(slf, "Sim.__repr__", |s| {
             Ok(format!(

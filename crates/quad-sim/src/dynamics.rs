@@ -67,9 +67,14 @@ impl fmt::Display for Model {
 }
 
 /// Number of per-instance coefficients stored by the batch (see [`Coeffs::to_array`]).
-pub const NUM_COEFFS: usize = 54;
+pub const NUM_COEFFS: usize = 60;
 /// Index of the motor speed limit (`Coeffs::max_speed`, rad/s) in [`Coeffs::to_array`].
-pub const MAX_SPEED_COEF: usize = 29;
+pub const MAX_SPEED_COEF: usize = 35;
+
+/// The external torque of an instance without one, body frame, N m: `-0.0` is the exact
+/// identity of IEEE addition (`x + -0.0 == x` for every `x`, `-0.0` included), so adding it
+/// leaves every result bitwise as it was without the torque term.
+pub const NO_TORQUE: [f64; 3] = [-0.0; 3];
 
 /// Per-instance constants in the form the hot loop uses, derived from [`QuadParams`] and `dt`.
 #[derive(Clone, Copy, Debug)]
@@ -86,10 +91,10 @@ pub struct Coeffs<T> {
     pub inv_inertia: V3<T>,
     /// Body drag, N s/m.
     pub drag: V3<T>,
-    /// Motor lag factor over one physics step, `exp(-dt/tau_m)` (0 without lag).
-    pub lag: T,
-    /// Motor lag factor over half a physics step, `exp(-dt/(2 tau_m))`.
-    pub lag_half: T,
+    /// Each motor's lag factor over one physics step, `exp(-dt/tau_i)` (0 without lag).
+    pub lag: [T; 4],
+    /// Each motor's lag factor over half a physics step, `exp(-dt/(2 tau_i))`.
+    pub lag_half: [T; 4],
     /// Motor speed limit, rad/s.
     pub max_speed: T,
     /// Ground effect `k R^2 / 16`, m^2 (0 without it).
@@ -115,14 +120,11 @@ pub struct Coeffs<T> {
 impl Coeffs<f64> {
     /// Derives the coefficients of `p` for physics step `dt` (s).
     pub fn new(p: &QuadParams, dt: f64) -> Self {
-        let (lag, lag_half) = if p.motor_time_constant > 0.0 {
-            (
-                (-dt / p.motor_time_constant).exp(),
-                (-0.5 * dt / p.motor_time_constant).exp(),
-            )
-        } else {
-            (0.0, 0.0)
+        let factor = |h: f64| {
+            p.motor_time_constant
+                .map(|tau| if tau > 0.0 { (-h / tau).exp() } else { 0.0 })
         };
+        let (lag, lag_half) = (factor(dt), factor(0.5 * dt));
         Self {
             inv_mass: 1.0 / p.mass,
             gravity: p.gravity,
@@ -171,18 +173,18 @@ impl Coeffs<f64> {
         a[18..21].copy_from_slice(&self.inertia);
         a[21..24].copy_from_slice(&self.inv_inertia);
         a[24..27].copy_from_slice(&self.drag);
-        a[27] = self.lag;
-        a[28] = self.lag_half;
+        a[27..31].copy_from_slice(&self.lag);
+        a[31..35].copy_from_slice(&self.lag_half);
         a[MAX_SPEED_COEF] = self.max_speed;
-        a[30] = self.ground_k;
-        a[31] = self.ground_z_min;
-        a[32..35].copy_from_slice(&self.rotor_drag);
-        a[35..38].copy_from_slice(&self.curve);
-        a[38] = self.kv;
-        a[39..50].copy_from_slice(&self.ocv);
-        a[50] = self.inv_capacity;
-        a[51] = self.resistance;
-        a[52..54].copy_from_slice(&self.power);
+        a[36] = self.ground_k;
+        a[37] = self.ground_z_min;
+        a[38..41].copy_from_slice(&self.rotor_drag);
+        a[41..44].copy_from_slice(&self.curve);
+        a[44] = self.kv;
+        a[45..56].copy_from_slice(&self.ocv);
+        a[56] = self.inv_capacity;
+        a[57] = self.resistance;
+        a[58..60].copy_from_slice(&self.power);
         a
     }
 }
@@ -206,18 +208,18 @@ impl<T: Real> Coeffs<T> {
             inertia: [get(18), get(19), get(20)],
             inv_inertia: [get(21), get(22), get(23)],
             drag: [get(24), get(25), get(26)],
-            lag: get(27),
-            lag_half: get(28),
+            lag: [get(27), get(28), get(29), get(30)],
+            lag_half: [get(31), get(32), get(33), get(34)],
             max_speed: get(MAX_SPEED_COEF),
-            ground_k: get(30),
-            ground_z_min: get(31),
-            rotor_drag: [get(32), get(33), get(34)],
-            curve: [get(35), get(36), get(37)],
-            kv: get(38),
-            ocv: std::array::from_fn(|k| get(39 + k)),
-            inv_capacity: get(50),
-            resistance: get(51),
-            power: [get(52), get(53)],
+            ground_k: get(36),
+            ground_z_min: get(37),
+            rotor_drag: [get(38), get(39), get(40)],
+            curve: [get(41), get(42), get(43)],
+            kv: get(44),
+            ocv: std::array::from_fn(|k| get(45 + k)),
+            inv_capacity: get(56),
+            resistance: get(57),
+            power: [get(58), get(59)],
         }
     }
 }
@@ -375,6 +377,29 @@ mod tests {
         let a = c.to_array();
         let d = Coeffs::<f64>::from_fn(|k| a[k]);
         assert_eq!(d.to_array(), a);
+    }
+
+    #[test]
+    fn equal_motor_lags_give_the_one_lag_factor_of_each_motor() {
+        // The single-lag factors as written before the lag was per motor: four equal
+        // entries must keep them bitwise.
+        let (tau, dt) = (0.03, 0.002);
+        let p = QuadParams {
+            motor_time_constant: [tau; 4],
+            ..QuadParams::generic()
+        };
+        let c = Coeffs::new(&p, dt);
+        assert_eq!(c.lag, [(-dt / tau).exp(); 4]);
+        assert_eq!(c.lag_half, [(-0.5 * dt / tau).exp(); 4]);
+        let p = QuadParams {
+            motor_time_constant: [0.0, tau, 0.0, 2.0 * tau],
+            ..QuadParams::generic()
+        };
+        let c = Coeffs::new(&p, dt);
+        assert_eq!(
+            c.lag,
+            [0.0, (-dt / tau).exp(), 0.0, (-dt / (2.0 * tau)).exp()]
+        );
     }
 
     #[test]

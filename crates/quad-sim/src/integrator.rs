@@ -8,6 +8,9 @@
 //!   `R = R0 exp(hat(u))`, `u' = dexp^-1_{-u}(Omega) = Omega + u x Omega / 2 + u x (u x Omega) / 12`
 //!   (truncated where the next term is O(dt^5)). Fourth order; four exponentials per step.
 //!
+//! The external torque `text` (body frame, N m) is added to the rotors' torque in every
+//! stage, under either rotational model; `-0.0` in every component adds exactly nothing.
+//!
 //! With `MOTOR` each rotor's thrust and torque follow the thrust curve (`motor.rs`); the
 //! command arrives already capped by the supply.
 //!
@@ -71,34 +74,43 @@ fn axpy<T: Real>(a: V3<T>, h: T, b: V3<T>) -> V3<T> {
 }
 
 #[inline(always)]
+fn add<T: Real>(a: V3<T>, b: V3<T>) -> V3<T> {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+#[inline(always)]
 fn scale<T: Real>(h: T, a: V3<T>) -> V3<T> {
     [h * a[0], h * a[1], h * a[2]]
 }
 
 /// Motor speeds at the start and end of a step (and its middle, for RK4) under command `cmd`:
-/// exact solution of `dw/dt = (cmd - w)/tau_m`, or `w = cmd` without lag.
+/// exact solution of `dw_i/dt = (cmd_i - w_i)/tau_i` with each motor's own `tau_i`, or
+/// `w_i = cmd_i` for a motor without lag.
 #[inline(always)]
 fn motor_profile<T: Real>(c: &Coeffs<T>, m: [T; 4], cmd: [T; 4]) -> ([T; 4], [T; 4], [T; 4]) {
-    let has_lag = T::splat(0.0).lt(c.lag);
     let mut start = cmd;
     let mut mid = cmd;
     let mut end = cmd;
     for i in 0..4 {
+        let has_lag = T::splat(0.0).lt(c.lag[i]);
         start[i] = T::select(has_lag, m[i], cmd[i]);
-        mid[i] = cmd[i] + (m[i] - cmd[i]) * c.lag_half;
-        end[i] = cmd[i] + (m[i] - cmd[i]) * c.lag;
+        mid[i] = cmd[i] + (m[i] - cmd[i]) * c.lag_half[i];
+        end[i] = cmd[i] + (m[i] - cmd[i]) * c.lag[i];
     }
     (start, mid, end)
 }
 
-/// Advances `st` by `dt` with the paper's scheme. `exp` maps `Omega dt` to `exp(hat(.))` and
+/// Advances `st` by `dt` with the paper's scheme, under external force `fext` (world frame,
+/// N) and torque `text` (body frame, N m). `exp` maps `Omega dt` to `exp(hat(.))` and
 /// returns the squared angle, which this returns so callers can check the series range.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 pub fn step_euler<T: Real, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
     c: &Coeffs<T>,
     st: &mut State<T>,
     cmd: [T; 4],
     fext: V3<T>,
+    text: V3<T>,
     dt: T,
     exp: impl Fn(V3<T>) -> (M3<T>, T),
 ) -> T {
@@ -111,6 +123,7 @@ pub fn step_euler<T: Real, const GYRO: bool, const AIR: bool, const MOTOR: bool>
     );
     let (t0, tau0) = at_height::<T, AIR>(c, thrust_torque(c, s0), st.p[2]);
     let (t1, tau1) = at_height::<T, AIR>(c, thrust_torque(c, s1), z1);
+    let (tau0, tau1) = (add(tau0, text), add(tau1, text));
     let half = T::splat(0.5) * dt;
 
     // Body rates: Heun (paper's "improved Newton's method" on eqs. 50-52).
@@ -167,14 +180,17 @@ fn dexpinv<T: Real>(u: V3<T>, w: V3<T>) -> V3<T> {
     ]
 }
 
-/// Advances `st` by `dt` with RKMK4 (see module docs). Returns the largest squared angle
-/// passed to `exp`.
+/// Advances `st` by `dt` with RKMK4 (see module docs), under external force `fext` (world
+/// frame, N) and torque `text` (body frame, N m). Returns the largest squared angle passed
+/// to `exp`.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 pub fn step_rk4<T: Real, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
     c: &Coeffs<T>,
     st: &mut State<T>,
     cmd: [T; 4],
     fext: V3<T>,
+    text: V3<T>,
     dt: T,
     exp: impl Fn(V3<T>) -> (M3<T>, T),
 ) -> T {
@@ -191,7 +207,7 @@ pub fn step_rk4<T: Real, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
         let s = at_height::<T, AIR>(c, s, z);
         (
             linear_acceleration::<T, AIR>(c, r, v, s.0, fext, n),
-            angular_acceleration::<T, GYRO>(c, w, s.1),
+            angular_acceleration::<T, GYRO>(c, w, add(s.1, text)),
         )
     };
 

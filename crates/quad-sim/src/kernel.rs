@@ -1,7 +1,7 @@
 //! The SIMD block kernel: one block of [`LANES`] instances stepped by the chosen integrator,
 //! and the scalar single-instance step it must match bitwise.
 
-use crate::dynamics::{Coeffs, Model, State, NUM_COEFFS};
+use crate::dynamics::{Coeffs, Model, State, NO_TORQUE, NUM_COEFFS};
 use crate::integrator::{step_euler, step_rk4, Integrator};
 use crate::lanes::LANES;
 use crate::motor::supply;
@@ -22,6 +22,8 @@ pub(crate) struct BlockRefs<'a> {
     pub(crate) c: &'a [f64; NUM_COEFFS * LANES],
     pub(crate) u: &'a [f64; 4 * LANES],
     pub(crate) f: &'a [f64; 3 * LANES],
+    /// External torque, body frame, N m ([`NO_TORQUE`] components where none acts).
+    pub(crate) t: &'a [f64; 3 * LANES],
 }
 
 pub(crate) type Kernel = fn(BlockRefs<'_>, usize, f64);
@@ -60,6 +62,7 @@ fn substep<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool
     q: &mut f64,
     cmd: [f64; 4],
     fe: [f64; 3],
+    te: [f64; 3],
     dt: f64,
     exp: impl Fn([f64; 3]) -> ([f64; 9], f64),
 ) -> f64 {
@@ -71,9 +74,9 @@ fn substep<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool
         cmd
     };
     if RK4 {
-        step_rk4::<f64, GYRO, AIR, MOTOR>(c, s, cmd, fe, dt, exp)
+        step_rk4::<f64, GYRO, AIR, MOTOR>(c, s, cmd, fe, te, dt, exp)
     } else {
-        step_euler::<f64, GYRO, AIR, MOTOR>(c, s, cmd, fe, dt, exp)
+        step_euler::<f64, GYRO, AIR, MOTOR>(c, s, cmd, fe, te, dt, exp)
     }
 }
 
@@ -181,12 +184,14 @@ fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: b
     c: &[f64; NUM_COEFFS * LANES],
     u: &[f64; 4 * LANES],
     f: &[f64; 3 * LANES],
+    t: &[f64; 3 * LANES],
     substeps: usize,
     dt: f64,
 ) {
     let coeffs = |l: usize| Coeffs::<f64>::from_fn(|k| c[k * LANES + l]);
     let cmd = |l: usize| -> [f64; 4] { std::array::from_fn(|k| u[k * LANES + l]) };
     let fext = |l: usize| -> [f64; 3] { std::array::from_fn(|k| f[k * LANES + l]) };
+    let text = |l: usize| -> [f64; 3] { std::array::from_fn(|k| t[k * LANES + l]) };
     // A function, not a closure: it must be inlined into both lane loops to vectorise them,
     // and LLVM's cost model declines to inline a closure this large that is called twice.
     #[inline(always)]
@@ -196,9 +201,10 @@ fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: b
         q: &mut f64,
         cmd: [f64; 4],
         fe: [f64; 3],
+        te: [f64; 3],
         dt: f64,
     ) -> f64 {
-        substep::<RK4, GYRO, AIR, MOTOR>(c, s, q, cmd, fe, dt, exp_series)
+        substep::<RK4, GYRO, AIR, MOTOR>(c, s, q, cmd, fe, te, dt, exp_series)
     }
     // The charge the block starts from, for the exact redo.
     let q0 = *q;
@@ -211,7 +217,15 @@ fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: b
             let mut ql = q[l];
             // `max` from 0, as in later substeps: a NaN angle (a diverged lane, NaN whichever
             // exponential steps it) stays on the series path instead of a pointless redo.
-            let g = step::<RK4, GYRO, AIR, MOTOR>(&coeffs(l), &mut s, &mut ql, cmd(l), fext(l), dt);
+            let g = step::<RK4, GYRO, AIR, MOTOR>(
+                &coeffs(l),
+                &mut s,
+                &mut ql,
+                cmd(l),
+                fext(l),
+                text(l),
+                dt,
+            );
             worst[l] = worst[l].max(g);
             put_lane(p, v, r, w, m, l, &s);
             if MOTOR {
@@ -223,7 +237,15 @@ fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: b
         for l in 0..LANES {
             let mut s = lane_state(p, v, r, w, m, l);
             let mut ql = q[l];
-            let g = step::<RK4, GYRO, AIR, MOTOR>(&coeffs(l), &mut s, &mut ql, cmd(l), fext(l), dt);
+            let g = step::<RK4, GYRO, AIR, MOTOR>(
+                &coeffs(l),
+                &mut s,
+                &mut ql,
+                cmd(l),
+                fext(l),
+                text(l),
+                dt,
+            );
             worst[l] = worst[l].max(g);
             put_lane(p, v, r, w, m, l, &s);
             if MOTOR {
@@ -241,7 +263,16 @@ fn block_body<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: b
             let mut s = unsafe { restore(&saved, l) };
             let mut ql = q0[l];
             for _ in 0..substeps {
-                substep::<RK4, GYRO, AIR, MOTOR>(&cl, &mut s, &mut ql, cmd(l), fext(l), dt, exact);
+                substep::<RK4, GYRO, AIR, MOTOR>(
+                    &cl,
+                    &mut s,
+                    &mut ql,
+                    cmd(l),
+                    fext(l),
+                    text(l),
+                    dt,
+                    exact,
+                );
             }
             put_lane(p, v, r, w, m, l, &s);
             if MOTOR {
@@ -268,16 +299,19 @@ fn block<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTOR: bool>(
         c,
         u,
         f,
+        t,
     } = b;
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { block_avx2::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, substeps, dt) };
+            unsafe {
+                block_avx2::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, t, substeps, dt)
+            };
             return;
         }
     }
-    block_portable::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, substeps, dt)
+    block_portable::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, t, substeps, dt)
 }
 
 /// [`block_body`] not inlined, so that its reference parameters keep their `noalias`.
@@ -293,10 +327,11 @@ fn block_portable<const RK4: bool, const GYRO: bool, const AIR: bool, const MOTO
     c: &[f64; NUM_COEFFS * LANES],
     u: &[f64; 4 * LANES],
     f: &[f64; 3 * LANES],
+    t: &[f64; 3 * LANES],
     substeps: usize,
     dt: f64,
 ) {
-    block_body::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, substeps, dt)
+    block_body::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, t, substeps, dt)
 }
 
 /// [`block_body`] compiled for AVX2. FMA stays off, so results are bitwise those of the
@@ -314,10 +349,11 @@ unsafe fn block_avx2<const RK4: bool, const GYRO: bool, const AIR: bool, const M
     c: &[f64; NUM_COEFFS * LANES],
     u: &[f64; 4 * LANES],
     f: &[f64; 3 * LANES],
+    t: &[f64; 3 * LANES],
     substeps: usize,
     dt: f64,
 ) {
-    block_body::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, substeps, dt)
+    block_body::<RK4, GYRO, AIR, MOTOR>(p, v, r, w, m, q, c, u, f, t, substeps, dt)
 }
 
 /// Steps one instance in scalar form (the reference the SIMD path must match bitwise), with
@@ -347,6 +383,24 @@ pub fn step_single_charged(
     model: Model,
     integrator: Integrator,
 ) {
+    step_single_torqued(
+        params, state, charge, cmd, fext, NO_TORQUE, dt, model, integrator,
+    );
+}
+
+/// [`step_single_charged`] under an external torque `torque` too (body frame, N m).
+#[allow(clippy::too_many_arguments)]
+pub fn step_single_torqued(
+    params: &QuadParams,
+    state: &mut State<f64>,
+    charge: &mut f64,
+    cmd: [f64; 4],
+    fext: [f64; 3],
+    torque: [f64; 3],
+    dt: f64,
+    model: Model,
+    integrator: Integrator,
+) {
     let c = Coeffs::new(params, dt);
     let cmd = cmd.map(|w| w.clamp(-params.max_motor_speed, params.max_motor_speed));
     let exact = |w: [f64; 3]| (exp_exact(w), 0.0);
@@ -354,17 +408,17 @@ pub fn step_single_charged(
     macro_rules! go {
         ($rk4:literal, $g:literal) => {
             match (air, motor) {
-                (false, false) => {
-                    substep::<$rk4, $g, false, false>(&c, state, charge, cmd, fext, dt, exact)
-                }
-                (true, false) => {
-                    substep::<$rk4, $g, true, false>(&c, state, charge, cmd, fext, dt, exact)
-                }
-                (false, true) => {
-                    substep::<$rk4, $g, false, true>(&c, state, charge, cmd, fext, dt, exact)
-                }
+                (false, false) => substep::<$rk4, $g, false, false>(
+                    &c, state, charge, cmd, fext, torque, dt, exact,
+                ),
+                (true, false) => substep::<$rk4, $g, true, false>(
+                    &c, state, charge, cmd, fext, torque, dt, exact,
+                ),
+                (false, true) => substep::<$rk4, $g, false, true>(
+                    &c, state, charge, cmd, fext, torque, dt, exact,
+                ),
                 (true, true) => {
-                    substep::<$rk4, $g, true, true>(&c, state, charge, cmd, fext, dt, exact)
+                    substep::<$rk4, $g, true, true>(&c, state, charge, cmd, fext, torque, dt, exact)
                 }
             }
         };

@@ -38,5 +38,5 @@ pub use dynamics::{Model, State};
 pub use env::{AutoReset, EnvConfig, VecEnvCore};
 pub use error::{Finite, Result, SimError};
 pub use integrator::Integrator;
-pub use kernel::{step_single, step_single_charged};
+pub use kernel::{step_single, step_single_charged, step_single_torqued};
 pub use params::{Layout, QuadParams};

@@ -135,7 +135,7 @@ fn cmd_for(i: usize, k: usize, wh: f64) -> [f64; 4] {
 fn simd_kernel_matches_the_scalar_reference_with_every_effect_on() {
     let p = QuadParams {
         drag: [2e-3, 2e-3, 4e-3],
-        motor_time_constant: 0.03,
+        motor_time_constant: [0.03; 4],
         ..QuadParams::crazyflie_aero()
     };
     let wh = p.hover_speed();

@@ -180,7 +180,7 @@ fn bad_values_name_their_key() {
     );
     rejects(
         EnvConfig {
-            motor_time_constant: Some(-0.01),
+            motor_time_constant: Some([-0.01; 4]),
             ..d()
         },
         "motor_time_constant",

@@ -72,7 +72,7 @@ fn motor_lag_slows_the_response() {
     let speed_after_one_step = |tau: Option<f64>| {
         let mut env = Env::new(
             exact_start(EnvConfig {
-                motor_time_constant: tau,
+                motor_time_constant: tau.map(|t| [t; 4]),
                 ..EnvConfig::default()
             }),
             1,

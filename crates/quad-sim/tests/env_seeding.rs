@@ -17,7 +17,7 @@ fn noisy(task: TaskKind) -> EnvConfig {
         gust_std: 0.3,
         obs_noise: ObsNoise::uniform(0.01),
         action_delay: 2,
-        motor_time_constant: Some(0.02),
+        motor_time_constant: Some([0.02; 4]),
         ..EnvConfig::for_task(task)
     }
 }

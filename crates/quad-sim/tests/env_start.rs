@@ -16,7 +16,7 @@ const N: usize = 20;
 fn cfg() -> EnvConfig {
     EnvConfig {
         action_mode: ActionMode::RadS,
-        motor_time_constant: Some(0.02),
+        motor_time_constant: Some([0.02; 4]),
         domain_randomization: DomainRandomization::uniform(0.1),
         wind_speed: [1.0, 2.0],
         ..EnvConfig::default()

@@ -203,7 +203,7 @@ fn cmd_for(i: usize, k: usize, w: f64) -> [f64; 4] {
 fn simd_path_matches_scalar_reference_bitwise_with_the_motor_model() {
     // Every effect on, motor lag too; lanes 5 and 6 spin fast enough to take the exact redo.
     let p = QuadParams {
-        motor_time_constant: 0.02,
+        motor_time_constant: [0.02; 4],
         ..QuadParams::crazyflie_full()
     };
     let wh = p.hover_speed();

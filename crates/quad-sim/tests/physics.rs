@@ -219,7 +219,7 @@ fn pos_error(
 #[test]
 fn observed_order_of_accuracy() {
     let mut p = QuadParams::generic();
-    p.motor_time_constant = 0.03;
+    p.motor_time_constant = [0.03; 4];
     let s0 = State {
         w: [1.0, -2.0, 0.5],
         v: [0.5, 0.0, -0.2],

@@ -4,7 +4,7 @@
 
 use crate::convert::{floats, integer, name, number, shape_str, type_name};
 use crate::errors::{type_error, value_error, IntoPy};
-use crate::params::{parse as parse_params, to_dict};
+use crate::params::{is_scalar, parse as parse_params, per_motor, to_dict};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyTuple};
 use quad_sim::env::{
@@ -256,7 +256,14 @@ pub(super) fn parse_config(
                 }
             }
             "motor_time_constant" => {
-                cfg.motor_time_constant = opt_number(py, "motor_time_constant", v)?
+                let key = "motor_time_constant";
+                cfg.motor_time_constant = if v.is_none() {
+                    None
+                } else if is_scalar(v) {
+                    Some([number(py, key, v)?; 4])
+                } else {
+                    Some(vec4(py, key, v)?)
+                }
             }
             "motor_scale" => {
                 cfg.motor_scale = if v.is_none() {
@@ -380,7 +387,10 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
     } else {
         d.set_item("domain_randomization", py.None())?;
     }
-    d.set_item("motor_time_constant", c.motor_time_constant)?;
+    match c.motor_time_constant {
+        Some(tau) => d.set_item("motor_time_constant", per_motor(py, tau, true)?)?,
+        None => d.set_item("motor_time_constant", py.None())?,
+    }
     d.set_item("motor_scale", c.motor_scale.map(|s| s.to_vec()))?;
     let [lo, hi] = c.wind_speed;
     if lo == hi {

@@ -1,5 +1,6 @@
 //! The arguments of `VecCore`'s methods that need more than a conversion: reset seeds,
-//! masks and start states, and the external forces of `set_external_force`; each error
+//! masks and start states, and the external forces and torques of `set_external_force` and
+//! `set_external_torque`; each error
 //! names the argument and what it expects. Seeds and masks are also checked for the Python
 //! envs through `check_seed` and `check_mask`, so every env raises the same messages.
 
@@ -200,7 +201,29 @@ pub(super) fn parse_forces(
     forces: &Bound<'_, PyAny>,
     n: usize,
 ) -> PyResult<Vec<f64>> {
-    let f = floats(py, forces, "forces")?;
+    vectors(py, forces, n, "forces", "world frame, N")
+}
+
+/// The torques of `set_external_torque`: `(n, 3)` or one `(3,)` row for every instance,
+/// real and finite, body frame, N m.
+pub(super) fn parse_torques(
+    py: Python<'_>,
+    torques: &Bound<'_, PyAny>,
+    n: usize,
+) -> PyResult<Vec<f64>> {
+    vectors(py, torques, n, "torques", "body frame, N m")
+}
+
+/// `(n, 3)` rows, or one `(3,)` row repeated for every instance, of `arg` (`unit` says the
+/// frame and unit in the error).
+fn vectors(
+    py: Python<'_>,
+    v: &Bound<'_, PyAny>,
+    n: usize,
+    arg: &str,
+    unit: &str,
+) -> PyResult<Vec<f64>> {
+    let f = floats(py, v, arg)?;
     if f.shape == [n, 3] {
         return Ok(f.data);
     }
@@ -210,8 +233,8 @@ pub(super) fn parse_forces(
     Err(value_error(
         py,
         format!(
-            "forces: expected shape (num_envs, 3) = ({n}, 3), or (3,) for every instance \
-             (world frame, N), got {}",
+            "{arg}: expected shape (num_envs, 3) = ({n}, 3), or (3,) for every instance \
+             ({unit}), got {}",
             shape_str(&f.shape)
         ),
     ))

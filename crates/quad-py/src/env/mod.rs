@@ -537,6 +537,30 @@ impl PyVecCore {
         })
     }
 
+    /// Sets a body-frame external torque per instance, N m: `torques` (num_envs, 3), or (3,)
+    /// for all, any real dtype, finite. Added to the rotors' torque on every physics step,
+    /// through resets, until set again (zeros remove it). Checked before anything changes;
+    /// errors name `torques`.
+    fn set_external_torque(slf: &Bound<'_, Self>, torques: &Bound<'_, PyAny>) -> PyResult<()> {
+        let py = slf.py();
+        entry_mut(slf, "VecCore.set_external_torque", |s| {
+            let t = inputs::parse_torques(py, torques, s.core.num_envs())?;
+            s.core.set_external_torque(&t).py_err(py)
+        })
+    }
+
+    /// The external torque set per instance (`set_external_torque`), fresh (num_envs, 3)
+    /// float64, body frame, N m; zeros when none is set.
+    fn external_torque<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let py = slf.py();
+        entry(slf, "VecCore.external_torque", |s| {
+            let n = s.core.num_envs();
+            let mut out = alloc(py, "VecCore.external_torque", n * 3, 0.0)?;
+            s.core.external_torques(&mut out).py_err(py)?;
+            Ok(rows_f64(py, out, n, 3))
+        })
+    }
+
     /// Current wind velocity per instance (mean plus gust, plus the scheduled wind of the
     /// last step's start), fresh (num_envs, 3) float64, world frame, m/s.
     fn wind<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray2<f64>>> {

@@ -4,7 +4,7 @@
 //! a time for the env core's block path (its commands, its physics step).
 
 use super::QuadBatch;
-use crate::dynamics::{Model, MAX_SPEED_COEF, NUM_COEFFS};
+use crate::dynamics::{Model, MAX_SPEED_COEF, NO_TORQUE, NUM_COEFFS};
 use crate::kernel::{select_kernel, BlockRefs, Kernel};
 use crate::lanes::LANES;
 use crate::pool::Split;
@@ -84,6 +84,9 @@ pub(super) fn forces(force: &[f64], any: bool) -> &[f64] {
     }
 }
 
+/// The torque block of a batch without external torques: adding `-0.0` changes nothing.
+static NO_TORQUE_BLOCK: [f64; 3 * LANES] = [NO_TORQUE[0]; 3 * LANES];
+
 /// One block's lane-major state (component `c` of lane `l` at `c * LANES + l`), as
 /// [`QuadBatch::state_block`] hands it out.
 #[derive(Clone, Copy)]
@@ -105,6 +108,8 @@ pub(super) struct Chunks<'a> {
     pub(super) u: &'a mut [f64],
     /// External forces; empty when every force is zero (see [`forces`]).
     pub(super) f: &'a [f64],
+    /// External torques; empty when none was ever set.
+    pub(super) t: &'a [f64],
     /// New commands to hold from this step on, `(instances, 4)` rows (empty: keep `u`).
     pub(super) rows: &'a [f64],
 }
@@ -139,6 +144,11 @@ impl Chunks<'_> {
                 } else {
                     block_of(self.f, b)
                 },
+                t: if self.t.is_empty() {
+                    &NO_TORQUE_BLOCK
+                } else {
+                    block_of(self.t, b)
+                },
             },
             substeps,
             dt,
@@ -160,6 +170,7 @@ impl Split for Chunks<'_> {
         let (q0, q1) = self.q.split_at_mut(mid);
         let (u0, u1) = self.u.split_at_mut(4 * mid);
         let (f0, f1) = self.f.split_at((3 * mid).min(self.f.len()));
+        let (t0, t1) = self.t.split_at((3 * mid).min(self.t.len()));
         // The rows stop at the last real instance; `mid` can fall in the padding.
         let (c0, c1) = self.rows.split_at((4 * mid).min(self.rows.len()));
         let a = Chunks {
@@ -171,6 +182,7 @@ impl Split for Chunks<'_> {
             q: q0,
             u: u0,
             f: f0,
+            t: t0,
             rows: c0,
         };
         let b = Chunks {
@@ -182,6 +194,7 @@ impl Split for Chunks<'_> {
             q: q1,
             u: u1,
             f: f1,
+            t: t1,
             rows: c1,
         };
         (a, b)

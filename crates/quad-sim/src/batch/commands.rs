@@ -1,9 +1,11 @@
-//! Motor commands and external forces of a [`QuadBatch`]: set, clip to the speed limit, read.
+//! Motor commands, external forces and torques of a [`QuadBatch`]: set, clip to the speed
+//! limit, read.
 
 use super::blocks::{at, limit_block};
 use super::QuadBatch;
 use crate::dynamics::MAX_SPEED_COEF;
-use crate::error::{check_finite, Result, SimError};
+use crate::dynamics::NO_TORQUE;
+use crate::error::{check_finite, try_vec, Result, SimError};
 use crate::lanes::LANES;
 
 impl QuadBatch {
@@ -21,6 +23,59 @@ impl QuadBatch {
         for (c, v) in f.iter().enumerate() {
             self.force[at(i, c, 3)] = *v;
         }
+    }
+
+    /// Allocates the torque buffer (all [`NO_TORQUE`]) unless it exists; an error naming
+    /// `arg` when it cannot be allocated, with nothing changed.
+    pub(crate) fn reserve_torque(&mut self, arg: &'static str) -> Result<()> {
+        if self.torque.is_empty() {
+            let len = self.force.len();
+            self.torque = try_vec(len, NO_TORQUE[0]).map_err(|_| SimError::OutOfMemory {
+                arg,
+                got: format!("an external torque on {} quadcopters", self.n),
+                bytes: (len * std::mem::size_of::<f64>()) as u128,
+            })?;
+        }
+        Ok(())
+    }
+
+    /// Holds torque `t` (finite) on instance `i` (in range), body frame, N m, the buffer
+    /// reserved unless `t` is zero. Zeros are stored as `-0.0`, which adds exactly nothing.
+    pub(crate) fn put_torque(&mut self, i: usize, t: [f64; 3]) {
+        if self.torque.is_empty() {
+            debug_assert!(t.iter().all(|&v| v == 0.0));
+            return;
+        }
+        for (c, &v) in t.iter().enumerate() {
+            self.torque[at(i, c, 3)] = if v == 0.0 { NO_TORQUE[0] } else { v };
+        }
+    }
+
+    /// Sets the body-frame external torque on instance `i` (N m), held until changed and
+    /// added to the rotors' torque on every physics step; zeros remove it.
+    pub fn set_external_torque(&mut self, i: usize, t: [f64; 3]) -> Result<()> {
+        self.check_env(i)?;
+        check_finite("torque", &t)?;
+        if t.iter().any(|&v| v != 0.0) {
+            self.reserve_torque("torque")?;
+        }
+        self.put_torque(i, t);
+        Ok(())
+    }
+
+    /// True once a torque other than zero was set: the torque buffer exists.
+    #[cfg(test)]
+    pub(crate) fn holds_torque(&self) -> bool {
+        !self.torque.is_empty()
+    }
+
+    /// External torque on instance `i`, body frame, N m (zeros when none is set).
+    pub fn external_torque(&self, i: usize) -> [f64; 3] {
+        if self.torque.is_empty() {
+            return [0.0; 3];
+        }
+        // `+ 0.0` turns the stored `-0.0` back into the zero that was set.
+        std::array::from_fn(|c| self.torque[at(i, c, 3)] + 0.0)
     }
 
     /// Sets the motor command of instance `i` (signed rad/s, clipped to the speed limit).

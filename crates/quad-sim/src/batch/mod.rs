@@ -1,7 +1,8 @@
 //! `QuadBatch`: N quadcopters as struct-of-arrays, stepped in parallel.
 //!
 //! Storage: one contiguous `Vec<f64>` per quantity (position, velocity, rotation, body rates,
-//! motor speeds, battery state of charge, commands, external force, coefficients). Inside each buffer instances are
+//! motor speeds, battery state of charge, commands, external force, coefficients; the
+//! external torque once one is set). Inside each buffer instances are
 //! grouped in blocks of [`LANES`]: component `c` of instance `i` lives at
 //! `((i / LANES) * dim + c) * LANES + i % LANES`, so one component of eight neighbouring
 //! instances is one contiguous SIMD vector. The tail of the last block is padding that holds a
@@ -31,6 +32,7 @@ macro_rules! whole_chunks {
             q: &mut $s.charge,
             u: &mut $s.cmd,
             f: $crate::batch::blocks::forces(&$s.force, $s.any_force),
+            t: &$s.torque,
             rows: $rows,
         }
     };
@@ -92,6 +94,10 @@ pub struct QuadBatch {
     coef: Vec<f64>,
     cmd: Vec<f64>,
     force: Vec<f64>,
+    /// External torque, body frame, N m: empty until a torque other than zero is set (the
+    /// kernels then read a block of [`NO_TORQUE`](crate::dynamics::NO_TORQUE)), then one
+    /// lane-major buffer like `force`, zeros stored as `-0.0` (see `commands.rs`).
+    torque: Vec<f64>,
     time: f64,
     pool: Pool,
 }
@@ -149,6 +155,7 @@ impl QuadBatch {
             coef: vec![0.0; NUM_COEFFS * LANES],
             cmd: len(4)?,
             force: len(3)?,
+            torque: Vec::new(),
             time: 0.0,
             pool: Pool::new(num_threads),
         };
@@ -164,7 +171,7 @@ impl QuadBatch {
     }
 
     /// Bytes of the state, command and force buffers of `n` quadcopters (the padding of
-    /// the last block included), or an error naming `n` when that does not fit in the
+    /// the last block included; an external torque, once set, adds 24 more each), or an error naming `n` when that does not fit in the
     /// address space.
     pub fn state_bytes(n: usize) -> Result<usize> {
         const PER_INSTANCE: usize = STATE_COMPONENTS * std::mem::size_of::<f64>();

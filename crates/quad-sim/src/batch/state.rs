@@ -70,7 +70,8 @@ impl QuadBatch {
     }
 
     /// Starts instance `i` (in range) in state `s`, finite and a rotation, with its motor
-    /// speeds `s.m` as the command and no external force: for the env core's resets, which
+    /// speeds `s.m` as the command and no external force (its external torque is kept: the
+    /// env core holds one through resets): for the env core's resets, which
     /// draw `s` from a validated config. [`set_state`](Self::set_state) checks what it is
     /// given.
     pub(crate) fn put_start(&mut self, i: usize, s: &State<f64>) {
@@ -81,14 +82,15 @@ impl QuadBatch {
         self.charge[i] = 1.0;
     }
 
-    /// Puts instance `i` back to [`QuadBatch::hover_state`] with hover commands, no force and
-    /// a full battery.
+    /// Puts instance `i` back to [`QuadBatch::hover_state`] with hover commands, no force or
+    /// torque and a full battery.
     pub fn reset_env(&mut self, i: usize) -> Result<()> {
         self.check_env(i)?;
         let p = self.params(i).clone();
         self.put_state(i, &Self::hover_state(&p));
         self.put_cmd(i, p.hover_speeds());
         self.put_force(i, [0.0; 3]);
+        self.put_torque(i, [0.0; 3]);
         self.charge[i] = 1.0;
         Ok(())
     }

@@ -15,7 +15,7 @@ pub use super::task::{LandingOptions, TrackOptions};
 use crate::dynamics::Model;
 use crate::error::{Result, SimError};
 use crate::integrator::Integrator;
-use crate::params::{check_motor_scale, QuadParams};
+use crate::params::{check_motor_scale, check_motor_time_constant, QuadParams};
 
 /// Every setting of the environment core (see `docs/env-core.md`). Units are SI; angles in
 /// the config are degrees.
@@ -83,8 +83,9 @@ pub struct EnvConfig {
     pub ground: bool,
     /// Parameter randomization per reset (all zero = off).
     pub domain_randomization: DomainRandomization,
-    /// Overrides the airframe's first-order motor time constant, s.
-    pub motor_time_constant: Option<f64>,
+    /// Overrides the airframe's first-order motor time constants, s, one per motor
+    /// ([`QuadParams::motor_time_constant`]; four equal values for one lag).
+    pub motor_time_constant: Option<[f64; 4]>,
     /// Overrides the airframe's per-motor thrust and torque multipliers
     /// ([`QuadParams::motor_scale`]): a weak or failing rotor that the action map and the
     /// hover commands do not know about.
@@ -423,8 +424,8 @@ impl EnvConfig {
                 return Err(invalid(arg, "a relative half-range in [0, 1)", v));
             }
         }
-        if let Some(tau) = self.motor_time_constant {
-            non_negative("motor_time_constant", tau)?;
+        if let Some(tau) = &self.motor_time_constant {
+            check_motor_time_constant(tau)?;
         }
         if let Some(scale) = &self.motor_scale {
             check_motor_scale(scale)?;

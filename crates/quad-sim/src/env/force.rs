@@ -1,6 +1,11 @@
-//! The external-force hook of the core: a world-frame force per instance, set from outside
-//! (a push, a tether, a payload swinging) and applied on every physics step, added to the
-//! wind force, until it is set again. Resets leave it as it is.
+//! The external-force and external-torque hooks of the core: a world-frame force per
+//! instance, set from outside (a push, a tether, a payload swinging) and applied on every
+//! physics step, added to the wind force, until it is set again; and a body-frame torque
+//! (an off-centre payload, a damaged propeller's imbalance), added to the rotors' torque on
+//! every physics step, held the same way. Resets leave both as they are.
+//!
+//! The torque lives in the batches alone (no wind adds to it, so nothing is rewritten per
+//! step), and only once one other than zero is set.
 
 use super::group::GROUP;
 use super::VecEnvCore;
@@ -41,6 +46,52 @@ impl VecEnvCore {
             }
         }
         Ok(())
+    }
+
+    /// Sets the external torque on every instance, `(n, 3)` row-major, body frame, N m:
+    /// added to the rotors' torque on every physics step of the following env steps, under
+    /// either rotational model, across resets, until set again (zeros remove it). Checked
+    /// (length, finite values) and its storage allocated before anything changes.
+    pub fn set_external_torque(&mut self, torques: &[f64]) -> Result<()> {
+        let n = self.num_envs();
+        Self::check_len(
+            "torques",
+            torques,
+            n * 3,
+            format!("(num_envs, 3) = ({n}, 3)"),
+        )?;
+        let torques = Finite::check("torques", torques)?.values();
+        if torques.iter().any(|&t| t != 0.0) {
+            // Every batch first: a buffer of `-0.0` acts like none, so a failure midway
+            // changes nothing that can be seen.
+            for batch in &mut self.batches {
+                batch.reserve_torque("torques")?;
+            }
+        }
+        for (b, batch) in self.batches.iter_mut().enumerate() {
+            for j in 0..batch.len() {
+                let t = &torques[3 * (b * GROUP + j)..][..3];
+                batch.put_torque(j, [t[0], t[1], t[2]]);
+            }
+        }
+        Ok(())
+    }
+
+    /// The external torque set on every instance ([`VecEnvCore::set_external_torque`]),
+    /// `(n, 3)` row-major into `out`, body frame, N m (zeros when none was set).
+    pub fn external_torques(&self, out: &mut [f64]) -> Result<()> {
+        let n = self.num_envs();
+        Self::check_len("out", out, n * 3, format!("({n}, 3)"))?;
+        for (i, o) in out.chunks_exact_mut(3).enumerate() {
+            o.copy_from_slice(&self.external_torque(i));
+        }
+        Ok(())
+    }
+
+    /// The external torque on instance `i` ([`VecEnvCore::set_external_torque`]), body
+    /// frame, N m (panics when `i >= num_envs`).
+    pub fn external_torque(&self, i: usize) -> [f64; 3] {
+        self.batches[i / GROUP].external_torque(i % GROUP)
     }
 
     /// The external force set on every instance ([`VecEnvCore::set_external_force`]),
@@ -84,5 +135,39 @@ mod tests {
         core.set_external_force(&[0.0; 9]).unwrap();
         assert!(!core.ext_on);
         assert_eq!(core.external_force(1), [0.0; 3]);
+    }
+
+    #[test]
+    fn bad_torques_change_nothing_and_zeros_switch_it_off() {
+        let mut core = VecEnvCore::new(EnvConfig::default(), 3, AutoReset::NextStep, 1).unwrap();
+        let e = core.set_external_torque(&[0.0; 6]).unwrap_err().to_string();
+        assert!(e.starts_with("torques") && e.contains("(3, 3)"), "{e}");
+        let mut t = [0.0; 9];
+        t[4] = f64::INFINITY;
+        let e = core.set_external_torque(&t).unwrap_err().to_string();
+        assert!(e.starts_with("torques") && e.contains("finite"), "{e}");
+        assert!(!core.batches.iter().any(|b| b.holds_torque()));
+        core.set_external_torque(&[0.0; 9]).unwrap();
+        assert!(
+            !core.batches.iter().any(|b| b.holds_torque()),
+            "zeros allocate nothing"
+        );
+        t[4] = -0.5;
+        core.set_external_torque(&t).unwrap();
+        assert_eq!(core.external_torque(1), [0.0, -0.5, 0.0]);
+        let mut out = [9.0; 9];
+        core.external_torques(&mut out).unwrap();
+        assert_eq!(out, t);
+        let mut obs = vec![0.0; 3 * core.obs_dim()];
+        core.reset(Some(1), None, &mut obs).unwrap();
+        assert_eq!(
+            core.external_torque(1),
+            [0.0, -0.5, 0.0],
+            "held through resets"
+        );
+        core.set_external_torque(&[0.0; 9]).unwrap();
+        let mut out = [9.0; 9];
+        core.external_torques(&mut out).unwrap();
+        assert!(out.iter().all(|v| v.to_bits() == 0), "{out:?}");
     }
 }

@@ -20,6 +20,9 @@
 //! The motors and their supply (thrust curve, voltage cap, battery) are options too, off by
 //! default; `motor.rs` gives their equations and sources.
 //!
+//! The motor lag `motor_time_constant` is per motor, so one rotor may lag the others (a worn
+//! or hot motor); four equal values are the single lag of the whole airframe.
+//!
 //! A further option, `motor_scale`, describes a rotor that is weaker (or stronger) than the others: it
 //! multiplies motor `i`'s thrust and reaction torque, i.e. column `i` of the mixer, so it costs
 //! the kernel nothing. The hover speed and the normalized action map ignore it: they describe
@@ -31,8 +34,8 @@ mod presets;
 mod tests;
 mod validate;
 
-pub use validate::check_motor_scale;
 pub(crate) use validate::non_negative;
+pub use validate::{check_motor_scale, check_motor_time_constant};
 
 use crate::error::{Result, SimError};
 use crate::motor::{self, OCV_POINTS};
@@ -125,8 +128,10 @@ pub struct QuadParams {
     pub gravity: f64,
     /// Largest motor speed magnitude, rad/s; commands are clipped to `[-max, max]`.
     pub max_motor_speed: f64,
-    /// First-order motor time constant, s; `0` means motors follow commands instantly.
-    pub motor_time_constant: f64,
+    /// First-order time constant of each motor (1..4, as in [`Layout`]), s; `0` means that
+    /// motor follows its command instantly. The key `motor_time_constant` takes one number
+    /// for all four or four numbers.
+    pub motor_time_constant: [f64; 4],
     /// Linear body-frame drag coefficients `(d1, d2, d3)`, N s/m: `F = -R D R^T v`; `0` = none.
     pub drag: [f64; 3],
     /// Motor arrangement.

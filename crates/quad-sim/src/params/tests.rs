@@ -34,8 +34,17 @@ fn validate_names_the_field() {
         .to_string()
         .starts_with("inertia[2]"));
     let mut p = QuadParams::generic();
-    p.motor_time_constant = -0.1;
-    assert!(p.validate().is_err());
+    p.motor_time_constant = [-0.1; 4];
+    let e = p.validate().unwrap_err().to_string();
+    assert!(e.starts_with("motor_time_constant: expected"), "{e}");
+    p.motor_time_constant = [0.0, 0.02, f64::NAN, 0.08];
+    let e = p.validate().unwrap_err().to_string();
+    assert!(e.starts_with("motor_time_constant[2]: expected"), "{e}");
+    p.motor_time_constant = [0.0, 0.02, 0.06, -0.08];
+    let e = p.validate().unwrap_err().to_string();
+    assert!(e.starts_with("motor_time_constant[3]: expected"), "{e}");
+    p.motor_time_constant = [0.0, 0.02, 0.06, 0.08];
+    p.validate().unwrap();
 }
 
 #[test]

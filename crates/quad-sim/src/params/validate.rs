@@ -41,7 +41,7 @@ impl QuadParams {
         positive("k2", self.k2)?;
         positive("gravity", self.gravity)?;
         positive("max_motor_speed", self.max_motor_speed)?;
-        non_negative("motor_time_constant", self.motor_time_constant)?;
+        check_motor_time_constant(&self.motor_time_constant)?;
         for (i, &v) in self.drag.iter().enumerate() {
             non_negative(["drag[0]", "drag[1]", "drag[2]"][i], v)?;
         }
@@ -109,6 +109,25 @@ pub fn check_motor_scale(scale: &[f64; 4]) -> Result<()> {
                 got: format!("{v}"),
             });
         }
+    }
+    Ok(())
+}
+
+/// Checks a `motor_time_constant` (the airframe field or the env key of that name): four
+/// finite values `>= 0`, s. The error names the key alone when all four are equal (the
+/// scalar form), else the first bad entry, e.g. `motor_time_constant[2]`.
+pub fn check_motor_time_constant(tau: &[f64; 4]) -> Result<()> {
+    const NAMES: [&str; 4] = [
+        "motor_time_constant[0]",
+        "motor_time_constant[1]",
+        "motor_time_constant[2]",
+        "motor_time_constant[3]",
+    ];
+    // Bits, so that four NaNs also count as one scalar.
+    let scalar = tau.iter().all(|v| v.to_bits() == tau[0].to_bits());
+    for (field, &v) in NAMES.into_iter().zip(tau) {
+        let field = if scalar { "motor_time_constant" } else { field };
+        non_negative(field, v, "a finite value >= 0")?;
     }
     Ok(())
 }
