@@ -263,7 +263,7 @@ class VecCore:
     def external_force(self) -> npt.NDArray[np.float64]:
         """(num_envs, 3) float64: the force set per instance (zeros when none)."""
     def set_external_torque(self, torques: _ArrayLike) -> None:
-        """Body-frame torque per instance, N m: (num_envs, 3) or (3,) for all; held till set again."""
+        """Body-frame torque per instance, N m: (num_envs, 3) or (3,) for all; held till set."""
     def external_torque(self) -> npt.NDArray[np.float64]:
         """(num_envs, 3) float64: the torque set per instance (zeros when none)."""
     def params_of(self, i: int) -> dict[str, Any]: ...

@@ -75,7 +75,7 @@ class RefParams:
     k2: float
     gravity: float
     max_motor_speed: float
-    motor_time_constant: float = 0.0
+    motor_time_constant: float | np.ndarray = 0.0
     drag: np.ndarray = field(default_factory=lambda: np.zeros(3))
     layout: str = "plus"
     ground_effect: float = 0.0
@@ -86,6 +86,15 @@ class RefParams:
     def hover_speed(self) -> float:
         """Magnitude of each motor's hover speed, rad/s: ``sqrt(M g / (4 k2))``."""
         return math.sqrt(self.mass * self.gravity / (4.0 * self.k2))
+
+
+def _lags(tau: Any) -> float | np.ndarray:
+    """A motor time constant as given (s): one float for all motors, or four (motors 1..4)."""
+    if tau is None:
+        return 0.0
+    if np.ndim(tau) == 0:
+        return float(tau)
+    return np.asarray(tau, dtype=np.float64).reshape(4)
 
 
 def as_params(params: Any) -> RefParams:
@@ -130,7 +139,7 @@ def as_params(params: Any) -> RefParams:
         k2=float(get("k2")),
         gravity=float(get("gravity")),
         max_motor_speed=float(get("max_motor_speed")),
-        motor_time_constant=0.0 if tau_m is None else float(tau_m),
+        motor_time_constant=_lags(tau_m),
         drag=drag,
         layout=layout,
         ground_effect=float(get("ground_effect") or 0.0),
@@ -225,11 +234,11 @@ def derivative(
         raise ValueError(f"model: expected 'rigid' or 'seed', got {model!r}")
     cmd = np.clip(np.asarray(w_cmd, dtype=np.float64), -p.max_motor_speed, p.max_motor_speed)
     dy = np.zeros(STATE_SIZE)
-    if p.motor_time_constant > 0.0:
-        w = y[W]
-        dy[W] = (cmd - w) / p.motor_time_constant
-    else:
-        w = cmd
+    tau = np.broadcast_to(p.motor_time_constant, (4,))
+    lag = tau > 0.0
+    # A motor without lag follows its command; its state entry is left unused.
+    w = np.where(lag, y[W], cmd)
+    dy[W] = np.where(lag, (cmd - y[W]) / np.where(lag, tau, 1.0), 0.0)
     rot = y[R].reshape(3, 3)
     v = y[V]
     omega = y[OMEGA]
@@ -417,10 +426,11 @@ def simulate_reference(
         y = sol.y[:, -1].copy()
         idx = np.flatnonzero(inside)
         ys[idx] = sol.y.T[np.searchsorted(seg_eval, t_out[idx])]
-        if p.motor_time_constant == 0.0:
+        instant = np.broadcast_to(p.motor_time_constant, (4,)) == 0.0
+        if instant.any():
             for i in idx:
                 w_now = cmd_at(t_out[i]) if w_seg is None else w_seg
-                ys[i, W] = np.clip(w_now, -clip, clip)
+                ys[i, W] = np.where(instant, np.clip(w_now, -clip, clip), ys[i, W])
     return ReferenceResult(
         t=t_out,
         y=ys,

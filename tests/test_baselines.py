@@ -591,6 +591,22 @@ def test_flatness_alone_nearly_meets_corners(name, params):
     assert errors.max() < 0.02, f"corner errors {errors} m"
 
 
+def test_per_motor_lags_are_inverted_motor_by_motor():
+    """With one lag per motor each motor's feed-forward is the one it gets when all four
+    motors share its lag: bitwise, column by column."""
+    lags = (0.0, 0.02, 0.06, 0.08)
+    p = as_params(quad_gym.QuadParams("generic", motor_time_constant=lags))
+    assert p.motor_time_constant == lags
+    assert p.to_dict()["motor_time_constant"] == lags
+    name = sorted(PATTERNS)[0]
+    mixed = flatness_schedule(name, p, control_dt=CONTROL_DT).motor_speeds
+    for i, tau in enumerate(lags):
+        same = flatness_schedule(name, p.replace(motor_time_constant=tau), control_dt=CONTROL_DT)
+        np.testing.assert_array_equal(mixed[:, i], same.motor_speeds[:, i])
+    with pytest.raises(ValueError, match=r"motor_time_constant\[3\]"):
+        p.replace(motor_time_constant=(0.0, 0.0, 0.0, -1.0))
+
+
 @pytest.mark.parametrize("name", sorted(PATTERNS))
 def test_learning_improves_on_flatness_with_drag_and_lag(name):
     p = as_params(DRAGGY)

@@ -134,8 +134,10 @@ def test_per_motor_time_constants_each_lag_their_own_motor():
     w_max = BASE["max_motor_speed"]
     spins = np.sign(quad_gym.QuadParams("generic").hover_speeds())
     want = [w_max - (w_max - wh) * np.exp(-0.01 / t) if t > 0 else w_max for t in LAGS]
-    for kwargs in ({"params": {"preset": "generic", "motor_time_constant": list(LAGS)}},
-                   {"motor_time_constant": np.array(LAGS)}):
+    for kwargs in (
+        {"params": {"preset": "generic", "motor_time_constant": list(LAGS)}},
+        {"motor_time_constant": np.array(LAGS)},
+    ):
         env = gymnasium.make("Quad-v0", **kwargs, **CALM)
         env.reset(seed=0)
         env.step(np.ones(4, np.float32))
@@ -151,15 +153,21 @@ def test_four_equal_time_constants_are_the_scalar_bitwise():
         return [env.step(np.full((4, 4), 0.2, np.float32))[0] for _ in range(10)]
 
     scalar = run(motor_time_constant=0.03)
-    for same in (run(motor_time_constant=[0.03] * 4),
-                 run(params={"preset": "generic", "motor_time_constant": (0.03,) * 4})):
+    for same in (
+        run(motor_time_constant=[0.03] * 4),
+        run(params={"preset": "generic", "motor_time_constant": (0.03,) * 4}),
+    ):
         for a, b in zip(scalar, same, strict=True):
             np.testing.assert_array_equal(a, b)
     assert not np.array_equal(scalar[-1], run(motor_time_constant=[0.03, 0.03, 0.03, 0.06])[-1])
     # The scalar form is what reads back when all four agree.
-    assert QuadVectorEnv(1, motor_time_constant=[0.03] * 4).core.config["motor_time_constant"] == 0.03
+    assert (
+        QuadVectorEnv(1, motor_time_constant=[0.03] * 4).core.config["motor_time_constant"] == 0.03
+    )
     p = quad_gym.QuadParams("generic", motor_time_constant=[0.03] * 4)
-    assert p.motor_time_constant == 0.03 and p == quad_gym.QuadParams("generic", motor_time_constant=0.03)
+    assert p.motor_time_constant == 0.03 and p == quad_gym.QuadParams(
+        "generic", motor_time_constant=0.03
+    )
 
 
 def test_per_motor_time_constants_round_trip():
@@ -180,7 +188,11 @@ def test_per_motor_time_constants_round_trip():
 @pytest.mark.parametrize(
     ("value", "error", "message"),
     [
-        ((0.0, 0.02, -0.06, 0.08), ValueError, r"motor_time_constant\[2\]: expected a finite value >= 0"),
+        (
+            (0.0, 0.02, -0.06, 0.08),
+            ValueError,
+            r"motor_time_constant\[2\]: expected a finite value >= 0",
+        ),
         ((-0.01,) * 4, ValueError, r"motor_time_constant: expected a finite value >= 0"),
         (-0.01, ValueError, r"motor_time_constant: expected a finite value >= 0"),
         ((0.0, 0.02, 0.06), ValueError, r"motor_time_constant: expected 4 numbers, one per motor"),

@@ -106,7 +106,7 @@ def test_sizes_that_cannot_be_allocated_raise_memory_error_not_abort():
 
 def test_outputs_and_per_instance_airframes_are_allocated_fallibly():
     # A batch that fits, then a cap that leaves room for one quantity but not the state dict
-    # (n * 22 values) nor per-instance parameters (n * 760 bytes).
+    # (n * 22 values) nor per-instance parameters (n * 832 bytes).
     lines = run_limited(
         """
         n = 2_000_000

@@ -65,7 +65,8 @@ class VehicleParams:
         gravity: Gravitational acceleration g, m/s^2.
         max_motor_speed: Largest motor speed magnitude w_max, rad/s.
         layout: ``"plus"`` or ``"x"`` (see ``docs/conventions.md``).
-        motor_time_constant: First-order motor lag tau_m, s (0 = none).
+        motor_time_constant: First-order motor lag tau_m, s (0 = none): one float for all
+            motors, or a tuple of four (motors 1..4) for motors that lag differently.
         drag: Linear body-frame drag diagonal D, N s/m, shape (3,).
         ground_effect, rotor_radius, rotor_drag: The air effects of ``quad_gym.QuadParams``
             (None: its default), which the baselines ignore.
@@ -84,7 +85,7 @@ class VehicleParams:
     gravity: float
     max_motor_speed: float
     layout: str
-    motor_time_constant: float = 0.0
+    motor_time_constant: float | tuple[float, float, float, float] = 0.0
     drag: np.ndarray = field(default_factory=lambda: np.zeros(3))
     ground_effect: float | None = None
     rotor_radius: float | None = None
@@ -124,7 +125,10 @@ class VehicleParams:
                 "power_draw": "2 numbers",
             }
             try:
-                if f.name in vector:
+                if f.name == "motor_time_constant" and np.ndim(value) > 0:
+                    # Per motor; the core checks the count.
+                    value = tuple(float(x) for x in value)
+                elif f.name in vector:
                     value = tuple(float(x) for x in value)
                 else:
                     value = float(value)

@@ -16,7 +16,7 @@ systematic steps.
    and torque) are averaged over the period by 3-point Gauss-Legendre quadrature, so
    the held command delivers the same impulse as the continuous feed-forward. A
    first-order motor lag, if the vehicle has one, is inverted as
-   ``w_cmd = w + tau_m dw/dt``.
+   ``w_cmd = w + tau_m dw/dt``, each motor with its own ``tau_m``.
 2. **Iterative learning control** (:func:`fit_open_loop_schedule`). The nominal
    simulator flies the schedule open loop; the position and yaw tracking error is
    projected by least squares onto uniform quintic B-splines (C4, knots
@@ -278,8 +278,10 @@ def _interval_commands(
     mean = 0.5 * np.einsum("q,kqi->ki", _GAUSS_WEIGHTS, rotor)
     mean = np.clip(mean, 0.0, p.max_rotor_thrust())
     speeds = np.sqrt(mean / p.k2)
-    if p.motor_time_constant > 0.0:
-        speeds = speeds + p.motor_time_constant * np.gradient(speeds, control_dt, axis=0)
+    # One lag for all motors, or one per motor (a column each).
+    tau = np.asarray(p.motor_time_constant, dtype=np.float64)
+    if np.any(tau > 0.0):
+        speeds = speeds + tau * np.gradient(speeds, control_dt, axis=0)
     speeds = np.clip(speeds, 0.0, p.max_motor_speed)
     return MOTOR_SPINS * speeds
 

@@ -10,7 +10,7 @@
 //!
 //! Shared parameters: while every instance has the same airframe (no domain randomisation),
 //! the batch keeps one copy of the parameters and one block of coefficients, read by every
-//! block: 760 bytes less per instance and coefficient loads that stay in L1. The first
+//! block: 832 bytes less per instance and coefficient loads that stay in L1. The first
 //! [`QuadBatch::set_params`] with different parameters gives every instance its own copy.
 //! Both layouts hold the same numbers, so trajectories do not depend on which is in use.
 //!
