@@ -29,9 +29,10 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     takeoff_landing") and ``"track"`` (follow a reference
     trajectory over episode time: a figure-8, a circle or a smooth take-off-forward;
     docs/environment.md, "Task track"). Optional realism: domain
-    randomization of the airframe, first-order motor lag, constant wind and gusts, wind
-    over episode time (``wind_schedule``, ``gust_bursts``), an external force
-    (:meth:`set_external_force`), observation noise, action delay and sensor latency
+    randomization of the airframe, first-order motor lag (one for all motors or one per
+    motor), constant wind and gusts, wind over episode time (``wind_schedule``,
+    ``gust_bursts``), an external force (:meth:`set_external_force`) and body torque
+    (:meth:`set_external_torque`), observation noise, action delay and sensor latency
     (``obs_delay``).
 
     ## Action Space

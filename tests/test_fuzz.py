@@ -95,6 +95,7 @@ def snapshot_sim(s: quad_gym.Sim) -> list:
     return [
         *s.get_state().values(),
         s.external_force(),
+        s.external_torque(),
         s.time,
         s.num_threads,
         [s.params_of(i) for i in range(s.n)],
@@ -206,6 +207,9 @@ sim_calls = st.one_of(
     st.tuples(st.just("reset"), st.fixed_dictionaries({}, optional={"env_ids": env_ids})),
     st.tuples(
         st.just("set_external_force"), st.fixed_dictionaries({"force": st.one_of(junk, arrays)})
+    ),
+    st.tuples(
+        st.just("set_external_torque"), st.fixed_dictionaries({"torque": st.one_of(junk, arrays)})
     ),
     st.tuples(st.just("num_threads"), st.fixed_dictionaries({"value": junk})),
 )
@@ -342,6 +346,12 @@ def test_make_vec_raises_clean_errors_and_changes_nothing(
     except Exception as e:
         check_clean(e)
         assert same([*snapshot_core(core), core.external_force()], before)
+    before = [*snapshot_core(core), core.external_torque()]
+    try:
+        env.unwrapped.set_external_torque(force)
+    except Exception as e:
+        check_clean(e)
+        assert same([*snapshot_core(core), core.external_torque()], before)
     env.close()
 
 

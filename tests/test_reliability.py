@@ -157,6 +157,8 @@ def sim_calls(s: quad_gym.Sim) -> dict[str, object]:
         "Sim.step": lambda: s.step(w),
         "Sim.set_external_force": lambda: s.set_external_force([0, 0, 0]),
         "Sim.external_force": s.external_force,
+        "Sim.set_external_torque": lambda: s.set_external_torque([0, 0, 0]),
+        "Sim.external_torque": s.external_torque,
         "Sim.__repr__": lambda: repr(s),
     }
 
