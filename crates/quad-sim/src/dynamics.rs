@@ -381,8 +381,7 @@ mod tests {
 
     #[test]
     fn equal_motor_lags_give_the_one_lag_factor_of_each_motor() {
-        // The single-lag factors as written before the lag was per motor: four equal
-        // entries must keep them bitwise.
+        // Four equal entries give the one-lag factors `exp(-dt / tau)` bitwise.
         let (tau, dt) = (0.03, 0.002);
         let p = QuadParams {
             motor_time_constant: [tau; 4],

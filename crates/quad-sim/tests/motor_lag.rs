@@ -23,7 +23,7 @@ fn speeds(p: &QuadParams, integ: Integrator, cmd: [f64; 4], steps: usize) -> Vec
 }
 
 fn step_command(p: &QuadParams) -> [f64; 4] {
-    // A step up to 90% of the speed limit, each motor in its flight direction.
+    // A step up to near the speed limit, each motor in its flight direction.
     p.hover_speeds()
         .map(|w| 0.9 * p.max_motor_speed * w.signum())
 }

@@ -171,8 +171,8 @@ impl QuadBatch {
     }
 
     /// Bytes of the state, command and force buffers of `n` quadcopters (the padding of
-    /// the last block included; an external torque, once set, adds 24 more each), or an error naming `n` when that does not fit in the
-    /// address space.
+    /// the last block included; an external torque, once set, adds 24 more each), or an
+    /// error naming `n` when that does not fit in the address space.
     pub fn state_bytes(n: usize) -> Result<usize> {
         const PER_INSTANCE: usize = STATE_COMPONENTS * std::mem::size_of::<f64>();
         n.div_ceil(LANES)
