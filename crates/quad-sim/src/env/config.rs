@@ -10,8 +10,8 @@ use super::check::{finite, invalid, non_negative, positive};
 use super::schedule::{check_bursts, check_schedule};
 pub use super::schedule::{GustBurst, WindKnot};
 pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
-use super::task::TaskKind;
 pub use super::task::{LandingOptions, TrackOptions};
+use super::task::{Task, TaskKind};
 use crate::dynamics::Model;
 use crate::error::{Result, SimError};
 use crate::integrator::Integrator;
@@ -357,45 +357,8 @@ impl EnvConfig {
                 return Err(invalid("init_tilt_deg", "an angle in [0, 180] degrees", t));
             }
         }
-        if let Some(w) = &self.waypoints {
-            if self.task != TaskKind::Waypoint {
-                return Err(invalid(
-                    "waypoints",
-                    "None unless task is 'waypoint' (square and takeoff-forward have fixed waypoints)",
-                    format!("{} waypoints with task '{}'", w.len(), self.task),
-                ));
-            }
-            if w.is_empty() || w.len() > MAX_COUNT {
-                return Err(invalid(
-                    "waypoints",
-                    "a (k, 3) list with 1 <= k <= 10000",
-                    format!("{} waypoints", w.len()),
-                ));
-            }
-            if let Some((k, p)) = w
-                .iter()
-                .enumerate()
-                .find(|(_, p)| p.iter().any(|c| !c.is_finite()))
-            {
-                return Err(invalid(
-                    "waypoints",
-                    "finite positions",
-                    format!("{p:?} at index {k}"),
-                ));
-            }
-        }
-        if self.num_waypoints == 0 || self.num_waypoints > MAX_COUNT {
-            return Err(invalid(
-                "num_waypoints",
-                "an integer in 1..=10000",
-                self.num_waypoints,
-            ));
-        }
-        non_negative("waypoint_range", self.waypoint_range)?;
-        positive("waypoint_radius", self.waypoint_radius)?;
-        positive("success_radius", self.success_radius)?;
-        self.track.validate()?;
-        self.landing.validate()?;
+        // The waypoint, hover, track and landing options, in that order.
+        Task::validate_options(self)?;
         for (arg, v) in RewardWeights::ARGS.iter().zip(self.reward.values()) {
             if !(v.is_finite() && v.abs() <= MAX_REWARD_WEIGHT) {
                 return Err(invalid(arg, "a finite weight with |w| <= 1e12", v));

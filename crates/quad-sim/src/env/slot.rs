@@ -7,7 +7,7 @@ use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
 use super::group::Rows;
 use super::latency::ObsDelay;
-use super::task::{LandingMemory, Outcome, Task};
+use super::task::{Contact, Episode, Outcome, Task};
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
@@ -370,38 +370,19 @@ impl Ctx<'_> {
         };
         self.finish(batch, j, slot, rows, k, |slot, rows| {
             let wps = waypoints(self.task, &slot.waypoints);
-            let mut reached = slot.reached as usize;
             let step = slot.step;
-            let out = match (self.task.landing(), contact) {
-                (Some(l), Some(c)) => {
-                    let mut mem = LandingMemory {
-                        hover_reached: slot.hover_reached,
-                        touchdown_max: slot.err2,
-                    };
-                    let out = self.task.evaluate_landing(
-                        l,
-                        s,
-                        step,
-                        &c,
-                        &mut mem,
-                        &slot.a_cur,
-                        &slot.a_prev,
-                    );
-                    slot.hover_reached = mem.hover_reached;
-                    slot.err2 = mem.touchdown_max;
-                    out
-                }
-                _ => self.task.evaluate(
-                    s,
-                    wps,
-                    &mut reached,
-                    step,
-                    &mut slot.err2,
-                    &slot.a_cur,
-                    &slot.a_prev,
-                ),
+            let mut ep = Episode {
+                waypoints: wps,
+                reached: slot.reached as usize,
+                err2: slot.err2,
+                hover_reached: slot.hover_reached,
+                contact: contact.unwrap_or(Contact::NONE),
             };
+            let out = self.task.score(s, step, &mut ep, &slot.a_cur, &slot.a_prev);
+            let reached = ep.reached;
             slot.reached = reached as u32;
+            slot.err2 = ep.err2;
+            slot.hover_reached = ep.hover_reached;
             let mut o = self.task.observe(s, wps, reached, step);
             let distance = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt() as f32;
             self.noise.apply(&mut o, &mut slot.rng);

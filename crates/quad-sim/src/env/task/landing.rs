@@ -16,11 +16,16 @@
 //! the vehicle may dip below it by at most one step's fall before the step's end puts it
 //! back. A touchdown is the first step on the floor after one above it; its speed is the
 //! descent speed `-v_z` at that step's end.
+//!
+//! Its [`TaskModel`] scores with [`Landing::score`], the floor's contact in the episode.
 
+use super::score::{norm2, Scoring};
+use super::start::Draw;
 use super::track::{min_jerk, Reference};
-use super::{norm2, obs_value, representable, Outcome, Task, OBS_STATE_DIM};
+use super::{obs_value, Episode, Outcome, TaskModel, OBS_STATE_DIM, TAKEOFF_START};
 use crate::dynamics::State;
 use crate::env::check::{invalid, positive};
+use crate::env::config::EnvConfig;
 use crate::error::Result;
 
 /// Observation length of task takeoff_landing: hover's 22, the reference velocity and
@@ -109,6 +114,15 @@ pub struct Contact {
     pub touchdown: f64,
 }
 
+impl Contact {
+    /// No contact: in the air, or on a task without a floor.
+    pub const NONE: Contact = Contact {
+        on_floor: false,
+        clamped: false,
+        touchdown: 0.0,
+    };
+}
+
 /// The reference and floor of task takeoff_landing, resolved from its options.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Landing {
@@ -116,17 +130,22 @@ pub struct Landing {
     control_hz: f64,
     /// Ends of the climb, hold and land phases, s.
     ends: [f64; 3],
+    /// The hover point counts as reached within this squared distance, m^2.
+    hover_radius2: f64,
 }
 
 impl Landing {
-    /// The task of `opts`, evaluated at episode step `k` at time `k / control_hz`.
+    /// The task of `opts`, evaluated at episode step `k` at time `k / control_hz`, with the
+    /// default `success_radius` for reaching the hover point.
     pub fn new(opts: &LandingOptions, control_hz: f64) -> Self {
         let c = opts.climb_time;
         let h = c + opts.hold_time;
+        let r = EnvConfig::default().success_radius;
         Self {
             opts: opts.clone(),
             control_hz,
             ends: [c, h, h + opts.land_time],
+            hover_radius2: r * r,
         }
     }
 
@@ -218,19 +237,18 @@ pub struct LandingMemory {
     pub touchdown_max: f32,
 }
 
-impl Task {
-    /// [`Task::evaluate`] for task takeoff_landing at episode step `step` (>= 1), in state
-    /// `s` after the floor made contact `c`: the error is to the reference at the step's
-    /// time, the velocity term on the velocity error, a touchdown costs `touchdown` per m/s
-    /// and one faster than `landing_crash_speed` is a crash (the ground crash is off: the
-    /// floor holds the vehicle). Success: the hover point reached during the hold, every
-    /// touchdown at most `landing_speed`, and, once the reference has landed, on the floor
-    /// within `landing_radius` of the start.
+impl Landing {
+    /// Scores step `step` (>= 1) in state `s` after the floor made contact `c`: the error
+    /// is to the reference at the step's time, the velocity term on the velocity error, a
+    /// touchdown costs `touchdown` per m/s and one faster than `landing_crash_speed` is a
+    /// crash (the ground crash is off: the floor holds the vehicle). Success: the hover
+    /// point reached during the hold, every touchdown at most `landing_speed`, and, once
+    /// the reference has landed, on the floor within `landing_radius` of the start.
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    pub(in crate::env) fn evaluate_landing(
+    pub(in crate::env) fn score(
         &self,
-        l: &Landing,
+        sc: &Scoring,
         s: &State<f64>,
         step: u64,
         c: &Contact,
@@ -238,45 +256,27 @@ impl Task {
         a: &[f64; 4],
         a_prev: &[f64; 4],
     ) -> Outcome {
-        let t = l.time(step);
-        let r = l.reference(t);
+        let t = self.time(step);
+        let r = self.reference(t);
         let e: [f64; 3] = std::array::from_fn(|k| s.p[k] - r.p[k]);
-        if !representable(&e, s) {
-            return Outcome {
-                reward: -self.reward.crash,
-                crashed: true,
-                success: false,
-            };
-        }
-        let e2 = norm2(e);
-        let opts = l.options();
-        let crashed =
-            s.r[8] < self.cos_max_tilt || e2 > self.max_distance2 || c.touchdown > opts.crash_speed;
         let ev: [f64; 3] = std::array::from_fn(|k| s.v[k] - r.v[k]);
-        let w = &self.reward;
-        let mut reward =
-            w.alive - w.pos * e2.sqrt() - w.vel * norm2(ev).sqrt() - w.rate * norm2(s.w).sqrt();
-        let (mut a2, mut d2) = (0.0, 0.0);
-        for k in 0..4 {
-            a2 += a[k] * a[k];
-            let d = a[k] - a_prev[k];
-            d2 += d * d;
-        }
-        reward -= w.action * a2 + w.smooth * d2 + w.touchdown * c.touchdown;
+        let Some(x) = sc.terms(s, e, ev, a, a_prev) else {
+            return sc.unrepresentable();
+        };
+        let opts = &self.opts;
+        let crashed = x.crashed || c.touchdown > opts.crash_speed;
+        let reward = x.shaping - (x.action + sc.weights.touchdown * c.touchdown);
         mem.touchdown_max = mem.touchdown_max.max(c.touchdown as f32);
-        let hover = l.hover_point();
+        let hover = self.hover_point();
         let dh: [f64; 3] = std::array::from_fn(|k| s.p[k] - hover[k]);
-        if t >= l.ends[0] && t <= l.ends[1] && norm2(dh) <= self.success_radius2 {
+        if t >= self.ends[0] && t <= self.ends[1] && norm2(dh) <= self.hover_radius2 {
             mem.hover_reached = true;
         }
-        if crashed {
-            reward -= w.crash;
-        }
-        let landed = t >= l.duration()
+        let landed = t >= self.duration()
             && c.on_floor
             && s.p[0] * s.p[0] + s.p[1] * s.p[1] <= opts.radius * opts.radius;
         Outcome {
-            reward,
+            reward: sc.settle(reward, crashed),
             crashed,
             success: !crashed
                 && mem.hover_reached
@@ -284,18 +284,87 @@ impl Task {
                 && mem.touchdown_max as f64 <= opts.landing_speed,
         }
     }
+}
 
-    /// [`Task::write_obs`] for task takeoff_landing at episode step `step`: the state part
-    /// (its position error to the reference now), the previous action, the reference
-    /// velocity and acceleration now, the (observed) height above the floor and the time
-    /// until the reference lands (0 after).
+impl TaskModel for Landing {
+    const KEYS: &'static [&'static str] = &LandingOptions::KEYS;
+
+    fn validate(cfg: &EnvConfig) -> Result<()> {
+        cfg.landing.validate()
+    }
+
+    /// The hover point counts as reached within `success_radius`.
+    fn from_config(cfg: &EnvConfig) -> Self {
+        Self {
+            hover_radius2: cfg.success_radius * cfg.success_radius,
+            ..Landing::new(&cfg.landing, cfg.control_hz)
+        }
+    }
+
+    /// Off: the floor holds the vehicle.
+    fn ground_crash(_: &EnvConfig) -> bool {
+        false
+    }
+
+    fn obs_dim_of(_: &EnvConfig) -> usize {
+        OBS_DIM_LANDING
+    }
+
+    fn obs_dim(&self) -> usize {
+        OBS_DIM_LANDING
+    }
+
+    fn fixed_waypoints(&self) -> Option<Vec<[f64; 3]>> {
+        Some(vec![TAKEOFF_START])
+    }
+
+    /// At the start with the drawn offset, never below the floor, motors at rest.
+    fn start(&self, d: &Draw, _: [f64; 4]) -> State<f64> {
+        State {
+            p: [d.dp[0], d.dp[1], d.dp[2].max(0.0)],
+            v: d.v,
+            r: d.r,
+            w: d.w,
+            m: [0.0; 4],
+        }
+    }
+
+    #[inline]
+    fn target(&self, _: &[[f64; 3]], _: usize, step: u64) -> [f64; 3] {
+        self.position_at(step)
+    }
+
+    /// [`Landing::score`] with the episode's memory and this step's contact.
+    #[inline]
+    fn evaluate(
+        &self,
+        sc: &Scoring,
+        s: &State<f64>,
+        step: u64,
+        ep: &mut Episode<'_>,
+        a: &[f64; 4],
+        a_prev: &[f64; 4],
+    ) -> Outcome {
+        let mut mem = LandingMemory {
+            hover_reached: ep.hover_reached,
+            touchdown_max: ep.err2,
+        };
+        let out = self.score(sc, s, step, &ep.contact, &mut mem, a, a_prev);
+        (ep.hover_reached, ep.err2) = (mem.hover_reached, mem.touchdown_max);
+        out
+    }
+
+    /// After the shared columns, the reference velocity and acceleration now, the
+    /// (observed) height above the floor and the time until the reference lands (0 after).
     #[inline(never)]
-    pub(super) fn write_landing_obs(
-        l: &Landing,
+    fn write_obs(
+        &self,
         row: &mut [f32],
         copy: &mut [f32],
         state_part: &[f64; OBS_STATE_DIM],
         prev_action: [f32; 4],
+        _: &[[f64; 3]],
+        _: usize,
         step: u64,
     ) {
         let row = &mut row[..OBS_DIM_LANDING];
@@ -303,15 +372,15 @@ impl Task {
             *o = obs_value(x);
         }
         row[OBS_STATE_DIM..OBS_STATE_DIM + 4].copy_from_slice(&prev_action);
-        let t = l.time(step);
-        let r = l.reference(t);
+        let t = self.time(step);
+        let r = self.reference(t);
         for c in 0..3 {
             row[22 + c] = obs_value(r.v[c]);
             row[25 + c] = obs_value(r.a[c]);
         }
         // From the observed error, so noise on the position shows here too.
         row[28] = obs_value(state_part[2] + r.p[2]);
-        row[29] = (l.duration() - t).max(0.0) as f32;
+        row[29] = (self.duration() - t).max(0.0) as f32;
         if !copy.is_empty() {
             copy[..OBS_DIM_LANDING].copy_from_slice(row);
         }

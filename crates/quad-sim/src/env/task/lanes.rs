@@ -3,7 +3,9 @@
 //! loops the compiler vectorises (built for AVX2 when the CPU has it, without FMA), so that
 //! every lane is bitwise what the scalar path gives its instance.
 
-use super::{obs_value, Task, TaskKind, OBS_STATE_DIM};
+use super::hover::Hover;
+use super::score::{add_motor, Scoring};
+use super::{obs_value, Model, Task, OBS_STATE_DIM};
 use crate::batch::StateBlock;
 use crate::lanes::LANES;
 
@@ -34,8 +36,8 @@ pub(in crate::env) struct HoverLanes<'a> {
 }
 
 /// Per lane, the sums of squares of this normalized action `a` and of its change from
-/// `a_prev` (both component-major, `[c][l]`), summed motor by motor in [`Task::evaluate`]'s
-/// order, lanes innermost so that the loop vectorises.
+/// `a_prev` (both component-major, `[c][l]`), summed motor by motor as the scalar path sums
+/// them ([`add_motor`]), lanes innermost so that the loop vectorises.
 #[inline(always)]
 pub(in crate::env) fn action_sums(
     a: &[[f64; LANES]; 4],
@@ -44,9 +46,7 @@ pub(in crate::env) fn action_sums(
     let (mut a2, mut d2) = ([0.0; LANES], [0.0; LANES]);
     for c in 0..4 {
         for l in 0..LANES {
-            a2[l] += a[c][l] * a[c][l];
-            let d = a[c][l] - a_prev[c][l];
-            d2[l] += d * d;
+            add_motor(&mut a2[l], &mut d2[l], a[c][l], a_prev[c][l]);
         }
     }
     (a2, d2)
@@ -55,42 +55,55 @@ pub(in crate::env) fn action_sums(
 impl Task {
     /// True when [`Task::score_hover_block`] applies: task hover.
     pub(in crate::env) fn lane_scoring(&self) -> bool {
-        self.kind == TaskKind::Hover
+        matches!(self.model, Model::Hover(_))
     }
 
-    /// Scores and observes one block of hover instances (see [`HoverLanes`]).
+    /// Scores and observes one block of hover instances (see [`HoverLanes`]); nothing on
+    /// the other tasks ([`Task::lane_scoring`]).
     #[inline]
     pub(in crate::env) fn score_hover_block(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
+        if let Model::Hover(h) = &self.model {
+            h.score_block(&self.scoring, x, out)
+        }
+    }
+}
+
+impl Hover {
+    /// Scores and observes one block of instances (see [`HoverLanes`]) with the shared
+    /// terms of `sc`.
+    #[inline]
+    fn score_block(&self, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked just above).
-            unsafe { self.score_hover_block_avx2(x, out) };
+            unsafe { self.score_block_avx2(sc, x, out) };
             return;
         }
-        self.score_hover_block_body(x, out)
+        self.score_block_body(sc, x, out)
     }
 
-    /// [`Task::score_hover_block`] compiled for AVX2, as the physics kernel is. No FMA, so
-    /// the results are bitwise those of the portable build.
+    /// [`Hover::score_block`] compiled for AVX2, as the physics kernel is. No FMA, so the
+    /// results are bitwise those of the portable build.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn score_hover_block_avx2(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
-        self.score_hover_block_body(x, out)
+    unsafe fn score_block_avx2(&self, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
+        self.score_block_body(sc, x, out)
     }
 
-    /// The rare part of [`Task::score_hover_block`], for a block with a non-finite value or
-    /// one beyond f32's range in its observation: the lanes with such a value (a state the
-    /// observation cannot represent, [`super::representable`]) scored as a crash with reward
-    /// `-crash`, as [`Task::evaluate`] scores them, then the observation's non-finite values
+    /// The rare part of [`Hover::score_block`], for a block with a non-finite value or one
+    /// beyond f32's range in its observation: the lanes with such a value (a state the
+    /// observation cannot represent, [`super::representable`]) scored as the scalar path
+    /// scores them ([`Scoring::unrepresentable`]), then the observation's non-finite values
     /// set to 0 ([`obs_value`]). Out of line, so that the common path stays branch-free.
     #[cold]
     #[inline(never)]
-    fn score_rare_lanes(&self, out: &mut HoverBlock) {
+    fn score_rare_lanes(sc: &Scoring, out: &mut HoverBlock) {
         for l in 0..LANES {
             if !out.obs.iter().fold(true, |ok, row| ok & row[l].is_finite()) {
-                out.reward[l] = -self.reward.crash;
-                out.crashed[l] = true;
-                out.success[l] = false;
+                let o = sc.unrepresentable();
+                out.reward[l] = o.reward;
+                out.crashed[l] = o.crashed;
+                out.success[l] = o.success;
             }
         }
         for v in out.obs.iter_mut().flatten() {
@@ -98,17 +111,16 @@ impl Task {
         }
     }
 
-    /// The body of [`Task::score_hover_block`]: branch-free loops over the lanes.
+    /// The body of [`Hover::score_block`]: branch-free loops over the lanes, each lane's
+    /// reward and crash from the scalar path's functions ([`Scoring`]).
     #[inline(always)]
-    fn score_hover_block_body(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
+    fn score_block_body(&self, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
         let HoverLanes { a2, d2, state } = x;
         let StateBlock { p, v, r, w } = state;
-        let t = self.start;
-        let k = &self.reward;
+        let t = self.target;
         let at = |x: &[f64], c: usize, l: usize| x[c * LANES + l];
-        let norm = |x: &[f64], l: usize| {
-            (at(x, 0, l) * at(x, 0, l) + at(x, 1, l) * at(x, 1, l) + at(x, 2, l) * at(x, 2, l))
-                .sqrt()
+        let norm2 = |x: &[f64], l: usize| {
+            at(x, 0, l) * at(x, 0, l) + at(x, 1, l) * at(x, 1, l) + at(x, 2, l) * at(x, 2, l)
         };
         // Plain loops, not nested `array::from_fn`: that became an out-of-line call built
         // without AVX2, whose result was read back through memory (a quarter of this time).
@@ -145,29 +157,21 @@ impl Task {
         }
         for l in 0..LANES {
             e2[l] = e[0][l] * e[0][l] + e[1][l] * e[1][l] + e[2][l] * e[2][l];
-            reward[l] = k.alive - k.pos * e2[l].sqrt() - k.vel * norm(v, l) - k.rate * norm(w, l);
+            reward[l] = sc.shaping(e2[l], norm2(v, l), norm2(w, l));
         }
         for l in 0..LANES {
-            reward[l] -= k.action * a2[l] + k.smooth * d2[l];
+            reward[l] -= sc.action_cost(a2[l], d2[l]);
         }
         for l in 0..LANES {
-            // `|`, not `||`: no branches, so the loop vectorises.
-            let crashed = (self.ground & (at(p, 2, l) < 0.0))
-                | (at(r, 8, l) < self.cos_max_tilt)
-                | (e2[l] > self.max_distance2);
-            let scored = if crashed {
-                reward[l] - k.crash
-            } else {
-                reward[l]
-            };
-            out.reward[l] = scored;
+            let crashed = sc.crashed(at(p, 2, l), at(r, 8, l), e2[l]);
+            out.reward[l] = sc.settle(reward[l], crashed);
             out.crashed[l] = crashed;
             out.success[l] = !crashed & (e2[l] <= self.success_radius2);
             out.distance[l] = e2[l].sqrt() as f32;
         }
         // Last, so that nothing above depends on a branch (the loops stay vectorised).
         if !z32.iter().fold(true, |ok, &z| ok & (z == 0.0)) {
-            self.score_rare_lanes(out);
+            Self::score_rare_lanes(sc, out);
         }
     }
 }

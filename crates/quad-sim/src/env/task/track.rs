@@ -1,6 +1,6 @@
 //! Task track: follow a reference trajectory given in closed form over episode time, its
 //! options (config keys `trajectory`, `trajectory_period`, `trajectory_size`, `lookahead`,
-//! `track_success_rms`), its observation columns and its scoring.
+//! `track_success_rms`), its observation columns and its scoring ([`TaskModel`]).
 //!
 //! References, with `C` the config's `target`, `A` the size, `T` the period and
 //! `theta = 2 pi t / T` (docs/environment.md states the same formulas):
@@ -14,10 +14,13 @@
 //!
 //! Velocity and acceleration are the exact time derivatives of the position.
 
-use super::{norm2, obs_value, representable, Outcome, Task, OBS_STATE_DIM};
+use super::score::{norm2, Scoring};
+use super::start::Draw;
+use super::{obs_value, Episode, Outcome, TaskModel, OBS_STATE_DIM};
 use super::{TAKEOFF_START, TAKEOFF_WAYPOINTS};
 use crate::dynamics::State;
 use crate::env::check::{invalid, positive};
+use crate::env::config::EnvConfig;
 use crate::error::{Result, SimError};
 use std::f64::consts::PI;
 use std::fmt;
@@ -289,82 +292,98 @@ impl Track {
     }
 }
 
-impl Task {
-    /// [`Task::evaluate`] for task track at episode step `step` (>= 1): the error is to the
-    /// reference at that step's time, the velocity term is on the velocity error, `err2`
-    /// accumulates the squared position error, and success is an RMS error so far within
-    /// `track_success_rms` without a crash.
-    // Out of line, so that the other tasks' inlined scoring stays as it was.
-    #[inline(never)]
-    pub(super) fn evaluate_track(
-        &self,
-        track: &Track,
-        s: &State<f64>,
-        step: u64,
-        err2: &mut f32,
-        a: &[f64; 4],
-        a_prev: &[f64; 4],
-    ) -> Outcome {
-        let r = track.reference(track.time(step));
-        let e: [f64; 3] = std::array::from_fn(|c| s.p[c] - r.p[c]);
-        if !representable(&e, s) {
-            return Outcome {
-                reward: -self.reward.crash,
-                crashed: true,
-                success: false,
-            };
-        }
-        let e2 = norm2(e);
-        let crashed =
-            (self.ground && s.p[2] < 0.0) || s.r[8] < self.cos_max_tilt || e2 > self.max_distance2;
-        let ev: [f64; 3] = std::array::from_fn(|c| s.v[c] - r.v[c]);
-        let w = &self.reward;
-        let mut reward =
-            w.alive - w.pos * e2.sqrt() - w.vel * norm2(ev).sqrt() - w.rate * norm2(s.w).sqrt();
-        let (mut a2, mut d2) = (0.0, 0.0);
-        for k in 0..4 {
-            a2 += a[k] * a[k];
-            let d = a[k] - a_prev[k];
-            d2 += d * d;
-        }
-        reward -= w.action * a2 + w.smooth * d2;
-        *err2 += e2 as f32;
-        if crashed {
-            reward -= w.crash;
-        }
-        Outcome {
-            reward,
-            crashed,
-            success: !crashed && track.within_rms(*err2, step),
+impl TaskModel for Track {
+    const KEYS: &'static [&'static str] = &TrackOptions::KEYS;
+
+    fn validate(cfg: &EnvConfig) -> Result<()> {
+        cfg.track.validate()
+    }
+
+    fn from_config(cfg: &EnvConfig) -> Self {
+        Track::new(&cfg.track, cfg.target, cfg.control_hz)
+    }
+
+    fn obs_dim_of(cfg: &EnvConfig) -> usize {
+        cfg.track.obs_dim()
+    }
+
+    fn obs_dim(&self) -> usize {
+        Track::obs_dim(self)
+    }
+
+    fn fixed_waypoints(&self) -> Option<Vec<[f64; 3]>> {
+        Some(vec![self.reference(0.0).p])
+    }
+
+    /// On the reference: at its start, with its start velocity added.
+    fn start(&self, d: &Draw, hover_speeds: [f64; 4]) -> State<f64> {
+        let r0 = self.reference(0.0);
+        State {
+            v: std::array::from_fn(|c| r0.v[c] + d.v[c]),
+            ..d.about(r0.p, hover_speeds)
         }
     }
 
-    /// [`Task::write_obs`] for task track at episode step `step`: the state part (its
-    /// position error to the reference now), the previous action, the reference velocity now
-    /// and, per lookahead time `tau`, the reference position at `t + tau` minus the
-    /// (observed) position and the reference velocity at `t + tau`.
+    #[inline]
+    fn target(&self, _: &[[f64; 3]], _: usize, step: u64) -> [f64; 3] {
+        self.position_at(step)
+    }
+
+    /// The error is to the reference at the step's time, the velocity term is on the
+    /// velocity error, `err2` accumulates the squared position error, and success is an RMS
+    /// error so far within `track_success_rms` without a crash.
+    // Out of line, so that the other tasks' inlined scoring stays as it was.
     #[inline(never)]
-    pub(super) fn write_track_obs(
-        track: &Track,
+    fn evaluate(
+        &self,
+        sc: &Scoring,
+        s: &State<f64>,
+        step: u64,
+        ep: &mut Episode<'_>,
+        a: &[f64; 4],
+        a_prev: &[f64; 4],
+    ) -> Outcome {
+        let r = self.reference(self.time(step));
+        let e: [f64; 3] = std::array::from_fn(|c| s.p[c] - r.p[c]);
+        let ev: [f64; 3] = std::array::from_fn(|c| s.v[c] - r.v[c]);
+        let Some(x) = sc.terms(s, e, ev, a, a_prev) else {
+            return sc.unrepresentable();
+        };
+        ep.err2 += x.e2 as f32;
+        Outcome {
+            reward: sc.settle(x.shaping - x.action, x.crashed),
+            crashed: x.crashed,
+            success: !x.crashed && self.within_rms(ep.err2, step),
+        }
+    }
+
+    /// After the shared columns, the reference velocity now and, per lookahead time `tau`,
+    /// the reference position at `t + tau` minus the (observed) position and the reference
+    /// velocity at `t + tau`.
+    #[inline(never)]
+    fn write_obs(
+        &self,
         row: &mut [f32],
         copy: &mut [f32],
         state_part: &[f64; OBS_STATE_DIM],
         prev_action: [f32; 4],
+        _: &[[f64; 3]],
+        _: usize,
         step: u64,
     ) {
-        let d = track.obs_dim();
+        let d = Track::obs_dim(self);
         let row = &mut row[..d];
         for (o, &x) in row.iter_mut().zip(state_part) {
             *o = obs_value(x);
         }
         row[OBS_STATE_DIM..OBS_STATE_DIM + 4].copy_from_slice(&prev_action);
-        let t = track.time(step);
-        let now = track.reference(t);
+        let t = self.time(step);
+        let now = self.reference(t);
         for c in 0..3 {
             row[OBS_STATE_DIM + 4 + c] = obs_value(now.v[c]);
         }
-        for (i, &tau) in track.lookahead.iter().enumerate() {
-            let r = track.reference(t + tau);
+        for (i, &tau) in self.lookahead.iter().enumerate() {
+            let r = self.reference(t + tau);
             let col = OBS_DIM_TRACK_BASE + LOOKAHEAD_COLUMNS * i;
             for c in 0..3 {
                 // From the observed error `p - r(t)`, so noise on the position shows here too.
