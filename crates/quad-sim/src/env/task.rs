@@ -1,8 +1,8 @@
 //! Tasks: hover, waypoint, square, takeoff-forward, track and takeoff_landing. Each task is
-//! one module under `task/` implementing [`TaskModel`]: its config keys and their checks,
+//! one module under `task/` implementing `TaskModel`: its config keys and their checks,
 //! its start state, its target at a step, its scoring (reward, crash, success) and its
 //! observation row. The reward and crash arithmetic they share is `task/score.rs`, the start
-//! draw they share `task/start.rs`. A [`Task`] holds the model of its kind ([`Model`]) and
+//! draw they share `task/start.rs`. A [`Task`] holds the model of its kind (`Model`) and
 //! dispatches to it with a `match`, so each call inlines into the step. Step-limit
 //! truncation and autoreset live in the core.
 //!
@@ -399,7 +399,7 @@ impl Task {
     /// waypoint task, reaching the current target pays the bonus and advances `reached`;
     /// reward and crash distance use the target the step was flying to, so reaching a
     /// waypoint never ends the episode by itself. Task takeoff_landing is scored as on a
-    /// step without floor contact ([`Task::evaluate_landing`] takes one).
+    /// step without floor contact (the core passes each step's contact).
     /// A state the observation cannot represent ([`representable`]: a non-finite value, or
     /// one beyond f32's range, as after the simulation diverged) is a crash with reward
     /// `-crash`: its shaping terms may overflow, and its observation would read 0.

@@ -136,7 +136,7 @@ pub(crate) fn action_sums(a: &[f64; 4], a_prev: &[f64; 4]) -> (f64, f64) {
 
 /// Whether the observation's state part (position error `e`, velocity, rotation, body
 /// rates of `s`) holds only values finite in f32: what the tasks score as a crash when not
-/// ([`Scoring::unrepresentable`]), and the block path finds from the f32 values themselves.
+/// (`Scoring::unrepresentable`), and the block path finds from the f32 values themselves.
 #[inline(always)]
 pub fn representable(e: &[f64; 3], s: &State<f64>) -> bool {
     // Plain loops rather than an iterator chain, whose `fold` LLVM may leave out of line

@@ -79,3 +79,46 @@ fn reaching_a_waypoint_pays_and_advances() {
     assert_eq!(reached, 1);
     assert!(o.reward < 1.0);
 }
+
+#[test]
+fn every_task_key_is_a_config_key() {
+    for kind in [
+        TaskKind::Hover,
+        TaskKind::Waypoint,
+        TaskKind::Square,
+        TaskKind::TakeoffForward,
+        TaskKind::Track,
+        TaskKind::TakeoffLanding,
+    ] {
+        let keys = Task::keys_of(kind);
+        assert!(!keys.is_empty(), "{kind}");
+        for k in keys {
+            assert!(EnvConfig::KEYS.contains(k), "{kind}: {k}");
+        }
+        let cfg = EnvConfig::for_task(kind);
+        assert_eq!(Task::new(&cfg).obs_dim(), Task::obs_dim_of(&cfg), "{kind}");
+    }
+}
+
+#[test]
+fn the_public_evaluate_scores_takeoff_landing_without_contact() {
+    let cfg = EnvConfig::for_task(TaskKind::TakeoffLanding);
+    let task = Task::new(&cfg);
+    let l = task.landing().unwrap().clone();
+    let s = task.sample_start(&mut stream(2, 0), [0.0; 4]);
+    let (a, a_prev) = ([0.1, -0.2, 0.3, 0.0], [0.0, 0.1, 0.0, -0.1]);
+    let (mut reached, mut err2) = (0, 0.0);
+    let out = task.evaluate(
+        &s,
+        &[TAKEOFF_START],
+        &mut reached,
+        7,
+        &mut err2,
+        &a,
+        &a_prev,
+    );
+    let mut mem = LandingMemory::default();
+    let want = task.evaluate_landing(&l, &s, 7, &Contact::NONE, &mut mem, &a, &a_prev);
+    assert_eq!(out.reward.to_bits(), want.reward.to_bits());
+    assert_eq!((out.crashed, out.success), (want.crashed, want.success));
+}
