@@ -29,7 +29,6 @@ use hover::Hover;
 pub use landing::{Contact, Landing, LandingMemory, LandingOptions, OBS_DIM_LANDING};
 pub(super) use lanes::{action_sums, HoverBlock, HoverLanes};
 pub use score::representable;
-// What the unit tests reach through `super::*`.
 use score::Scoring;
 pub use start::attitude;
 use start::{Draw, StartRanges};
@@ -42,6 +41,7 @@ pub use waypoint::{
     SQUARE_START, SQUARE_WAYPOINTS, TAKEOFF_START, TAKEOFF_WAYPOINTS, WAYPOINT_BOX_CENTRE,
     WAYPOINT_MIN_Z,
 };
+// What the unit tests reach through `super::*`.
 #[cfg(test)]
 use {super::config::RewardWeights, score::norm2};
 
