@@ -9,6 +9,8 @@ use super::action::ActionMap;
 use super::config::{ActionMode, AutoReset};
 use super::group::{BlockOut, Rows};
 use super::slot::{Ctx, Slot};
+#[cfg(target_arch = "x86_64")]
+use super::task::add_motor;
 use super::task::{action_sums, HoverBlock, HoverLanes, Outcome, OBS_DIM_HOVER, OBS_STATE_DIM};
 use crate::batch::QuadBatch;
 use crate::error::Result;
@@ -221,9 +223,41 @@ fn write_obs_block(h: &HoverBlock, oa: &[[f32; LANES]; 4], rows: &mut [f32]) {
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{AutoReset, BlockActions, Ctx, QuadBatch, Slot, THRUST_SIGN};
+    use super::{add_motor, AutoReset, BlockActions, Ctx, QuadBatch, Slot, THRUST_SIGN};
     use super::{HoverBlock, LANES, OBS_DIM_HOVER, OBS_STATE_DIM};
     use std::arch::x86_64::*;
+    use std::ops::{Add, Mul, Sub};
+
+    /// Four f64 lanes in one register, with the operators the shared reward functions use.
+    #[derive(Clone, Copy)]
+    struct F64x4(__m256d);
+
+    impl Add for F64x4 {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            // SAFETY: an `F64x4` exists only inside this module's AVX2 functions.
+            Self(unsafe { _mm256_add_pd(self.0, o.0) })
+        }
+    }
+
+    impl Sub for F64x4 {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            // SAFETY: as in `add`.
+            Self(unsafe { _mm256_sub_pd(self.0, o.0) })
+        }
+    }
+
+    impl Mul for F64x4 {
+        type Output = Self;
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            // SAFETY: as in `add`.
+            Self(unsafe { _mm256_mul_pd(self.0, o.0) })
+        }
+    }
 
     /// Four rows of four transposed: `out[c][l] = rows[l][c]`.
     #[inline]
@@ -304,8 +338,8 @@ mod avx2 {
                 _mm256_storeu_pd(u.as_mut_ptr().add(c * LANES + 4), clip(hi[c], lim_hi));
             }
         }
-        // The action terms of the reward from the transposed actions, motor by motor as
-        // `action_sums` adds them (`0 + a0^2` is `a0^2`), and the action in observation units.
+        // The action terms of the reward from the transposed actions, four lanes to a
+        // register, by the scalar path's function, and the action in observation units.
         let halves = [
             (
                 transpose4([a[0], a[1], a[2], a[3]]),
@@ -317,13 +351,11 @@ mod avx2 {
             ),
         ];
         for (h, (ta, tp)) in halves.into_iter().enumerate() {
-            let d0 = _mm256_sub_pd(ta[0], tp[0]);
-            let (mut a2, mut d2) = (_mm256_mul_pd(ta[0], ta[0]), _mm256_mul_pd(d0, d0));
-            for c in 1..4 {
-                a2 = _mm256_add_pd(a2, _mm256_mul_pd(ta[c], ta[c]));
-                let d = _mm256_sub_pd(ta[c], tp[c]);
-                d2 = _mm256_add_pd(d2, _mm256_mul_pd(d, d));
+            let (mut a2, mut d2) = (F64x4(zero), F64x4(zero));
+            for c in 0..4 {
+                add_motor(&mut a2, &mut d2, F64x4(ta[c]), F64x4(tp[c]));
             }
+            let (a2, d2) = (a2.0, d2.0);
             // SAFETY: `a2`, `d2` hold 8 f64 and `obs_action[c]` 8 f32; half `h` is lanes
             // `4 h .. 4 h + 4`.
             unsafe {

@@ -28,6 +28,7 @@ mod waypoint;
 use hover::Hover;
 pub use landing::{Contact, Landing, LandingMemory, LandingOptions, OBS_DIM_LANDING};
 pub(super) use lanes::{action_sums, HoverBlock, HoverLanes};
+pub(super) use score::add_motor;
 pub use score::representable;
 use score::Scoring;
 pub use start::attitude;

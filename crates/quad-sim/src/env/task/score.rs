@@ -8,6 +8,7 @@
 use super::Outcome;
 use crate::dynamics::State;
 use crate::env::config::{EnvConfig, RewardWeights};
+use std::ops::{Add, Mul, Sub};
 
 /// The shared reward weights and crash limits of a task, resolved from its config.
 #[derive(Debug, Clone)]
@@ -115,13 +116,22 @@ impl Scoring {
     }
 }
 
+/// The arithmetic of the action terms: f64 on the scalar path and in the lane loops, a
+/// register of lanes where the block path sums them (`block.rs`).
+pub(crate) trait Arith:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self>
+{
+}
+
+impl<T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T>> Arith for T {}
+
 /// Adds one motor's terms to the sums of squares of the action (`a2`, from `a`) and of its
 /// change (`d2`, from `a - a_prev`).
 #[inline(always)]
-pub(crate) fn add_motor(a2: &mut f64, d2: &mut f64, a: f64, a_prev: f64) {
-    *a2 += a * a;
+pub(crate) fn add_motor<T: Arith>(a2: &mut T, d2: &mut T, a: T, a_prev: T) {
+    *a2 = *a2 + a * a;
     let d = a - a_prev;
-    *d2 += d * d;
+    *d2 = *d2 + d * d;
 }
 
 /// The sums of squares of the action `a` and of its change from `a_prev`, motor by motor.
