@@ -211,3 +211,75 @@ def test_c_sizes_names_its_target_and_the_missing_cross_compiler(tmp_path, monke
     monkeypatch.setattr(export_c, "arm_compiler", lambda: None)
     with pytest.raises(RuntimeError, match="apt install gcc-arm-none-eabi"):
         ex.c_sizes(tmp_path / "policy.c", tmp_path, "cortex-m4")
+
+
+@pytest.fixture(scope="module")
+def held():
+    """An untrained hover_fast policy with heading hold (heading frame on, target 1.2 rad),
+    its first layer scaled on the heading columns so that they move the commands, and
+    2,000 observations of its own episodes."""
+    import torch
+    from gymnasium import spaces
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    from train.config import load_config
+    from train.policy import policy_kwargs
+
+    config = load_config("hover_fast", {"heading_hold": 0.5, "heading_target": 1.2})
+    assert config["heading_frame"]
+    dim = 22 + 8
+    torch.manual_seed(0)
+    net = ActorCriticPolicy(
+        spaces.Box(-np.inf, np.inf, (dim,), np.float32),
+        spaces.Box(-1.0, 1.0, (4,), np.float32),
+        lambda _: 0.0,
+        **policy_kwargs(config.get("policy", {})),
+    )
+    with torch.no_grad():
+        net.mlp_extractor.policy_net[0].weight[:, -2:] *= 20.0
+        net.action_net.weight.mul_(50.0)
+    net.set_training_mode(False)
+    policy = Policy(net, np.zeros(dim), np.full(dim, 0.25), config=config)
+    assert policy.interface.extra_dims() == 8
+    return policy, ex.episode_inputs(policy, 2000, num_envs=20, seed=7)
+
+
+def test_a_heading_hold_policy_exports_and_its_pipeline_matches(held, tmp_path):
+    """The C network and ONNX match torch on the policy's episodes; policy_observe gives
+    the interface's inputs, heading columns included, and policy_step its commands."""
+    policy, episodes = held
+    c_path, h_path, info = ex.to_c(policy, tmp_path)
+    assert info["obs_dim"] == 30 and info["env_obs_dim"] == 22
+    assert "float heading_target;" in h_path.read_text()
+    ex.compile_c(c_path, tmp_path / "policy.o", "-pedantic", "-c")
+    built = ex.CPolicy(c_path, tmp_path)
+    inputs = _inputs(episodes)
+    want = ex.reference_actions(policy, inputs)
+    assert np.max(np.abs(built.eval(inputs) - want)) <= 1e-5
+    assert np.ptp(want) > 0.5
+    observed = built.fly(episodes, observe=True)
+    assert np.max(np.abs(observed - episodes.inputs)) <= 1e-5
+    heading = episodes.inputs[..., -2:]
+    assert np.ptp(heading[..., 0]) > 1.0 and np.ptp(heading[..., 1]) > 1.0
+    commands = built.fly(episodes)
+    w_max = policy.interface.w_max
+    assert np.max(np.abs(commands - episodes.commands)) <= 1e-4 * w_max
+    pytest.importorskip("onnxruntime")
+    got = ex.onnx_actions(ex.to_onnx(policy, tmp_path / "policy.onnx"), inputs)
+    assert np.max(np.abs(got - want)) <= 1e-5
+
+
+def test_the_exported_heading_target_is_the_interfaces(held, tmp_path):
+    """A target set on the deployed policy's interface is the one the C file holds: the
+    inputs of episodes flown with it match, and differ from the config's target."""
+    policy, old = held
+    policy.interface.heading_target = -0.4
+    try:
+        episodes = ex.episode_inputs(policy, 400, num_envs=20, seed=7)
+        c_path, _, _ = ex.to_c(policy, tmp_path)
+    finally:
+        policy.interface.heading_target = 1.2
+    observed = ex.CPolicy(c_path, tmp_path).fly(episodes, observe=True)
+    assert np.max(np.abs(observed - episodes.inputs)) <= 1e-5
+    steps = episodes.inputs.shape[0]
+    assert np.max(np.abs(observed[..., -2:] - old.inputs[:steps, :, -2:])) > 0.5

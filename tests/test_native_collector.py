@@ -41,6 +41,17 @@ VARIANTS = {
         },
     ),
     "no_normalisation": ("waypoint", {"normalize": {"norm_obs": False, "norm_reward": False}}),
+    "heading_hold_frame_target_bonus": (
+        "hover_fast",
+        {
+            "heading_frame": True,
+            "heading_hold": 0.3,
+            "heading_target": 2.5,
+            "precision_bonus": 1.0,
+            "precision_radius": 0.2,
+        },
+    ),
+    "heading_hold_waypoint": ("waypoint_fast", {"heading_hold": 1.0, "heading_target": -1.0}),
 }
 
 
@@ -211,6 +222,8 @@ def _collector(**changes):
         "integral_radius": 0.0,
         "precision_bonus": 0.0,
         "precision_radius": 0.05,
+        "heading_hold": 0.0,
+        "heading_target": 0.0,
         "low": [-1.0] * 4,
         "high": [1.0] * 4,
     }
@@ -228,6 +241,9 @@ def _collector(**changes):
         ({"spins": [1.0, -1.0]}, ValueError, "^spins: expected 4 numbers, got 2"),
         ({"gravity": float("nan")}, ValueError, "^gravity: expected a finite number"),
         ({"nominal": None}, ValueError, "^acceleration: 'external' needs nominal"),
+        ({"heading_hold": -0.5}, ValueError, "^heading_hold: expected a finite weight >= 0"),
+        ({"heading_hold": "1"}, TypeError, "^heading_hold: expected a number"),
+        ({"heading_target": float("inf")}, ValueError, "^heading_target: expected a finite"),
     ],
 )
 def test_bad_settings_are_refused_by_name(changes, error, match):

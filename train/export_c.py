@@ -122,7 +122,7 @@ def c_source(policy: Any) -> tuple[str, str, dict[str, Any]]:
     info: dict[str, Any] = {"obs_dim": dim, "layers": [list(x.weight.shape) for x in layers]}
     if pipeline:
         c += _pipeline_c(policy, dim)
-        h += _PIPELINE_H
+        h += _pipeline_h(face)
         info["env_obs_dim"] = dim - face.extra_dims()
     h += ["", "#endif"]
     info["weights"] = int(sum(x.weight.size + x.bias.size for x in layers))
@@ -130,16 +130,30 @@ def c_source(policy: Any) -> tuple[str, str, dict[str, Any]]:
     return "\n".join(c) + "\n", "\n".join(h) + "\n", info
 
 
+def _pipeline_h(face: Any) -> list[str]:
+    """The declarations of the on-board pipeline (:func:`_pipeline_c`)."""
+    hold = []
+    if face.heading_hold > 0.0:
+        hold = [
+            "    float heading_target;  /* heading to hold, rad: policy_reset sets the exported",
+            "                              one; set it after policy_reset to hold another */",
+        ]
+    return [
+        "",
+        "/* The interface state of one vehicle; policy_reset() before each flight. */",
+        "typedef struct {",
+        "    float velocity[3];     /* previous velocity, world, m/s */",
+        "    float b3[3];           /* previous thrust axis, world */",
+        "    float acceleration[3]; /* acceleration input, world, m/s^2 */",
+        "    float integral[3];     /* integrated position error, world, m s */",
+        *hold,
+        "    int started;           /* 0 until the first policy_step of a flight */",
+        "} policy_state;",
+        *_PIPELINE_H,
+    ]
+
+
 _PIPELINE_H = [
-    "",
-    "/* The interface state of one vehicle; policy_reset() before each flight. */",
-    "typedef struct {",
-    "    float velocity[3];     /* previous velocity, world, m/s */",
-    "    float b3[3];           /* previous thrust axis, world */",
-    "    float acceleration[3]; /* acceleration input, world, m/s^2 */",
-    "    float integral[3];     /* integrated position error, world, m s */",
-    "    int started;           /* 0 until the first policy_step of a flight */",
-    "} policy_state;",
     "",
     "void policy_reset(policy_state *state);",
     "/* env_obs: POLICY_ENV_OBS_DIM floats in the env's observation layout (position error,",
@@ -177,6 +191,7 @@ def _pipeline_c(policy: Any, dim: int) -> list[str]:
         f"#define ERROR_LIMIT {num(f.error_integral)}",
         f"#define INTEGRAL_RADIUS {num(f.integral_radius)}",
         f"#define OBSERVER_GAIN {num(_DISTURBANCE_GAIN)}",
+        *([f"#define HEADING_TARGET {num(f.heading_target)}"] if f.heading_hold > 0.0 else []),
         "static const float spins[4] = {" + ", ".join(f"{s:.1f}f" for s in SPINS) + "};",
         "",
         "static float clampf(float x, float lo, float hi)",
@@ -199,6 +214,7 @@ def _pipeline_c(policy: Any, dim: int) -> list[str]:
         "        state->velocity[i] = state->b3[i] = 0.0f;",
         "        state->acceleration[i] = state->integral[i] = 0.0f;",
         "    }",
+        *(["    state->heading_target = HEADING_TARGET;"] if f.heading_hold > 0.0 else []),
         "    state->started = 0;",
         "}",
         "",
@@ -279,6 +295,15 @@ def _pipeline_c(policy: Any, dim: int) -> list[str]:
         c.append(f"    for (i = 0; i < 3; ++i) x[{k} + i] = state->integral[i];")
         extras.append(k)
         k += 3
+    if f.heading_hold > 0.0:
+        # Scalars of the untouched env rotation, so the heading frame leaves them alone.
+        c += [
+            "    {",
+            "        float e = atan2f(env_obs[9], env_obs[6]) - state->heading_target;",
+            f"        x[{k}] = sinf(e);",
+            f"        x[{k + 1}] = cosf(e);",
+            "    }",
+        ]
     c.append("    state->started = 1;")
     if f.heading_frame:
         vectors = [0, 3] + ([NEXT_WAYPOINT.start] if waypoint else []) + extras

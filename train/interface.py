@@ -8,12 +8,15 @@ network, switched on by top-level keys of a training config (docs/training.md):
 * ``acceleration``: the observation gains the finite-difference acceleration;
 * ``error_integral``: the observation gains the integral of the position error;
 * ``precision_bonus``: training reward shaping, a bonus for being within a few cm;
+* ``heading_hold``: the observation gains the heading error, and training rewards a
+  heading;
 * ``residual``: the policy's action corrects the geometric controller's command.
 
-The last two need the previous step, so the interface then carries a small state per
-instance (previous velocity, integrated error), reset at the start of each episode. The
-same object serves training (:func:`interface_wrapper`, an SB3 ``VecEnvWrapper``) and
-deployment (:class:`train.ppo.Policy`), so both compute identical network inputs.
+The acceleration, the integral and the residual need the previous step, so the interface
+then carries a small state per instance (previous velocity, integrated error), reset at
+the start of each episode. The same object serves training (:func:`interface_wrapper`, an
+SB3 ``VecEnvWrapper``) and deployment (:class:`train.ppo.Policy`), so both compute
+identical network inputs.
 """
 
 from __future__ import annotations
@@ -117,9 +120,18 @@ class Interface:
     **Heading frame.** The world-frame vectors (position error, velocity, next-waypoint
     offset, and the added acceleration and error integral) and the rotation matrix are
     expressed in the frame turned by the heading ``psi = atan2(R21, R11)`` about e3:
-    ``x -> Rz(psi)^T x``, ``R -> Rz(psi)^T R``. No task rewards a heading, so nothing is
-    lost, and the network need not learn one control law per yaw angle (starts have a
-    uniform random yaw). This was the largest single speed-up of hover training.
+    ``x -> Rz(psi)^T x``, ``R -> Rz(psi)^T R``. No task rewards a heading (unless heading
+    hold is on, below), so nothing is lost, and the network need not learn one control
+    law per yaw angle (starts have a uniform random yaw). This was the largest single
+    speed-up of hover training.
+
+    **Heading hold** (``heading_hold > 0``) gives the yaw back as an error: the columns
+    ``sin(psi - psi_t)`` and ``cos(psi - psi_t)`` for the heading ``psi`` above and the
+    target ``psi_t`` (:attr:`heading_target`) are appended last, not turned by the heading
+    frame (they are scalars), and the training reward loses
+    ``heading_hold * (1 - cos(psi - psi_t))`` per step. A deployed policy holds another
+    heading when its interface's ``heading_target`` is set (``policy.interface
+    .heading_target = 1.57``); the trained one is the config's.
 
     **Acceleration** ``(v_t - v_{t-1}) / dt`` (zero on an episode's first step) and the
     **error integral** ``sum_k clip(e_k, +-error_clip) dt`` (clipped to
@@ -157,6 +169,10 @@ class Interface:
             Needs ``nominal_actions: thrust``. None (default): the policy flies alone.
         residual_scale: Authority of the residual, a fraction of the thrust range above
             hover per motor.
+        heading_hold: Weight ``W`` >= 0 of the heading hold (0 = off): append the
+            heading-error columns and, in training, add ``-W (1 - cos(psi - psi_t))``
+            per step to the reward.
+        heading_target: The heading to hold ``psi_t``, rad (0: b1 along world +x).
     """
 
     def __init__(
@@ -173,6 +189,8 @@ class Interface:
         precision_radius: float = 0.05,
         residual: str | None = None,
         residual_scale: float = 0.1,
+        heading_hold: float = 0.0,
+        heading_target: float = 0.0,
     ) -> None:
         """Read the nominal hover and maximum motor speeds (rad/s)."""
         from quad_gym.baselines import as_params
@@ -223,6 +241,19 @@ class Interface:
             from quad_gym.baselines import TUNED_GAINS, GeometricController
 
             self.base = GeometricController(p, dt=self.control_dt, **TUNED_GAINS)
+        self.heading_hold = _number("heading_hold", heading_hold)
+        if not self.heading_hold >= 0.0:
+            raise ValueError(f"heading_hold: expected a weight >= 0, got {heading_hold!r}")
+        self.heading_target = heading_target
+
+    @property
+    def heading_target(self) -> float:
+        """The heading the policy holds, rad; settable on a deployed policy."""
+        return self._heading_target
+
+    @heading_target.setter
+    def heading_target(self, value: float) -> None:
+        self._heading_target = _number("heading_target", value)
 
     @classmethod
     def from_config(cls, config: dict[str, Any]) -> Interface:
@@ -241,13 +272,19 @@ class Interface:
             config.get("precision_radius", 0.05),
             config.get("residual"),
             config.get("residual_scale", 0.1),
+            config.get("heading_hold", 0.0),
+            config.get("heading_target", 0.0),
         )
 
     @property
     def identity(self) -> bool:
         """True when no transform is on."""
         return not (
-            self.nominal_actions or self.heading_frame or self.stateful or self.precision_bonus
+            self.nominal_actions
+            or self.heading_frame
+            or self.stateful
+            or self.precision_bonus
+            or self.heading_hold
         )
 
     @property
@@ -258,6 +295,11 @@ class Interface:
 
     def extra_dims(self) -> int:
         """Columns appended after the env's observation."""
+        return self._vector_dims() + 2 * int(self.heading_hold > 0.0)
+
+    def _vector_dims(self) -> int:
+        """The appended columns that are world-frame 3-vectors (the heading frame turns
+        them)."""
         return 3 * int(self.acceleration) + 3 * int(self.error_integral > 0.0)
 
     def act(self, actions: np.ndarray, memory: Memory | None = None) -> np.ndarray:
@@ -315,12 +357,23 @@ class Interface:
         return np.clip(a, -1.0, 1.0)
 
     def shape_rewards(self, rewards: np.ndarray, obs: np.ndarray) -> np.ndarray:
-        """Rewards (n,) plus the precision bonus for env observations ``obs`` (n, d)."""
-        if not self.precision_bonus:
+        """Rewards (n,) plus the precision bonus and minus the heading-hold cost for env
+        observations ``obs`` (n, d)."""
+        if not (self.precision_bonus or self.heading_hold):
             return rewards
-        d2 = np.sum(np.square(obs[:, POSITION], dtype=np.float64), axis=1)
-        bonus = self.precision_bonus * np.exp(-d2 / self.precision_radius**2)
-        return (rewards + bonus).astype(rewards.dtype)
+        shaping = np.zeros(obs.shape[0])
+        if self.precision_bonus:
+            d2 = np.sum(np.square(obs[:, POSITION], dtype=np.float64), axis=1)
+            shaping += self.precision_bonus * np.exp(-d2 / self.precision_radius**2)
+        if self.heading_hold:
+            shaping -= self.heading_hold * (1.0 - np.cos(self.heading_error(obs)))
+        return (rewards + shaping).astype(rewards.dtype)
+
+    def heading_error(self, obs: np.ndarray) -> np.ndarray:
+        """``psi - psi_t``, rad, float64 (n,), for env observations ``obs`` (n, d): the
+        heading ``psi = atan2(R21, R11)`` less :attr:`heading_target`, not wrapped."""
+        psi = np.arctan2(obs[:, 9].astype(np.float64), obs[:, 6].astype(np.float64))
+        return psi - self.heading_target
 
     def observe(
         self,
@@ -357,6 +410,9 @@ class Interface:
                 extra.append(memory.integral)
         else:
             memory = None
+        if self.heading_hold:
+            error = self.heading_error(obs)
+            extra.append(np.stack([np.sin(error), np.cos(error)], axis=1))
         if extra:
             obs = np.concatenate([obs, *extra], axis=1).astype(np.float32)
         if self.heading_frame:
@@ -421,19 +477,34 @@ class Interface:
     def _turn_columns(self, d: int) -> tuple[np.ndarray, np.ndarray]:
         """The x and y columns that ``Rz(psi)^T`` mixes in a (n, d) observation: those of
         every world-frame vector, and R's first two rows (``Rz^T R`` turns each of R's
-        columns, the body axes in world coordinates)."""
+        columns, the body axes in world coordinates); not the heading-error scalars."""
         cached = self._turn_cache.get(d)
         if cached is None:
             env_dim = d - self.extra_dims()
             starts = [POSITION.start, VELOCITY.start]
             if env_dim >= NEXT_WAYPOINT.stop:
                 starts.append(NEXT_WAYPOINT.start)
-            starts += list(range(env_dim, d, 3))
+            starts += list(range(env_dim, env_dim + self._vector_dims(), 3))
             rows = [ROTATION.start + j for j in range(3)]
             xs = np.array(starts + rows)
             ys = np.array([k + 1 for k in starts] + [k + 3 for k in rows])
             cached = self._turn_cache[d] = (xs, ys)
         return cached
+
+
+def _number(key: str, value: Any) -> float:
+    """``value`` as a finite float.
+
+    Raises:
+        TypeError: It is not a real number (a bool is not one).
+        ValueError: It is not finite.
+    """
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise TypeError(f"{key}: expected a number, got {type(value).__name__}")
+    x = float(value)
+    if not np.isfinite(x):
+        raise ValueError(f"{key}: expected a finite number, got {value!r}")
+    return x
 
 
 def interface_wrapper(venv: Any, interface: Interface) -> Any:

@@ -254,6 +254,8 @@ def _settings(interface: Interface, qvec: Any) -> dict[str, Any]:
         "integral_radius": interface.integral_radius,
         "precision_bonus": interface.precision_bonus,
         "precision_radius": interface.precision_radius,
+        "heading_hold": interface.heading_hold,
+        "heading_target": interface.heading_target,
         "low": [-bound] * 4 if bound else [float(x) for x in space.low],
         "high": [bound] * 4 if bound else [float(x) for x in space.high],
     }

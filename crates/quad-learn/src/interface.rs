@@ -64,6 +64,11 @@ pub struct Interface {
     pub precision_bonus: f64,
     /// Width of that bonus, m.
     pub precision_radius: f64,
+    /// Weight of the heading hold (0 = off): the heading-error columns, and the training
+    /// reward's `-heading_hold * (1 - cos(psi - heading_target))` per step.
+    pub heading_hold: f64,
+    /// The heading to hold, rad.
+    pub heading_target: f64,
     /// Action bounds per column, before any mapping.
     pub low: [f32; 4],
     /// See `low`.
@@ -121,6 +126,18 @@ impl Interface {
                 self.precision_radius
             ));
         }
+        if !(self.heading_hold.is_finite() && self.heading_hold >= 0.0) {
+            return Err(format!(
+                "heading_hold: expected a finite weight >= 0, got {}",
+                self.heading_hold
+            ));
+        }
+        if !self.heading_target.is_finite() {
+            return Err(format!(
+                "heading_target: expected a finite number, got {}",
+                self.heading_target
+            ));
+        }
         Ok(())
     }
 
@@ -131,6 +148,11 @@ impl Interface {
 
     /// Columns appended after the env's.
     pub fn extra_dims(&self) -> usize {
+        self.vector_dims() + 2 * usize::from(self.heading_hold > 0.0)
+    }
+
+    /// The appended columns that are world-frame 3-vectors (the heading frame turns them).
+    fn vector_dims(&self) -> usize {
         3 * usize::from(self.acceleration.is_some()) + 3 * usize::from(self.error_integral > 0.0)
     }
 
@@ -163,13 +185,29 @@ impl Interface {
         }
     }
 
-    /// The training reward's precision bonus for an env observation row, per step.
-    pub fn bonus(&self, env_obs: &[f32]) -> f64 {
-        if self.precision_bonus == 0.0 {
-            return 0.0;
+    /// What the training reward gains per step for an env observation row: the precision
+    /// bonus less the heading-hold cost.
+    pub fn shaping(&self, env_obs: &[f32]) -> f64 {
+        let mut shaping = 0.0;
+        if self.precision_bonus != 0.0 {
+            let d2: f64 = env_obs[..3].iter().map(|&x| f64::from(x).powi(2)).sum();
+            shaping += self.precision_bonus
+                * (-d2 / (self.precision_radius * self.precision_radius)).exp();
         }
-        let d2: f64 = env_obs[..3].iter().map(|&x| f64::from(x).powi(2)).sum();
-        self.precision_bonus * (-d2 / (self.precision_radius * self.precision_radius)).exp()
+        if self.heading_hold > 0.0 {
+            shaping -= self.heading_hold * (1.0 - self.heading_error(env_obs).cos());
+        }
+        shaping
+    }
+
+    /// `psi - heading_target`, rad, not wrapped, for the heading `psi = atan2(R21, R11)`
+    /// of an env observation row.
+    pub fn heading_error(&self, env_obs: &[f32]) -> f64 {
+        let (r11, r21) = (
+            f64::from(env_obs[ROTATION]),
+            f64::from(env_obs[ROTATION + 3]),
+        );
+        r21.atan2(r11) - self.heading_target
     }
 
     /// One env observation row to the policy's row (`env_obs.len() + extra_dims()`),
@@ -203,6 +241,12 @@ impl Interface {
                     k += 1;
                 }
             }
+        }
+        if self.heading_hold > 0.0 {
+            let (s, c) = self.heading_error(env_obs).sin_cos();
+            let k = d + self.vector_dims();
+            out[k] = s as f32;
+            out[k + 1] = c as f32;
         }
         if self.heading_frame {
             self.turn(out, d);
@@ -275,7 +319,8 @@ impl Interface {
     }
 
     /// The heading-frame turn `x -> Rz(psi)^T x` of a policy row in place: every
-    /// world-frame vector, and R's first two rows (each column of R is a world vector).
+    /// world-frame vector, and R's first two rows (each column of R is a world vector);
+    /// not the heading-error scalars.
     fn turn(&self, row: &mut [f32], env_dim: usize) {
         let (r11, r21) = (f64::from(row[ROTATION]), f64::from(row[ROTATION + 3]));
         let h = r11.hypot(r21);
@@ -285,7 +330,7 @@ impl Interface {
         } else {
             (1.0, 0.0)
         };
-        let width = row.len();
+        let vectors = env_dim + self.vector_dims();
         let mut pair = |x: usize, y: usize| {
             let (a, b) = (row[x], row[y]);
             row[x] = c * a + s * b;
@@ -296,7 +341,7 @@ impl Interface {
         if env_dim >= NEXT_WAYPOINT + 3 {
             pair(NEXT_WAYPOINT, NEXT_WAYPOINT + 1);
         }
-        for k in (env_dim..width).step_by(3) {
+        for k in (env_dim..vectors).step_by(3) {
             pair(k, k + 1);
         }
         for j in 0..3 {
@@ -325,6 +370,8 @@ mod tests {
             integral_radius: 0.0,
             precision_bonus: 0.0,
             precision_radius: 0.05,
+            heading_hold: 0.0,
+            heading_target: 0.0,
             low: [-1.0; 4],
             high: [1.0; 4],
         }
@@ -377,6 +424,33 @@ mod tests {
         for (k, (x, y)) in a.iter().zip(&b).enumerate() {
             assert!((x - y).abs() < 1e-5, "column {k}: {x} vs {y}");
         }
+    }
+
+    #[test]
+    fn the_heading_hold_appends_the_unturned_error_and_costs_its_cosine() {
+        let off = interface();
+        let on = Interface {
+            heading_hold: 0.5,
+            heading_target: 0.2,
+            ..interface()
+        };
+        assert_eq!(on.extra_dims(), off.extra_dims() + 2);
+        let o = obs(0.7);
+        let mut a = vec![0.0; 28];
+        let mut b = vec![0.0; 30];
+        off.observe(&o, &mut Memory::default(), true, &mut a);
+        on.observe(&o, &mut Memory::default(), true, &mut b);
+        assert_eq!(a[..], b[..28], "the other columns are unchanged");
+        let e = f64::from(0.7f32.sin()).atan2(f64::from(0.7f32.cos())) - 0.2;
+        assert_eq!(b[28..], [e.sin() as f32, e.cos() as f32], "not turned");
+        assert!((e - 0.5).abs() < 1e-6);
+        assert_eq!(off.shaping(&o), 0.0);
+        assert_eq!(on.shaping(&o), -0.5 * (1.0 - e.cos()));
+        let bad = Interface {
+            heading_hold: -1.0,
+            ..interface()
+        };
+        assert!(bad.validate(22).unwrap_err().starts_with("heading_hold:"));
     }
 
     #[test]

@@ -295,7 +295,7 @@ impl Collector {
             } else {
                 self.last.copy_from_slice(raw);
             }
-            let r = (self.reward64[i] + self.interface.bonus(&self.last)) as f32;
+            let r = (self.reward64[i] + self.interface.shaping(&self.last)) as f32;
             self.rewards[i] = r;
             let out = &mut self.out[i * d..(i + 1) * d];
             self.interface

@@ -67,8 +67,8 @@ impl BatchEnv for CoreEnv<'_> {
 /// attributes: ``nominal`` None, "speed" or "thrust"; ``w_hover``, ``w_max`` rad/s;
 /// ``spins``; ``heading_frame``; ``acceleration`` None, "measured" or "external";
 /// ``k2_over_mass``; ``gravity``; ``error_integral``; ``control_dt`` s; ``error_clip``;
-/// ``integral_radius``; ``precision_bonus``; ``precision_radius``; ``low`` and ``high``,
-/// the action bounds), ``normalize`` None or a dict of ``VecNormalize``'s settings
+/// ``integral_radius``; ``precision_bonus``; ``precision_radius``; ``heading_hold``;
+/// ``heading_target`` rad; ``low`` and ``high``, the action bounds), ``normalize`` None or a dict of ``VecNormalize``'s settings
 /// (``norm_obs``, ``norm_reward``, ``gamma``, ``clip_obs``, ``clip_reward``, ``epsilon``).
 #[pyclass(name = "Collector", module = "quad_gym._native")]
 pub struct PyCollector {
@@ -164,6 +164,8 @@ fn interface(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Interface> {
         integral_radius: real(py, d, "integral_radius")?,
         precision_bonus: real(py, d, "precision_bonus")?,
         precision_radius: real(py, d, "precision_radius")?,
+        heading_hold: real(py, d, "heading_hold")?,
+        heading_target: real(py, d, "heading_target")?,
         low: to_f32(four(py, d, "low")?),
         high: to_f32(four(py, d, "high")?),
     })
