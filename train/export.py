@@ -11,7 +11,7 @@ directory ``RUN`` (:func:`train.policy.load_policy`):
   policy that flies alone (no ``residual``), the whole on-board pipeline
   ``policy_step(policy_state *state, const float *env_obs, float *command)``: the
   interface (nominal-thrust action map, heading frame, disturbance observer, error
-  integral) around ``policy_eval``, from the env's observation layout to signed motor
+  integral, heading hold) around ``policy_eval``, from the env's observation layout to signed motor
   speeds in rad/s (docs/deployment.md);
 * ``export.json``: dimensions, control rate, action mode, the checks' differences, the
   sizes.
