@@ -293,3 +293,45 @@ def test_sb3_vec_env_runs_track():
     assert done.all() and all("terminal_observation" in i for i in infos)
     assert all(isinstance(i["is_success"], bool) for i in infos)
     venv.close()
+
+
+@pytest.mark.parametrize("trajectory", ["lemniscate", "circle"])
+def test_the_controllers_reference_is_the_closed_form(trajectory):
+    """`train.controllers.track_reference` reads the reference's velocity and, from the
+    lookahead velocities, its acceleration (a second-order difference: an error of the
+    order of the jerk's derivative times h1 h2)."""
+    from train.controllers import track_reference
+
+    core = _native.VecCore(2, {"task": "track", "trajectory": trajectory}, "disabled", 1)
+    obs = core.reset(seed=0)
+    hold = np.tile(core.hover_action(), (2, 1)).astype(np.float32)
+    for k in range(60):
+        vel, acc = track_reference(obs, core)
+        _, v, a = reference(trajectory, k / 100.0)
+        np.testing.assert_allclose(vel, np.tile(v, (2, 1)), atol=1e-5)
+        # The lemniscate's y-acceleration changes fastest: 2 a w^2 (2 w)^2 h1 h2 / 3.
+        np.testing.assert_allclose(acc, np.tile(a, (2, 1)), atol=0.01)
+        obs = core.step(hold)[0]
+
+
+def test_the_tracking_table_ranks_the_geometric_controller_and_the_policy(tmp_path):
+    """`python -m train tracking`: the geometric controller and models/track_ctbr on the
+    figure-8. Measured (seed 50000): geometric 0.8 / 1.6 cm RMS at a 10 / 8 s lap, the
+    policy (trained at 8 s only) 2.8 / 3.4 cm; no crash. Bounds leave room for rounding."""
+    from pathlib import Path
+
+    from train import tracking
+
+    policy = Path(__file__).resolve().parents[1] / "models" / "track_ctbr"
+    if not (policy / "policy.pt").is_file():
+        pytest.skip("no shipped tracking policy")
+    scenarios = {k: v for k, v in tracking.TRACK_SCENARIOS.items() if "wind" not in k}
+    scenarios = {k: scenarios[k] for k in ("figure-8, 10 s lap", "figure-8, 8 s lap")}
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(tracking, "TRACK_SCENARIOS", scenarios)
+        results = tracking.tracking(policy, tmp_path, episodes=2, verbose=False)
+    fast, slow = results["figure-8, 8 s lap"], results["figure-8, 10 s lap"]
+    assert slow["geometric"]["rms_m"] < 0.012 and fast["geometric"]["rms_m"] < 0.02
+    assert slow["ppo"]["rms_m"] < 0.035 and fast["ppo"]["rms_m"] < 0.042
+    assert all(m["crash_rate"] == 0.0 for r in results.values() for m in r.values())
+    assert "| figure-8, 8 s lap | ppo |" in (tmp_path / "tracking.md").read_text()

@@ -267,6 +267,16 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
     _add_policy_args(robust)
     _add_eval_args(robust, out="runs/robustness", default_seed=40_000, plots=False)
 
+    track = sub.add_parser(
+        "tracking", help="RMS error on the figure-8 and the circle (train/tracking.py)"
+    )
+    track.add_argument(
+        "--policy", type=Path, default=Path("models/track_ctbr"), help="tracking policy dir"
+    )
+    track.add_argument("--out", type=Path, default=Path("runs/tracking"), help="results dir")
+    track.add_argument("--episodes", type=int, default=16, help="flights per scenario")
+    track.add_argument("--seed", dest="eval_seed", type=int, default=50_000, help="base seed")
+
     render = sub.add_parser("render", help="fly a trained policy once and save it as a video")
     render.add_argument("policy", type=Path, metavar="RUN", help="policy directory (a run)")
     render.add_argument(
@@ -418,6 +428,11 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
         from train.robust import robustness
 
         robustness(**_suite_args(ns))
+        return 0
+    if ns.command == "tracking":
+        from train.tracking import tracking
+
+        tracking(ns.policy, ns.out, ns.episodes, ns.eval_seed)
         return 0
     if ns.command == "render":
         from train.video import render_policy

@@ -111,7 +111,8 @@ class OpenLoop(Controller):
 class Geometric(Controller):
     """:class:`quad_gym.baselines.GeometricController` with an integral term (a PID).
 
-    Hover: set point at the env's target. Square: tracks the pattern's reference
+    Hover: set point at the env's target. Track: the reference of the observation
+    (:func:`track_reference`). Square: tracks the pattern's reference
     trajectory (position, velocity and acceleration feed-forward) in time.
 
     The default gains place the closed position loop ``s^3 + kv s^2 + kx s + ki`` at a
@@ -137,7 +138,7 @@ class Geometric(Controller):
         from quad_gym.baselines import TUNED_GAINS, GeometricController, get_pattern
 
         self.task = task
-        self.pattern = None if task == "hover" else get_pattern(task)
+        self.pattern = None if task in ("hover", "track") else get_pattern(task)
         self.ctrl = GeometricController(params, dt=CONTROL_DT, **{**TUNED_GAINS, **gains})
         self._targets: deque[np.ndarray] | None = None
 
@@ -154,7 +155,9 @@ class Geometric(Controller):
             self._targets = deque(maxlen=int(core.config["obs_delay"]) + 1)
         self._targets.append(core.targets())
         s = measured_state(obs, core, self._targets[0])
-        if self.pattern is None:
+        if self.task == "track":
+            ref_pos, ref_vel, ref_acc = core.targets(), *track_reference(obs, core)
+        elif self.pattern is None:
             ref_pos, ref_vel, ref_acc = core.targets(), None, None
         else:
             ref = self.pattern.reference(step * CONTROL_DT)
@@ -163,6 +166,19 @@ class Geometric(Controller):
             s["position"], s["velocity"], s["rotation"], s["body_rates"], ref_pos, ref_vel, ref_acc
         )
         return np.ascontiguousarray(w, dtype=np.float32)
+
+
+def track_reference(obs: np.ndarray, core: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Task track: the reference's velocity now (m/s) and acceleration (m/s^2), world frame,
+    (n, 3) each, from the observation: the velocity column, and the acceleration from the
+    velocities now and at the first two lookahead times ``h1 < h2`` (exact for a
+    velocity quadratic in time)."""
+    h1, h2 = (float(h) for h in core.config["lookahead"][:2])
+    v0 = obs[:, 22:25].astype(np.float64)
+    v1 = obs[:, 28:31].astype(np.float64)
+    v2 = obs[:, 34:37].astype(np.float64)
+    acc = (h2**2 * (v1 - v0) - h1**2 * (v2 - v0)) / (h1 * h2 * (h2 - h1))
+    return v0, acc
 
 
 class Learned(Controller):

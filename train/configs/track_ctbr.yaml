@@ -1,0 +1,24 @@
+# Trajectory tracking (task `track`: the figure-8 by default, one lap in 8 s) in ctbr mode,
+# from hover_ctbr.yaml: 25 Hz control, 15 s episodes, starts spread around the reference.
+# The heading frame is off: it turns hover's and waypoint's columns only, not the
+# reference's lookahead columns.
+base: hover_ctbr
+timesteps: 4000000
+
+env:
+  task: track
+  control_hz: 25
+  substeps: 20
+  max_episode_steps: 375
+  init_pos_range: 0.3
+  init_vel_range: 0.3
+  reward: {alive: 2.0, pos: 1.0, vel: 0.2, rate: 0.25}
+
+heading_frame: false
+
+ppo:
+  # A 1 s horizon at 25 Hz, as 0.99 at 100 Hz.
+  gamma: 0.96
+
+# check_criterion scores hover and the square; tracking is scored by its RMS error.
+criterion: null
