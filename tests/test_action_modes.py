@@ -240,3 +240,30 @@ def test_bad_options_raise_naming_the_key(kwargs, error, match):
 
 def test_a_large_gain_is_fine_outside_ctbr_mode():
     QuadVectorEnv(1, rate_gain=600.0)
+
+
+@pytest.mark.parametrize("mode", ["ctbr", "thrust_torque"])
+def test_action_params_is_the_airframe_the_controller_assumes(mode):
+    """`action_params`: the setpoint modes' controller is built for it, not for `params`. A
+    vehicle 20% heavier than the airframe the controller knows sinks at g (1 - 1 / 1.2)
+    under the hover action; told its true airframe (the default), it hovers."""
+    from quad_gym import _native
+    from quad_gym.baselines import as_params
+
+    heavy = {**as_params("generic").to_dict(), "mass": 1.2}
+    still = {"init_pos_range": 0.0, "init_vel_range": 0.0, "init_tilt_deg": 0.0}
+    base = {"task": "hover", "action_mode": mode, "params": heavy, **still, "init_rate_range": 0.0}
+    velocities = {}
+    for known in (None, "generic"):
+        core = _native.VecCore(2, {**base, "action_params": known}, "disabled", 1)
+        core.reset(seed=0)
+        for _ in range(10):
+            core.step(np.zeros((2, 4), np.float32))
+        velocities[known] = core.get_state()["velocity"]
+        assert _native.VecCore(2, core.config, "disabled", 1).config == core.config
+    np.testing.assert_array_equal(velocities[None], 0.0)
+    expected = -9.81 * (1 - 1 / 1.2) * 0.1
+    np.testing.assert_allclose(velocities["generic"][:, 2], expected, rtol=1e-9)
+    np.testing.assert_array_equal(velocities["generic"][:, :2], 0.0)
+    with pytest.raises(ValueError, match="mass: expected a finite value > 0"):
+        _native.VecCore(1, {**base, "action_params": {**heavy, "mass": -1.0}}, "disabled", 1)

@@ -53,6 +53,9 @@ def test_vector_fields_scale_per_component():
 
     nominal = as_params("generic").to_dict()["inertia"]
     np.testing.assert_allclose(config["params"]["inertia"], np.multiply(nominal, 1.2))
+    # The controllers inside ctbr and thrust_torque keep the nominal airframe.
+    assert config["action_params"] == "generic"
+    assert "action_params" not in ev._scenario_config("hover", {}, "generic", 10)
 
 
 def test_a_run_reports_rates_with_intervals(tmp_path, monkeypatch):

@@ -170,6 +170,9 @@ def _scenario_config(task: str, group: dict[str, Any], params: Any, steps: int) 
             )
         nominal.update(group.get("params_set", {}))
         config["params"] = nominal
+        # A model error: the controllers inside the env's setpoint action modes keep the
+        # nominal airframe, as the baselines and the policies' motor maps do.
+        config["action_params"] = params
     config["task"] = task
     config["max_episode_steps"] = steps
     # Only a real crash (ground, tilt beyond 90 deg) ends a flight: drifting far away is

@@ -152,6 +152,13 @@ pub(super) fn parse_config(
         match key.as_str() {
             "task" => {}
             "params" => cfg.params = parse_params(py, Some(v))?,
+            "action_params" => {
+                cfg.action_params = if v.is_none() {
+                    None
+                } else {
+                    Some(parse_params(py, Some(v))?)
+                }
+            }
             "model" => cfg.model = name(py, "model", v)?.parse::<Model>().py_err(py)?,
             "integrator" => {
                 cfg.integrator = name(py, "integrator", v)?
@@ -392,6 +399,10 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
         None => d.set_item("motor_time_constant", py.None())?,
     }
     d.set_item("motor_scale", c.motor_scale.map(|s| s.to_vec()))?;
+    match &c.action_params {
+        Some(p) => d.set_item("action_params", to_dict(py, p)?)?,
+        None => d.set_item("action_params", py.None())?,
+    }
     let [lo, hi] = c.wind_speed;
     if lo == hi {
         d.set_item("wind_speed", lo)?;

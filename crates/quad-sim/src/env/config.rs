@@ -86,6 +86,10 @@ pub struct EnvConfig {
     /// Overrides the airframe's first-order motor time constants, s, one per motor
     /// ([`QuadParams::motor_time_constant`]; four equal values for one lag).
     pub motor_time_constant: Option<[f64; 4]>,
+    /// The airframe the setpoint action modes' controller is built for (their thrust map,
+    /// mixer and rate loop); `None`: `params`. A different one is a model error that the
+    /// controller does not know, as `params` differing from it would be on a vehicle.
+    pub action_params: Option<QuadParams>,
     /// Overrides the airframe's per-motor thrust and torque multipliers
     /// ([`QuadParams::motor_scale`]): a weak or failing rotor that the action map and the
     /// hover commands do not know about.
@@ -144,6 +148,7 @@ impl Default for EnvConfig {
             ground: true,
             domain_randomization: DomainRandomization::default(),
             motor_time_constant: None,
+            action_params: None,
             motor_scale: None,
             wind_speed: [0.0, 0.0],
             gust_std: 0.0,
@@ -178,7 +183,7 @@ pub const MAX_DELAYED_ROWS: usize = 1 << 23;
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 49] = [
+    pub const KEYS: [&'static str; 50] = [
         "task",
         "params",
         "model",
@@ -219,6 +224,7 @@ impl EnvConfig {
         "domain_randomization",
         "motor_time_constant",
         "motor_scale",
+        "action_params",
         "wind_speed",
         "gust_std",
         "gust_tau",
@@ -392,6 +398,9 @@ impl EnvConfig {
         }
         if let Some(scale) = &self.motor_scale {
             check_motor_scale(scale)?;
+        }
+        if let Some(p) = &self.action_params {
+            p.validate()?;
         }
         let [lo, hi] = self.wind_speed;
         if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo <= hi) {

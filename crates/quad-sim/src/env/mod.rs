@@ -210,7 +210,7 @@ impl VecEnvCore {
             action: action::ActionMap::new(
                 config.action_mode,
                 &config.action_options,
-                &base,
+                config.action_params.as_ref().unwrap_or(&base),
                 config.model,
             ),
             cfg: config,
