@@ -196,35 +196,24 @@ def _suite_args(ns: argparse.Namespace) -> dict[str, Any]:
     }
 
 
-def _add_policy_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--hover", type=Path, default=Path("models/hover"), help="hover policy dir")
-    p.add_argument(
-        "--waypoint", type=Path, default=Path("models/waypoint"), help="waypoint policy dir"
-    )
-    p.add_argument(
+#: The policy directories of ``evaluate`` and ``robustness``: (option, models/ name, help).
+_POLICY_ARGS = (
+    ("--hover", "hover", "hover policy dir"),
+    ("--waypoint", "waypoint", "waypoint policy dir"),
+    (
         "--hover-residual",
-        type=Path,
-        default=Path("models/hover_residual"),
-        help="residual hover policy dir (geometric controller + learned correction)",
-    )
-    p.add_argument(
-        "--waypoint-residual",
-        type=Path,
-        default=Path("models/waypoint_residual"),
-        help="residual waypoint policy dir, flown on the square",
-    )
-    p.add_argument(
-        "--hover-ctbr",
-        type=Path,
-        default=Path("models/hover_ctbr"),
-        help="hover policy dir acting in ctbr mode (collective thrust and body rates)",
-    )
-    p.add_argument(
-        "--waypoint-ctbr",
-        type=Path,
-        default=Path("models/waypoint_ctbr"),
-        help="waypoint policy dir acting in ctbr mode, flown on the square",
-    )
+        "hover_residual",
+        "residual hover policy dir (geometric controller + learned correction)",
+    ),
+    ("--waypoint-residual", "waypoint_residual", "residual waypoint policy dir, on the square"),
+    ("--hover-ctbr", "hover_ctbr", "hover policy dir acting in ctbr mode (thrust, body rates)"),
+    ("--waypoint-ctbr", "waypoint_ctbr", "waypoint policy dir in ctbr mode, on the square"),
+)
+
+
+def _add_policy_args(p: argparse.ArgumentParser) -> None:
+    for flag, name, text in _POLICY_ARGS:
+        p.add_argument(flag, type=Path, default=Path("models") / name, help=text)
     p.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
 
 
