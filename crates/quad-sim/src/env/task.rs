@@ -206,8 +206,12 @@ pub(crate) trait TaskModel: Sized {
     /// The start state from the shared draw `d`, `hover_speeds` the airframe's.
     fn start(&self, d: &Draw, hover_speeds: [f64; 4]) -> State<f64>;
 
-    /// Current target at episode step `step` with `reached` of `waypoints` reached.
-    fn target(&self, waypoints: &[[f64; 3]], reached: usize, step: u64) -> [f64; 3];
+    /// Current target at episode step `step` with `reached` of `waypoints` reached: by
+    /// default the waypoint being flown to, held at the last once all are reached.
+    #[inline(always)]
+    fn target(&self, waypoints: &[[f64; 3]], reached: usize, _step: u64) -> [f64; 3] {
+        waypoints[reached.min(waypoints.len() - 1)]
+    }
 
     /// Scores step `step` (>= 1) of episode `ep`, ending in state `s`, with this action
     /// `a` and the previous `a_prev` (normalized, 0 = hover), from the shared terms of `sc`.

@@ -51,11 +51,6 @@ impl TaskModel for Hover {
         d.about(self.target, hover_speeds)
     }
 
-    #[inline(always)]
-    fn target(&self, waypoints: &[[f64; 3]], reached: usize, _: u64) -> [f64; 3] {
-        waypoints[reached.min(waypoints.len() - 1)]
-    }
-
     /// Success: within `success_radius` of the target, not crashed.
     #[inline(always)]
     fn evaluate(

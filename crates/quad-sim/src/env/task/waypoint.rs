@@ -189,11 +189,6 @@ impl TaskModel for Waypoints {
         d.about(self.start, hover_speeds)
     }
 
-    #[inline(always)]
-    fn target(&self, waypoints: &[[f64; 3]], reached: usize, _: u64) -> [f64; 3] {
-        waypoints[reached.min(waypoints.len() - 1)]
-    }
-
     /// Reaching the current target pays the bonus and advances `reached`; reward and crash
     /// distance use the target the step was flying to, so reaching a waypoint never ends
     /// the episode by itself. Success: all waypoints reached.
