@@ -491,8 +491,10 @@ def fly_scenarios(
     seed: int,
     num_threads: int | None = None,
     flights: dict[str, dict[str, Flight]] | None = None,
+    params: Any = "generic",
 ) -> dict[str, dict[str, dict[str, float]]]:
-    """Every controller over every scenario of one task, on the same seeds.
+    """Every controller over every scenario of one task, on the same seeds, on the
+    nominal airframe ``params`` (preset name or dict).
 
     Returns:
         ``{scenario: {controller name: metrics}}`` (:func:`hover_metrics` or
@@ -504,7 +506,7 @@ def fly_scenarios(
     for scenario, groups in scenarios.items():
         results[scenario] = {}
         for ctrl in controllers:
-            flight = fly(ctrl, task, groups, episodes, seed, num_threads=num_threads)
+            flight = fly(ctrl, task, groups, episodes, seed, params, num_threads=num_threads)
             results[scenario][ctrl.name] = metric(flight)
             if flights is not None:
                 flights.setdefault(scenario, {})[ctrl.name] = flight

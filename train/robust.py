@@ -44,14 +44,8 @@ from typing import Any
 import numpy as np
 
 from train.controllers import Geometric
-from train.evaluate import (
-    TRANSFER,
-    fly,
-    fly_scenarios,
-    learned_controllers,
-    task_policies,
-)
-from train.metrics import hover_metrics, square_metrics, wilson
+from train.evaluate import TRANSFER, fly_scenarios, learned_controllers, task_policies
+from train.metrics import wilson
 
 _STARTS = {
     "init_pos_range": 1.0,
@@ -174,14 +168,14 @@ def fly_airframes(
     Returns:
         ``{"<airframe>, <scenario>": {controller name: metrics}}``.
     """
-    metric = hover_metrics if task == "hover" else square_metrics
     results: dict[str, dict[str, dict[str, float]]] = {}
     for frame, params in AIRFRAMES.items():
-        for scenario, groups in AIRFRAME_SCENARIOS[task].items():
-            row = results[f"{frame}, {scenario}"] = {}
-            for ctrl in (Geometric(task, params), *learned):
-                flight = fly(ctrl, task, groups, episodes, seed, params, num_threads=num_threads)
-                row[ctrl.name] = metric(flight)
+        controllers = [Geometric(task, params), *learned]
+        by_scenario = fly_scenarios(
+            task, AIRFRAME_SCENARIOS[task], controllers, episodes, seed, num_threads, params=params
+        )
+        for scenario, row in by_scenario.items():
+            results[f"{frame}, {scenario}"] = row
     return results
 
 
