@@ -9,6 +9,7 @@
 
 mod config;
 mod inputs;
+mod outputs;
 mod recycle;
 mod timed;
 
@@ -18,120 +19,17 @@ use crate::params::to_dict;
 use config::{config_dict, parse_config};
 pub use inputs::{check_mask, check_seed};
 use inputs::{parse_mask, parse_seed, parse_state};
-use numpy::ndarray::{Array, Ix1, Ix2};
+use numpy::ndarray::{Array, Ix1};
 use numpy::{
     dtype, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDescrMethods, PyArrayMethods,
     PyUntypedArray, PyUntypedArrayMethods,
 };
+use outputs::{info_dict, rows_f32, rows_f64, Outputs, Rings};
 use pyo3::prelude::*;
-use pyo3::sync::Interned;
 use pyo3::types::PyDict;
 use quad_sim::env::{AutoReset, GivenStart, InfoRows, StepInfo, VecEnvCore};
 use quad_sim::{Finite, Quantity};
-use recycle::{slice_mut, Ring};
-
-fn rows_f32<'py>(py: Python<'py>, v: Vec<f32>, n: usize, d: usize) -> Bound<'py, PyArray2<f32>> {
-    Array::from_shape_vec((n, d), v)
-        .expect("the core fills n * d values")
-        .into_pyarray(py)
-}
-
-fn rows_f64<'py>(py: Python<'py>, v: Vec<f64>, n: usize, d: usize) -> Bound<'py, PyArray2<f64>> {
-    Array::from_shape_vec((n, d), v)
-        .expect("the core fills n * d values")
-        .into_pyarray(py)
-}
-
-/// What `step` returns: obs, reward, terminated, truncated.
-type Outputs<'py> = (
-    Bound<'py, PyArray2<f32>>,
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyArray1<bool>>,
-    Bound<'py, PyArray1<bool>>,
-);
-
-/// The six info arrays, in the order of `quad_sim::env::StepInfo`'s fields.
-type InfoArrays<'py> = (
-    Bound<'py, PyArray1<bool>>,
-    Bound<'py, PyArray1<bool>>,
-    Bound<'py, PyArray1<f32>>,
-    Bound<'py, PyArray1<i32>>,
-    Bound<'py, PyArray1<i32>>,
-    Bound<'py, PyArray1<bool>>,
-);
-
-/// Each info field's key and its Gymnasium `_key` mask's, in the order of [`InfoArrays`]:
-/// the one place the key names are spelled (interned once, like `intern!`).
-static INFO_KEYS: [(Interned, Interned); 6] = [
-    (Interned::new("success"), Interned::new("_success")),
-    (Interned::new("crashed"), Interned::new("_crashed")),
-    (Interned::new("distance"), Interned::new("_distance")),
-    (
-        Interned::new("waypoint_index"),
-        Interned::new("_waypoint_index"),
-    ),
-    (
-        Interned::new("episode_step"),
-        Interned::new("_episode_step"),
-    ),
-    (Interned::new("reset"), Interned::new("_reset")),
-];
-
-/// The info dict: each array under its field name and, with `masks`, followed by its
-/// `_name` mask (Gymnasium's vector layout).
-fn info_dict<'py>(
-    py: Python<'py>,
-    a: InfoArrays<'py>,
-    masks: Option<[Bound<'py, PyArray1<bool>>; 6]>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    let values = [
-        a.0.into_any(),
-        a.1.into_any(),
-        a.2.into_any(),
-        a.3.into_any(),
-        a.4.into_any(),
-        a.5.into_any(),
-    ];
-    let mut masks = masks.map(|m| m.into_iter());
-    for ((key, mask_key), v) in INFO_KEYS.iter().zip(values) {
-        d.set_item(key.get(py), v)?;
-        if let Some(m) = masks.as_mut().and_then(Iterator::next) {
-            d.set_item(mask_key.get(py), m)?;
-        }
-    }
-    Ok(d)
-}
-
-impl Rings {
-    /// This step's obs `(n, d)`, reward, terminated and truncated arrays.
-    fn outputs<'py>(&mut self, py: Python<'py>, n: usize, d: usize) -> PyResult<Outputs<'py>> {
-        Ok((
-            self.obs.take(py, Ix2(n, d))?,
-            self.reward.take(py, Ix1(n))?,
-            self.terminated.take(py, Ix1(n))?,
-            self.truncated.take(py, Ix1(n))?,
-        ))
-    }
-
-    /// The contents of `outputs`' arrays to write.
-    ///
-    /// # Safety
-    /// As [`slice_mut`]: `out` comes from [`Rings::outputs`] in this call.
-    #[allow(clippy::type_complexity, clippy::mut_from_ref)]
-    unsafe fn slices<'a>(
-        out: &'a Outputs<'_>,
-    ) -> (&'a mut [f32], &'a mut [f64], &'a mut [bool], &'a mut [bool]) {
-        unsafe {
-            (
-                slice_mut(&out.0),
-                slice_mut(&out.1),
-                slice_mut(&out.2),
-                slice_mut(&out.3),
-            )
-        }
-    }
-}
+use recycle::slice_mut;
 
 /// N environment instances stepped together in Rust: tasks, rewards, terminations,
 /// autoreset and realism options (docs/env-core.md).
@@ -148,22 +46,6 @@ pub struct PyVecCore {
     core: VecEnvCore,
     actions: Vec<f32>,
     rings: Rings,
-}
-
-/// The recycled output arrays of `step` and `step_with_info` (see `recycle.rs`).
-#[derive(Default)]
-struct Rings {
-    obs: Ring<f32, Ix2>,
-    reward: Ring<f64, Ix1>,
-    terminated: Ring<bool, Ix1>,
-    truncated: Ring<bool, Ix1>,
-    success: Ring<bool, Ix1>,
-    crashed: Ring<bool, Ix1>,
-    distance: Ring<f32, Ix1>,
-    waypoint_index: Ring<i32, Ix1>,
-    episode_step: Ring<i32, Ix1>,
-    reset: Ring<bool, Ix1>,
-    masks: [Ring<bool, Ix1>; 6],
 }
 
 impl PyVecCore {
