@@ -138,7 +138,7 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ``max_distance``, ``ground``, ``domain_randomization``, ``motor_time_constant``,
     ``motor_scale``, ``action_params``, ``wind_speed``, ``gust_std``, ``gust_tau``,
     ``wind_coefficient``, ``wind_schedule``, ``gust_bursts``, ``obs_noise``, ``action_delay``,
-    ``obs_delay``)
+    ``obs_delay``, ``battery_charge``)
     plus ``num_threads`` (core worker threads, None = all cores) and ``render_mode``
     (None, ``"rgb_array"`` or ``"human"``). An unknown name raises ``TypeError`` naming
     it; a bad value raises ``ValueError``. ``step`` before the first ``reset`` raises

@@ -402,6 +402,83 @@ def test_action_delay_observes_the_action_sent_not_the_one_in_effect(mode):
             np.testing.assert_array_equal(env.core.get_state()["motor_speeds"], applied)
 
 
+def _delays(env, steps=6):
+    """Each instance's action delay in its first episode, steps: when a one-step pulse of
+    full throttle reaches its first motor."""
+    env.reset(seed=11)
+    n = env.num_envs
+    wm = env.core.params_of(0)["max_motor_speed"]
+    found = np.full(n, -1)
+    for t in range(steps):
+        a = np.ones((n, 4), np.float32) if t == 0 else np.zeros((n, 4), np.float32)
+        env.step(a)
+        found[env.core.get_state()["motor_speeds"][:, 0] == wm] = t
+    return found
+
+
+def test_an_action_delay_range_draws_each_episodes_delay_reproducibly():
+    env = QuadVectorEnv(48, action_delay=(1, 3), **CALM)
+    assert env.core.config["action_delay"] == (1, 3)
+    d = _delays(env)
+    assert set(d) == {1, 2, 3}
+    np.testing.assert_array_equal(_delays(QuadVectorEnv(48, action_delay=[1, 3], **CALM)), d)
+    # Per instance, whatever the batch: instance i draws from its own stream.
+    np.testing.assert_array_equal(_delays(QuadVectorEnv(5, action_delay=(1, 3), **CALM)), d[:5])
+    # A one-value range is that fixed delay.
+    np.testing.assert_array_equal(_delays(QuadVectorEnv(6, action_delay=(2, 2), **CALM)), [2] * 6)
+    np.testing.assert_array_equal(_delays(QuadVectorEnv(6, action_delay=2, **CALM)), [2] * 6)
+
+
+@pytest.mark.parametrize(
+    ("value", "error", "message"),
+    [
+        ((3, 1), ValueError, r"action_delay: expected a delay or a range \(lo, hi\)"),
+        ((0, 1, 2), ValueError, "action_delay: expected a number of steps or a .* got 3 values"),
+        ((0, 1.5), TypeError, "action_delay: expected an int"),
+        ((-1, 2), ValueError, "action_delay: expected an int >= 0"),
+        ("2", TypeError, "action_delay: expected an int"),
+    ],
+)
+def test_action_delay_bad_ranges_name_the_key(value, error, message):
+    with pytest.raises(error, match=message):
+        QuadVectorEnv(2, action_delay=value)
+
+
+def test_motor_lag_randomisation_draws_each_motor_alone():
+    env = QuadVectorEnv(
+        32, motor_time_constant=0.04, domain_randomization={"motor_time_constant": 0.5}
+    )
+    env.reset(seed=5)
+    taus = np.array([env.core.params_of(i)["motor_time_constant"] for i in range(32)])
+    assert taus.shape == (32, 4)
+    assert np.all((taus >= 0.02) & (taus < 0.06)) and np.all(np.ptp(taus, axis=1) > 0)
+    assert taus.min() < 0.025 and taus.max() > 0.055
+    assert env.core.config["domain_randomization"]["motor_time_constant"] == 0.5
+    with pytest.raises(ValueError, match=r"domain_randomization\.motor_time_constant"):
+        QuadVectorEnv(2, domain_randomization={"motor_time_constant": 1.0})
+
+
+def test_battery_charge_range_starts_each_episode_part_discharged():
+    env = QuadVectorEnv(32, params="crazyflie_full", battery_charge=(0.3, 0.8), **CALM)
+    env.reset(seed=2)
+    q = env.core.battery_charge()
+    assert q.shape == (32,) and q.dtype == np.float64
+    assert np.all((q >= 0.3) & (q < 0.8)) and q.min() < 0.4 and q.max() > 0.7
+    assert env.core.config["battery_charge"] == (0.3, 0.8)
+    # A lower charge sags the voltage, so the same hover command spins the motors slower
+    # once the cap bites: the emptiest instance climbs least on full throttle.
+    for _ in range(20):
+        env.step(np.ones((32, 4), np.float32))
+    z = env.core.get_state()["position"][:, 2]
+    assert z[np.argmin(q)] < z[np.argmax(q)]
+    full = QuadVectorEnv(4, params="crazyflie_full", **CALM)
+    full.reset(seed=2)
+    np.testing.assert_array_equal(full.core.battery_charge(), 1.0)
+    for bad in [1.5, (0.8, 0.3), (-0.1, 0.5), float("nan")]:
+        with pytest.raises(ValueError, match="battery_charge: expected"):
+            QuadVectorEnv(2, battery_charge=bad)
+
+
 # -- reward -------------------------------------------------------------------------------
 
 

@@ -34,6 +34,12 @@ pub fn uniform(rng: &mut EnvRng, lo: f64, hi: f64) -> f64 {
     lo + (hi - lo) * unit(rng)
 }
 
+/// An integer uniform in `lo..=hi`.
+#[inline]
+pub fn integer(rng: &mut EnvRng, lo: usize, hi: usize) -> usize {
+    rng.random_range(lo..=hi)
+}
+
 /// Uniform in `[-half, half)`.
 #[inline]
 pub fn symmetric(rng: &mut EnvRng, half: f64) -> f64 {

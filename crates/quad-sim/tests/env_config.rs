@@ -237,6 +237,33 @@ fn bad_values_name_their_key() {
         },
         "action_delay",
     );
+    rejects(
+        EnvConfig {
+            action_delay: 1,
+            action_delay_min: Some(2),
+            ..d()
+        },
+        "action_delay",
+    );
+    for q in [[-0.1, 0.5], [0.6, 0.5], [0.5, 1.2], [f64::NAN, 1.0]] {
+        rejects(
+            EnvConfig {
+                battery_charge: q,
+                ..d()
+            },
+            "battery_charge",
+        );
+    }
+    rejects(
+        EnvConfig {
+            domain_randomization: DomainRandomization {
+                motor_time_constant: 1.0,
+                ..Default::default()
+            },
+            ..d()
+        },
+        "domain_randomization.motor_time_constant",
+    );
     let mut p = d();
     p.params.k2 = -1.0;
     rejects(p, "k2");

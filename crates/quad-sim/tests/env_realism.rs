@@ -278,3 +278,105 @@ fn a_randomised_airframe_leaves_no_trace_in_the_first_observation() {
         assert_eq!(env.core.command(i)[0], w, "instance {i}");
     }
 }
+
+/// The delay each instance's first episode gives its first step's command, found as the step
+/// at which a one-step full-throttle pulse reaches the motors.
+fn delays(cfg: EnvConfig, n: usize, seed: u64) -> Vec<usize> {
+    let mut env = Env::new(exact_start(cfg), n, AutoReset::Disabled, 1);
+    env.reset(seed);
+    let wm = EnvConfig::default().params.max_motor_speed;
+    let mut found = vec![usize::MAX; n];
+    for t in 0..8 {
+        env.step_all(if t == 0 { [1.0; 4] } else { [0.0; 4] });
+        for (i, f) in found.iter_mut().enumerate() {
+            if env.core.command(i)[0] == wm {
+                *f = t;
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn an_action_delay_range_draws_each_episodes_delay() {
+    let ranged = |lo| EnvConfig {
+        action_delay: 3,
+        action_delay_min: Some(lo),
+        ..EnvConfig::default()
+    };
+    let d = delays(ranged(0), 64, 7);
+    assert!(d.iter().all(|&x| x <= 3), "{d:?}");
+    for k in 0..=3 {
+        assert!(d.contains(&k), "delay {k} drawn: {d:?}");
+    }
+    // Each instance's draw is its own: the same whatever the batch size.
+    assert_eq!(delays(ranged(0), 8, 7), d[..8]);
+    assert_eq!(delays(ranged(0), 64, 7), d);
+    // A one-value range is that fixed delay, and draws nothing.
+    let fixed = EnvConfig {
+        action_delay: 2,
+        ..EnvConfig::default()
+    };
+    assert_eq!(delays(ranged(3), 16, 7), vec![3; 16]);
+    assert_eq!(
+        delays(
+            EnvConfig {
+                action_delay_min: Some(2),
+                ..fixed.clone()
+            },
+            16,
+            7
+        ),
+        delays(fixed, 16, 7)
+    );
+}
+
+#[test]
+fn a_battery_charge_range_sets_each_episodes_starting_charge() {
+    let cfg = EnvConfig {
+        params: quad_sim::QuadParams::preset("crazyflie_full").unwrap(),
+        battery_charge: [0.4, 0.9],
+        ..EnvConfig::default()
+    };
+    let mut env = Env::new(cfg.clone(), 32, AutoReset::Disabled, 1);
+    env.reset(1);
+    let q: Vec<f64> = (0..32).map(|i| env.core.battery_charge(i)).collect();
+    assert!(q.iter().all(|&x| (0.4..0.9).contains(&x)), "{q:?}");
+    assert!(q.iter().any(|&x| x < 0.5) && q.iter().any(|&x| x > 0.8));
+    // A fixed charge, and the default full one.
+    let mut fixed = Env::new(
+        EnvConfig {
+            battery_charge: [0.25, 0.25],
+            ..cfg
+        },
+        4,
+        AutoReset::Disabled,
+        1,
+    );
+    fixed.reset(1);
+    assert!((0..4).all(|i| fixed.core.battery_charge(i) == 0.25));
+    let mut full = Env::new(EnvConfig::default(), 4, AutoReset::Disabled, 1);
+    full.reset(1);
+    assert!((0..4).all(|i| full.core.battery_charge(i) == 1.0));
+}
+
+#[test]
+fn motor_lag_randomisation_draws_each_motors_time_constant() {
+    let cfg = EnvConfig {
+        motor_time_constant: Some([0.04; 4]),
+        domain_randomization: DomainRandomization {
+            motor_time_constant: 0.5,
+            ..DomainRandomization::default()
+        },
+        ..EnvConfig::default()
+    };
+    let mut env = Env::new(cfg, 32, AutoReset::Disabled, 1);
+    env.reset(2);
+    let taus: Vec<[f64; 4]> = (0..32)
+        .map(|i| env.core.params_of(i).unwrap().motor_time_constant)
+        .collect();
+    let all: Vec<f64> = taus.iter().flatten().copied().collect();
+    assert!(all.iter().all(|&t| (0.02..0.06).contains(&t)), "{all:?}");
+    assert!(all.iter().any(|&t| t < 0.025) && all.iter().any(|&t| t > 0.055));
+    assert!(taus.iter().all(|t| t[0] != t[1]), "per motor");
+}

@@ -6,7 +6,7 @@ use crate::convert::{floats, integer, name, number, shape_str, type_name};
 use crate::errors::{type_error, value_error, IntoPy};
 use crate::params::{is_scalar, parse as parse_params, per_motor, to_dict};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyTuple};
+use pyo3::types::{PyBool, PyDict, PyList, PyTuple};
 use quad_sim::env::{
     ActionMode, DomainRandomization, EnvConfig, GustBurst, ObsNoise, RewardWeights, TaskKind,
     Trajectory, WindKnot,
@@ -311,8 +311,27 @@ pub(super) fn parse_config(
                     ObsNoise::uniform(number(py, "obs_noise", v)?)
                 }
             }
-            "action_delay" => cfg.action_delay = integer(py, "action_delay", v, 0)? as usize,
+            "action_delay" => {
+                (cfg.action_delay_min, cfg.action_delay) = delay_range(py, v)?;
+            }
             "obs_delay" => cfg.obs_delay = integer(py, "obs_delay", v, 0)? as usize,
+            "battery_charge" => {
+                let f = floats(py, v, "battery_charge")?;
+                cfg.battery_charge = match f.shape.as_slice() {
+                    [] => [f.data[0], f.data[0]],
+                    [2] => [f.data[0], f.data[1]],
+                    s => {
+                        return Err(value_error(
+                            py,
+                            format!(
+                                "battery_charge: expected a state of charge or a (lo, hi) \
+                                 range, got shape {}",
+                                shape_str(s)
+                            ),
+                        ))
+                    }
+                };
+            }
             _ => {
                 return Err(value_error(
                     py,
@@ -436,7 +455,38 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
         }
         d.set_item("obs_noise", r)?;
     }
-    d.set_item("action_delay", c.action_delay)?;
+    match c.action_delay_min {
+        Some(lo) => d.set_item("action_delay", PyTuple::new(py, [lo, c.action_delay])?)?,
+        None => d.set_item("action_delay", c.action_delay)?,
+    }
     d.set_item("obs_delay", c.obs_delay)?;
+    let [lo, hi] = c.battery_charge;
+    if lo == hi {
+        d.set_item("battery_charge", lo)?;
+    } else {
+        d.set_item("battery_charge", PyTuple::new(py, [lo, hi])?)?;
+    }
     Ok(d)
+}
+
+/// Key `action_delay`: a number of steps, or a `(lo, hi)` range of them drawn per episode
+/// (returned as `(Some(lo), hi)`).
+fn delay_range(py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<(Option<usize>, usize)> {
+    let key = "action_delay";
+    if v.is_instance_of::<PyTuple>() || v.is_instance_of::<PyList>() {
+        let items: Vec<Bound<'_, PyAny>> = v.try_iter()?.collect::<PyResult<_>>()?;
+        if items.len() != 2 {
+            return Err(value_error(
+                py,
+                format!(
+                    "{key}: expected a number of steps or a (lo, hi) range, got {} values",
+                    items.len()
+                ),
+            ));
+        }
+        let lo = integer(py, key, &items[0], 0)? as usize;
+        let hi = integer(py, key, &items[1], 0)? as usize;
+        return Ok((Some(lo), hi));
+    }
+    Ok((None, integer(py, key, v, 0)? as usize))
 }

@@ -455,6 +455,20 @@ impl PyVecCore {
         })
     }
 
+    /// Each instance's battery state of charge, fresh (num_envs,) float64 in [0, 1] (1 =
+    /// full; it drains only on an airframe with `battery_capacity`).
+    fn battery_charge<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let py = slf.py();
+        entry(slf, "VecCore.battery_charge", |s| {
+            let n = s.core.num_envs();
+            let mut out = alloc(py, "VecCore.battery_charge", n, 0.0)?;
+            for (i, q) in out.iter_mut().enumerate() {
+                *q = s.core.battery_charge(i);
+            }
+            Ok(out.into_pyarray(py))
+        })
+    }
+
     /// The (possibly randomized) QuadParams of instance `i` as a dict.
     fn params_of<'py>(
         slf: &Bound<'py, Self>,

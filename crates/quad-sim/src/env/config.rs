@@ -111,11 +111,19 @@ pub struct EnvConfig {
     pub gust_bursts: Vec<GustBurst>,
     /// Gaussian observation noise.
     pub obs_noise: ObsNoise,
-    /// Actions take effect this many env steps later (hover commands before).
+    /// Actions take effect this many env steps later (hover commands before); with
+    /// `action_delay_min` the largest delay.
     pub action_delay: usize,
+    /// `Some(lo)`: each episode draws its action delay uniformly from `lo..=action_delay`
+    /// (the Python key `action_delay` as a `(lo, hi)` range); `None`: always `action_delay`.
+    pub action_delay_min: Option<usize>,
     /// Sensor latency: the measured part of each observation (all but the previous action)
     /// is the one made this many env steps earlier, the episode's first before its start.
     pub obs_delay: usize,
+    /// Battery state of charge at each episode's start, `(lo, hi)` in `[0, 1]`, drawn
+    /// uniformly (`lo == hi`: fixed; 1 = full): a flight met at any point of its discharge.
+    /// Only an airframe with a battery model (`battery_capacity`, `motor_kv`) feels it.
+    pub battery_charge: [f64; 2],
 }
 
 impl Default for EnvConfig {
@@ -158,7 +166,9 @@ impl Default for EnvConfig {
             gust_bursts: Vec::new(),
             obs_noise: ObsNoise::default(),
             action_delay: 0,
+            action_delay_min: None,
             obs_delay: 0,
+            battery_charge: [1.0, 1.0],
         }
     }
 }
@@ -183,7 +193,7 @@ pub const MAX_DELAYED_ROWS: usize = 1 << 23;
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 50] = [
+    pub const KEYS: [&'static str; 51] = [
         "task",
         "params",
         "model",
@@ -234,6 +244,7 @@ impl EnvConfig {
         "obs_noise",
         "action_delay",
         "obs_delay",
+        "battery_charge",
     ];
 
     /// The default config of `task`.
@@ -425,6 +436,23 @@ impl EnvConfig {
             if v > MAX_COUNT {
                 return Err(invalid(arg, "an integer in 0..=10000", v));
             }
+        }
+        if let Some(lo) = self.action_delay_min {
+            if lo > self.action_delay {
+                return Err(invalid(
+                    "action_delay",
+                    "a delay or a range (lo, hi) of steps with 0 <= lo <= hi",
+                    format!("({lo}, {})", self.action_delay),
+                ));
+            }
+        }
+        let [lo, hi] = self.battery_charge;
+        if !(0.0 <= lo && lo <= hi && hi <= 1.0) {
+            return Err(invalid(
+                "battery_charge",
+                "a state of charge in [0, 1] or a range (lo, hi) with 0 <= lo <= hi <= 1",
+                format!("({lo}, {hi})"),
+            ));
         }
         // Randomized airframes must stay valid: check the extremes of every range (the
         // nominal airframe passed `params.validate` above, so a failure here is the ranges').

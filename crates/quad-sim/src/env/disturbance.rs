@@ -13,8 +13,9 @@ use std::f64::consts::PI;
 /// Draws an airframe around `base`: each parameter scaled by `1 + u`, `u` uniform in
 /// `[-h, h)` with `h` its half-range; one factor for the whole inertia tensor so the principal
 /// moments keep their triangle inequality, one for the three rotor-drag coefficients, one per
-/// rotor for `motor_scale`. Draw order: mass, inertia, k1, k2, arm length, ground effect,
-/// rotor drag, motor scale of motors 1-4 (each skipped when its half-range is zero).
+/// rotor for `motor_scale` and for `motor_time_constant`. Draw order: mass, inertia, k1, k2,
+/// arm length, ground effect, rotor drag, motor scale of motors 1-4, time constant of motors
+/// 1-4 (each skipped when its half-range is zero).
 pub fn randomize_params(
     base: &QuadParams,
     dr: &DomainRandomization,
@@ -38,6 +39,9 @@ pub fn randomize_params(
     let fd = scale(dr.rotor_drag);
     p.rotor_drag = p.rotor_drag.map(|c| c * fd);
     p.motor_scale = p.motor_scale.map(|c| c * scale(dr.motor_scale));
+    p.motor_time_constant = p
+        .motor_time_constant
+        .map(|t| t * scale(dr.motor_time_constant));
     p
 }
 
@@ -222,7 +226,7 @@ impl Noise {
 /// Pushes `cmd` into the delay line `ring` (one slot per step of delay, oldest at `head`) and
 /// returns the command that takes effect now; an empty ring means no delay.
 #[inline]
-pub fn delay(ring: &mut [[f64; 4]], head: &mut u32, cmd: [f64; 4]) -> [f64; 4] {
+pub fn delay(ring: &mut [[f64; 4]], head: &mut u16, cmd: [f64; 4]) -> [f64; 4] {
     if ring.is_empty() {
         return cmd;
     }
@@ -295,6 +299,53 @@ mod tests {
         }
         // Independent rotors: motors 1 and 3 never drew the same factor here.
         assert!(draws.iter().filter(|d| (d[0] - d[2]).abs() < 1e-9).count() == 0);
+    }
+
+    #[test]
+    fn motor_time_constants_are_drawn_per_motor_after_the_rest() {
+        let mut base = QuadParams::generic();
+        base.motor_time_constant = [0.03, 0.03, 0.03, 0.06];
+        let dr = DomainRandomization {
+            motor_time_constant: 0.5,
+            ..DomainRandomization::default()
+        };
+        let mut rng = stream(4, 1);
+        let draws: Vec<[f64; 4]> = (0..400)
+            .map(|_| {
+                let p = randomize_params(&base, &dr, &mut rng);
+                assert_eq!((p.mass, p.motor_scale), (base.mass, base.motor_scale));
+                p.validate().unwrap();
+                p.motor_time_constant
+            })
+            .collect();
+        for m in 0..4 {
+            let r: Vec<f64> = draws
+                .iter()
+                .map(|d| d[m] / base.motor_time_constant[m])
+                .collect();
+            assert!(r.iter().all(|&x| (0.5..1.5).contains(&x)), "motor {m}");
+            let lo = r.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = r.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            assert!(
+                lo < 0.6 && hi > 1.4,
+                "motor {m} spans its range: {lo}..{hi}"
+            );
+        }
+        assert!(draws.iter().all(|d| d[0] != d[1]));
+        // Drawn last: with motor_scale randomised too, the motor scales come out as before.
+        let both = DomainRandomization {
+            motor_scale: 0.3,
+            ..dr
+        };
+        let only = DomainRandomization {
+            motor_scale: 0.3,
+            ..DomainRandomization::default()
+        };
+        let (mut r1, mut r2) = (stream(4, 2), stream(4, 2));
+        assert_eq!(
+            randomize_params(&base, &both, &mut r1).motor_scale,
+            randomize_params(&base, &only, &mut r2).motor_scale
+        );
     }
 
     #[test]

@@ -360,6 +360,11 @@ impl VecEnvCore {
         self.batches[i / GROUP].external_force(i % GROUP)
     }
 
+    /// Battery state of charge of instance `i`, in `[0, 1]` (panics when `i >= num_envs`).
+    pub fn battery_charge(&self, i: usize) -> f64 {
+        self.batches[i / GROUP].charge(i % GROUP)
+    }
+
     /// The (possibly randomized) airframe of instance `i`.
     pub fn params_of(&self, i: usize) -> Result<&QuadParams> {
         self.check_env("i", i)?;

@@ -232,11 +232,14 @@ pub struct DomainRandomization {
     /// Each rotor's `motor_scale`: four independent factors, so one rotor may come out
     /// weaker than another (a worn or damaged propeller).
     pub motor_scale: f64,
+    /// Each motor's first-order time constant: four independent factors on the airframe's
+    /// (or the env's `motor_time_constant`), so one motor may lag more than another.
+    pub motor_time_constant: f64,
 }
 
 impl DomainRandomization {
     /// Key names, in the order of [`DomainRandomization::values`].
-    pub const KEYS: [&'static str; 8] = [
+    pub const KEYS: [&'static str; 9] = [
         "mass",
         "inertia",
         "k1",
@@ -245,8 +248,9 @@ impl DomainRandomization {
         "ground_effect",
         "rotor_drag",
         "motor_scale",
+        "motor_time_constant",
     ];
-    pub(crate) const ARGS: [&'static str; 8] = [
+    pub(crate) const ARGS: [&'static str; 9] = [
         "domain_randomization.mass",
         "domain_randomization.inertia",
         "domain_randomization.k1",
@@ -255,6 +259,7 @@ impl DomainRandomization {
         "domain_randomization.ground_effect",
         "domain_randomization.rotor_drag",
         "domain_randomization.motor_scale",
+        "domain_randomization.motor_time_constant",
     ];
 
     /// The same half-range for the five rigid-body and rotor parameters (mass, inertia,
@@ -269,11 +274,12 @@ impl DomainRandomization {
             ground_effect: 0.0,
             rotor_drag: 0.0,
             motor_scale: 0.0,
+            motor_time_constant: 0.0,
         }
     }
 
     /// The half-ranges in the order of [`DomainRandomization::KEYS`].
-    pub fn values(&self) -> [f64; 8] {
+    pub fn values(&self) -> [f64; 9] {
         [
             self.mass,
             self.inertia,
@@ -283,6 +289,7 @@ impl DomainRandomization {
             self.ground_effect,
             self.rotor_drag,
             self.motor_scale,
+            self.motor_time_constant,
         ]
     }
 
@@ -297,11 +304,12 @@ impl DomainRandomization {
             "ground_effect" => &mut self.ground_effect,
             "rotor_drag" => &mut self.rotor_drag,
             "motor_scale" => &mut self.motor_scale,
+            "motor_time_constant" => &mut self.motor_time_constant,
             _ => {
                 return Err(SimError::UnknownName {
                     arg: "domain_randomization",
                     expected: "'mass', 'inertia', 'k1', 'k2', 'arm_length', 'ground_effect', \
-                               'rotor_drag', 'motor_scale'",
+                               'rotor_drag', 'motor_scale', 'motor_time_constant'",
                     got: key.to_owned(),
                 })
             }

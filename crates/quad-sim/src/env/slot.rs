@@ -12,7 +12,7 @@ use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
 use crate::params::{QuadParams, THRUST_SIGN};
-use crate::rng::EnvRng;
+use crate::rng::{integer, uniform, EnvRng};
 
 /// What one instance did on the last step (see [`super::StepInfo`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -44,8 +44,10 @@ pub(super) struct Slot {
     pub(super) info: SlotInfo,
     /// Waypoints reached so far.
     pub(super) reached: u32,
-    /// Oldest entry of `ring`.
-    pub(super) head: u32,
+    /// Oldest entry of `ring` (u16: delays are at most 10,000 steps, and the slot is full).
+    pub(super) head: u16,
+    /// This episode's action delay, steps: the length of `ring` in use.
+    pub(super) delay: u16,
     /// Ended on the last step (next-step mode resets it on this one).
     pub(super) ended: bool,
     /// The core's terminal-observation row of this instance holds the last observation of
@@ -101,6 +103,7 @@ impl Slot {
             wind_mean: [0.0; 3],
             gust: [0.0; 3],
             head: 0,
+            delay: ring.len() as u16,
             info: SlotInfo::default(),
             ring: ring.into_boxed_slice(),
             waypoints,
@@ -155,7 +158,8 @@ pub(super) struct Ctx<'a> {
 
 impl Ctx<'_> {
     /// Starts a new episode in `slot`: draws (in this order) the airframe, the waypoints,
-    /// the start state, the mean wind and the initial gust, and returns the start state,
+    /// the start state, the mean wind, the initial gust and the action delay (for a range of
+    /// delays), and returns the start state,
     /// which the caller writes into the batch with [`Ctx::install`]. Leaves `slot.info`
     /// alone.
     pub(super) fn begin_episode(&self, slot: &mut Slot) -> State<f64> {
@@ -177,6 +181,13 @@ impl Ctx<'_> {
         let start = self.task.sample_start(&mut slot.rng, hover);
         slot.wind_mean = self.wind.sample_mean(&mut slot.rng);
         slot.gust = self.wind.initial_gust(&mut slot.rng);
+        if let Some(lo) = self.cfg.action_delay_min {
+            if lo < self.cfg.action_delay {
+                slot.delay = integer(&mut slot.rng, lo, self.cfg.action_delay) as u16;
+            } else {
+                slot.delay = lo as u16;
+            }
+        }
         slot.step = 0;
         slot.reached = 0;
         slot.err2 = 0.0;
@@ -209,13 +220,14 @@ impl Ctx<'_> {
     }
 
     /// Writes the start state `start` of the episode just begun in `slot` (instance `j` of
-    /// `batch`), its airframe under domain randomisation, its motor command and a zero
-    /// external force into the batch.
+    /// `batch`), its airframe under domain randomisation, its motor command, a zero
+    /// external force and the battery's starting charge (drawn here for a range) into the
+    /// batch.
     pub(super) fn install(
         &self,
         batch: &mut QuadBatch,
         j: usize,
-        slot: &Slot,
+        slot: &mut Slot,
         start: &State<f64>,
     ) -> Result<()> {
         if let Some(p) = slot.params.as_deref() {
@@ -224,6 +236,12 @@ impl Ctx<'_> {
         // Unchecked: a start state drawn from the validated config is finite and a rotation
         // (the checks were a fifth of a reset).
         batch.put_start(j, start);
+        let [lo, hi] = self.cfg.battery_charge;
+        if lo < hi {
+            batch.set_charge(j, uniform(&mut slot.rng, lo, hi))?;
+        } else if lo < 1.0 {
+            batch.set_charge(j, lo)?;
+        }
         Ok(())
     }
 
@@ -323,7 +341,8 @@ impl Ctx<'_> {
             }
         }
         if self.cfg.action_delay > 0 {
-            cmd.copy_from_slice(&delay(&mut slot.ring, &mut slot.head, c));
+            let ring = &mut slot.ring[..slot.delay as usize];
+            cmd.copy_from_slice(&delay(ring, &mut slot.head, c));
         } else {
             cmd.copy_from_slice(&c);
         }
