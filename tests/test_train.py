@@ -66,6 +66,7 @@ CONFIGS = [
     "hover_observer",
     "hover_residual",
     "hover_robust",
+    "hover_transfer",
     "track_ctbr",
     "waypoint",
     "waypoint_ctbr",

@@ -6,6 +6,7 @@ Examples::
     python -m train waypoint --set ppo.learning_rate=5e-4
     python -m train evaluate --hover models/hover --waypoint models/waypoint --out results
     python -m train robustness           # geometric vs learned beyond the training range
+    python -m train transfer             # ... with a real flight's effects at once
     python -m train render models/hover --out hover.mp4   # watch a policy fly
     python -m train export models/hover --format all       # ONNX and C for the drone
     python -m train demo                 # train hover_fast to the criterion, then evaluate it
@@ -211,6 +212,27 @@ _POLICY_ARGS = (
 )
 
 
+#: The policy directories of ``transfer``: (option, models/ name, help); the option's
+#: ``--hover-`` or ``--waypoint-`` prefix names the task, the rest the controller.
+_TRANSFER_POLICY_ARGS = (
+    ("--hover", "hover", "hover policy dir"),
+    ("--hover-ctbr", "hover_ctbr", "hover policy dir in ctbr mode"),
+    ("--hover-transfer", "hover_transfer", "hover policy trained for the transfer effects"),
+    ("--waypoint", "waypoint", "waypoint policy dir, on the square"),
+    ("--waypoint-ctbr", "waypoint_ctbr", "waypoint policy dir in ctbr mode, on the square"),
+)
+
+
+def _transfer_policies(ns: argparse.Namespace) -> dict[str, dict[str, Path]]:
+    """``transfer``'s policies: task -> controller name -> directory."""
+    policies: dict[str, dict[str, Path]] = {"hover": {}, "square": {}}
+    for flag, _, _ in _TRANSFER_POLICY_ARGS:
+        task, _, name = flag[2:].partition("-")
+        dest = flag[2:].replace("-", "_")
+        policies["hover" if task == "hover" else "square"][name or "learned"] = getattr(ns, dest)
+    return policies
+
+
 def _add_policy_args(p: argparse.ArgumentParser) -> None:
     for flag, name, text in _POLICY_ARGS:
         p.add_argument(flag, type=Path, default=Path("models") / name, help=text)
@@ -255,6 +277,16 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
     )
     _add_policy_args(robust)
     _add_eval_args(robust, out="runs/robustness", default_seed=40_000, plots=False)
+
+    tr = sub.add_parser(
+        "transfer",
+        help="every controller with a real flight's effects at once, on the generic airframe "
+        "and the Crazyflie (train/transfer.py)",
+    )
+    for flag, name, text in _TRANSFER_POLICY_ARGS:
+        tr.add_argument(flag, type=Path, default=Path("models") / name, help=text)
+    tr.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
+    _add_eval_args(tr, out="runs/transfer", plots=False)
 
     track = sub.add_parser(
         "tracking", help="RMS error on the figure-8 and the circle (train/tracking.py)"
@@ -417,6 +449,18 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
         from train.robust import robustness
 
         robustness(**_suite_args(ns))
+        return 0
+    if ns.command == "transfer":
+        from train.transfer import transfer
+
+        transfer(
+            _transfer_policies(ns),
+            ns.out,
+            ns.episodes,
+            ns.square_episodes,
+            ns.eval_seed,
+            tuple(ns.tasks),
+        )
         return 0
     if ns.command == "tracking":
         from train.tracking import tracking

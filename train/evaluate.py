@@ -43,6 +43,8 @@ from typing import Any
 
 import numpy as np
 
+import quad_gym
+
 # The controllers live in train/controllers.py; `train.evaluate.Geometric` etc. still work.
 from train.controllers import Controller, Geometric, Learned, OpenLoop
 
@@ -83,14 +85,19 @@ def _model_error(scale: dict[str, float]) -> dict[str, Any]:
 #: Crazyflie's measured drag relative to its weight (2.1% per m/s at hover, Foerster 2015)
 #: scaled to the generic hover speed and mass, ``0.021 M g / (4 w_h)``.
 GENERIC_ROTOR_DRAG = 7.35e-5
+#: The thrust curve of the transfer scenario: the Crazyflie's measured one (preset
+#: ``"crazyflie_full"``), whose shape is relative to the top speed, so any airframe can take it.
+THRUST_CURVE = tuple(quad_gym.QuadParams("crazyflie_full").thrust_curve)
 #: The real-flight effects of the transfer scenario (env config keys, plus ``params_set``:
-#: airframe fields set on the nominal airframe): the air effects, a 30 ms first-order motor
-#: lag, 20 ms latency (2 steps at the evaluation's 100 Hz) and sensor noise of the order of
-#: an on-board estimator's (mm and cm/s, milliradians, a gyroscope's 0.02 rad/s).
+#: airframe fields set on the nominal airframe): the air effects, the thrust curve, a 30 ms
+#: first-order motor lag, 20 ms latency (2 steps at the evaluation's 100 Hz) and sensor
+#: noise of the order of an on-board estimator's (mm and cm/s, milliradians, a gyroscope's
+#: 0.02 rad/s).
 TRANSFER = {
     "params_set": {
         "ground_effect": 1.0,
         "rotor_drag": (GENERIC_ROTOR_DRAG, GENERIC_ROTOR_DRAG, GENERIC_ROTOR_DRAG),
+        "thrust_curve": THRUST_CURVE,
     },
     "motor_time_constant": 0.03,
     "action_delay": 2,

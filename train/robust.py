@@ -254,17 +254,22 @@ def robustness(
     return results
 
 
-def markdown(results: dict[str, Any], meta: dict[str, Any]) -> str:
+def markdown(
+    results: dict[str, Any],
+    meta: dict[str, Any],
+    title: str = "Robustness: beyond the training range",
+    source: str = "`train/robust.py`",
+) -> str:
     """One table per task: success (95% interval), crashes, final and RMS error, time to
-    reach, per scenario and controller."""
+    reach, per scenario and controller; ``source`` names where the scenarios are."""
     lines = [
-        "# Robustness: beyond the training range",
+        f"# {title}",
         "",
         "Success as in the evaluation (hover: no crash and within 5 cm at 5 s; square: every "
         "corner within 10 cm, in order), with its 95% Wilson interval. Errors and time to "
         f"reach: medians over episodes without a crash. Seed {meta['seed']}; "
         f"{meta['hover_episodes']} hover episodes and {meta['square_episodes']} square "
-        "flights per scenario and controller; scenarios in `train/robust.py`.",
+        f"flights per scenario and controller; scenarios in {source}.",
     ]
     for task, scenarios in results.items():
         lines += [
