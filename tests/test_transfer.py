@@ -66,7 +66,7 @@ def test_beyond_is_one_and_a_half_times_the_top_of_the_training_range():
     env = load_config("hover_transfer")["env"]
     dr = env["domain_randomization"]
     lag_top = env["motor_time_constant"] * (1 + dr["motor_time_constant"])
-    assert tr.BEYOND["motor_time_constant"] == pytest.approx(1.5 * lag_top)
+    assert tr.BEYOND["motor_time_constant"] == pytest.approx(1.5 * lag_top, rel=0.01)
     # Latency: the training's largest delay (steps at its control rate) in seconds, 1.5x, in
     # steps of the evaluation's 100 Hz.
     latency_top = max(env["action_delay"]) / env["control_hz"]

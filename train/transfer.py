@@ -41,7 +41,7 @@ from train.metrics import wilson
 from train.robust import markdown
 
 #: The transfer hover case with each effect at 1.5x the top of its training range in
-#: train/configs/hover_transfer.yaml (lag 10-40 ms, latency 0-20 ms, ground effect and rotor
+#: train/configs/hover_transfer.yaml (lag up to 40 ms, latency 0-20 ms, ground effect and rotor
 #: drag +-50%, the noise of TRANSFER); ground effect stops at 2, the largest ``k`` allowed.
 BEYOND: dict[str, Any] = {
     "params_set": {
