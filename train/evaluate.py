@@ -284,7 +284,8 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
 
     Args:
         policy: Anything :class:`Learned` accepts.
-        spec: ``task`` (``"hover"``, default, or ``"square"``), ``episodes`` (per
+        spec: ``task`` (``"hover"``, default, ``"square"``, or ``"takeoff_landing"``:
+            :func:`train.landing.check_criterion`, the task's own success), ``episodes`` (per
             scenario), ``success_rate``, ``radius`` (hover success radius, m), ``seed``
             (default 10_000) and ``scenarios``: name -> env config overrides, or a list
             of them (config groups, as in :data:`SCENARIOS`). Hover overrides go on top
@@ -312,6 +313,10 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
         second = check_criterion(policy, full)
         return {**screen, "confirm": second["success"], "passed": second["passed"]}
     task = spec.get("task", "hover")
+    if task == "takeoff_landing":
+        from train.landing import check_criterion as landing_criterion
+
+        return landing_criterion(policy, spec)
     base = _HOVER_STARTS if task == "hover" else {}
     controller = Learned(policy)
     rates = {}

@@ -1,19 +1,23 @@
-"""Task ``takeoff_landing`` flown by the geometric controller: success rate and touchdown speed.
+"""Task ``takeoff_landing`` flown by the geometric controller and by a trained policy:
+success rate and touchdown speed.
 
-``python -m train.landing [--episodes 200] [--seed 0]`` prints one row per scenario
-(:data:`SCENARIOS`: nominal, ground effect on, 2 m/s wind, both, ...), the figures
-docs/environment.md reports.
+``python -m train.landing [--episodes 200] [--seed 0] [--policy models/landing_ctbr]``
+prints one row per scenario (:data:`SCENARIOS`: nominal, ground effect on, 2 m/s wind,
+both, ...) and controller, the figures docs/environment.md reports.
 
 The controller (:class:`LandingController`) tracks the task's reference (position from
 ``core.targets()``, velocity and acceleration from the observation's columns 22-27) and adds
 what a flight controller's landing logic does: once the reference has landed it keeps
-descending slowly until the floor is felt, then stops the motors.
+descending slowly until the floor is felt, then stops the motors. A policy
+(:func:`train.policy.load_policy`) flies alone, in the action mode it was trained in, at
+its own control rate (:class:`train.controllers.Learned`).
 """
 
 from __future__ import annotations
 
 import argparse
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -96,13 +100,28 @@ class LandingResult:
 
 
 def fly(
-    scenario: str = "nominal", episodes: int = 200, seed: int = 0, **overrides: Any
+    scenario: str = "nominal",
+    episodes: int = 200,
+    seed: int = 0,
+    policy: Any = None,
+    **overrides: Any,
 ) -> LandingResult:
     """Fly ``episodes`` episodes of ``takeoff_landing`` in ``scenario`` (a key of
-    :data:`SCENARIOS`) with :class:`LandingController`, all at once, seeds ``seed + i``.
+    :data:`SCENARIOS`), all at once, seeds ``seed + i``.
 
-    Success is the task's ``info["success"]`` on each episode's last step; the touchdown
-    speed is the episode's fastest (``core.touchdown_speed()``).
+    Args:
+        scenario: The scenario's name.
+        episodes: Episodes, flown as one batch.
+        seed: Seed of the first episode.
+        policy: None: :class:`LandingController`; else a policy directory
+            (:func:`train.policy.load_policy`) or anything
+            :class:`train.controllers.Learned` accepts, flown in its training action mode.
+        overrides: Env config keys on top of the scenario's.
+
+    Returns:
+        The scenario's figures: success is the task's ``info["success"]`` on each
+        episode's last step, the touchdown speed the episode's fastest
+        (``core.touchdown_speed()``).
     """
     config = {
         "task": "takeoff_landing",
@@ -110,16 +129,23 @@ def fly(
         **SCENARIOS[scenario],
         **overrides,
     }
+    learned = None if policy is None else _learned(policy)
+    if learned is not None:
+        config.update(learned.action_config)
     core = VecCore(episodes, config, autoreset="disabled")
-    ctrl = LandingController(core.config["params"])
     obs = core.reset(seed=seed)
-    ctrl.reset(episodes)
+    if learned is None:
+        ctrl = LandingController(core.config["params"])
+        ctrl.reset(episodes)
+    else:
+        learned.reset(core)
     done = np.zeros(episodes, dtype=bool)
     success = np.zeros(episodes, dtype=bool)
     crashed = np.zeros(episodes, dtype=bool)
     touchdown = np.zeros(episodes)
-    for _ in range(int(core.config["max_episode_steps"])):
-        obs, _, terminated, truncated, info = core.step_with_info(ctrl.act(obs, core))
+    for k in range(int(core.config["max_episode_steps"])):
+        actions = ctrl.act(obs, core) if learned is None else learned.act(obs, core, k)
+        obs, _, terminated, truncated, info = core.step_with_info(actions)
         end = (terminated | truncated) & ~done
         success[end] = info["success"][end]
         crashed[end] = info["crashed"][end]
@@ -137,20 +163,72 @@ def fly(
     )
 
 
+def _learned(policy: Any) -> Any:
+    """``policy`` as a :class:`train.controllers.Learned` controller, loading a directory."""
+    from train.controllers import Learned
+
+    if isinstance(policy, Learned):
+        return policy
+    if isinstance(policy, str | Path):
+        from train.policy import load_policy
+
+        policy = load_policy(policy)
+    return Learned(policy)
+
+
+def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
+    """The landing success criterion of a training config (``criterion:`` with ``task:
+    takeoff_landing``), as :func:`train.evaluate.check_criterion` returns it.
+
+    Args:
+        policy: Anything :class:`train.controllers.Learned` accepts.
+        spec: ``episodes`` (per scenario, default 128), ``seed`` (default 10_000),
+            ``success_rate`` (default 0.95) and ``scenarios``: name -> env config
+            overrides on top of the task's defaults (a list of them is flown as one
+            group each, its episodes split evenly).
+
+    Returns:
+        ``{"success": {scenario: rate}, "passed": bool}``, the rates ``info["success"]``
+        on the episodes' last steps.
+    """
+    episodes = int(spec.get("episodes", 128))
+    seed = int(spec.get("seed", 10_000))
+    rates = {}
+    for name, overrides in spec.get("scenarios", {"nominal": {}}).items():
+        groups = overrides if isinstance(overrides, list) else [overrides or {}]
+        counts = np.diff(np.linspace(0, episodes, len(groups) + 1).round().astype(int))
+        hits = 0.0
+        for g, (group, count) in enumerate(zip(groups, counts, strict=True)):
+            if count:
+                r = fly("nominal", int(count), seed + g * episodes, policy, **group)
+                hits += r.success * count
+        rates[name] = hits / episodes
+    passed = all(r >= float(spec.get("success_rate", 0.95)) for r in rates.values())
+    return {"success": rates, "passed": bool(passed)}
+
+
 def main(argv: list[str] | None = None) -> None:
-    """Print the figures of every scenario."""
+    """Print the figures of every scenario, for the geometric controller and the policy."""
     parser = argparse.ArgumentParser(prog="python -m train.landing", description=__doc__)
     parser.add_argument("--episodes", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--policy", type=Path, help="also fly this policy directory (e.g. models/landing_ctbr)"
+    )
     args = parser.parse_args(argv)
-    print("| scenario | success | crashed | touchdown speed, median [max] (m/s) |")
-    print("|---|---:|---:|---:|")
+    controllers: list[tuple[str, Any]] = [("geometric", None)]
+    if args.policy is not None:
+        controllers.append((args.policy.name, _learned(args.policy)))
+    print("| scenario | controller | success | crashed | touchdown speed, median [max] (m/s) |")
+    print("|---|---|---:|---:|---:|")
     for name in SCENARIOS:
-        r = fly(name, args.episodes, args.seed)
-        print(
-            f"| {name} | {100 * r.success:.1f}% | {100 * r.crashed:.1f}% "
-            f"| {r.touchdown_median:.3f} [{r.touchdown_max:.3f}] |"
-        )
+        for label, policy in controllers:
+            r = fly(name, args.episodes, args.seed, policy)
+            print(
+                f"| {name} | {label} | {100 * r.success:.1f}% | {100 * r.crashed:.1f}% "
+                f"| {r.touchdown_median:.3f} [{r.touchdown_max:.3f}] |",
+                flush=True,
+            )
 
 
 if __name__ == "__main__":
