@@ -1,7 +1,10 @@
-"""Task ``takeoff_landing``: spaces, the floor, determinism, config errors, and the geometric
-controller's landings against a controller that never lands and one that slams down."""
+"""Task ``takeoff_landing``: spaces, the floor, determinism, config errors, the geometric
+controller's landings against a controller that never lands and one that slams down, and
+the shipped landing policy at its measured level."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -12,7 +15,7 @@ from quad_gym import _native
 from quad_gym.env import QuadEnv
 from quad_gym.registration import register_envs
 from quad_gym.vector_env import QuadVectorEnv
-from train.landing import LandingController, fly
+from train.landing import SCENARIOS, LandingController, fly
 
 register_envs()
 
@@ -190,3 +193,37 @@ def test_never_landing_or_slamming_down_fails():
     assert not success.any() and np.all(td == 0.0)
     success, td = _fly(_Slammer())
     assert not success.any() and np.all(td > 0.3)
+
+
+MODEL = Path(__file__).resolve().parents[1] / "models" / "landing_ctbr"
+
+
+@pytest.mark.skipif(not (MODEL / "policy.pt").is_file(), reason="no shipped landing policy")
+def test_the_shipped_landing_policy_keeps_its_measured_success(capsys, monkeypatch):
+    """models/landing_ctbr (`train/configs/landing_ctbr.yaml`, seed 2), flying alone in ctbr
+    mode at 25 Hz: measured on 200 episodes per scenario (seeds 0-199), 100% success
+    without and with ground effect and 99.0% with ground effect, 2 m/s wind and 0.5 m/s
+    gusts, no crash, touchdowns at most 0.10 m/s (docs/environment.md). Without wind
+    every episode is the same flight, so a few stand for all; the gusty case flies 64."""
+    from train import landing
+    from train.evaluate import check_criterion
+    from train.policy import load_policy
+
+    policy = load_policy(MODEL)
+    assert policy.action_mode == "ctbr"
+    spec = {
+        "task": "takeoff_landing",
+        "episodes": 4,
+        "seed": 0,
+        "success_rate": 1.0,
+        "scenarios": {"nominal": {}, "ground_effect": SCENARIOS["ground effect"]},
+    }
+    result = check_criterion(policy, spec)
+    assert result["passed"], result
+    r = fly("ground effect + wind 2 m/s + gusts 0.5 m/s", 64, 0, policy)
+    assert r.success >= 0.95 and r.crashed == 0.0 and r.touchdown_max < 0.15, r
+    monkeypatch.setattr(landing, "SCENARIOS", {"nominal": SCENARIOS["nominal"]})
+    landing.main(["--episodes", "2", "--policy", str(MODEL)])
+    rows = capsys.readouterr().out.splitlines()
+    assert rows[2].startswith("| nominal | geometric | 100.0% | 0.0% |"), rows
+    assert rows[3].startswith("| nominal | landing_ctbr | 100.0% | 0.0% |"), rows

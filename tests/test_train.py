@@ -67,6 +67,7 @@ CONFIGS = [
     "hover_residual",
     "hover_robust",
     "hover_transfer",
+    "landing_ctbr",
     "track_ctbr",
     "waypoint",
     "waypoint_ctbr",
