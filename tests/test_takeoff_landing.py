@@ -195,6 +195,27 @@ def test_never_landing_or_slamming_down_fails():
     assert not success.any() and np.all(td > 0.3)
 
 
+class _Grounded:
+    """A ctbr "policy" that never lifts off: no thrust, no rates."""
+
+    action_mode = "ctbr"
+
+    def predict(self, obs, state=None, deterministic=True):
+        actions = np.zeros((len(obs), 4), dtype=np.float32)
+        actions[:, 0] = -1.0
+        return actions, state
+
+
+def test_the_landing_criterion_scores_the_tasks_own_success():
+    """`criterion: {task: takeoff_landing}` flies train.landing.check_criterion: a policy
+    that stays on the floor never reaches the hover point, so it fails in every scenario."""
+    from train.evaluate import check_criterion
+
+    spec = {"task": "takeoff_landing", "episodes": 2, "scenarios": {"a": {}, "b": [{}, {}]}}
+    result = check_criterion(_Grounded(), spec)
+    assert result == {"success": {"a": 0.0, "b": 0.0}, "passed": False}
+
+
 MODEL = Path(__file__).resolve().parents[1] / "models" / "landing_ctbr"
 
 
