@@ -197,11 +197,11 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
     for name, overrides in spec.get("scenarios", {"nominal": {}}).items():
         groups = overrides if isinstance(overrides, list) else [overrides or {}]
         counts = np.diff(np.linspace(0, episodes, len(groups) + 1).round().astype(int))
-        hits = 0.0
+        hits = 0
         for g, (group, count) in enumerate(zip(groups, counts, strict=True)):
             if count:
                 r = fly("nominal", int(count), seed + g * episodes, policy, **group)
-                hits += r.success * count
+                hits += round(r.success * count)
         rates[name] = hits / episodes
     passed = all(r >= float(spec.get("success_rate", 0.95)) for r in rates.values())
     return {"success": rates, "passed": bool(passed)}
