@@ -686,6 +686,24 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
 
 @needs_core
 @pytest.mark.skipif(
+    not (MODELS / "hover_transfer" / "policy.pt").is_file(), reason="no shipped policy"
+)
+def test_shipped_transfer_policy_holds_with_a_real_flights_effects_at_once():
+    """models/hover_transfer (`hover_transfer.yaml`: models/hover fine-tuned, seed 4, 409,600
+    env steps) in train.evaluate's transfer case (ground effect, rotor drag, the thrust
+    curve, 30 ms lag, 20 ms latency, sensor noise, 2 m/s wind; 1000 episodes, seed 20000):
+    97.1% within 5 cm, 0.5% crashes, where models/hover holds 11.2%; on the criterion it
+    keeps 99.8% (calm) and 98.6% (2 m/s wind) (docs/deployment.md)."""
+    policy = load_policy(MODELS / "hover_transfer")
+    groups = ev.TRANSFER_SCENARIOS["hover"]["transfer"]
+    m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 1000, 20_000))
+    assert m["success_rate"] >= 0.965 and m["crash_rate"] <= 0.01, m
+    rates = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
+    assert rates["nominal"] >= 0.993 and rates["wind2"] >= 0.981, rates
+
+
+@needs_core
+@pytest.mark.skipif(
     not (MODELS / "waypoint_ctbr" / "policy.pt").is_file(), reason="no shipped policy"
 )
 def test_shipped_ctbr_waypoint_policy_flies_the_square_on_other_airframes():
