@@ -692,7 +692,7 @@ def test_shipped_transfer_policy_holds_with_a_real_flights_effects_at_once():
     """models/hover_transfer (`hover_transfer.yaml`: models/hover fine-tuned, seed 4, 409,600
     env steps) in train.evaluate's transfer case (ground effect, rotor drag, the thrust
     curve, 30 ms lag, 20 ms latency, sensor noise, 2 m/s wind; 1000 episodes, seed 20000):
-    97.1% within 5 cm, 0.5% crashes, where models/hover holds 11.2%; on the criterion it
+    97.1% within 5 cm, 0.5% crashes, where models/hover holds 13.7%; on the criterion it
     keeps 99.8% (calm) and 98.6% (2 m/s wind) (docs/deployment.md)."""
     policy = load_policy(MODELS / "hover_transfer")
     groups = ev.TRANSFER_SCENARIOS["hover"]["transfer"]

@@ -117,5 +117,6 @@ def test_the_command_line_reaches_the_suite(monkeypatch, tmp_path):
     policies, out, episodes, _, seed, tasks = seen["args"]
     assert policies["hover"]["ctbr"].as_posix() == "x/y"
     assert policies["hover"]["learned"].as_posix() == "models/hover"
+    assert policies["hover"]["transfer-trained"].as_posix() == "models/hover_transfer"
     assert policies["square"]["ctbr"].as_posix() == "models/waypoint_ctbr"
     assert (out, episodes, seed, tasks) == (tmp_path, 7, 20_000, ("hover",))

@@ -229,7 +229,8 @@ def _transfer_policies(ns: argparse.Namespace) -> dict[str, dict[str, Path]]:
     for flag, _, _ in _TRANSFER_POLICY_ARGS:
         task, _, name = flag[2:].partition("-")
         dest = flag[2:].replace("-", "_")
-        policies["hover" if task == "hover" else "square"][name or "learned"] = getattr(ns, dest)
+        name = {"": "learned", "transfer": "transfer-trained"}.get(name, name)
+        policies["hover" if task == "hover" else "square"][name] = getattr(ns, dest)
     return policies
 
 

@@ -19,10 +19,10 @@ Tasks and scenarios (:data:`SCENARIOS`):
   offsets of up to 1 m and 30 deg from the start, plus ``wind 2 + mass +-20%``.
 * ``transfer`` (both tasks; :data:`TRANSFER`): what a real flight adds at once, on the
   criterion's starts and wind: rotor drag and ground effect (the airframe's air effects),
-  motor lag, 20 ms latency and sensor noise (which every controller measures through,
-  :func:`train.controllers.measured_state`). The controllers still act on the nominal,
-  ideal airframe. Not in :data:`SCENARIOS`, so the committed tables are unchanged; run it
-  with :func:`transfer`.
+  the thrust curve, motor lag, 20 ms latency and sensor noise (which every controller
+  measures through, :func:`train.controllers.measured_state`). The controllers still act
+  on the nominal, ideal airframe. Not in :data:`SCENARIOS`, so the committed tables are
+  unchanged; ``python -m train transfer`` (:mod:`train.transfer`) flies it.
 
 Metrics per controller and scenario (:func:`hover_metrics`, :func:`square_metrics`):
 success rate, crash rate (the env's termination: ground or tilt beyond 90 deg), final
@@ -137,7 +137,7 @@ SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
     },
 }
 
-#: Scenarios of :func:`transfer`: each task's nominal case and ``transfer`` (the criterion
+#: Scenarios of :mod:`train.transfer`: each task's nominal case and ``transfer`` (the criterion
 #: case plus :data:`TRANSFER`).
 TRANSFER_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
     "hover": {
@@ -441,31 +441,6 @@ def evaluate(
     if verbose:
         print(table)
         print(f"wrote {out / 'evaluation.md'}, evaluation.json and plots in {elapsed:.0f} s")
-    return results
-
-
-def transfer(
-    hover_policy: str | Path | None = "models/hover",
-    waypoint_policy: str | Path | None = "models/waypoint",
-    hover_episodes: int = 1000,
-    square_episodes: int = 100,
-    seed: int = 20_000,
-    tasks: tuple[str, ...] = ("hover", "square"),
-    num_threads: int | None = None,
-) -> dict[str, Any]:
-    """The geometric controller and the learned policies on :data:`TRANSFER_SCENARIOS`.
-
-    Returns:
-        ``{task: {scenario: {controller: metrics}}}`` as :func:`evaluate` gives them.
-    """
-    results: dict[str, Any] = {}
-    for task in tasks:
-        path = hover_policy if task == "hover" else waypoint_policy
-        controllers = [Geometric(task), *learned_controllers({"learned": path})]
-        episodes = hover_episodes if task == "hover" else square_episodes
-        results[task] = fly_scenarios(
-            task, TRANSFER_SCENARIOS[task], controllers, episodes, seed, num_threads
-        )
     return results
 
 

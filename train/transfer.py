@@ -190,7 +190,7 @@ POLICIES: dict[str, dict[str, str | Path | None]] = {
     "hover": {
         "learned": "models/hover",
         "ctbr": "models/hover_ctbr",
-        "transfer": "models/hover_transfer",
+        "transfer-trained": "models/hover_transfer",
     },
     "square": {"learned": "models/waypoint", "ctbr": "models/waypoint_ctbr"},
 }
