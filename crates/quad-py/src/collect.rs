@@ -11,7 +11,7 @@ use pyo3::types::PyDict;
 use quad_learn::{
     Acceleration, BatchEnv, Buffers, Collector, Interface, NominalMap, Normalizer, RunningMeanStd,
 };
-use quad_sim::env::{AutoReset, InfoRows, StepInfo, VecEnvCore};
+use quad_sim::env::{AutoReset, InfoRows, StepInfo, StepOut, VecEnvCore};
 
 use crate::convert::{integer_in, number, type_name};
 use crate::env::PyVecCore;
@@ -42,7 +42,7 @@ impl BatchEnv for CoreEnv<'_> {
         truncated: &mut [bool],
     ) -> Result<(), String> {
         self.core
-            .step(actions, obs, reward, terminated, truncated)
+            .step(actions, StepOut::new(obs, reward, terminated, truncated))
             .map_err(|e| e.to_string())
     }
 

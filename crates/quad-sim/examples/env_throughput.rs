@@ -6,7 +6,7 @@
 //! inflates it as little as possible.
 
 use quad_sim::env::{
-    ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise, TaskKind, VecEnvCore,
+    ActionMode, AutoReset, DomainRandomization, EnvConfig, ObsNoise, StepOut, TaskKind, VecEnvCore,
 };
 use quad_sim::{Integrator, Model, QuadBatch};
 use std::time::Instant;
@@ -103,7 +103,7 @@ fn main() {
             // Small varied actions: attitudes move and some episodes end and reset.
             let actions: Vec<f32> = (0..n * 4).map(|k| 0.02 * ((k % 7) as f32 - 3.0)).collect();
             let s = best(|| {
-                core.step(&actions, &mut obs, &mut r, &mut te, &mut tr)
+                core.step(&actions, StepOut::new(&mut obs, &mut r, &mut te, &mut tr))
                     .unwrap()
             });
             println!(

@@ -1,6 +1,8 @@
 //! Bad config values are rejected with a message that names the key.
 
-use quad_sim::env::{AutoReset, DomainRandomization, EnvConfig, ObsNoise, TaskKind, VecEnvCore};
+use quad_sim::env::{
+    AutoReset, DomainRandomization, EnvConfig, ObsNoise, StepOut, TaskKind, VecEnvCore,
+};
 
 fn rejects(cfg: EnvConfig, key: &str) {
     let e = cfg.validate().expect_err(key).to_string();
@@ -319,7 +321,7 @@ fn output_buffers_are_checked() {
     let mut obs = vec![0.0; 44];
     let (mut r, mut te, mut tr) = (vec![0.0; 1], vec![false; 2], vec![false; 2]);
     let e = core
-        .step(&a, &mut obs, &mut r, &mut te, &mut tr)
+        .step(&a, StepOut::new(&mut obs, &mut r, &mut te, &mut tr))
         .unwrap_err();
     assert!(e.to_string().starts_with("reward:"), "{e}");
     assert!(core.params_of(2).is_err());

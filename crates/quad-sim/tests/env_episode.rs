@@ -4,7 +4,7 @@
 mod common;
 
 use common::{exact_start, Env};
-use quad_sim::env::{ActionMode, AutoReset, EnvConfig, TaskKind};
+use quad_sim::env::{ActionMode, AutoReset, EnvConfig, StepOut, TaskKind};
 use quad_sim::State;
 
 fn hover_holds(mode: ActionMode) {
@@ -413,17 +413,20 @@ fn non_finite_actions_are_rejected_before_anything_changes() {
     let (mut r, mut te, mut tr) = (vec![0.0; 2], vec![false; 2], vec![false; 2]);
     let e = env
         .core
-        .step(&a, &mut o, &mut r, &mut te, &mut tr)
+        .step(&a, StepOut::new(&mut o, &mut r, &mut te, &mut tr))
         .unwrap_err();
     assert!(e.to_string().starts_with("actions:"), "{e}");
     assert!(e.to_string().contains("index 5"), "{e}");
     a[5] = f32::INFINITY;
-    assert!(env.core.step(&a, &mut o, &mut r, &mut te, &mut tr).is_err());
+    assert!(env
+        .core
+        .step(&a, StepOut::new(&mut o, &mut r, &mut te, &mut tr))
+        .is_err());
     assert_eq!(env.core.state(1), s);
     assert_eq!(o, obs);
     let e = env
         .core
-        .step(&a[..7], &mut o, &mut r, &mut te, &mut tr)
+        .step(&a[..7], StepOut::new(&mut o, &mut r, &mut te, &mut tr))
         .unwrap_err();
     assert!(
         e.to_string()

@@ -1,11 +1,11 @@
-//! What `VecEnvCore` writes besides the step itself: `step_with_info`'s info rows, and the
+//! What `VecEnvCore` writes besides the step itself: the step's info rows (`StepOut::info`), and the
 //! observations it recomputes from state instead of keeping a copy (no noise, not same-step
 //! mode): rows of a masked reset that were not reset, and `final_obs`.
 
 mod common;
 
 use common::{action, Env};
-use quad_sim::env::{AutoReset, EnvConfig, InfoRows, StepInfo, TaskKind};
+use quad_sim::env::{AutoReset, EnvConfig, InfoRows, StepInfo, StepOut, TaskKind};
 
 fn short(task: TaskKind) -> EnvConfig {
     EnvConfig {
@@ -39,13 +39,15 @@ fn step_with_info_equals_step_then_info() {
             a.step(&act);
             let mut info = empty_info(n);
             b.core
-                .step_with_info(
+                .step(
                     &act,
-                    &mut b.obs,
-                    &mut b.reward,
-                    &mut b.terminated,
-                    &mut b.truncated,
-                    InfoRows::of(&mut info),
+                    StepOut::new(
+                        &mut b.obs,
+                        &mut b.reward,
+                        &mut b.terminated,
+                        &mut b.truncated,
+                    )
+                    .with_info(InfoRows::of(&mut info)),
                 )
                 .unwrap();
             assert_eq!(a.obs, b.obs, "step {t}");
@@ -66,13 +68,15 @@ fn step_with_info_rejects_short_rows_before_stepping() {
     let act = vec![0.0f32; 40];
     let err = e
         .core
-        .step_with_info(
+        .step(
             &act,
-            &mut e.obs,
-            &mut e.reward,
-            &mut e.terminated,
-            &mut e.truncated,
-            InfoRows::of(&mut info),
+            StepOut::new(
+                &mut e.obs,
+                &mut e.reward,
+                &mut e.terminated,
+                &mut e.truncated,
+            )
+            .with_info(InfoRows::of(&mut info)),
         )
         .unwrap_err();
     assert!(err.to_string().contains("info.distance"), "{err}");

@@ -4,7 +4,7 @@
 //! `cargo +nightly miri test -p quad-sim --test small`, and with
 //! `RUSTFLAGS="-C target-feature=+avx2"` for the AVX2 builds. Plain `cargo test` runs them too.
 
-use quad_sim::env::{AutoReset, EnvConfig, InfoRows, StepInfo, VecEnvCore};
+use quad_sim::env::{AutoReset, EnvConfig, InfoRows, StepInfo, StepOut, VecEnvCore};
 use quad_sim::{Finite, Integrator, Model, QuadBatch, QuadParams, Quantity};
 
 #[test]
@@ -59,13 +59,9 @@ fn a_core_with_a_partial_block_steps_in_every_autoreset_mode() {
                 episode_step: vec![0; n],
                 reset: vec![false; n],
             };
-            core.step_with_info(
+            core.step(
                 &actions,
-                &mut obs,
-                &mut r,
-                &mut te,
-                &mut tr,
-                InfoRows::of(&mut info),
+                StepOut::new(&mut obs, &mut r, &mut te, &mut tr).with_info(InfoRows::of(&mut info)),
             )
             .unwrap();
             assert!(r.iter().all(|x| x.is_finite()));

@@ -27,7 +27,7 @@ use numpy::{
 use outputs::{info_dict, rows_f32, rows_f64, Outputs, Rings};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quad_sim::env::{AutoReset, GivenStart, InfoRows, StepInfo, VecEnvCore};
+use quad_sim::env::{AutoReset, GivenStart, InfoRows, StepInfo, StepOut, VecEnvCore};
 use quad_sim::{Finite, Quantity};
 use recycle::slice_mut;
 
@@ -239,7 +239,7 @@ impl PyVecCore {
             // SAFETY: arrays just taken from their rings, returned only after the step.
             let (o, rw, te, tr) = unsafe { Rings::slices(&out) };
             let core = &mut s.core;
-            py.detach(|| core.step_finite(a, o, rw, te, tr))
+            py.detach(|| core.step_finite(a, StepOut::new(o, rw, te, tr)))
                 .py_err(py)?;
             Ok(out)
         })
@@ -290,8 +290,8 @@ impl PyVecCore {
                     slice_mut(m).fill(true);
                 }
                 let core = &mut s.core;
-                py.detach(|| core.step_with_info_finite(a, o, rw, te, tr, rows))
-                    .py_err(py)?;
+                let out = StepOut::new(o, rw, te, tr).with_info(rows);
+                py.detach(|| core.step_finite(a, out)).py_err(py)?;
             }
             let dict = info_dict(py, inf, Some(masks))?;
             Ok((out.0, out.1, out.2, out.3, dict))

@@ -7,7 +7,7 @@
 #[cfg(doc)]
 use super::action::ActionMap;
 use super::config::{ActionMode, AutoReset};
-use super::group::{BlockOut, Rows};
+use super::rows::{BlockOut, Rows};
 use super::slot::{Ctx, Slot};
 #[cfg(target_arch = "x86_64")]
 use super::task::add_motor;
@@ -51,7 +51,7 @@ pub(super) fn step_blocks(
         let j0 = b * LANES;
         prefetch_slots(next, len, j0 + LANES);
         let rows = &actions[4 * j0..4 * (j0 + block.len())];
-        ctx.pre_block(batch, ext, b, block, rows, &mut x)?;
+        pre_block(ctx, batch, ext, b, block, rows, &mut x)?;
         if !ctx.action.steps_physics() {
             batch.step_block(b, ctx.cfg.substeps);
         }
@@ -106,97 +106,52 @@ fn prefetch_slots(slots: *const Slot, len: usize, j: usize) {
     }
 }
 
-/// [`Ctx::pre`] instance by instance for block `b` of `batch` (its slots `block`, its
-/// `(len, 4)` action rows `actions`; `ext` the group's external forces, empty when none is
-/// set), its commands and forces (wind plus the external force) written into the batch: for
-/// what [`Ctx::pre_block`]'s lane-wise map does not cover, and for the scalar path
-/// (`group.rs`), which steps the whole batch afterwards. In ctbr mode the rate loop steps the
-/// block's physics here ([`ActionMap::command_block`]).
-pub(super) fn pre_each(
+/// True when a step may map its actions lane-wise ([`pre_block`]): normalized actions, no
+/// delay line, no wind, no external force.
+fn lane_pre(ctx: &Ctx<'_>) -> bool {
+    ctx.cfg.action_mode == ActionMode::Normalized
+        && ctx.cfg.action_delay == 0
+        && !ctx.wind.enabled()
+        && ctx.ext_force.is_empty()
+}
+
+/// [`Ctx::pre`] for block `b` of `batch` (its slots `block`, its `(len, 4)` action rows
+/// `actions`), its commands and forces written into the batch: a whole block lane-wise in
+/// AVX2 where [`lane_pre`] holds, else instance by instance ([`Ctx::pre_each`]). Bitwise
+/// what `pre` gives each instance either way.
+#[inline]
+fn pre_block(
     ctx: &Ctx<'_>,
     batch: &mut QuadBatch,
     ext: &[[f64; 3]],
     b: usize,
     block: &mut [Slot],
     actions: &[f32],
+    x: &mut BlockActions,
 ) -> Result<()> {
-    let wind = ctx.wind.enabled();
-    let mut cmd = [[0.0; LANES]; 4];
-    for (l, slot) in block.iter_mut().enumerate() {
-        let j = b * LANES + l;
-        let (mut c, mut f) = ([0.0; 4], [0.0; 3]);
-        // The velocity at the start of the step: this block is not stepped yet.
-        let v = if wind { batch.velocity(j) } else { [0.0; 3] };
-        ctx.pre(v, slot, &actions[4 * l..4 * l + 4], &mut c, &mut f);
-        if let Some(&e) = ext.get(j) {
-            // Set again each step: a reset clears the batch's force.
-            f = if wind {
-                [f[0] + e[0], f[1] + e[1], f[2] + e[2]]
-            } else {
-                e
-            };
+    #[cfg(target_arch = "x86_64")]
+    if lane_pre(ctx) && std::arch::is_x86_feature_detected!("avx2") {
+        let whole = (
+            <&mut [Slot; LANES]>::try_from(&mut *block),
+            <&[f32; 4 * LANES]>::try_from(actions),
+        );
+        if let (Ok(block), Ok(rows)) = whole {
+            // SAFETY: the CPU has AVX2 (checked just above).
+            unsafe { avx2::pre_block(ctx, batch, b, block, rows, x) };
+            return Ok(());
         }
-        if wind || !ext.is_empty() {
-            batch.set_external_force(j, f)?;
-        }
+    }
+    ctx.pre_each(batch, ext, b, block, actions)?;
+    let (mut a, mut a_prev) = ([[0.0; LANES]; 4], [[0.0; LANES]; 4]);
+    for (l, slot) in block.iter().enumerate() {
         for q in 0..4 {
-            cmd[q][l] = c[q];
+            a[q][l] = slot.a_cur[q];
+            a_prev[q][l] = slot.a_prev[q];
+            x.obs_action[q][l] = slot.obs_action[q];
         }
     }
-    // Finite: mapped from the checked actions (`Ctx::pre`).
-    ctx.action
-        .command_block(batch, b, &cmd, block.len(), ctx.cfg.substeps);
+    (x.a2, x.d2) = action_sums(&a, &a_prev);
     Ok(())
-}
-
-impl Ctx<'_> {
-    /// True when a step may map its actions lane-wise ([`Ctx::pre_block`]):
-    /// normalized actions, no delay line, no wind, no external force.
-    pub(super) fn lane_pre(&self) -> bool {
-        self.cfg.action_mode == ActionMode::Normalized
-            && self.cfg.action_delay == 0
-            && !self.wind.enabled()
-            && self.ext_force.is_empty()
-    }
-
-    /// [`Ctx::pre`] for block `b` of `batch` (its slots `block`, its `(len, 4)` action rows
-    /// `actions`), its commands and forces written into the batch: a whole block lane-wise
-    /// in AVX2 where [`Ctx::lane_pre`] holds, else instance by instance. Bitwise what `pre`
-    /// gives each instance either way.
-    #[inline]
-    fn pre_block(
-        &self,
-        batch: &mut QuadBatch,
-        ext: &[[f64; 3]],
-        b: usize,
-        block: &mut [Slot],
-        actions: &[f32],
-        x: &mut BlockActions,
-    ) -> Result<()> {
-        #[cfg(target_arch = "x86_64")]
-        if self.lane_pre() && std::arch::is_x86_feature_detected!("avx2") {
-            let whole = (
-                <&mut [Slot; LANES]>::try_from(&mut *block),
-                <&[f32; 4 * LANES]>::try_from(actions),
-            );
-            if let (Ok(block), Ok(rows)) = whole {
-                // SAFETY: the CPU has AVX2 (checked just above).
-                unsafe { avx2::pre_block(self, batch, b, block, rows, x) };
-                return Ok(());
-            }
-        }
-        pre_each(self, batch, ext, b, block, actions)?;
-        let (mut a, mut a_prev) = ([[0.0; LANES]; 4], [[0.0; LANES]; 4]);
-        for (l, slot) in block.iter().enumerate() {
-            for q in 0..4 {
-                a[q][l] = slot.a_cur[q];
-                a_prev[q][l] = slot.a_prev[q];
-                x.obs_action[q][l] = slot.obs_action[q];
-            }
-        }
-        (x.a2, x.d2) = action_sums(&a, &a_prev);
-        Ok(())
-    }
 }
 
 /// Writes the observation rows of one block of hover instances, `rows` being their

@@ -8,8 +8,9 @@
 //! Buffers are split with `split_at_mut` along group boundaries: no locks, no unsafe code
 //! (the lane path's AVX2 loops, `block.rs`, hold the only intrinsics).
 
-use super::slot::{Ctx, ObsRows, Slot, SlotInfo};
-use super::{GivenStart, InfoRows};
+use super::rows::{row_of, split_rows, Cut, Rows, StepOut};
+use super::slot::{Ctx, Slot};
+use super::start::GivenStart;
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
@@ -25,16 +26,12 @@ pub(super) struct StepRows<'a> {
     pub(super) batches: &'a mut [QuadBatch],
     pub(super) slots: &'a mut [Slot],
     pub(super) actions: &'a [f32],
-    pub(super) obs: &'a mut [f32],
+    /// The caller's rows.
+    pub(super) out: StepOut<'a>,
     /// The core's copy of the observation rows (empty when it keeps none).
     pub(super) last: &'a mut [f32],
     /// Terminal-observation rows (same-step mode; empty otherwise).
     pub(super) terminal: &'a mut [f32],
-    pub(super) reward: &'a mut [f64],
-    pub(super) terminated: &'a mut [bool],
-    pub(super) truncated: &'a mut [bool],
-    /// The step's diagnostics, when the caller asked for them.
-    pub(super) info: Option<InfoRows<'a>>,
 }
 
 /// Per-instance rows of consecutive whole groups, for one reset.
@@ -48,58 +45,35 @@ pub(super) struct ResetRows<'a> {
     pub(super) given: Option<(&'a GivenStart<'a>, &'a [usize])>,
 }
 
-/// Splits optional rows (empty when the core keeps none) after `at` values.
-fn split_rows(rows: &mut [f32], at: usize) -> (&mut [f32], &mut [f32]) {
-    rows.split_at_mut(if rows.is_empty() { 0 } else { at })
-}
-
 impl Split for StepRows<'_> {
     fn len(&self) -> usize {
         self.slots.len()
     }
     /// `mid` is a multiple of [`GROUP`].
     fn split_at(self, mid: usize) -> (Self, Self) {
-        let od = self.obs.len() / self.slots.len().max(1);
-        let (b0, b1) = self.batches.split_at_mut(mid / GROUP);
-        let (s0, s1) = self.slots.split_at_mut(mid);
-        let (a0, a1) = self.actions.split_at(mid * 4);
-        let (o0, o1) = self.obs.split_at_mut(mid * od);
+        let od = self.out.obs.len() / self.slots.len().max(1);
+        let (b0, b1) = self.batches.cut(mid / GROUP);
+        let (s0, s1) = self.slots.cut(mid);
+        let (a0, a1) = self.actions.cut(mid * 4);
+        let (o0, o1) = self.out.split_at(mid);
         let (l0, l1) = split_rows(self.last, mid * od);
         let (x0, x1) = split_rows(self.terminal, mid * od);
-        let (r0, r1) = self.reward.split_at_mut(mid);
-        let (t0, t1) = self.terminated.split_at_mut(mid);
-        let (u0, u1) = self.truncated.split_at_mut(mid);
-        let (i0, i1) = match self.info {
-            Some(i) => {
-                let (a, b) = i.split_at(mid);
-                (Some(a), Some(b))
-            }
-            None => (None, None),
-        };
         (
             StepRows {
                 batches: b0,
                 slots: s0,
                 actions: a0,
-                obs: o0,
+                out: o0,
                 last: l0,
                 terminal: x0,
-                reward: r0,
-                terminated: t0,
-                truncated: u0,
-                info: i0,
             },
             StepRows {
                 batches: b1,
                 slots: s1,
                 actions: a1,
-                obs: o1,
+                out: o1,
                 last: l1,
                 terminal: x1,
-                reward: r1,
-                terminated: t1,
-                truncated: u1,
-                info: i1,
             },
         )
     }
@@ -112,20 +86,14 @@ impl Split for ResetRows<'_> {
     /// `mid` is a multiple of [`GROUP`].
     fn split_at(self, mid: usize) -> (Self, Self) {
         let od = self.obs.len() / self.slots.len().max(1);
-        let (b0, b1) = self.batches.split_at_mut(mid / GROUP);
-        let (s0, s1) = self.slots.split_at_mut(mid);
-        let (o0, o1) = self.obs.split_at_mut(mid * od);
+        let (b0, b1) = self.batches.cut(mid / GROUP);
+        let (s0, s1) = self.slots.cut(mid);
+        let (o0, o1) = self.obs.cut(mid * od);
         let (l0, l1) = split_rows(self.last, mid * od);
-        let (m0, m1) = match self.mask {
-            Some(m) => {
-                let (a, b) = m.split_at(mid);
-                (Some(a), Some(b))
-            }
-            None => (None, None),
-        };
+        let (m0, m1) = self.mask.cut(mid);
         let (g0, g1) = match self.given {
             Some((g, rank)) => {
-                let (a, b) = rank.split_at(mid);
+                let (a, b) = rank.cut(mid);
                 (Some((g, a)), Some((g, b)))
             }
             None => (None, None),
@@ -189,13 +157,13 @@ fn step_with(
         let actions = &r.actions[4 * lo..4 * (lo + m)];
         let ext = ctx.group_forces(start + lo, m);
         let mut rows = Rows {
-            obs: r.obs,
+            obs: r.out.obs,
             last: r.last,
             terminal: r.terminal,
-            reward: r.reward,
-            terminated: r.terminated,
-            truncated: r.truncated,
-            info: r.info.as_mut(),
+            reward: r.out.reward,
+            terminated: r.out.terminated,
+            truncated: r.out.truncated,
+            info: r.out.info.as_mut(),
         };
         if ctx.lane_scoring() {
             super::block::step_blocks(ctx, batch, lo, ext, slots, actions, rows)?;
@@ -204,7 +172,7 @@ fn step_with(
         for (b, block) in slots.chunks_mut(LANES).enumerate() {
             let j0 = b * LANES;
             let rows = &actions[4 * j0..4 * (j0 + block.len())];
-            super::block::pre_each(ctx, batch, ext, b, block, rows)?;
+            ctx.pre_each(batch, ext, b, block, rows)?;
         }
         if ctx.action.steps_physics() {
             batch.advance_time(ctx.cfg.substeps);
@@ -235,101 +203,6 @@ fn step_with(
 #[inline(always)]
 fn v3(x: &[f64], j: usize) -> [f64; 3] {
     [x[3 * j], x[3 * j + 1], x[3 * j + 2]]
-}
-
-/// What the steps of one block returned, lane by lane (see [`Rows::put_block`]).
-#[derive(Default)]
-pub(super) struct BlockOut {
-    pub(super) reward: [f64; LANES],
-    pub(super) terminated: [bool; LANES],
-    pub(super) truncated: [bool; LANES],
-}
-
-/// The output rows of a [`StepRows`], borrowed beside its batches and slots.
-pub(super) struct Rows<'r, 'a> {
-    obs: &'r mut [f32],
-    last: &'r mut [f32],
-    terminal: &'r mut [f32],
-    reward: &'r mut [f64],
-    terminated: &'r mut [bool],
-    truncated: &'r mut [bool],
-    info: Option<&'r mut InfoRows<'a>>,
-}
-
-impl Rows<'_, '_> {
-    /// Instance `k`'s observation row, and its copy and terminal-observation rows (empty
-    /// when the core keeps none).
-    #[inline(always)]
-    pub(super) fn obs_rows(&mut self, k: usize, od: usize) -> ObsRows<'_> {
-        ObsRows {
-            row: &mut self.obs[k * od..(k + 1) * od],
-            last: row_of(self.last, k, od),
-            terminal: row_of(self.terminal, k, od),
-        }
-    }
-
-    /// The observation rows of instances `k0 .. k0 + n`, and the core's copy of them (empty
-    /// when it keeps none).
-    #[inline(always)]
-    pub(super) fn obs_block(&mut self, k0: usize, n: usize, od: usize) -> (&mut [f32], &mut [f32]) {
-        let at = k0 * od..(k0 + n) * od;
-        (&mut self.obs[at.clone()], rows_at(self.last, at))
-    }
-
-    /// [`Rows::put`] for the instances `k0 ..` of `slots` (a block, or its start), `out`
-    /// holding what each step returned: one copy per output rather than one bounds-checked
-    /// store per instance.
-    #[inline(always)]
-    pub(super) fn put_block(&mut self, k0: usize, out: &BlockOut, slots: &[Slot]) {
-        #[inline(always)]
-        fn put<T: Copy>(rows: &mut [T], k0: usize, x: &[T; LANES], n: usize) {
-            match <&mut [T; LANES]>::try_from(&mut rows[k0..k0 + n]) {
-                // A whole block: a fixed-size copy, inline (a `memcpy` call otherwise).
-                Ok(rows) => *rows = *x,
-                Err(_) => rows[k0..k0 + n].copy_from_slice(&x[..n]),
-            }
-        }
-        let n = slots.len();
-        put(self.reward, k0, &out.reward, n);
-        put(self.terminated, k0, &out.terminated, n);
-        put(self.truncated, k0, &out.truncated, n);
-        if let Some(info) = self.info.as_mut() {
-            info.set_block(k0, slots);
-        }
-    }
-
-    /// Records what instance `k`'s step returned, `(reward, terminated, truncated)`, and
-    /// its info when the caller asked for it.
-    #[inline(always)]
-    pub(super) fn put(
-        &mut self,
-        k: usize,
-        (reward, terminated, truncated): (f64, bool, bool),
-        i: &SlotInfo,
-    ) {
-        self.reward[k] = reward;
-        self.terminated[k] = terminated;
-        self.truncated[k] = truncated;
-        if let Some(info) = self.info.as_mut() {
-            info.set(k, i);
-        }
-    }
-}
-
-/// Row `k` of optional rows (empty when the core keeps none).
-#[inline]
-fn row_of(rows: &mut [f32], k: usize, od: usize) -> &mut [f32] {
-    rows_at(rows, k * od..(k + 1) * od)
-}
-
-/// The values `at` of optional rows (empty when the core keeps none).
-#[inline(always)]
-fn rows_at(rows: &mut [f32], at: std::ops::Range<usize>) -> &mut [f32] {
-    if rows.is_empty() {
-        &mut []
-    } else {
-        &mut rows[at]
-    }
 }
 
 /// Resets the instances of `r` selected by its mask (all without one); instance `start + k`

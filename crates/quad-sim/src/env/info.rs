@@ -1,9 +1,19 @@
 //! The step's diagnostics: [`StepInfo`], what `VecEnvCore::info` returns, and [`InfoRows`],
 //! the caller's rows that a step with info writes straight from the slots.
 
-use super::slot::{Slot, SlotInfo};
 use super::VecEnvCore;
 use crate::error::Result;
+
+/// What one instance did on the last step (see [`StepInfo`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct SlotInfo {
+    pub(super) success: bool,
+    pub(super) crashed: bool,
+    pub(super) distance: f32,
+    pub(super) waypoint_index: i32,
+    pub(super) episode_step: i32,
+    pub(super) reset: bool,
+}
 
 /// Per-step diagnostics of every instance, shape `(n,)` each (see `docs/env-core.md`).
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -23,7 +33,7 @@ pub struct StepInfo {
 }
 
 /// Caller-provided rows for the diagnostics of a step, shape `(n,)` each, the fields of
-/// [`StepInfo`] (see [`VecEnvCore::step_with_info`]).
+/// [`StepInfo`] (see [`StepOut::info`](super::StepOut::info)).
 #[derive(Debug)]
 pub struct InfoRows<'a> {
     /// See [`StepInfo::success`].
@@ -73,31 +83,33 @@ impl<'a> InfoRows<'a> {
         self.reset[k] = i.reset;
     }
 
-    /// [`InfoRows::set`] for the instances `k0 ..` of `slots`, field by field: one loop per
-    /// row without bounds checks, which a `set` per instance would repeat.
+    /// [`InfoRows::set`] for the instances `k0 ..` of `slots` (anything holding a
+    /// [`SlotInfo`]), field by field: one loop per row without bounds checks, which a `set`
+    /// per instance would repeat.
     #[inline(always)]
-    pub(super) fn set_block(&mut self, k0: usize, slots: &[Slot]) {
+    pub(super) fn set_block<S: AsRef<SlotInfo>>(&mut self, k0: usize, slots: &[S]) {
         let k = k0..k0 + slots.len();
         for (x, s) in self.success[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.success;
+            *x = s.as_ref().success;
         }
         for (x, s) in self.crashed[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.crashed;
+            *x = s.as_ref().crashed;
         }
         for (x, s) in self.distance[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.distance;
+            *x = s.as_ref().distance;
         }
         for (x, s) in self.waypoint_index[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.waypoint_index;
+            *x = s.as_ref().waypoint_index;
         }
         for (x, s) in self.episode_step[k.clone()].iter_mut().zip(slots) {
-            *x = s.info.episode_step;
+            *x = s.as_ref().episode_step;
         }
         for (x, s) in self.reset[k].iter_mut().zip(slots) {
-            *x = s.info.reset;
+            *x = s.as_ref().reset;
         }
     }
 
+    /// The rows of the first `mid` instances and those of the rest.
     pub(super) fn split_at(self, mid: usize) -> (Self, Self) {
         let (a0, a1) = self.success.split_at_mut(mid);
         let (b0, b1) = self.crashed.split_at_mut(mid);
@@ -105,23 +117,14 @@ impl<'a> InfoRows<'a> {
         let (d0, d1) = self.waypoint_index.split_at_mut(mid);
         let (e0, e1) = self.episode_step.split_at_mut(mid);
         let (f0, f1) = self.reset.split_at_mut(mid);
-        (
-            InfoRows {
-                success: a0,
-                crashed: b0,
-                distance: c0,
-                waypoint_index: d0,
-                episode_step: e0,
-                reset: f0,
-            },
-            InfoRows {
-                success: a1,
-                crashed: b1,
-                distance: c1,
-                waypoint_index: d1,
-                episode_step: e1,
-                reset: f1,
-            },
-        )
+        let half = |success, crashed, distance, waypoint_index, episode_step, reset| InfoRows {
+            success,
+            crashed,
+            distance,
+            waypoint_index,
+            episode_step,
+            reset,
+        };
+        (half(a0, b0, c0, d0, e0, f0), half(a1, b1, c1, d1, e1, f1))
     }
 }

@@ -27,6 +27,7 @@ mod force;
 mod group;
 mod info;
 mod latency;
+mod rows;
 pub mod schedule;
 pub mod settings;
 mod slot;
@@ -40,6 +41,7 @@ pub use config::{
 };
 pub use disturbance::{Noise, Wind};
 pub use info::{InfoRows, StepInfo};
+pub use rows::StepOut;
 pub use start::GivenStart;
 pub use task::{
     Outcome, Reference, Task, TaskKind, Track, TrackOptions, Trajectory, OBS_DIM_HOVER,
@@ -82,14 +84,14 @@ mod outputs;
 /// on [`QuadBatch`]es of up to 256 instances stepped in parallel.
 ///
 /// ```
-/// use quad_sim::env::{AutoReset, EnvConfig, VecEnvCore};
+/// use quad_sim::env::{AutoReset, EnvConfig, StepOut, VecEnvCore};
 /// let mut core = VecEnvCore::new(EnvConfig::default(), 64, AutoReset::NextStep, 1).unwrap();
 /// let (n, d) = (core.num_envs(), core.obs_dim());
 /// let mut obs = vec![0.0f32; n * d];
 /// core.reset(Some(0), None, &mut obs).unwrap();
 /// let actions = vec![0.0f32; n * 4]; // hover
 /// let (mut rew, mut term, mut trunc) = (vec![0.0; n], vec![false; n], vec![false; n]);
-/// core.step(&actions, &mut obs, &mut rew, &mut term, &mut trunc).unwrap();
+/// core.step(&actions, StepOut::new(&mut obs, &mut rew, &mut term, &mut trunc)).unwrap();
 /// assert!(rew.iter().all(|r| r.is_finite()));
 /// ```
 #[derive(Debug)]
@@ -491,61 +493,34 @@ impl VecEnvCore {
 
     /// Advances every instance by one env step under `actions` (`(n, 4)` row-major; clipped,
     /// never modified) and writes the observation `(n, obs_dim)`, reward, terminated and
-    /// truncated of every instance. Non-finite actions are rejected before anything changes.
-    pub fn step(
-        &mut self,
-        actions: &[f32],
-        obs: &mut [f32],
-        reward: &mut [f64],
-        terminated: &mut [bool],
-        truncated: &mut [bool],
-    ) -> Result<()> {
+    /// truncated of every instance into `out`, and the step's diagnostics (what
+    /// [`VecEnvCore::info`] returns after it) into `out.info` if given: while each instance's
+    /// data is in cache and on the thread that stepped it, one pass over the slots fewer
+    /// than stepping and then calling `info`. Non-finite actions are rejected before
+    /// anything changes.
+    pub fn step(&mut self, actions: &[f32], out: StepOut<'_>) -> Result<()> {
         let a = self.checked_actions(actions)?;
-        self.step_finite(a, obs, reward, terminated, truncated)
-    }
-
-    /// [`VecEnvCore::step`] that also writes the step's diagnostics (what [`VecEnvCore::info`]
-    /// returns after it) into `info`, while each instance's data is in cache and on the
-    /// thread that stepped it: one pass over the slots fewer than stepping and then calling
-    /// `info`.
-    pub fn step_with_info(
-        &mut self,
-        actions: &[f32],
-        obs: &mut [f32],
-        reward: &mut [f64],
-        terminated: &mut [bool],
-        truncated: &mut [bool],
-        info: InfoRows<'_>,
-    ) -> Result<()> {
-        let a = self.checked_actions(actions)?;
-        self.step_with_info_finite(a, obs, reward, terminated, truncated, info)
+        self.step_finite(a, out)
     }
 
     /// [`VecEnvCore::step`] for actions known to be finite (checked while they were copied,
     /// [`Finite::copy`]): only their length is checked.
-    pub fn step_finite(
-        &mut self,
-        actions: Finite<'_, f32>,
-        obs: &mut [f32],
-        reward: &mut [f64],
-        terminated: &mut [bool],
-        truncated: &mut [bool],
-    ) -> Result<()> {
-        self.step_rows(actions, obs, reward, terminated, truncated, None)
-    }
-
-    /// [`VecEnvCore::step_with_info`] for actions known to be finite ([`Finite`]).
-    pub fn step_with_info_finite(
-        &mut self,
-        actions: Finite<'_, f32>,
-        obs: &mut [f32],
-        reward: &mut [f64],
-        terminated: &mut [bool],
-        truncated: &mut [bool],
-        info: InfoRows<'_>,
-    ) -> Result<()> {
-        info.check(self.num_envs())?;
-        self.step_rows(actions, obs, reward, terminated, truncated, Some(info))
+    pub fn step_finite(&mut self, actions: Finite<'_, f32>, out: StepOut<'_>) -> Result<()> {
+        let (n, od) = (self.num_envs(), self.obs_dim());
+        let actions = actions.values();
+        self.check_actions_len(actions)?;
+        out.check(n, od)?;
+        let ctx = ctx!(self);
+        let rows = StepRows {
+            batches: &mut self.batches,
+            slots: &mut self.slots,
+            actions,
+            out,
+            last: &mut self.last_obs,
+            terminal: &mut self.terminal_obs,
+        };
+        let work = |start: usize, r: StepRows<'_>| group::step(&ctx, start, r);
+        self.pool.run(rows, GROUP, &work)
     }
 
     /// `actions` checked: their length, then their values (the shape error first).
@@ -562,40 +537,6 @@ impl VecEnvCore {
             n * 4,
             format!("(num_envs, 4) = ({n}, 4)"),
         )
-    }
-
-    /// `step` with finite actions (their length is checked here).
-    fn step_rows(
-        &mut self,
-        actions: Finite<'_, f32>,
-        obs: &mut [f32],
-        reward: &mut [f64],
-        terminated: &mut [bool],
-        truncated: &mut [bool],
-        info: Option<InfoRows<'_>>,
-    ) -> Result<()> {
-        let (n, od) = (self.num_envs(), self.obs_dim());
-        let actions = actions.values();
-        self.check_actions_len(actions)?;
-        Self::check_len("obs", obs, n * od, format!("({n}, {od})"))?;
-        Self::check_len("reward", reward, n, format!("({n},)"))?;
-        Self::check_len("terminated", terminated, n, format!("({n},)"))?;
-        Self::check_len("truncated", truncated, n, format!("({n},)"))?;
-        let ctx = ctx!(self);
-        let rows = StepRows {
-            batches: &mut self.batches,
-            slots: &mut self.slots,
-            actions,
-            obs,
-            last: &mut self.last_obs,
-            terminal: &mut self.terminal_obs,
-            reward,
-            terminated,
-            truncated,
-            info,
-        };
-        let work = |start: usize, r: StepRows<'_>| group::step(&ctx, start, r);
-        self.pool.run(rows, GROUP, &work)
     }
 }
 

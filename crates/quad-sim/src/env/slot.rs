@@ -5,25 +5,16 @@
 use super::action::ActionMap;
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{delay, randomize_params, Noise, Wind};
-use super::group::Rows;
+use super::info::SlotInfo;
 use super::latency::ObsDelay;
+use super::rows::{ObsRows, Rows};
 use super::task::{Contact, Episode, Outcome, Task};
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
+use crate::lanes::LANES;
 use crate::params::{QuadParams, THRUST_SIGN};
 use crate::rng::{integer, uniform, EnvRng};
-
-/// What one instance did on the last step (see [`super::StepInfo`]).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(super) struct SlotInfo {
-    pub(super) success: bool,
-    pub(super) crashed: bool,
-    pub(super) distance: f32,
-    pub(super) waypoint_index: i32,
-    pub(super) episode_step: i32,
-    pub(super) reset: bool,
-}
 
 /// Episode state of one instance: four cache lines. The fields every step reads (without
 /// wind, noise or delay) fill the first two; the rest follows. What a reset computes (start
@@ -113,6 +104,13 @@ impl Slot {
     }
 }
 
+impl AsRef<SlotInfo> for Slot {
+    #[inline(always)]
+    fn as_ref(&self) -> &SlotInfo {
+        &self.info
+    }
+}
+
 /// The waypoint list an instance flies: the task's fixed list, or its own `drawn` one (only
 /// then is `drawn` read).
 #[inline]
@@ -124,15 +122,6 @@ pub(super) fn waypoints<'a>(task: &'a Task, drawn: &'a Vec<[f64; 3]>) -> &'a [[f
         Some(w) => w,
         None => drawn,
     }
-}
-
-/// One instance's output rows for a step: its observation row, the core's copy of it and its
-/// terminal-observation row (same-step mode); the last two are empty when the core keeps
-/// none.
-pub(super) struct ObsRows<'a> {
-    pub(super) row: &'a mut [f32],
-    pub(super) last: &'a mut [f32],
-    pub(super) terminal: &'a mut [f32],
 }
 
 /// Tests: every step takes the scalar path (the reference the lane path must match).
@@ -357,6 +346,49 @@ impl Ctx<'_> {
             let w = self.wind.velocity(slot.wind_mean, slot.gust, t);
             force.copy_from_slice(&self.wind.force(slot.weight, w, v));
         }
+    }
+
+    /// [`Ctx::pre`] instance by instance for block `b` of `batch` (its slots `block`, its
+    /// `(len, 4)` action rows `actions`; `ext` the group's external forces, empty when none is
+    /// set), its commands and forces (wind plus the external force) written into the batch: for
+    /// what the block path's lane-wise map (`block.rs`) does not cover, and for the scalar path
+    /// (`group.rs`), which steps the whole batch afterwards. In ctbr mode the rate loop steps the
+    /// block's physics here ([`ActionMap::command_block`]).
+    pub(super) fn pre_each(
+        &self,
+        batch: &mut QuadBatch,
+        ext: &[[f64; 3]],
+        b: usize,
+        block: &mut [Slot],
+        actions: &[f32],
+    ) -> Result<()> {
+        let wind = self.wind.enabled();
+        let mut cmd = [[0.0; LANES]; 4];
+        for (l, slot) in block.iter_mut().enumerate() {
+            let j = b * LANES + l;
+            let (mut c, mut f) = ([0.0; 4], [0.0; 3]);
+            // The velocity at the start of the step: this block is not stepped yet.
+            let v = if wind { batch.velocity(j) } else { [0.0; 3] };
+            self.pre(v, slot, &actions[4 * l..4 * l + 4], &mut c, &mut f);
+            if let Some(&e) = ext.get(j) {
+                // Set again each step: a reset clears the batch's force.
+                f = if wind {
+                    [f[0] + e[0], f[1] + e[1], f[2] + e[2]]
+                } else {
+                    e
+                };
+            }
+            if wind || !ext.is_empty() {
+                batch.set_external_force(j, f)?;
+            }
+            for q in 0..4 {
+                cmd[q][l] = c[q];
+            }
+        }
+        // Finite: mapped from the checked actions (`Ctx::pre`).
+        self.action
+            .command_block(batch, b, &cmd, block.len(), self.cfg.substeps);
+        Ok(())
     }
 
     /// After physics: scores instance `j` of `batch` (row `k` of `rows`) from its state `s`

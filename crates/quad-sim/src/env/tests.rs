@@ -40,8 +40,11 @@ fn run(cfg: &EnvConfig, autoreset: AutoReset, scalar: bool, steps: usize, push: 
             reset: vec![false; n],
         };
         let info_rows = InfoRows::of(&mut rows);
-        core.step_with_info(&actions, &mut obs, &mut r, &mut te, &mut tr, info_rows)
-            .unwrap();
+        core.step(
+            &actions,
+            StepOut::new(&mut obs, &mut r, &mut te, &mut tr).with_info(info_rows),
+        )
+        .unwrap();
         let info = core.info();
         assert_eq!(rows, info, "the step's info rows are what info() reports");
         out.extend(obs.iter().map(|v| v.to_bits() as u64));
@@ -90,7 +93,7 @@ fn diverge(scalar: bool) -> Vec<u64> {
     let (mut out, mut beyond_f32) = (Vec::new(), 0);
     let mut target = vec![0.0; n * 3];
     for _ in 0..600 {
-        core.step(&actions, &mut obs, &mut r, &mut te, &mut tr)
+        core.step(&actions, StepOut::new(&mut obs, &mut r, &mut te, &mut tr))
             .unwrap();
         core.targets(&mut target).unwrap();
         let info = core.info();

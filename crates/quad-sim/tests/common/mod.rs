@@ -1,7 +1,7 @@
 //! Helpers shared by the `env_*` integration tests.
 #![allow(dead_code)]
 
-use quad_sim::env::{AutoReset, EnvConfig, VecEnvCore};
+use quad_sim::env::{AutoReset, EnvConfig, StepOut, VecEnvCore};
 
 /// A core with its output buffers.
 pub struct Env {
@@ -43,10 +43,12 @@ impl Env {
         self.core
             .step(
                 actions,
-                &mut self.obs,
-                &mut self.reward,
-                &mut self.terminated,
-                &mut self.truncated,
+                StepOut::new(
+                    &mut self.obs,
+                    &mut self.reward,
+                    &mut self.terminated,
+                    &mut self.truncated,
+                ),
             )
             .unwrap();
     }

@@ -4,7 +4,7 @@
 use super::*;
 use crate::env::config::EnvConfig;
 use crate::env::task::{Task, TaskKind, TAKEOFF_START};
-use crate::env::{AutoReset, VecEnvCore};
+use crate::env::{AutoReset, StepOut, VecEnvCore};
 
 const LEVEL: [f64; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
 
@@ -27,7 +27,8 @@ fn run(core: &mut VecEnvCore, w: [f32; 4], k: usize) -> (bool, bool) {
     let mut obs = vec![0.0f32; d];
     let (mut r, mut te, mut tr) = ([0.0], [false], [false]);
     for _ in 0..k {
-        core.step(&w, &mut obs, &mut r, &mut te, &mut tr).unwrap();
+        core.step(&w, StepOut::new(&mut obs, &mut r, &mut te, &mut tr))
+            .unwrap();
         if te[0] || tr[0] {
             break;
         }

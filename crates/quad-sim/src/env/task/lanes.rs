@@ -63,116 +63,114 @@ impl Task {
     #[inline]
     pub(in crate::env) fn score_hover_block(&self, x: HoverLanes<'_>, out: &mut HoverBlock) {
         if let Model::Hover(h) = &self.model {
-            h.score_block(&self.scoring, x, out)
+            score_block(h, &self.scoring, x, out)
         }
     }
 }
 
-impl Hover {
-    /// Scores and observes one block of instances (see [`HoverLanes`]) with the shared
-    /// terms of `sc`.
-    #[inline]
-    fn score_block(&self, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked just above).
-            unsafe { self.score_block_avx2(sc, x, out) };
-            return;
-        }
-        self.score_block_body(sc, x, out)
-    }
-
-    /// [`Hover::score_block`] compiled for AVX2, as the physics kernel is. No FMA, so the
-    /// results are bitwise those of the portable build.
+/// Scores and observes one block of instances of task `h` (see [`HoverLanes`]) with the
+/// shared terms of `sc`.
+#[inline]
+fn score_block(h: &Hover, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn score_block_avx2(&self, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
-        self.score_block_body(sc, x, out)
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        unsafe { score_block_avx2(h, sc, x, out) };
+        return;
     }
+    score_block_body(h, sc, x, out)
+}
 
-    /// The rare part of [`Hover::score_block`], for a block with a non-finite value or one
-    /// beyond f32's range in its observation: the lanes with such a value (a state the
-    /// observation cannot represent, [`super::representable`]) scored as the scalar path
-    /// scores them ([`Scoring::unrepresentable`]), then the observation's non-finite values
-    /// set to 0 ([`obs_value`]). Out of line, so that the common path stays branch-free.
-    #[cold]
-    #[inline(never)]
-    fn score_rare_lanes(sc: &Scoring, out: &mut HoverBlock) {
-        for l in 0..LANES {
-            if !out.obs.iter().fold(true, |ok, row| ok & row[l].is_finite()) {
-                let o = sc.unrepresentable();
-                out.reward[l] = o.reward;
-                out.crashed[l] = o.crashed;
-                out.success[l] = o.success;
-            }
-        }
-        for v in out.obs.iter_mut().flatten() {
-            *v = obs_value(*v as f64);
+/// [`score_block`] compiled for AVX2, as the physics kernel is. No FMA, so the
+/// results are bitwise those of the portable build.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn score_block_avx2(h: &Hover, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
+    score_block_body(h, sc, x, out)
+}
+
+/// The rare part of [`score_block`], for a block with a non-finite value or one
+/// beyond f32's range in its observation: the lanes with such a value (a state the
+/// observation cannot represent, [`super::representable`]) scored as the scalar path
+/// scores them ([`Scoring::unrepresentable`]), then the observation's non-finite values
+/// set to 0 ([`obs_value`]). Out of line, so that the common path stays branch-free.
+#[cold]
+#[inline(never)]
+fn score_rare_lanes(sc: &Scoring, out: &mut HoverBlock) {
+    for l in 0..LANES {
+        if !out.obs.iter().fold(true, |ok, row| ok & row[l].is_finite()) {
+            let o = sc.unrepresentable();
+            out.reward[l] = o.reward;
+            out.crashed[l] = o.crashed;
+            out.success[l] = o.success;
         }
     }
+    for v in out.obs.iter_mut().flatten() {
+        *v = obs_value(*v as f64);
+    }
+}
 
-    /// The body of [`Hover::score_block`]: branch-free loops over the lanes, each lane's
-    /// reward and crash from the scalar path's functions ([`Scoring`]).
-    #[inline(always)]
-    fn score_block_body(&self, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
-        let HoverLanes { a2, d2, state } = x;
-        let StateBlock { p, v, r, w } = state;
-        let t = self.target;
-        let at = |x: &[f64], c: usize, l: usize| x[c * LANES + l];
-        let norm2 = |x: &[f64], l: usize| {
-            at(x, 0, l) * at(x, 0, l) + at(x, 1, l) * at(x, 1, l) + at(x, 2, l) * at(x, 2, l)
-        };
-        // Plain loops, not nested `array::from_fn`: that became an out-of-line call built
-        // without AVX2, whose result was read back through memory (a quarter of this time).
-        let mut e = [[0.0; LANES]; 3];
-        let (mut e2, mut reward) = ([0.0; LANES], [0.0; LANES]);
-        for c in 0..3 {
-            for l in 0..LANES {
-                e[c][l] = at(p, c, l) - t[c];
-            }
-        }
-        // The observation's state part as f32, then whether the state is representable from
-        // it: `x * 0` is 0 for finite `x` and NaN for inf and NaN, and NaN survives the sum,
-        // so a zero sum of the 18 f32 values, 8 lanes to a vector, proves every value finite
-        // in f32. Only a block with a sum that is not zero (a non-finite state, or a value
-        // beyond f32's range) has lanes to score as a crash and observation values to set
-        // to 0 (`score_rare_lanes`).
-        for c in 0..3 {
-            for l in 0..LANES {
-                out.obs[c][l] = e[c][l] as f32;
-                out.obs[3 + c][l] = at(v, c, l) as f32;
-                out.obs[15 + c][l] = at(w, c, l) as f32;
-            }
-        }
-        for c in 0..9 {
-            for l in 0..LANES {
-                out.obs[6 + c][l] = at(r, c, l) as f32;
-            }
-        }
-        let mut z32 = [0.0f32; LANES];
-        for row in &out.obs {
-            for l in 0..LANES {
-                z32[l] += row[l] * 0.0;
-            }
-        }
+/// The body of [`score_block`]: branch-free loops over the lanes, each lane's
+/// reward and crash from the scalar path's functions ([`Scoring`]).
+#[inline(always)]
+fn score_block_body(h: &Hover, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverBlock) {
+    let HoverLanes { a2, d2, state } = x;
+    let StateBlock { p, v, r, w } = state;
+    let t = h.target;
+    let at = |x: &[f64], c: usize, l: usize| x[c * LANES + l];
+    let norm2 = |x: &[f64], l: usize| {
+        at(x, 0, l) * at(x, 0, l) + at(x, 1, l) * at(x, 1, l) + at(x, 2, l) * at(x, 2, l)
+    };
+    // Plain loops, not nested `array::from_fn`: that became an out-of-line call built
+    // without AVX2, whose result was read back through memory (a quarter of this time).
+    let mut e = [[0.0; LANES]; 3];
+    let (mut e2, mut reward) = ([0.0; LANES], [0.0; LANES]);
+    for c in 0..3 {
         for l in 0..LANES {
-            e2[l] = e[0][l] * e[0][l] + e[1][l] * e[1][l] + e[2][l] * e[2][l];
-            reward[l] = sc.shaping(e2[l], norm2(v, l), norm2(w, l));
+            e[c][l] = at(p, c, l) - t[c];
         }
+    }
+    // The observation's state part as f32, then whether the state is representable from
+    // it: `x * 0` is 0 for finite `x` and NaN for inf and NaN, and NaN survives the sum,
+    // so a zero sum of the 18 f32 values, 8 lanes to a vector, proves every value finite
+    // in f32. Only a block with a sum that is not zero (a non-finite state, or a value
+    // beyond f32's range) has lanes to score as a crash and observation values to set
+    // to 0 (`score_rare_lanes`).
+    for c in 0..3 {
         for l in 0..LANES {
-            reward[l] -= sc.action_cost(a2[l], d2[l]);
+            out.obs[c][l] = e[c][l] as f32;
+            out.obs[3 + c][l] = at(v, c, l) as f32;
+            out.obs[15 + c][l] = at(w, c, l) as f32;
         }
+    }
+    for c in 0..9 {
         for l in 0..LANES {
-            let crashed = sc.crashed(at(p, 2, l), at(r, 8, l), e2[l]);
-            out.reward[l] = sc.settle(reward[l], crashed);
-            out.crashed[l] = crashed;
-            out.success[l] = !crashed & (e2[l] <= self.success_radius2);
-            out.distance[l] = e2[l].sqrt() as f32;
+            out.obs[6 + c][l] = at(r, c, l) as f32;
         }
-        // Last, so that nothing above depends on a branch (the loops stay vectorised).
-        if !z32.iter().fold(true, |ok, &z| ok & (z == 0.0)) {
-            Self::score_rare_lanes(sc, out);
+    }
+    let mut z32 = [0.0f32; LANES];
+    for row in &out.obs {
+        for l in 0..LANES {
+            z32[l] += row[l] * 0.0;
         }
+    }
+    for l in 0..LANES {
+        e2[l] = e[0][l] * e[0][l] + e[1][l] * e[1][l] + e[2][l] * e[2][l];
+        reward[l] = sc.shaping(e2[l], norm2(v, l), norm2(w, l));
+    }
+    for l in 0..LANES {
+        reward[l] -= sc.action_cost(a2[l], d2[l]);
+    }
+    for l in 0..LANES {
+        let crashed = sc.crashed(at(p, 2, l), at(r, 8, l), e2[l]);
+        out.reward[l] = sc.settle(reward[l], crashed);
+        out.crashed[l] = crashed;
+        out.success[l] = !crashed & (e2[l] <= h.success_radius2);
+        out.distance[l] = e2[l].sqrt() as f32;
+    }
+    // Last, so that nothing above depends on a branch (the loops stay vectorised).
+    if !z32.iter().fold(true, |ok, &z| ok & (z == 0.0)) {
+        score_rare_lanes(sc, out);
     }
 }
 

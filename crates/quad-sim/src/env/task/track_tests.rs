@@ -3,7 +3,7 @@
 use super::*;
 use crate::env::config::EnvConfig;
 use crate::env::task::{Task, TaskKind};
-use crate::env::{AutoReset, VecEnvCore};
+use crate::env::{AutoReset, StepOut, VecEnvCore};
 
 const ALL: [Trajectory; 3] = [
     Trajectory::Lemniscate,
@@ -159,8 +159,11 @@ fn the_observed_reference_is_exact_in_episode_time() {
         let actions = vec![0.01f32; 12];
         for k in 0..=120u64 {
             if k > 0 {
-                core.step(&actions, &mut obs, &mut rew, &mut term, &mut trunc)
-                    .unwrap();
+                core.step(
+                    &actions,
+                    StepOut::new(&mut obs, &mut rew, &mut term, &mut trunc),
+                )
+                .unwrap();
             }
             let t = k as f64 / hz;
             for i in 0..3 {
