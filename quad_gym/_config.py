@@ -36,9 +36,9 @@ WRAPPER_KEYS = ("num_threads", "render_mode")
 #: CartPole does for its velocities.
 UNBOUNDED = float(np.finfo(np.float32).max)
 
-#: Observation index ranges (docs/env-core.md, "Observation").
-ROTATION = slice(6, 15)
-PREVIOUS_ACTION = slice(18, 22)
+#: Observation index ranges (docs/env-core.md, "Observation"), as the core lays them out.
+ROTATION = slice(*_native.OBS_LAYOUT["hover"]["rotation"])
+PREVIOUS_ACTION = slice(*_native.OBS_LAYOUT["hover"]["previous_action"])
 
 _NUMERIC_KINDS = frozenset("fiu")
 

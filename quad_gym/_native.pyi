@@ -20,6 +20,9 @@ REQUIRED_PARAM_KEYS: tuple[str, ...]
 OPTIONAL_PARAM_KEYS: tuple[str, ...]
 #: The env config keys of an action mode: ``action_mode`` and its options.
 ACTION_KEYS: tuple[str, ...]
+#: Each task's observation columns under its default config: task name to column name to
+#: ``(start, stop)``, in column order (``VecCore.obs_layout`` for a given config).
+OBS_LAYOUT: dict[str, dict[str, tuple[int, int]]]
 
 def _panic_in(method: str | None) -> None:
     """For tests: calls of ``method`` ("Sim.set_state", ...) panic inside their guard."""
@@ -217,6 +220,9 @@ class VecCore:
     def num_envs(self) -> int: ...
     @property
     def obs_dim(self) -> int: ...
+    @property
+    def obs_layout(self) -> dict[str, tuple[int, int]]:
+        """The observation's columns: name to ``(start, stop)``, in column order."""
     @property
     def num_threads(self) -> int:
         """Threads a step runs on (the count asked for, capped at the available cores)."""

@@ -174,9 +174,11 @@ def track_reference(obs: np.ndarray, core: Any) -> tuple[np.ndarray, np.ndarray]
     velocities now and at the first two lookahead times ``h1 < h2`` (exact for a
     velocity quadratic in time)."""
     h1, h2 = (float(h) for h in core.config["lookahead"][:2])
-    v0 = obs[:, 22:25].astype(np.float64)
-    v1 = obs[:, 28:31].astype(np.float64)
-    v2 = obs[:, 34:37].astype(np.float64)
+    layout = core.obs_layout
+    v0, v1, v2 = (
+        obs[:, slice(*layout[name])].astype(np.float64)
+        for name in ("reference_velocity", "lookahead_0_velocity", "lookahead_1_velocity")
+    )
     acc = (h2**2 * (v1 - v0) - h1**2 * (v2 - v0)) / (h1 * h2 * (h2 - h1))
     return v0, acc
 

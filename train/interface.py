@@ -26,16 +26,21 @@ from typing import Any
 
 import numpy as np
 
+from quad_gym import _native
 from quad_gym.baselines import MOTOR_SPINS
 
-#: Observation columns (docs/env-core.md, "Observation").
+#: Observation columns (docs/env-core.md, "Observation"), as the core lays them out
+#: (``quad_gym._native.OBS_LAYOUT``).
 POSITION, VELOCITY, ROTATION, BODY_RATES, PREV_ACTION, NEXT_WAYPOINT = (
-    slice(0, 3),
-    slice(3, 6),
-    slice(6, 15),
-    slice(15, 18),
-    slice(18, 22),
-    slice(22, 25),
+    slice(*_native.OBS_LAYOUT[task][name])
+    for task, name in [
+        ("hover", "position_error"),
+        ("hover", "velocity"),
+        ("hover", "rotation"),
+        ("hover", "body_rates"),
+        ("hover", "previous_action"),
+        ("waypoint", "next_waypoint_offset"),
+    ]
 )
 #: Gain of the first-order low-pass on the external-acceleration estimate, per step
 #: (time constant about 4 steps = 40 ms at 100 Hz).

@@ -42,6 +42,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "ACTION_KEYS",
         PyTuple::new(py, quad_sim::env::ActionOptions::KEYS)?,
     )?;
+    m.add("OBS_LAYOUT", env::default_layouts(py)?)?;
     m.add_function(wrap_pyfunction!(env::check_seed, m)?)?;
     m.add_function(wrap_pyfunction!(env::check_mask, m)?)?;
     m.add_function(wrap_pyfunction!(errors::_panic_in, m)?)?;

@@ -24,6 +24,7 @@ use numpy::{
     dtype, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDescrMethods, PyArrayMethods,
     PyUntypedArray, PyUntypedArrayMethods,
 };
+pub(crate) use outputs::default_layouts;
 use outputs::{info_dict, rows_f32, rows_f64, Outputs, Rings};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -157,6 +158,16 @@ impl PyVecCore {
 
     /// Threads a step runs on, the calling one included: the count asked for (None = every
     /// core), capped at the cores this process may use.
+    /// The observation's named column ranges: name to `(start, stop)`, in column order
+    /// (the shared state and previous-action columns, then the task's own).
+    #[getter]
+    fn obs_layout<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyDict>> {
+        let py = slf.py();
+        entry(slf, "VecCore.obs_layout", |s| {
+            outputs::layout_dict(py, &s.core.task().obs_layout())
+        })
+    }
+
     #[getter]
     fn num_threads(slf: &Bound<'_, Self>) -> PyResult<usize> {
         entry(slf, "VecCore.num_threads", |s| Ok(s.core.num_threads()))

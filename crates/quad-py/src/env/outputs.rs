@@ -1,5 +1,5 @@
 //! What `VecCore`'s steps return: the recycled output arrays (`recycle.rs`), their element
-//! types, and the info dict with Gymnasium's masks.
+//! types, the info dict with Gymnasium's masks, and the observation's column layout.
 
 use super::recycle::{slice_mut, Ring};
 use numpy::ndarray::{Array, Ix1, Ix2};
@@ -7,6 +7,8 @@ use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::sync::Interned;
 use pyo3::types::PyDict;
+use quad_sim::env::task::ObsColumns;
+use quad_sim::env::{EnvConfig, Task, TaskKind};
 
 pub(super) fn rows_f32<'py>(
     py: Python<'py>,
@@ -140,4 +142,27 @@ pub(super) struct Rings {
     pub(super) episode_step: Ring<i32, Ix1>,
     pub(super) reset: Ring<bool, Ix1>,
     pub(super) masks: [Ring<bool, Ix1>; 6],
+}
+
+/// An observation layout as a dict: column name to `(start, stop)`, in column order.
+pub(crate) fn layout_dict<'py>(
+    py: Python<'py>,
+    layout: &[ObsColumns],
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (name, start, stop) in layout {
+        d.set_item(name, (start, stop))?;
+    }
+    Ok(d)
+}
+
+/// The observation layout of every task under its default config, by task name (module
+/// constant `OBS_LAYOUT`).
+pub(crate) fn default_layouts(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    for kind in TaskKind::ALL {
+        let task = Task::new(&EnvConfig::for_task(kind));
+        d.set_item(kind.name(), layout_dict(py, &task.obs_layout())?)?;
+    }
+    Ok(d)
 }

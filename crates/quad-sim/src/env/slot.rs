@@ -404,12 +404,15 @@ impl Ctx<'_> {
         rows: &mut Rows<'_, '_>,
         k: usize,
     ) -> Result<(f64, bool, bool)> {
-        // Only task takeoff_landing copies the state, to put it on the floor.
+        // Only a task with a floor copies the state, to put it on the floor.
         let floored;
-        let (s, contact) = match self.task.landing() {
-            Some(l) if !slot.info.reset => {
-                let mut f = *s;
-                let c = l.floor(&mut f, slot.on_floor);
+        let contact = if slot.info.reset {
+            None
+        } else {
+            self.task.floor_contact(s, slot.on_floor)
+        };
+        let (s, contact) = match contact {
+            Some((f, c)) => {
                 if c.clamped {
                     Self::put_on_floor(batch, j, &f)?;
                 }
@@ -417,7 +420,7 @@ impl Ctx<'_> {
                 floored = f;
                 (&floored, Some(c))
             }
-            _ => (s, None),
+            None => (s, None),
         };
         self.finish(batch, j, slot, rows, k, |slot, rows| {
             let wps = waypoints(self.task, &slot.waypoints);

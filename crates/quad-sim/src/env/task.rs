@@ -53,6 +53,21 @@ pub const OBS_DIM_WAYPOINT: usize = 25;
 /// Length of the state part of an observation: position error, velocity, rotation, rates.
 pub const OBS_STATE_DIM: usize = 18;
 
+/// A named range of observation columns: `(name, start, stop)`, `stop` exclusive.
+pub type ObsColumns = (String, usize, usize);
+
+/// The columns every task's observation starts with, `(name, start, stop)`: the position
+/// minus the target (world frame, m), the velocity (world frame, m/s), the rotation matrix
+/// body to world (row-major), the body rates (rad/s) and the previous action (observation
+/// units: normalized, or rad/s over the top motor speed).
+pub const SHARED_COLUMNS: [(&str, usize, usize); 5] = [
+    ("position_error", 0, 3),
+    ("velocity", 3, 6),
+    ("rotation", 6, 15),
+    ("body_rates", 15, OBS_STATE_DIM),
+    ("previous_action", OBS_STATE_DIM, OBS_STATE_DIM + 4),
+];
+
 /// Which task an environment runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum TaskKind {
@@ -73,6 +88,16 @@ pub enum TaskKind {
 }
 
 impl TaskKind {
+    /// Every task, in declaration order.
+    pub const ALL: [TaskKind; 6] = [
+        TaskKind::Hover,
+        TaskKind::Waypoint,
+        TaskKind::Square,
+        TaskKind::TakeoffForward,
+        TaskKind::Track,
+        TaskKind::TakeoffLanding,
+    ];
+
     /// Name as used in Python.
     pub fn name(self) -> &'static str {
         match self {
@@ -190,6 +215,10 @@ pub(crate) trait TaskModel: Sized {
     /// Observation length.
     fn obs_dim(&self) -> usize;
 
+    /// This task's columns after the [`SHARED_COLUMNS`], in order, into `out`: none by
+    /// default.
+    fn obs_columns(&self, _out: &mut Vec<ObsColumns>) {}
+
     /// The waypoint list every instance shares (one point on the tasks without waypoints),
     /// or `None` when each episode draws its own ([`TaskModel::sample_waypoints`]).
     fn fixed_waypoints(&self) -> Option<Vec<[f64; 3]>>;
@@ -205,6 +234,14 @@ pub(crate) trait TaskModel: Sized {
 
     /// The start state from the shared draw `d`, `hover_speeds` the airframe's.
     fn start(&self, d: &Draw, hover_speeds: [f64; 4]) -> State<f64>;
+
+    /// What a floor does to `s`, the state at the end of a step (`on_floor`: the last step
+    /// ended on it): the corrected state and the contact, or `None` on a task without a
+    /// floor (the default).
+    #[inline(always)]
+    fn floor_contact(&self, _s: &State<f64>, _on_floor: bool) -> Option<(State<f64>, Contact)> {
+        None
+    }
 
     /// Current target at episode step `step` with `reached` of `waypoints` reached: by
     /// default the waypoint being flown to, held at the last once all are reached.
@@ -342,6 +379,17 @@ impl Task {
         each_model!(&self.model, m => m.obs_dim())
     }
 
+    /// The observation's named column ranges, in order: the [`SHARED_COLUMNS`], then the
+    /// task's own (`docs/env-core.md`, "Observation").
+    pub fn obs_layout(&self) -> Vec<ObsColumns> {
+        let mut out: Vec<ObsColumns> = SHARED_COLUMNS
+            .iter()
+            .map(|&(name, a, b)| (name.to_owned(), a, b))
+            .collect();
+        each_model!(&self.model, m => m.obs_columns(&mut out));
+        out
+    }
+
     /// Observation length of the task of `cfg`.
     pub fn obs_dim_of(cfg: &EnvConfig) -> usize {
         model_of!(cfg.task, M => M::obs_dim_of(cfg))
@@ -396,6 +444,18 @@ impl Task {
     #[inline]
     pub fn target(&self, waypoints: &[[f64; 3]], reached: usize, step: u64) -> [f64; 3] {
         each_model!(&self.model, m => m.target(waypoints, reached, step))
+    }
+
+    /// What the task's floor does to `s`, the state at the end of a step (`on_floor`: the
+    /// last step ended on it): the corrected state and the contact; `None` on the tasks
+    /// without a floor (all but takeoff_landing).
+    #[inline(always)]
+    pub(crate) fn floor_contact(
+        &self,
+        s: &State<f64>,
+        on_floor: bool,
+    ) -> Option<(State<f64>, Contact)> {
+        each_model!(&self.model, m => m.floor_contact(s, on_floor))
     }
 
     /// Scores step `step` (>= 1) of an episode, ending in state `s`. `a` and `a_prev` are

@@ -22,7 +22,7 @@
 use super::score::{norm2, Scoring};
 use super::start::Draw;
 use super::track::{min_jerk, Reference};
-use super::{obs_value, Episode, Outcome, TaskModel, OBS_STATE_DIM, TAKEOFF_START};
+use super::{obs_value, Episode, ObsColumns, Outcome, TaskModel, OBS_STATE_DIM, TAKEOFF_START};
 use crate::dynamics::State;
 use crate::env::check::{invalid, positive};
 use crate::env::config::EnvConfig;
@@ -312,6 +312,23 @@ impl TaskModel for Landing {
 
     fn obs_dim(&self) -> usize {
         OBS_DIM_LANDING
+    }
+
+    fn floor_contact(&self, s: &State<f64>, on_floor: bool) -> Option<(State<f64>, Contact)> {
+        let mut f = *s;
+        let c = self.floor(&mut f, on_floor);
+        Some((f, c))
+    }
+
+    fn obs_columns(&self, out: &mut Vec<ObsColumns>) {
+        for (name, a, b) in [
+            ("reference_velocity", 22, 25),
+            ("reference_acceleration", 25, 28),
+            ("height", 28, 29),
+            ("time_to_land", 29, OBS_DIM_LANDING),
+        ] {
+            out.push((name.into(), a, b));
+        }
     }
 
     fn fixed_waypoints(&self) -> Option<Vec<[f64; 3]>> {

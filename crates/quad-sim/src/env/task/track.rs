@@ -16,7 +16,7 @@
 
 use super::score::{norm2, Scoring};
 use super::start::Draw;
-use super::{obs_value, Episode, Outcome, TaskModel, OBS_STATE_DIM};
+use super::{obs_value, Episode, ObsColumns, Outcome, TaskModel, OBS_STATE_DIM};
 use super::{TAKEOFF_START, TAKEOFF_WAYPOINTS};
 use crate::dynamics::State;
 use crate::env::check::{invalid, positive};
@@ -309,6 +309,19 @@ impl TaskModel for Track {
 
     fn obs_dim(&self) -> usize {
         Track::obs_dim(self)
+    }
+
+    fn obs_columns(&self, out: &mut Vec<ObsColumns>) {
+        out.push((
+            "reference_velocity".into(),
+            OBS_STATE_DIM + 4,
+            OBS_DIM_TRACK_BASE,
+        ));
+        for i in 0..self.lookahead.len() {
+            let col = OBS_DIM_TRACK_BASE + LOOKAHEAD_COLUMNS * i;
+            out.push((format!("lookahead_{i}_position"), col, col + 3));
+            out.push((format!("lookahead_{i}_velocity"), col + 3, col + 6));
+        }
     }
 
     fn fixed_waypoints(&self) -> Option<Vec<[f64; 3]>> {

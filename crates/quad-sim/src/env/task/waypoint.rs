@@ -5,7 +5,7 @@
 
 use super::score::Scoring;
 use super::start::Draw;
-use super::{Episode, Outcome, TaskKind, TaskModel, OBS_DIM_WAYPOINT, OBS_STATE_DIM};
+use super::{Episode, ObsColumns, Outcome, TaskKind, TaskModel, OBS_DIM_WAYPOINT, OBS_STATE_DIM};
 use crate::dynamics::State;
 use crate::env::check::{invalid, non_negative, positive};
 use crate::env::config::{EnvConfig, MAX_COUNT};
@@ -136,6 +136,14 @@ impl TaskModel for Waypoints {
 
     fn obs_dim(&self) -> usize {
         OBS_DIM_WAYPOINT
+    }
+
+    fn obs_columns(&self, out: &mut Vec<ObsColumns>) {
+        out.push((
+            "next_waypoint_offset".into(),
+            OBS_STATE_DIM + 4,
+            OBS_DIM_WAYPOINT,
+        ));
     }
 
     fn fixed_waypoints(&self) -> Option<Vec<[f64; 3]>> {
