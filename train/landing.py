@@ -69,9 +69,11 @@ class LandingController:
         """Motor speeds (rad/s, float32 (n, 4)) from the observations ``obs`` of ``core``."""
         s = core.get_state()
         ref_pos = core.targets()
-        ref_vel = obs[:, 22:25].astype(np.float64)
-        ref_acc = obs[:, 25:28].astype(np.float64)
-        after = obs[:, 29] <= 0.0
+        cols = core.obs_layout
+        ref_vel = obs[:, slice(*cols["reference_velocity"])].astype(np.float64)
+        ref_acc = obs[:, slice(*cols["reference_acceleration"])].astype(np.float64)
+        time_to_land = obs[:, cols["time_to_land"][0]]
+        after = time_to_land <= 0.0
         # After the reference has landed it goes on down through the floor, slowly, so that
         # the position loop and its integrator push through the ground effect's cushion.
         self.after += np.where(after, self.dt, 0.0)
@@ -79,7 +81,7 @@ class LandingController:
         ref_vel[after, 2] = -FINAL_DESCENT
         on_floor = s["position"][:, 2] <= 0.0
         assert self.landed is not None
-        self.landed |= on_floor & (ref_pos[:, 2] < CUTOFF_HEIGHT) & (obs[:, 29] < 1.0)
+        self.landed |= on_floor & (ref_pos[:, 2] < CUTOFF_HEIGHT) & (time_to_land < 1.0)
         w = self.ctrl(
             s["position"], s["velocity"], s["rotation"], s["body_rates"], ref_pos, ref_vel, ref_acc
         )
