@@ -24,10 +24,11 @@ use numpy::{
     dtype, IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDescrMethods, PyArrayMethods,
     PyUntypedArray, PyUntypedArrayMethods,
 };
+pub(crate) use outputs::default_layouts;
 use outputs::{info_dict, rows_f32, rows_f64, Outputs, Rings};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quad_sim::env::{AutoReset, GivenStart, InfoRows, StepInfo, VecEnvCore};
+use quad_sim::env::{AutoReset, GivenStart, InfoRows, StepInfo, StepOut, VecEnvCore};
 use quad_sim::{Finite, Quantity};
 use recycle::slice_mut;
 
@@ -157,6 +158,16 @@ impl PyVecCore {
 
     /// Threads a step runs on, the calling one included: the count asked for (None = every
     /// core), capped at the cores this process may use.
+    /// The observation's named column ranges: name to `(start, stop)`, in column order
+    /// (the shared state and previous-action columns, then the task's own).
+    #[getter]
+    fn obs_layout<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyDict>> {
+        let py = slf.py();
+        entry(slf, "VecCore.obs_layout", |s| {
+            outputs::layout_dict(py, &s.core.task().obs_layout())
+        })
+    }
+
     #[getter]
     fn num_threads(slf: &Bound<'_, Self>) -> PyResult<usize> {
         entry(slf, "VecCore.num_threads", |s| Ok(s.core.num_threads()))
@@ -239,7 +250,7 @@ impl PyVecCore {
             // SAFETY: arrays just taken from their rings, returned only after the step.
             let (o, rw, te, tr) = unsafe { Rings::slices(&out) };
             let core = &mut s.core;
-            py.detach(|| core.step_finite(a, o, rw, te, tr))
+            py.detach(|| core.step_finite(a, StepOut::new(o, rw, te, tr)))
                 .py_err(py)?;
             Ok(out)
         })
@@ -290,8 +301,8 @@ impl PyVecCore {
                     slice_mut(m).fill(true);
                 }
                 let core = &mut s.core;
-                py.detach(|| core.step_with_info_finite(a, o, rw, te, tr, rows))
-                    .py_err(py)?;
+                let out = StepOut::new(o, rw, te, tr).with_info(rows);
+                py.detach(|| core.step_finite(a, out)).py_err(py)?;
             }
             let dict = info_dict(py, inf, Some(masks))?;
             Ok((out.0, out.1, out.2, out.3, dict))
