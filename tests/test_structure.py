@@ -5,7 +5,9 @@ children.
 
 A child reaching a sibling through its parent's re-export (``use super::InfoRows`` for
 ``info::InfoRows``) counts as using that sibling; a child using an item its parent defines
-is not a sibling edge.
+is not a sibling edge. Test modules (``#[cfg(test)] mod tests``, inline or a ``tests.rs`` /
+``*_tests.rs`` file) are left out: they may build their fixtures from a layer above (a
+task's tests build an ``EnvConfig``); a test checks that every module so named is test-only.
 """
 
 from __future__ import annotations
@@ -63,6 +65,8 @@ def _paths(path: Path) -> list[tuple[list[str], list[str]]]:
     """Each path in ``path``'s code that starts at ``crate``/``super``/``self``, resolved
     against the (inline) module it appears in: ``(absolute path, uses, declaring module)``."""
     base, text = _module_path(path), _strip(path.read_text())
+    # One line per `use`, so that a tree rustfmt wraps over lines is read whole.
+    text = re.sub(r"\buse\s+[^;]+;", lambda m: re.sub(r"\s+", " ", m.group()), text)
     out, stack, depth = [], [], 0
     for line in text.splitlines():
         m = _MOD.match(line)
@@ -105,7 +109,7 @@ def _children(level: list[str]) -> set[str]:
         p.stem if p.stem != "mod" else p.parent.name
         for p in [*d.glob("*.rs"), *d.glob("*/mod.rs")]
         if p.stem != "mod" or p.parent != d
-    } - {f"{s}_tests" for s in ("landing", "track")}
+    } - {"tests", *(f"{s}_tests" for s in ("landing", "track"))}
 
 
 def _reexports(level: list[str]) -> dict[str, list[str]]:
@@ -125,12 +129,13 @@ def _reexports(level: list[str]) -> dict[str, list[str]]:
 
 
 def sibling_graph(level: list[str]) -> dict[str, set[str]]:
-    """Which child of ``level`` uses which other child, each child with its whole subtree."""
+    """Which child of ``level`` uses which other child, each child with its whole subtree
+    (test modules left out)."""
     children, reexports, depth = _children(level), _reexports(level), len(level)
     graph = {c: set() for c in children}
     for path in _files():
         for target, module in _paths(path):
-            if module[:depth] != level or len(module) <= depth:
+            if "tests" in module or module[:depth] != level or len(module) <= depth:
                 continue
             source = module[depth]
             if target[:depth] != level:
@@ -145,17 +150,14 @@ def sibling_graph(level: list[str]) -> dict[str, set[str]]:
 
 LEVELS = [["env"], ["env", "task"], ["env", "action"]]
 
-#: The one cycle left, on purpose for now: ``EnvConfig`` holds the tasks' option types
-#: (``TrackOptions`` in ``task/track.rs``, ``LandingOptions`` in ``task/landing.rs``) and its
-#: ``validate`` runs each task's checks, while each task is resolved from an ``EnvConfig``.
-#: Undoing it means moving the option types out of their task modules or giving the tasks a
-#: config view of their own.
-KNOWN = {"env": [["config", "task", "config"]]}
+#: Cycles allowed per level: none.
+KNOWN: dict[str, list[list[str]]] = {}
 
 
 def test_the_reader_sees_known_edges():
     env = sibling_graph(["env"])
     assert "task" in env["slot"] and "latency" in env["slot"], env["slot"]
+    assert "task" in env["config"], env["config"]
     assert "score" in sibling_graph(["env", "task"])["hover"]
     assert "allocate" in sibling_graph(["env", "action"])["ctbr"]
 
@@ -168,13 +170,31 @@ def test_env_modules_depend_on_their_siblings_one_way():
 
 
 def test_the_cycle_reader_finds_the_cycles_undone():
-    """The edges that closed the cycles block -> group -> block and group -> info -> slot
-    -> group: any one of them back makes the test above fail."""
-    for a, b in [("block", "group"), ("slot", "group"), ("info", "slot")]:
+    """The edges that closed the cycles block -> group -> block, group -> info -> slot ->
+    group and config -> task -> config: any one of them back makes the test above fail."""
+    for a, b in [("block", "group"), ("slot", "group"), ("info", "slot"), ("task", "config")]:
         graph = sibling_graph(["env"])
         assert b not in graph[a], (a, b)
         graph[a].add(b)
-        assert cycles(graph) != KNOWN["env"], (a, b)
+        assert cycles(graph) != KNOWN.get("env", []), (a, b)
+
+
+def test_the_reader_leaves_out_only_test_modules():
+    """Every module named ``tests``, and every one mounted from a ``*tests.rs`` file, is
+    ``#[cfg(test)]`` and named ``tests``, so nothing the build ships hides under the name."""
+    found, bad = 0, []
+    for path in _files():
+        attrs: list[str] = []
+        for line in path.read_text().splitlines():
+            m = _MOD.match(line)
+            mounts = any(re.search(r'#\[path\s*=\s*"[^"]*tests\.rs"\]', a) for a in attrs)
+            if m and (m.group(1) == "tests" or mounts):
+                found += 1
+                if m.group(1) != "tests" or "#[cfg(test)]" not in attrs:
+                    bad.append(f"{path.relative_to(ENV).as_posix()}: {line.strip()}")
+            attrs = [*attrs, line.strip()] if line.strip().startswith("#[") else []
+    assert found >= 3, "the reader sees the test modules"
+    assert bad == [], f"modules named tests that the build ships: {bad}"
 
 
 def _inherent_impls() -> dict[str, set[Path]]:

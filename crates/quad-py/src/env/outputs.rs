@@ -161,7 +161,7 @@ pub(crate) fn layout_dict<'py>(
 pub(crate) fn default_layouts(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     for kind in TaskKind::ALL {
-        let task = Task::new(&EnvConfig::for_task(kind));
+        let task = Task::new(&EnvConfig::for_task(kind).task_config());
         d.set_item(kind.name(), layout_dict(py, &task.obs_layout())?)?;
     }
     Ok(d)

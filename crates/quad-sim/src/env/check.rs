@@ -3,6 +3,10 @@
 use crate::error::{Result, SimError};
 use std::fmt;
 
+/// Largest accepted `substeps`, `num_waypoints`, waypoint list length, `action_delay`,
+/// `obs_delay`, wind-schedule knots and gust bursts.
+pub const MAX_COUNT: usize = 10_000;
+
 /// The error for option `arg`: `expected`, and the value it got.
 pub(crate) fn invalid(arg: &'static str, expected: &str, got: impl fmt::Display) -> SimError {
     SimError::InvalidValue {

@@ -6,12 +6,13 @@
 //! `Option`s resolved by the `*_resolved` methods.
 
 pub use super::action::ActionOptions;
+pub use super::check::MAX_COUNT;
 use super::check::{finite, invalid, non_negative, positive};
 use super::schedule::{check_bursts, check_schedule};
 pub use super::schedule::{GustBurst, WindKnot};
 pub use super::settings::{ActionMode, AutoReset, DomainRandomization, ObsNoise, RewardWeights};
 pub use super::task::{LandingOptions, TrackOptions};
-use super::task::{Task, TaskKind};
+use super::task::{Task, TaskConfig, TaskKind, DEFAULT_SUCCESS_RADIUS};
 use crate::dynamics::Model;
 use crate::error::{Result, SimError};
 use crate::integrator::Integrator;
@@ -147,7 +148,7 @@ impl Default for EnvConfig {
             num_waypoints: 4,
             waypoint_range: 2.0,
             waypoint_radius: 0.1,
-            success_radius: 0.1,
+            success_radius: DEFAULT_SUCCESS_RADIUS,
             track: TrackOptions::default(),
             landing: LandingOptions::default(),
             reward: RewardWeights::default(),
@@ -172,10 +173,6 @@ impl Default for EnvConfig {
         }
     }
 }
-
-/// Largest accepted `substeps`, `num_waypoints`, waypoint list length, `action_delay`,
-/// `obs_delay`, wind-schedule knots and gust bursts.
-pub const MAX_COUNT: usize = 10_000;
 
 /// Largest magnitude of a reward weight: with every observed value within f32's range
 /// (larger ones end the episode), a reward of such weights is always finite.
@@ -311,6 +308,30 @@ impl EnvConfig {
             })
     }
 
+    /// What the tasks read of this config, the init ranges resolved.
+    pub fn task_config(&self) -> TaskConfig<'_> {
+        TaskConfig {
+            task: self.task,
+            target: self.target,
+            success_radius: self.success_radius,
+            waypoints: self.waypoints.as_deref(),
+            num_waypoints: self.num_waypoints,
+            waypoint_range: self.waypoint_range,
+            waypoint_radius: self.waypoint_radius,
+            track: &self.track,
+            landing: &self.landing,
+            reward: self.reward,
+            max_tilt_deg: self.max_tilt_deg,
+            max_distance: self.max_distance,
+            ground: self.ground,
+            control_hz: self.control_hz,
+            init_pos_range: self.init_pos_range_resolved(),
+            init_vel_range: self.init_vel_range_resolved(),
+            init_tilt_deg: self.init_tilt_deg_resolved(),
+            init_rate_range: self.init_rate_range_resolved(),
+        }
+    }
+
     /// The nominal airframe with `motor_time_constant` and `motor_scale` applied.
     pub fn effective_params(&self) -> QuadParams {
         let mut p = self.params.clone();
@@ -376,7 +397,7 @@ impl EnvConfig {
             }
         }
         // The waypoint, hover, track and landing options, in that order.
-        Task::validate_options(self)?;
+        Task::validate_options(&self.task_config())?;
         for (arg, v) in RewardWeights::ARGS.iter().zip(self.reward.values()) {
             if !(v.is_finite() && v.abs() <= MAX_REWARD_WEIGHT) {
                 return Err(invalid(arg, "a finite weight with |w| <= 1e12", v));

@@ -169,7 +169,7 @@ impl VecEnvCore {
                 })?,
             );
         }
-        let task = Task::new(&config);
+        let task = Task::new(&config.task_config());
         let obs_dim = task.obs_dim();
         let hover = base.hover_speeds();
         let seed = entropy_seed();
@@ -237,7 +237,8 @@ impl VecEnvCore {
     /// or an error naming
     /// `num_envs` when that does not fit in the address space.
     pub fn footprint(config: &EnvConfig, num_envs: usize, autoreset: AutoReset) -> Result<usize> {
-        let obs_row = Task::obs_dim_of(config) * std::mem::size_of::<f32>();
+        let obs_dim = Task::obs_dim_of(&config.task_config());
+        let obs_row = obs_dim * std::mem::size_of::<f32>();
         let mut per = std::mem::size_of::<Slot>()
             + config.action_delay * std::mem::size_of::<[f64; 4]>()
             // the observation rows of the first reset
@@ -251,7 +252,7 @@ impl VecEnvCore {
                 + crate::dynamics::NUM_COEFFS * std::mem::size_of::<f64>();
         }
         if config.obs_delay > 0 {
-            per += latency::ObsDelay::bytes(config.obs_delay, Task::obs_dim_of(config));
+            per += latency::ObsDelay::bytes(config.obs_delay, obs_dim);
         }
         if config.obs_noise.enabled() || config.obs_delay > 0 || autoreset == AutoReset::SameStep {
             per += obs_row;

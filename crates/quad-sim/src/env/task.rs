@@ -1,7 +1,8 @@
 //! Tasks: hover, waypoint, square, takeoff-forward, track and takeoff_landing. Each task is
-//! one module under `task/` implementing `TaskModel`: its config keys and their checks,
-//! its start state, its target at a step, its scoring (reward, crash, success) and its
-//! observation row. The reward and crash arithmetic they share is `task/score.rs`, the start
+//! one module under `task/` implementing `TaskModel`: its config keys and their checks (in a
+//! [`TaskConfig`], the env config's view for the tasks, so no task depends on the config
+//! module), its start state, its target at a step, its scoring (reward, crash, success) and
+//! its observation row. The reward and crash arithmetic they share is `task/score.rs`, the start
 //! draw they share `task/start.rs`. A [`Task`] holds the model of its kind (`Model`) and
 //! dispatches to it with a `match`, so each call inlines into the step. Step-limit
 //! truncation and autoreset live in the core.
@@ -11,7 +12,7 @@
 //! over episode time (`task/track.rs`); takeoff_landing, over episode time too, from and
 //! back onto a floor (`task/landing.rs`).
 
-use super::config::EnvConfig;
+use super::settings::RewardWeights;
 use crate::dynamics::State;
 use crate::error::{Result, SimError};
 use crate::rng::EnvRng;
@@ -26,6 +27,7 @@ mod start;
 mod track;
 mod waypoint;
 use hover::Hover;
+pub use hover::DEFAULT_SUCCESS_RADIUS;
 pub use landing::{Contact, Landing, LandingMemory, LandingOptions, OBS_DIM_LANDING};
 pub(super) use lanes::{action_sums, HoverBlock, HoverLanes};
 pub(super) use score::add_motor;
@@ -44,7 +46,7 @@ pub use waypoint::{
 };
 // What the unit tests reach through `super::*`.
 #[cfg(test)]
-use {super::config::RewardWeights, score::norm2};
+use score::norm2;
 
 /// Observation length of task hover.
 pub const OBS_DIM_HOVER: usize = 22;
@@ -161,6 +163,50 @@ impl fmt::Display for TaskKind {
     }
 }
 
+/// What the tasks read of the env config (`EnvConfig::task_config`): the keys of the same
+/// names, the init ranges with the task's defaults filled in. Each task builds itself from
+/// it and checks its own keys in it.
+#[derive(Debug, Clone, Copy)]
+pub struct TaskConfig<'a> {
+    /// Which task.
+    pub task: TaskKind,
+    /// Hover target, world frame, m.
+    pub target: [f64; 3],
+    /// Hover success (and takeoff_landing's hover point) within this distance, m.
+    pub success_radius: f64,
+    /// Waypoints of task `waypoint`, world frame, m, shape (k, 3); `None` draws
+    /// `num_waypoints` per episode.
+    pub waypoints: Option<&'a [[f64; 3]]>,
+    /// Random waypoints per episode.
+    pub num_waypoints: usize,
+    /// Half-width of the box random waypoints are drawn in, m.
+    pub waypoint_range: f64,
+    /// A waypoint counts as reached within this distance, m.
+    pub waypoint_radius: f64,
+    /// Task track's options.
+    pub track: &'a TrackOptions,
+    /// Task takeoff_landing's options.
+    pub landing: &'a LandingOptions,
+    /// Reward weights.
+    pub reward: RewardWeights,
+    /// Crash tilt, degrees.
+    pub max_tilt_deg: f64,
+    /// Crash distance from the current target, m.
+    pub max_distance: f64,
+    /// Whether `z < 0` is a crash (on the tasks without a floor).
+    pub ground: bool,
+    /// Control (env step) rate, Hz.
+    pub control_hz: f64,
+    /// Start position range (ball radius), m.
+    pub init_pos_range: f64,
+    /// Start velocity range (ball radius), m/s.
+    pub init_vel_range: f64,
+    /// Start tilt range, degrees.
+    pub init_tilt_deg: f64,
+    /// Start body-rate range (ball radius), rad/s.
+    pub init_rate_range: f64,
+}
+
 /// Result of scoring one step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outcome {
@@ -199,18 +245,18 @@ pub(crate) trait TaskModel: Sized {
 
     /// Checks this task's options in `cfg`; the error names its key. Runs for every
     /// config, whichever its task, so that a bad option is reported the same way always.
-    fn validate(cfg: &EnvConfig) -> Result<()>;
+    fn validate(cfg: &TaskConfig) -> Result<()>;
 
     /// The task of `cfg` (assumed validated).
-    fn from_config(cfg: &EnvConfig) -> Self;
+    fn from_config(cfg: &TaskConfig) -> Self;
 
     /// Whether being below `z = 0` is a crash on this task.
-    fn ground_crash(cfg: &EnvConfig) -> bool {
+    fn ground_crash(cfg: &TaskConfig) -> bool {
         cfg.ground
     }
 
     /// Observation length of this task under `cfg`.
-    fn obs_dim_of(cfg: &EnvConfig) -> usize;
+    fn obs_dim_of(cfg: &TaskConfig) -> usize;
 
     /// Observation length.
     fn obs_dim(&self) -> usize;
@@ -326,7 +372,7 @@ macro_rules! model_of {
     };
 }
 
-/// A task resolved from an [`EnvConfig`]: the constants every instance shares.
+/// A task resolved from a [`TaskConfig`]: the constants every instance shares.
 #[derive(Debug, Clone)]
 pub struct Task {
     kind: TaskKind,
@@ -339,7 +385,7 @@ pub struct Task {
 
 impl Task {
     /// Resolves the task of `cfg` (assumed validated).
-    pub fn new(cfg: &EnvConfig) -> Self {
+    pub fn new(cfg: &TaskConfig) -> Self {
         let (model, ground): (Model, bool) = model_of!(cfg.task, M => {
             let m = M::from_config(cfg);
             (m.into(), M::ground_crash(cfg))
@@ -357,7 +403,7 @@ impl Task {
     }
 
     /// Checks the options of every task in `cfg`, task by task; the error names its key.
-    pub(super) fn validate_options(cfg: &EnvConfig) -> Result<()> {
+    pub(super) fn validate_options(cfg: &TaskConfig) -> Result<()> {
         Waypoints::validate(cfg)?;
         Hover::validate(cfg)?;
         Track::validate(cfg)?;
@@ -391,7 +437,7 @@ impl Task {
     }
 
     /// Observation length of the task of `cfg`.
-    pub fn obs_dim_of(cfg: &EnvConfig) -> usize {
+    pub fn obs_dim_of(cfg: &TaskConfig) -> usize {
         model_of!(cfg.task, M => M::obs_dim_of(cfg))
     }
 

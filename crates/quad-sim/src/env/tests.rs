@@ -150,7 +150,7 @@ fn lane_scoring_matches_the_scalar_path_bitwise() {
         ..EnvConfig::default()
     };
     for cfg in [EnvConfig::default(), tilted, windy, randomized, diverging()] {
-        let task = Task::new(&cfg);
+        let task = Task::new(&cfg.task_config());
         assert!(
             task.lane_scoring(),
             "the lane path must be the one under test"

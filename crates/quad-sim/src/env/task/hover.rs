@@ -5,11 +5,13 @@
 use super::score::Scoring;
 use super::start::Draw;
 use super::waypoint::{fly_to, row_of};
-use super::{Episode, Outcome, TaskModel, OBS_DIM_HOVER, OBS_STATE_DIM};
+use super::{Episode, Outcome, TaskConfig, TaskModel, OBS_DIM_HOVER, OBS_STATE_DIM};
 use crate::dynamics::State;
 use crate::env::check::positive;
-use crate::env::config::EnvConfig;
 use crate::error::Result;
+
+/// Default of the config key `success_radius`, m.
+pub const DEFAULT_SUCCESS_RADIUS: f64 = 0.1;
 
 /// Task hover, resolved from its config.
 #[derive(Debug, Clone)]
@@ -23,18 +25,18 @@ pub(crate) struct Hover {
 impl TaskModel for Hover {
     const KEYS: &'static [&'static str] = &["target", "success_radius"];
 
-    fn validate(cfg: &EnvConfig) -> Result<()> {
+    fn validate(cfg: &TaskConfig) -> Result<()> {
         positive("success_radius", cfg.success_radius)
     }
 
-    fn from_config(cfg: &EnvConfig) -> Self {
+    fn from_config(cfg: &TaskConfig) -> Self {
         Self {
             target: cfg.target,
             success_radius2: cfg.success_radius * cfg.success_radius,
         }
     }
 
-    fn obs_dim_of(_: &EnvConfig) -> usize {
+    fn obs_dim_of(_: &TaskConfig) -> usize {
         OBS_DIM_HOVER
     }
 

@@ -22,10 +22,12 @@
 use super::score::{norm2, Scoring};
 use super::start::Draw;
 use super::track::{min_jerk, Reference};
-use super::{obs_value, Episode, ObsColumns, Outcome, TaskModel, OBS_STATE_DIM, TAKEOFF_START};
+use super::{
+    obs_value, Episode, ObsColumns, Outcome, TaskConfig, TaskModel, DEFAULT_SUCCESS_RADIUS,
+    OBS_STATE_DIM, TAKEOFF_START,
+};
 use crate::dynamics::State;
 use crate::env::check::{invalid, positive};
-use crate::env::config::EnvConfig;
 use crate::error::Result;
 
 /// Observation length of task takeoff_landing: hover's 22, the reference velocity and
@@ -140,7 +142,7 @@ impl Landing {
     pub fn new(opts: &LandingOptions, control_hz: f64) -> Self {
         let c = opts.climb_time;
         let h = c + opts.hold_time;
-        let r = EnvConfig::default().success_radius;
+        let r = DEFAULT_SUCCESS_RADIUS;
         Self {
             opts: opts.clone(),
             control_hz,
@@ -289,24 +291,24 @@ impl Landing {
 impl TaskModel for Landing {
     const KEYS: &'static [&'static str] = &LandingOptions::KEYS;
 
-    fn validate(cfg: &EnvConfig) -> Result<()> {
+    fn validate(cfg: &TaskConfig) -> Result<()> {
         cfg.landing.validate()
     }
 
     /// The hover point counts as reached within `success_radius`.
-    fn from_config(cfg: &EnvConfig) -> Self {
+    fn from_config(cfg: &TaskConfig) -> Self {
         Self {
             hover_radius2: cfg.success_radius * cfg.success_radius,
-            ..Landing::new(&cfg.landing, cfg.control_hz)
+            ..Landing::new(cfg.landing, cfg.control_hz)
         }
     }
 
     /// Off: the floor holds the vehicle.
-    fn ground_crash(_: &EnvConfig) -> bool {
+    fn ground_crash(_: &TaskConfig) -> bool {
         false
     }
 
-    fn obs_dim_of(_: &EnvConfig) -> usize {
+    fn obs_dim_of(_: &TaskConfig) -> usize {
         OBS_DIM_LANDING
     }
 

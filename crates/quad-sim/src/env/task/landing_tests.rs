@@ -171,7 +171,7 @@ fn the_reference_matches_its_closed_form_and_ends_at_rest_on_the_ground() {
 
 #[test]
 fn success_needs_the_hover_point_a_soft_touchdown_and_rest_near_the_start() {
-    let task = Task::new(&config());
+    let task = Task::new(&config().task_config());
     let l = task.landing().unwrap().clone();
     let at = |p: [f64; 3]| State {
         p,
@@ -240,7 +240,7 @@ fn success_needs_the_hover_point_a_soft_touchdown_and_rest_near_the_start() {
 #[test]
 fn a_flight_without_contact_never_ends_on_the_ground_and_starts_at_rest() {
     let cfg = config();
-    let task = Task::new(&cfg);
+    let task = Task::new(&cfg.task_config());
     let s = task.sample_start(&mut crate::rng::stream(3, 0), [400.0; 4]);
     assert_eq!((s.p, s.v, s.m), (TAKEOFF_START, [0.0; 3], [0.0; 4]));
     // The ground crash is off: resting on the floor at full length truncates, never

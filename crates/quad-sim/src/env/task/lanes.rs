@@ -176,8 +176,9 @@ fn score_block_body(h: &Hover, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverB
 
 #[cfg(test)]
 mod tests {
-    use super::super::{EnvConfig, RewardWeights, State, OBS_DIM_HOVER};
+    use super::super::{RewardWeights, State, OBS_DIM_HOVER};
     use super::*;
+    use crate::env::EnvConfig;
     use crate::rng::{stream, symmetric};
 
     #[test]
@@ -190,7 +191,7 @@ mod tests {
             },
             ..EnvConfig::default()
         };
-        let task = Task::new(&cfg);
+        let task = Task::new(&cfg.task_config());
         assert!(task.lane_scoring());
         let mut rng = stream(5, 0);
         for round in 0..200 {

@@ -5,9 +5,9 @@
 //! track's error sum, landing's touchdown); the hover lanes (`lanes.rs`) call the same
 //! functions lane by lane, so that their lanes stay bitwise what the scalar path gives.
 
-use super::Outcome;
+use super::{Outcome, TaskConfig};
 use crate::dynamics::State;
-use crate::env::config::{EnvConfig, RewardWeights};
+use crate::env::settings::RewardWeights;
 use std::ops::{Add, Mul, Sub};
 
 /// The shared reward weights and crash limits of a task, resolved from its config.
@@ -35,7 +35,7 @@ pub(crate) struct Terms {
 
 impl Scoring {
     /// The weights and limits of `cfg`; `ground` whether being below `z = 0` is a crash.
-    pub(crate) fn new(cfg: &EnvConfig, ground: bool) -> Self {
+    pub(crate) fn new(cfg: &TaskConfig, ground: bool) -> Self {
         Self {
             weights: cfg.reward,
             // acos(R22) > max_tilt  <=>  R22 < cos(max_tilt) on [0, pi].

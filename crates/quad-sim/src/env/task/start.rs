@@ -2,7 +2,7 @@
 //! velocity and body rates in balls, a tilt about a horizontal axis and a yaw. Each task
 //! places them about its own nominal start ([`super::TaskModel::start`]).
 
-use crate::env::config::EnvConfig;
+use super::TaskConfig;
 use crate::rng::{in_ball, symmetric, unit, EnvRng};
 use crate::so3::matmul;
 use std::f64::consts::PI;
@@ -32,13 +32,13 @@ pub(crate) struct Draw {
 
 impl StartRanges {
     /// The ranges of `cfg` (assumed validated).
-    pub(crate) fn new(cfg: &EnvConfig) -> Self {
-        let tilt = cfg.init_tilt_deg_resolved().to_radians();
+    pub(crate) fn new(cfg: &TaskConfig) -> Self {
+        let tilt = cfg.init_tilt_deg.to_radians();
         Self {
-            init_pos: cfg.init_pos_range_resolved(),
-            init_vel: cfg.init_vel_range_resolved(),
+            init_pos: cfg.init_pos_range,
+            init_vel: cfg.init_vel_range,
             init_tilt: tilt,
-            init_rate: cfg.init_rate_range_resolved(),
+            init_rate: cfg.init_rate_range,
             random_yaw: cfg.task.randomized_start() || tilt > 0.0,
         }
     }

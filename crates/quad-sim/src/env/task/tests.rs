@@ -1,6 +1,7 @@
 //! Unit tests of the task module: start states, waypoints and their scoring.
 
 use super::*;
+use crate::env::EnvConfig;
 use crate::rng::stream;
 use crate::so3::{det, orthonormality_error};
 
@@ -17,7 +18,7 @@ fn attitude_is_a_rotation_with_the_requested_tilt() {
 #[test]
 fn start_state_respects_ranges() {
     let cfg = EnvConfig::default();
-    let task = Task::new(&cfg);
+    let task = Task::new(&cfg.task_config());
     let mut rng = stream(3, 0);
     let cos30 = 30f64.to_radians().cos();
     for _ in 0..500 {
@@ -31,7 +32,7 @@ fn start_state_respects_ranges() {
 
 #[test]
 fn preset_starts_are_exact() {
-    let task = Task::new(&EnvConfig::for_task(TaskKind::Square));
+    let task = Task::new(&EnvConfig::for_task(TaskKind::Square).task_config());
     let s = task.sample_start(&mut stream(1, 0), [5.0; 4]);
     assert_eq!(s.p, SQUARE_START);
     assert_eq!(s.v, [0.0; 3]);
@@ -42,7 +43,7 @@ fn preset_starts_are_exact() {
 #[test]
 fn random_waypoints_stay_in_the_box() {
     let cfg = EnvConfig::for_task(TaskKind::Waypoint);
-    let task = Task::new(&cfg);
+    let task = Task::new(&cfg.task_config());
     let mut w = Vec::with_capacity(4);
     let mut rng = stream(9, 0);
     for _ in 0..200 {
@@ -65,7 +66,7 @@ fn random_waypoints_stay_in_the_box() {
 
 #[test]
 fn reaching_a_waypoint_pays_and_advances() {
-    let task = Task::new(&EnvConfig::for_task(TaskKind::Square));
+    let task = Task::new(&EnvConfig::for_task(TaskKind::Square).task_config());
     let wps = SQUARE_WAYPOINTS;
     let mut s = task.sample_start(&mut stream(1, 0), [0.0; 4]);
     s.p = [1.0, 0.05, 1.0];
@@ -96,14 +97,18 @@ fn every_task_key_is_a_config_key() {
             assert!(EnvConfig::KEYS.contains(k), "{kind}: {k}");
         }
         let cfg = EnvConfig::for_task(kind);
-        assert_eq!(Task::new(&cfg).obs_dim(), Task::obs_dim_of(&cfg), "{kind}");
+        assert_eq!(
+            Task::new(&cfg.task_config()).obs_dim(),
+            Task::obs_dim_of(&cfg.task_config()),
+            "{kind}"
+        );
     }
 }
 
 #[test]
 fn the_public_evaluate_scores_takeoff_landing_without_contact() {
     let cfg = EnvConfig::for_task(TaskKind::TakeoffLanding);
-    let task = Task::new(&cfg);
+    let task = Task::new(&cfg.task_config());
     let l = task.landing().unwrap().clone();
     let s = task.sample_start(&mut stream(2, 0), [0.0; 4]);
     let (a, a_prev) = ([0.1, -0.2, 0.3, 0.0], [0.0, 0.1, 0.0, -0.1]);

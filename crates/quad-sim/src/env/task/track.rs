@@ -16,11 +16,10 @@
 
 use super::score::{norm2, Scoring};
 use super::start::Draw;
-use super::{obs_value, Episode, ObsColumns, Outcome, TaskModel, OBS_STATE_DIM};
+use super::{obs_value, Episode, ObsColumns, Outcome, TaskConfig, TaskModel, OBS_STATE_DIM};
 use super::{TAKEOFF_START, TAKEOFF_WAYPOINTS};
 use crate::dynamics::State;
 use crate::env::check::{invalid, positive};
-use crate::env::config::EnvConfig;
 use crate::error::{Result, SimError};
 use std::f64::consts::PI;
 use std::fmt;
@@ -295,15 +294,15 @@ impl Track {
 impl TaskModel for Track {
     const KEYS: &'static [&'static str] = &TrackOptions::KEYS;
 
-    fn validate(cfg: &EnvConfig) -> Result<()> {
+    fn validate(cfg: &TaskConfig) -> Result<()> {
         cfg.track.validate()
     }
 
-    fn from_config(cfg: &EnvConfig) -> Self {
-        Track::new(&cfg.track, cfg.target, cfg.control_hz)
+    fn from_config(cfg: &TaskConfig) -> Self {
+        Track::new(cfg.track, cfg.target, cfg.control_hz)
     }
 
-    fn obs_dim_of(cfg: &EnvConfig) -> usize {
+    fn obs_dim_of(cfg: &TaskConfig) -> usize {
         cfg.track.obs_dim()
     }
 

@@ -193,7 +193,7 @@ fn success_is_an_rms_error_so_far_within_the_threshold() {
         task: TaskKind::Track,
         ..EnvConfig::default()
     };
-    let task = Task::new(&cfg);
+    let task = Task::new(&cfg.task_config());
     let tr = task.track().unwrap();
     let state_at = |k: u64, off: f64| {
         let r = tr.reference(tr.time(k));

@@ -5,10 +5,11 @@
 
 use super::score::Scoring;
 use super::start::Draw;
-use super::{Episode, ObsColumns, Outcome, TaskKind, TaskModel, OBS_DIM_WAYPOINT, OBS_STATE_DIM};
+use super::{
+    Episode, ObsColumns, Outcome, TaskConfig, TaskKind, TaskModel, OBS_DIM_WAYPOINT, OBS_STATE_DIM,
+};
 use crate::dynamics::State;
-use crate::env::check::{invalid, non_negative, positive};
-use crate::env::config::{EnvConfig, MAX_COUNT};
+use crate::env::check::{invalid, non_negative, positive, MAX_COUNT};
 use crate::env::task::obs_value;
 use crate::error::Result;
 use crate::rng::{symmetric, EnvRng};
@@ -75,8 +76,8 @@ impl TaskModel for Waypoints {
         "waypoint_radius",
     ];
 
-    fn validate(cfg: &EnvConfig) -> Result<()> {
-        if let Some(w) = &cfg.waypoints {
+    fn validate(cfg: &TaskConfig) -> Result<()> {
+        if let Some(w) = cfg.waypoints {
             if cfg.task != TaskKind::Waypoint {
                 return Err(invalid(
                     "waypoints",
@@ -114,11 +115,11 @@ impl TaskModel for Waypoints {
         positive("waypoint_radius", cfg.waypoint_radius)
     }
 
-    fn from_config(cfg: &EnvConfig) -> Self {
+    fn from_config(cfg: &TaskConfig) -> Self {
         let (start, fixed) = match cfg.task {
             TaskKind::Square => (SQUARE_START, Some(SQUARE_WAYPOINTS.to_vec())),
             TaskKind::TakeoffForward => (TAKEOFF_START, Some(TAKEOFF_WAYPOINTS.to_vec())),
-            _ => (cfg.target, cfg.waypoints.clone()),
+            _ => (cfg.target, cfg.waypoints.map(<[_]>::to_vec)),
         };
         Self {
             start,
@@ -130,7 +131,7 @@ impl TaskModel for Waypoints {
         }
     }
 
-    fn obs_dim_of(_: &EnvConfig) -> usize {
+    fn obs_dim_of(_: &TaskConfig) -> usize {
         OBS_DIM_WAYPOINT
     }
 
