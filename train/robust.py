@@ -235,23 +235,36 @@ def robustness(
         )
         alone = [c for c in learned if c.name != "residual"]
         results[f"{task} airframes"] = fly_airframes(task, alone, episodes, seed, num_threads)
-    for scenarios in results.values():
-        for by_ctrl in scenarios.values():
-            for m in by_ctrl.values():
-                m["success_ci"] = wilson(round(m["success_rate"] * m["episodes"]), m["episodes"])
     meta = {
         "seed": seed,
         "hover_episodes": hover_episodes,
         "square_episodes": square_episodes,
         "seconds": round(time.perf_counter() - started, 1),
     }
-    (out / "robustness.json").write_text(json.dumps({"meta": meta, **results}, indent=2))
-    table = markdown(results, meta)
-    (out / "robustness.md").write_text(table)
+    write_report(out / "robustness", results, meta, verbose=verbose)
+    return results
+
+
+def write_report(
+    stem: Path,
+    results: dict[str, Any],
+    meta: dict[str, Any],
+    title: str = "Robustness: beyond the training range",
+    source: str = "`train/robust.py`",
+    verbose: bool = True,
+) -> None:
+    """Adds each rate's 95% Wilson interval to ``results`` (as ``success_ci``) and writes
+    them with ``meta`` to ``stem.json`` and as :func:`markdown` tables to ``stem.md``."""
+    for scenarios in results.values():
+        for by_ctrl in scenarios.values():
+            for m in by_ctrl.values():
+                m["success_ci"] = wilson(round(m["success_rate"] * m["episodes"]), m["episodes"])
+    stem.with_suffix(".json").write_text(json.dumps({"meta": meta, **results}, indent=2))
+    table = markdown(results, meta, title, source)
+    stem.with_suffix(".md").write_text(table)
     if verbose:
         print(table)
-        print(f"wrote {out / 'robustness.md'} and robustness.json in {meta['seconds']:.0f} s")
-    return results
+        print(f"wrote {stem}.md and {stem.name}.json in {meta['seconds']:.0f} s")
 
 
 def markdown(

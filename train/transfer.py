@@ -24,7 +24,6 @@ default ``runs/transfer``); every success rate comes with its 95% Wilson interva
 from __future__ import annotations
 
 import functools
-import json
 import time
 from pathlib import Path
 from typing import Any
@@ -37,8 +36,7 @@ from train.evaluate import (
     fly_scenarios,
     learned_controllers,
 )
-from train.metrics import wilson
-from train.robust import markdown
+from train.robust import write_report
 
 #: The transfer hover case with each effect at 1.5x the top of its training range in
 #: train/configs/hover_transfer.yaml (lag up to 40 ms, latency 0-20 ms, ground effect and rotor
@@ -161,27 +159,20 @@ def transfer(
             num_threads,
             params="crazyflie_full",
         )
-    for scenarios in results.values():
-        for by_ctrl in scenarios.values():
-            for m in by_ctrl.values():
-                m["success_ci"] = wilson(round(m["success_rate"] * m["episodes"]), m["episodes"])
     meta = {
         "seed": seed,
         "hover_episodes": hover_episodes,
         "square_episodes": square_episodes,
         "seconds": round(time.perf_counter() - started, 1),
     }
-    (out / "transfer.json").write_text(json.dumps({"meta": meta, **results}, indent=2))
-    table = markdown(
+    write_report(
+        out / "transfer",
         results,
         meta,
         title="Transfer, simulated: the effects of a real flight at once",
         source="`train/transfer.py`",
+        verbose=verbose,
     )
-    (out / "transfer.md").write_text(table)
-    if verbose:
-        print(table)
-        print(f"wrote {out / 'transfer.md'} and transfer.json in {meta['seconds']:.0f} s")
     return results
 
 

@@ -279,22 +279,7 @@ pub(super) fn parse_config(
                     Some(vec4(py, "motor_scale", v)?)
                 }
             }
-            "wind_speed" => {
-                let f = floats(py, v, "wind_speed")?;
-                cfg.wind_speed = match f.shape.as_slice() {
-                    [] => [f.data[0], f.data[0]],
-                    [2] => [f.data[0], f.data[1]],
-                    s => {
-                        return Err(value_error(
-                            py,
-                            format!(
-                                "wind_speed: expected a speed or a (lo, hi) range, got shape {}",
-                                shape_str(s)
-                            ),
-                        ))
-                    }
-                };
-            }
+            "wind_speed" => cfg.wind_speed = range(py, v, "wind_speed", "a speed")?,
             "gust_std" => cfg.gust_std = number(py, "gust_std", v)?,
             "gust_tau" => cfg.gust_tau = number(py, "gust_tau", v)?,
             "wind_coefficient" => cfg.wind_coefficient = number(py, "wind_coefficient", v)?,
@@ -316,21 +301,7 @@ pub(super) fn parse_config(
             }
             "obs_delay" => cfg.obs_delay = integer(py, "obs_delay", v, 0)? as usize,
             "battery_charge" => {
-                let f = floats(py, v, "battery_charge")?;
-                cfg.battery_charge = match f.shape.as_slice() {
-                    [] => [f.data[0], f.data[0]],
-                    [2] => [f.data[0], f.data[1]],
-                    s => {
-                        return Err(value_error(
-                            py,
-                            format!(
-                                "battery_charge: expected a state of charge or a (lo, hi) \
-                                 range, got shape {}",
-                                shape_str(s)
-                            ),
-                        ))
-                    }
-                };
+                cfg.battery_charge = range(py, v, "battery_charge", "a state of charge")?
             }
             _ => {
                 return Err(value_error(
@@ -422,12 +393,7 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
         Some(p) => d.set_item("action_params", to_dict(py, p)?)?,
         None => d.set_item("action_params", py.None())?,
     }
-    let [lo, hi] = c.wind_speed;
-    if lo == hi {
-        d.set_item("wind_speed", lo)?;
-    } else {
-        d.set_item("wind_speed", PyTuple::new(py, [lo, hi])?)?;
-    }
+    set_range(&d, "wind_speed", c.wind_speed)?;
     d.set_item("gust_std", c.gust_std)?;
     d.set_item("gust_tau", c.gust_tau)?;
     d.set_item("wind_coefficient", c.wind_coefficient)?;
@@ -460,13 +426,34 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
         None => d.set_item("action_delay", c.action_delay)?,
     }
     d.set_item("obs_delay", c.obs_delay)?;
-    let [lo, hi] = c.battery_charge;
-    if lo == hi {
-        d.set_item("battery_charge", lo)?;
-    } else {
-        d.set_item("battery_charge", PyTuple::new(py, [lo, hi])?)?;
-    }
+    set_range(&d, "battery_charge", c.battery_charge)?;
     Ok(d)
+}
+
+/// A number, or a `(lo, hi)` range of them, of key `key` (`what` names the number in the
+/// error); a number `x` is the range `(x, x)`.
+fn range(py: Python<'_>, v: &Bound<'_, PyAny>, key: &str, what: &str) -> PyResult<[f64; 2]> {
+    let f = floats(py, v, key)?;
+    match f.shape.as_slice() {
+        [] => Ok([f.data[0], f.data[0]]),
+        [2] => Ok([f.data[0], f.data[1]]),
+        s => Err(value_error(
+            py,
+            format!(
+                "{key}: expected {what} or a (lo, hi) range, got shape {}",
+                shape_str(s)
+            ),
+        )),
+    }
+}
+
+/// Puts the range `[lo, hi]` under `key` in `d`: the number when `lo == hi`, else the pair.
+fn set_range(d: &Bound<'_, PyDict>, key: &str, [lo, hi]: [f64; 2]) -> PyResult<()> {
+    if lo == hi {
+        d.set_item(key, lo)
+    } else {
+        d.set_item(key, PyTuple::new(d.py(), [lo, hi])?)
+    }
 }
 
 /// Key `action_delay`: a number of steps, or a `(lo, hi)` range of them drawn per episode
