@@ -72,12 +72,16 @@ def test_a_run_reports_rates_with_intervals(tmp_path, monkeypatch):
         waypoint_residual_policy=None,
         hover_ctbr_policy=None,
         waypoint_ctbr_policy=None,
+        hover_transfer_policy="models/hover_transfer",
         out=tmp_path,
         hover_episodes=8,
         square_episodes=2,
         verbose=False,
     )
     assert set(results["square"]["wind 4 m/s"]) == {"geometric", "learned"}
+    assert set(results["hover"]["wind 6 m/s"]) == {"geometric", "transfer-trained"}
+    # A motor-speed policy of the generic airframe is not flown on the others.
+    assert set(results["hover airframes"]["crazyflie, calm"]) == {"geometric"}
     assert set(results["square airframes"]) == {"crazyflie, calm", "crazyflie, wind 2 m/s"}
     for by_scenario in results.values():
         for metrics in by_scenario.values():
@@ -103,6 +107,7 @@ def test_the_command_line_reaches_the_suite(monkeypatch, tmp_path):
     assert main(argv) == 0
     assert seen["tasks"] == ("square",) and seen["square_episodes"] == 3
     assert seen["out"] == tmp_path and seen["seed"] == 40_000
+    assert seen["hover_transfer_policy"].as_posix() == "models/hover_transfer"
 
 
 def test_a_push_acts_during_its_interval_in_its_own_direction():

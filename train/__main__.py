@@ -277,6 +277,12 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
         "robustness", help="geometric vs learned beyond the training range (train/robust.py)"
     )
     _add_policy_args(robust)
+    robust.add_argument(
+        "--hover-transfer",
+        type=Path,
+        default=Path("models/hover_transfer"),
+        help="hover policy dir trained for the transfer effects (train/transfer.py)",
+    )
     _add_eval_args(robust, out="runs/robustness", default_seed=40_000, plots=False)
 
     tr = sub.add_parser(
@@ -449,7 +455,7 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
     if ns.command == "robustness":
         from train.robust import robustness
 
-        robustness(**_suite_args(ns))
+        robustness(**_suite_args(ns), hover_transfer_policy=ns.hover_transfer)
         return 0
     if ns.command == "transfer":
         from train.transfer import transfer

@@ -186,6 +186,7 @@ def robustness(
     waypoint_residual_policy: str | Path | None = "models/waypoint_residual",
     hover_ctbr_policy: str | Path | None = "models/hover_ctbr",
     waypoint_ctbr_policy: str | Path | None = "models/waypoint_ctbr",
+    hover_transfer_policy: str | Path | None = "models/hover_transfer",
     out: str | Path = "runs/robustness",
     hover_episodes: int = 1000,
     square_episodes: int = 100,
@@ -202,6 +203,9 @@ def robustness(
         hover_residual_policy, waypoint_residual_policy: Residual policies (likewise).
         hover_ctbr_policy, waypoint_ctbr_policy: Policies flying alone in the env's
             ``ctbr`` action mode (likewise).
+        hover_transfer_policy: The hover policy trained for the transfer effects
+            (:mod:`train.transfer`; likewise), as ``"transfer-trained"``; it commands the
+            generic airframe's motors, so it does not fly the airframe family.
         out: Results directory (``robustness.md``, ``robustness.json``).
         hover_episodes: Episodes per hover scenario.
         square_episodes: Flights per square scenario.
@@ -228,12 +232,14 @@ def robustness(
             (hover_residual_policy, waypoint_residual_policy),
             (hover_ctbr_policy, waypoint_ctbr_policy),
         )
+        if task == "hover":
+            policies["transfer-trained"] = hover_transfer_policy
         learned = learned_controllers(policies)
         episodes = hover_episodes if task == "hover" else square_episodes
         results[task] = fly_scenarios(
             task, ROBUST_SCENARIOS[task], [Geometric(task), *learned], episodes, seed, num_threads
         )
-        alone = [c for c in learned if c.name != "residual"]
+        alone = [c for c in learned if c.name not in ("residual", "transfer-trained")]
         results[f"{task} airframes"] = fly_airframes(task, alone, episodes, seed, num_threads)
     meta = {
         "seed": seed,
