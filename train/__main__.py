@@ -212,32 +212,32 @@ _POLICY_ARGS = (
 )
 
 
-#: The policy directories of ``transfer``: (option, models/ name, help); the option's
-#: ``--hover-`` or ``--waypoint-`` prefix names the task, the rest the controller.
+#: The policy options of ``transfer``: (option, task, controller name, models/ name).
 _TRANSFER_POLICY_ARGS = (
-    ("--hover", "hover", "hover policy dir"),
-    ("--hover-ctbr", "hover_ctbr", "hover policy dir in ctbr mode"),
-    ("--hover-transfer", "hover_transfer", "hover policy trained for the transfer effects"),
-    ("--waypoint", "waypoint", "waypoint policy dir, on the square"),
-    ("--waypoint-ctbr", "waypoint_ctbr", "waypoint policy dir in ctbr mode, on the square"),
+    ("--hover", "hover", "learned", "hover"),
+    ("--hover-ctbr", "hover", "ctbr", "hover_ctbr"),
+    ("--hover-transfer", "hover", "transfer-trained", "hover_transfer"),
+    ("--waypoint", "square", "learned", "waypoint"),
+    ("--waypoint-ctbr", "square", "ctbr", "waypoint_ctbr"),
 )
 
 
 def _transfer_policies(ns: argparse.Namespace) -> dict[str, dict[str, Path]]:
     """``transfer``'s policies: task -> controller name -> directory."""
     policies: dict[str, dict[str, Path]] = {"hover": {}, "square": {}}
-    for flag, _, _ in _TRANSFER_POLICY_ARGS:
-        task, _, name = flag[2:].partition("-")
-        dest = flag[2:].replace("-", "_")
-        name = {"": "learned", "transfer": "transfer-trained"}.get(name, name)
-        policies["hover" if task == "hover" else "square"][name] = getattr(ns, dest)
+    for flag, task, name, _ in _TRANSFER_POLICY_ARGS:
+        policies[task][name] = getattr(ns, flag[2:].replace("-", "_"))
     return policies
+
+
+def _add_tasks_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
 
 
 def _add_policy_args(p: argparse.ArgumentParser) -> None:
     for flag, name, text in _POLICY_ARGS:
         p.add_argument(flag, type=Path, default=Path("models") / name, help=text)
-    p.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
+    _add_tasks_arg(p)
 
 
 def _add_eval_args(
@@ -290,9 +290,10 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
         help="every controller with a real flight's effects at once, on the generic airframe "
         "and the Crazyflie (train/transfer.py)",
     )
-    for flag, name, text in _TRANSFER_POLICY_ARGS:
-        tr.add_argument(flag, type=Path, default=Path("models") / name, help=text)
-    tr.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
+    for flag, task, name, directory in _TRANSFER_POLICY_ARGS:
+        help_text = f"{task} policy dir, as controller {name!r}"
+        tr.add_argument(flag, type=Path, default=Path("models") / directory, help=help_text)
+    _add_tasks_arg(tr)
     _add_eval_args(tr, out="runs/transfer", plots=False)
 
     track = sub.add_parser(

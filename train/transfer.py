@@ -39,8 +39,8 @@ from train.evaluate import (
 from train.robust import write_report
 
 #: The transfer hover case with each effect at 1.5x the top of its training range in
-#: train/configs/hover_transfer.yaml (lag up to 40 ms, latency 0-20 ms, ground effect and rotor
-#: drag +-50%, the noise of TRANSFER); ground effect stops at 2, the largest ``k`` allowed.
+#: train/configs/hover_transfer.yaml (tests/test_transfer.py derives each value from it);
+#: ground effect stops at 2, the largest ``k`` allowed.
 BEYOND: dict[str, Any] = {
     "params_set": {
         **TRANSFER["params_set"],

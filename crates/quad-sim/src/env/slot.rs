@@ -170,12 +170,10 @@ impl Ctx<'_> {
         let start = self.task.sample_start(&mut slot.rng, hover);
         slot.wind_mean = self.wind.sample_mean(&mut slot.rng);
         slot.gust = self.wind.initial_gust(&mut slot.rng);
-        if let Some(lo) = self.cfg.action_delay_min {
-            if lo < self.cfg.action_delay {
-                slot.delay = integer(&mut slot.rng, lo, self.cfg.action_delay) as u16;
-            } else {
-                slot.delay = lo as u16;
-            }
+        // A one-value range is the fixed delay the slot's ring was made for: no draw.
+        let hi = self.cfg.action_delay;
+        if let Some(lo) = self.cfg.action_delay_min.filter(|&lo| lo < hi) {
+            slot.delay = integer(&mut slot.rng, lo, hi) as u16;
         }
         slot.step = 0;
         slot.reached = 0;
