@@ -225,6 +225,15 @@ def test_config_reports_the_options():
         ({"rate_gain": -1.0}, ValueError, "rate_gain: expected finite values > 0"),
         ({"max_torque": (1.0, np.nan, 1.0)}, ValueError, "max_torque: expected finite"),
         ({"rate_gain": "fast"}, TypeError, "rate_gain"),
+        ({"action_mode": "ctbr", "heading_gain": -0.5}, ValueError, r"heading_gain: .*\[0, 10\]"),
+        ({"action_mode": "ctbr", "heading_gain": 11.0}, ValueError, r"heading_gain: .*\[0, 10\]"),
+        ({"heading_gain": 1.0}, ValueError, r"heading_gain: .*action_mode='ctbr'"),
+        (
+            {"action_mode": "ctbr", "heading_gain": "on"},
+            TypeError,
+            "heading_gain: expected a number",
+        ),
+        ({"action_mode": "ctbr", "heading_target": np.inf}, ValueError, "heading_target: expected"),
         (
             {"action_mode": "ctbr", "rate_gain": 600.0},
             ValueError,
@@ -267,3 +276,42 @@ def test_action_params_is_the_airframe_the_controller_assumes(mode):
     np.testing.assert_array_equal(velocities["generic"][:, :2], 0.0)
     with pytest.raises(ValueError, match="mass: expected a finite value > 0"):
         _native.VecCore(1, {**base, "action_params": {**heavy, "mass": -1.0}}, "disabled", 1)
+
+
+def headings(core):
+    """Heading psi = atan2(R21, R11) of each instance, rad."""
+    r = core.get_state()["rotation"]
+    return np.arctan2(r[:, 1, 0], r[:, 0, 0])
+
+
+@pytest.mark.parametrize("params", ["generic", "crazyflie"])
+def test_heading_loop_holds_its_target_from_any_yaw(params):
+    """ctbr with `heading_gain`: from random-yaw starts the hover action turns every vehicle
+    to `heading_target` and keeps it there; without the loop
+    the heading stays where it started."""
+    target = -2.0
+    runs = {}
+    for gain in (0.0, 2.0):
+        env = QuadVectorEnv(
+            64,
+            action_mode="ctbr",
+            params=params,
+            heading_gain=gain,
+            heading_target=target,
+            init_pos_range=0.0,
+            init_vel_range=0.0,
+            init_rate_range=0.0,
+            init_tilt_deg=1.0,
+        )
+        env.reset(seed=3)
+        start = headings(env.core)
+        for _ in range(500):
+            env.step(np.zeros((64, 4), np.float32))
+        runs[gain] = (start, headings(env.core))
+    start, end = runs[0.0]
+    assert np.ptp(start) > 5.0, "starts of every yaw"
+    np.testing.assert_allclose(end, start, atol=0.02)
+    _, end = runs[2.0]
+    err = np.angle(np.exp(1j * (end - target)))
+    assert np.max(np.abs(err)) < 1e-3
+    assert env.core.config["heading_gain"] == 2.0 and env.core.config["heading_target"] == target

@@ -199,3 +199,124 @@ fn bad_options_name_their_key() {
     .validate()
     .unwrap();
 }
+
+/// Heading `atan2(R21, R11)` of instance `i`, rad.
+fn heading(env: &Env, i: usize) -> f64 {
+    let r = env.core.state(i).r;
+    r[3].atan2(r[0])
+}
+
+/// `ctbr` with the heading loop at gain `k` (1/s) holding `target`, at 1 kHz, every
+/// instance starting level at rest with heading `yaws[i]`.
+fn heading_env(k: f64, target: f64, yaws: &[f64]) -> Env {
+    let cfg = exact_start(EnvConfig {
+        action_mode: ActionMode::Ctbr,
+        control_hz: 1000.0,
+        substeps: 1,
+        max_episode_steps: Some(0),
+        action_options: ActionOptions {
+            heading_gain: k,
+            heading_target: target,
+            ..ActionOptions::default()
+        },
+        ..EnvConfig::default()
+    });
+    let mut env = Env::new(cfg, yaws.len(), AutoReset::Disabled, 1);
+    env.reset(0);
+    for (i, &yaw) in yaws.iter().enumerate() {
+        let mut s = env.core.state(i);
+        let (sy, cy) = yaw.sin_cos();
+        s.r = [cy, -sy, 0.0, sy, cy, 0.0, 0.0, 0.0, 1.0];
+        env.core.set_state(i, &s).unwrap();
+    }
+    env
+}
+
+#[test]
+fn heading_loop_follows_its_closed_form() {
+    // Small errors leave the rate loop unsaturated: `e'' + kr e' + kr k e = 0` with
+    // `e(0) = e0`, `e'(0) = 0`, the yaw-rate loop's `kr` in series with the heading gain `k`.
+    let (k, kr, e0) = (2.0, ActionOptions::default().rate_gain[2], 0.1);
+    let mut env = heading_env(k, 0.5, &[0.5 - e0, 0.5 + e0]);
+    let disc = (kr * kr / 4.0 - kr * k).sqrt();
+    let (s1, s2) = (-kr / 2.0 + disc, -kr / 2.0 - disc);
+    let want = |t: f64| (s2 * (s1 * t).exp() - s1 * (s2 * t).exp()) / (s2 - s1);
+    for step in 1..=3000 {
+        env.step_all([0.0; 4]);
+        let t = step as f64 * 1e-3;
+        let got = [0.5 - heading(&env, 0), heading(&env, 1) - 0.5];
+        for g in got {
+            assert!(
+                (g / e0 - want(t)).abs() < 0.01,
+                "t = {t}: {} vs {}",
+                g / e0,
+                want(t)
+            );
+        }
+    }
+    let s = env.core.state(0);
+    assert!(
+        (s.r[8] - 1.0).abs() < 1e-9,
+        "turns about b3 only: R33 = {}",
+        s.r[8]
+    );
+    assert!((s.p[2] - 2.0).abs() < 1e-6, "z = {}", s.p[2]);
+}
+
+#[test]
+fn heading_loop_turns_the_short_way_within_the_rate_limit() {
+    let target = 3.0;
+    // Errors of 3 rad either way and across the +-pi seam.
+    let yaws = [0.0, -3.0, 6.0, target + 3.1, target - 3.1];
+    let mut env = heading_env(2.0, target, &yaws);
+    let top = ActionOptions::default().max_body_rate[2];
+    let err = |env: &Env, i: usize| {
+        let e = target - heading(env, i);
+        (e + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+    };
+    let start: Vec<f64> = (0..yaws.len()).map(|i| err(&env, i)).collect();
+    for _ in 0..5000 {
+        env.step_all([0.0; 4]);
+        for (i, e0) in start.iter().enumerate() {
+            let e = err(&env, i);
+            assert!(
+                e * e0 >= -1e-9 && e.abs() <= e0.abs() + 1e-9,
+                "{i}: {e} from {e0}"
+            );
+            assert!(env.core.state(i).w[2].abs() <= top * (1.0 + 1e-9));
+        }
+    }
+    for i in 0..yaws.len() {
+        assert!(err(&env, i).abs() < 1e-3, "{i}: {}", err(&env, i));
+    }
+}
+
+#[test]
+fn heading_options_are_checked() {
+    let cfg = |mode: ActionMode, heading_gain: f64, heading_target: f64| EnvConfig {
+        action_mode: mode,
+        action_options: ActionOptions {
+            heading_gain,
+            heading_target,
+            ..ActionOptions::default()
+        },
+        ..EnvConfig::default()
+    };
+    let err = |c: EnvConfig| c.validate().unwrap_err().to_string();
+    for g in [-1.0, f64::NAN, 10.5] {
+        let e = err(cfg(ActionMode::Ctbr, g, 0.0));
+        assert!(
+            e.starts_with("heading_gain: expected a gain in [0, rate_gain[2]] = [0, 10]"),
+            "{e}"
+        );
+    }
+    let e = err(cfg(ActionMode::Normalized, 1.0, 0.0));
+    assert!(
+        e.starts_with("heading_gain:") && e.contains("action_mode='ctbr'"),
+        "{e}"
+    );
+    let e = err(cfg(ActionMode::Ctbr, 1.0, f64::INFINITY));
+    assert!(e.starts_with("heading_target:"), "{e}");
+    cfg(ActionMode::Ctbr, 10.0, -7.0).validate().unwrap();
+    cfg(ActionMode::RadS, 0.0, 1.0).validate().unwrap();
+}

@@ -188,6 +188,10 @@ pub(super) fn parse_config(
                     Some(per_axis(py, "max_torque", v)?)
                 }
             }
+            "heading_gain" => cfg.action_options.heading_gain = number(py, "heading_gain", v)?,
+            "heading_target" => {
+                cfg.action_options.heading_target = number(py, "heading_target", v)?
+            }
             "target" => cfg.target = vec3(py, "target", v)?,
             "init_pos_range" => cfg.init_pos_range = opt_number(py, "init_pos_range", v)?,
             "init_vel_range" => cfg.init_vel_range = opt_number(py, "init_vel_range", v)?,
@@ -335,6 +339,8 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
     d.set_item("rate_gain", PyTuple::new(py, a.rate_gain)?)?;
     let max_torque = a.max_torque_resolved(&c.effective_params());
     d.set_item("max_torque", PyTuple::new(py, max_torque)?)?;
+    d.set_item("heading_gain", a.heading_gain)?;
+    d.set_item("heading_target", a.heading_target)?;
     d.set_item("target", PyTuple::new(py, c.target)?)?;
     d.set_item("init_pos_range", c.init_pos_range_resolved())?;
     d.set_item("init_vel_range", c.init_vel_range_resolved())?;

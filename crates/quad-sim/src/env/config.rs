@@ -190,7 +190,7 @@ pub const MAX_DELAYED_ROWS: usize = 1 << 23;
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 51] = [
+    pub const KEYS: [&'static str; 53] = [
         "task",
         "params",
         "model",
@@ -202,6 +202,8 @@ impl EnvConfig {
         "max_body_rate",
         "rate_gain",
         "max_torque",
+        "heading_gain",
+        "heading_target",
         "target",
         "init_pos_range",
         "init_vel_range",

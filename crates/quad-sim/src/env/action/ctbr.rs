@@ -8,10 +8,15 @@
 //! under model `rigid`, whose dynamics `I dOmega/dt = tau - Omega x (I Omega)` it cancels),
 //! so that without saturation and motor lag `dOmega/dt = k (Omega_cmd - Omega)`: a
 //! first-order response with time constant `1 / k` (10-90% rise time `ln(9) / k`); a motor
-//! lag `tau_m` makes it `tau_m Omega'' + Omega' = k (Omega_cmd - Omega)`. The inverse mixer (`allocate.rs`) turns thrust and torque into motor commands and handles
-//! saturation.
+//! lag `tau_m` makes it `tau_m Omega'' + Omega' = k (Omega_cmd - Omega)`. The inverse mixer
+//! (`allocate.rs`) turns thrust and torque into motor commands and handles saturation.
+//!
+//! With `heading_gain = k_psi > 0` the yaw-rate command gains a heading loop,
+//! `r_cmd + k_psi wrap(psi_t - psi)` clipped to `max_body_rate[2]`, at the same physics rate:
+//! it turns about `b3`, which leaves the thrust direction where the policy put it.
 
 use super::allocate::Allocator;
+use super::ActionOptions;
 use crate::batch::QuadBatch;
 use crate::dynamics::Model;
 use crate::lanes::LANES;
@@ -26,16 +31,39 @@ pub(super) struct RateController {
     gain: [f64; 3],
     /// Cancel the gyroscopic term (model `rigid`).
     gyro: bool,
+    /// Heading-hold gain, 1/s (0: off).
+    heading_gain: f64,
+    /// Heading held, rad.
+    heading_target: f64,
+    /// Largest yaw rate the heading loop may command, rad/s.
+    max_yaw_rate: f64,
 }
 
 impl RateController {
-    /// The loop for the nominal airframe `params` with gains `gain` (1/s) under `model`.
-    pub(super) fn new(params: &QuadParams, gain: [f64; 3], model: Model) -> Self {
+    /// The loop for the nominal airframe `params` with the ctbr `options` under `model`.
+    pub(super) fn new(params: &QuadParams, options: &ActionOptions, model: Model) -> Self {
         Self {
             inertia: params.inertia,
-            gain,
+            gain: options.rate_gain,
             gyro: model == Model::Rigid,
+            heading_gain: options.heading_gain,
+            heading_target: options.heading_target,
+            max_yaw_rate: options.max_body_rate[2],
         }
+    }
+
+    /// The yaw-rate command (rad/s) for the commanded `r_cmd` and the attitude's first
+    /// column `(R11, R21)`: `r_cmd` itself unless the heading loop is on.
+    #[inline(always)]
+    pub(super) fn yaw_rate(&self, r_cmd: f64, r11: f64, r21: f64) -> f64 {
+        if self.heading_gain == 0.0 {
+            return r_cmd;
+        }
+        let e = self.heading_target - r21.atan2(r11);
+        // The error wrapped to [-pi, pi), so the loop turns the short way round.
+        let e = (e + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+        let top = self.max_yaw_rate;
+        (r_cmd + self.heading_gain * e).clamp(-top, top)
     }
 
     /// Body torque (N m) that drives body rates `w` toward `w_cmd` (rad/s, body frame);
@@ -75,10 +103,12 @@ pub(super) fn fly_block(
     wrench[0] = sp[0];
     let mut cmd = [[0.0; LANES]; 4];
     for _ in 0..substeps {
-        let w = batch.state_block(b).w;
+        let state = batch.state_block(b);
+        let (w, r) = (state.w, state.r);
         for l in 0..lanes {
             let rates = [w[l], w[LANES + l], w[2 * LANES + l]];
-            let tau = ctl.torque(rates, [sp[1][l], sp[2][l], sp[3][l]]);
+            let yaw = ctl.yaw_rate(sp[3][l], r[l], r[3 * LANES + l]);
+            let tau = ctl.torque(rates, [sp[1][l], sp[2][l], yaw]);
             for c in 0..3 {
                 wrench[c + 1][l] = tau[c];
             }

@@ -38,6 +38,12 @@ pub struct ActionOptions {
     /// `thrust_torque`: body torque commanded by action +1, per axis, N m. `None`: per axis
     /// the largest torque the nominal rotors can add at hover thrust.
     pub max_torque: Option<[f64; 3]>,
+    /// `ctbr`: heading-hold gain, 1/s (0: off). The rate loop adds
+    /// `heading_gain * wrap(heading_target - psi)` to the commanded yaw rate about `b3`, for the
+    /// heading `psi = atan2(R21, R11)`, the sum clipped to `max_body_rate[2]`.
+    pub heading_gain: f64,
+    /// `ctbr`: the heading the loop holds when `heading_gain > 0`, rad (0: `b1` along world `+x`).
+    pub heading_target: f64,
 }
 
 impl Default for ActionOptions {
@@ -46,6 +52,8 @@ impl Default for ActionOptions {
             max_body_rate: [6.0, 6.0, 3.0],
             rate_gain: [20.0, 20.0, 10.0],
             max_torque: None,
+            heading_gain: 0.0,
+            heading_target: 0.0,
         }
     }
 }
@@ -72,15 +80,53 @@ fn per_axis_positive(arg: &'static str, unit: &str, v: [f64; 3]) -> Result<()> {
 
 impl ActionOptions {
     /// The env config keys of an action mode: the mode itself and its options.
-    pub const KEYS: [&'static str; 4] = ["action_mode", "max_body_rate", "rate_gain", "max_torque"];
+    pub const KEYS: [&'static str; 6] = [
+        "action_mode",
+        "max_body_rate",
+        "rate_gain",
+        "max_torque",
+        "heading_gain",
+        "heading_target",
+    ];
 
     /// Checks every option; `rate_gain` times the physics step `physics_dt` (s) must not
-    /// exceed 1 in `ctbr` mode, beyond which the loop overshoots within one physics step.
+    /// exceed 1 in `ctbr` mode, beyond which the loop overshoots within one physics step, and
+    /// the heading loop must be slower than the yaw-rate loop it drives.
     pub fn validate(&self, mode: ActionMode, physics_dt: f64) -> Result<()> {
         per_axis_positive("max_body_rate", "rad/s", self.max_body_rate)?;
         per_axis_positive("rate_gain", "1/s", self.rate_gain)?;
         if let Some(t) = self.max_torque {
             per_axis_positive("max_torque", "N m", t)?;
+        }
+        if !self.heading_target.is_finite() {
+            return Err(SimError::InvalidValue {
+                arg: "heading_target",
+                expected: "a finite heading, rad".into(),
+                got: self.heading_target.to_string(),
+            });
+        }
+        let g = self.heading_gain;
+        let top = self.rate_gain[2];
+        if !(g.is_finite() && (0.0..=top).contains(&g)) {
+            return Err(SimError::InvalidValue {
+                arg: "heading_gain",
+                expected: format!(
+                    "a gain in [0, rate_gain[2]] = [0, {top}] 1/s (0: off; a faster heading \
+                     loop than the yaw-rate loop oscillates)"
+                ),
+                got: g.to_string(),
+            });
+        }
+        if g > 0.0 && mode != ActionMode::Ctbr {
+            return Err(SimError::InvalidValue {
+                arg: "heading_gain",
+                expected: format!(
+                    "0 in action_mode '{}': the heading loop drives ctbr's rate loop; set \
+                     action_mode='ctbr' or heading_gain=0",
+                    mode.name()
+                ),
+                got: g.to_string(),
+            });
         }
         let top = 1.0 / physics_dt;
         if mode == ActionMode::Ctbr && self.rate_gain.iter().any(|&k| k > top) {
@@ -137,7 +183,7 @@ impl ActionMap {
             hover_thrust: params.hover_thrust(),
             max_thrust: alloc.max_thrust(),
             scale,
-            rates: RateController::new(params, options.rate_gain, model),
+            rates: RateController::new(params, options, model),
             alloc,
         }
     }
