@@ -61,6 +61,7 @@ pytestmark = pytest.mark.usefixtures("one_torch_thread")
 CONFIGS = [
     "hover",
     "hover_ctbr",
+    "hover_ctbr_heading",
     "hover_fast",
     "hover_long",
     "hover_observer",
@@ -71,6 +72,7 @@ CONFIGS = [
     "track_ctbr",
     "waypoint",
     "waypoint_ctbr",
+    "waypoint_ctbr_heading",
     "waypoint_fast",
     "waypoint_observer",
     "waypoint_residual",
@@ -682,6 +684,67 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
     groups = AIRFRAME_SCENARIOS["hover"]["wind 2 m/s"]
     m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 1000, 20_000, "crazyflie"))
     assert m["success_rate"] >= 0.987 and m["crash_rate"] == 0.0, m
+
+
+def _headings(policy, task: str, groups: dict, steps: int, at: tuple[int, ...], n: int = 32):
+    """Fly ``policy`` ``n`` episodes of ``task`` (one scenario group); its headings
+    ``atan2(R21, R11)`` (rad, (n,)) after each step in ``at``, the heading it holds, and
+    the distances to the target at the end, m."""
+    from quad_gym import _native
+
+    controller = ev.Learned(policy)
+    config = {**ev._scenario_config(task, groups, "generic", steps), **controller.action_config}
+    core = _native.VecCore(n, config, "disabled", 1)
+    obs = core.reset(seed=777)
+    controller.reset(core)
+    out = []
+    for k in range(steps):
+        obs, _, terminated, _ = core.step(controller.act(obs, core, k))
+        assert not terminated.any(), f"crash at step {k}"
+        if k + 1 in at:
+            r = core.get_state()["rotation"]
+            out.append(np.arctan2(r[:, 1, 0], r[:, 0, 0]))
+    dist = np.linalg.norm(core.get_state()["position"] - core.targets(), axis=1)
+    return out, core.config["heading_target"], dist
+
+
+def _wrapped_deg(angle: np.ndarray) -> np.ndarray:
+    return np.degrees(np.abs(np.angle(np.exp(1j * angle))))
+
+
+@needs_core
+@pytest.mark.skipif(not (MODELS / "hover_ctbr" / "policy.pt").is_file(), reason="no shipped policy")
+def test_shipped_ctbr_hover_policy_holds_its_heading():
+    """models/hover_ctbr flies with the env's heading loop (`heading_gain` 1 1/s,
+    hover_ctbr_heading.yaml): from the criterion's random-yaw starts it faces
+    `heading_target` within a few degrees by 5 s and stays there for a minute (measured:
+    1.3 deg at most at 5 s and over 5-60 s), still near the target; the policy without the
+    loop turned 21 deg (median) over the same minute (docs/experiments.md)."""
+    policy = load_policy(MODELS / "hover_ctbr")
+    assert policy.action_config["heading_gain"] > 0.0
+    (at5, at60), target, dist = _headings(policy, "hover", ev._HOVER_STARTS, 6000, (500, 6000))
+    assert np.max(_wrapped_deg(at5 - target)) < 5.0
+    assert np.max(_wrapped_deg(at60 - at5)) < 5.0
+    assert np.median(dist) < 0.05, dist
+
+
+@needs_core
+@pytest.mark.skipif(
+    not (MODELS / "waypoint_ctbr" / "policy.pt").is_file(), reason="no shipped policy"
+)
+def test_shipped_ctbr_waypoint_policy_holds_its_heading_round_the_square():
+    """models/waypoint_ctbr (waypoint_ctbr_heading.yaml) flies the square in gusty wind
+    facing `heading_target`: within 15 degrees while it manoeuvres (measured: 12 at most,
+    where the allocator gives yaw the least room) and within a degree once it holds the
+    last corner."""
+    policy = load_policy(MODELS / "waypoint_ctbr")
+    assert policy.action_config["heading_gain"] > 0.0
+    groups = ev.SCENARIOS["square"]["wind"][0]
+    heads, target, dist = _headings(policy, "square", groups, 1700, tuple(range(50, 1701, 50)))
+    errors = np.array([np.max(_wrapped_deg(h - target)) for h in heads])
+    assert errors.max() < 15.0, errors
+    assert errors[-1] < 1.0, errors
+    assert np.max(dist) < 0.1, dist
 
 
 @needs_core

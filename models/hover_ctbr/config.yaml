@@ -1,4 +1,4 @@
-timesteps: 3000000
+timesteps: 1000000
 num_envs: 256
 checkpoint_every: 500000
 env:
@@ -20,6 +20,8 @@ env:
   substeps: 25
   max_episode_steps: 200
   action_mode: ctbr
+  heading_gain: 1.0
+  heading_target: 0.0
 nominal_actions: false
 acceleration: measured
 heading_frame: true
@@ -33,7 +35,7 @@ ppo:
   n_steps: 64
   batch_size: 2048
   n_epochs: 10
-  learning_rate: 0.0005
+  learning_rate: 0.0001
   lr_final: 1.0e-05
   gamma: 0.95
   gae_lambda: 0.95
@@ -60,14 +62,14 @@ criterion:
     episodes: 1000
     seed: 30000
     above: 0.98
-name: hover_ctbr
+name: hover_ctbr_heading
 best:
-  timesteps: 1802240
+  timesteps: 802816
   success:
-    nominal: 1.0
+    nominal: 0.99609375
     wind2: 1.0
   passed: true
   confirm:
-    nominal: 1.0
-    wind2: 0.995
-  train_seconds: 37.62
+    nominal: 0.997
+    wind2: 0.997
+  train_seconds: 16.01

@@ -320,3 +320,15 @@ fn heading_options_are_checked() {
     cfg(ActionMode::Ctbr, 10.0, -7.0).validate().unwrap();
     cfg(ActionMode::RadS, 0.0, 1.0).validate().unwrap();
 }
+
+#[test]
+fn heading_loop_replaces_the_yaw_action() {
+    let mut env = heading_env(2.0, 0.3, &[1.0, 1.0]);
+    for _ in 0..500 {
+        env.step(&[0.1, 0.2, -0.1, 0.0, 0.1, 0.2, -0.1, 0.9]);
+    }
+    assert_eq!(env.core.state(0), env.core.state(1));
+    let mut free = heading_env(0.0, 0.3, &[1.0, 1.0]);
+    free.step(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.9]);
+    assert_ne!(free.core.state(0).w, free.core.state(1).w);
+}

@@ -11,9 +11,10 @@
 //! lag `tau_m` makes it `tau_m Omega'' + Omega' = k (Omega_cmd - Omega)`. The inverse mixer
 //! (`allocate.rs`) turns thrust and torque into motor commands and handles saturation.
 //!
-//! With `heading_gain = k_psi > 0` the yaw-rate command gains a heading loop,
-//! `r_cmd + k_psi wrap(psi_t - psi)` clipped to `max_body_rate[2]`, at the same physics rate:
-//! it turns about `b3`, which leaves the thrust direction where the policy put it.
+//! With `heading_gain = k_psi > 0` a heading loop sets the yaw-rate command instead of the
+//! action, `k_psi wrap(psi_t - psi)` clipped to `max_body_rate[2]`, at the same physics rate:
+//! a policy that cannot see its heading then cannot fight the loop, and turning about `b3`
+//! leaves the thrust direction where the policy put it.
 
 use super::allocate::Allocator;
 use super::ActionOptions;
@@ -53,7 +54,7 @@ impl RateController {
     }
 
     /// The yaw-rate command (rad/s) for the commanded `r_cmd` and the attitude's first
-    /// column `(R11, R21)`: `r_cmd` itself unless the heading loop is on.
+    /// column `(R11, R21)`: `r_cmd` itself unless the heading loop is on, which replaces it.
     #[inline(always)]
     pub(super) fn yaw_rate(&self, r_cmd: f64, r11: f64, r21: f64) -> f64 {
         if self.heading_gain == 0.0 {
@@ -63,7 +64,7 @@ impl RateController {
         // The error wrapped to [-pi, pi), so the loop turns the short way round.
         let e = (e + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
         let top = self.max_yaw_rate;
-        (r_cmd + self.heading_gain * e).clamp(-top, top)
+        (self.heading_gain * e).clamp(-top, top)
     }
 
     /// Body torque (N m) that drives body rates `w` toward `w_cmd` (rad/s, body frame);

@@ -38,9 +38,10 @@ pub struct ActionOptions {
     /// `thrust_torque`: body torque commanded by action +1, per axis, N m. `None`: per axis
     /// the largest torque the nominal rotors can add at hover thrust.
     pub max_torque: Option<[f64; 3]>,
-    /// `ctbr`: heading-hold gain, 1/s (0: off). The rate loop adds
-    /// `heading_gain * wrap(heading_target - psi)` to the commanded yaw rate about `b3`, for the
-    /// heading `psi = atan2(R21, R11)`, the sum clipped to `max_body_rate[2]`.
+    /// `ctbr`: heading-hold gain, 1/s (0: off). The rate loop's yaw-rate command about `b3`
+    /// becomes `heading_gain * wrap(heading_target - psi)` for the heading
+    /// `psi = atan2(R21, R11)`, clipped to `max_body_rate[2]`; the action's yaw component is
+    /// then unused.
     pub heading_gain: f64,
     /// `ctbr`: the heading the loop holds when `heading_gain > 0`, rad (0: `b1` along world `+x`).
     pub heading_target: f64,
