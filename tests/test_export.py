@@ -283,3 +283,16 @@ def test_the_exported_heading_target_is_the_interfaces(held, tmp_path):
     assert np.max(np.abs(observed - episodes.inputs)) <= 1e-5
     steps = episodes.inputs.shape[0]
     assert np.max(np.abs(observed[..., -2:] - old.inputs[:steps, :, -2:])) > 0.5
+
+
+def test_a_ctbr_policys_export_names_its_heading_loop(tmp_path):
+    """export.json carries the action options firmware must reproduce: for models/hover_ctbr
+    the mode, its rate limits and the heading loop it was trained with."""
+    import json
+
+    report = ex.export(ROOT / "models" / "hover_ctbr", tmp_path, "c", count=200)
+    written = json.loads((tmp_path / "export.json").read_text())
+    assert written["action_config"] == report["action_config"]
+    cfg = report["action_config"]
+    assert cfg["action_mode"] == "ctbr" and cfg["heading_gain"] == 1.0
+    assert cfg["heading_target"] == 0.0 and len(cfg["max_body_rate"]) == 3

@@ -57,6 +57,7 @@ from train.export_net import (
     normalization,
     reference_actions,
 )
+from train.policy import plain
 
 __all__ = [
     "ARM_CC",
@@ -183,6 +184,8 @@ def export(run: Path, out: Path | None = None, fmt: str = "all", count: int = 10
         "run": str(run),
         "control_hz": float(policy.env_kwargs.get("control_hz", 100.0)),
         "action_mode": policy.action_mode,
+        # The setpoint modes' options (rate limits, heading loop) that firmware must match.
+        "action_config": _action_options(policy),
         "checked_observations": int(inputs.shape[0]),
     }
     if fmt in ("onnx", "all"):
@@ -265,3 +268,15 @@ def summary(report: dict[str, Any]) -> str:
                 f"{m['static_ram']:,} bytes, stack frames (bytes): {frames}"
             )
     return "\n".join(lines)
+
+
+def _action_options(policy: Any) -> dict[str, Any]:
+    """The action mode and every option of it, defaults resolved, as the training env had
+    them (``quad_gym._native.ACTION_KEYS``)."""
+    from quad_gym import _native
+    from quad_gym.sb3 import QuadVecEnv
+
+    venv = QuadVecEnv(num_envs=1, **policy.env_kwargs)
+    config = venv.core.config
+    venv.close()
+    return plain({key: config[key] for key in _native.ACTION_KEYS})
