@@ -2,7 +2,7 @@
 //! `thrust_torque` (collective thrust and body torques, `thrust_torque.rs`): their options,
 //! the map from a normalized action to a setpoint, and from setpoints to motor commands
 //! through the inverse mixer (`allocate.rs`). The default modes, `normalized` and `rad_s`,
-//! map straight to motor commands in `slot.rs` (and lane-wise in `block.rs`).
+//! map straight to motor commands in `slot/step.rs` (and lane-wise in `block.rs`).
 //!
 //! Both modes take `a` in `[-1, 1]^4`. Component 0 is the collective thrust, with hover at 0
 //! as in `normalized` mode: `T = Th (1 + a)` for `a < 0` and `Th + a (Tmax - Th)` for

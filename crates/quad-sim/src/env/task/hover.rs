@@ -1,6 +1,6 @@
 //! Task hover: hold position at the config's `target` from a random start near it (config
 //! keys `target`, `success_radius`). Scored instance by instance here and block by block in
-//! `lanes.rs`.
+//! `dispatch/lanes.rs`.
 
 use super::score::Scoring;
 use super::start::Draw;

@@ -2,7 +2,7 @@
 //! velocity and body-rate terms, the action and smoothness terms, the crash tests (below
 //! ground, tilted over, too far) and the crash penalty, and the rule for a state the
 //! observation cannot represent. Each task layers its own terms on top (the waypoint bonus,
-//! track's error sum, landing's touchdown); the hover lanes (`lanes.rs`) call the same
+//! track's error sum, landing's touchdown); the hover lanes (`dispatch/lanes.rs`) call the same
 //! functions lane by lane, so that their lanes stay bitwise what the scalar path gives.
 
 use super::{Outcome, TaskConfig};

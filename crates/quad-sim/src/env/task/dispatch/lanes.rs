@@ -3,10 +3,11 @@
 //! loops the compiler vectorises (built for AVX2 when the CPU has it, without FMA), so that
 //! every lane is bitwise what the scalar path gives its instance.
 
-use super::hover::Hover;
-use super::score::{add_motor, Scoring};
-use super::{obs_value, Model, Task, OBS_STATE_DIM};
+use super::{Model, Task};
 use crate::batch::StateBlock;
+use crate::env::task::hover::Hover;
+use crate::env::task::score::{add_motor, Scoring};
+use crate::env::task::{obs_value, OBS_STATE_DIM};
 use crate::lanes::LANES;
 
 /// The scores and observations of one block of hover instances, lane by lane. Written in
@@ -91,9 +92,10 @@ unsafe fn score_block_avx2(h: &Hover, sc: &Scoring, x: HoverLanes<'_>, out: &mut
 
 /// The rare part of [`score_block`], for a block with a non-finite value or one
 /// beyond f32's range in its observation: the lanes with such a value (a state the
-/// observation cannot represent, [`super::representable`]) scored as the scalar path
-/// scores them ([`Scoring::unrepresentable`]), then the observation's non-finite values
-/// set to 0 ([`obs_value`]). Out of line, so that the common path stays branch-free.
+/// observation cannot represent, [`representable`](crate::env::task::representable))
+/// scored as the scalar path scores them ([`Scoring::unrepresentable`]), then the
+/// observation's non-finite values set to 0 ([`obs_value`]). Out of line, so that the
+/// common path stays branch-free.
 #[cold]
 #[inline(never)]
 fn score_rare_lanes(sc: &Scoring, out: &mut HoverBlock) {
@@ -176,8 +178,8 @@ fn score_block_body(h: &Hover, sc: &Scoring, x: HoverLanes<'_>, out: &mut HoverB
 
 #[cfg(test)]
 mod tests {
-    use super::super::{RewardWeights, State, OBS_DIM_HOVER};
     use super::*;
+    use crate::env::task::{RewardWeights, State, OBS_DIM_HOVER};
     use crate::env::EnvConfig;
     use crate::rng::{stream, symmetric};
 
