@@ -61,7 +61,6 @@ pytestmark = pytest.mark.usefixtures("one_torch_thread")
 CONFIGS = [
     "hover",
     "hover_ctbr",
-    "hover_ctbr_heading",
     "hover_fast",
     "hover_long",
     "hover_observer",
@@ -72,7 +71,6 @@ CONFIGS = [
     "track_ctbr",
     "waypoint",
     "waypoint_ctbr",
-    "waypoint_ctbr_heading",
     "waypoint_fast",
     "waypoint_observer",
     "waypoint_residual",
@@ -672,7 +670,7 @@ def test_shipped_waypoint_policy_flies_the_square():
 def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes():
     """models/hover_ctbr (`train/configs/hover_ctbr.yaml`, seed 0), the policy flying alone
     in ctbr mode, trained on `generic` only: on the criterion's 1000 starts (seed 20000)
-    it ends 100% (calm) and 99.1% (2 m/s wind) within 5 cm on `generic`, and 100% / 99.0%
+    it ends 100% (calm) and 99.6% (2 m/s wind) within 5 cm on `generic`, and 99.7% in wind
     on the crazyflie, 37 times lighter, without a crash (docs/experiments.md). The policy
     with the generic nominal motor map crashes there in every episode."""
     from train.robust import AIRFRAME_SCENARIOS
@@ -715,11 +713,11 @@ def _wrapped_deg(angle: np.ndarray) -> np.ndarray:
 @needs_core
 @pytest.mark.skipif(not (MODELS / "hover_ctbr" / "policy.pt").is_file(), reason="no shipped policy")
 def test_shipped_ctbr_hover_policy_holds_its_heading():
-    """models/hover_ctbr flies with the env's heading loop (`heading_gain` 1 1/s,
-    hover_ctbr_heading.yaml): from the criterion's random-yaw starts it faces
-    `heading_target` within a few degrees by 5 s and stays there for a minute (measured:
-    1.3 deg at most at 5 s and over 5-60 s), still near the target; the policy without the
-    loop turned 21 deg (median) over the same minute (docs/experiments.md)."""
+    """models/hover_ctbr flies with the env's heading loop (`heading_gain` 1 1/s in
+    hover_ctbr.yaml): from the criterion's random-yaw starts it faces `heading_target`
+    within a few degrees by 5 s and stays there for a minute (measured: 0.9 deg at most at
+    5 s and over 5-60 s), still near the target; the previous policy without the loop
+    turned 21 deg (median) over the same minute (docs/experiments.md)."""
     policy = load_policy(MODELS / "hover_ctbr")
     assert policy.action_config["heading_gain"] > 0.0
     (at5, at60), target, dist = _headings(policy, "hover", ev._HOVER_STARTS, 6000, (500, 6000))
@@ -733,16 +731,15 @@ def test_shipped_ctbr_hover_policy_holds_its_heading():
     not (MODELS / "waypoint_ctbr" / "policy.pt").is_file(), reason="no shipped policy"
 )
 def test_shipped_ctbr_waypoint_policy_holds_its_heading_round_the_square():
-    """models/waypoint_ctbr (waypoint_ctbr_heading.yaml) flies the square in gusty wind
-    facing `heading_target`: within 15 degrees while it manoeuvres (measured: 12 at most,
-    where the allocator gives yaw the least room) and within a degree once it holds the
-    last corner."""
+    """models/waypoint_ctbr (`heading_gain` 1 1/s in waypoint_ctbr.yaml) flies the square
+    in gusty wind facing `heading_target`: within a few degrees while it manoeuvres
+    (measured: 2.1 at most) and within a degree once it holds the last corner."""
     policy = load_policy(MODELS / "waypoint_ctbr")
     assert policy.action_config["heading_gain"] > 0.0
     groups = ev.SCENARIOS["square"]["wind"][0]
     heads, target, dist = _headings(policy, "square", groups, 1700, tuple(range(50, 1701, 50)))
     errors = np.array([np.max(_wrapped_deg(h - target)) for h in heads])
-    assert errors.max() < 15.0, errors
+    assert errors.max() < 5.0, errors
     assert errors[-1] < 1.0, errors
     assert np.max(dist) < 0.1, dist
 

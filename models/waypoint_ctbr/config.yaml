@@ -1,4 +1,4 @@
-timesteps: 1000000
+timesteps: 6000000
 num_envs: 256
 checkpoint_every: 1000000
 env:
@@ -25,7 +25,6 @@ env:
   max_episode_steps: 375
   action_mode: ctbr
   heading_gain: 1.0
-  heading_target: 0.0
 nominal_actions: false
 acceleration: measured
 heading_frame: true
@@ -39,7 +38,7 @@ ppo:
   n_steps: 64
   batch_size: 2048
   n_epochs: 10
-  learning_rate: 0.0001
+  learning_rate: 0.0005
   gamma: 0.96
   gae_lambda: 0.95
   clip_range: 0.2
@@ -67,10 +66,10 @@ criterion:
     - wind_speed: 2.0
       params_scale:
         mass: 1.2
-name: waypoint_ctbr_heading
+name: waypoint_ctbr
 run:
   args:
-    task: waypoint_ctbr_heading
+    task: waypoint_ctbr
     timesteps: null
     seed: 0
     num_envs: null
@@ -83,180 +82,180 @@ run:
     tensorboard: true
     verbose: 1
     overrides: {}
-    init: models/waypoint_ctbr
+    init: null
     trust_pickle: false
     resume: null
     trainer: fast
   trainer: fast
   learner: native
   env_steps: 507904
-  wall_seconds: 11.02
-  env_steps_per_second: 46083.8
-  rollout_seconds: 1.71
-  update_seconds: 8.42
+  wall_seconds: 6.1
+  env_steps_per_second: 83219.3
+  rollout_seconds: 1.49
+  update_seconds: 3.86
   history:
   - steps: 16384
-    learning_rate: 9.852543735178187e-05
-    ep_rew_mean: 140.366
-    ep_len_mean: 50.0
+    learning_rate: 0.0004986619460396469
+    ep_rew_mean: -22.1702
+    ep_len_mean: 42.02
     success_rate: 0.0
   - steps: 32768
-    learning_rate: 9.705087722977623e-05
-    ep_rew_mean: 141.8333
-    ep_len_mean: 102.0
+    learning_rate: 0.000497323926538229
+    ep_rew_mean: -22.2491
+    ep_len_mean: 45.43
     success_rate: 0.0
   - steps: 49152
-    learning_rate: 9.557631710777059e-05
-    ep_rew_mean: 316.8394
-    ep_len_mean: 140.0
+    learning_rate: 0.0004959859070368111
+    ep_rew_mean: -23.143
+    ep_len_mean: 46.36
     success_rate: 0.0
   - steps: 65536
-    learning_rate: 9.410175698576495e-05
-    ep_rew_mean: 642.1156
-    ep_len_mean: 218.25
+    learning_rate: 0.0004946478875353932
+    ep_rew_mean: -24.3221
+    ep_len_mean: 51.24
     success_rate: 0.0
   - steps: 81920
-    learning_rate: 9.262719686375931e-05
-    ep_rew_mean: 697.3291
-    ep_len_mean: 294.0
+    learning_rate: 0.0004933098680339754
+    ep_rew_mean: -23.1042
+    ep_len_mean: 54.3
     success_rate: 0.0
   - steps: 98304
-    learning_rate: 9.115263674175367e-05
-    ep_rew_mean: 1195.2959
-    ep_len_mean: 375.0
-    success_rate: 0.9234
+    learning_rate: 0.0004919718485325575
+    ep_rew_mean: -21.2397
+    ep_len_mean: 59.36
+    success_rate: 0.0
   - steps: 114688
-    learning_rate: 8.967807661974803e-05
-    ep_rew_mean: 1150.4278
-    ep_len_mean: 375.0
-    success_rate: 1.0
+    learning_rate: 0.0004906338290311396
+    ep_rew_mean: -17.578
+    ep_len_mean: 62.49
+    success_rate: 0.0
   - steps: 131072
-    learning_rate: 8.820351649774238e-05
-    ep_rew_mean: 577.1653
-    ep_len_mean: 186.75
-    success_rate: 0.25
+    learning_rate: 0.0004892958095297217
+    ep_rew_mean: -19.9725
+    ep_len_mean: 70.73
+    success_rate: 0.0
   - steps: 147456
-    learning_rate: 8.672895637573674e-05
-    ep_rew_mean: 867.5876
-    ep_len_mean: 263.25
-    success_rate: 0.5
+    learning_rate: 0.0004879577609244734
+    ep_rew_mean: -19.9594
+    ep_len_mean: 77.64
+    success_rate: 0.0
   - steps: 163840
-    learning_rate: 8.525440352968872e-05
-    ep_rew_mean: 947.7433
-    ep_len_mean: 293.67
-    success_rate: 0.5
+    learning_rate: 0.00048661974142305553
+    ep_rew_mean: -13.9051
+    ep_len_mean: 86.57
+    success_rate: 0.0
   - steps: 180224
-    learning_rate: 8.377984340768307e-05
-    ep_rew_mean: 928.6007
-    ep_len_mean: 315.0
-    success_rate: 0.3333
+    learning_rate: 0.0004852816928178072
+    ep_rew_mean: -19.3996
+    ep_len_mean: 92.83
+    success_rate: 0.0
   - steps: 196608
-    learning_rate: 8.230528328567743e-05
-    ep_rew_mean: 1216.369
-    ep_len_mean: 375.0
-    success_rate: 0.9958
+    learning_rate: 0.0004839436733163893
+    ep_rew_mean: -3.6253
+    ep_len_mean: 111.1
+    success_rate: 0.0
   - steps: 212992
-    learning_rate: 8.083072316367179e-05
-    ep_rew_mean: 498.6599
-    ep_len_mean: 170.33
-    success_rate: 0.3333
+    learning_rate: 0.00048260565381497145
+    ep_rew_mean: 17.7267
+    ep_len_mean: 120.76
+    success_rate: 0.0
   - steps: 229376
-    learning_rate: 7.935616304166615e-05
-    ep_rew_mean: 1060.9127
-    ep_len_mean: 337.29
-    success_rate: 0.8571
+    learning_rate: 0.00048126763431355357
+    ep_rew_mean: 13.2731
+    ep_len_mean: 160.57
+    success_rate: 0.0
   - steps: 245760
-    learning_rate: 7.788160291966051e-05
-    ep_rew_mean: 825.3908
-    ep_len_mean: 263.0
-    success_rate: 0.5
+    learning_rate: 0.00047992958570830524
+    ep_rew_mean: 86.1095
+    ep_len_mean: 235.79
+    success_rate: 0.0
   - steps: 262144
-    learning_rate: 7.640704279765487e-05
-    ep_rew_mean: 897.1947
-    ep_len_mean: 290.5
-    success_rate: 0.5833
+    learning_rate: 0.00047859156620688736
+    ep_rew_mean: 292.4037
+    ep_len_mean: 365.06
+    success_rate: 0.0
   - steps: 278528
-    learning_rate: 7.493248267564923e-05
-    ep_rew_mean: 1224.2091
+    learning_rate: 0.0004772535467054695
+    ep_rew_mean: 489.1643
     ep_len_mean: 375.0
-    success_rate: 1.0
+    success_rate: 0.0
   - steps: 294912
-    learning_rate: 7.345792255364358e-05
-    ep_rew_mean: 1216.7338
+    learning_rate: 0.0004759155272040516
+    ep_rew_mean: 566.5672
     ep_len_mean: 375.0
-    success_rate: 1.0
+    success_rate: 0.0
   - steps: 311296
-    learning_rate: 7.198336243163794e-05
-    ep_rew_mean: 568.8492
-    ep_len_mean: 183.38
-    success_rate: 0.375
+    learning_rate: 0.00047457750770263374
+    ep_rew_mean: 668.723
+    ep_len_mean: 370.11
+    success_rate: 0.0
   - steps: 327680
-    learning_rate: 7.05088023096323e-05
-    ep_rew_mean: 707.6149
-    ep_len_mean: 229.06
-    success_rate: 0.4444
+    learning_rate: 0.0004732394590973854
+    ep_rew_mean: 705.13
+    ep_len_mean: 360.83
+    success_rate: 0.0
   - steps: 344064
-    learning_rate: 6.903424218762666e-05
-    ep_rew_mean: 884.5135
-    ep_len_mean: 285.0
-    success_rate: 0.5455
-  - steps: 360448
-    learning_rate: 6.755968206562102e-05
-    ep_rew_mean: 1217.3233
+    learning_rate: 0.00047190143959596753
+    ep_rew_mean: 802.5034
     ep_len_mean: 375.0
-    success_rate: 1.0
+    success_rate: 0.0
+  - steps: 360448
+    learning_rate: 0.00047056342009454966
+    ep_rew_mean: 859.5912
+    ep_len_mean: 375.0
+    success_rate: 0.0
   - steps: 376832
-    learning_rate: 6.608512194361538e-05
-    ep_rew_mean: 1068.5218
-    ep_len_mean: 356.67
-    success_rate: 0.6667
+    learning_rate: 0.0004692254005931318
+    ep_rew_mean: 932.5201
+    ep_len_mean: 375.0
+    success_rate: 0.0
   - steps: 393216
-    learning_rate: 6.461056182160974e-05
-    ep_rew_mean: 1222.9132
-    ep_len_mean: 374.11
-    success_rate: 0.9953
+    learning_rate: 0.00046788735198788345
+    ep_rew_mean: 983.953
+    ep_len_mean: 375.0
+    success_rate: 0.1042
   - steps: 409600
-    learning_rate: 6.31360016996041e-05
-    ep_rew_mean: 748.6188
-    ep_len_mean: 235.95
-    success_rate: 0.5263
+    learning_rate: 0.0004665493324864656
+    ep_rew_mean: 1012.2886
+    ep_len_mean: 375.0
+    success_rate: 0.1154
   - steps: 425984
-    learning_rate: 6.166144157759845e-05
-    ep_rew_mean: 994.0006
-    ep_len_mean: 304.77
-    success_rate: 0.7727
+    learning_rate: 0.0004652113129850477
+    ep_rew_mean: 1013.9001
+    ep_len_mean: 369.78
+    success_rate: 0.1892
   - steps: 442368
-    learning_rate: 6.018688145559281e-05
-    ep_rew_mean: 1040.1368
-    ep_len_mean: 321.85
-    success_rate: 0.7692
+    learning_rate: 0.0004638732934836298
+    ep_rew_mean: 1041.6287
+    ep_len_mean: 375.0
+    success_rate: 0.2188
   - steps: 458752
-    learning_rate: 5.871232133358717e-05
-    ep_rew_mean: 723.3826
-    ep_len_mean: 250.55
-    success_rate: 0.4545
+    learning_rate: 0.0004625352448783815
+    ep_rew_mean: 1095.5408
+    ep_len_mean: 375.0
+    success_rate: 0.5116
   - steps: 475136
-    learning_rate: 5.723776121158153e-05
-    ep_rew_mean: 1059.2362
-    ep_len_mean: 320.75
-    success_rate: 0.75
+    learning_rate: 0.0004611972253769636
+    ep_rew_mean: 1148.4581
+    ep_len_mean: 375.0
+    success_rate: 0.7115
   - steps: 491520
-    learning_rate: 5.576320108957589e-05
-    ep_rew_mean: 1200.703
-    ep_len_mean: 370.43
-    success_rate: 0.9851
+    learning_rate: 0.00045985920587554574
+    ep_rew_mean: 1129.6594
+    ep_len_mean: 368.46
+    success_rate: 0.6522
   - steps: 507904
-    learning_rate: 5.4288640967570245e-05
-    ep_rew_mean: 1008.4825
-    ep_len_mean: 312.17
-    success_rate: 0.7826
+    learning_rate: 0.00045852118637412786
+    ep_rew_mean: 1148.1207
+    ep_len_mean: 370.76
+    success_rate: 0.7963
   criterion_met_at_steps: 507904
-  criterion_eval_seconds: 0.85
-  train_seconds_without_eval: 10.17
+  criterion_eval_seconds: 0.72
+  train_seconds_without_eval: 5.39
   criterion_history:
   - success:
       nominal: 1.0
       wind2_mass20: 1.0
     passed: true
-    train_seconds: 10.15
+    train_seconds: 5.36
     timesteps: 507904

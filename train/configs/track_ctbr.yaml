@@ -13,6 +13,8 @@ env:
   init_pos_range: 0.3
   init_vel_range: 0.3
   reward: {alive: 2.0, pos: 1.0, vel: 0.2, rate: 0.25}
+  # The shipped models/track_ctbr was trained before hover_ctbr.yaml's heading loop.
+  heading_gain: 0.0
 
 heading_frame: false
 

@@ -5,6 +5,9 @@ base: waypoint_fast
 
 env:
   action_mode: ctbr
+  # The heading loop (docs/environment.md) commands the yaw rate 1 * (0 - psi) in place of
+  # the action's: the heading-frame policy does not see its heading, so it cannot hold it.
+  heading_gain: 1.0
 
 # The nominal thrust map and the external-acceleration input need rad/s commands; the
 # measured acceleration is the observer input here.
