@@ -670,7 +670,7 @@ def test_shipped_waypoint_policy_flies_the_square():
 def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes():
     """models/hover_ctbr (`train/configs/hover_ctbr.yaml`, seed 0), the policy flying alone
     in ctbr mode, trained on `generic` only: on the criterion's 1000 starts (seed 20000)
-    it ends 100% (calm) and 99.6% (2 m/s wind) within 5 cm on `generic`, and 99.7% in wind
+    it ends 100% (calm) and 100% (2 m/s wind) within 5 cm on `generic`, and 100% in wind
     on the crazyflie, 37 times lighter, without a crash (docs/experiments.md). The policy
     with the generic nominal motor map crashes there in every episode."""
     from train.robust import AIRFRAME_SCENARIOS
@@ -678,10 +678,34 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
     policy = load_policy(MODELS / "hover_ctbr")
     assert policy.action_mode == "ctbr"
     rates = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
-    assert rates["nominal"] >= 0.995 and rates["wind2"] >= 0.988, rates
+    assert rates["nominal"] >= 0.995 and rates["wind2"] >= 0.995, rates
     groups = AIRFRAME_SCENARIOS["hover"]["wind 2 m/s"]
     m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 1000, 20_000, "crazyflie"))
-    assert m["success_rate"] >= 0.987 and m["crash_rate"] == 0.0, m
+    assert m["success_rate"] >= 0.995 and m["crash_rate"] == 0.0, m
+
+
+@needs_core
+@pytest.mark.skipif(not (MODELS / "hover_ctbr" / "policy.pt").is_file(), reason="no shipped policy")
+@pytest.mark.parametrize(
+    "scenario,floor",
+    [
+        ("wind 4.5 m/s", 0.94),
+        ("wind step 0 -> 4 m/s at 2 s", 0.94),
+        ("wind 2 + gusts 0.8", 0.80),
+        ("motor lag 60 ms", 0.95),
+    ],
+)
+def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, floor):
+    """models/hover_ctbr (trained in steady wind to 6 m/s with an error integral that can
+    grow to what it needs) on the robustness suite's cases where the geometric controller
+    holds or loses (results/robustness/robustness.md, 1000 episodes): 200 episodes each, seed
+    40000, success at its measured level within sampling slack; no crash."""
+    from train.robust import ROBUST_SCENARIOS
+
+    policy = load_policy(MODELS / "hover_ctbr")
+    groups = ROBUST_SCENARIOS["hover"][scenario]
+    m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 40_000))
+    assert m["success_rate"] >= floor and m["crash_rate"] == 0.0, m
 
 
 def _headings(policy, task: str, groups: dict, steps: int, at: tuple[int, ...], n: int = 32):
@@ -715,8 +739,8 @@ def _wrapped_deg(angle: np.ndarray) -> np.ndarray:
 def test_shipped_ctbr_hover_policy_holds_its_heading():
     """models/hover_ctbr flies with the env's heading loop (`heading_gain` 1 1/s in
     hover_ctbr.yaml): from the criterion's random-yaw starts it faces `heading_target`
-    within a few degrees by 5 s and stays there for a minute (measured: 0.9 deg at most at
-    5 s and over 5-60 s), still near the target; the previous policy without the loop
+    within a few degrees by 5 s and stays there for a minute (measured: 0.84 deg at most
+    at 5 s and over 5-60 s), still near the target; the previous policy without the loop
     turned 21 deg (median) over the same minute (docs/experiments.md)."""
     policy = load_policy(MODELS / "hover_ctbr")
     assert policy.action_config["heading_gain"] > 0.0

@@ -1,4 +1,4 @@
-timesteps: 3000000
+timesteps: 6000000
 num_envs: 256
 checkpoint_every: 500000
 env:
@@ -11,7 +11,7 @@ env:
     arm_length: 0.05
   wind_speed:
   - 0.0
-  - 3.0
+  - 6.0
   gust_std: 0.4
   reward:
     alive: 2.0
@@ -24,8 +24,8 @@ env:
 nominal_actions: false
 acceleration: measured
 heading_frame: true
-error_integral: 0.3
-error_clip: 0.1
+error_integral: 1.0
+error_clip: 0.3
 normalize:
   norm_obs: true
   norm_reward: true
@@ -72,7 +72,7 @@ run:
     torch_threads: null
     env_threads: null
     checkpoint_every: null
-    stop_on_criterion: true
+    stop_on_criterion: false
     progress_bar: true
     tensorboard: true
     verbose: 1
@@ -83,694 +83,2100 @@ run:
     trainer: fast
   trainer: fast
   learner: native
-  env_steps: 2015232
-  wall_seconds: 27.73
-  env_steps_per_second: 72660.7
-  rollout_seconds: 7.25
-  update_seconds: 15.99
+  env_steps: 6012928
+  wall_seconds: 131.61
+  env_steps_per_second: 45685.8
+  rollout_seconds: 24.31
+  update_seconds: 71.98
   history:
   - steps: 16384
-    learning_rate: 0.000497323926538229
-    ep_rew_mean: -21.379
-    ep_len_mean: 35.59
+    learning_rate: 0.0004986619460396469
+    ep_rew_mean: -22.2685
+    ep_len_mean: 34.19
     success_rate: 0.0
   - steps: 32768
-    learning_rate: 0.0004946478875353932
-    ep_rew_mean: -23.3441
-    ep_len_mean: 39.38
+    learning_rate: 0.000497323926538229
+    ep_rew_mean: -23.1469
+    ep_len_mean: 37.98
     success_rate: 0.0
   - steps: 49152
-    learning_rate: 0.0004919718485325575
-    ep_rew_mean: -25.7261
-    ep_len_mean: 41.15
+    learning_rate: 0.0004959859070368111
+    ep_rew_mean: -23.4092
+    ep_len_mean: 40.0
     success_rate: 0.0
   - steps: 65536
-    learning_rate: 0.0004892958095297217
-    ep_rew_mean: -26.3644
-    ep_len_mean: 43.92
+    learning_rate: 0.0004946478875353932
+    ep_rew_mean: -26.0038
+    ep_len_mean: 42.05
     success_rate: 0.0
   - steps: 81920
-    learning_rate: 0.00048661974142305553
-    ep_rew_mean: -27.8286
-    ep_len_mean: 47.64
+    learning_rate: 0.0004933098680339754
+    ep_rew_mean: -27.9975
+    ep_len_mean: 44.24
     success_rate: 0.0
   - steps: 98304
-    learning_rate: 0.0004839436733163893
-    ep_rew_mean: -31.8755
-    ep_len_mean: 50.8
+    learning_rate: 0.0004919718485325575
+    ep_rew_mean: -30.2547
+    ep_len_mean: 46.68
     success_rate: 0.0
   - steps: 114688
-    learning_rate: 0.00048126763431355357
-    ep_rew_mean: -34.2475
-    ep_len_mean: 50.92
+    learning_rate: 0.0004906338290311396
+    ep_rew_mean: -30.5771
+    ep_len_mean: 48.24
     success_rate: 0.0
   - steps: 131072
-    learning_rate: 0.00047859156620688736
-    ep_rew_mean: -34.2691
-    ep_len_mean: 52.76
+    learning_rate: 0.0004892958095297217
+    ep_rew_mean: -35.002
+    ep_len_mean: 51.52
     success_rate: 0.0
   - steps: 147456
-    learning_rate: 0.0004759155272040516
-    ep_rew_mean: -31.5167
-    ep_len_mean: 56.6
+    learning_rate: 0.0004879577609244734
+    ep_rew_mean: -32.8813
+    ep_len_mean: 52.64
     success_rate: 0.0
   - steps: 163840
-    learning_rate: 0.0004732394590973854
-    ep_rew_mean: -31.3483
-    ep_len_mean: 55.14
+    learning_rate: 0.00048661974142305553
+    ep_rew_mean: -33.8629
+    ep_len_mean: 53.52
     success_rate: 0.0
   - steps: 180224
-    learning_rate: 0.00047056342009454966
-    ep_rew_mean: -33.9195
-    ep_len_mean: 61.19
+    learning_rate: 0.0004852816928178072
+    ep_rew_mean: -34.0276
+    ep_len_mean: 57.79
     success_rate: 0.0
   - steps: 196608
-    learning_rate: 0.00046788735198788345
-    ep_rew_mean: -38.0852
-    ep_len_mean: 67.4
+    learning_rate: 0.0004839436733163893
+    ep_rew_mean: -31.3262
+    ep_len_mean: 60.11
     success_rate: 0.0
   - steps: 212992
-    learning_rate: 0.0004652113129850477
-    ep_rew_mean: -31.6613
-    ep_len_mean: 70.86
+    learning_rate: 0.00048260565381497145
+    ep_rew_mean: -30.3828
+    ep_len_mean: 63.38
     success_rate: 0.0
   - steps: 229376
-    learning_rate: 0.0004625352448783815
-    ep_rew_mean: -31.9317
-    ep_len_mean: 76.36
+    learning_rate: 0.00048126763431355357
+    ep_rew_mean: -27.5079
+    ep_len_mean: 62.67
     success_rate: 0.0
   - steps: 245760
-    learning_rate: 0.00045985920587554574
-    ep_rew_mean: -20.3205
-    ep_len_mean: 80.85
+    learning_rate: 0.00047992958570830524
+    ep_rew_mean: -30.0771
+    ep_len_mean: 70.82
     success_rate: 0.0
   - steps: 262144
-    learning_rate: 0.00045718313776887953
-    ep_rew_mean: -20.6455
-    ep_len_mean: 87.81
+    learning_rate: 0.00047859156620688736
+    ep_rew_mean: -27.1192
+    ep_len_mean: 78.0
     success_rate: 0.0
   - steps: 278528
-    learning_rate: 0.0004545070987660438
-    ep_rew_mean: -3.6417
-    ep_len_mean: 102.88
+    learning_rate: 0.0004772535467054695
+    ep_rew_mean: -22.0996
+    ep_len_mean: 78.39
     success_rate: 0.0
   - steps: 294912
-    learning_rate: 0.0004518310306593776
-    ep_rew_mean: 20.2145
-    ep_len_mean: 125.02
+    learning_rate: 0.0004759155272040516
+    ep_rew_mean: -17.0299
+    ep_len_mean: 86.12
     success_rate: 0.0
   - steps: 311296
-    learning_rate: 0.0004491549916565418
-    ep_rew_mean: 46.7374
-    ep_len_mean: 148.67
+    learning_rate: 0.00047457750770263374
+    ep_rew_mean: -13.716
+    ep_len_mean: 93.36
     success_rate: 0.0
   - steps: 327680
-    learning_rate: 0.0004464789235498756
-    ep_rew_mean: 71.1759
-    ep_len_mean: 143.59
+    learning_rate: 0.0004732394590973854
+    ep_rew_mean: -8.1411
+    ep_len_mean: 99.84
     success_rate: 0.0
   - steps: 344064
-    learning_rate: 0.00044380288454703987
-    ep_rew_mean: 131.6436
-    ep_len_mean: 167.85
+    learning_rate: 0.00047190143959596753
+    ep_rew_mean: 1.0251
+    ep_len_mean: 128.2
     success_rate: 0.0
   - steps: 360448
-    learning_rate: 0.00044112681644037366
-    ep_rew_mean: 163.1121
-    ep_len_mean: 171.7
+    learning_rate: 0.00047056342009454966
+    ep_rew_mean: 63.1106
+    ep_len_mean: 162.34
     success_rate: 0.0
   - steps: 376832
-    learning_rate: 0.0004384507774375379
-    ep_rew_mean: 201.247
-    ep_len_mean: 184.81
-    success_rate: 0.0235
+    learning_rate: 0.0004692254005931318
+    ep_rew_mean: 95.1338
+    ep_len_mean: 169.63
+    success_rate: 0.0
   - steps: 393216
-    learning_rate: 0.0004357747093308717
-    ep_rew_mean: 244.3692
-    ep_len_mean: 197.11
-    success_rate: 0.0357
+    learning_rate: 0.00046788735198788345
+    ep_rew_mean: 144.8936
+    ep_len_mean: 183.46
+    success_rate: 0.0108
   - steps: 409600
-    learning_rate: 0.00043309867032803595
-    ep_rew_mean: 276.4191
-    ep_len_mean: 200.0
-    success_rate: 0.1266
+    learning_rate: 0.0004665493324864656
+    ep_rew_mean: 184.0065
+    ep_len_mean: 189.6
+    success_rate: 0.0
   - steps: 425984
-    learning_rate: 0.00043042260222136974
-    ep_rew_mean: 276.0501
-    ep_len_mean: 197.92
-    success_rate: 0.0824
+    learning_rate: 0.0004652113129850477
+    ep_rew_mean: 225.5097
+    ep_len_mean: 195.89
+    success_rate: 0.0482
   - steps: 442368
-    learning_rate: 0.000427746563218534
-    ep_rew_mean: 294.1937
-    ep_len_mean: 200.0
-    success_rate: 0.1744
+    learning_rate: 0.0004638732934836298
+    ep_rew_mean: 253.3895
+    ep_len_mean: 198.08
+    success_rate: 0.0345
   - steps: 458752
-    learning_rate: 0.0004250704951118678
-    ep_rew_mean: 305.014
-    ep_len_mean: 200.0
-    success_rate: 0.2133
+    learning_rate: 0.0004625352448783815
+    ep_rew_mean: 266.5893
+    ep_len_mean: 198.49
+    success_rate: 0.0617
   - steps: 475136
-    learning_rate: 0.00042239445610903203
-    ep_rew_mean: 314.085
+    learning_rate: 0.0004611972253769636
+    ep_rew_mean: 286.1576
     ep_len_mean: 200.0
-    success_rate: 0.375
+    success_rate: 0.1899
   - steps: 491520
-    learning_rate: 0.00041971838800236583
-    ep_rew_mean: 316.8483
+    learning_rate: 0.00045985920587554574
+    ep_rew_mean: 290.2049
     ep_len_mean: 200.0
-    success_rate: 0.4588
+    success_rate: 0.1724
   - steps: 507904
-    learning_rate: 0.0004170423489995301
-    ep_rew_mean: 323.7139
+    learning_rate: 0.00045852118637412786
+    ep_rew_mean: 305.7962
     ep_len_mean: 200.0
-    success_rate: 0.5616
+    success_rate: 0.3704
   - steps: 524288
-    learning_rate: 0.00041436628089286387
-    ep_rew_mean: 326.3941
-    ep_len_mean: 200.0
-    success_rate: 0.5604
+    learning_rate: 0.00045718313776887953
+    ep_rew_mean: 310.6341
+    ep_len_mean: 198.11
+    success_rate: 0.4205
   - steps: 540672
-    learning_rate: 0.0004116902418900281
-    ep_rew_mean: 328.2953
+    learning_rate: 0.00045584511826746166
+    ep_rew_mean: 319.5885
     ep_len_mean: 200.0
-    success_rate: 0.5256
+    success_rate: 0.425
   - steps: 557056
-    learning_rate: 0.0004090141737833619
-    ep_rew_mean: 327.3246
+    learning_rate: 0.0004545070987660438
+    ep_rew_mean: 317.4761
     ep_len_mean: 200.0
-    success_rate: 0.589
+    success_rate: 0.5342
   - steps: 573440
-    learning_rate: 0.00040633813478052616
-    ep_rew_mean: 333.2686
+    learning_rate: 0.0004531690792646259
+    ep_rew_mean: 323.9458
     ep_len_mean: 200.0
-    success_rate: 0.8172
+    success_rate: 0.5955
   - steps: 589824
-    learning_rate: 0.00040366206667385995
-    ep_rew_mean: 334.0053
+    learning_rate: 0.0004518310306593776
+    ep_rew_mean: 326.6346
     ep_len_mean: 200.0
-    success_rate: 0.6905
+    success_rate: 0.6627
   - steps: 606208
-    learning_rate: 0.0004009860276710242
-    ep_rew_mean: 335.4643
+    learning_rate: 0.0004504930111579597
+    ep_rew_mean: 328.8003
     ep_len_mean: 200.0
-    success_rate: 0.7465
+    success_rate: 0.7308
   - steps: 622592
-    learning_rate: 0.000398309959564358
-    ep_rew_mean: 337.6638
+    learning_rate: 0.0004491549916565418
+    ep_rew_mean: 329.8577
     ep_len_mean: 200.0
-    success_rate: 0.8043
+    success_rate: 0.7857
   - steps: 638976
-    learning_rate: 0.00039563392056152225
-    ep_rew_mean: 339.8276
+    learning_rate: 0.00044781697215512395
+    ep_rew_mean: 333.0464
     ep_len_mean: 200.0
-    success_rate: 0.8289
+    success_rate: 0.8193
   - steps: 655360
-    learning_rate: 0.00039295785245485604
-    ep_rew_mean: 342.0435
+    learning_rate: 0.0004464789235498756
+    ep_rew_mean: 336.6532
     ep_len_mean: 200.0
-    success_rate: 0.8734
+    success_rate: 0.8395
   - steps: 671744
-    learning_rate: 0.0003902818134520203
-    ep_rew_mean: 342.0448
+    learning_rate: 0.00044514090404845774
+    ep_rew_mean: 332.95
     ep_len_mean: 200.0
-    success_rate: 0.8778
+    success_rate: 0.7952
   - steps: 688128
-    learning_rate: 0.00038760577444918454
-    ep_rew_mean: 342.239
+    learning_rate: 0.00044380288454703987
+    ep_rew_mean: 334.814
     ep_len_mean: 200.0
-    success_rate: 0.9583
+    success_rate: 0.7647
   - steps: 704512
-    learning_rate: 0.00038492970634251833
-    ep_rew_mean: 343.1904
+    learning_rate: 0.000442464865045622
+    ep_rew_mean: 338.096
     ep_len_mean: 200.0
-    success_rate: 0.9167
+    success_rate: 0.7733
   - steps: 720896
-    learning_rate: 0.0003822536673396826
-    ep_rew_mean: 345.068
-    ep_len_mean: 200.0
-    success_rate: 0.9294
+    learning_rate: 0.00044112681644037366
+    ep_rew_mean: 334.9958
+    ep_len_mean: 198.1
+    success_rate: 0.7674
   - steps: 737280
-    learning_rate: 0.00037957759923301637
-    ep_rew_mean: 346.9959
+    learning_rate: 0.0004397887969389558
+    ep_rew_mean: 341.2471
     ep_len_mean: 200.0
-    success_rate: 0.9136
+    success_rate: 0.8205
   - steps: 753664
-    learning_rate: 0.0003769015602301806
-    ep_rew_mean: 345.5272
+    learning_rate: 0.0004384507774375379
+    ep_rew_mean: 341.3572
     ep_len_mean: 200.0
-    success_rate: 0.9259
+    success_rate: 0.8506
   - steps: 770048
-    learning_rate: 0.0003742254921235144
-    ep_rew_mean: 344.6447
+    learning_rate: 0.00043711275793612003
+    ep_rew_mean: 343.2434
+    ep_len_mean: 200.0
+    success_rate: 0.8608
+  - steps: 786432
+    learning_rate: 0.0004357747093308717
+    ep_rew_mean: 342.4334
     ep_len_mean: 200.0
     success_rate: 0.9383
-  - steps: 786432
-    learning_rate: 0.00037154945312067866
-    ep_rew_mean: 346.4678
-    ep_len_mean: 200.0
-    success_rate: 0.9518
   - steps: 802816
-    learning_rate: 0.00036887338501401246
-    ep_rew_mean: 347.2943
+    learning_rate: 0.0004344366898294538
+    ep_rew_mean: 344.358
     ep_len_mean: 200.0
-    success_rate: 0.9759
+    success_rate: 0.8721
   - steps: 819200
-    learning_rate: 0.0003661973460111767
-    ep_rew_mean: 347.704
+    learning_rate: 0.00043309867032803595
+    ep_rew_mean: 344.074
     ep_len_mean: 200.0
-    success_rate: 0.9873
+    success_rate: 0.8919
   - steps: 835584
-    learning_rate: 0.0003635212779045105
-    ep_rew_mean: 349.5294
+    learning_rate: 0.0004317606508266181
+    ep_rew_mean: 342.9772
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.8795
   - steps: 851968
-    learning_rate: 0.00036084523890167475
-    ep_rew_mean: 350.197
+    learning_rate: 0.00043042260222136974
+    ep_rew_mean: 346.1986
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9419
   - steps: 868352
-    learning_rate: 0.00035816917079500854
-    ep_rew_mean: 349.3183
+    learning_rate: 0.00042908458271995187
+    ep_rew_mean: 345.9966
     ep_len_mean: 200.0
-    success_rate: 0.9867
+    success_rate: 0.9367
   - steps: 884736
-    learning_rate: 0.0003554931317921728
-    ep_rew_mean: 350.4368
+    learning_rate: 0.000427746563218534
+    ep_rew_mean: 347.0111
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9383
   - steps: 901120
-    learning_rate: 0.0003528170636855066
-    ep_rew_mean: 350.5916
+    learning_rate: 0.0004264085437171161
+    ep_rew_mean: 347.0712
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9655
   - steps: 917504
-    learning_rate: 0.00035014102468267083
-    ep_rew_mean: 352.1933
+    learning_rate: 0.0004250704951118678
+    ep_rew_mean: 348.3068
     ep_len_mean: 200.0
-    success_rate: 0.9726
+    success_rate: 0.9241
   - steps: 933888
-    learning_rate: 0.0003474649565760046
-    ep_rew_mean: 350.6013
+    learning_rate: 0.0004237324756104499
+    ep_rew_mean: 346.1707
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.8989
   - steps: 950272
-    learning_rate: 0.0003447889175731689
-    ep_rew_mean: 352.0111
+    learning_rate: 0.00042239445610903203
+    ep_rew_mean: 350.0673
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.925
   - steps: 966656
-    learning_rate: 0.00034211284946650267
-    ep_rew_mean: 352.5577
+    learning_rate: 0.00042105643660761416
+    ep_rew_mean: 347.1141
     ep_len_mean: 200.0
-    success_rate: 0.9726
+    success_rate: 0.9444
   - steps: 983040
-    learning_rate: 0.0003394368104636669
-    ep_rew_mean: 354.124
+    learning_rate: 0.00041971838800236583
+    ep_rew_mean: 348.7193
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9444
   - steps: 999424
-    learning_rate: 0.0003367607423570007
-    ep_rew_mean: 352.5821
+    learning_rate: 0.00041838036850094795
+    ep_rew_mean: 351.2662
+    ep_len_mean: 200.0
+    success_rate: 0.9277
+  - steps: 1015808
+    learning_rate: 0.0004170423489995301
+    ep_rew_mean: 349.1319
+    ep_len_mean: 200.0
+    success_rate: 0.961
+  - steps: 1032192
+    learning_rate: 0.0004157043294981122
+    ep_rew_mean: 350.5322
+    ep_len_mean: 200.0
+    success_rate: 0.9412
+  - steps: 1048576
+    learning_rate: 0.00041436628089286387
+    ep_rew_mean: 352.366
+    ep_len_mean: 200.0
+    success_rate: 0.9398
+  - steps: 1064960
+    learning_rate: 0.000413028261391446
+    ep_rew_mean: 352.1265
+    ep_len_mean: 200.0
+    success_rate: 0.9625
+  - steps: 1081344
+    learning_rate: 0.0004116902418900281
+    ep_rew_mean: 351.6928
     ep_len_mean: 200.0
     success_rate: 0.9881
-  - steps: 1015808
-    learning_rate: 0.00033408470335416496
-    ep_rew_mean: 354.8432
+  - steps: 1097728
+    learning_rate: 0.00041035222238861024
+    ep_rew_mean: 352.5081
     ep_len_mean: 200.0
-    success_rate: 0.9859
-  - steps: 1032192
-    learning_rate: 0.00033140863524749875
-    ep_rew_mean: 352.9285
+    success_rate: 0.9529
+  - steps: 1114112
+    learning_rate: 0.0004090141737833619
+    ep_rew_mean: 351.6271
     ep_len_mean: 200.0
-    success_rate: 0.9891
-  - steps: 1048576
-    learning_rate: 0.000328732596244663
-    ep_rew_mean: 347.7795
-    ep_len_mean: 198.66
-    success_rate: 0.9481
-  - steps: 1064960
-    learning_rate: 0.0003260565281379968
-    ep_rew_mean: 354.7045
+    success_rate: 0.9733
+  - steps: 1130496
+    learning_rate: 0.00040767615428194404
+    ep_rew_mean: 352.3785
     ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1081344
-    learning_rate: 0.00032338048913516104
-    ep_rew_mean: 355.0591
+    success_rate: 0.9882
+  - steps: 1146880
+    learning_rate: 0.00040633813478052616
+    ep_rew_mean: 352.2351
+    ep_len_mean: 200.0
+    success_rate: 0.9231
+  - steps: 1163264
+    learning_rate: 0.0004050001152791083
+    ep_rew_mean: 353.5903
+    ep_len_mean: 200.0
+    success_rate: 0.977
+  - steps: 1179648
+    learning_rate: 0.00040366206667385995
+    ep_rew_mean: 354.5839
+    ep_len_mean: 200.0
+    success_rate: 0.9494
+  - steps: 1196032
+    learning_rate: 0.0004023240471724421
+    ep_rew_mean: 352.058
+    ep_len_mean: 200.0
+    success_rate: 0.9506
+  - steps: 1212416
+    learning_rate: 0.0004009860276710242
+    ep_rew_mean: 355.2016
+    ep_len_mean: 200.0
+    success_rate: 0.9535
+  - steps: 1228800
+    learning_rate: 0.00039964800816960633
+    ep_rew_mean: 354.7505
+    ep_len_mean: 200.0
+    success_rate: 0.9865
+  - steps: 1245184
+    learning_rate: 0.000398309959564358
+    ep_rew_mean: 353.809
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 1261568
+    learning_rate: 0.0003969719400629401
+    ep_rew_mean: 354.0827
+    ep_len_mean: 200.0
+    success_rate: 0.9767
+  - steps: 1277952
+    learning_rate: 0.00039563392056152225
+    ep_rew_mean: 353.8564
+    ep_len_mean: 200.0
+    success_rate: 0.9747
+  - steps: 1294336
+    learning_rate: 0.00039429590106010437
+    ep_rew_mean: 355.2909
+    ep_len_mean: 200.0
+    success_rate: 0.9753
+  - steps: 1310720
+    learning_rate: 0.00039295785245485604
+    ep_rew_mean: 352.6481
+    ep_len_mean: 200.0
+    success_rate: 0.954
+  - steps: 1327104
+    learning_rate: 0.00039161983295343816
+    ep_rew_mean: 354.3332
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 1343488
+    learning_rate: 0.0003902818134520203
+    ep_rew_mean: 354.4142
     ep_len_mean: 200.0
     success_rate: 0.9888
-  - steps: 1097728
-    learning_rate: 0.00032070442102849483
-    ep_rew_mean: 352.5741
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1114112
-    learning_rate: 0.0003180283820256591
-    ep_rew_mean: 356.0279
-    ep_len_mean: 200.0
-    success_rate: 0.9765
-  - steps: 1130496
-    learning_rate: 0.0003153523139189929
-    ep_rew_mean: 354.4243
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1146880
-    learning_rate: 0.0003126762749161571
-    ep_rew_mean: 355.3161
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1163264
-    learning_rate: 0.0003100002068094909
-    ep_rew_mean: 353.3783
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1179648
-    learning_rate: 0.00030732416780665517
-    ep_rew_mean: 354.0761
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1196032
-    learning_rate: 0.00030464809969998896
-    ep_rew_mean: 356.1618
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1212416
-    learning_rate: 0.0003019720606971532
-    ep_rew_mean: 356.7024
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1228800
-    learning_rate: 0.000299295992590487
-    ep_rew_mean: 354.6304
-    ep_len_mean: 200.0
-    success_rate: 0.9872
-  - steps: 1245184
-    learning_rate: 0.00029661995358765125
-    ep_rew_mean: 357.9261
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1261568
-    learning_rate: 0.00029394388548098505
-    ep_rew_mean: 356.1318
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1277952
-    learning_rate: 0.0002912678464781493
-    ep_rew_mean: 356.1295
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1294336
-    learning_rate: 0.0002885917783714831
-    ep_rew_mean: 356.3545
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1310720
-    learning_rate: 0.00028591573936864734
-    ep_rew_mean: 356.0875
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1327104
-    learning_rate: 0.00028323967126198113
-    ep_rew_mean: 356.8028
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1343488
-    learning_rate: 0.0002805636322591454
-    ep_rew_mean: 358.9957
-    ep_len_mean: 200.0
-    success_rate: 0.9889
   - steps: 1359872
-    learning_rate: 0.00027788756415247917
-    ep_rew_mean: 359.0986
+    learning_rate: 0.0003889437939506024
+    ep_rew_mean: 355.154
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1376256
-    learning_rate: 0.0002752115251496434
-    ep_rew_mean: 359.3153
+    learning_rate: 0.00038760577444918454
+    ep_rew_mean: 353.7519
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1392640
-    learning_rate: 0.0002725354570429772
-    ep_rew_mean: 357.5566
+    learning_rate: 0.0003862677258439362
+    ep_rew_mean: 356.2479
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9889
   - steps: 1409024
-    learning_rate: 0.00026985941804014146
-    ep_rew_mean: 358.5781
+    learning_rate: 0.00038492970634251833
+    ep_rew_mean: 356.1614
     ep_len_mean: 200.0
-    success_rate: 0.9882
+    success_rate: 0.9759
   - steps: 1425408
-    learning_rate: 0.00026718334993347526
-    ep_rew_mean: 358.3316
+    learning_rate: 0.00038359168684110045
+    ep_rew_mean: 354.9204
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9481
   - steps: 1441792
-    learning_rate: 0.0002645073109306395
-    ep_rew_mean: 358.2389
+    learning_rate: 0.0003822536673396826
+    ep_rew_mean: 357.5418
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9765
   - steps: 1458176
-    learning_rate: 0.0002618312428239733
-    ep_rew_mean: 360.2402
+    learning_rate: 0.00038091561873443425
+    ep_rew_mean: 355.4911
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 1474560
+    learning_rate: 0.00037957759923301637
+    ep_rew_mean: 358.0579
     ep_len_mean: 200.0
     success_rate: 1.0
-  - steps: 1474560
-    learning_rate: 0.00025915520382113755
-    ep_rew_mean: 358.4466
-    ep_len_mean: 200.0
-    success_rate: 0.9873
   - steps: 1490944
-    learning_rate: 0.00025647913571447134
-    ep_rew_mean: 360.3533
+    learning_rate: 0.0003782395797315985
+    ep_rew_mean: 357.8154
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1507328
-    learning_rate: 0.0002538030967116356
-    ep_rew_mean: 358.7693
+    learning_rate: 0.0003769015602301806
+    ep_rew_mean: 355.7168
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9882
   - steps: 1523712
-    learning_rate: 0.0002511270286049694
-    ep_rew_mean: 358.6327
+    learning_rate: 0.0003755635116249323
+    ep_rew_mean: 356.0018
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1540096
-    learning_rate: 0.00024845098960213363
-    ep_rew_mean: 358.6475
+    learning_rate: 0.0003742254921235144
+    ep_rew_mean: 356.8673
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9882
   - steps: 1556480
-    learning_rate: 0.0002457749214954674
-    ep_rew_mean: 359.9286
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1572864
-    learning_rate: 0.00024309888249263167
-    ep_rew_mean: 359.7791
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1589248
-    learning_rate: 0.0002404228289378807
-    ep_rew_mean: 360.0951
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1605632
-    learning_rate: 0.00023774677538312972
-    ep_rew_mean: 359.4315
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1622016
-    learning_rate: 0.00023507072182837874
-    ep_rew_mean: 360.1725
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1638400
-    learning_rate: 0.00023239466827362776
-    ep_rew_mean: 359.494
+    learning_rate: 0.00037288747262209654
+    ep_rew_mean: 358.1807
     ep_len_mean: 200.0
     success_rate: 0.9872
+  - steps: 1572864
+    learning_rate: 0.00037154945312067866
+    ep_rew_mean: 356.533
+    ep_len_mean: 200.0
+    success_rate: 0.9885
+  - steps: 1589248
+    learning_rate: 0.00037021140451543033
+    ep_rew_mean: 357.7476
+    ep_len_mean: 200.0
+    success_rate: 0.962
+  - steps: 1605632
+    learning_rate: 0.00036887338501401246
+    ep_rew_mean: 359.0687
+    ep_len_mean: 200.0
+    success_rate: 0.963
+  - steps: 1622016
+    learning_rate: 0.0003675353655125946
+    ep_rew_mean: 356.743
+    ep_len_mean: 200.0
+    success_rate: 0.9884
+  - steps: 1638400
+    learning_rate: 0.0003661973460111767
+    ep_rew_mean: 357.8886
+    ep_len_mean: 200.0
+    success_rate: 0.9865
   - steps: 1654784
-    learning_rate: 0.00022971861471887678
-    ep_rew_mean: 360.2272
+    learning_rate: 0.0003648592974059284
+    ep_rew_mean: 356.9976
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.988
   - steps: 1671168
-    learning_rate: 0.0002270425611641258
-    ep_rew_mean: 360.5357
+    learning_rate: 0.0003635212779045105
+    ep_rew_mean: 356.7159
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9767
   - steps: 1687552
-    learning_rate: 0.00022436650760937482
-    ep_rew_mean: 361.6238
+    learning_rate: 0.0003621832584030926
+    ep_rew_mean: 356.2005
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9873
   - steps: 1703936
-    learning_rate: 0.00022169045405462384
-    ep_rew_mean: 361.1179
+    learning_rate: 0.00036084523890167475
+    ep_rew_mean: 358.2569
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1720320
-    learning_rate: 0.00021901440049987286
-    ep_rew_mean: 361.0428
+    learning_rate: 0.0003595071902964264
+    ep_rew_mean: 358.1864
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1736704
-    learning_rate: 0.00021633834694512188
-    ep_rew_mean: 361.8065
+    learning_rate: 0.00035816917079500854
+    ep_rew_mean: 360.0533
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9747
   - steps: 1753088
-    learning_rate: 0.0002136622933903709
-    ep_rew_mean: 360.2313
+    learning_rate: 0.00035683115129359066
+    ep_rew_mean: 360.0069
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1769472
-    learning_rate: 0.00021098623983561993
-    ep_rew_mean: 360.6169
+    learning_rate: 0.0003554931317921728
+    ep_rew_mean: 358.8177
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9875
   - steps: 1785856
-    learning_rate: 0.00020831018628086895
-    ep_rew_mean: 361.1467
+    learning_rate: 0.00035415508318692446
+    ep_rew_mean: 362.9137
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9861
   - steps: 1802240
-    learning_rate: 0.00020563413272611797
-    ep_rew_mean: 360.6809
-    ep_len_mean: 200.0
-    success_rate: 0.9891
-  - steps: 1818624
-    learning_rate: 0.000202958079171367
-    ep_rew_mean: 362.3494
+    learning_rate: 0.0003528170636855066
+    ep_rew_mean: 360.1286
     ep_len_mean: 200.0
     success_rate: 1.0
+  - steps: 1818624
+    learning_rate: 0.0003514790441840887
+    ep_rew_mean: 359.8939
+    ep_len_mean: 200.0
+    success_rate: 0.988
   - steps: 1835008
-    learning_rate: 0.000200282025616616
-    ep_rew_mean: 361.6699
+    learning_rate: 0.00035014102468267083
+    ep_rew_mean: 361.5501
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1851392
-    learning_rate: 0.00019760597206186503
-    ep_rew_mean: 361.8646
+    learning_rate: 0.0003488029760774225
+    ep_rew_mean: 360.1116
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9882
   - steps: 1867776
-    learning_rate: 0.00019492991850711405
-    ep_rew_mean: 361.7796
+    learning_rate: 0.0003474649565760046
+    ep_rew_mean: 360.2949
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9759
   - steps: 1884160
-    learning_rate: 0.00019225386495236307
-    ep_rew_mean: 362.986
+    learning_rate: 0.00034612693707458675
+    ep_rew_mean: 359.2183
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1900544
-    learning_rate: 0.0001895778113976121
-    ep_rew_mean: 360.9146
+    learning_rate: 0.0003447889175731689
+    ep_rew_mean: 359.6931
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1916928
-    learning_rate: 0.00018690175784286112
-    ep_rew_mean: 360.4856
+    learning_rate: 0.00034345086896792054
+    ep_rew_mean: 360.4242
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1933312
-    learning_rate: 0.00018422570428811014
-    ep_rew_mean: 361.1941
+    learning_rate: 0.00034211284946650267
+    ep_rew_mean: 360.0106
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1949696
-    learning_rate: 0.00018154965073335916
-    ep_rew_mean: 362.6871
+    learning_rate: 0.0003407748299650848
+    ep_rew_mean: 360.3965
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9882
   - steps: 1966080
-    learning_rate: 0.00017887359717860818
-    ep_rew_mean: 362.8226
+    learning_rate: 0.0003394368104636669
+    ep_rew_mean: 359.7745
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9872
   - steps: 1982464
-    learning_rate: 0.0001761975436238572
-    ep_rew_mean: 362.0646
+    learning_rate: 0.0003380987618584186
+    ep_rew_mean: 359.7712
     ep_len_mean: 200.0
-    success_rate: 0.9878
+    success_rate: 0.977
   - steps: 1998848
-    learning_rate: 0.00017352149006910622
-    ep_rew_mean: 362.8619
+    learning_rate: 0.0003367607423570007
+    ep_rew_mean: 361.2251
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9873
   - steps: 2015232
-    learning_rate: 0.00017084543651435524
-    ep_rew_mean: 361.2104
+    learning_rate: 0.00033542272285558283
+    ep_rew_mean: 358.7955
+    ep_len_mean: 200.0
+    success_rate: 0.9753
+  - steps: 2031616
+    learning_rate: 0.00033408470335416496
+    ep_rew_mean: 359.774
+    ep_len_mean: 200.0
+    success_rate: 0.9767
+  - steps: 2048000
+    learning_rate: 0.0003327466547489166
+    ep_rew_mean: 362.5998
     ep_len_mean: 200.0
     success_rate: 1.0
-  criterion_met_at_steps: 2015232
-  criterion_eval_seconds: 4.35
-  train_seconds_without_eval: 23.39
+  - steps: 2064384
+    learning_rate: 0.00033140863524749875
+    ep_rew_mean: 360.1739
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 2080768
+    learning_rate: 0.0003300706157460809
+    ep_rew_mean: 359.811
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2097152
+    learning_rate: 0.000328732596244663
+    ep_rew_mean: 360.8808
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2113536
+    learning_rate: 0.00032739454763941467
+    ep_rew_mean: 360.6215
+    ep_len_mean: 200.0
+    success_rate: 0.9753
+  - steps: 2129920
+    learning_rate: 0.0003260565281379968
+    ep_rew_mean: 361.8728
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2146304
+    learning_rate: 0.0003247185086365789
+    ep_rew_mean: 360.0154
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 2162688
+    learning_rate: 0.00032338048913516104
+    ep_rew_mean: 359.0386
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2179072
+    learning_rate: 0.0003220424405299127
+    ep_rew_mean: 360.7858
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2195456
+    learning_rate: 0.00032070442102849483
+    ep_rew_mean: 360.0469
+    ep_len_mean: 200.0
+    success_rate: 0.9722
+  - steps: 2211840
+    learning_rate: 0.00031936640152707696
+    ep_rew_mean: 360.8394
+    ep_len_mean: 200.0
+    success_rate: 0.9889
+  - steps: 2228224
+    learning_rate: 0.0003180283820256591
+    ep_rew_mean: 362.2839
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 2244608
+    learning_rate: 0.00031669033342041075
+    ep_rew_mean: 360.6787
+    ep_len_mean: 200.0
+    success_rate: 0.987
+  - steps: 2260992
+    learning_rate: 0.0003153523139189929
+    ep_rew_mean: 360.7502
+    ep_len_mean: 200.0
+    success_rate: 0.9765
+  - steps: 2277376
+    learning_rate: 0.000314014294417575
+    ep_rew_mean: 361.8063
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 2293760
+    learning_rate: 0.0003126762749161571
+    ep_rew_mean: 361.8034
+    ep_len_mean: 200.0
+    success_rate: 0.9375
+  - steps: 2310144
+    learning_rate: 0.0003113382263109088
+    ep_rew_mean: 361.5871
+    ep_len_mean: 200.0
+    success_rate: 0.9881
+  - steps: 2326528
+    learning_rate: 0.0003100002068094909
+    ep_rew_mean: 360.7639
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2342912
+    learning_rate: 0.00030866218730807304
+    ep_rew_mean: 361.91
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2359296
+    learning_rate: 0.00030732416780665517
+    ep_rew_mean: 360.5166
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 2375680
+    learning_rate: 0.00030598611920140684
+    ep_rew_mean: 362.1925
+    ep_len_mean: 200.0
+    success_rate: 0.9872
+  - steps: 2392064
+    learning_rate: 0.00030464809969998896
+    ep_rew_mean: 361.1226
+    ep_len_mean: 200.0
+    success_rate: 0.954
+  - steps: 2408448
+    learning_rate: 0.0003033100801985711
+    ep_rew_mean: 362.5597
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 2424832
+    learning_rate: 0.0003019720606971532
+    ep_rew_mean: 361.219
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2441216
+    learning_rate: 0.00030063404119573534
+    ep_rew_mean: 359.9781
+    ep_len_mean: 200.0
+    success_rate: 0.9767
+  - steps: 2457600
+    learning_rate: 0.000299295992590487
+    ep_rew_mean: 360.9991
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2473984
+    learning_rate: 0.00029795797308906913
+    ep_rew_mean: 360.1449
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 2490368
+    learning_rate: 0.00029661995358765125
+    ep_rew_mean: 362.6009
+    ep_len_mean: 200.0
+    success_rate: 0.9767
+  - steps: 2506752
+    learning_rate: 0.0002952819340862334
+    ep_rew_mean: 362.0343
+    ep_len_mean: 200.0
+    success_rate: 0.9747
+  - steps: 2523136
+    learning_rate: 0.00029394388548098505
+    ep_rew_mean: 361.8519
+    ep_len_mean: 200.0
+    success_rate: 0.9753
+  - steps: 2539520
+    learning_rate: 0.00029260586597956717
+    ep_rew_mean: 360.8535
+    ep_len_mean: 200.0
+    success_rate: 0.9885
+  - steps: 2555904
+    learning_rate: 0.0002912678464781493
+    ep_rew_mean: 361.904
+    ep_len_mean: 200.0
+    success_rate: 0.9747
+  - steps: 2572288
+    learning_rate: 0.0002899298269767314
+    ep_rew_mean: 362.0595
+    ep_len_mean: 200.0
+    success_rate: 0.9663
+  - steps: 2588672
+    learning_rate: 0.0002885917783714831
+    ep_rew_mean: 360.3475
+    ep_len_mean: 200.0
+    success_rate: 0.975
+  - steps: 2605056
+    learning_rate: 0.0002872537588700652
+    ep_rew_mean: 360.1147
+    ep_len_mean: 200.0
+    success_rate: 0.9722
+  - steps: 2621440
+    learning_rate: 0.00028591573936864734
+    ep_rew_mean: 360.0001
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2637824
+    learning_rate: 0.00028457771986722946
+    ep_rew_mean: 359.8668
+    ep_len_mean: 200.0
+    success_rate: 0.9639
+  - steps: 2654208
+    learning_rate: 0.00028323967126198113
+    ep_rew_mean: 361.357
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2670592
+    learning_rate: 0.00028190165176056325
+    ep_rew_mean: 361.396
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 2686976
+    learning_rate: 0.0002805636322591454
+    ep_rew_mean: 363.8617
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 2703360
+    learning_rate: 0.0002792256127577275
+    ep_rew_mean: 361.7927
+    ep_len_mean: 200.0
+    success_rate: 0.975
+  - steps: 2719744
+    learning_rate: 0.00027788756415247917
+    ep_rew_mean: 359.8198
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2736128
+    learning_rate: 0.0002765495446510613
+    ep_rew_mean: 363.0336
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2752512
+    learning_rate: 0.0002752115251496434
+    ep_rew_mean: 362.2968
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2768896
+    learning_rate: 0.00027387350564822555
+    ep_rew_mean: 360.8432
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 2785280
+    learning_rate: 0.0002725354570429772
+    ep_rew_mean: 360.6019
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2801664
+    learning_rate: 0.00027119743754155934
+    ep_rew_mean: 361.6395
+    ep_len_mean: 200.0
+    success_rate: 0.9655
+  - steps: 2818048
+    learning_rate: 0.00026985941804014146
+    ep_rew_mean: 362.4403
+    ep_len_mean: 200.0
+    success_rate: 0.9367
+  - steps: 2834432
+    learning_rate: 0.0002685213985387236
+    ep_rew_mean: 362.7775
+    ep_len_mean: 200.0
+    success_rate: 0.9753
+  - steps: 2850816
+    learning_rate: 0.00026718334993347526
+    ep_rew_mean: 360.1614
+    ep_len_mean: 200.0
+    success_rate: 0.9884
+  - steps: 2867200
+    learning_rate: 0.0002658453304320574
+    ep_rew_mean: 361.0972
+    ep_len_mean: 200.0
+    success_rate: 0.973
+  - steps: 2883584
+    learning_rate: 0.0002645073109306395
+    ep_rew_mean: 360.6302
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 2899968
+    learning_rate: 0.00026316929142922163
+    ep_rew_mean: 358.8444
+    ep_len_mean: 200.0
+    success_rate: 0.9767
+  - steps: 2916352
+    learning_rate: 0.0002618312428239733
+    ep_rew_mean: 361.52
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 2932736
+    learning_rate: 0.0002604932233225554
+    ep_rew_mean: 360.3633
+    ep_len_mean: 200.0
+    success_rate: 0.9753
+  - steps: 2949120
+    learning_rate: 0.00025915520382113755
+    ep_rew_mean: 360.7288
+    ep_len_mean: 200.0
+    success_rate: 0.977
+  - steps: 2965504
+    learning_rate: 0.00025781718431971967
+    ep_rew_mean: 362.3892
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 2981888
+    learning_rate: 0.00025647913571447134
+    ep_rew_mean: 361.9772
+    ep_len_mean: 200.0
+    success_rate: 0.9775
+  - steps: 2998272
+    learning_rate: 0.00025514111621305346
+    ep_rew_mean: 360.7039
+    ep_len_mean: 200.0
+    success_rate: 0.975
+  - steps: 3014656
+    learning_rate: 0.0002538030967116356
+    ep_rew_mean: 361.7909
+    ep_len_mean: 200.0
+    success_rate: 0.9861
+  - steps: 3031040
+    learning_rate: 0.0002524650772102177
+    ep_rew_mean: 359.747
+    ep_len_mean: 200.0
+    success_rate: 0.9556
+  - steps: 3047424
+    learning_rate: 0.0002511270286049694
+    ep_rew_mean: 362.9279
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 3063808
+    learning_rate: 0.0002497890091035515
+    ep_rew_mean: 361.868
+    ep_len_mean: 200.0
+    success_rate: 0.987
+  - steps: 3080192
+    learning_rate: 0.00024845098960213363
+    ep_rew_mean: 361.2528
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3096576
+    learning_rate: 0.00024711297010071576
+    ep_rew_mean: 360.2723
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 3112960
+    learning_rate: 0.0002457749214954674
+    ep_rew_mean: 361.4527
+    ep_len_mean: 200.0
+    success_rate: 0.9875
+  - steps: 3129344
+    learning_rate: 0.00024443690199404955
+    ep_rew_mean: 361.2828
+    ep_len_mean: 200.0
+    success_rate: 0.9286
+  - steps: 3145728
+    learning_rate: 0.00024309888249263167
+    ep_rew_mean: 362.7856
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 3162112
+    learning_rate: 0.00024176084843929857
+    ep_rew_mean: 363.4627
+    ep_len_mean: 200.0
+    success_rate: 0.9733
+  - steps: 3178496
+    learning_rate: 0.0002404228289378807
+    ep_rew_mean: 363.8022
+    ep_len_mean: 200.0
+    success_rate: 0.9765
+  - steps: 3194880
+    learning_rate: 0.0002390847948845476
+    ep_rew_mean: 362.6109
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3211264
+    learning_rate: 0.00023774677538312972
+    ep_rew_mean: 363.1402
+    ep_len_mean: 200.0
+    success_rate: 0.9885
+  - steps: 3227648
+    learning_rate: 0.0002364087413297966
+    ep_rew_mean: 360.9844
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 3244032
+    learning_rate: 0.00023507072182837874
+    ep_rew_mean: 361.0336
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3260416
+    learning_rate: 0.00023373268777504563
+    ep_rew_mean: 360.3335
+    ep_len_mean: 200.0
+    success_rate: 0.9884
+  - steps: 3276800
+    learning_rate: 0.00023239466827362776
+    ep_rew_mean: 361.5791
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3293184
+    learning_rate: 0.00023105663422029465
+    ep_rew_mean: 362.1418
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 3309568
+    learning_rate: 0.00022971861471887678
+    ep_rew_mean: 363.1113
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3325952
+    learning_rate: 0.00022838058066554368
+    ep_rew_mean: 362.4016
+    ep_len_mean: 200.0
+    success_rate: 0.962
+  - steps: 3342336
+    learning_rate: 0.0002270425611641258
+    ep_rew_mean: 362.173
+    ep_len_mean: 200.0
+    success_rate: 0.9506
+  - steps: 3358720
+    learning_rate: 0.0002257045271107927
+    ep_rew_mean: 362.1668
+    ep_len_mean: 200.0
+    success_rate: 0.977
+  - steps: 3375104
+    learning_rate: 0.00022436650760937482
+    ep_rew_mean: 362.2227
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3391488
+    learning_rate: 0.00022302847355604172
+    ep_rew_mean: 361.7591
+    ep_len_mean: 200.0
+    success_rate: 0.9775
+  - steps: 3407872
+    learning_rate: 0.00022169045405462384
+    ep_rew_mean: 361.6167
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3424256
+    learning_rate: 0.00022035242000129074
+    ep_rew_mean: 364.0189
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3440640
+    learning_rate: 0.00021901440049987286
+    ep_rew_mean: 361.2568
+    ep_len_mean: 200.0
+    success_rate: 0.9778
+  - steps: 3457024
+    learning_rate: 0.00021767636644653976
+    ep_rew_mean: 362.8458
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 3473408
+    learning_rate: 0.00021633834694512188
+    ep_rew_mean: 362.3823
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3489792
+    learning_rate: 0.00021500031289178878
+    ep_rew_mean: 364.0879
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3506176
+    learning_rate: 0.0002136622933903709
+    ep_rew_mean: 363.0882
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 3522560
+    learning_rate: 0.00021232427388895303
+    ep_rew_mean: 361.8605
+    ep_len_mean: 200.0
+    success_rate: 0.9875
+  - steps: 3538944
+    learning_rate: 0.00021098623983561993
+    ep_rew_mean: 362.2943
+    ep_len_mean: 200.0
+    success_rate: 0.9881
+  - steps: 3555328
+    learning_rate: 0.00020964822033420205
+    ep_rew_mean: 361.909
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3571712
+    learning_rate: 0.00020831018628086895
+    ep_rew_mean: 363.1584
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3588096
+    learning_rate: 0.00020697216677945107
+    ep_rew_mean: 362.5849
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 3604480
+    learning_rate: 0.00020563413272611797
+    ep_rew_mean: 363.0989
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3620864
+    learning_rate: 0.0002042961132247001
+    ep_rew_mean: 362.6653
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3637248
+    learning_rate: 0.000202958079171367
+    ep_rew_mean: 363.3621
+    ep_len_mean: 200.0
+    success_rate: 0.9747
+  - steps: 3653632
+    learning_rate: 0.00020162005966994911
+    ep_rew_mean: 362.4237
+    ep_len_mean: 200.0
+    success_rate: 0.9877
+  - steps: 3670016
+    learning_rate: 0.000200282025616616
+    ep_rew_mean: 364.6183
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3686400
+    learning_rate: 0.00019894400611519814
+    ep_rew_mean: 362.4634
+    ep_len_mean: 200.0
+    success_rate: 0.973
+  - steps: 3702784
+    learning_rate: 0.00019760597206186503
+    ep_rew_mean: 363.5651
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3719168
+    learning_rate: 0.00019626795256044716
+    ep_rew_mean: 362.7534
+    ep_len_mean: 200.0
+    success_rate: 0.9884
+  - steps: 3735552
+    learning_rate: 0.00019492991850711405
+    ep_rew_mean: 364.2067
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3751936
+    learning_rate: 0.00019359189900569618
+    ep_rew_mean: 363.6496
+    ep_len_mean: 200.0
+    success_rate: 0.9877
+  - steps: 3768320
+    learning_rate: 0.00019225386495236307
+    ep_rew_mean: 363.503
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3784704
+    learning_rate: 0.0001909158454509452
+    ep_rew_mean: 362.7955
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 3801088
+    learning_rate: 0.0001895778113976121
+    ep_rew_mean: 362.2879
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3817472
+    learning_rate: 0.00018823979189619422
+    ep_rew_mean: 363.2179
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3833856
+    learning_rate: 0.00018690175784286112
+    ep_rew_mean: 363.1025
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3850240
+    learning_rate: 0.00018556373834144324
+    ep_rew_mean: 363.4576
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3866624
+    learning_rate: 0.00018422570428811014
+    ep_rew_mean: 362.3144
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 3883008
+    learning_rate: 0.00018288768478669226
+    ep_rew_mean: 363.8472
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3899392
+    learning_rate: 0.00018154965073335916
+    ep_rew_mean: 363.9127
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3915776
+    learning_rate: 0.00018021163123194128
+    ep_rew_mean: 362.0343
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3932160
+    learning_rate: 0.00017887359717860818
+    ep_rew_mean: 364.6556
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3948544
+    learning_rate: 0.0001775355776771903
+    ep_rew_mean: 362.8524
+    ep_len_mean: 200.0
+    success_rate: 0.9881
+  - steps: 3964928
+    learning_rate: 0.0001761975436238572
+    ep_rew_mean: 362.5073
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3981312
+    learning_rate: 0.00017485952412243932
+    ep_rew_mean: 362.8727
+    ep_len_mean: 200.0
+    success_rate: 0.9867
+  - steps: 3997696
+    learning_rate: 0.00017352149006910622
+    ep_rew_mean: 363.8551
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4014080
+    learning_rate: 0.00017218347056768835
+    ep_rew_mean: 361.4035
+    ep_len_mean: 200.0
+    success_rate: 0.9872
+  - steps: 4030464
+    learning_rate: 0.00017084543651435524
+    ep_rew_mean: 363.0534
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4046848
+    learning_rate: 0.00016950741701293737
+    ep_rew_mean: 363.4607
+    ep_len_mean: 200.0
+    success_rate: 0.9747
+  - steps: 4063232
+    learning_rate: 0.00016816938295960426
+    ep_rew_mean: 363.0688
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4079616
+    learning_rate: 0.0001668313634581864
+    ep_rew_mean: 364.0132
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4096000
+    learning_rate: 0.00016549332940485328
+    ep_rew_mean: 363.107
+    ep_len_mean: 200.0
+    success_rate: 0.973
+  - steps: 4112384
+    learning_rate: 0.0001641553099034354
+    ep_rew_mean: 361.5616
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4128768
+    learning_rate: 0.0001628172758501023
+    ep_rew_mean: 364.4212
+    ep_len_mean: 200.0
+    success_rate: 0.9767
+  - steps: 4145152
+    learning_rate: 0.00016147925634868443
+    ep_rew_mean: 361.7734
+    ep_len_mean: 200.0
+    success_rate: 0.9747
+  - steps: 4161536
+    learning_rate: 0.00016014122229535133
+    ep_rew_mean: 364.098
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4177920
+    learning_rate: 0.00015880320279393345
+    ep_rew_mean: 361.1236
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4194304
+    learning_rate: 0.00015746516874060035
+    ep_rew_mean: 365.1081
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4210688
+    learning_rate: 0.00015612714923918247
+    ep_rew_mean: 363.4313
+    ep_len_mean: 200.0
+    success_rate: 0.9888
+  - steps: 4227072
+    learning_rate: 0.00015478911518584937
+    ep_rew_mean: 362.1609
+    ep_len_mean: 200.0
+    success_rate: 0.975
+  - steps: 4243456
+    learning_rate: 0.0001534510956844315
+    ep_rew_mean: 363.1836
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4259840
+    learning_rate: 0.0001521130616310984
+    ep_rew_mean: 364.5847
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4276224
+    learning_rate: 0.00015077504212968051
+    ep_rew_mean: 362.1536
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 4292608
+    learning_rate: 0.0001494370080763474
+    ep_rew_mean: 363.7838
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4308992
+    learning_rate: 0.00014809898857492954
+    ep_rew_mean: 361.903
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 4325376
+    learning_rate: 0.00014676095452159643
+    ep_rew_mean: 364.0371
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4341760
+    learning_rate: 0.00014542293502017856
+    ep_rew_mean: 363.3068
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4358144
+    learning_rate: 0.00014408490096684545
+    ep_rew_mean: 363.284
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4374528
+    learning_rate: 0.00014274688146542758
+    ep_rew_mean: 362.2203
+    ep_len_mean: 200.0
+    success_rate: 0.9765
+  - steps: 4390912
+    learning_rate: 0.00014140884741209447
+    ep_rew_mean: 361.7515
+    ep_len_mean: 200.0
+    success_rate: 0.9467
+  - steps: 4407296
+    learning_rate: 0.0001400708279106766
+    ep_rew_mean: 363.6037
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4423680
+    learning_rate: 0.0001387327938573435
+    ep_rew_mean: 364.3845
+    ep_len_mean: 200.0
+    success_rate: 0.9872
+  - steps: 4440064
+    learning_rate: 0.00013739477435592562
+    ep_rew_mean: 361.7847
+    ep_len_mean: 200.0
+    success_rate: 0.9885
+  - steps: 4456448
+    learning_rate: 0.00013605674030259252
+    ep_rew_mean: 363.6258
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4472832
+    learning_rate: 0.00013471872080117464
+    ep_rew_mean: 362.2685
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4489216
+    learning_rate: 0.00013338068674784154
+    ep_rew_mean: 361.8999
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4505600
+    learning_rate: 0.00013204266724642366
+    ep_rew_mean: 364.2933
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4521984
+    learning_rate: 0.00013070463319309056
+    ep_rew_mean: 363.4525
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4538368
+    learning_rate: 0.00012936661369167268
+    ep_rew_mean: 363.8243
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4554752
+    learning_rate: 0.00012802857963833958
+    ep_rew_mean: 363.2581
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4571136
+    learning_rate: 0.0001266905601369217
+    ep_rew_mean: 363.5157
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4587520
+    learning_rate: 0.0001253525260835886
+    ep_rew_mean: 363.4859
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4603904
+    learning_rate: 0.00012401450658217072
+    ep_rew_mean: 362.9874
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4620288
+    learning_rate: 0.00012267648708075285
+    ep_rew_mean: 364.4545
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4636672
+    learning_rate: 0.00012133845302741975
+    ep_rew_mean: 363.9896
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4653056
+    learning_rate: 0.00012000042625004426
+    ep_rew_mean: 364.8031
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4669440
+    learning_rate: 0.00011866239947266877
+    ep_rew_mean: 363.5669
+    ep_len_mean: 200.0
+    success_rate: 0.9889
+  - steps: 4685824
+    learning_rate: 0.00011732437269529328
+    ep_rew_mean: 362.8923
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4702208
+    learning_rate: 0.00011598634591791779
+    ep_rew_mean: 365.0408
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4718592
+    learning_rate: 0.0001146483191405423
+    ep_rew_mean: 364.2941
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 4734976
+    learning_rate: 0.00011331029236316681
+    ep_rew_mean: 364.9009
+    ep_len_mean: 200.0
+    success_rate: 0.988
+  - steps: 4751360
+    learning_rate: 0.00011197226558579132
+    ep_rew_mean: 364.1182
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4767744
+    learning_rate: 0.00011063423880841583
+    ep_rew_mean: 363.8702
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4784128
+    learning_rate: 0.00010929621203104034
+    ep_rew_mean: 362.8052
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4800512
+    learning_rate: 0.00010795818525366485
+    ep_rew_mean: 364.4863
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4816896
+    learning_rate: 0.00010662015847628936
+    ep_rew_mean: 362.4558
+    ep_len_mean: 200.0
+    success_rate: 0.9647
+  - steps: 4833280
+    learning_rate: 0.00010528213169891387
+    ep_rew_mean: 363.3144
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4849664
+    learning_rate: 0.00010394410492153838
+    ep_rew_mean: 363.3265
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4866048
+    learning_rate: 0.0001026060781441629
+    ep_rew_mean: 364.1593
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4882432
+    learning_rate: 0.0001012680513667874
+    ep_rew_mean: 363.9761
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4898816
+    learning_rate: 9.993002458941191e-05
+    ep_rew_mean: 364.1693
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4915200
+    learning_rate: 9.859199781203642e-05
+    ep_rew_mean: 363.507
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4931584
+    learning_rate: 9.725397103466094e-05
+    ep_rew_mean: 363.3839
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4947968
+    learning_rate: 9.591594425728545e-05
+    ep_rew_mean: 363.8466
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4964352
+    learning_rate: 9.457791747990996e-05
+    ep_rew_mean: 365.4292
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4980736
+    learning_rate: 9.323989070253447e-05
+    ep_rew_mean: 365.8024
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 4997120
+    learning_rate: 9.190186392515898e-05
+    ep_rew_mean: 363.2621
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5013504
+    learning_rate: 9.056383714778349e-05
+    ep_rew_mean: 365.3232
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 5029888
+    learning_rate: 8.9225810370408e-05
+    ep_rew_mean: 364.2871
+    ep_len_mean: 200.0
+    success_rate: 0.9888
+  - steps: 5046272
+    learning_rate: 8.788778359303251e-05
+    ep_rew_mean: 364.0427
+    ep_len_mean: 200.0
+    success_rate: 0.9875
+  - steps: 5062656
+    learning_rate: 8.654975681565702e-05
+    ep_rew_mean: 363.2618
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5079040
+    learning_rate: 8.521173003828153e-05
+    ep_rew_mean: 363.0842
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5095424
+    learning_rate: 8.387370326090604e-05
+    ep_rew_mean: 364.157
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5111808
+    learning_rate: 8.253567648353055e-05
+    ep_rew_mean: 361.7973
+    ep_len_mean: 200.0
+    success_rate: 0.974
+  - steps: 5128192
+    learning_rate: 8.119764970615506e-05
+    ep_rew_mean: 363.4665
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5144576
+    learning_rate: 7.985963020473719e-05
+    ep_rew_mean: 363.9522
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 5160960
+    learning_rate: 7.85216034273617e-05
+    ep_rew_mean: 362.3383
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5177344
+    learning_rate: 7.718357664998621e-05
+    ep_rew_mean: 364.2213
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5193728
+    learning_rate: 7.584554987261072e-05
+    ep_rew_mean: 363.5192
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5210112
+    learning_rate: 7.450752309523523e-05
+    ep_rew_mean: 362.6943
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5226496
+    learning_rate: 7.316949631785974e-05
+    ep_rew_mean: 363.9358
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5242880
+    learning_rate: 7.183146954048425e-05
+    ep_rew_mean: 363.0454
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5259264
+    learning_rate: 7.049344276310876e-05
+    ep_rew_mean: 362.53
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5275648
+    learning_rate: 6.915541598573327e-05
+    ep_rew_mean: 364.4887
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 5292032
+    learning_rate: 6.781738920835778e-05
+    ep_rew_mean: 365.0152
+    ep_len_mean: 200.0
+    success_rate: 0.9877
+  - steps: 5308416
+    learning_rate: 6.647936243098229e-05
+    ep_rew_mean: 363.4533
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5324800
+    learning_rate: 6.51413356536068e-05
+    ep_rew_mean: 362.4442
+    ep_len_mean: 200.0
+    success_rate: 0.9865
+  - steps: 5341184
+    learning_rate: 6.380330887623131e-05
+    ep_rew_mean: 362.529
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5357568
+    learning_rate: 6.246528209885582e-05
+    ep_rew_mean: 363.035
+    ep_len_mean: 200.0
+    success_rate: 0.9767
+  - steps: 5373952
+    learning_rate: 6.112725532148033e-05
+    ep_rew_mean: 364.4735
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5390336
+    learning_rate: 5.978922490612604e-05
+    ep_rew_mean: 363.3503
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5406720
+    learning_rate: 5.8451201766729355e-05
+    ep_rew_mean: 364.1663
+    ep_len_mean: 200.0
+    success_rate: 0.9885
+  - steps: 5423104
+    learning_rate: 5.7113174989353865e-05
+    ep_rew_mean: 362.3295
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 5439488
+    learning_rate: 5.5775148211978376e-05
+    ep_rew_mean: 363.9636
+    ep_len_mean: 200.0
+    success_rate: 0.9888
+  - steps: 5455872
+    learning_rate: 5.4437121434602886e-05
+    ep_rew_mean: 365.2193
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5472256
+    learning_rate: 5.30990946572274e-05
+    ep_rew_mean: 364.3068
+    ep_len_mean: 200.0
+    success_rate: 0.9861
+  - steps: 5488640
+    learning_rate: 5.176106787985191e-05
+    ep_rew_mean: 364.5743
+    ep_len_mean: 200.0
+    success_rate: 0.9778
+  - steps: 5505024
+    learning_rate: 5.042304110247642e-05
+    ep_rew_mean: 363.1251
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5521408
+    learning_rate: 4.908501432510093e-05
+    ep_rew_mean: 363.0282
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5537792
+    learning_rate: 4.774698754772544e-05
+    ep_rew_mean: 363.5017
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5554176
+    learning_rate: 4.640896077034995e-05
+    ep_rew_mean: 363.7931
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5570560
+    learning_rate: 4.507093399297446e-05
+    ep_rew_mean: 364.3731
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5586944
+    learning_rate: 4.373290721559897e-05
+    ep_rew_mean: 364.6161
+    ep_len_mean: 200.0
+    success_rate: 0.9881
+  - steps: 5603328
+    learning_rate: 4.239488043822348e-05
+    ep_rew_mean: 364.131
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5619712
+    learning_rate: 4.105685366084799e-05
+    ep_rew_mean: 363.9271
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5636096
+    learning_rate: 3.97188268834725e-05
+    ep_rew_mean: 364.78
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5652480
+    learning_rate: 3.838080010609701e-05
+    ep_rew_mean: 363.602
+    ep_len_mean: 200.0
+    success_rate: 0.9615
+  - steps: 5668864
+    learning_rate: 3.704277332872152e-05
+    ep_rew_mean: 363.2106
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5685248
+    learning_rate: 3.5704746551346034e-05
+    ep_rew_mean: 362.92
+    ep_len_mean: 200.0
+    success_rate: 0.9873
+  - steps: 5701632
+    learning_rate: 3.4366719773970544e-05
+    ep_rew_mean: 362.6977
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5718016
+    learning_rate: 3.3028692996595055e-05
+    ep_rew_mean: 364.9288
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5734400
+    learning_rate: 3.1690666219219565e-05
+    ep_rew_mean: 362.6853
+    ep_len_mean: 200.0
+    success_rate: 0.9865
+  - steps: 5750784
+    learning_rate: 3.0352639441844076e-05
+    ep_rew_mean: 362.986
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5767168
+    learning_rate: 2.9014612664468586e-05
+    ep_rew_mean: 364.6087
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5783552
+    learning_rate: 2.7676585887093097e-05
+    ep_rew_mean: 363.7305
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5799936
+    learning_rate: 2.6338559109717607e-05
+    ep_rew_mean: 364.2148
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5816320
+    learning_rate: 2.500053415133152e-05
+    ep_rew_mean: 363.8609
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5832704
+    learning_rate: 2.3662507373956032e-05
+    ep_rew_mean: 363.5631
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5849088
+    learning_rate: 2.2324480596580543e-05
+    ep_rew_mean: 362.1102
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5865472
+    learning_rate: 2.0986453819205053e-05
+    ep_rew_mean: 363.4751
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5881856
+    learning_rate: 1.9648427041829564e-05
+    ep_rew_mean: 365.4794
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5898240
+    learning_rate: 1.8310400264454074e-05
+    ep_rew_mean: 364.6817
+    ep_len_mean: 200.0
+    success_rate: 0.9778
+  - steps: 5914624
+    learning_rate: 1.6972373487078585e-05
+    ep_rew_mean: 365.6839
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5931008
+    learning_rate: 1.5634346709703095e-05
+    ep_rew_mean: 364.4682
+    ep_len_mean: 200.0
+    success_rate: 0.987
+  - steps: 5947392
+    learning_rate: 1.4296319932327606e-05
+    ep_rew_mean: 362.4874
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5963776
+    learning_rate: 1.2958293154952116e-05
+    ep_rew_mean: 363.3181
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 5980160
+    learning_rate: 1.1620266377576627e-05
+    ep_rew_mean: 363.5357
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5996544
+    learning_rate: 1.0282239600201137e-05
+    ep_rew_mean: 365.0603
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 6012928
+    learning_rate: 9.999999747378752e-06
+    ep_rew_mean: 363.7125
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  criterion_met_at_steps: 1605632
+  criterion_eval_seconds: 35.04
+  train_seconds_without_eval: 96.58
   criterion_history:
   - success:
       nominal: 0.0
       wind2: 0.0
     passed: false
-    train_seconds: 2.44
+    train_seconds: 5.92
     timesteps: 212992
   - success:
-      nominal: 0.140625
-      wind2: 0.0390625
+      nominal: 0.0078125
+      wind2: 0.01171875
     passed: false
-    train_seconds: 4.66
+    train_seconds: 10.94
     timesteps: 409600
   - success:
-      nominal: 0.62890625
-      wind2: 0.4296875
+      nominal: 0.203125
+      wind2: 0.23828125
     passed: false
-    train_seconds: 6.86
+    train_seconds: 17.1
     timesteps: 606208
   - success:
-      nominal: 0.921875
-      wind2: 0.75390625
+      nominal: 0.796875
+      wind2: 0.71875
     passed: false
-    train_seconds: 9.14
+    train_seconds: 23.27
     timesteps: 802816
   - success:
-      nominal: 1.0
-      wind2: 0.875
+      nominal: 0.9375
+      wind2: 0.95703125
     passed: false
-    train_seconds: 11.56
+    train_seconds: 29.58
     timesteps: 1015808
   - success:
-      nominal: 1.0
-      wind2: 0.9375
+      nominal: 0.98046875
+      wind2: 0.9609375
     passed: false
-    train_seconds: 14.09
+    train_seconds: 34.14
     timesteps: 1212416
   - success:
       nominal: 1.0
-      wind2: 0.9609375
+      wind2: 0.98828125
     passed: false
-    train_seconds: 16.68
+    confirm:
+      nominal: 0.995
+      wind2: 0.988
+    train_seconds: 39.87
     timesteps: 1409024
   - success:
-      nominal: 0.99609375
-      wind2: 0.95703125
-    passed: false
-    train_seconds: 18.87
+      nominal: 1.0
+      wind2: 0.9921875
+    passed: true
+    confirm:
+      nominal: 0.996
+      wind2: 0.997
+    train_seconds: 46.19
     timesteps: 1605632
   - success:
       nominal: 1.0
-      wind2: 0.98046875
-    passed: false
+      wind2: 1.0
+    passed: true
     confirm:
       nominal: 1.0
-      wind2: 0.978
-    train_seconds: 21.03
+      wind2: 0.999
+    train_seconds: 50.38
     timesteps: 1802240
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 52.73
+    timesteps: 2015232
   - success:
       nominal: 1.0
       wind2: 0.99609375
     passed: true
     confirm:
       nominal: 1.0
-      wind2: 0.993
-    train_seconds: 23.37
-    timesteps: 2015232
+      wind2: 1.0
+    train_seconds: 54.94
+    timesteps: 2211840
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 57.1
+    timesteps: 2408448
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.998
+      wind2: 1.0
+    train_seconds: 59.19
+    timesteps: 2605056
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 61.27
+    timesteps: 2801664
+  - success:
+      nominal: 0.99609375
+      wind2: 0.99609375
+    passed: true
+    confirm:
+      nominal: 0.995
+      wind2: 0.996
+    train_seconds: 63.59
+    timesteps: 3014656
+  - success:
+      nominal: 0.99609375
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.997
+      wind2: 0.998
+    train_seconds: 65.67
+    timesteps: 3211264
+  - success:
+      nominal: 0.99609375
+      wind2: 0.99609375
+    passed: true
+    confirm:
+      nominal: 0.997
+      wind2: 0.998
+    train_seconds: 67.9
+    timesteps: 3407872
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 70.1
+    timesteps: 3604480
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 72.25
+    timesteps: 3801088
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 74.52
+    timesteps: 4014080
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 76.59
+    timesteps: 4210688
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 78.72
+    timesteps: 4407296
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 80.85
+    timesteps: 4603904
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 83.09
+    timesteps: 4800512
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 85.43
+    timesteps: 5013504
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 1.0
+      wind2: 0.999
+    train_seconds: 87.71
+    timesteps: 5210112
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 89.84
+    timesteps: 5406720
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 92.09
+    timesteps: 5603328
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 0.999
+      wind2: 0.999
+    train_seconds: 94.41
+    timesteps: 5816320
+  - success:
+      nominal: 1.0
+      wind2: 1.0
+    passed: true
+    confirm:
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 96.57
+    timesteps: 6012928

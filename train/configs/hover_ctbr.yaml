@@ -4,14 +4,21 @@
 # rates, so the policy does not depend on the airframe's size, and one policy flies the
 # `generic` and `crazyflie` presets and the airframes between them.
 base: hover_fast
+timesteps: 6000000
 
 env:
   action_mode: ctbr
   # The heading loop (docs/environment.md) commands the yaw rate 1 * (0 - psi) in place of
   # the action's: the heading-frame policy does not see its heading, so it cannot hold it.
   heading_gain: 1.0
+  # Steady wind to 6 m/s: with the larger integral below the policy learns to hold it.
+  wind_speed: [0.0, 6.0]
 
 # The nominal thrust map and the external-acceleration input need rad/s commands; the
 # measured acceleration is the observer input here.
 nominal_actions: false
 acceleration: measured
+# An integral that can grow to what strong wind needs, and fast enough to reach it within
+# an episode: hover_fast's (0.3 m s, integrand to 0.1 m) saturates in wind above 3 m/s.
+error_integral: 1.0
+error_clip: 0.3

@@ -13,10 +13,14 @@ env:
   init_pos_range: 0.3
   init_vel_range: 0.3
   reward: {alive: 2.0, pos: 1.0, vel: 0.2, rate: 0.25}
-  # The shipped models/track_ctbr was trained before hover_ctbr.yaml's heading loop.
+  # The shipped models/track_ctbr was trained before hover_ctbr.yaml's heading loop, wind
+  # range and integral (below): hover_fast's.
   heading_gain: 0.0
+  wind_speed: [0.0, 3.0]
 
 heading_frame: false
+error_integral: 0.3
+error_clip: 0.1
 
 ppo:
   # A 1 s horizon at 25 Hz, as 0.99 at 100 Hz.
