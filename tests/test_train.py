@@ -708,6 +708,24 @@ def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, flo
     assert m["success_rate"] >= floor and m["crash_rate"] == 0.0, m
 
 
+@needs_core
+@pytest.mark.skipif(
+    not (MODELS / "waypoint_ctbr" / "policy.pt").is_file(), reason="no shipped policy"
+)
+@pytest.mark.parametrize("scenario", ["wind 4 m/s", "wind 3 + mass +25%"])
+def test_shipped_ctbr_waypoint_policy_flies_the_square_in_strong_wind(scenario):
+    """models/waypoint_ctbr (steady wind to 6 m/s and the larger error integral in
+    waypoint_ctbr.yaml) passes every corner within 10 cm in the robustness suite's strong-wind
+    squares, as the geometric controller does (measured: 100 of 100 flights each, seed
+    40000; the recipe's five seeds 92-100% at 4 m/s)."""
+    from train.robust import ROBUST_SCENARIOS
+
+    controller = ev.Learned(load_policy(MODELS / "waypoint_ctbr"))
+    groups = ROBUST_SCENARIOS["square"][scenario]
+    m = ev.square_metrics(ev.fly(controller, "square", groups, 100, 40_000))
+    assert m["success_rate"] >= 0.97 and m["crash_rate"] == 0.0, m
+
+
 def _headings(policy, task: str, groups: dict, steps: int, at: tuple[int, ...], n: int = 32):
     """Fly ``policy`` ``n`` episodes of ``task`` (one scenario group); its headings
     ``atan2(R21, R11)`` (rad, (n,)) after each step in ``at``, the heading it holds, and

@@ -13,7 +13,7 @@ env:
     arm_length: 0.05
   wind_speed:
   - 0.0
-  - 3.0
+  - 6.0
   gust_std: 0.4
   reward:
     alive: 3.0
@@ -28,8 +28,8 @@ env:
 nominal_actions: false
 acceleration: measured
 heading_frame: true
-error_integral: 0.3
-error_clip: 0.1
+error_integral: 1.0
+error_clip: 0.3
 normalize:
   norm_obs: true
   norm_reward: true
@@ -89,173 +89,173 @@ run:
   trainer: fast
   learner: native
   env_steps: 507904
-  wall_seconds: 6.1
-  env_steps_per_second: 83219.3
-  rollout_seconds: 1.49
-  update_seconds: 3.86
+  wall_seconds: 6.26
+  env_steps_per_second: 81102.7
+  rollout_seconds: 1.54
+  update_seconds: 3.97
   history:
   - steps: 16384
     learning_rate: 0.0004986619460396469
-    ep_rew_mean: -22.1702
-    ep_len_mean: 42.02
+    ep_rew_mean: -22.5827
+    ep_len_mean: 41.93
     success_rate: 0.0
   - steps: 32768
     learning_rate: 0.000497323926538229
-    ep_rew_mean: -22.2491
-    ep_len_mean: 45.43
+    ep_rew_mean: -22.9685
+    ep_len_mean: 44.32
     success_rate: 0.0
   - steps: 49152
     learning_rate: 0.0004959859070368111
-    ep_rew_mean: -23.143
-    ep_len_mean: 46.36
+    ep_rew_mean: -23.6889
+    ep_len_mean: 47.18
     success_rate: 0.0
   - steps: 65536
     learning_rate: 0.0004946478875353932
-    ep_rew_mean: -24.3221
-    ep_len_mean: 51.24
+    ep_rew_mean: -25.8058
+    ep_len_mean: 51.56
     success_rate: 0.0
   - steps: 81920
     learning_rate: 0.0004933098680339754
-    ep_rew_mean: -23.1042
-    ep_len_mean: 54.3
+    ep_rew_mean: -24.2815
+    ep_len_mean: 56.12
     success_rate: 0.0
   - steps: 98304
     learning_rate: 0.0004919718485325575
-    ep_rew_mean: -21.2397
-    ep_len_mean: 59.36
+    ep_rew_mean: -22.307
+    ep_len_mean: 56.78
     success_rate: 0.0
   - steps: 114688
     learning_rate: 0.0004906338290311396
-    ep_rew_mean: -17.578
-    ep_len_mean: 62.49
+    ep_rew_mean: -23.0834
+    ep_len_mean: 60.18
     success_rate: 0.0
   - steps: 131072
     learning_rate: 0.0004892958095297217
-    ep_rew_mean: -19.9725
-    ep_len_mean: 70.73
+    ep_rew_mean: -24.891
+    ep_len_mean: 63.97
     success_rate: 0.0
   - steps: 147456
     learning_rate: 0.0004879577609244734
-    ep_rew_mean: -19.9594
-    ep_len_mean: 77.64
+    ep_rew_mean: -27.0261
+    ep_len_mean: 70.62
     success_rate: 0.0
   - steps: 163840
     learning_rate: 0.00048661974142305553
-    ep_rew_mean: -13.9051
-    ep_len_mean: 86.57
+    ep_rew_mean: -31.1456
+    ep_len_mean: 79.73
     success_rate: 0.0
   - steps: 180224
     learning_rate: 0.0004852816928178072
-    ep_rew_mean: -19.3996
-    ep_len_mean: 92.83
+    ep_rew_mean: -31.5487
+    ep_len_mean: 87.49
     success_rate: 0.0
   - steps: 196608
     learning_rate: 0.0004839436733163893
-    ep_rew_mean: -3.6253
-    ep_len_mean: 111.1
+    ep_rew_mean: -24.966
+    ep_len_mean: 85.1
     success_rate: 0.0
   - steps: 212992
     learning_rate: 0.00048260565381497145
-    ep_rew_mean: 17.7267
-    ep_len_mean: 120.76
+    ep_rew_mean: -43.238
+    ep_len_mean: 119.59
     success_rate: 0.0
   - steps: 229376
     learning_rate: 0.00048126763431355357
-    ep_rew_mean: 13.2731
-    ep_len_mean: 160.57
+    ep_rew_mean: -41.4703
+    ep_len_mean: 148.84
     success_rate: 0.0
   - steps: 245760
     learning_rate: 0.00047992958570830524
-    ep_rew_mean: 86.1095
-    ep_len_mean: 235.79
+    ep_rew_mean: -22.1409
+    ep_len_mean: 224.4
     success_rate: 0.0
   - steps: 262144
     learning_rate: 0.00047859156620688736
-    ep_rew_mean: 292.4037
-    ep_len_mean: 365.06
+    ep_rew_mean: 73.2549
+    ep_len_mean: 273.0
     success_rate: 0.0
   - steps: 278528
     learning_rate: 0.0004772535467054695
-    ep_rew_mean: 489.1643
-    ep_len_mean: 375.0
+    ep_rew_mean: 195.821
+    ep_len_mean: 358.58
     success_rate: 0.0
   - steps: 294912
     learning_rate: 0.0004759155272040516
-    ep_rew_mean: 566.5672
-    ep_len_mean: 375.0
+    ep_rew_mean: 282.3047
+    ep_len_mean: 345.78
     success_rate: 0.0
   - steps: 311296
     learning_rate: 0.00047457750770263374
-    ep_rew_mean: 668.723
-    ep_len_mean: 370.11
+    ep_rew_mean: 449.7136
+    ep_len_mean: 356.0
     success_rate: 0.0
   - steps: 327680
     learning_rate: 0.0004732394590973854
-    ep_rew_mean: 705.13
-    ep_len_mean: 360.83
+    ep_rew_mean: 536.448
+    ep_len_mean: 365.06
     success_rate: 0.0
   - steps: 344064
     learning_rate: 0.00047190143959596753
-    ep_rew_mean: 802.5034
-    ep_len_mean: 375.0
+    ep_rew_mean: 669.7275
+    ep_len_mean: 365.17
     success_rate: 0.0
   - steps: 360448
     learning_rate: 0.00047056342009454966
-    ep_rew_mean: 859.5912
+    ep_rew_mean: 750.0882
     ep_len_mean: 375.0
     success_rate: 0.0
   - steps: 376832
     learning_rate: 0.0004692254005931318
-    ep_rew_mean: 932.5201
+    ep_rew_mean: 810.7172
     ep_len_mean: 375.0
     success_rate: 0.0
   - steps: 393216
     learning_rate: 0.00046788735198788345
-    ep_rew_mean: 983.953
+    ep_rew_mean: 876.5066
     ep_len_mean: 375.0
-    success_rate: 0.1042
+    success_rate: 0.0
   - steps: 409600
     learning_rate: 0.0004665493324864656
-    ep_rew_mean: 1012.2886
-    ep_len_mean: 375.0
-    success_rate: 0.1154
+    ep_rew_mean: 901.373
+    ep_len_mean: 371.43
+    success_rate: 0.0435
   - steps: 425984
     learning_rate: 0.0004652113129850477
-    ep_rew_mean: 1013.9001
-    ep_len_mean: 369.78
-    success_rate: 0.1892
+    ep_rew_mean: 903.6895
+    ep_len_mean: 373.21
+    success_rate: 0.0
   - steps: 442368
     learning_rate: 0.0004638732934836298
-    ep_rew_mean: 1041.6287
+    ep_rew_mean: 981.6196
     ep_len_mean: 375.0
-    success_rate: 0.2188
+    success_rate: 0.0645
   - steps: 458752
     learning_rate: 0.0004625352448783815
-    ep_rew_mean: 1095.5408
+    ep_rew_mean: 998.1257
     ep_len_mean: 375.0
-    success_rate: 0.5116
+    success_rate: 0.0769
   - steps: 475136
     learning_rate: 0.0004611972253769636
-    ep_rew_mean: 1148.4581
+    ep_rew_mean: 1037.9198
     ep_len_mean: 375.0
-    success_rate: 0.7115
+    success_rate: 0.2586
   - steps: 491520
     learning_rate: 0.00045985920587554574
-    ep_rew_mean: 1129.6594
-    ep_len_mean: 368.46
-    success_rate: 0.6522
+    ep_rew_mean: 1086.3152
+    ep_len_mean: 370.57
+    success_rate: 0.3704
   - steps: 507904
     learning_rate: 0.00045852118637412786
-    ep_rew_mean: 1148.1207
-    ep_len_mean: 370.76
-    success_rate: 0.7963
+    ep_rew_mean: 1076.5048
+    ep_len_mean: 367.18
+    success_rate: 0.52
   criterion_met_at_steps: 507904
-  criterion_eval_seconds: 0.72
-  train_seconds_without_eval: 5.39
+  criterion_eval_seconds: 0.71
+  train_seconds_without_eval: 5.55
   criterion_history:
   - success:
       nominal: 1.0
       wind2_mass20: 1.0
     passed: true
-    train_seconds: 5.36
+    train_seconds: 5.53
     timesteps: 507904
