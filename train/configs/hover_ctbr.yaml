@@ -19,6 +19,6 @@ env:
 nominal_actions: false
 acceleration: measured
 # An integral that can grow to what strong wind needs, and fast enough to reach it within
-# an episode: hover_fast's (0.3 m s, integrand to 0.1 m) saturates in wind above 3 m/s.
+# an episode: hover_fast's saturates in strong wind (docs/experiments.md).
 error_integral: 1.0
 error_clip: 0.3
