@@ -581,4 +581,11 @@ mod tests {
         k.dedup();
         assert_eq!(k.len(), EnvConfig::KEYS.len());
     }
+
+    #[test]
+    fn every_action_key_is_a_config_key() {
+        for key in ActionOptions::KEYS {
+            assert!(EnvConfig::KEYS.contains(&key), "{key}");
+        }
+    }
 }
