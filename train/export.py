@@ -185,7 +185,7 @@ def export(run: Path, out: Path | None = None, fmt: str = "all", count: int = 10
         "control_hz": float(policy.env_kwargs.get("control_hz", 100.0)),
         "action_mode": policy.action_mode,
         # The setpoint modes' options (rate limits, heading loop) that firmware must match.
-        "action_config": _action_options(policy),
+        "action_config": _action_options(episodes.config),
         "checked_observations": int(inputs.shape[0]),
     }
     if fmt in ("onnx", "all"):
@@ -270,13 +270,9 @@ def summary(report: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _action_options(policy: Any) -> dict[str, Any]:
-    """The action mode and every option of it, defaults resolved, as the training env had
-    them (``quad_gym._native.ACTION_KEYS``)."""
+def _action_options(config: dict[str, Any]) -> dict[str, Any]:
+    """The action mode and every option of it (``quad_gym._native.ACTION_KEYS``) from an
+    env's resolved ``config``."""
     from quad_gym import _native
-    from quad_gym.sb3 import QuadVecEnv
 
-    venv = QuadVecEnv(num_envs=1, **policy.env_kwargs)
-    config = venv.core.config
-    venv.close()
     return plain({key: config[key] for key in _native.ACTION_KEYS})

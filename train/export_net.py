@@ -4,7 +4,7 @@ export must match, and network inputs recorded from the policy's own episodes
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -121,12 +121,14 @@ class Episodes:
         starts: Bool (steps, n): the observation starts an episode.
         inputs: Network inputs (the interface's output), float32 (steps, n, D).
         commands: ``Policy.predict``'s actions, float32 (steps, n, 4).
+        config: The env's config, every key with its defaults resolved (``core.config``).
     """
 
     env_obs: np.ndarray
     starts: np.ndarray
     inputs: np.ndarray
     commands: np.ndarray
+    config: dict[str, Any] = field(default_factory=dict)
 
 
 def episode_inputs(policy: Any, count: int = 10_000, num_envs: int = 50, seed: int = 0) -> Episodes:
@@ -150,10 +152,12 @@ def episode_inputs(policy: Any, count: int = 10_000, num_envs: int = 50, seed: i
         rows["cmd"].append(np.asarray(actions, np.float32))
         venv.step_async(actions)
         obs, _, starts, _ = venv.step_wait()
+    config = venv.core.config
     venv.close()
     return Episodes(
         np.stack(rows["env_obs"]),
         np.stack(rows["starts"]),
         np.stack(rows["inputs"]),
         np.stack(rows["cmd"]),
+        config,
     )
