@@ -287,8 +287,8 @@ def headings(core):
 @pytest.mark.parametrize("params", ["generic", "crazyflie"])
 def test_heading_loop_holds_its_target_from_any_yaw(params):
     """ctbr with `heading_gain`: from random-yaw starts the hover action turns every vehicle
-    to `heading_target` and keeps it there; without the loop
-    the heading stays where it started."""
+    to `heading_target` and keeps it there; without the loop the heading stays where it
+    started."""
     target = -2.0
     runs = {}
     for gain in (0.0, 2.0):
