@@ -235,6 +235,22 @@ def test_config_reports_the_options():
         ),
         ({"action_mode": "ctbr", "heading_target": np.inf}, ValueError, "heading_target: expected"),
         (
+            {"action_mode": "ctbr", "rate_integral_gain": -1.0},
+            ValueError,
+            r"rate_integral_gain: expected gains in \[0, rate_gain\^2\] = \[0, \(400, 400, 100\)\]",
+        ),
+        (
+            {"action_mode": "ctbr", "rate_integral_gain": (1.0, np.nan, 1.0)},
+            ValueError,
+            "rate_integral_gain: expected finite",
+        ),
+        ({"rate_integral_gain": 25.0}, ValueError, r"rate_integral_gain: .*action_mode='ctbr'"),
+        (
+            {"action_mode": "ctbr", "rate_integral_gain": "high"},
+            TypeError,
+            "rate_integral_gain",
+        ),
+        (
             {"action_mode": "ctbr", "rate_gain": 600.0},
             ValueError,
             r"rate_gain: expected gains in \(0, 1 / physics_dt\] = \(0, 500\] 1/s"
@@ -315,3 +331,42 @@ def test_heading_loop_holds_its_target_from_any_yaw(params):
     err = np.angle(np.exp(1j * (end - target)))
     assert np.max(np.abs(err)) < 1e-3
     assert env.core.config["heading_gain"] == 2.0 and env.core.config["heading_target"] == target
+
+
+def test_rate_integral_holds_a_weak_rotor_level():
+    """ctbr with `rate_integral_gain`: with one rotor at 85% the hover action keeps the body
+    rates at zero and the attitude settles; the proportional loop leaves a steady rate, so
+    the vehicle keeps turning."""
+    base = dict(
+        action_mode="ctbr",
+        motor_scale=(1.0, 1.0, 0.85, 1.0),
+        init_pos_range=0.0,
+        init_vel_range=0.0,
+        init_rate_range=0.0,
+        init_tilt_deg=0.0,
+        max_episode_steps=None,
+    )
+    rates, tilts = {}, {}
+    for ki in (0.0, (100.0, 100.0, 25.0)):
+        env = QuadVectorEnv(2, rate_integral_gain=ki, **base)
+        env.reset(seed=0)
+        r33 = []
+        # 2 s: the thrust the weak rotor lacks has not brought it to the ground yet.
+        for _ in range(200):
+            env.step(np.zeros((2, 4), np.float32))
+            r33.append(env.core.get_state()["rotation"][0, 2, 2])
+        rates[ki] = env.core.get_state()["body_rates"][0]
+        tilts[ki] = np.array(r33)
+    assert np.linalg.norm(rates[0.0]) > 0.1
+    np.testing.assert_allclose(rates[(100.0, 100.0, 25.0)], 0.0, atol=1e-4)
+    settled = tilts[(100.0, 100.0, 25.0)]
+    assert settled[-1] > 0.99 and abs(settled[-1] - settled[-50]) < 1e-5
+    assert tilts[0.0].min() < settled.min() - 0.1
+
+
+def test_rate_integral_config_round_trips():
+    env = QuadVectorEnv(1, action_mode="ctbr", rate_integral_gain=50.0)
+    assert env.core.config["rate_integral_gain"] == (50.0, 50.0, 50.0)
+    again = QuadVectorEnv(1, **{k: v for k, v in env.core.config.items() if k != "params"})
+    assert again.core.config == env.core.config
+    assert QuadVectorEnv(1).core.config["rate_integral_gain"] == (0.0, 0.0, 0.0)

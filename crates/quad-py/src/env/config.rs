@@ -192,6 +192,9 @@ pub(super) fn parse_config(
             "heading_target" => {
                 cfg.action_options.heading_target = number(py, "heading_target", v)?
             }
+            "rate_integral_gain" => {
+                cfg.action_options.rate_integral_gain = per_axis(py, "rate_integral_gain", v)?
+            }
             "target" => cfg.target = vec3(py, "target", v)?,
             "init_pos_range" => cfg.init_pos_range = opt_number(py, "init_pos_range", v)?,
             "init_vel_range" => cfg.init_vel_range = opt_number(py, "init_vel_range", v)?,
@@ -341,6 +344,10 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
     d.set_item("max_torque", PyTuple::new(py, max_torque)?)?;
     d.set_item("heading_gain", a.heading_gain)?;
     d.set_item("heading_target", a.heading_target)?;
+    d.set_item(
+        "rate_integral_gain",
+        PyTuple::new(py, a.rate_integral_gain)?,
+    )?;
     d.set_item("target", PyTuple::new(py, c.target)?)?;
     d.set_item("init_pos_range", c.init_pos_range_resolved())?;
     d.set_item("init_vel_range", c.init_vel_range_resolved())?;

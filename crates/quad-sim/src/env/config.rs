@@ -190,7 +190,7 @@ pub const MAX_DELAYED_ROWS: usize = 1 << 23;
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 53] = [
+    pub const KEYS: [&'static str; 54] = [
         "task",
         "params",
         "model",
@@ -204,6 +204,7 @@ impl EnvConfig {
         "max_torque",
         "heading_gain",
         "heading_target",
+        "rate_integral_gain",
         "target",
         "init_pos_range",
         "init_vel_range",
@@ -257,6 +258,17 @@ impl EnvConfig {
     /// Env step, s.
     pub fn control_dt(&self) -> f64 {
         1.0 / self.control_hz
+    }
+
+    /// True when ctbr's rate loop integrates (`rate_integral_gain`), so that each instance
+    /// keeps its integral.
+    pub fn rate_integral(&self) -> bool {
+        self.action_mode == ActionMode::Ctbr
+            && self
+                .action_options
+                .rate_integral_gain
+                .iter()
+                .any(|&k| k > 0.0)
     }
 
     /// Physics step, s.

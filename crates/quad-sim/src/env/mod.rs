@@ -197,6 +197,7 @@ impl VecEnvCore {
                 ring,
                 waypoints,
                 delay_line,
+                config.rate_integral(),
             ));
         }
         // Noisy or delayed observations cannot be recomputed from the state.
@@ -214,6 +215,7 @@ impl VecEnvCore {
                 &config.action_options,
                 config.action_params.as_ref().unwrap_or(&base),
                 config.model,
+                config.physics_dt(),
             ),
             cfg: config,
             base,
@@ -233,7 +235,8 @@ impl VecEnvCore {
     }
 
     /// Bytes `num_envs` instances of `config` take in the core (state, slots, delay lines of
-    /// commands and observations, drawn waypoints, randomized airframes, kept observations),
+    /// commands and observations, drawn waypoints, randomized airframes, rate-loop integrals,
+    /// kept observations),
     /// or an error naming
     /// `num_envs` when that does not fit in the address space.
     pub fn footprint(config: &EnvConfig, num_envs: usize, autoreset: AutoReset) -> Result<usize> {
@@ -253,6 +256,9 @@ impl VecEnvCore {
         }
         if config.obs_delay > 0 {
             per += latency::ObsDelay::bytes(config.obs_delay, obs_dim);
+        }
+        if config.rate_integral() {
+            per += std::mem::size_of::<[f64; 3]>();
         }
         if config.obs_noise.enabled() || config.obs_delay > 0 || autoreset == AutoReset::SameStep {
             per += obs_row;

@@ -54,8 +54,6 @@ pub(super) struct Slot {
     /// in the second cache line).
     pub(super) err2: f32,
     pub(super) rng: EnvRng,
-    /// Weight `M g` of this instance's airframe, N.
-    pub(super) weight: f64,
     pub(super) wind_mean: [f64; 3],
     pub(super) gust: [f64; 3],
     /// Delay line of motor commands (`action_delay` entries).
@@ -66,17 +64,22 @@ pub(super) struct Slot {
     pub(super) params: Option<Box<QuadParams>>,
     /// The delay line of observations under `obs_delay` (None without).
     pub(super) obs_delay: Option<Box<ObsDelay>>,
+    /// Action mode ctbr with `rate_integral_gain`: the rate loop's integrated rate error
+    /// per body axis, rad (None without).
+    pub(super) rate_integral: Option<Box<[f64; 3]>>,
 }
 
 impl Slot {
     /// A fresh slot drawing from `rng`, for airframe `base`, with its motor-command delay
-    /// line `ring`, its (empty) waypoint list and its observation delay line.
+    /// line `ring`, its (empty) waypoint list, its observation delay line and, when
+    /// `rate_integral`, room for the rate loop's integral.
     pub(super) fn new(
         rng: EnvRng,
         base: &QuadParams,
         ring: Vec<[f64; 4]>,
         waypoints: Vec<[f64; 3]>,
         obs_delay: Option<Box<ObsDelay>>,
+        rate_integral: bool,
     ) -> Self {
         Self {
             rng,
@@ -91,7 +94,6 @@ impl Slot {
             a_prev: [0.0; 4],
             obs_action: [0.0; 4],
             hover_speed: base.hover_speed(),
-            weight: base.mass * base.gravity,
             wind_mean: [0.0; 3],
             gust: [0.0; 3],
             head: 0,
@@ -101,6 +103,7 @@ impl Slot {
             waypoints,
             params: None,
             obs_delay,
+            rate_integral: rate_integral.then(|| Box::new([0.0; 3])),
         }
     }
 }
@@ -165,7 +168,6 @@ impl Ctx<'_> {
         let params = slot.params.as_deref().unwrap_or(self.base);
         let hover = params.hover_speeds();
         slot.hover_speed = params.hover_speed();
-        slot.weight = params.mass * params.gravity;
         self.task
             .sample_waypoints(&mut slot.rng, &mut slot.waypoints);
         let start = self.task.sample_start(&mut slot.rng, hover);
@@ -184,6 +186,9 @@ impl Ctx<'_> {
         slot.ended = false;
         slot.a_cur = [0.0; 4];
         slot.a_prev = [0.0; 4];
+        if let Some(z) = slot.rate_integral.as_deref_mut() {
+            *z = [0.0; 3];
+        }
         // Before the episode the policy "sent" the hover action, mapped as any action is: in
         // rad_s mode the nominal airframe's hover speeds, which reveal nothing of a
         // randomised airframe; in normalized mode 0, this airframe's own hover speeds.

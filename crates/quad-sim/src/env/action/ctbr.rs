@@ -11,6 +11,15 @@
 //! lag `tau_m` makes it `tau_m Omega'' + Omega' = k (Omega_cmd - Omega)`. The inverse mixer
 //! (`allocate.rs`) turns thrust and torque into motor commands and handles saturation.
 //!
+//! With `rate_integral_gain = k_i > 0` the loop is proportional-integral, as a flight
+//! controller's rate loop is: it adds `I k_i z` with `z` the rate error integrated over the
+//! physics steps (forward Euler, per instance, zero at each episode's start), so that
+//! `dOmega/dt = k e + k_i z` with `e = Omega_cmd - Omega`, and a steady torque `d` leaves no
+//! steady rate error (`z -> -d / (I k_i)`) where the proportional loop leaves `d / (I k)`.
+//! The closed loop `e'' + k e' + k_i e = 0` is critically damped at `k_i = k^2 / 4`. Each
+//! `|k_i z|` is clamped to `k max_body_rate` (what a full-scale rate error asks for), so
+//! that saturated motors do not wind the integral up.
+//!
 //! With `heading_gain = k_psi > 0` a heading loop sets the yaw-rate command instead of the
 //! action, `k_psi wrap(psi_t - psi)` clipped to `max_body_rate[2]`, at the same physics rate:
 //! a policy that cannot see its heading then cannot fight the loop, and turning about `b3`
@@ -38,11 +47,26 @@ pub(super) struct RateController {
     heading_target: f64,
     /// Largest yaw rate the heading loop may command, rad/s.
     max_yaw_rate: f64,
+    /// Integral gain per axis, 1/s^2 (0: none).
+    integral_gain: [f64; 3],
+    /// Bound on each integrated rate error, rad (`rate_gain max_body_rate / k_i`).
+    integral_limit: [f64; 3],
+    /// Physics step, s.
+    dt: f64,
 }
 
 impl RateController {
-    /// The loop for the nominal airframe `params` with the ctbr `options` under `model`.
-    pub(super) fn new(params: &QuadParams, options: &ActionOptions, model: Model) -> Self {
+    /// The loop for the nominal airframe `params` with the ctbr `options` under `model`,
+    /// run every physics step `dt` (s).
+    pub(super) fn new(params: &QuadParams, options: &ActionOptions, model: Model, dt: f64) -> Self {
+        let ki = options.rate_integral_gain;
+        let limit = std::array::from_fn(|c| {
+            if ki[c] > 0.0 {
+                options.rate_gain[c] * options.max_body_rate[c] / ki[c]
+            } else {
+                0.0
+            }
+        });
         Self {
             inertia: params.inertia,
             gain: options.rate_gain,
@@ -50,6 +74,9 @@ impl RateController {
             heading_gain: options.heading_gain,
             heading_target: options.heading_target,
             max_yaw_rate: options.max_body_rate[2],
+            integral_gain: ki,
+            integral_limit: limit,
+            dt,
         }
     }
 
@@ -67,12 +94,22 @@ impl RateController {
         (self.heading_gain * e).clamp(-top, top)
     }
 
-    /// Body torque (N m) that drives body rates `w` toward `w_cmd` (rad/s, body frame);
-    /// zero for rates that are not finite, so the commands stay finite.
+    /// Body torque (N m) that drives body rates `w` toward `w_cmd` (rad/s, body frame),
+    /// advancing the integrated rate error `z` (rad) by one physics step; zero for rates
+    /// that are not finite, so the commands stay finite.
     #[inline(always)]
-    pub(super) fn torque(&self, w: [f64; 3], w_cmd: [f64; 3]) -> [f64; 3] {
+    pub(super) fn torque(&self, w: [f64; 3], w_cmd: [f64; 3], z: &mut [f64; 3]) -> [f64; 3] {
         let i = self.inertia;
-        let mut tau: [f64; 3] = std::array::from_fn(|c| i[c] * (self.gain[c] * (w_cmd[c] - w[c])));
+        let mut tau: [f64; 3] = std::array::from_fn(|c| {
+            let e = w_cmd[c] - w[c];
+            let mut accel = self.gain[c] * e;
+            if self.integral_gain[c] > 0.0 && e.is_finite() {
+                let top = self.integral_limit[c];
+                z[c] = (z[c] + e * self.dt).clamp(-top, top);
+                accel += self.integral_gain[c] * z[c];
+            }
+            i[c] * accel
+        });
         if self.gyro {
             let h = [i[0] * w[0], i[1] * w[1], i[2] * w[2]];
             tau[0] += w[1] * h[2] - w[2] * h[1];
@@ -90,7 +127,8 @@ impl RateController {
 /// Steps block `b` of `batch` by `substeps` physics steps, its first `lanes` instances
 /// flying the lane-major setpoints `sp` (thrust N in `sp[0]`, body rates rad/s in
 /// `sp[1..4]`) with the rate loop setting their commands before each step; padding lanes
-/// keep their held commands.
+/// keep their held commands; `integral` holds each lane's integrated rate error (rad).
+#[allow(clippy::too_many_arguments)]
 pub(super) fn fly_block(
     ctl: &RateController,
     alloc: &Allocator,
@@ -99,6 +137,7 @@ pub(super) fn fly_block(
     sp: &[[f64; LANES]; 4],
     lanes: usize,
     substeps: usize,
+    integral: &mut [[f64; 3]; LANES],
 ) {
     let mut wrench = [[0.0; LANES]; 4];
     wrench[0] = sp[0];
@@ -109,7 +148,7 @@ pub(super) fn fly_block(
         for l in 0..lanes {
             let rates = [w[l], w[LANES + l], w[2 * LANES + l]];
             let yaw = ctl.yaw_rate(sp[3][l], r[l], r[3 * LANES + l]);
-            let tau = ctl.torque(rates, [sp[1][l], sp[2][l], yaw]);
+            let tau = ctl.torque(rates, [sp[1][l], sp[2][l], yaw], &mut integral[l]);
             for c in 0..3 {
                 wrench[c + 1][l] = tau[c];
             }
@@ -117,5 +156,39 @@ pub(super) fn fly_block(
         alloc.speeds_block(&wrench, lanes, &mut cmd);
         batch.set_command_block(b, &cmd, lanes);
         batch.step_block(b, 1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ActionOptions, Model, QuadParams, RateController};
+
+    #[test]
+    fn integral_is_bounded_to_a_full_scale_rate_error() {
+        let options = ActionOptions {
+            rate_integral_gain: [100.0, 50.0, 25.0],
+            ..ActionOptions::default()
+        };
+        let dt = 0.002;
+        let ctl = RateController::new(&QuadParams::generic(), &options, Model::Rigid, dt);
+        let mut z = [0.0; 3];
+        // A rate error that never closes (a stuck or dead rotor) winds the integral up to
+        // its bound and no further.
+        for _ in 0..10_000 {
+            ctl.torque([-5.0, 5.0, -5.0], [0.0; 3], &mut z);
+        }
+        for c in 0..3 {
+            let top = options.rate_gain[c] * options.max_body_rate[c];
+            let share = options.rate_integral_gain[c] * z[c];
+            assert!(
+                (share.abs() / top - 1.0).abs() < 1e-12,
+                "axis {c}: {share} vs {top}"
+            );
+        }
+        assert!(z[0] > 0.0 && z[1] < 0.0 && z[2] > 0.0);
+        // Not finite rates: no torque, and the integral is left as it was.
+        let before = z;
+        assert_eq!(ctl.torque([f64::NAN, 0.0, 0.0], [0.0; 3], &mut z)[0], 0.0);
+        assert_eq!(z[0], before[0]);
     }
 }

@@ -45,6 +45,12 @@ pub struct ActionOptions {
     pub heading_gain: f64,
     /// `ctbr`: the heading the loop holds when `heading_gain > 0`, rad (0: `b1` along world `+x`).
     pub heading_target: f64,
+    /// `ctbr`: the rate loop's integral gain per axis, 1/s^2 (0: a proportional loop). The
+    /// loop then also asks for `k_i` times the integrated rate error, which cancels a steady
+    /// torque (a weak rotor, an offset centre of mass) that a proportional loop leaves as a
+    /// steady rate error; the integral's share is bounded to what a full-scale rate error
+    /// asks for, `rate_gain * max_body_rate`, against wind-up.
+    pub rate_integral_gain: [f64; 3],
 }
 
 impl Default for ActionOptions {
@@ -55,6 +61,7 @@ impl Default for ActionOptions {
             max_torque: None,
             heading_gain: 0.0,
             heading_target: 0.0,
+            rate_integral_gain: [0.0; 3],
         }
     }
 }
@@ -81,13 +88,14 @@ fn per_axis_positive(arg: &'static str, unit: &str, v: [f64; 3]) -> Result<()> {
 
 impl ActionOptions {
     /// The env config keys of an action mode: the mode itself and its options.
-    pub const KEYS: [&'static str; 6] = [
+    pub const KEYS: [&'static str; 7] = [
         "action_mode",
         "max_body_rate",
         "rate_gain",
         "max_torque",
         "heading_gain",
         "heading_target",
+        "rate_integral_gain",
     ];
 
     /// Checks every option; `rate_gain` times the physics step `physics_dt` (s) must not
@@ -129,6 +137,32 @@ impl ActionOptions {
                 got: g.to_string(),
             });
         }
+        let ki = self.rate_integral_gain;
+        let k = self.rate_gain;
+        if !(0..3).all(|c| ki[c].is_finite() && (0.0..=k[c] * k[c]).contains(&ki[c])) {
+            return Err(invalid(
+                "rate_integral_gain",
+                format!(
+                    "gains in [0, rate_gain^2] = [0, ({}, {}, {})] 1/s^2 per axis (0: off; a \
+                     larger one makes the rate loop ring, damping ratio below 1/2)",
+                    k[0] * k[0],
+                    k[1] * k[1],
+                    k[2] * k[2]
+                ),
+                ki,
+            ));
+        }
+        if ki.iter().any(|&g| g > 0.0) && mode != ActionMode::Ctbr {
+            return Err(invalid(
+                "rate_integral_gain",
+                format!(
+                    "0 in action_mode '{}': the integral belongs to ctbr's rate loop; set \
+                     action_mode='ctbr' or rate_integral_gain=0",
+                    mode.name()
+                ),
+                ki,
+            ));
+        }
         let top = 1.0 / physics_dt;
         if mode == ActionMode::Ctbr && self.rate_gain.iter().any(|&k| k > top) {
             return Err(invalid(
@@ -167,12 +201,13 @@ pub(super) struct ActionMap {
 
 impl ActionMap {
     /// The map of `mode` with `options` for the nominal airframe `params` under rotational
-    /// model `model`.
+    /// model `model`, physics step `physics_dt` (s).
     pub(super) fn new(
         mode: ActionMode,
         options: &ActionOptions,
         params: &QuadParams,
         model: Model,
+        physics_dt: f64,
     ) -> Self {
         let alloc = Allocator::new(params);
         let scale = match mode {
@@ -184,7 +219,7 @@ impl ActionMap {
             hover_thrust: params.hover_thrust(),
             max_thrust: alloc.max_thrust(),
             scale,
-            rates: RateController::new(params, options, model),
+            rates: RateController::new(params, options, model, physics_dt),
             alloc,
         }
     }
@@ -220,7 +255,8 @@ impl ActionMap {
     /// lane-major mapped actions `x` (after the delay line): motor commands as they are in
     /// the default modes, or setpoints of this map's mode. In `ctbr` mode the rate loop
     /// also steps the block's `substeps` physics steps, since it sets the commands at every
-    /// one of them; the caller then steps only the other modes.
+    /// one of them, and carries each lane's integrated rate error in `integral` (rad); the
+    /// caller then steps only the other modes.
     #[inline(always)]
     pub(super) fn command_block(
         &self,
@@ -229,15 +265,23 @@ impl ActionMap {
         x: &[[f64; LANES]; 4],
         lanes: usize,
         substeps: usize,
+        integral: &mut [[f64; 3]; LANES],
     ) {
         match self.mode {
             ActionMode::Normalized | ActionMode::RadS => batch.set_command_block(b, x, lanes),
             ActionMode::ThrustTorque => {
                 thrust_torque::command_block(&self.alloc, batch, b, x, lanes)
             }
-            ActionMode::Ctbr => {
-                ctbr::fly_block(&self.rates, &self.alloc, batch, b, x, lanes, substeps)
-            }
+            ActionMode::Ctbr => ctbr::fly_block(
+                &self.rates,
+                &self.alloc,
+                batch,
+                b,
+                x,
+                lanes,
+                substeps,
+                integral,
+            ),
         }
     }
 }

@@ -85,7 +85,8 @@ impl Ctx<'_> {
             };
             self.wind.advance_gust(&mut slot.gust, &mut slot.rng, t);
             let w = self.wind.velocity(slot.wind_mean, slot.gust, t);
-            force.copy_from_slice(&self.wind.force(slot.weight, w, v));
+            let p = slot.params.as_deref().unwrap_or(self.base);
+            force.copy_from_slice(&self.wind.force(p.mass * p.gravity, w, v));
         }
     }
 
@@ -126,9 +127,26 @@ impl Ctx<'_> {
                 cmd[q][l] = c[q];
             }
         }
+        let mut integral = [[0.0; 3]; LANES];
+        for (z, slot) in integral.iter_mut().zip(block.iter()) {
+            if let Some(s) = slot.rate_integral.as_deref() {
+                *z = *s;
+            }
+        }
         // Finite: mapped from the checked actions (`Ctx::pre`).
-        self.action
-            .command_block(batch, b, &cmd, block.len(), self.cfg.substeps);
+        self.action.command_block(
+            batch,
+            b,
+            &cmd,
+            block.len(),
+            self.cfg.substeps,
+            &mut integral,
+        );
+        for (z, slot) in integral.iter().zip(block.iter_mut()) {
+            if let Some(s) = slot.rate_integral.as_deref_mut() {
+                *s = *z;
+            }
+        }
         Ok(())
     }
 
