@@ -131,14 +131,15 @@ class QuadEnv(gym.Env[np.ndarray, np.ndarray]):
     ``quad_gym.sb3.QuadVecEnv``) takes the same keyword arguments: the core's config
     keys (docs/env-core.md: ``task``, ``params``, ``model``, ``integrator``,
     ``control_hz``, ``substeps``, ``max_episode_steps``, ``action_mode``,
-    ``max_body_rate``, ``rate_gain``, ``max_torque``, ``target``,
+    ``max_body_rate``, ``rate_gain``, ``max_torque``, ``heading_gain``,
+    ``heading_target``, ``rate_integral_gain``, ``target``,
     ``init_*``, ``waypoints``, ``num_waypoints``, ``waypoint_range``,
     ``waypoint_radius``, ``success_radius``, ``trajectory``, ``trajectory_period``,
     ``trajectory_size``, ``lookahead``, ``track_success_rms``, ``reward``, ``max_tilt_deg``,
     ``max_distance``, ``ground``, ``domain_randomization``, ``motor_time_constant``,
     ``motor_scale``, ``action_params``, ``wind_speed``, ``gust_std``, ``gust_tau``,
     ``wind_coefficient``, ``wind_schedule``, ``gust_bursts``, ``obs_noise``, ``action_delay``,
-    ``obs_delay``, ``battery_charge``)
+    ``setpoint_delay``, ``obs_delay``, ``battery_charge``)
     plus ``num_threads`` (core worker threads, None = all cores) and ``render_mode``
     (None, ``"rgb_array"`` or ``"human"``). An unknown name raises ``TypeError`` naming
     it; a bad value raises ``ValueError``. ``step`` before the first ``reset`` raises

@@ -246,6 +246,23 @@ def test_config_reports_the_options():
         ),
         ({"rate_integral_gain": 25.0}, ValueError, r"rate_integral_gain: .*action_mode='ctbr'"),
         (
+            {"action_mode": "ctbr", "setpoint_delay": 6},
+            ValueError,
+            r"setpoint_delay: expected .*substeps = 5 \(a longer latency is action_delay's",
+        ),
+        (
+            {"action_mode": "ctbr", "setpoint_delay": (3, 1)},
+            ValueError,
+            r"setpoint_delay: .*\(3, 1\)",
+        ),
+        ({"setpoint_delay": 2}, ValueError, r"setpoint_delay: .*action_mode='ctbr'"),
+        (
+            {"action_mode": "ctbr", "setpoint_delay": (1, 2, 3)},
+            ValueError,
+            "setpoint_delay: expected a",
+        ),
+        ({"action_mode": "ctbr", "setpoint_delay": 1.5}, TypeError, "setpoint_delay"),
+        (
             {"action_mode": "ctbr", "rate_integral_gain": "high"},
             TypeError,
             "rate_integral_gain",
@@ -370,3 +387,32 @@ def test_rate_integral_config_round_trips():
     again = QuadVectorEnv(1, **{k: v for k, v in env.core.config.items() if k != "params"})
     assert again.core.config == env.core.config
     assert QuadVectorEnv(1).core.config["rate_integral_gain"] == (0.0, 0.0, 0.0)
+
+
+def test_setpoint_delay_holds_the_last_setpoint_for_its_physics_steps():
+    """ctbr with `setpoint_delay` d: a roll-rate step reaches the rate loop d physics steps
+    into the env step, so after one step the roll rate is that of the undelayed loop after
+    `substeps - d` physics steps (each a factor 1 - k dt closer to the command)."""
+    rates = {}
+    for d in (0, 2, 5):
+        env = QuadVectorEnv(
+            1,
+            action_mode="ctbr",
+            setpoint_delay=d,
+            control_hz=100.0,
+            substeps=5,
+            init_pos_range=0.0,
+            init_vel_range=0.0,
+            init_rate_range=0.0,
+            init_tilt_deg=0.0,
+        )
+        env.reset(seed=0)
+        env.step(np.array([[0.0, 0.5, 0.0, 0.0]], np.float32))
+        rates[d] = env.core.get_state()["body_rates"][0, 0]
+        assert env.core.config["setpoint_delay"] == d
+    target, k, dt = 0.5 * 6.0, 20.0, 1.0 / 500.0
+    for d, w in rates.items():
+        assert w == pytest.approx(target * (1 - (1 - k * dt) ** (5 - d)), rel=1e-9)
+    assert rates[5] == 0.0
+    ranged = QuadVectorEnv(1, action_mode="ctbr", setpoint_delay=(1, 4)).core.config
+    assert ranged["setpoint_delay"] == (1, 4)

@@ -677,6 +677,8 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
 
     policy = load_policy(MODELS / "hover_ctbr")
     assert policy.action_mode == "ctbr"
+    # Flown with the rate loop it was trained behind, integral included.
+    assert tuple(policy.action_config["rate_integral_gain"]) == (25.0, 25.0, 6.25)
     rates = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
     assert rates["nominal"] >= 0.995 and rates["wind2"] >= 0.995, rates
     groups = AIRFRAME_SCENARIOS["hover"]["wind 2 m/s"]
@@ -689,17 +691,23 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
 @pytest.mark.parametrize(
     "scenario,floor",
     [
-        ("wind 4.5 m/s", 0.94),
+        ("wind 4.5 m/s", 0.84),
         ("wind step 0 -> 4 m/s at 2 s", 0.94),
-        ("wind 2 + gusts 0.8", 0.80),
+        ("wind 2 + gusts 0.8", 0.85),
         ("motor lag 60 ms", 0.95),
+        ("motor lag 80 ms", 0.85),
+        ("one rotor 15% weaker", 0.97),
+        ("latency 40 ms + noise", 0.58),
+        ("sensor latency 40 ms", 0.50),
     ],
 )
 def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, floor):
     """models/hover_ctbr (trained in steady wind to 6 m/s with an error integral that can
-    grow to what it needs) on the robustness suite's cases where the geometric controller
-    holds or loses (results/robustness/robustness.md, 1000 episodes): 200 episodes each, seed
-    40000, success at its measured level within sampling slack; no crash."""
+    grow to what it needs, behind a proportional-integral rate loop) on the robustness
+    suite's cases where the geometric controller holds or loses
+    (results/robustness/robustness.md, 1000 episodes): 200 episodes each, seed 40000, success
+    at its measured level within sampling slack; no crash. With the proportional rate loop
+    alone the weak rotor left a steady 7-11 cm offset in every episode."""
     from train.robust import ROBUST_SCENARIOS
 
     policy = load_policy(MODELS / "hover_ctbr")

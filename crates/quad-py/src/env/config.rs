@@ -304,7 +304,11 @@ pub(super) fn parse_config(
                 }
             }
             "action_delay" => {
-                (cfg.action_delay_min, cfg.action_delay) = delay_range(py, v)?;
+                (cfg.action_delay_min, cfg.action_delay) = delay_range(py, "action_delay", v)?;
+            }
+            "setpoint_delay" => {
+                (cfg.setpoint_delay_min, cfg.setpoint_delay) =
+                    delay_range(py, "setpoint_delay", v)?;
             }
             "obs_delay" => cfg.obs_delay = integer(py, "obs_delay", v, 0)? as usize,
             "battery_charge" => {
@@ -434,6 +438,10 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
         }
         d.set_item("obs_noise", r)?;
     }
+    match c.setpoint_delay_min {
+        Some(lo) => d.set_item("setpoint_delay", PyTuple::new(py, [lo, c.setpoint_delay])?)?,
+        None => d.set_item("setpoint_delay", c.setpoint_delay)?,
+    }
     match c.action_delay_min {
         Some(lo) => d.set_item("action_delay", PyTuple::new(py, [lo, c.action_delay])?)?,
         None => d.set_item("action_delay", c.action_delay)?,
@@ -469,10 +477,13 @@ fn set_range(d: &Bound<'_, PyDict>, key: &str, [lo, hi]: [f64; 2]) -> PyResult<(
     }
 }
 
-/// Key `action_delay`: a number of steps, or a `(lo, hi)` range of them drawn per episode
-/// (returned as `(Some(lo), hi)`).
-fn delay_range(py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<(Option<usize>, usize)> {
-    let key = "action_delay";
+/// Key `key` (`action_delay`, `setpoint_delay`): a number of steps, or a `(lo, hi)` range of
+/// them drawn per episode (returned as `(Some(lo), hi)`).
+fn delay_range(
+    py: Python<'_>,
+    key: &str,
+    v: &Bound<'_, PyAny>,
+) -> PyResult<(Option<usize>, usize)> {
     if v.is_instance_of::<PyTuple>() || v.is_instance_of::<PyList>() {
         let items: Vec<Bound<'_, PyAny>> = v.try_iter()?.collect::<PyResult<_>>()?;
         if items.len() != 2 {

@@ -118,6 +118,13 @@ pub struct EnvConfig {
     /// `Some(lo)`: each episode draws its action delay uniformly from `lo..=action_delay`
     /// (the Python key `action_delay` as a `(lo, hi)` range); `None`: always `action_delay`.
     pub action_delay_min: Option<usize>,
+    /// Action mode ctbr: each env step's setpoint reaches the rate loop this many physics
+    /// steps into the step (the previous setpoint until then); with `setpoint_delay_min`
+    /// the largest. At most `substeps`.
+    pub setpoint_delay: usize,
+    /// `Some(lo)`: each episode draws its setpoint delay uniformly from
+    /// `lo..=setpoint_delay` (the Python key as a `(lo, hi)` range), after every other draw.
+    pub setpoint_delay_min: Option<usize>,
     /// Sensor latency: the measured part of each observation (all but the previous action)
     /// is the one made this many env steps earlier, the episode's first before its start.
     pub obs_delay: usize,
@@ -168,6 +175,8 @@ impl Default for EnvConfig {
             obs_noise: ObsNoise::default(),
             action_delay: 0,
             action_delay_min: None,
+            setpoint_delay: 0,
+            setpoint_delay_min: None,
             obs_delay: 0,
             battery_charge: [1.0, 1.0],
         }
@@ -190,7 +199,7 @@ pub const MAX_DELAYED_ROWS: usize = 1 << 23;
 
 impl EnvConfig {
     /// Every config key, as in the Python dict.
-    pub const KEYS: [&'static str; 54] = [
+    pub const KEYS: [&'static str; 55] = [
         "task",
         "params",
         "model",
@@ -243,6 +252,7 @@ impl EnvConfig {
         "gust_bursts",
         "obs_noise",
         "action_delay",
+        "setpoint_delay",
         "obs_delay",
         "battery_charge",
     ];
@@ -260,15 +270,48 @@ impl EnvConfig {
         1.0 / self.control_hz
     }
 
-    /// True when ctbr's rate loop integrates (`rate_integral_gain`), so that each instance
-    /// keeps its integral.
-    pub fn rate_integral(&self) -> bool {
+    /// True when ctbr's rate loop keeps state per instance between env steps: an integral
+    /// (`rate_integral_gain`) or a held setpoint (`setpoint_delay`).
+    pub fn loop_state(&self) -> bool {
         self.action_mode == ActionMode::Ctbr
-            && self
+            && (self
                 .action_options
                 .rate_integral_gain
                 .iter()
                 .any(|&k| k > 0.0)
+                || self.setpoint_delay > 0)
+    }
+
+    fn check_setpoint_delay(&self) -> Result<()> {
+        let hi = self.setpoint_delay;
+        let lo = self.setpoint_delay_min.unwrap_or(hi);
+        let got = match self.setpoint_delay_min {
+            Some(lo) => format!("({lo}, {hi})"),
+            None => hi.to_string(),
+        };
+        if lo > hi || hi > self.substeps {
+            return Err(invalid(
+                "setpoint_delay",
+                &format!(
+                    "a number of physics steps or a range (lo, hi) with 0 <= lo <= hi <= substeps \
+                     = {} (a longer latency is action_delay's, in env steps)",
+                    self.substeps
+                ),
+                got,
+            ));
+        }
+        if hi > 0 && self.action_mode != ActionMode::Ctbr {
+            return Err(invalid(
+                "setpoint_delay",
+                &format!(
+                    "0 in action_mode '{}': the delay is the ctbr rate loop's; set \
+                     action_mode='ctbr', or use action_delay (env steps)",
+                    self.action_mode.name()
+                ),
+                got,
+            ));
+        }
+        Ok(())
     }
 
     /// Physics step, s.
@@ -481,6 +524,7 @@ impl EnvConfig {
                 ));
             }
         }
+        self.check_setpoint_delay()?;
         let [lo, hi] = self.battery_charge;
         if !(0.0 <= lo && lo <= hi && hi <= 1.0) {
             return Err(invalid(

@@ -197,7 +197,7 @@ impl VecEnvCore {
                 ring,
                 waypoints,
                 delay_line,
-                config.rate_integral(),
+                config.loop_state(),
             ));
         }
         // Noisy or delayed observations cannot be recomputed from the state.
@@ -235,7 +235,7 @@ impl VecEnvCore {
     }
 
     /// Bytes `num_envs` instances of `config` take in the core (state, slots, delay lines of
-    /// commands and observations, drawn waypoints, randomized airframes, rate-loop integrals,
+    /// commands and observations, drawn waypoints, randomized airframes, rate-loop states,
     /// kept observations),
     /// or an error naming
     /// `num_envs` when that does not fit in the address space.
@@ -257,8 +257,8 @@ impl VecEnvCore {
         if config.obs_delay > 0 {
             per += latency::ObsDelay::bytes(config.obs_delay, obs_dim);
         }
-        if config.rate_integral() {
-            per += std::mem::size_of::<[f64; 3]>();
+        if config.loop_state() {
+            per += std::mem::size_of::<action::LoopState>();
         }
         if config.obs_noise.enabled() || config.obs_delay > 0 || autoreset == AutoReset::SameStep {
             per += obs_row;

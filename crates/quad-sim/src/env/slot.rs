@@ -3,7 +3,7 @@
 //! observing and autoresetting after it (those two in `slot/step.rs`). Nothing here touches
 //! another instance.
 
-use super::action::ActionMap;
+use super::action::{ActionMap, LoopState};
 use super::config::{ActionMode, AutoReset, EnvConfig};
 use super::disturbance::{randomize_params, Noise, Wind};
 use super::info::SlotInfo;
@@ -64,22 +64,22 @@ pub(super) struct Slot {
     pub(super) params: Option<Box<QuadParams>>,
     /// The delay line of observations under `obs_delay` (None without).
     pub(super) obs_delay: Option<Box<ObsDelay>>,
-    /// Action mode ctbr with `rate_integral_gain`: the rate loop's integrated rate error
-    /// per body axis, rad (None without).
-    pub(super) rate_integral: Option<Box<[f64; 3]>>,
+    /// Action mode ctbr with `rate_integral_gain` or `setpoint_delay`: the rate loop's state
+    /// between steps (None without).
+    pub(super) rate_loop: Option<Box<LoopState>>,
 }
 
 impl Slot {
     /// A fresh slot drawing from `rng`, for airframe `base`, with its motor-command delay
     /// line `ring`, its (empty) waypoint list, its observation delay line and, when
-    /// `rate_integral`, room for the rate loop's integral.
+    /// `rate_loop`, room for the rate loop's state.
     pub(super) fn new(
         rng: EnvRng,
         base: &QuadParams,
         ring: Vec<[f64; 4]>,
         waypoints: Vec<[f64; 3]>,
         obs_delay: Option<Box<ObsDelay>>,
-        rate_integral: bool,
+        rate_loop: bool,
     ) -> Self {
         Self {
             rng,
@@ -103,7 +103,7 @@ impl Slot {
             waypoints,
             params: None,
             obs_delay,
-            rate_integral: rate_integral.then(|| Box::new([0.0; 3])),
+            rate_loop: rate_loop.then(|| Box::new(LoopState::start([0.0; 4], 0))),
         }
     }
 }
@@ -186,9 +186,6 @@ impl Ctx<'_> {
         slot.ended = false;
         slot.a_cur = [0.0; 4];
         slot.a_prev = [0.0; 4];
-        if let Some(z) = slot.rate_integral.as_deref_mut() {
-            *z = [0.0; 3];
-        }
         // Before the episode the policy "sent" the hover action, mapped as any action is: in
         // rad_s mode the nominal airframe's hover speeds, which reveal nothing of a
         // randomised airframe; in normalized mode 0, this airframe's own hover speeds.
@@ -209,6 +206,15 @@ impl Ctx<'_> {
         }
         slot.ring.fill(sent);
         slot.head = 0;
+        if let Some(st) = slot.rate_loop.as_deref_mut() {
+            // Drawn last, so that a range leaves every other draw as it was.
+            let hi = self.cfg.setpoint_delay;
+            let delay = match self.cfg.setpoint_delay_min.filter(|&lo| lo < hi) {
+                Some(lo) => integer(&mut slot.rng, lo, hi),
+                None => hi,
+            };
+            *st = LoopState::start(sent, delay as u16);
+        }
         start
     }
 

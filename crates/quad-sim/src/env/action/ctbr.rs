@@ -20,6 +20,11 @@
 //! `|k_i z|` is clamped to `k max_body_rate` (what a full-scale rate error asks for), so
 //! that saturated motors do not wind the integral up.
 //!
+//! With `setpoint_delay` (an env option, not the controller's) each env step's setpoint
+//! reaches the loop `d` physics steps into the step: the first `d` physics steps still fly
+//! the previous step's setpoint, as a link with latency `d * physics_dt` below one env step
+//! delivers it. Each instance keeps its held setpoint and its integral in a [`LoopState`].
+//!
 //! With `heading_gain = k_psi > 0` a heading loop sets the yaw-rate command instead of the
 //! action, `k_psi wrap(psi_t - psi)` clipped to `max_body_rate[2]`, at the same physics rate:
 //! a policy that cannot see its heading then cannot fight the loop, and turning about `b3`
@@ -31,6 +36,28 @@ use crate::batch::QuadBatch;
 use crate::dynamics::Model;
 use crate::lanes::LANES;
 use crate::params::QuadParams;
+
+/// Per-instance state of the rate loop, kept between env steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(in crate::env) struct LoopState {
+    /// Integrated rate error per body axis, rad (`rate_integral_gain`).
+    pub(in crate::env) integral: [f64; 3],
+    /// The setpoint in effect (thrust N, body rates rad/s) until this step's one arrives.
+    pub(in crate::env) held: [f64; 4],
+    /// Physics steps into each env step before the new setpoint arrives.
+    pub(in crate::env) delay: u16,
+}
+
+impl LoopState {
+    /// An episode's start: no integral, the setpoint `held` in effect, arriving after `delay`.
+    pub(in crate::env) fn start(held: [f64; 4], delay: u16) -> Self {
+        Self {
+            integral: [0.0; 3],
+            held,
+            delay,
+        }
+    }
+}
 
 /// The rate loop's constants.
 #[derive(Debug, Clone, PartialEq)]
@@ -127,7 +154,8 @@ impl RateController {
 /// Steps block `b` of `batch` by `substeps` physics steps, its first `lanes` instances
 /// flying the lane-major setpoints `sp` (thrust N in `sp[0]`, body rates rad/s in
 /// `sp[1..4]`) with the rate loop setting their commands before each step; padding lanes
-/// keep their held commands; `integral` holds each lane's integrated rate error (rad).
+/// keep their held commands. `state` holds each lane's integral and, for the first
+/// `delay` physics steps, the setpoint still in effect, which becomes `sp` at the end.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn fly_block(
     ctl: &RateController,
@@ -137,18 +165,24 @@ pub(super) fn fly_block(
     sp: &[[f64; LANES]; 4],
     lanes: usize,
     substeps: usize,
-    integral: &mut [[f64; 3]; LANES],
+    state: &mut [LoopState; LANES],
 ) {
     let mut wrench = [[0.0; LANES]; 4];
-    wrench[0] = sp[0];
     let mut cmd = [[0.0; LANES]; 4];
-    for _ in 0..substeps {
-        let state = batch.state_block(b);
-        let (w, r) = (state.w, state.r);
+    for k in 0..substeps {
+        let s = batch.state_block(b);
+        let (w, r) = (s.w, s.r);
         for l in 0..lanes {
+            let st = &mut state[l];
+            let now: [f64; 4] = if k < st.delay as usize {
+                st.held
+            } else {
+                std::array::from_fn(|c| sp[c][l])
+            };
             let rates = [w[l], w[LANES + l], w[2 * LANES + l]];
-            let yaw = ctl.yaw_rate(sp[3][l], r[l], r[3 * LANES + l]);
-            let tau = ctl.torque(rates, [sp[1][l], sp[2][l], yaw], &mut integral[l]);
+            let yaw = ctl.yaw_rate(now[3], r[l], r[3 * LANES + l]);
+            let tau = ctl.torque(rates, [now[1], now[2], yaw], &mut st.integral);
+            wrench[0][l] = now[0];
             for c in 0..3 {
                 wrench[c + 1][l] = tau[c];
             }
@@ -156,6 +190,9 @@ pub(super) fn fly_block(
         alloc.speeds_block(&wrench, lanes, &mut cmd);
         batch.set_command_block(b, &cmd, lanes);
         batch.step_block(b, 1);
+    }
+    for (l, st) in state.iter_mut().enumerate().take(lanes) {
+        st.held = std::array::from_fn(|c| sp[c][l]);
     }
 }
 

@@ -14,6 +14,7 @@
 
 pub(crate) mod allocate;
 mod ctbr;
+pub(super) use ctbr::LoopState;
 mod thrust_torque;
 
 use super::settings::ActionMode;
@@ -255,8 +256,8 @@ impl ActionMap {
     /// lane-major mapped actions `x` (after the delay line): motor commands as they are in
     /// the default modes, or setpoints of this map's mode. In `ctbr` mode the rate loop
     /// also steps the block's `substeps` physics steps, since it sets the commands at every
-    /// one of them, and carries each lane's integrated rate error in `integral` (rad); the
-    /// caller then steps only the other modes.
+    /// one of them, with each lane's [`LoopState`] in `state`; the caller then steps only the
+    /// other modes.
     #[inline(always)]
     pub(super) fn command_block(
         &self,
@@ -265,7 +266,7 @@ impl ActionMap {
         x: &[[f64; LANES]; 4],
         lanes: usize,
         substeps: usize,
-        integral: &mut [[f64; 3]; LANES],
+        state: &mut [LoopState; LANES],
     ) {
         match self.mode {
             ActionMode::Normalized | ActionMode::RadS => batch.set_command_block(b, x, lanes),
@@ -280,7 +281,7 @@ impl ActionMap {
                 x,
                 lanes,
                 substeps,
-                integral,
+                state,
             ),
         }
     }

@@ -6,6 +6,7 @@
 use super::{waypoints, Ctx, Slot};
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
+use crate::env::action::LoopState;
 use crate::env::config::{ActionMode, AutoReset};
 use crate::env::disturbance::delay;
 use crate::env::info::SlotInfo;
@@ -127,24 +128,18 @@ impl Ctx<'_> {
                 cmd[q][l] = c[q];
             }
         }
-        let mut integral = [[0.0; 3]; LANES];
-        for (z, slot) in integral.iter_mut().zip(block.iter()) {
-            if let Some(s) = slot.rate_integral.as_deref() {
-                *z = *s;
+        let mut state = [LoopState::start([0.0; 4], 0); LANES];
+        for (st, slot) in state.iter_mut().zip(block.iter()) {
+            if let Some(s) = slot.rate_loop.as_deref() {
+                *st = *s;
             }
         }
         // Finite: mapped from the checked actions (`Ctx::pre`).
-        self.action.command_block(
-            batch,
-            b,
-            &cmd,
-            block.len(),
-            self.cfg.substeps,
-            &mut integral,
-        );
-        for (z, slot) in integral.iter().zip(block.iter_mut()) {
-            if let Some(s) = slot.rate_integral.as_deref_mut() {
-                *s = *z;
+        self.action
+            .command_block(batch, b, &cmd, block.len(), self.cfg.substeps, &mut state);
+        for (st, slot) in state.iter().zip(block.iter_mut()) {
+            if let Some(s) = slot.rate_loop.as_deref_mut() {
+                *s = *st;
             }
         }
         Ok(())

@@ -1,6 +1,8 @@
-//! Action mode `ctbr` with the rate loop's integral (`rate_integral_gain`): its step
+//! Action mode `ctbr`'s rate-loop state: the integral (`rate_integral_gain`: its step
 //! response against the closed form, a weak rotor cancelled, the integral reset with each
-//! episode, independence of batch size and threads, config errors.
+//! episode) and the setpoint latency within a step (`setpoint_delay`: the same physics as a
+//! finer control step switching late, its draws per episode); independence of batch size and
+//! threads; config errors.
 
 mod common;
 
@@ -146,6 +148,8 @@ fn results_do_not_depend_on_batch_size_or_threads() {
         action_mode: ActionMode::Ctbr,
         wind_speed: [0.0, 2.0],
         motor_scale: Some([0.9, 1.0, 1.0, 1.0]),
+        setpoint_delay: 5,
+        setpoint_delay_min: Some(0),
         // Short episodes, so that autoresets clear integrals mid-run.
         max_episode_steps: Some(7),
         action_options: ActionOptions {
@@ -217,5 +221,118 @@ fn bad_integral_gains_name_their_key_and_fix() {
             "{e}"
         );
         assert!(err([0.0; 3], mode).is_ok());
+    }
+}
+
+/// Body rates and positions after each env step of a ctbr env at `control_hz` with
+/// `substeps`, flying `actions` (one per env step), with `setpoint_delay` `d`.
+fn flight(control_hz: f64, substeps: usize, d: usize, actions: &[[f32; 4]]) -> Vec<[f64; 6]> {
+    let cfg = exact_start(EnvConfig {
+        action_mode: ActionMode::Ctbr,
+        control_hz,
+        substeps,
+        setpoint_delay: d,
+        max_episode_steps: Some(0),
+        action_options: ActionOptions {
+            rate_integral_gain: [100.0, 100.0, 25.0],
+            ..ActionOptions::default()
+        },
+        ..EnvConfig::default()
+    });
+    let mut env = Env::new(cfg, 1, AutoReset::Disabled, 1);
+    env.reset(0);
+    actions
+        .iter()
+        .map(|&a| {
+            env.step_all(a);
+            let s = env.core.state(0);
+            [s.w[0], s.w[1], s.w[2], s.p[0], s.p[1], s.p[2]]
+        })
+        .collect()
+}
+
+#[test]
+fn setpoint_delay_is_a_late_switch_at_the_physics_rate() {
+    // At 100 Hz with 10 substeps and a delay of 4, each setpoint flies physics steps
+    // 10 k + 4 .. 10 k + 13: what a 1 kHz env does with the same setpoints switched 4
+    // steps late, bit for bit.
+    let (substeps, d) = (10, 4);
+    let coarse: Vec<[f32; 4]> = (0..40).map(|t| action(0, t)).collect();
+    let mut fine = vec![[0.0f32; 4]; d];
+    for a in &coarse {
+        fine.extend(std::iter::repeat_n(*a, substeps));
+    }
+    fine.truncate(coarse.len() * substeps);
+    let late = flight(100.0, substeps, d, &coarse);
+    let reference = flight(1000.0, 1, 0, &fine);
+    for (k, row) in late.iter().enumerate() {
+        assert_eq!(*row, reference[(k + 1) * substeps - 1], "env step {k}");
+    }
+    // And it is a delay: without one the trajectory differs.
+    assert_ne!(flight(100.0, substeps, 0, &coarse), late);
+}
+
+#[test]
+fn setpoint_delay_ranges_are_drawn_per_episode_after_every_other_draw() {
+    let base = EnvConfig {
+        action_mode: ActionMode::Ctbr,
+        wind_speed: [0.0, 3.0],
+        action_delay: 2,
+        action_delay_min: Some(0),
+        ..EnvConfig::default()
+    };
+    let ranged = EnvConfig {
+        setpoint_delay: 5,
+        setpoint_delay_min: Some(0),
+        ..base.clone()
+    };
+    let n = 64;
+    let mut a = Env::new(base, n, AutoReset::NextStep, 1);
+    let mut b = Env::new(ranged.clone(), n, AutoReset::NextStep, 1);
+    a.reset(11);
+    b.reset(11);
+    // The start states (and everything drawn before them) are the same.
+    assert_eq!(a.obs, b.obs);
+    for i in 0..n {
+        assert_eq!(a.core.state(i), b.core.state(i), "instance {i}");
+    }
+    // From rest, a roll-rate step's response after one env step tells the delay apart:
+    // six values for the six delays 0..=5.
+    let mut c = Env::new(exact_start(ranged), n, AutoReset::NextStep, 1);
+    c.reset(11);
+    c.step_all([0.0, 0.5, 0.0, 0.0]);
+    let mut rolls: Vec<f64> = (0..n).map(|i| c.core.state(i).w[0]).collect();
+    rolls.sort_by(f64::total_cmp);
+    rolls.dedup();
+    assert_eq!(rolls.len(), 6, "{rolls:?}");
+}
+
+#[test]
+fn bad_setpoint_delays_name_their_key_and_fix() {
+    let err = |mode: ActionMode, d: usize, lo: Option<usize>| {
+        EnvConfig {
+            action_mode: mode,
+            setpoint_delay: d,
+            setpoint_delay_min: lo,
+            ..EnvConfig::default()
+        }
+        .validate()
+        .map_err(|e| e.to_string())
+    };
+    let subs = EnvConfig::default().substeps;
+    assert!(err(ActionMode::Ctbr, subs, None).is_ok());
+    let e = err(ActionMode::Ctbr, subs + 1, None).unwrap_err();
+    assert!(
+        e.starts_with("setpoint_delay: expected a number of physics steps")
+            && e.contains(&format!("substeps = {subs}"))
+            && e.contains("action_delay"),
+        "{e}"
+    );
+    let e = err(ActionMode::Ctbr, 2, Some(3)).unwrap_err();
+    assert!(e.contains("got (3, 2)"), "{e}");
+    for mode in [ActionMode::Normalized, ActionMode::RadS, ActionMode::ThrustTorque] {
+        let e = err(mode, 1, None).unwrap_err();
+        assert!(e.contains("action_mode='ctbr'"), "{e}");
+        assert!(err(mode, 0, Some(0)).is_ok());
     }
 }
