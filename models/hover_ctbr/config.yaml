@@ -21,6 +21,10 @@ env:
   max_episode_steps: 200
   action_mode: ctbr
   heading_gain: 1.0
+  rate_integral_gain:
+  - 25.0
+  - 25.0
+  - 6.25
 nominal_actions: false
 acceleration: measured
 heading_frame: true
@@ -73,8 +77,8 @@ run:
     env_threads: null
     checkpoint_every: null
     stop_on_criterion: false
-    progress_bar: true
-    tensorboard: true
+    progress_bar: false
+    tensorboard: false
     verbose: 1
     overrides: {}
     init: null
@@ -84,2056 +88,2047 @@ run:
   trainer: fast
   learner: native
   env_steps: 6012928
-  wall_seconds: 131.61
-  env_steps_per_second: 45685.8
-  rollout_seconds: 24.31
-  update_seconds: 71.98
+  wall_seconds: 180.93
+  env_steps_per_second: 33233.0
+  rollout_seconds: 23.37
+  update_seconds: 86.18
   history:
   - steps: 16384
     learning_rate: 0.0004986619460396469
-    ep_rew_mean: -22.2685
-    ep_len_mean: 34.19
+    ep_rew_mean: -22.6825
+    ep_len_mean: 34.43
     success_rate: 0.0
   - steps: 32768
     learning_rate: 0.000497323926538229
-    ep_rew_mean: -23.1469
-    ep_len_mean: 37.98
+    ep_rew_mean: -23.5314
+    ep_len_mean: 36.96
     success_rate: 0.0
   - steps: 49152
     learning_rate: 0.0004959859070368111
-    ep_rew_mean: -23.4092
-    ep_len_mean: 40.0
+    ep_rew_mean: -23.2742
+    ep_len_mean: 39.3
     success_rate: 0.0
   - steps: 65536
     learning_rate: 0.0004946478875353932
-    ep_rew_mean: -26.0038
-    ep_len_mean: 42.05
+    ep_rew_mean: -27.9021
+    ep_len_mean: 42.28
     success_rate: 0.0
   - steps: 81920
     learning_rate: 0.0004933098680339754
-    ep_rew_mean: -27.9975
-    ep_len_mean: 44.24
+    ep_rew_mean: -30.999
+    ep_len_mean: 43.72
     success_rate: 0.0
   - steps: 98304
     learning_rate: 0.0004919718485325575
-    ep_rew_mean: -30.2547
-    ep_len_mean: 46.68
+    ep_rew_mean: -31.2144
+    ep_len_mean: 45.87
     success_rate: 0.0
   - steps: 114688
     learning_rate: 0.0004906338290311396
-    ep_rew_mean: -30.5771
-    ep_len_mean: 48.24
+    ep_rew_mean: -30.6909
+    ep_len_mean: 45.92
     success_rate: 0.0
   - steps: 131072
     learning_rate: 0.0004892958095297217
-    ep_rew_mean: -35.002
-    ep_len_mean: 51.52
+    ep_rew_mean: -33.816
+    ep_len_mean: 49.23
     success_rate: 0.0
   - steps: 147456
     learning_rate: 0.0004879577609244734
-    ep_rew_mean: -32.8813
-    ep_len_mean: 52.64
+    ep_rew_mean: -34.3764
+    ep_len_mean: 50.05
     success_rate: 0.0
   - steps: 163840
     learning_rate: 0.00048661974142305553
-    ep_rew_mean: -33.8629
-    ep_len_mean: 53.52
+    ep_rew_mean: -33.6382
+    ep_len_mean: 52.11
     success_rate: 0.0
   - steps: 180224
     learning_rate: 0.0004852816928178072
-    ep_rew_mean: -34.0276
-    ep_len_mean: 57.79
+    ep_rew_mean: -31.8512
+    ep_len_mean: 53.52
     success_rate: 0.0
   - steps: 196608
     learning_rate: 0.0004839436733163893
-    ep_rew_mean: -31.3262
-    ep_len_mean: 60.11
+    ep_rew_mean: -30.0939
+    ep_len_mean: 56.14
     success_rate: 0.0
   - steps: 212992
     learning_rate: 0.00048260565381497145
-    ep_rew_mean: -30.3828
-    ep_len_mean: 63.38
+    ep_rew_mean: -31.7046
+    ep_len_mean: 59.02
     success_rate: 0.0
   - steps: 229376
     learning_rate: 0.00048126763431355357
-    ep_rew_mean: -27.5079
-    ep_len_mean: 62.67
+    ep_rew_mean: -32.7251
+    ep_len_mean: 62.95
     success_rate: 0.0
   - steps: 245760
     learning_rate: 0.00047992958570830524
-    ep_rew_mean: -30.0771
-    ep_len_mean: 70.82
+    ep_rew_mean: -27.823
+    ep_len_mean: 65.88
     success_rate: 0.0
   - steps: 262144
     learning_rate: 0.00047859156620688736
-    ep_rew_mean: -27.1192
-    ep_len_mean: 78.0
+    ep_rew_mean: -26.8583
+    ep_len_mean: 70.05
     success_rate: 0.0
   - steps: 278528
     learning_rate: 0.0004772535467054695
-    ep_rew_mean: -22.0996
-    ep_len_mean: 78.39
+    ep_rew_mean: -26.5026
+    ep_len_mean: 79.02
     success_rate: 0.0
   - steps: 294912
     learning_rate: 0.0004759155272040516
-    ep_rew_mean: -17.0299
-    ep_len_mean: 86.12
+    ep_rew_mean: -23.5622
+    ep_len_mean: 81.6
     success_rate: 0.0
   - steps: 311296
     learning_rate: 0.00047457750770263374
-    ep_rew_mean: -13.716
-    ep_len_mean: 93.36
+    ep_rew_mean: -24.9086
+    ep_len_mean: 99.2
     success_rate: 0.0
   - steps: 327680
     learning_rate: 0.0004732394590973854
-    ep_rew_mean: -8.1411
-    ep_len_mean: 99.84
+    ep_rew_mean: -1.0546
+    ep_len_mean: 105.3
     success_rate: 0.0
   - steps: 344064
     learning_rate: 0.00047190143959596753
-    ep_rew_mean: 1.0251
-    ep_len_mean: 128.2
+    ep_rew_mean: 11.3245
+    ep_len_mean: 122.65
     success_rate: 0.0
   - steps: 360448
     learning_rate: 0.00047056342009454966
-    ep_rew_mean: 63.1106
-    ep_len_mean: 162.34
+    ep_rew_mean: 69.3679
+    ep_len_mean: 148.01
     success_rate: 0.0
   - steps: 376832
     learning_rate: 0.0004692254005931318
-    ep_rew_mean: 95.1338
-    ep_len_mean: 169.63
+    ep_rew_mean: 109.6613
+    ep_len_mean: 162.62
     success_rate: 0.0
   - steps: 393216
     learning_rate: 0.00046788735198788345
-    ep_rew_mean: 144.8936
-    ep_len_mean: 183.46
-    success_rate: 0.0108
+    ep_rew_mean: 167.2742
+    ep_len_mean: 185.07
+    success_rate: 0.011
   - steps: 409600
     learning_rate: 0.0004665493324864656
-    ep_rew_mean: 184.0065
-    ep_len_mean: 189.6
-    success_rate: 0.0
+    ep_rew_mean: 192.216
+    ep_len_mean: 186.93
+    success_rate: 0.0357
   - steps: 425984
     learning_rate: 0.0004652113129850477
-    ep_rew_mean: 225.5097
-    ep_len_mean: 195.89
-    success_rate: 0.0482
+    ep_rew_mean: 223.3805
+    ep_len_mean: 196.31
+    success_rate: 0.0256
   - steps: 442368
     learning_rate: 0.0004638732934836298
-    ep_rew_mean: 253.3895
-    ep_len_mean: 198.08
-    success_rate: 0.0345
+    ep_rew_mean: 257.7109
+    ep_len_mean: 199.62
+    success_rate: 0.0233
   - steps: 458752
     learning_rate: 0.0004625352448783815
-    ep_rew_mean: 266.5893
-    ep_len_mean: 198.49
-    success_rate: 0.0617
+    ep_rew_mean: 279.0149
+    ep_len_mean: 200.0
+    success_rate: 0.1807
   - steps: 475136
     learning_rate: 0.0004611972253769636
-    ep_rew_mean: 286.1576
+    ep_rew_mean: 289.3455
     ep_len_mean: 200.0
-    success_rate: 0.1899
+    success_rate: 0.1688
   - steps: 491520
     learning_rate: 0.00045985920587554574
-    ep_rew_mean: 290.2049
+    ep_rew_mean: 299.7687
     ep_len_mean: 200.0
-    success_rate: 0.1724
+    success_rate: 0.2069
   - steps: 507904
     learning_rate: 0.00045852118637412786
-    ep_rew_mean: 305.7962
+    ep_rew_mean: 307.2093
     ep_len_mean: 200.0
-    success_rate: 0.3704
+    success_rate: 0.2976
   - steps: 524288
     learning_rate: 0.00045718313776887953
-    ep_rew_mean: 310.6341
-    ep_len_mean: 198.11
-    success_rate: 0.4205
+    ep_rew_mean: 310.1704
+    ep_len_mean: 200.0
+    success_rate: 0.3766
   - steps: 540672
     learning_rate: 0.00045584511826746166
-    ep_rew_mean: 319.5885
-    ep_len_mean: 200.0
-    success_rate: 0.425
+    ep_rew_mean: 312.718
+    ep_len_mean: 197.95
+    success_rate: 0.4815
   - steps: 557056
     learning_rate: 0.0004545070987660438
-    ep_rew_mean: 317.4761
+    ep_rew_mean: 322.3012
     ep_len_mean: 200.0
-    success_rate: 0.5342
+    success_rate: 0.5056
   - steps: 573440
     learning_rate: 0.0004531690792646259
-    ep_rew_mean: 323.9458
+    ep_rew_mean: 324.0574
     ep_len_mean: 200.0
-    success_rate: 0.5955
+    success_rate: 0.5
   - steps: 589824
     learning_rate: 0.0004518310306593776
-    ep_rew_mean: 326.6346
+    ep_rew_mean: 330.2193
     ep_len_mean: 200.0
-    success_rate: 0.6627
+    success_rate: 0.6353
   - steps: 606208
     learning_rate: 0.0004504930111579597
-    ep_rew_mean: 328.8003
+    ep_rew_mean: 329.5518
     ep_len_mean: 200.0
     success_rate: 0.7308
   - steps: 622592
     learning_rate: 0.0004491549916565418
-    ep_rew_mean: 329.8577
+    ep_rew_mean: 330.9473
     ep_len_mean: 200.0
-    success_rate: 0.7857
+    success_rate: 0.7126
   - steps: 638976
     learning_rate: 0.00044781697215512395
-    ep_rew_mean: 333.0464
+    ep_rew_mean: 333.3043
     ep_len_mean: 200.0
-    success_rate: 0.8193
+    success_rate: 0.75
   - steps: 655360
     learning_rate: 0.0004464789235498756
-    ep_rew_mean: 336.6532
+    ep_rew_mean: 336.343
     ep_len_mean: 200.0
-    success_rate: 0.8395
+    success_rate: 0.8354
   - steps: 671744
     learning_rate: 0.00044514090404845774
-    ep_rew_mean: 332.95
+    ep_rew_mean: 334.8374
     ep_len_mean: 200.0
-    success_rate: 0.7952
+    success_rate: 0.7976
   - steps: 688128
     learning_rate: 0.00044380288454703987
-    ep_rew_mean: 334.814
+    ep_rew_mean: 335.8972
     ep_len_mean: 200.0
-    success_rate: 0.7647
+    success_rate: 0.809
   - steps: 704512
     learning_rate: 0.000442464865045622
-    ep_rew_mean: 338.096
+    ep_rew_mean: 338.4503
     ep_len_mean: 200.0
-    success_rate: 0.7733
+    success_rate: 0.8243
   - steps: 720896
     learning_rate: 0.00044112681644037366
-    ep_rew_mean: 334.9958
-    ep_len_mean: 198.1
-    success_rate: 0.7674
+    ep_rew_mean: 340.0014
+    ep_len_mean: 200.0
+    success_rate: 0.8642
   - steps: 737280
     learning_rate: 0.0004397887969389558
-    ep_rew_mean: 341.2471
+    ep_rew_mean: 340.2834
     ep_len_mean: 200.0
-    success_rate: 0.8205
+    success_rate: 0.8214
   - steps: 753664
     learning_rate: 0.0004384507774375379
-    ep_rew_mean: 341.3572
+    ep_rew_mean: 340.839
     ep_len_mean: 200.0
-    success_rate: 0.8506
+    success_rate: 0.8659
   - steps: 770048
     learning_rate: 0.00043711275793612003
-    ep_rew_mean: 343.2434
+    ep_rew_mean: 340.5173
     ep_len_mean: 200.0
-    success_rate: 0.8608
+    success_rate: 0.8395
   - steps: 786432
     learning_rate: 0.0004357747093308717
-    ep_rew_mean: 342.4334
-    ep_len_mean: 200.0
-    success_rate: 0.9383
-  - steps: 802816
-    learning_rate: 0.0004344366898294538
-    ep_rew_mean: 344.358
-    ep_len_mean: 200.0
-    success_rate: 0.8721
-  - steps: 819200
-    learning_rate: 0.00043309867032803595
-    ep_rew_mean: 344.074
-    ep_len_mean: 200.0
-    success_rate: 0.8919
-  - steps: 835584
-    learning_rate: 0.0004317606508266181
-    ep_rew_mean: 342.9772
-    ep_len_mean: 200.0
-    success_rate: 0.8795
-  - steps: 851968
-    learning_rate: 0.00043042260222136974
-    ep_rew_mean: 346.1986
-    ep_len_mean: 200.0
-    success_rate: 0.9419
-  - steps: 868352
-    learning_rate: 0.00042908458271995187
-    ep_rew_mean: 345.9966
-    ep_len_mean: 200.0
-    success_rate: 0.9367
-  - steps: 884736
-    learning_rate: 0.000427746563218534
-    ep_rew_mean: 347.0111
-    ep_len_mean: 200.0
-    success_rate: 0.9383
-  - steps: 901120
-    learning_rate: 0.0004264085437171161
-    ep_rew_mean: 347.0712
-    ep_len_mean: 200.0
-    success_rate: 0.9655
-  - steps: 917504
-    learning_rate: 0.0004250704951118678
-    ep_rew_mean: 348.3068
-    ep_len_mean: 200.0
-    success_rate: 0.9241
-  - steps: 933888
-    learning_rate: 0.0004237324756104499
-    ep_rew_mean: 346.1707
-    ep_len_mean: 200.0
-    success_rate: 0.8989
-  - steps: 950272
-    learning_rate: 0.00042239445610903203
-    ep_rew_mean: 350.0673
+    ep_rew_mean: 340.484
     ep_len_mean: 200.0
     success_rate: 0.925
+  - steps: 802816
+    learning_rate: 0.0004344366898294538
+    ep_rew_mean: 342.1417
+    ep_len_mean: 200.0
+    success_rate: 0.8953
+  - steps: 819200
+    learning_rate: 0.00043309867032803595
+    ep_rew_mean: 342.0554
+    ep_len_mean: 200.0
+    success_rate: 0.9146
+  - steps: 835584
+    learning_rate: 0.0004317606508266181
+    ep_rew_mean: 345.7076
+    ep_len_mean: 200.0
+    success_rate: 0.9211
+  - steps: 851968
+    learning_rate: 0.00043042260222136974
+    ep_rew_mean: 344.1465
+    ep_len_mean: 200.0
+    success_rate: 0.931
+  - steps: 868352
+    learning_rate: 0.00042908458271995187
+    ep_rew_mean: 346.1427
+    ep_len_mean: 200.0
+    success_rate: 0.9639
+  - steps: 884736
+    learning_rate: 0.000427746563218534
+    ep_rew_mean: 347.3606
+    ep_len_mean: 200.0
+    success_rate: 0.9211
+  - steps: 901120
+    learning_rate: 0.0004264085437171161
+    ep_rew_mean: 346.1913
+    ep_len_mean: 200.0
+    success_rate: 0.9545
+  - steps: 917504
+    learning_rate: 0.0004250704951118678
+    ep_rew_mean: 346.5932
+    ep_len_mean: 200.0
+    success_rate: 0.9167
+  - steps: 933888
+    learning_rate: 0.0004237324756104499
+    ep_rew_mean: 347.8822
+    ep_len_mean: 200.0
+    success_rate: 0.9211
+  - steps: 950272
+    learning_rate: 0.00042239445610903203
+    ep_rew_mean: 345.9513
+    ep_len_mean: 200.0
+    success_rate: 0.9136
   - steps: 966656
     learning_rate: 0.00042105643660761416
-    ep_rew_mean: 347.1141
+    ep_rew_mean: 348.3434
     ep_len_mean: 200.0
-    success_rate: 0.9444
+    success_rate: 0.9326
   - steps: 983040
     learning_rate: 0.00041971838800236583
-    ep_rew_mean: 348.7193
+    ep_rew_mean: 348.7815
     ep_len_mean: 200.0
-    success_rate: 0.9444
+    success_rate: 0.9868
   - steps: 999424
     learning_rate: 0.00041838036850094795
-    ep_rew_mean: 351.2662
+    ep_rew_mean: 350.4131
     ep_len_mean: 200.0
-    success_rate: 0.9277
+    success_rate: 0.9765
   - steps: 1015808
     learning_rate: 0.0004170423489995301
-    ep_rew_mean: 349.1319
+    ep_rew_mean: 349.4079
     ep_len_mean: 200.0
-    success_rate: 0.961
+    success_rate: 0.9487
   - steps: 1032192
     learning_rate: 0.0004157043294981122
-    ep_rew_mean: 350.5322
+    ep_rew_mean: 348.3276
     ep_len_mean: 200.0
-    success_rate: 0.9412
+    success_rate: 0.9655
   - steps: 1048576
     learning_rate: 0.00041436628089286387
-    ep_rew_mean: 352.366
+    ep_rew_mean: 349.0277
     ep_len_mean: 200.0
-    success_rate: 0.9398
+    success_rate: 0.9
   - steps: 1064960
     learning_rate: 0.000413028261391446
-    ep_rew_mean: 352.1265
+    ep_rew_mean: 350.2975
     ep_len_mean: 200.0
-    success_rate: 0.9625
+    success_rate: 0.962
   - steps: 1081344
     learning_rate: 0.0004116902418900281
-    ep_rew_mean: 351.6928
+    ep_rew_mean: 349.5237
     ep_len_mean: 200.0
-    success_rate: 0.9881
+    success_rate: 0.8929
   - steps: 1097728
     learning_rate: 0.00041035222238861024
-    ep_rew_mean: 352.5081
+    ep_rew_mean: 353.8884
     ep_len_mean: 200.0
-    success_rate: 0.9529
+    success_rate: 0.9775
   - steps: 1114112
     learning_rate: 0.0004090141737833619
-    ep_rew_mean: 351.6271
+    ep_rew_mean: 354.6959
     ep_len_mean: 200.0
-    success_rate: 0.9733
+    success_rate: 0.973
   - steps: 1130496
     learning_rate: 0.00040767615428194404
-    ep_rew_mean: 352.3785
-    ep_len_mean: 200.0
-    success_rate: 0.9882
-  - steps: 1146880
-    learning_rate: 0.00040633813478052616
-    ep_rew_mean: 352.2351
-    ep_len_mean: 200.0
-    success_rate: 0.9231
-  - steps: 1163264
-    learning_rate: 0.0004050001152791083
-    ep_rew_mean: 353.5903
-    ep_len_mean: 200.0
-    success_rate: 0.977
-  - steps: 1179648
-    learning_rate: 0.00040366206667385995
-    ep_rew_mean: 354.5839
-    ep_len_mean: 200.0
-    success_rate: 0.9494
-  - steps: 1196032
-    learning_rate: 0.0004023240471724421
-    ep_rew_mean: 352.058
+    ep_rew_mean: 353.7171
     ep_len_mean: 200.0
     success_rate: 0.9506
+  - steps: 1146880
+    learning_rate: 0.00040633813478052616
+    ep_rew_mean: 352.857
+    ep_len_mean: 200.0
+    success_rate: 0.9286
+  - steps: 1163264
+    learning_rate: 0.0004050001152791083
+    ep_rew_mean: 353.02
+    ep_len_mean: 200.0
+    success_rate: 0.9756
+  - steps: 1179648
+    learning_rate: 0.00040366206667385995
+    ep_rew_mean: 351.6793
+    ep_len_mean: 200.0
+    success_rate: 0.9383
+  - steps: 1196032
+    learning_rate: 0.0004023240471724421
+    ep_rew_mean: 356.1704
+    ep_len_mean: 200.0
+    success_rate: 0.9875
   - steps: 1212416
     learning_rate: 0.0004009860276710242
-    ep_rew_mean: 355.2016
+    ep_rew_mean: 356.159
     ep_len_mean: 200.0
-    success_rate: 0.9535
+    success_rate: 0.9651
   - steps: 1228800
     learning_rate: 0.00039964800816960633
-    ep_rew_mean: 354.7505
-    ep_len_mean: 200.0
-    success_rate: 0.9865
+    ep_rew_mean: 346.978
+    ep_len_mean: 198.01
+    success_rate: 0.9639
   - steps: 1245184
     learning_rate: 0.000398309959564358
-    ep_rew_mean: 353.809
+    ep_rew_mean: 354.7972
     ep_len_mean: 200.0
-    success_rate: 0.9759
+    success_rate: 0.9342
   - steps: 1261568
     learning_rate: 0.0003969719400629401
-    ep_rew_mean: 354.0827
+    ep_rew_mean: 353.1515
     ep_len_mean: 200.0
-    success_rate: 0.9767
+    success_rate: 0.9302
   - steps: 1277952
     learning_rate: 0.00039563392056152225
-    ep_rew_mean: 353.8564
+    ep_rew_mean: 354.8544
     ep_len_mean: 200.0
-    success_rate: 0.9747
+    success_rate: 0.9524
   - steps: 1294336
     learning_rate: 0.00039429590106010437
-    ep_rew_mean: 355.2909
+    ep_rew_mean: 354.2394
     ep_len_mean: 200.0
-    success_rate: 0.9753
+    success_rate: 0.9474
   - steps: 1310720
     learning_rate: 0.00039295785245485604
-    ep_rew_mean: 352.6481
+    ep_rew_mean: 353.3668
     ep_len_mean: 200.0
     success_rate: 0.954
   - steps: 1327104
     learning_rate: 0.00039161983295343816
-    ep_rew_mean: 354.3332
+    ep_rew_mean: 354.3615
     ep_len_mean: 200.0
-    success_rate: 0.9873
+    success_rate: 0.9647
   - steps: 1343488
     learning_rate: 0.0003902818134520203
-    ep_rew_mean: 354.4142
+    ep_rew_mean: 355.8721
     ep_len_mean: 200.0
-    success_rate: 0.9888
+    success_rate: 0.9605
   - steps: 1359872
     learning_rate: 0.0003889437939506024
-    ep_rew_mean: 355.154
+    ep_rew_mean: 355.7457
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.975
   - steps: 1376256
     learning_rate: 0.00038760577444918454
-    ep_rew_mean: 353.7519
+    ep_rew_mean: 355.9704
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9333
   - steps: 1392640
     learning_rate: 0.0003862677258439362
-    ep_rew_mean: 356.2479
+    ep_rew_mean: 357.7866
     ep_len_mean: 200.0
-    success_rate: 0.9889
+    success_rate: 0.9737
   - steps: 1409024
     learning_rate: 0.00038492970634251833
-    ep_rew_mean: 356.1614
-    ep_len_mean: 200.0
-    success_rate: 0.9759
-  - steps: 1425408
-    learning_rate: 0.00038359168684110045
-    ep_rew_mean: 354.9204
-    ep_len_mean: 200.0
-    success_rate: 0.9481
-  - steps: 1441792
-    learning_rate: 0.0003822536673396826
-    ep_rew_mean: 357.5418
+    ep_rew_mean: 356.717
     ep_len_mean: 200.0
     success_rate: 0.9765
+  - steps: 1425408
+    learning_rate: 0.00038359168684110045
+    ep_rew_mean: 356.2671
+    ep_len_mean: 200.0
+    success_rate: 0.9872
+  - steps: 1441792
+    learning_rate: 0.0003822536673396826
+    ep_rew_mean: 354.0715
+    ep_len_mean: 200.0
+    success_rate: 0.977
   - steps: 1458176
     learning_rate: 0.00038091561873443425
-    ep_rew_mean: 355.4911
+    ep_rew_mean: 356.1959
     ep_len_mean: 200.0
-    success_rate: 0.988
+    success_rate: 1.0
   - steps: 1474560
     learning_rate: 0.00037957759923301637
-    ep_rew_mean: 358.0579
+    ep_rew_mean: 358.1026
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1490944
     learning_rate: 0.0003782395797315985
-    ep_rew_mean: 357.8154
+    ep_rew_mean: 355.4067
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9405
   - steps: 1507328
     learning_rate: 0.0003769015602301806
-    ep_rew_mean: 355.7168
+    ep_rew_mean: 356.8415
     ep_len_mean: 200.0
-    success_rate: 0.9882
+    success_rate: 0.9888
   - steps: 1523712
     learning_rate: 0.0003755635116249323
-    ep_rew_mean: 356.0018
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 1540096
-    learning_rate: 0.0003742254921235144
-    ep_rew_mean: 356.8673
-    ep_len_mean: 200.0
-    success_rate: 0.9882
-  - steps: 1556480
-    learning_rate: 0.00037288747262209654
-    ep_rew_mean: 358.1807
-    ep_len_mean: 200.0
-    success_rate: 0.9872
-  - steps: 1572864
-    learning_rate: 0.00037154945312067866
-    ep_rew_mean: 356.533
-    ep_len_mean: 200.0
-    success_rate: 0.9885
-  - steps: 1589248
-    learning_rate: 0.00037021140451543033
-    ep_rew_mean: 357.7476
-    ep_len_mean: 200.0
-    success_rate: 0.962
-  - steps: 1605632
-    learning_rate: 0.00036887338501401246
-    ep_rew_mean: 359.0687
-    ep_len_mean: 200.0
-    success_rate: 0.963
-  - steps: 1622016
-    learning_rate: 0.0003675353655125946
-    ep_rew_mean: 356.743
-    ep_len_mean: 200.0
-    success_rate: 0.9884
-  - steps: 1638400
-    learning_rate: 0.0003661973460111767
-    ep_rew_mean: 357.8886
+    ep_rew_mean: 359.665
     ep_len_mean: 200.0
     success_rate: 0.9865
+  - steps: 1540096
+    learning_rate: 0.0003742254921235144
+    ep_rew_mean: 355.5995
+    ep_len_mean: 200.0
+    success_rate: 0.9753
+  - steps: 1556480
+    learning_rate: 0.00037288747262209654
+    ep_rew_mean: 358.3071
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 1572864
+    learning_rate: 0.00037154945312067866
+    ep_rew_mean: 356.774
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 1589248
+    learning_rate: 0.00037021140451543033
+    ep_rew_mean: 358.2818
+    ep_len_mean: 200.0
+    success_rate: 0.9878
+  - steps: 1605632
+    learning_rate: 0.00036887338501401246
+    ep_rew_mean: 358.1668
+    ep_len_mean: 200.0
+    success_rate: 0.975
+  - steps: 1622016
+    learning_rate: 0.0003675353655125946
+    ep_rew_mean: 357.1406
+    ep_len_mean: 200.0
+    success_rate: 0.9765
+  - steps: 1638400
+    learning_rate: 0.0003661973460111767
+    ep_rew_mean: 356.0711
+    ep_len_mean: 200.0
+    success_rate: 0.9277
   - steps: 1654784
     learning_rate: 0.0003648592974059284
-    ep_rew_mean: 356.9976
+    ep_rew_mean: 357.6727
     ep_len_mean: 200.0
-    success_rate: 0.988
+    success_rate: 0.9605
   - steps: 1671168
     learning_rate: 0.0003635212779045105
-    ep_rew_mean: 356.7159
+    ep_rew_mean: 357.7636
     ep_len_mean: 200.0
     success_rate: 0.9767
   - steps: 1687552
     learning_rate: 0.0003621832584030926
-    ep_rew_mean: 356.2005
+    ep_rew_mean: 359.9596
     ep_len_mean: 200.0
-    success_rate: 0.9873
+    success_rate: 1.0
   - steps: 1703936
     learning_rate: 0.00036084523890167475
-    ep_rew_mean: 358.2569
+    ep_rew_mean: 360.2229
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9605
   - steps: 1720320
     learning_rate: 0.0003595071902964264
-    ep_rew_mean: 358.1864
+    ep_rew_mean: 357.5841
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.977
   - steps: 1736704
     learning_rate: 0.00035816917079500854
-    ep_rew_mean: 360.0533
+    ep_rew_mean: 360.5748
     ep_len_mean: 200.0
-    success_rate: 0.9747
+    success_rate: 0.9765
   - steps: 1753088
     learning_rate: 0.00035683115129359066
-    ep_rew_mean: 360.0069
+    ep_rew_mean: 356.9185
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9079
   - steps: 1769472
     learning_rate: 0.0003554931317921728
-    ep_rew_mean: 358.8177
+    ep_rew_mean: 359.3301
     ep_len_mean: 200.0
-    success_rate: 0.9875
+    success_rate: 1.0
   - steps: 1785856
     learning_rate: 0.00035415508318692446
-    ep_rew_mean: 362.9137
+    ep_rew_mean: 359.465
     ep_len_mean: 200.0
-    success_rate: 0.9861
+    success_rate: 0.9667
   - steps: 1802240
     learning_rate: 0.0003528170636855066
-    ep_rew_mean: 360.1286
+    ep_rew_mean: 361.2224
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1818624
     learning_rate: 0.0003514790441840887
-    ep_rew_mean: 359.8939
+    ep_rew_mean: 359.1271
     ep_len_mean: 200.0
-    success_rate: 0.988
+    success_rate: 0.9882
   - steps: 1835008
     learning_rate: 0.00035014102468267083
-    ep_rew_mean: 361.5501
+    ep_rew_mean: 359.4824
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 1851392
     learning_rate: 0.0003488029760774225
-    ep_rew_mean: 360.1116
+    ep_rew_mean: 360.3396
     ep_len_mean: 200.0
-    success_rate: 0.9882
+    success_rate: 1.0
   - steps: 1867776
     learning_rate: 0.0003474649565760046
-    ep_rew_mean: 360.2949
+    ep_rew_mean: 360.0191
     ep_len_mean: 200.0
-    success_rate: 0.9759
+    success_rate: 0.9625
   - steps: 1884160
     learning_rate: 0.00034612693707458675
-    ep_rew_mean: 359.2183
+    ep_rew_mean: 359.0983
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.962
   - steps: 1900544
     learning_rate: 0.0003447889175731689
-    ep_rew_mean: 359.6931
+    ep_rew_mean: 357.9625
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9762
   - steps: 1916928
     learning_rate: 0.00034345086896792054
-    ep_rew_mean: 360.4242
+    ep_rew_mean: 359.7334
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9775
   - steps: 1933312
     learning_rate: 0.00034211284946650267
-    ep_rew_mean: 360.0106
+    ep_rew_mean: 359.6654
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9865
   - steps: 1949696
     learning_rate: 0.0003407748299650848
-    ep_rew_mean: 360.3965
+    ep_rew_mean: 358.7615
     ep_len_mean: 200.0
-    success_rate: 0.9882
+    success_rate: 0.963
   - steps: 1966080
     learning_rate: 0.0003394368104636669
-    ep_rew_mean: 359.7745
+    ep_rew_mean: 359.0566
     ep_len_mean: 200.0
-    success_rate: 0.9872
+    success_rate: 0.9762
   - steps: 1982464
     learning_rate: 0.0003380987618584186
-    ep_rew_mean: 359.7712
-    ep_len_mean: 200.0
-    success_rate: 0.977
-  - steps: 1998848
-    learning_rate: 0.0003367607423570007
-    ep_rew_mean: 361.2251
-    ep_len_mean: 200.0
-    success_rate: 0.9873
-  - steps: 2015232
-    learning_rate: 0.00033542272285558283
-    ep_rew_mean: 358.7955
+    ep_rew_mean: 359.8123
     ep_len_mean: 200.0
     success_rate: 0.9753
+  - steps: 1998848
+    learning_rate: 0.0003367607423570007
+    ep_rew_mean: 360.9868
+    ep_len_mean: 200.0
+    success_rate: 0.9756
+  - steps: 2015232
+    learning_rate: 0.00033542272285558283
+    ep_rew_mean: 360.6491
+    ep_len_mean: 200.0
+    success_rate: 0.9875
   - steps: 2031616
     learning_rate: 0.00033408470335416496
-    ep_rew_mean: 359.774
+    ep_rew_mean: 359.5373
     ep_len_mean: 200.0
-    success_rate: 0.9767
+    success_rate: 0.9647
   - steps: 2048000
     learning_rate: 0.0003327466547489166
-    ep_rew_mean: 362.5998
+    ep_rew_mean: 359.9906
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9639
   - steps: 2064384
     learning_rate: 0.00033140863524749875
-    ep_rew_mean: 360.1739
+    ep_rew_mean: 362.0176
     ep_len_mean: 200.0
-    success_rate: 0.988
+    success_rate: 0.9868
   - steps: 2080768
     learning_rate: 0.0003300706157460809
-    ep_rew_mean: 359.811
+    ep_rew_mean: 359.7796
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9884
   - steps: 2097152
     learning_rate: 0.000328732596244663
-    ep_rew_mean: 360.8808
+    ep_rew_mean: 362.549
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 2113536
     learning_rate: 0.00032739454763941467
-    ep_rew_mean: 360.6215
-    ep_len_mean: 200.0
-    success_rate: 0.9753
-  - steps: 2129920
-    learning_rate: 0.0003260565281379968
-    ep_rew_mean: 361.8728
+    ep_rew_mean: 361.243
     ep_len_mean: 200.0
     success_rate: 1.0
+  - steps: 2129920
+    learning_rate: 0.0003260565281379968
+    ep_rew_mean: 361.3863
+    ep_len_mean: 200.0
+    success_rate: 0.9885
   - steps: 2146304
     learning_rate: 0.0003247185086365789
-    ep_rew_mean: 360.0154
+    ep_rew_mean: 361.401
     ep_len_mean: 200.0
-    success_rate: 0.9873
+    success_rate: 0.9765
   - steps: 2162688
     learning_rate: 0.00032338048913516104
-    ep_rew_mean: 359.0386
+    ep_rew_mean: 361.0762
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 2179072
     learning_rate: 0.0003220424405299127
-    ep_rew_mean: 360.7858
+    ep_rew_mean: 361.9656
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.975
   - steps: 2195456
     learning_rate: 0.00032070442102849483
-    ep_rew_mean: 360.0469
+    ep_rew_mean: 360.0288
     ep_len_mean: 200.0
-    success_rate: 0.9722
+    success_rate: 0.9778
   - steps: 2211840
     learning_rate: 0.00031936640152707696
-    ep_rew_mean: 360.8394
+    ep_rew_mean: 359.9866
     ep_len_mean: 200.0
-    success_rate: 0.9889
+    success_rate: 0.9737
   - steps: 2228224
     learning_rate: 0.0003180283820256591
-    ep_rew_mean: 362.2839
-    ep_len_mean: 200.0
-    success_rate: 0.988
-  - steps: 2244608
-    learning_rate: 0.00031669033342041075
-    ep_rew_mean: 360.6787
-    ep_len_mean: 200.0
-    success_rate: 0.987
-  - steps: 2260992
-    learning_rate: 0.0003153523139189929
-    ep_rew_mean: 360.7502
+    ep_rew_mean: 360.5261
     ep_len_mean: 200.0
     success_rate: 0.9765
+  - steps: 2244608
+    learning_rate: 0.00031669033342041075
+    ep_rew_mean: 360.727
+    ep_len_mean: 200.0
+    success_rate: 0.9872
+  - steps: 2260992
+    learning_rate: 0.0003153523139189929
+    ep_rew_mean: 360.5506
+    ep_len_mean: 200.0
+    success_rate: 1.0
   - steps: 2277376
     learning_rate: 0.000314014294417575
-    ep_rew_mean: 361.8063
+    ep_rew_mean: 361.107
     ep_len_mean: 200.0
-    success_rate: 0.988
+    success_rate: 0.975
   - steps: 2293760
     learning_rate: 0.0003126762749161571
-    ep_rew_mean: 361.8034
+    ep_rew_mean: 360.8661
     ep_len_mean: 200.0
-    success_rate: 0.9375
+    success_rate: 1.0
   - steps: 2310144
     learning_rate: 0.0003113382263109088
-    ep_rew_mean: 361.5871
+    ep_rew_mean: 360.8573
     ep_len_mean: 200.0
-    success_rate: 0.9881
+    success_rate: 0.9643
   - steps: 2326528
     learning_rate: 0.0003100002068094909
-    ep_rew_mean: 360.7639
+    ep_rew_mean: 360.9631
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 2342912
     learning_rate: 0.00030866218730807304
-    ep_rew_mean: 361.91
+    ep_rew_mean: 361.8517
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 2359296
     learning_rate: 0.00030732416780665517
-    ep_rew_mean: 360.5166
+    ep_rew_mean: 361.8916
     ep_len_mean: 200.0
-    success_rate: 0.9882
+    success_rate: 0.9877
   - steps: 2375680
     learning_rate: 0.00030598611920140684
-    ep_rew_mean: 362.1925
+    ep_rew_mean: 361.0564
     ep_len_mean: 200.0
-    success_rate: 0.9872
+    success_rate: 0.9762
   - steps: 2392064
     learning_rate: 0.00030464809969998896
-    ep_rew_mean: 361.1226
+    ep_rew_mean: 362.0348
     ep_len_mean: 200.0
-    success_rate: 0.954
+    success_rate: 0.9877
   - steps: 2408448
     learning_rate: 0.0003033100801985711
-    ep_rew_mean: 362.5597
+    ep_rew_mean: 361.2243
     ep_len_mean: 200.0
-    success_rate: 0.9873
+    success_rate: 0.9878
   - steps: 2424832
     learning_rate: 0.0003019720606971532
-    ep_rew_mean: 361.219
+    ep_rew_mean: 361.4366
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9875
   - steps: 2441216
     learning_rate: 0.00030063404119573534
-    ep_rew_mean: 359.9781
-    ep_len_mean: 200.0
-    success_rate: 0.9767
-  - steps: 2457600
-    learning_rate: 0.000299295992590487
-    ep_rew_mean: 360.9991
+    ep_rew_mean: 362.9132
     ep_len_mean: 200.0
     success_rate: 1.0
+  - steps: 2457600
+    learning_rate: 0.000299295992590487
+    ep_rew_mean: 359.9494
+    ep_len_mean: 200.0
+    success_rate: 0.988
   - steps: 2473984
     learning_rate: 0.00029795797308906913
-    ep_rew_mean: 360.1449
+    ep_rew_mean: 361.9755
     ep_len_mean: 200.0
-    success_rate: 0.9759
+    success_rate: 0.9868
   - steps: 2490368
     learning_rate: 0.00029661995358765125
-    ep_rew_mean: 362.6009
+    ep_rew_mean: 361.2088
     ep_len_mean: 200.0
-    success_rate: 0.9767
+    success_rate: 0.9884
   - steps: 2506752
     learning_rate: 0.0002952819340862334
-    ep_rew_mean: 362.0343
+    ep_rew_mean: 362.2524
     ep_len_mean: 200.0
-    success_rate: 0.9747
+    success_rate: 1.0
   - steps: 2523136
     learning_rate: 0.00029394388548098505
-    ep_rew_mean: 361.8519
+    ep_rew_mean: 359.9931
     ep_len_mean: 200.0
-    success_rate: 0.9753
+    success_rate: 0.9342
   - steps: 2539520
     learning_rate: 0.00029260586597956717
-    ep_rew_mean: 360.8535
+    ep_rew_mean: 362.721
     ep_len_mean: 200.0
     success_rate: 0.9885
   - steps: 2555904
     learning_rate: 0.0002912678464781493
-    ep_rew_mean: 361.904
+    ep_rew_mean: 361.6649
     ep_len_mean: 200.0
-    success_rate: 0.9747
+    success_rate: 0.9765
   - steps: 2572288
     learning_rate: 0.0002899298269767314
-    ep_rew_mean: 362.0595
+    ep_rew_mean: 360.9196
     ep_len_mean: 200.0
-    success_rate: 0.9663
+    success_rate: 0.9737
   - steps: 2588672
     learning_rate: 0.0002885917783714831
-    ep_rew_mean: 360.3475
+    ep_rew_mean: 362.3923
     ep_len_mean: 200.0
     success_rate: 0.975
   - steps: 2605056
     learning_rate: 0.0002872537588700652
-    ep_rew_mean: 360.1147
+    ep_rew_mean: 361.6259
     ep_len_mean: 200.0
-    success_rate: 0.9722
+    success_rate: 0.9778
   - steps: 2621440
     learning_rate: 0.00028591573936864734
-    ep_rew_mean: 360.0001
+    ep_rew_mean: 363.0829
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9737
   - steps: 2637824
     learning_rate: 0.00028457771986722946
-    ep_rew_mean: 359.8668
+    ep_rew_mean: 361.7507
     ep_len_mean: 200.0
-    success_rate: 0.9639
+    success_rate: 0.9412
   - steps: 2654208
     learning_rate: 0.00028323967126198113
-    ep_rew_mean: 361.357
+    ep_rew_mean: 363.4623
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9872
   - steps: 2670592
     learning_rate: 0.00028190165176056325
-    ep_rew_mean: 361.396
-    ep_len_mean: 200.0
-    success_rate: 0.9882
-  - steps: 2686976
-    learning_rate: 0.0002805636322591454
-    ep_rew_mean: 363.8617
-    ep_len_mean: 200.0
-    success_rate: 0.9759
-  - steps: 2703360
-    learning_rate: 0.0002792256127577275
-    ep_rew_mean: 361.7927
-    ep_len_mean: 200.0
-    success_rate: 0.975
-  - steps: 2719744
-    learning_rate: 0.00027788756415247917
-    ep_rew_mean: 359.8198
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 2736128
-    learning_rate: 0.0002765495446510613
-    ep_rew_mean: 363.0336
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 2752512
-    learning_rate: 0.0002752115251496434
-    ep_rew_mean: 362.2968
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 2768896
-    learning_rate: 0.00027387350564822555
-    ep_rew_mean: 360.8432
-    ep_len_mean: 200.0
-    success_rate: 0.9882
-  - steps: 2785280
-    learning_rate: 0.0002725354570429772
-    ep_rew_mean: 360.6019
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 2801664
-    learning_rate: 0.00027119743754155934
-    ep_rew_mean: 361.6395
+    ep_rew_mean: 361.0067
     ep_len_mean: 200.0
     success_rate: 0.9655
-  - steps: 2818048
-    learning_rate: 0.00026985941804014146
-    ep_rew_mean: 362.4403
+  - steps: 2686976
+    learning_rate: 0.0002805636322591454
+    ep_rew_mean: 361.047
     ep_len_mean: 200.0
-    success_rate: 0.9367
-  - steps: 2834432
-    learning_rate: 0.0002685213985387236
-    ep_rew_mean: 362.7775
-    ep_len_mean: 200.0
-    success_rate: 0.9753
-  - steps: 2850816
-    learning_rate: 0.00026718334993347526
-    ep_rew_mean: 360.1614
-    ep_len_mean: 200.0
-    success_rate: 0.9884
-  - steps: 2867200
-    learning_rate: 0.0002658453304320574
-    ep_rew_mean: 361.0972
-    ep_len_mean: 200.0
-    success_rate: 0.973
-  - steps: 2883584
-    learning_rate: 0.0002645073109306395
-    ep_rew_mean: 360.6302
-    ep_len_mean: 200.0
-    success_rate: 0.9759
-  - steps: 2899968
-    learning_rate: 0.00026316929142922163
-    ep_rew_mean: 358.8444
-    ep_len_mean: 200.0
-    success_rate: 0.9767
-  - steps: 2916352
-    learning_rate: 0.0002618312428239733
-    ep_rew_mean: 361.52
-    ep_len_mean: 200.0
-    success_rate: 0.9873
-  - steps: 2932736
-    learning_rate: 0.0002604932233225554
-    ep_rew_mean: 360.3633
-    ep_len_mean: 200.0
-    success_rate: 0.9753
-  - steps: 2949120
-    learning_rate: 0.00025915520382113755
-    ep_rew_mean: 360.7288
-    ep_len_mean: 200.0
-    success_rate: 0.977
-  - steps: 2965504
-    learning_rate: 0.00025781718431971967
-    ep_rew_mean: 362.3892
+    success_rate: 0.9875
+  - steps: 2703360
+    learning_rate: 0.0002792256127577275
+    ep_rew_mean: 362.5091
     ep_len_mean: 200.0
     success_rate: 1.0
+  - steps: 2719744
+    learning_rate: 0.00027788756415247917
+    ep_rew_mean: 362.4678
+    ep_len_mean: 200.0
+    success_rate: 0.9405
+  - steps: 2736128
+    learning_rate: 0.0002765495446510613
+    ep_rew_mean: 362.7044
+    ep_len_mean: 200.0
+    success_rate: 0.9888
+  - steps: 2752512
+    learning_rate: 0.0002752115251496434
+    ep_rew_mean: 362.5189
+    ep_len_mean: 200.0
+    success_rate: 0.9865
+  - steps: 2768896
+    learning_rate: 0.00027387350564822555
+    ep_rew_mean: 361.9875
+    ep_len_mean: 200.0
+    success_rate: 0.9877
+  - steps: 2785280
+    learning_rate: 0.0002725354570429772
+    ep_rew_mean: 362.0819
+    ep_len_mean: 200.0
+    success_rate: 0.9881
+  - steps: 2801664
+    learning_rate: 0.00027119743754155934
+    ep_rew_mean: 363.0331
+    ep_len_mean: 200.0
+    success_rate: 0.9877
+  - steps: 2818048
+    learning_rate: 0.00026985941804014146
+    ep_rew_mean: 362.2962
+    ep_len_mean: 200.0
+    success_rate: 0.9878
+  - steps: 2834432
+    learning_rate: 0.0002685213985387236
+    ep_rew_mean: 361.8731
+    ep_len_mean: 200.0
+    success_rate: 0.9875
+  - steps: 2850816
+    learning_rate: 0.00026718334993347526
+    ep_rew_mean: 363.9646
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 2867200
+    learning_rate: 0.0002658453304320574
+    ep_rew_mean: 363.4195
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 2883584
+    learning_rate: 0.0002645073109306395
+    ep_rew_mean: 362.9197
+    ep_len_mean: 200.0
+    success_rate: 0.9605
+  - steps: 2899968
+    learning_rate: 0.00026316929142922163
+    ep_rew_mean: 360.9279
+    ep_len_mean: 200.0
+    success_rate: 0.9884
+  - steps: 2916352
+    learning_rate: 0.0002618312428239733
+    ep_rew_mean: 361.0149
+    ep_len_mean: 200.0
+    success_rate: 0.9881
+  - steps: 2932736
+    learning_rate: 0.0002604932233225554
+    ep_rew_mean: 362.5035
+    ep_len_mean: 200.0
+    success_rate: 0.9737
+  - steps: 2949120
+    learning_rate: 0.00025915520382113755
+    ep_rew_mean: 364.0439
+    ep_len_mean: 200.0
+    success_rate: 0.9885
+  - steps: 2965504
+    learning_rate: 0.00025781718431971967
+    ep_rew_mean: 363.4032
+    ep_len_mean: 200.0
+    success_rate: 0.9882
   - steps: 2981888
     learning_rate: 0.00025647913571447134
-    ep_rew_mean: 361.9772
+    ep_rew_mean: 362.4541
     ep_len_mean: 200.0
-    success_rate: 0.9775
+    success_rate: 0.9868
   - steps: 2998272
     learning_rate: 0.00025514111621305346
-    ep_rew_mean: 360.7039
+    ep_rew_mean: 361.776
     ep_len_mean: 200.0
     success_rate: 0.975
   - steps: 3014656
     learning_rate: 0.0002538030967116356
-    ep_rew_mean: 361.7909
+    ep_rew_mean: 361.0736
     ep_len_mean: 200.0
-    success_rate: 0.9861
+    success_rate: 0.9778
   - steps: 3031040
     learning_rate: 0.0002524650772102177
-    ep_rew_mean: 359.747
+    ep_rew_mean: 360.9149
     ep_len_mean: 200.0
-    success_rate: 0.9556
+    success_rate: 0.9737
   - steps: 3047424
     learning_rate: 0.0002511270286049694
-    ep_rew_mean: 362.9279
+    ep_rew_mean: 365.0484
     ep_len_mean: 200.0
-    success_rate: 0.9759
+    success_rate: 1.0
   - steps: 3063808
     learning_rate: 0.0002497890091035515
-    ep_rew_mean: 361.868
+    ep_rew_mean: 362.4345
     ep_len_mean: 200.0
-    success_rate: 0.987
+    success_rate: 0.9744
   - steps: 3080192
     learning_rate: 0.00024845098960213363
-    ep_rew_mean: 361.2528
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3096576
-    learning_rate: 0.00024711297010071576
-    ep_rew_mean: 360.2723
-    ep_len_mean: 200.0
-    success_rate: 0.988
-  - steps: 3112960
-    learning_rate: 0.0002457749214954674
-    ep_rew_mean: 361.4527
-    ep_len_mean: 200.0
-    success_rate: 0.9875
-  - steps: 3129344
-    learning_rate: 0.00024443690199404955
-    ep_rew_mean: 361.2828
-    ep_len_mean: 200.0
-    success_rate: 0.9286
-  - steps: 3145728
-    learning_rate: 0.00024309888249263167
-    ep_rew_mean: 362.7856
-    ep_len_mean: 200.0
-    success_rate: 0.9882
-  - steps: 3162112
-    learning_rate: 0.00024176084843929857
-    ep_rew_mean: 363.4627
-    ep_len_mean: 200.0
-    success_rate: 0.9733
-  - steps: 3178496
-    learning_rate: 0.0002404228289378807
-    ep_rew_mean: 363.8022
-    ep_len_mean: 200.0
-    success_rate: 0.9765
-  - steps: 3194880
-    learning_rate: 0.0002390847948845476
-    ep_rew_mean: 362.6109
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3211264
-    learning_rate: 0.00023774677538312972
-    ep_rew_mean: 363.1402
+    ep_rew_mean: 362.5951
     ep_len_mean: 200.0
     success_rate: 0.9885
-  - steps: 3227648
-    learning_rate: 0.0002364087413297966
-    ep_rew_mean: 360.9844
+  - steps: 3096576
+    learning_rate: 0.00024711297010071576
+    ep_rew_mean: 360.2934
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3112960
+    learning_rate: 0.0002457749214954674
+    ep_rew_mean: 363.9632
     ep_len_mean: 200.0
     success_rate: 0.9873
+  - steps: 3129344
+    learning_rate: 0.00024443690199404955
+    ep_rew_mean: 363.3907
+    ep_len_mean: 200.0
+    success_rate: 0.9762
+  - steps: 3145728
+    learning_rate: 0.00024309888249263167
+    ep_rew_mean: 364.0297
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3162112
+    learning_rate: 0.00024176084843929857
+    ep_rew_mean: 363.5429
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 3178496
+    learning_rate: 0.0002404228289378807
+    ep_rew_mean: 362.8201
+    ep_len_mean: 200.0
+    success_rate: 0.9877
+  - steps: 3194880
+    learning_rate: 0.0002390847948845476
+    ep_rew_mean: 363.6497
+    ep_len_mean: 200.0
+    success_rate: 0.9762
+  - steps: 3211264
+    learning_rate: 0.00023774677538312972
+    ep_rew_mean: 360.9312
+    ep_len_mean: 200.0
+    success_rate: 0.963
+  - steps: 3227648
+    learning_rate: 0.0002364087413297966
+    ep_rew_mean: 364.1572
+    ep_len_mean: 200.0
+    success_rate: 0.9634
   - steps: 3244032
     learning_rate: 0.00023507072182837874
-    ep_rew_mean: 361.0336
+    ep_rew_mean: 359.6801
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9875
   - steps: 3260416
     learning_rate: 0.00023373268777504563
-    ep_rew_mean: 360.3335
+    ep_rew_mean: 364.2427
     ep_len_mean: 200.0
-    success_rate: 0.9884
+    success_rate: 0.9647
   - steps: 3276800
     learning_rate: 0.00023239466827362776
-    ep_rew_mean: 361.5791
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3293184
-    learning_rate: 0.00023105663422029465
-    ep_rew_mean: 362.1418
+    ep_rew_mean: 361.0048
     ep_len_mean: 200.0
     success_rate: 0.9759
+  - steps: 3293184
+    learning_rate: 0.00023105663422029465
+    ep_rew_mean: 364.4839
+    ep_len_mean: 200.0
+    success_rate: 1.0
   - steps: 3309568
     learning_rate: 0.00022971861471887678
-    ep_rew_mean: 363.1113
+    ep_rew_mean: 361.7951
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9767
   - steps: 3325952
     learning_rate: 0.00022838058066554368
-    ep_rew_mean: 362.4016
+    ep_rew_mean: 360.4758
     ep_len_mean: 200.0
-    success_rate: 0.962
+    success_rate: 0.9881
   - steps: 3342336
     learning_rate: 0.0002270425611641258
-    ep_rew_mean: 362.173
+    ep_rew_mean: 364.1169
     ep_len_mean: 200.0
-    success_rate: 0.9506
+    success_rate: 0.9737
   - steps: 3358720
     learning_rate: 0.0002257045271107927
-    ep_rew_mean: 362.1668
+    ep_rew_mean: 363.7618
     ep_len_mean: 200.0
-    success_rate: 0.977
+    success_rate: 0.954
   - steps: 3375104
     learning_rate: 0.00022436650760937482
-    ep_rew_mean: 362.2227
+    ep_rew_mean: 362.867
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9882
   - steps: 3391488
     learning_rate: 0.00022302847355604172
-    ep_rew_mean: 361.7591
+    ep_rew_mean: 363.1289
     ep_len_mean: 200.0
-    success_rate: 0.9775
+    success_rate: 0.9868
   - steps: 3407872
     learning_rate: 0.00022169045405462384
-    ep_rew_mean: 361.6167
+    ep_rew_mean: 363.2233
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 3424256
     learning_rate: 0.00022035242000129074
-    ep_rew_mean: 364.0189
+    ep_rew_mean: 361.6457
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9667
   - steps: 3440640
     learning_rate: 0.00021901440049987286
-    ep_rew_mean: 361.2568
+    ep_rew_mean: 361.3085
     ep_len_mean: 200.0
-    success_rate: 0.9778
+    success_rate: 1.0
   - steps: 3457024
     learning_rate: 0.00021767636644653976
-    ep_rew_mean: 362.8458
+    ep_rew_mean: 363.3457
     ep_len_mean: 200.0
-    success_rate: 0.988
+    success_rate: 0.9765
   - steps: 3473408
     learning_rate: 0.00021633834694512188
-    ep_rew_mean: 362.3823
+    ep_rew_mean: 364.4162
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9615
   - steps: 3489792
     learning_rate: 0.00021500031289178878
-    ep_rew_mean: 364.0879
+    ep_rew_mean: 363.722
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.977
   - steps: 3506176
     learning_rate: 0.0002136622933903709
-    ep_rew_mean: 363.0882
+    ep_rew_mean: 362.4449
     ep_len_mean: 200.0
-    success_rate: 0.988
+    success_rate: 0.975
   - steps: 3522560
     learning_rate: 0.00021232427388895303
-    ep_rew_mean: 361.8605
-    ep_len_mean: 200.0
-    success_rate: 0.9875
-  - steps: 3538944
-    learning_rate: 0.00021098623983561993
-    ep_rew_mean: 362.2943
-    ep_len_mean: 200.0
-    success_rate: 0.9881
-  - steps: 3555328
-    learning_rate: 0.00020964822033420205
-    ep_rew_mean: 361.909
+    ep_rew_mean: 362.5
     ep_len_mean: 200.0
     success_rate: 1.0
+  - steps: 3538944
+    learning_rate: 0.00021098623983561993
+    ep_rew_mean: 362.3889
+    ep_len_mean: 200.0
+    success_rate: 0.9762
+  - steps: 3555328
+    learning_rate: 0.00020964822033420205
+    ep_rew_mean: 364.0391
+    ep_len_mean: 200.0
+    success_rate: 0.9438
   - steps: 3571712
     learning_rate: 0.00020831018628086895
-    ep_rew_mean: 363.1584
+    ep_rew_mean: 362.4345
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 3588096
     learning_rate: 0.00020697216677945107
-    ep_rew_mean: 362.5849
+    ep_rew_mean: 361.9083
     ep_len_mean: 200.0
-    success_rate: 0.9882
+    success_rate: 0.963
   - steps: 3604480
     learning_rate: 0.00020563413272611797
-    ep_rew_mean: 363.0989
+    ep_rew_mean: 364.329
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 3620864
     learning_rate: 0.0002042961132247001
-    ep_rew_mean: 362.6653
+    ep_rew_mean: 364.5577
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9877
   - steps: 3637248
     learning_rate: 0.000202958079171367
-    ep_rew_mean: 363.3621
+    ep_rew_mean: 362.2813
     ep_len_mean: 200.0
-    success_rate: 0.9747
+    success_rate: 0.9878
   - steps: 3653632
     learning_rate: 0.00020162005966994911
-    ep_rew_mean: 362.4237
+    ep_rew_mean: 361.9151
     ep_len_mean: 200.0
-    success_rate: 0.9877
+    success_rate: 0.975
   - steps: 3670016
     learning_rate: 0.000200282025616616
-    ep_rew_mean: 364.6183
+    ep_rew_mean: 363.9928
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9882
   - steps: 3686400
     learning_rate: 0.00019894400611519814
-    ep_rew_mean: 362.4634
+    ep_rew_mean: 363.6385
     ep_len_mean: 200.0
-    success_rate: 0.973
+    success_rate: 0.9759
   - steps: 3702784
     learning_rate: 0.00019760597206186503
-    ep_rew_mean: 363.5651
+    ep_rew_mean: 364.3951
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9868
   - steps: 3719168
     learning_rate: 0.00019626795256044716
-    ep_rew_mean: 362.7534
+    ep_rew_mean: 364.2998
     ep_len_mean: 200.0
-    success_rate: 0.9884
+    success_rate: 0.9767
   - steps: 3735552
     learning_rate: 0.00019492991850711405
-    ep_rew_mean: 364.2067
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3751936
-    learning_rate: 0.00019359189900569618
-    ep_rew_mean: 363.6496
-    ep_len_mean: 200.0
-    success_rate: 0.9877
-  - steps: 3768320
-    learning_rate: 0.00019225386495236307
-    ep_rew_mean: 363.503
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3784704
-    learning_rate: 0.0001909158454509452
-    ep_rew_mean: 362.7955
-    ep_len_mean: 200.0
-    success_rate: 0.9873
-  - steps: 3801088
-    learning_rate: 0.0001895778113976121
-    ep_rew_mean: 362.2879
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3817472
-    learning_rate: 0.00018823979189619422
-    ep_rew_mean: 363.2179
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3833856
-    learning_rate: 0.00018690175784286112
-    ep_rew_mean: 363.1025
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3850240
-    learning_rate: 0.00018556373834144324
-    ep_rew_mean: 363.4576
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3866624
-    learning_rate: 0.00018422570428811014
-    ep_rew_mean: 362.3144
-    ep_len_mean: 200.0
-    success_rate: 0.988
-  - steps: 3883008
-    learning_rate: 0.00018288768478669226
-    ep_rew_mean: 363.8472
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3899392
-    learning_rate: 0.00018154965073335916
-    ep_rew_mean: 363.9127
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3915776
-    learning_rate: 0.00018021163123194128
-    ep_rew_mean: 362.0343
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3932160
-    learning_rate: 0.00017887359717860818
-    ep_rew_mean: 364.6556
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 3948544
-    learning_rate: 0.0001775355776771903
-    ep_rew_mean: 362.8524
+    ep_rew_mean: 365.0355
     ep_len_mean: 200.0
     success_rate: 0.9881
+  - steps: 3751936
+    learning_rate: 0.00019359189900569618
+    ep_rew_mean: 363.1946
+    ep_len_mean: 200.0
+    success_rate: 0.9868
+  - steps: 3768320
+    learning_rate: 0.00019225386495236307
+    ep_rew_mean: 364.361
+    ep_len_mean: 200.0
+    success_rate: 0.9885
+  - steps: 3784704
+    learning_rate: 0.0001909158454509452
+    ep_rew_mean: 361.1758
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 3801088
+    learning_rate: 0.0001895778113976121
+    ep_rew_mean: 363.4754
+    ep_len_mean: 200.0
+    success_rate: 0.9868
+  - steps: 3817472
+    learning_rate: 0.00018823979189619422
+    ep_rew_mean: 364.1262
+    ep_len_mean: 200.0
+    success_rate: 0.9875
+  - steps: 3833856
+    learning_rate: 0.00018690175784286112
+    ep_rew_mean: 364.3358
+    ep_len_mean: 200.0
+    success_rate: 0.9889
+  - steps: 3850240
+    learning_rate: 0.00018556373834144324
+    ep_rew_mean: 362.7244
+    ep_len_mean: 200.0
+    success_rate: 0.9868
+  - steps: 3866624
+    learning_rate: 0.00018422570428811014
+    ep_rew_mean: 364.2372
+    ep_len_mean: 200.0
+    success_rate: 0.9765
+  - steps: 3883008
+    learning_rate: 0.00018288768478669226
+    ep_rew_mean: 364.5282
+    ep_len_mean: 200.0
+    success_rate: 0.9615
+  - steps: 3899392
+    learning_rate: 0.00018154965073335916
+    ep_rew_mean: 363.7317
+    ep_len_mean: 200.0
+    success_rate: 0.977
+  - steps: 3915776
+    learning_rate: 0.00018021163123194128
+    ep_rew_mean: 364.9097
+    ep_len_mean: 200.0
+    success_rate: 0.9625
+  - steps: 3932160
+    learning_rate: 0.00017887359717860818
+    ep_rew_mean: 361.7862
+    ep_len_mean: 200.0
+    success_rate: 0.962
+  - steps: 3948544
+    learning_rate: 0.0001775355776771903
+    ep_rew_mean: 364.1846
+    ep_len_mean: 200.0
+    success_rate: 0.9762
   - steps: 3964928
     learning_rate: 0.0001761975436238572
-    ep_rew_mean: 362.5073
+    ep_rew_mean: 364.6724
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 3981312
     learning_rate: 0.00017485952412243932
-    ep_rew_mean: 362.8727
+    ep_rew_mean: 362.079
     ep_len_mean: 200.0
-    success_rate: 0.9867
+    success_rate: 0.9865
   - steps: 3997696
     learning_rate: 0.00017352149006910622
-    ep_rew_mean: 363.8551
+    ep_rew_mean: 363.2336
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9877
   - steps: 4014080
     learning_rate: 0.00017218347056768835
-    ep_rew_mean: 361.4035
+    ep_rew_mean: 362.1943
     ep_len_mean: 200.0
-    success_rate: 0.9872
+    success_rate: 0.9881
   - steps: 4030464
     learning_rate: 0.00017084543651435524
-    ep_rew_mean: 363.0534
+    ep_rew_mean: 364.2848
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4046848
     learning_rate: 0.00016950741701293737
-    ep_rew_mean: 363.4607
+    ep_rew_mean: 361.6748
     ep_len_mean: 200.0
-    success_rate: 0.9747
+    success_rate: 0.9512
   - steps: 4063232
     learning_rate: 0.00016816938295960426
-    ep_rew_mean: 363.0688
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4079616
-    learning_rate: 0.0001668313634581864
-    ep_rew_mean: 364.0132
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4096000
-    learning_rate: 0.00016549332940485328
-    ep_rew_mean: 363.107
-    ep_len_mean: 200.0
-    success_rate: 0.973
-  - steps: 4112384
-    learning_rate: 0.0001641553099034354
-    ep_rew_mean: 361.5616
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4128768
-    learning_rate: 0.0001628172758501023
-    ep_rew_mean: 364.4212
-    ep_len_mean: 200.0
-    success_rate: 0.9767
-  - steps: 4145152
-    learning_rate: 0.00016147925634868443
-    ep_rew_mean: 361.7734
-    ep_len_mean: 200.0
-    success_rate: 0.9747
-  - steps: 4161536
-    learning_rate: 0.00016014122229535133
-    ep_rew_mean: 364.098
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4177920
-    learning_rate: 0.00015880320279393345
-    ep_rew_mean: 361.1236
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4194304
-    learning_rate: 0.00015746516874060035
-    ep_rew_mean: 365.1081
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4210688
-    learning_rate: 0.00015612714923918247
-    ep_rew_mean: 363.4313
-    ep_len_mean: 200.0
-    success_rate: 0.9888
-  - steps: 4227072
-    learning_rate: 0.00015478911518584937
-    ep_rew_mean: 362.1609
+    ep_rew_mean: 364.6204
     ep_len_mean: 200.0
     success_rate: 0.975
+  - steps: 4079616
+    learning_rate: 0.0001668313634581864
+    ep_rew_mean: 363.8641
+    ep_len_mean: 200.0
+    success_rate: 0.9647
+  - steps: 4096000
+    learning_rate: 0.00016549332940485328
+    ep_rew_mean: 363.771
+    ep_len_mean: 200.0
+    success_rate: 0.9759
+  - steps: 4112384
+    learning_rate: 0.0001641553099034354
+    ep_rew_mean: 360.5873
+    ep_len_mean: 200.0
+    success_rate: 0.9737
+  - steps: 4128768
+    learning_rate: 0.0001628172758501023
+    ep_rew_mean: 363.7408
+    ep_len_mean: 200.0
+    success_rate: 0.9884
+  - steps: 4145152
+    learning_rate: 0.00016147925634868443
+    ep_rew_mean: 361.649
+    ep_len_mean: 200.0
+    success_rate: 0.9643
+  - steps: 4161536
+    learning_rate: 0.00016014122229535133
+    ep_rew_mean: 364.3406
+    ep_len_mean: 200.0
+    success_rate: 0.9868
+  - steps: 4177920
+    learning_rate: 0.00015880320279393345
+    ep_rew_mean: 363.0375
+    ep_len_mean: 200.0
+    success_rate: 0.9655
+  - steps: 4194304
+    learning_rate: 0.00015746516874060035
+    ep_rew_mean: 363.8591
+    ep_len_mean: 200.0
+    success_rate: 0.9882
+  - steps: 4210688
+    learning_rate: 0.00015612714923918247
+    ep_rew_mean: 360.1557
+    ep_len_mean: 200.0
+    success_rate: 0.9737
+  - steps: 4227072
+    learning_rate: 0.00015478911518584937
+    ep_rew_mean: 363.2679
+    ep_len_mean: 200.0
+    success_rate: 0.9875
   - steps: 4243456
     learning_rate: 0.0001534510956844315
-    ep_rew_mean: 363.1836
+    ep_rew_mean: 364.8972
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4259840
     learning_rate: 0.0001521130616310984
-    ep_rew_mean: 364.5847
+    ep_rew_mean: 360.5774
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9737
   - steps: 4276224
     learning_rate: 0.00015077504212968051
-    ep_rew_mean: 362.1536
-    ep_len_mean: 200.0
-    success_rate: 0.988
-  - steps: 4292608
-    learning_rate: 0.0001494370080763474
-    ep_rew_mean: 363.7838
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4308992
-    learning_rate: 0.00014809898857492954
-    ep_rew_mean: 361.903
-    ep_len_mean: 200.0
-    success_rate: 0.9882
-  - steps: 4325376
-    learning_rate: 0.00014676095452159643
-    ep_rew_mean: 364.0371
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4341760
-    learning_rate: 0.00014542293502017856
-    ep_rew_mean: 363.3068
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4358144
-    learning_rate: 0.00014408490096684545
-    ep_rew_mean: 363.284
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4374528
-    learning_rate: 0.00014274688146542758
-    ep_rew_mean: 362.2203
+    ep_rew_mean: 362.1685
     ep_len_mean: 200.0
     success_rate: 0.9765
-  - steps: 4390912
-    learning_rate: 0.00014140884741209447
-    ep_rew_mean: 361.7515
-    ep_len_mean: 200.0
-    success_rate: 0.9467
-  - steps: 4407296
-    learning_rate: 0.0001400708279106766
-    ep_rew_mean: 363.6037
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4423680
-    learning_rate: 0.0001387327938573435
-    ep_rew_mean: 364.3845
+  - steps: 4292608
+    learning_rate: 0.0001494370080763474
+    ep_rew_mean: 363.9444
     ep_len_mean: 200.0
     success_rate: 0.9872
+  - steps: 4308992
+    learning_rate: 0.00014809898857492954
+    ep_rew_mean: 362.0594
+    ep_len_mean: 200.0
+    success_rate: 0.9425
+  - steps: 4325376
+    learning_rate: 0.00014676095452159643
+    ep_rew_mean: 364.1489
+    ep_len_mean: 200.0
+    success_rate: 0.975
+  - steps: 4341760
+    learning_rate: 0.00014542293502017856
+    ep_rew_mean: 363.4676
+    ep_len_mean: 200.0
+    success_rate: 0.9747
+  - steps: 4358144
+    learning_rate: 0.00014408490096684545
+    ep_rew_mean: 362.5026
+    ep_len_mean: 200.0
+    success_rate: 0.9643
+  - steps: 4374528
+    learning_rate: 0.00014274688146542758
+    ep_rew_mean: 362.6417
+    ep_len_mean: 200.0
+    success_rate: 0.9888
+  - steps: 4390912
+    learning_rate: 0.00014140884741209447
+    ep_rew_mean: 361.5925
+    ep_len_mean: 200.0
+    success_rate: 0.9595
+  - steps: 4407296
+    learning_rate: 0.0001400708279106766
+    ep_rew_mean: 363.6461
+    ep_len_mean: 200.0
+    success_rate: 0.963
+  - steps: 4423680
+    learning_rate: 0.0001387327938573435
+    ep_rew_mean: 363.1102
+    ep_len_mean: 200.0
+    success_rate: 1.0
   - steps: 4440064
     learning_rate: 0.00013739477435592562
-    ep_rew_mean: 361.7847
+    ep_rew_mean: 362.4902
     ep_len_mean: 200.0
-    success_rate: 0.9885
+    success_rate: 0.963
   - steps: 4456448
     learning_rate: 0.00013605674030259252
-    ep_rew_mean: 363.6258
+    ep_rew_mean: 362.9595
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9512
   - steps: 4472832
     learning_rate: 0.00013471872080117464
-    ep_rew_mean: 362.2685
+    ep_rew_mean: 365.5983
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.975
   - steps: 4489216
     learning_rate: 0.00013338068674784154
-    ep_rew_mean: 361.8999
+    ep_rew_mean: 363.9665
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9765
   - steps: 4505600
     learning_rate: 0.00013204266724642366
-    ep_rew_mean: 364.2933
+    ep_rew_mean: 362.9166
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9759
   - steps: 4521984
     learning_rate: 0.00013070463319309056
-    ep_rew_mean: 363.4525
+    ep_rew_mean: 364.4291
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9737
   - steps: 4538368
     learning_rate: 0.00012936661369167268
-    ep_rew_mean: 363.8243
+    ep_rew_mean: 364.0165
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9884
   - steps: 4554752
     learning_rate: 0.00012802857963833958
-    ep_rew_mean: 363.2581
+    ep_rew_mean: 361.9978
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9762
   - steps: 4571136
     learning_rate: 0.0001266905601369217
-    ep_rew_mean: 363.5157
+    ep_rew_mean: 365.3807
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9868
   - steps: 4587520
     learning_rate: 0.0001253525260835886
-    ep_rew_mean: 363.4859
+    ep_rew_mean: 365.9179
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4603904
     learning_rate: 0.00012401450658217072
-    ep_rew_mean: 362.9874
+    ep_rew_mean: 364.1599
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4620288
     learning_rate: 0.00012267648708075285
-    ep_rew_mean: 364.4545
+    ep_rew_mean: 364.2617
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4636672
     learning_rate: 0.00012133845302741975
-    ep_rew_mean: 363.9896
+    ep_rew_mean: 366.5498
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4653056
     learning_rate: 0.00012000042625004426
-    ep_rew_mean: 364.8031
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 4669440
-    learning_rate: 0.00011866239947266877
-    ep_rew_mean: 363.5669
+    ep_rew_mean: 364.2011
     ep_len_mean: 200.0
     success_rate: 0.9889
+  - steps: 4669440
+    learning_rate: 0.00011866239947266877
+    ep_rew_mean: 362.614
+    ep_len_mean: 200.0
+    success_rate: 0.9868
   - steps: 4685824
     learning_rate: 0.00011732437269529328
-    ep_rew_mean: 362.8923
+    ep_rew_mean: 362.4809
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4702208
     learning_rate: 0.00011598634591791779
-    ep_rew_mean: 365.0408
+    ep_rew_mean: 364.8619
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4718592
     learning_rate: 0.0001146483191405423
-    ep_rew_mean: 364.2941
+    ep_rew_mean: 365.2565
     ep_len_mean: 200.0
-    success_rate: 0.9882
+    success_rate: 1.0
   - steps: 4734976
     learning_rate: 0.00011331029236316681
-    ep_rew_mean: 364.9009
+    ep_rew_mean: 362.1502
     ep_len_mean: 200.0
-    success_rate: 0.988
+    success_rate: 0.9625
   - steps: 4751360
     learning_rate: 0.00011197226558579132
-    ep_rew_mean: 364.1182
+    ep_rew_mean: 363.676
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4767744
     learning_rate: 0.00011063423880841583
-    ep_rew_mean: 363.8702
+    ep_rew_mean: 365.1768
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4784128
     learning_rate: 0.00010929621203104034
-    ep_rew_mean: 362.8052
+    ep_rew_mean: 363.5981
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9775
   - steps: 4800512
     learning_rate: 0.00010795818525366485
-    ep_rew_mean: 364.4863
+    ep_rew_mean: 363.1648
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9595
   - steps: 4816896
     learning_rate: 0.00010662015847628936
-    ep_rew_mean: 362.4558
+    ep_rew_mean: 362.1829
     ep_len_mean: 200.0
-    success_rate: 0.9647
+    success_rate: 1.0
   - steps: 4833280
     learning_rate: 0.00010528213169891387
-    ep_rew_mean: 363.3144
+    ep_rew_mean: 363.4699
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9881
   - steps: 4849664
     learning_rate: 0.00010394410492153838
-    ep_rew_mean: 363.3265
+    ep_rew_mean: 361.6806
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9877
   - steps: 4866048
     learning_rate: 0.0001026060781441629
-    ep_rew_mean: 364.1593
+    ep_rew_mean: 363.1707
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4882432
     learning_rate: 0.0001012680513667874
-    ep_rew_mean: 363.9761
+    ep_rew_mean: 365.1621
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9875
   - steps: 4898816
     learning_rate: 9.993002458941191e-05
-    ep_rew_mean: 364.1693
+    ep_rew_mean: 366.1147
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4915200
     learning_rate: 9.859199781203642e-05
-    ep_rew_mean: 363.507
+    ep_rew_mean: 363.3
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4931584
     learning_rate: 9.725397103466094e-05
-    ep_rew_mean: 363.3839
+    ep_rew_mean: 362.9105
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4947968
     learning_rate: 9.591594425728545e-05
-    ep_rew_mean: 363.8466
+    ep_rew_mean: 364.5147
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9884
   - steps: 4964352
     learning_rate: 9.457791747990996e-05
-    ep_rew_mean: 365.4292
+    ep_rew_mean: 363.6839
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 4980736
     learning_rate: 9.323989070253447e-05
-    ep_rew_mean: 365.8024
+    ep_rew_mean: 364.3537
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9868
   - steps: 4997120
     learning_rate: 9.190186392515898e-05
-    ep_rew_mean: 363.2621
+    ep_rew_mean: 364.7041
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9885
   - steps: 5013504
     learning_rate: 9.056383714778349e-05
-    ep_rew_mean: 365.3232
+    ep_rew_mean: 364.0147
     ep_len_mean: 200.0
-    success_rate: 0.9873
+    success_rate: 0.9882
   - steps: 5029888
     learning_rate: 8.9225810370408e-05
-    ep_rew_mean: 364.2871
+    ep_rew_mean: 364.7092
     ep_len_mean: 200.0
-    success_rate: 0.9888
+    success_rate: 0.9868
   - steps: 5046272
     learning_rate: 8.788778359303251e-05
-    ep_rew_mean: 364.0427
+    ep_rew_mean: 362.9344
     ep_len_mean: 200.0
-    success_rate: 0.9875
+    success_rate: 1.0
   - steps: 5062656
     learning_rate: 8.654975681565702e-05
-    ep_rew_mean: 363.2618
+    ep_rew_mean: 363.2879
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9778
   - steps: 5079040
     learning_rate: 8.521173003828153e-05
-    ep_rew_mean: 363.0842
+    ep_rew_mean: 361.6529
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9868
   - steps: 5095424
     learning_rate: 8.387370326090604e-05
-    ep_rew_mean: 364.157
+    ep_rew_mean: 363.9151
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9647
   - steps: 5111808
     learning_rate: 8.253567648353055e-05
-    ep_rew_mean: 361.7973
+    ep_rew_mean: 364.0063
     ep_len_mean: 200.0
-    success_rate: 0.974
+    success_rate: 0.9872
   - steps: 5128192
     learning_rate: 8.119764970615506e-05
-    ep_rew_mean: 363.4665
+    ep_rew_mean: 362.7192
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9885
   - steps: 5144576
     learning_rate: 7.985963020473719e-05
-    ep_rew_mean: 363.9522
+    ep_rew_mean: 365.2873
     ep_len_mean: 200.0
-    success_rate: 0.9759
+    success_rate: 0.9875
   - steps: 5160960
     learning_rate: 7.85216034273617e-05
-    ep_rew_mean: 362.3383
+    ep_rew_mean: 363.2427
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9873
   - steps: 5177344
     learning_rate: 7.718357664998621e-05
-    ep_rew_mean: 364.2213
+    ep_rew_mean: 363.2692
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9881
   - steps: 5193728
     learning_rate: 7.584554987261072e-05
-    ep_rew_mean: 363.5192
+    ep_rew_mean: 363.5717
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5210112
     learning_rate: 7.450752309523523e-05
-    ep_rew_mean: 362.6943
+    ep_rew_mean: 363.9391
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9865
   - steps: 5226496
     learning_rate: 7.316949631785974e-05
-    ep_rew_mean: 363.9358
+    ep_rew_mean: 365.2967
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5242880
     learning_rate: 7.183146954048425e-05
-    ep_rew_mean: 363.0454
+    ep_rew_mean: 362.1025
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9524
   - steps: 5259264
     learning_rate: 7.049344276310876e-05
-    ep_rew_mean: 362.53
-    ep_len_mean: 200.0
-    success_rate: 1.0
-  - steps: 5275648
-    learning_rate: 6.915541598573327e-05
-    ep_rew_mean: 364.4887
-    ep_len_mean: 200.0
-    success_rate: 0.9873
-  - steps: 5292032
-    learning_rate: 6.781738920835778e-05
-    ep_rew_mean: 365.0152
+    ep_rew_mean: 363.0784
     ep_len_mean: 200.0
     success_rate: 0.9877
-  - steps: 5308416
-    learning_rate: 6.647936243098229e-05
-    ep_rew_mean: 363.4533
+  - steps: 5275648
+    learning_rate: 6.915541598573327e-05
+    ep_rew_mean: 365.1393
+    ep_len_mean: 200.0
+    success_rate: 0.9634
+  - steps: 5292032
+    learning_rate: 6.781738920835778e-05
+    ep_rew_mean: 363.4455
     ep_len_mean: 200.0
     success_rate: 1.0
+  - steps: 5308416
+    learning_rate: 6.647936243098229e-05
+    ep_rew_mean: 363.5693
+    ep_len_mean: 200.0
+    success_rate: 0.9294
   - steps: 5324800
     learning_rate: 6.51413356536068e-05
-    ep_rew_mean: 362.4442
+    ep_rew_mean: 365.8906
     ep_len_mean: 200.0
-    success_rate: 0.9865
+    success_rate: 0.9759
   - steps: 5341184
     learning_rate: 6.380330887623131e-05
-    ep_rew_mean: 362.529
+    ep_rew_mean: 361.5378
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5357568
     learning_rate: 6.246528209885582e-05
-    ep_rew_mean: 363.035
-    ep_len_mean: 200.0
-    success_rate: 0.9767
-  - steps: 5373952
-    learning_rate: 6.112725532148033e-05
-    ep_rew_mean: 364.4735
+    ep_rew_mean: 361.6846
     ep_len_mean: 200.0
     success_rate: 1.0
+  - steps: 5373952
+    learning_rate: 6.112725532148033e-05
+    ep_rew_mean: 363.1283
+    ep_len_mean: 200.0
+    success_rate: 0.9643
   - steps: 5390336
     learning_rate: 5.978922490612604e-05
-    ep_rew_mean: 363.3503
+    ep_rew_mean: 363.327
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5406720
     learning_rate: 5.8451201766729355e-05
-    ep_rew_mean: 364.1663
+    ep_rew_mean: 362.4709
     ep_len_mean: 200.0
     success_rate: 0.9885
   - steps: 5423104
     learning_rate: 5.7113174989353865e-05
-    ep_rew_mean: 362.3295
+    ep_rew_mean: 365.3216
     ep_len_mean: 200.0
-    success_rate: 0.9873
+    success_rate: 1.0
   - steps: 5439488
     learning_rate: 5.5775148211978376e-05
-    ep_rew_mean: 363.9636
+    ep_rew_mean: 364.316
     ep_len_mean: 200.0
-    success_rate: 0.9888
+    success_rate: 1.0
   - steps: 5455872
     learning_rate: 5.4437121434602886e-05
-    ep_rew_mean: 365.2193
+    ep_rew_mean: 364.5366
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.975
   - steps: 5472256
     learning_rate: 5.30990946572274e-05
-    ep_rew_mean: 364.3068
-    ep_len_mean: 200.0
-    success_rate: 0.9861
-  - steps: 5488640
-    learning_rate: 5.176106787985191e-05
-    ep_rew_mean: 364.5743
-    ep_len_mean: 200.0
-    success_rate: 0.9778
-  - steps: 5505024
-    learning_rate: 5.042304110247642e-05
-    ep_rew_mean: 363.1251
+    ep_rew_mean: 364.5531
     ep_len_mean: 200.0
     success_rate: 1.0
+  - steps: 5488640
+    learning_rate: 5.176106787985191e-05
+    ep_rew_mean: 363.3342
+    ep_len_mean: 200.0
+    success_rate: 1.0
+  - steps: 5505024
+    learning_rate: 5.042304110247642e-05
+    ep_rew_mean: 363.1607
+    ep_len_mean: 200.0
+    success_rate: 0.9647
   - steps: 5521408
     learning_rate: 4.908501432510093e-05
-    ep_rew_mean: 363.0282
+    ep_rew_mean: 362.8985
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5537792
     learning_rate: 4.774698754772544e-05
-    ep_rew_mean: 363.5017
+    ep_rew_mean: 364.4945
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5554176
     learning_rate: 4.640896077034995e-05
-    ep_rew_mean: 363.7931
+    ep_rew_mean: 364.1186
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9875
   - steps: 5570560
     learning_rate: 4.507093399297446e-05
-    ep_rew_mean: 364.3731
+    ep_rew_mean: 363.0238
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9873
   - steps: 5586944
     learning_rate: 4.373290721559897e-05
-    ep_rew_mean: 364.6161
+    ep_rew_mean: 365.5923
     ep_len_mean: 200.0
     success_rate: 0.9881
   - steps: 5603328
     learning_rate: 4.239488043822348e-05
-    ep_rew_mean: 364.131
+    ep_rew_mean: 364.2576
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9888
   - steps: 5619712
     learning_rate: 4.105685366084799e-05
-    ep_rew_mean: 363.9271
+    ep_rew_mean: 363.5437
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9865
   - steps: 5636096
     learning_rate: 3.97188268834725e-05
-    ep_rew_mean: 364.78
+    ep_rew_mean: 364.9188
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9753
   - steps: 5652480
     learning_rate: 3.838080010609701e-05
-    ep_rew_mean: 363.602
+    ep_rew_mean: 362.3764
     ep_len_mean: 200.0
-    success_rate: 0.9615
+    success_rate: 1.0
   - steps: 5668864
     learning_rate: 3.704277332872152e-05
-    ep_rew_mean: 363.2106
+    ep_rew_mean: 363.7989
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5685248
     learning_rate: 3.5704746551346034e-05
-    ep_rew_mean: 362.92
+    ep_rew_mean: 364.4374
     ep_len_mean: 200.0
-    success_rate: 0.9873
+    success_rate: 0.9756
   - steps: 5701632
     learning_rate: 3.4366719773970544e-05
-    ep_rew_mean: 362.6977
+    ep_rew_mean: 361.7684
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.975
   - steps: 5718016
     learning_rate: 3.3028692996595055e-05
-    ep_rew_mean: 364.9288
+    ep_rew_mean: 364.5386
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9882
   - steps: 5734400
     learning_rate: 3.1690666219219565e-05
-    ep_rew_mean: 362.6853
+    ep_rew_mean: 363.329
     ep_len_mean: 200.0
-    success_rate: 0.9865
+    success_rate: 0.988
   - steps: 5750784
     learning_rate: 3.0352639441844076e-05
-    ep_rew_mean: 362.986
+    ep_rew_mean: 364.4945
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5767168
     learning_rate: 2.9014612664468586e-05
-    ep_rew_mean: 364.6087
+    ep_rew_mean: 362.9463
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9767
   - steps: 5783552
     learning_rate: 2.7676585887093097e-05
-    ep_rew_mean: 363.7305
+    ep_rew_mean: 363.107
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5799936
     learning_rate: 2.6338559109717607e-05
-    ep_rew_mean: 364.2148
+    ep_rew_mean: 364.0755
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5816320
     learning_rate: 2.500053415133152e-05
-    ep_rew_mean: 363.8609
+    ep_rew_mean: 363.9727
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5832704
     learning_rate: 2.3662507373956032e-05
-    ep_rew_mean: 363.5631
+    ep_rew_mean: 361.8922
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9765
   - steps: 5849088
     learning_rate: 2.2324480596580543e-05
-    ep_rew_mean: 362.1102
+    ep_rew_mean: 364.9814
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5865472
     learning_rate: 2.0986453819205053e-05
-    ep_rew_mean: 363.4751
+    ep_rew_mean: 364.3524
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5881856
     learning_rate: 1.9648427041829564e-05
-    ep_rew_mean: 365.4794
+    ep_rew_mean: 365.4531
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9889
   - steps: 5898240
     learning_rate: 1.8310400264454074e-05
-    ep_rew_mean: 364.6817
+    ep_rew_mean: 366.1979
     ep_len_mean: 200.0
-    success_rate: 0.9778
+    success_rate: 0.9868
   - steps: 5914624
     learning_rate: 1.6972373487078585e-05
-    ep_rew_mean: 365.6839
+    ep_rew_mean: 365.5209
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5931008
     learning_rate: 1.5634346709703095e-05
-    ep_rew_mean: 364.4682
+    ep_rew_mean: 364.4726
     ep_len_mean: 200.0
-    success_rate: 0.987
+    success_rate: 0.9744
   - steps: 5947392
     learning_rate: 1.4296319932327606e-05
-    ep_rew_mean: 362.4874
+    ep_rew_mean: 363.885
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9655
   - steps: 5963776
     learning_rate: 1.2958293154952116e-05
-    ep_rew_mean: 363.3181
+    ep_rew_mean: 364.5274
     ep_len_mean: 200.0
-    success_rate: 0.9759
+    success_rate: 0.9875
   - steps: 5980160
     learning_rate: 1.1620266377576627e-05
-    ep_rew_mean: 363.5357
+    ep_rew_mean: 364.9481
     ep_len_mean: 200.0
     success_rate: 1.0
   - steps: 5996544
     learning_rate: 1.0282239600201137e-05
-    ep_rew_mean: 365.0603
+    ep_rew_mean: 363.7429
     ep_len_mean: 200.0
-    success_rate: 1.0
+    success_rate: 0.9762
   - steps: 6012928
     learning_rate: 9.999999747378752e-06
-    ep_rew_mean: 363.7125
+    ep_rew_mean: 363.6426
     ep_len_mean: 200.0
-    success_rate: 1.0
-  criterion_met_at_steps: 1605632
-  criterion_eval_seconds: 35.04
-  train_seconds_without_eval: 96.58
+    success_rate: 0.9888
+  criterion_met_at_steps: 2605056
+  criterion_eval_seconds: 71.18
+  train_seconds_without_eval: 109.75
   criterion_history:
   - success:
       nominal: 0.0
       wind2: 0.0
     passed: false
-    train_seconds: 5.92
+    train_seconds: 5.77
     timesteps: 212992
   - success:
-      nominal: 0.0078125
-      wind2: 0.01171875
+      nominal: 0.04296875
+      wind2: 0.03125
     passed: false
-    train_seconds: 10.94
+    train_seconds: 11.0
     timesteps: 409600
   - success:
-      nominal: 0.203125
-      wind2: 0.23828125
+      nominal: 0.34765625
+      wind2: 0.2578125
     passed: false
-    train_seconds: 17.1
+    train_seconds: 16.5
     timesteps: 606208
   - success:
-      nominal: 0.796875
-      wind2: 0.71875
+      nominal: 0.484375
+      wind2: 0.48828125
     passed: false
-    train_seconds: 23.27
+    train_seconds: 20.17
     timesteps: 802816
   - success:
-      nominal: 0.9375
-      wind2: 0.95703125
+      nominal: 0.6796875
+      wind2: 0.64453125
     passed: false
-    train_seconds: 29.58
+    train_seconds: 23.82
     timesteps: 1015808
   - success:
-      nominal: 0.98046875
-      wind2: 0.9609375
+      nominal: 0.92578125
+      wind2: 0.84765625
     passed: false
-    train_seconds: 34.14
+    train_seconds: 27.38
     timesteps: 1212416
   - success:
-      nominal: 1.0
-      wind2: 0.98828125
+      nominal: 0.9921875
+      wind2: 0.9296875
     passed: false
-    confirm:
-      nominal: 0.995
-      wind2: 0.988
-    train_seconds: 39.87
+    train_seconds: 31.23
     timesteps: 1409024
   - success:
-      nominal: 1.0
-      wind2: 0.9921875
-    passed: true
-    confirm:
-      nominal: 0.996
-      wind2: 0.997
-    train_seconds: 46.19
+      nominal: 0.9921875
+      wind2: 0.953125
+    passed: false
+    train_seconds: 34.88
     timesteps: 1605632
   - success:
       nominal: 1.0
-      wind2: 1.0
-    passed: true
-    confirm:
-      nominal: 1.0
-      wind2: 0.999
-    train_seconds: 50.38
+      wind2: 0.9765625
+    passed: false
+    train_seconds: 38.44
     timesteps: 1802240
   - success:
       nominal: 1.0
-      wind2: 1.0
-    passed: true
+      wind2: 0.98046875
+    passed: false
     confirm:
       nominal: 1.0
-      wind2: 1.0
-    train_seconds: 52.73
+      wind2: 0.983
+    train_seconds: 42.33
     timesteps: 2015232
+  - success:
+      nominal: 1.0
+      wind2: 0.98046875
+    passed: false
+    confirm:
+      nominal: 1.0
+      wind2: 0.977
+    train_seconds: 45.79
+    timesteps: 2211840
+  - success:
+      nominal: 1.0
+      wind2: 0.9921875
+    passed: false
+    confirm:
+      nominal: 1.0
+      wind2: 0.986
+    train_seconds: 49.23
+    timesteps: 2408448
   - success:
       nominal: 1.0
       wind2: 0.99609375
     passed: true
     confirm:
-      nominal: 1.0
-      wind2: 1.0
-    train_seconds: 54.94
-    timesteps: 2211840
+      nominal: 0.997
+      wind2: 0.996
+    train_seconds: 52.66
+    timesteps: 2605056
   - success:
       nominal: 1.0
-      wind2: 1.0
+      wind2: 0.99609375
     passed: true
     confirm:
-      nominal: 1.0
-      wind2: 1.0
-    train_seconds: 57.1
-    timesteps: 2408448
+      nominal: 0.999
+      wind2: 0.998
+    train_seconds: 56.04
+    timesteps: 2801664
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
       nominal: 0.998
-      wind2: 1.0
-    train_seconds: 59.19
-    timesteps: 2605056
+      wind2: 0.998
+    train_seconds: 59.69
+    timesteps: 3014656
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 61.27
-    timesteps: 2801664
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 63.1
+    timesteps: 3211264
   - success:
-      nominal: 0.99609375
-      wind2: 0.99609375
-    passed: true
-    confirm:
-      nominal: 0.995
-      wind2: 0.996
-    train_seconds: 63.59
-    timesteps: 3014656
-  - success:
-      nominal: 0.99609375
+      nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.997
-      wind2: 0.998
-    train_seconds: 65.67
-    timesteps: 3211264
-  - success:
-      nominal: 0.99609375
-      wind2: 0.99609375
-    passed: true
-    confirm:
-      nominal: 0.997
-      wind2: 0.998
-    train_seconds: 67.9
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 66.58
     timesteps: 3407872
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 70.1
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 70.0
     timesteps: 3604480
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 72.25
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 73.37
     timesteps: 3801088
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 74.52
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 77.16
     timesteps: 4014080
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 76.59
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 80.73
     timesteps: 4210688
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 78.72
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 84.2
     timesteps: 4407296
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 80.85
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 87.7
     timesteps: 4603904
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 83.09
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 91.42
     timesteps: 4800512
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 85.43
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 95.44
     timesteps: 5013504
   - success:
       nominal: 1.0
@@ -2141,35 +2136,35 @@ run:
     passed: true
     confirm:
       nominal: 1.0
-      wind2: 0.999
-    train_seconds: 87.71
+      wind2: 1.0
+    train_seconds: 100.45
     timesteps: 5210112
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 89.84
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 103.23
     timesteps: 5406720
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 92.09
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 105.35
     timesteps: 5603328
   - success:
       nominal: 1.0
       wind2: 1.0
     passed: true
     confirm:
-      nominal: 0.999
-      wind2: 0.999
-    train_seconds: 94.41
+      nominal: 1.0
+      wind2: 1.0
+    train_seconds: 107.64
     timesteps: 5816320
   - success:
       nominal: 1.0
@@ -2178,5 +2173,5 @@ run:
     confirm:
       nominal: 1.0
       wind2: 1.0
-    train_seconds: 96.57
+    train_seconds: 109.75
     timesteps: 6012928

@@ -13,6 +13,10 @@ env:
   heading_gain: 1.0
   # Steady wind to 6 m/s: with the larger integral below the policy learns to hold it.
   wind_speed: [0.0, 6.0]
+  # A proportional-integral rate loop, as a flight controller's: a steady torque (a weak
+  # rotor) leaves no steady rate for the policy to lean against. k^2 / 16 per axis, well
+  # damped, so that a motor lag the policy never saw does not make it ring.
+  rate_integral_gain: [25.0, 25.0, 6.25]
 
 # The nominal thrust map and the external-acceleration input need rad/s commands; the
 # measured acceleration is the observer input here.

@@ -10,6 +10,8 @@ env:
   heading_gain: 1.0
   # Steady wind to 6 m/s, with the larger integral below (as hover_ctbr.yaml).
   wind_speed: [0.0, 6.0]
+  # hover_ctbr.yaml's proportional-integral rate loop.
+  rate_integral_gain: [25.0, 25.0, 6.25]
 
 # The nominal thrust map and the external-acceleration input need rad/s commands; the
 # measured acceleration is the observer input here.

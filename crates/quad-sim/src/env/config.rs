@@ -305,7 +305,7 @@ impl EnvConfig {
                 "setpoint_delay",
                 &format!(
                     "0 in action_mode '{}': the delay is the ctbr rate loop's; set \
-                     action_mode='ctbr', or use action_delay (env steps)",
+                     action_mode='ctbr', or take action_delay (env steps)",
                     self.action_mode.name()
                 ),
                 got,
