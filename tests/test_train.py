@@ -677,8 +677,11 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
 
     policy = load_policy(MODELS / "hover_ctbr")
     assert policy.action_mode == "ctbr"
-    # Flown with the rate loop it was trained behind, integral included.
+    # Flown with the rate loop it was trained behind, integral included, and without the
+    # training's latency, which is the env's and not the controller's.
     assert tuple(policy.action_config["rate_integral_gain"]) == (25.0, 25.0, 6.25)
+    assert "setpoint_delay" not in policy.action_config
+    assert tuple(policy.env_kwargs["setpoint_delay"]) == (0, 18)
     rates = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
     assert rates["nominal"] >= 0.995 and rates["wind2"] >= 0.995, rates
     groups = AIRFRAME_SCENARIOS["hover"]["wind 2 m/s"]
@@ -691,23 +694,24 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
 @pytest.mark.parametrize(
     "scenario,floor",
     [
-        ("wind 4.5 m/s", 0.84),
-        ("wind step 0 -> 4 m/s at 2 s", 0.94),
-        ("wind 2 + gusts 0.8", 0.85),
+        ("wind 4.5 m/s", 0.85),
+        ("wind step 0 -> 4 m/s at 2 s", 0.86),
+        ("wind 2 + gusts 0.8", 0.76),
         ("motor lag 60 ms", 0.95),
-        ("motor lag 80 ms", 0.85),
+        ("motor lag 80 ms", 0.90),
         ("one rotor 15% weaker", 0.97),
-        ("latency 40 ms + noise", 0.58),
-        ("sensor latency 40 ms", 0.50),
+        ("latency 40 ms + noise", 0.94),
+        ("sensor latency 40 ms", 0.95),
     ],
 )
 def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, floor):
     """models/hover_ctbr (trained in steady wind to 6 m/s with an error integral that can
-    grow to what it needs, behind a proportional-integral rate loop) on the robustness
-    suite's cases where the geometric controller holds or loses
-    (results/robustness/robustness.md, 1000 episodes): 200 episodes each, seed 40000, success
-    at its measured level within sampling slack; no crash. With the proportional rate loop
-    alone the weak rotor left a steady 7-11 cm offset in every episode."""
+    grow to what it needs, behind a proportional-integral rate loop, with 0-36 ms of
+    setpoint latency) on the robustness suite's cases where the geometric controller holds
+    or loses (results/robustness/robustness.md, 1000 episodes): 200 episodes each, seed
+    40000, success at its measured level within sampling slack; no crash. With the
+    proportional rate loop alone the weak rotor left a steady 7-11 cm offset in every
+    episode; without the latency in training 40 ms of latency held 24-66% per seed."""
     from train.robust import ROBUST_SCENARIOS
 
     policy = load_policy(MODELS / "hover_ctbr")

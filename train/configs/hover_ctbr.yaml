@@ -17,6 +17,9 @@ env:
   # rotor) leaves no steady rate for the policy to lean against. k^2 / 16 per axis, well
   # damped, so that a motor lag the policy never saw does not make it ring.
   rate_integral_gain: [25.0, 25.0, 6.25]
+  # Latency within the step, drawn per episode: 0-18 physics steps of 2 ms (0-36 ms), so
+  # that the policy holds with a link or sensor latency it never saw in full.
+  setpoint_delay: [0, 18]
 
 # The nominal thrust map and the external-acceleration input need rad/s commands; the
 # measured acceleration is the observer input here.

@@ -14,10 +14,11 @@ env:
   init_vel_range: 0.3
   reward: {alive: 2.0, pos: 1.0, vel: 0.2, rate: 0.25}
   # The shipped models/track_ctbr was trained before hover_ctbr.yaml's heading loop, wind
-  # range, rate-loop integral and error integral (below): hover_fast's.
+  # range, rate-loop integral, setpoint latency and error integral (below): hover_fast's.
   heading_gain: 0.0
   wind_speed: [0.0, 3.0]
   rate_integral_gain: 0.0
+  setpoint_delay: 0
 
 heading_frame: false
 error_integral: 0.3

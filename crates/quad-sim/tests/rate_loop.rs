@@ -330,7 +330,11 @@ fn bad_setpoint_delays_name_their_key_and_fix() {
     );
     let e = err(ActionMode::Ctbr, 2, Some(3)).unwrap_err();
     assert!(e.contains("got (3, 2)"), "{e}");
-    for mode in [ActionMode::Normalized, ActionMode::RadS, ActionMode::ThrustTorque] {
+    for mode in [
+        ActionMode::Normalized,
+        ActionMode::RadS,
+        ActionMode::ThrustTorque,
+    ] {
         let e = err(mode, 1, None).unwrap_err();
         assert!(e.contains("action_mode='ctbr'"), "{e}");
         assert!(err(mode, 0, Some(0)).is_ok());

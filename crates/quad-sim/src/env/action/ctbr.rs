@@ -49,6 +49,13 @@ pub(in crate::env) struct LoopState {
 }
 
 impl LoopState {
+    /// No integral and no delay: the state of an instance that keeps none.
+    pub(in crate::env) const IDLE: Self = Self {
+        integral: [0.0; 3],
+        held: [0.0; 4],
+        delay: 0,
+    };
+
     /// An episode's start: no integral, the setpoint `held` in effect, arriving after `delay`.
     pub(in crate::env) fn start(held: [f64; 4], delay: u16) -> Self {
         Self {
@@ -121,6 +128,12 @@ impl RateController {
         (self.heading_gain * e).clamp(-top, top)
     }
 
+    /// True when the loop has an integral term.
+    #[inline(always)]
+    pub(super) fn integrates(&self) -> bool {
+        self.integral_gain.iter().any(|&k| k > 0.0)
+    }
+
     /// Body torque (N m) that drives body rates `w` toward `w_cmd` (rad/s, body frame),
     /// advancing the integrated rate error `z` (rad) by one physics step; zero for rates
     /// that are not finite, so the commands stay finite.
@@ -167,21 +180,45 @@ pub(super) fn fly_block(
     substeps: usize,
     state: &mut [LoopState; LANES],
 ) {
+    if ctl.integrates() || state[..lanes].iter().any(|s| s.delay > 0) {
+        fly::<true>(ctl, alloc, batch, b, sp, lanes, substeps, state);
+    } else {
+        // Nothing to keep: the loop without reading or writing the state.
+        fly::<false>(ctl, alloc, batch, b, sp, lanes, substeps, state);
+    }
+}
+
+/// [`fly_block`], with the per-lane state kept (`KEEP`) or left alone.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn fly<const KEEP: bool>(
+    ctl: &RateController,
+    alloc: &Allocator,
+    batch: &mut QuadBatch,
+    b: usize,
+    sp: &[[f64; LANES]; 4],
+    lanes: usize,
+    substeps: usize,
+    state: &mut [LoopState; LANES],
+) {
     let mut wrench = [[0.0; LANES]; 4];
+    wrench[0] = sp[0];
     let mut cmd = [[0.0; LANES]; 4];
+    let mut scratch = [0.0; 3];
     for k in 0..substeps {
         let s = batch.state_block(b);
         let (w, r) = (s.w, s.r);
         for l in 0..lanes {
             let st = &mut state[l];
-            let now: [f64; 4] = if k < st.delay as usize {
+            let now: [f64; 4] = if KEEP && k < st.delay as usize {
                 st.held
             } else {
                 std::array::from_fn(|c| sp[c][l])
             };
+            let z = if KEEP { &mut st.integral } else { &mut scratch };
             let rates = [w[l], w[LANES + l], w[2 * LANES + l]];
             let yaw = ctl.yaw_rate(now[3], r[l], r[3 * LANES + l]);
-            let tau = ctl.torque(rates, [now[1], now[2], yaw], &mut st.integral);
+            let tau = ctl.torque(rates, [now[1], now[2], yaw], z);
             wrench[0][l] = now[0];
             for c in 0..3 {
                 wrench[c + 1][l] = tau[c];
@@ -191,8 +228,10 @@ pub(super) fn fly_block(
         batch.set_command_block(b, &cmd, lanes);
         batch.step_block(b, 1);
     }
-    for (l, st) in state.iter_mut().enumerate().take(lanes) {
-        st.held = std::array::from_fn(|c| sp[c][l]);
+    if KEEP {
+        for (l, st) in state.iter_mut().enumerate().take(lanes) {
+            st.held = std::array::from_fn(|c| sp[c][l]);
+        }
     }
 }
 

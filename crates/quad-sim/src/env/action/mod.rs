@@ -246,7 +246,8 @@ impl ActionMap {
         [self.hover_thrust, 0.0, 0.0, 0.0]
     }
 
-    /// True when the mode's controller steps the physics itself ([`ActionMap::command_block`]).
+    /// True when the mode's controller steps the physics itself ([`ActionMap::fly_block`]
+    /// in place of [`ActionMap::command_block`]).
     #[inline(always)]
     pub(super) fn steps_physics(&self) -> bool {
         self.mode == ActionMode::Ctbr
@@ -254,12 +255,31 @@ impl ActionMap {
 
     /// Holds the commands of the first `lanes` instances of block `b` of `batch` from their
     /// lane-major mapped actions `x` (after the delay line): motor commands as they are in
-    /// the default modes, or setpoints of this map's mode. In `ctbr` mode the rate loop
-    /// also steps the block's `substeps` physics steps, since it sets the commands at every
-    /// one of them, with each lane's [`LoopState`] in `state`; the caller then steps only the
-    /// other modes.
+    /// the default modes, or torque setpoints through the inverse mixer; the caller steps
+    /// the physics. Not for ctbr ([`ActionMap::steps_physics`]).
     #[inline(always)]
     pub(super) fn command_block(
+        &self,
+        batch: &mut QuadBatch,
+        b: usize,
+        x: &[[f64; LANES]; 4],
+        lanes: usize,
+    ) {
+        match self.mode {
+            ActionMode::Normalized | ActionMode::RadS => batch.set_command_block(b, x, lanes),
+            ActionMode::ThrustTorque => {
+                thrust_torque::command_block(&self.alloc, batch, b, x, lanes)
+            }
+            ActionMode::Ctbr => unreachable!("ctbr steps its block in fly_block"),
+        }
+    }
+
+    /// ctbr: the rate loop flies the first `lanes` instances of block `b` of `batch` through
+    /// the block's `substeps` physics steps from their lane-major setpoints `x` (after the
+    /// delay line), setting the commands at every one, with each lane's [`LoopState`] in
+    /// `state`.
+    #[inline(always)]
+    pub(super) fn fly_block(
         &self,
         batch: &mut QuadBatch,
         b: usize,
@@ -268,21 +288,15 @@ impl ActionMap {
         substeps: usize,
         state: &mut [LoopState; LANES],
     ) {
-        match self.mode {
-            ActionMode::Normalized | ActionMode::RadS => batch.set_command_block(b, x, lanes),
-            ActionMode::ThrustTorque => {
-                thrust_torque::command_block(&self.alloc, batch, b, x, lanes)
-            }
-            ActionMode::Ctbr => ctbr::fly_block(
-                &self.rates,
-                &self.alloc,
-                batch,
-                b,
-                x,
-                lanes,
-                substeps,
-                state,
-            ),
-        }
+        ctbr::fly_block(
+            &self.rates,
+            &self.alloc,
+            batch,
+            b,
+            x,
+            lanes,
+            substeps,
+            state,
+        )
     }
 }

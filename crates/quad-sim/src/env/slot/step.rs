@@ -96,7 +96,7 @@ impl Ctx<'_> {
     /// set), its commands and forces (wind plus the external force) written into the batch: for
     /// what the block path's lane-wise map (`block.rs`) does not cover, and for the scalar path
     /// (`group.rs`), which steps the whole batch afterwards. In ctbr mode the rate loop steps the
-    /// block's physics here ([`ActionMap::command_block`]).
+    /// block's physics here ([`ActionMap::fly_block`]).
     pub(in crate::env) fn pre_each(
         &self,
         batch: &mut QuadBatch,
@@ -128,15 +128,19 @@ impl Ctx<'_> {
                 cmd[q][l] = c[q];
             }
         }
-        let mut state = [LoopState::start([0.0; 4], 0); LANES];
+        if !self.action.steps_physics() {
+            // Finite: mapped from the checked actions (`Ctx::pre`).
+            self.action.command_block(batch, b, &cmd, block.len());
+            return Ok(());
+        }
+        let mut state = [LoopState::IDLE; LANES];
         for (st, slot) in state.iter_mut().zip(block.iter()) {
             if let Some(s) = slot.rate_loop.as_deref() {
                 *st = *s;
             }
         }
-        // Finite: mapped from the checked actions (`Ctx::pre`).
         self.action
-            .command_block(batch, b, &cmd, block.len(), self.cfg.substeps, &mut state);
+            .fly_block(batch, b, &cmd, block.len(), self.cfg.substeps, &mut state);
         for (st, slot) in state.iter().zip(block.iter_mut()) {
             if let Some(s) = slot.rate_loop.as_deref_mut() {
                 *s = *st;
