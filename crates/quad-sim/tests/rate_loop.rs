@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{action, exact_start, Env};
+use common::{action, assert_batching_invariant, exact_start, Env};
 use quad_sim::env::{ActionMode, ActionOptions, AutoReset, EnvConfig};
 use quad_sim::QuadParams;
 
@@ -158,27 +158,7 @@ fn results_do_not_depend_on_batch_size_or_threads() {
         },
         ..EnvConfig::default()
     };
-    let run = |n: usize, threads: usize, seed: u64, first: usize| {
-        let mut env = Env::new(cfg.clone(), n, AutoReset::NextStep, threads);
-        env.reset(seed);
-        let mut out = Vec::new();
-        for t in 0..30 {
-            let a: Vec<f32> = (0..n).flat_map(|i| action(first + i, t)).collect();
-            env.step(&a);
-            out.push(env.obs.clone());
-        }
-        out
-    };
-    let n = 300;
-    let one = run(n, 1, 5, 0);
-    assert_eq!(one, run(n, 2, 5, 0));
-    let od = one[0].len() / n;
-    for i in [0, 7, 299] {
-        let single = run(1, 1, 5 + i as u64, i);
-        for (t, row) in single.iter().enumerate() {
-            assert_eq!(row[..], one[t][i * od..(i + 1) * od], "instance {i}");
-        }
-    }
+    assert_batching_invariant(&cfg, "ctbr with its rate-loop state");
 }
 
 #[test]

@@ -108,3 +108,30 @@ pub fn action(i: usize, t: usize) -> [f32; 4] {
         ((x >> 11) as f64 / (1u64 << 53) as f64 * 0.6 - 0.3) as f32
     })
 }
+
+/// Asserts that `cfg` (next-step autoreset, 30 steps of [`action`]) gives bitwise the same
+/// observations with 1 and 2 threads, and for instances 0, 7 and 299 of a batch of 300 the
+/// same as alone with the seed they get there; `what` labels a failure.
+pub fn assert_batching_invariant(cfg: &EnvConfig, what: &str) {
+    let run = |n: usize, threads: usize, seed: u64, first: usize| {
+        let mut env = Env::new(cfg.clone(), n, AutoReset::NextStep, threads);
+        env.reset(seed);
+        let mut out = Vec::new();
+        for t in 0..30 {
+            let a: Vec<f32> = (0..n).flat_map(|i| action(first + i, t)).collect();
+            env.step(&a);
+            out.push(env.obs.clone());
+        }
+        out
+    };
+    let n = 300;
+    let one = run(n, 1, 5, 0);
+    assert_eq!(one, run(n, 2, 5, 0), "{what}");
+    let od = one[0].len() / n;
+    for i in [0, 7, 299] {
+        let single = run(1, 1, 5 + i as u64, i);
+        for (t, row) in single.iter().enumerate() {
+            assert_eq!(row[..], one[t][i * od..(i + 1) * od], "{what} instance {i}");
+        }
+    }
+}
