@@ -76,8 +76,8 @@ fn rate_step_follows_the_critically_damped_closed_form() {
     }
 }
 
-/// Body rates and `R33` after flying the hover action for `steps` steps at 1 kHz with one
-/// rotor at 85% and rate-loop integral gains `ki`.
+/// Body rates and `R33` after flying the hover action for `steps` steps at 1 kHz with
+/// motor 1 weakened (`motor_scale` 0.85) and rate-loop integral gains `ki`.
 fn weak_rotor_flight(ki: [f64; 3], steps: usize) -> ([f64; 3], f64) {
     let mut env = Env::new(
         pi_config(ki, Some([0.85, 1.0, 1.0, 1.0])),
@@ -98,8 +98,8 @@ fn integral_cancels_a_weak_rotor_that_the_proportional_loop_cannot() {
     let k = ActionOptions::default().rate_gain;
     let (w_p, _) = weak_rotor_flight([0.0; 3], 1500);
     // The proportional loop leaves the rate error `d / (I k)` of the rotor's torque `d`,
-    // at least that of its missing 15% of hover thrust: the correction the loop asks for
-    // loads the weak rotor further (by up to 1 / 0.925 in pitch, and more for yaw).
+    // at least that of the hover thrust the weak rotor lacks: the correction the loop asks
+    // for loads the weak rotor further, in pitch and more so in yaw.
     let p = QuadParams::generic();
     let weak = 0.15 * p.hover_thrust() / 4.0;
     let pitch = p.arm_length * weak / (p.inertia[1] * k[1]);

@@ -438,14 +438,8 @@ pub(super) fn config_dict<'py>(py: Python<'py>, c: &EnvConfig) -> PyResult<Bound
         }
         d.set_item("obs_noise", r)?;
     }
-    match c.setpoint_delay_min {
-        Some(lo) => d.set_item("setpoint_delay", PyTuple::new(py, [lo, c.setpoint_delay])?)?,
-        None => d.set_item("setpoint_delay", c.setpoint_delay)?,
-    }
-    match c.action_delay_min {
-        Some(lo) => d.set_item("action_delay", PyTuple::new(py, [lo, c.action_delay])?)?,
-        None => d.set_item("action_delay", c.action_delay)?,
-    }
+    set_delay(&d, "setpoint_delay", c.setpoint_delay_min, c.setpoint_delay)?;
+    set_delay(&d, "action_delay", c.action_delay_min, c.action_delay)?;
     d.set_item("obs_delay", c.obs_delay)?;
     set_range(&d, "battery_charge", c.battery_charge)?;
     Ok(d)
@@ -474,6 +468,14 @@ fn set_range(d: &Bound<'_, PyDict>, key: &str, [lo, hi]: [f64; 2]) -> PyResult<(
         d.set_item(key, lo)
     } else {
         d.set_item(key, PyTuple::new(d.py(), [lo, hi])?)
+    }
+}
+
+/// Key `key` of `d`: the delay `hi`, or the range `(lo, hi)` it was given as (`delay_range`).
+fn set_delay(d: &Bound<'_, PyDict>, key: &str, lo: Option<usize>, hi: usize) -> PyResult<()> {
+    match lo {
+        Some(lo) => d.set_item(key, PyTuple::new(d.py(), [lo, hi])?),
+        None => d.set_item(key, hi),
     }
 }
 

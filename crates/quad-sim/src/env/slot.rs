@@ -103,7 +103,7 @@ impl Slot {
             waypoints,
             params: None,
             obs_delay,
-            rate_loop: rate_loop.then(|| Box::new(LoopState::start([0.0; 4], 0))),
+            rate_loop: rate_loop.then(|| Box::new(LoopState::IDLE)),
         }
     }
 }
@@ -174,10 +174,11 @@ impl Ctx<'_> {
         slot.wind_mean = self.wind.sample_mean(&mut slot.rng);
         slot.gust = self.wind.initial_gust(&mut slot.rng);
         // A one-value range is the fixed delay the slot's ring was made for: no draw.
-        let hi = self.cfg.action_delay;
-        if let Some(lo) = self.cfg.action_delay_min.filter(|&lo| lo < hi) {
-            slot.delay = integer(&mut slot.rng, lo, hi) as u16;
-        }
+        slot.delay = draw_delay(
+            &mut slot.rng,
+            self.cfg.action_delay_min,
+            self.cfg.action_delay,
+        ) as u16;
         slot.step = 0;
         slot.reached = 0;
         slot.err2 = 0.0;
@@ -208,11 +209,11 @@ impl Ctx<'_> {
         slot.head = 0;
         if let Some(st) = slot.rate_loop.as_deref_mut() {
             // Drawn last, so that a range leaves every other draw as it was.
-            let hi = self.cfg.setpoint_delay;
-            let delay = match self.cfg.setpoint_delay_min.filter(|&lo| lo < hi) {
-                Some(lo) => integer(&mut slot.rng, lo, hi),
-                None => hi,
-            };
+            let delay = draw_delay(
+                &mut slot.rng,
+                self.cfg.setpoint_delay_min,
+                self.cfg.setpoint_delay,
+            );
             *st = LoopState::start(sent, delay as u16);
         }
         start
@@ -335,6 +336,15 @@ impl Ctx<'_> {
             return false;
         }
         self.task.lane_scoring() && !self.noise.enabled() && self.cfg.obs_delay == 0
+    }
+}
+
+/// A delay of `hi` steps, or one drawn uniformly from `lo..=hi` for a range `Some(lo)`
+/// with `lo < hi` (a one-value range draws nothing).
+fn draw_delay(rng: &mut EnvRng, lo: Option<usize>, hi: usize) -> usize {
+    match lo.filter(|&lo| lo < hi) {
+        Some(lo) => integer(rng, lo, hi),
+        None => hi,
     }
 }
 

@@ -83,6 +83,8 @@ pub(super) struct RateController {
     max_yaw_rate: f64,
     /// Integral gain per axis, 1/s^2 (0: none).
     integral_gain: [f64; 3],
+    /// Some axis has an integral gain ([`ActionOptions::integrates`]).
+    integrates: bool,
     /// Bound on each integrated rate error, rad (`rate_gain max_body_rate / k_i`).
     integral_limit: [f64; 3],
     /// Physics step, s.
@@ -109,6 +111,7 @@ impl RateController {
             heading_target: options.heading_target,
             max_yaw_rate: options.max_body_rate[2],
             integral_gain: ki,
+            integrates: options.integrates(),
             integral_limit: limit,
             dt,
         }
@@ -131,7 +134,7 @@ impl RateController {
     /// True when the loop has an integral term.
     #[inline(always)]
     pub(super) fn integrates(&self) -> bool {
-        self.integral_gain.iter().any(|&k| k > 0.0)
+        self.integrates
     }
 
     /// Body torque (N m) that drives body rates `w` toward `w_cmd` (rad/s, body frame),
@@ -167,31 +170,12 @@ impl RateController {
 /// Steps block `b` of `batch` by `substeps` physics steps, its first `lanes` instances
 /// flying the lane-major setpoints `sp` (thrust N in `sp[0]`, body rates rad/s in
 /// `sp[1..4]`) with the rate loop setting their commands before each step; padding lanes
-/// keep their held commands. `state` holds each lane's integral and, for the first
-/// `delay` physics steps, the setpoint still in effect, which becomes `sp` at the end.
-#[allow(clippy::too_many_arguments)]
-pub(super) fn fly_block(
-    ctl: &RateController,
-    alloc: &Allocator,
-    batch: &mut QuadBatch,
-    b: usize,
-    sp: &[[f64; LANES]; 4],
-    lanes: usize,
-    substeps: usize,
-    state: &mut [LoopState; LANES],
-) {
-    if ctl.integrates() || state[..lanes].iter().any(|s| s.delay > 0) {
-        fly::<true>(ctl, alloc, batch, b, sp, lanes, substeps, state);
-    } else {
-        // Nothing to keep: the loop without reading or writing the state.
-        fly::<false>(ctl, alloc, batch, b, sp, lanes, substeps, state);
-    }
-}
-
-/// [`fly_block`], with the per-lane state kept (`KEEP`) or left alone.
+/// keep their held commands. With `KEEP`, `state` holds each lane's integral and, for the
+/// first `delay` physics steps, the setpoint still in effect, which becomes `sp` at the end;
+/// without, `state` is neither read nor written (no integral, no delay).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn fly<const KEEP: bool>(
+pub(super) fn fly_block<const KEEP: bool>(
     ctl: &RateController,
     alloc: &Allocator,
     batch: &mut QuadBatch,

@@ -153,7 +153,7 @@ impl ActionOptions {
                 ki,
             ));
         }
-        if ki.iter().any(|&g| g > 0.0) && mode != ActionMode::Ctbr {
+        if self.integrates() && mode != ActionMode::Ctbr {
             return Err(invalid(
                 "rate_integral_gain",
                 format!(
@@ -176,6 +176,11 @@ impl ActionOptions {
             ));
         }
         Ok(())
+    }
+
+    /// True when the ctbr rate loop has an integral term (`rate_integral_gain` > 0 on an axis).
+    pub fn integrates(&self) -> bool {
+        self.rate_integral_gain.iter().any(|&k| k > 0.0)
     }
 
     /// `max_torque` with its default filled in for the nominal airframe `params`, N m.
@@ -288,15 +293,30 @@ impl ActionMap {
         substeps: usize,
         state: &mut [LoopState; LANES],
     ) {
-        ctbr::fly_block(
-            &self.rates,
-            &self.alloc,
-            batch,
-            b,
-            x,
-            lanes,
-            substeps,
-            state,
-        )
+        // Without an integral or a delay in this block nothing is kept: the loop then
+        // neither reads nor writes the state.
+        if self.rates.integrates() || state[..lanes].iter().any(|s| s.delay > 0) {
+            ctbr::fly_block::<true>(
+                &self.rates,
+                &self.alloc,
+                batch,
+                b,
+                x,
+                lanes,
+                substeps,
+                state,
+            )
+        } else {
+            ctbr::fly_block::<false>(
+                &self.rates,
+                &self.alloc,
+                batch,
+                b,
+                x,
+                lanes,
+                substeps,
+                state,
+            )
+        }
     }
 }
