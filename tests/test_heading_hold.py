@@ -156,7 +156,7 @@ def test_the_config_check_knows_the_keys():
 @pytest.mark.parametrize(
     ("changes", "error", "match"),
     [
-        ({"heading_hold": -0.1}, ValueError, r"^heading_hold: expected a weight >= 0, got -0.1"),
+        ({"heading_hold": -0.1}, ValueError, r"^heading_hold: expected a finite weight >= 0"),
         ({"heading_hold": float("nan")}, ValueError, "^heading_hold: expected a finite number"),
         ({"heading_hold": float("inf")}, ValueError, "^heading_hold: expected a finite number"),
         ({"heading_hold": "0.5"}, TypeError, "^heading_hold: expected a number, got str"),

@@ -986,9 +986,9 @@ SHIPPED = ["hover", "hover_residual", "waypoint", "waypoint_residual"]
 @pytest.mark.parametrize("name", SHIPPED)
 def test_shipped_policies_load_without_trust_and_act_as_their_pickles_did(name):
     """Each shipped policy loads from policy.pt and normalize.json, and gives the actions
-    recorded for it on 12 steps of 8 flights: for the policies converted from pickles,
-    those their pickle version gave; for models/waypoint, trained in the safe format,
-    those it gave when it was shipped."""
+    recorded for it on 12 steps of 8 flights (within 2e-4 of full speed): for the policies
+    converted from pickles, those their pickle version gave; for models/waypoint, trained
+    in the safe format, those it gave when it was shipped."""
     run = MODELS / name
     assert not list(run.rglob("*.zip")) and not list(run.rglob("*.pkl")), "pickles shipped"
     reference = np.load(ROOT / "tests" / "data" / "shipped_policy_actions.npz")
@@ -1002,7 +1002,10 @@ def test_shipped_policies_load_without_trust_and_act_as_their_pickles_did(name):
             reference[f"{name}/obs"], reference[f"{name}/actions"], strict=True
         ):
             actions, state = policy.predict(obs, state, deterministic=True)
-            np.testing.assert_allclose(actions, expected, rtol=1e-6, atol=1e-4)
+            # Within 2e-4 of full speed: the heading turn's rounding, which normalisation
+            # amplifies in the turned R21 column (docs/deployment.md), is not the pickles'.
+            atol = 2e-4 * policy.interface.w_max
+            np.testing.assert_allclose(actions, expected, rtol=1e-6, atol=atol)
 
 
 def _pickle_run(tmp_path):

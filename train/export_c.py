@@ -299,19 +299,22 @@ def _pipeline_c(policy: Any, dim: int) -> list[str]:
         # Scalars of the untouched env rotation, so the heading frame leaves them alone.
         c += [
             "    {",
-            "        float e = atan2f(env_obs[9], env_obs[6]) - state->heading_target;",
-            f"        x[{k}] = sinf(e);",
-            f"        x[{k + 1}] = cosf(e);",
+            "        double e = atan2((double)env_obs[9], (double)env_obs[6])",
+            "                   - (double)state->heading_target;",
+            f"        x[{k}] = (float)sin(e);",
+            f"        x[{k + 1}] = (float)cos(e);",
             "    }",
         ]
     c.append("    state->started = 1;")
     if f.heading_frame:
         vectors = [0, 3] + ([NEXT_WAYPOINT.start] if waypoint else []) + extras
         c += [
+            # In double, as the training interface: the turned R21 is rounding noise that
+            # normalisation amplifies, so the rounding must be the same.
             "    {",
-            "        float psi = atan2f(x[9], x[6]);",
-            "        c = cosf(psi);",
-            "        s = sinf(psi);",
+            "        double h = hypot((double)x[6], (double)x[9]);",
+            "        c = h > 0.0 ? (float)(x[6] / h) : 1.0f;",
+            "        s = h > 0.0 ? (float)(x[9] / h) : 0.0f;",
             "    }",
         ]
         c += [f"    turn(x + {v}, c, s);" for v in vectors]

@@ -16,7 +16,9 @@ The acceleration, the integral and the residual need the previous step, so the i
 then carries a small state per instance (previous velocity, integrated error), reset at
 the start of each episode. The same object serves training (:func:`interface_wrapper`, an
 SB3 ``VecEnvWrapper``) and deployment (:class:`train.ppo.Policy`), so both compute
-identical network inputs.
+identical network inputs. The transforms themselves are computed in Rust
+(``quad_gym._native.PolicyInterface``, the same code the fast trainer's collector runs);
+this class maps a config onto them and adds the residual mode's base controller.
 """
 
 from __future__ import annotations
@@ -43,8 +45,8 @@ POSITION, VELOCITY, ROTATION, BODY_RATES, PREV_ACTION, NEXT_WAYPOINT = (
     ]
 )
 #: Gain of the first-order low-pass on the external-acceleration estimate, per step
-#: (time constant about 4 steps = 40 ms at 100 Hz).
-_DISTURBANCE_GAIN = 0.25
+#: (time constant about 4 steps = 40 ms at 100 Hz), as the native interface applies it.
+_DISTURBANCE_GAIN = _native.PolicyInterface.DISTURBANCE_GAIN
 #: Flight spin direction of motors 1-4 (docs/conventions.md), as the simulator defines it.
 SPINS = MOTOR_SPINS
 
@@ -54,22 +56,33 @@ class Memory:
     """Per-instance state of a stateful :class:`Interface`.
 
     Attributes:
-        velocity: World-frame velocity of the latest observation, m/s, (n, 3).
-        integral: Integrated world-frame position error, m s, (n, 3).
-        acceleration: The acceleration input, world frame, m/s^2, (n, 3): measured, or
-            the filtered external-acceleration estimate.
-        b3: Thrust axis of the latest observation, world frame, (n, 3).
+        state: The native interface's state, float64 (n, 12): world-frame velocity of the
+            latest observation m/s, integrated position error m s, the acceleration input
+            m/s^2 (measured, or the filtered external-acceleration estimate) and the
+            thrust axis of the latest observation (columns 0-2, 3-5, 6-8, 9-11).
         raw: The latest env observation (residual mode: the base controller's input),
             (n, obs_dim), float64.
         base_integral: The base controller's integrated position error, m s, (n, 3).
     """
 
-    velocity: np.ndarray
-    integral: np.ndarray
-    acceleration: np.ndarray | None = None
-    b3: np.ndarray | None = None
+    state: np.ndarray
     raw: np.ndarray | None = None
     base_integral: np.ndarray | None = None
+
+    @property
+    def velocity(self) -> np.ndarray:
+        """World-frame velocity of the latest observation, m/s, (n, 3) (a view)."""
+        return self.state[:, 0:3]
+
+    @property
+    def integral(self) -> np.ndarray:
+        """Integrated world-frame position error, m s, (n, 3) (a view)."""
+        return self.state[:, 3:6]
+
+    @property
+    def acceleration(self) -> np.ndarray:
+        """The acceleration input, world frame, m/s^2, (n, 3) (a view)."""
+        return self.state[:, 6:9]
 
     def copy(self) -> Memory:
         """A deep copy."""
@@ -213,14 +226,11 @@ class Interface:
         # Rotor thrust over k2 (rad^2/s^2) at hover and at full speed.
         self.u_hover, self.u_max = self.w_hover**2, self.w_max**2
         self.heading_frame = bool(heading_frame)
-        self._turn_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         if acceleration not in (False, True, "measured", "external"):
             raise ValueError(
                 f"acceleration: expected false, true, 'measured' or 'external', "
                 f"got {acceleration!r}"
             )
-        if acceleration == "external" and not nominal_actions:
-            raise ValueError("acceleration: 'external' needs nominal_actions (rad_s commands)")
         self.acceleration = bool(acceleration)
         self.external = acceleration == "external"
         self.k2_over_mass = float(p.k2 / p.mass)
@@ -231,8 +241,6 @@ class Interface:
         self.integral_radius = float(integral_radius or 0.0)
         self.precision_bonus = float(precision_bonus or 0.0)
         self.precision_radius = float(precision_radius)
-        if self.precision_bonus and not self.precision_radius > 0.0:
-            raise ValueError(f"precision_radius: expected > 0 m, got {precision_radius!r}")
         if residual not in (None, False, "geometric"):
             raise ValueError(f"residual: expected null or 'geometric', got {residual!r}")
         self.residual = residual or None
@@ -247,8 +255,7 @@ class Interface:
 
             self.base = GeometricController(p, dt=self.control_dt, **TUNED_GAINS)
         self.heading_hold = _number("heading_hold", heading_hold)
-        if not self.heading_hold >= 0.0:
-            raise ValueError(f"heading_hold: expected a weight >= 0, got {heading_hold!r}")
+        # Builds the native interface, which checks the settings.
         self.heading_target = heading_target
 
     @property
@@ -259,6 +266,41 @@ class Interface:
     @heading_target.setter
     def heading_target(self, value: float) -> None:
         self._heading_target = _number("heading_target", value)
+        self._native = _native.PolicyInterface(self.settings())
+
+    def settings(self, low: Any = None, high: Any = None) -> dict[str, Any]:
+        """The native interface's settings (``quad_gym._native.PolicyInterface``,
+        ``Collector``): this interface's, with the action bounds ``low`` and ``high`` (4
+        values each) for a policy without nominal actions (default: unbounded); nominal
+        actions are bounded to [-1, 1]."""
+        nominal = None
+        if self.nominal_actions:
+            nominal = "thrust" if self.thrust_actions else "speed"
+            low = high = None
+        acceleration = None
+        if self.acceleration:
+            acceleration = "external" if self.external else "measured"
+        bound = 1.0 if self.nominal_actions else np.inf
+        return {
+            "nominal": nominal,
+            "w_hover": self.w_hover,
+            "w_max": self.w_max,
+            "spins": [float(x) for x in SPINS],
+            "heading_frame": self.heading_frame,
+            "acceleration": acceleration,
+            "k2_over_mass": self.k2_over_mass,
+            "gravity": self.gravity,
+            "error_integral": self.error_integral,
+            "control_dt": self.control_dt,
+            "error_clip": self.error_clip,
+            "integral_radius": self.integral_radius,
+            "precision_bonus": self.precision_bonus,
+            "precision_radius": self.precision_radius,
+            "heading_hold": self.heading_hold,
+            "heading_target": self.heading_target,
+            "low": [-bound] * 4 if low is None else [float(x) for x in low],
+            "high": [bound] * 4 if high is None else [float(x) for x in high],
+        }
 
     @classmethod
     def from_config(cls, config: dict[str, Any]) -> Interface:
@@ -308,7 +350,8 @@ class Interface:
         return 3 * int(self.acceleration) + 3 * int(self.error_integral > 0.0)
 
     def act(self, actions: np.ndarray, memory: Memory | None = None) -> np.ndarray:
-        """Policy actions (n, 4) to env actions: rad/s with nominal actions, float32.
+        """Policy actions (n, 4) (or (4,)) to env actions: rad/s with nominal actions,
+        float32.
 
         Residual mode needs ``memory``, the state :meth:`observe` returned for the
         observations the actions answer; it advances the base controller's integrator
@@ -316,25 +359,22 @@ class Interface:
         """
         if not self.nominal_actions:
             return np.asarray(actions, dtype=np.float32)
-        a = np.clip(np.asarray(actions, dtype=np.float64), -1.0, 1.0)
+        single = np.ndim(actions) == 1
         if self.residual:
             if memory is None or memory.raw is None:
                 raise ValueError(
                     "memory: a residual policy's actions need the state observe() returned "
                     "for the same observations"
                 )
+            a = np.clip(np.asarray(actions, dtype=np.float64), -1.0, 1.0)
             base = self._base_thrust(memory)
             span = self.residual_scale * (self.u_max - self.u_hover)
             u = np.clip(base + np.reshape(a, base.shape) * span, 0.0, self.u_max)
-            single = np.ndim(actions) == 1
             out = (SPINS * np.sqrt(u)).astype(np.float32)
             return out[0] if single else out
-        if self.thrust_actions:
-            u = np.clip(self.u_hover + a * (self.u_max - self.u_hover), 0.0, self.u_max)
-            return (SPINS * np.sqrt(u)).astype(np.float32)
-        wh, wm = self.w_hover, self.w_max
-        speed = np.where(a >= 0.0, wh + a * (wm - wh), wh * (1.0 + a))
-        return (SPINS * speed).astype(np.float32)
+        rows = np.ascontiguousarray(np.reshape(actions, (-1, 4)), dtype=np.float32)
+        out = self._native.act(rows)
+        return out[0] if single else out
 
     def _base_thrust(self, memory: Memory) -> np.ndarray:
         """Squared motor speeds (n, 4) the base controller commands for ``memory.raw``."""
@@ -351,34 +391,18 @@ class Interface:
         memory.base_integral = self.base.integral
         return np.square(w)
 
-    def _normalized(self, speed: np.ndarray) -> np.ndarray:
-        """Inverse of :meth:`act` for unsigned motor speeds (rad/s), clipped to [-1, 1]."""
-        if self.thrust_actions:
-            u = np.sign(speed) * speed**2
-            a = (u - self.u_hover) / (self.u_max - self.u_hover)
-        else:
-            wh, wm = self.w_hover, self.w_max
-            a = np.where(speed >= wh, (speed - wh) / (wm - wh), speed / wh - 1.0)
-        return np.clip(a, -1.0, 1.0)
-
     def shape_rewards(self, rewards: np.ndarray, obs: np.ndarray) -> np.ndarray:
         """Rewards (n,) plus the precision bonus and minus the heading-hold cost for env
         observations ``obs`` (n, d)."""
         if not (self.precision_bonus or self.heading_hold):
             return rewards
-        shaping = np.zeros(obs.shape[0])
-        if self.precision_bonus:
-            d2 = np.sum(np.square(obs[:, POSITION], dtype=np.float64), axis=1)
-            shaping += self.precision_bonus * np.exp(-d2 / self.precision_radius**2)
-        if self.heading_hold:
-            shaping -= self.heading_hold * (1.0 - np.cos(self.heading_error(obs)))
+        shaping = self._native.shaping(_rows(obs))
         return (rewards + shaping).astype(rewards.dtype)
 
     def heading_error(self, obs: np.ndarray) -> np.ndarray:
         """``psi - psi_t``, rad, float64 (n,), for env observations ``obs`` (n, d): the
         heading ``psi = atan2(R21, R11)`` less :attr:`heading_target`, not wrapped."""
-        psi = np.arctan2(obs[:, 9].astype(np.float64), obs[:, 6].astype(np.float64))
-        return psi - self.heading_target
+        return self._native.heading_error(_rows(obs))
 
     def observe(
         self,
@@ -399,102 +423,31 @@ class Interface:
             state (None for a stateless interface).
         """
         single = np.ndim(obs) == 1
-        obs = np.array(obs, dtype=np.float32, ndmin=2)
-        thrust_acc = None
-        if self.nominal_actions:
-            speed = SPINS * obs[:, PREV_ACTION].astype(np.float64) * self.w_max
-            # Nominal thrust per unit mass of the command applied during the last step.
-            thrust_acc = self.k2_over_mass * np.sum(speed * np.abs(speed), axis=1)
-            obs[:, PREV_ACTION] = self._normalized(speed)
-        extra = []
+        rows = _rows(obs)
+        n = rows.shape[0]
+        fresh = None if starts is None else np.ascontiguousarray(starts, dtype=bool)
+        state = None if memory is None else memory.state
+        out, state = self._native.observe(rows, state, fresh)
         if self.stateful:
-            memory = self._advance(obs, memory, starts, thrust_acc)
-            if self.acceleration:
-                extra.append(memory.acceleration)
-            if self.error_integral > 0.0:
-                extra.append(memory.integral)
+            if state is None:
+                state = np.zeros((n, _native.PolicyInterface.STATE_WIDTH))
+            new = Memory(state)
+            if self.residual:
+                restart = np.ones(n, dtype=bool) if memory is None else fresh
+                integral = np.zeros((n, 3)) if memory is None else memory.base_integral.copy()
+                if restart is not None:
+                    integral[restart] = 0.0
+                new.raw = rows.astype(np.float64)
+                new.base_integral = integral
+            memory = new
         else:
             memory = None
-        if self.heading_hold:
-            error = self.heading_error(obs)
-            extra.append(np.stack([np.sin(error), np.cos(error)], axis=1))
-        if extra:
-            obs = np.concatenate([obs, *extra], axis=1).astype(np.float32)
-        if self.heading_frame:
-            self._turn_obs(obs)
-        return (obs[0] if single else obs), memory
+        return (out[0] if single else out), memory
 
-    def _advance(
-        self, obs: np.ndarray, memory: Memory | None, starts: Any, thrust_acc: Any
-    ) -> Memory:
-        n = obs.shape[0]
-        velocity = obs[:, VELOCITY].astype(np.float64)
-        error = obs[:, POSITION].astype(np.float64)
-        b3 = obs[:, ROTATION].reshape(n, 3, 3)[:, :, 2].astype(np.float64)
-        if memory is None:
-            memory = Memory(velocity.copy(), np.zeros((n, 3)), np.zeros((n, 3)), b3.copy())
-            if self.residual:
-                memory.base_integral = np.zeros((n, 3))
-            fresh = np.ones(n, dtype=bool)
-        else:
-            memory = memory.copy()
-            fresh = np.zeros(n, dtype=bool) if starts is None else np.asarray(starts, bool)
-        if self.residual:
-            memory.raw = obs.astype(np.float64)
-            memory.base_integral[fresh] = 0.0
-        memory.velocity[fresh] = velocity[fresh]
-        memory.integral[fresh] = 0.0
-        memory.acceleration[fresh] = 0.0
-        memory.b3[fresh] = b3[fresh]
-        accel = (velocity - memory.velocity) / self.control_dt
-        if self.external:
-            # External acceleration (wind, model error): measured minus what the nominal
-            # model predicts from the last command, m/s^2; low-passed against the noise
-            # of the finite difference. Zero on an episode's first step.
-            thrust_axis = 0.5 * (b3 + memory.b3)
-            predicted = thrust_acc[:, None] * thrust_axis
-            predicted[:, 2] -= self.gravity
-            estimate = np.where(fresh[:, None], 0.0, accel - predicted)
-            memory.acceleration += _DISTURBANCE_GAIN * (estimate - memory.acceleration)
-            memory.acceleration[fresh] = 0.0
-        else:
-            memory.acceleration = accel
-        limit = self.error_integral
-        step = np.clip(error, -self.error_clip, self.error_clip) * self.control_dt
-        if self.integral_radius > 0.0:
-            near = np.linalg.norm(error, axis=1) < self.integral_radius
-            step *= near[:, None]
-        memory.integral = np.clip(memory.integral + step, -limit, limit)
-        memory.velocity = velocity
-        memory.b3 = b3
-        return memory
 
-    def _turn_obs(self, obs: np.ndarray) -> None:
-        """Heading-frame transform, in place, of (n, d) observations."""
-        d = obs.shape[1]
-        psi = np.arctan2(obs[:, 9], obs[:, 6])
-        c, s = np.cos(psi)[:, None], np.sin(psi)[:, None]
-        xs, ys = self._turn_columns(d)
-        x, y = obs[:, xs], obs[:, ys]
-        obs[:, xs] = c * x + s * y
-        obs[:, ys] = c * y - s * x
-
-    def _turn_columns(self, d: int) -> tuple[np.ndarray, np.ndarray]:
-        """The x and y columns that ``Rz(psi)^T`` mixes in a (n, d) observation: those of
-        every world-frame vector, and R's first two rows (``Rz^T R`` turns each of R's
-        columns, the body axes in world coordinates); not the heading-error scalars."""
-        cached = self._turn_cache.get(d)
-        if cached is None:
-            env_dim = d - self.extra_dims()
-            starts = [POSITION.start, VELOCITY.start]
-            if env_dim >= NEXT_WAYPOINT.stop:
-                starts.append(NEXT_WAYPOINT.start)
-            starts += list(range(env_dim, env_dim + self._vector_dims(), 3))
-            rows = [ROTATION.start + j for j in range(3)]
-            xs = np.array(starts + rows)
-            ys = np.array([k + 1 for k in starts] + [k + 3 for k in rows])
-            cached = self._turn_cache[d] = (xs, ys)
-        return cached
+def _rows(obs: np.ndarray) -> np.ndarray:
+    """``obs`` as a C-contiguous float32 (n, d) array (a (d,) row becomes (1, d))."""
+    return np.ascontiguousarray(np.array(obs, dtype=np.float32, ndmin=2, copy=False))
 
 
 def _number(key: str, value: Any) -> float:

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from train.interface import SPINS, Interface
+from train.interface import Interface
 from train.policy import find_normalize
 
 
@@ -232,33 +232,7 @@ class NativeRollout:
 def _settings(interface: Interface, qvec: Any) -> dict[str, Any]:
     """``Collector``'s interface settings for ``interface`` on ``qvec``'s action space."""
     space = qvec.action_space
-    nominal = None
-    if interface.nominal_actions:
-        nominal = "thrust" if interface.thrust_actions else "speed"
-    acceleration = None
-    if interface.acceleration:
-        acceleration = "external" if interface.external else "measured"
-    bound = 1.0 if interface.nominal_actions else None
-    return {
-        "nominal": nominal,
-        "w_hover": interface.w_hover,
-        "w_max": interface.w_max,
-        "spins": [float(s) for s in SPINS],
-        "heading_frame": interface.heading_frame,
-        "acceleration": acceleration,
-        "k2_over_mass": interface.k2_over_mass,
-        "gravity": interface.gravity,
-        "error_integral": interface.error_integral,
-        "control_dt": interface.control_dt,
-        "error_clip": interface.error_clip,
-        "integral_radius": interface.integral_radius,
-        "precision_bonus": interface.precision_bonus,
-        "precision_radius": interface.precision_radius,
-        "heading_hold": interface.heading_hold,
-        "heading_target": interface.heading_target,
-        "low": [-bound] * 4 if bound else [float(x) for x in space.low],
-        "high": [bound] * 4 if bound else [float(x) for x in space.high],
-    }
+    return interface.settings(space.low, space.high)
 
 
 def _norm(norm: Any) -> dict[str, Any] | None:

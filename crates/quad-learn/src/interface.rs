@@ -1,7 +1,8 @@
-//! What the policy network sees of the env and how its actions reach the env: the
-//! transforms of `train.interface.Interface` (Python), row by row, for rollouts collected
-//! without the interpreter. The Python class stays the reference and the deployment path;
-//! `tests/test_native_collector.py` holds the two together.
+//! What the policy network sees of the env and how its actions reach the env, row by row:
+//! the one definition of the policy interface. `train.interface.Interface` (Python, through
+//! `quad_gym._native.PolicyInterface`) and the fast trainer's collector both call it, and
+//! the C export writes the same arithmetic; `tests/test_policy_interface.py` holds it to an
+//! independent NumPy reference.
 //!
 //! Env observation columns (docs/env-core.md): position error 0-2, velocity 3-5, rotation
 //! 6-14 (row-major, body to world), body rates 15-17, previous action 18-21, then, for the
@@ -11,8 +12,10 @@ const VELOCITY: usize = 3;
 const ROTATION: usize = 6;
 const PREV_ACTION: usize = 18;
 const NEXT_WAYPOINT: usize = 22;
+/// The fewest env observation columns an interface reads (the hover layout's).
+pub const MIN_ENV_DIM: usize = NEXT_WAYPOINT;
 /// Gain of the external-acceleration estimate's low-pass, per step.
-const DISTURBANCE_GAIN: f64 = 0.25;
+pub const DISTURBANCE_GAIN: f64 = 0.25;
 
 /// How policy actions in [-1, 1] become motor speeds through the nominal airframe.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -88,19 +91,47 @@ pub struct Memory {
     pub b3: [f64; 3],
 }
 
+impl Memory {
+    /// Values in [`Memory::as_row`]: velocity, integral, acceleration, thrust axis.
+    pub const WIDTH: usize = 12;
+
+    /// The state as one row of [`Memory::WIDTH`] values (the Python side's layout).
+    pub fn as_row(&self) -> [f64; Self::WIDTH] {
+        let mut row = [0.0; Self::WIDTH];
+        for (k, v) in [self.velocity, self.integral, self.acceleration, self.b3]
+            .iter()
+            .enumerate()
+        {
+            row[3 * k..3 * k + 3].copy_from_slice(v);
+        }
+        row
+    }
+
+    /// The inverse of [`Memory::as_row`].
+    pub fn from_row(row: &[f64]) -> Self {
+        let three = |k: usize| [row[3 * k], row[3 * k + 1], row[3 * k + 2]];
+        Self {
+            velocity: three(0),
+            integral: three(1),
+            acceleration: three(2),
+            b3: three(3),
+        }
+    }
+}
+
 impl Interface {
     /// Checks the settings against an env observation width.
     ///
     /// # Errors
     /// A message naming the setting.
     pub fn validate(&self, env_dim: usize) -> Result<(), String> {
-        if env_dim < NEXT_WAYPOINT {
+        if env_dim < MIN_ENV_DIM {
             return Err(format!(
-                "obs_dim: expected at least {NEXT_WAYPOINT} env columns, got {env_dim}"
+                "obs_dim: expected at least {MIN_ENV_DIM} env columns, got {env_dim}"
             ));
         }
         if self.acceleration == Some(Acceleration::External) && self.nominal.is_none() {
-            return Err("acceleration: 'external' needs nominal actions".into());
+            return Err("acceleration: 'external' needs nominal_actions (rad_s commands)".into());
         }
         let positive = [
             ("w_hover", self.w_hover),
@@ -451,6 +482,19 @@ mod tests {
             ..interface()
         };
         assert!(bad.validate(22).unwrap_err().starts_with("heading_hold:"));
+    }
+
+    #[test]
+    fn memory_rows_round_trip() {
+        let m = Memory {
+            velocity: [1.0, 2.0, 3.0],
+            integral: [4.0, 5.0, 6.0],
+            acceleration: [7.0, 8.0, 9.0],
+            b3: [10.0, 11.0, 12.0],
+        };
+        let row = m.as_row();
+        assert_eq!(row[3..6], [4.0, 5.0, 6.0]);
+        assert_eq!(Memory::from_row(&row), m);
     }
 
     #[test]

@@ -3,19 +3,18 @@
 
 use numpy::ndarray::{Ix1, Ix2};
 use numpy::{
-    IntoPyArray, PyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray,
-    PyReadwriteArrayDyn, PyUntypedArrayMethods,
+    IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyReadwriteArrayDyn,
+    PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use quad_learn::{
-    Acceleration, BatchEnv, Buffers, Collector, Interface, NominalMap, Normalizer, RunningMeanStd,
-};
+use quad_learn::{BatchEnv, Buffers, Collector, Normalizer, RunningMeanStd};
 use quad_sim::env::{AutoReset, InfoRows, StepInfo, StepOut, VecEnvCore};
 
-use crate::convert::{integer_in, number, type_name};
+use crate::convert::{f32_rows, input, integer_in, number, type_name};
 use crate::env::PyVecCore;
 use crate::errors::{entry_mut, type_error, value_error};
+use crate::interface::{flag, real, settings};
 use crate::learn::PyPpoLearner;
 
 /// A `VecEnvCore` as `quad_learn`'s batch env; `info` is scratch for the success flags.
@@ -78,99 +77,6 @@ pub struct PyCollector {
     info: StepInfo,
 }
 
-fn item<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, key: &str) -> PyResult<Bound<'py, PyAny>> {
-    d.get_item(key)?
-        .ok_or_else(|| value_error(py, format!("interface: missing key {key:?}")))
-}
-
-fn real(py: Python<'_>, d: &Bound<'_, PyDict>, key: &str) -> PyResult<f64> {
-    let x = number(py, key, &item(py, d, key)?)?;
-    if !x.is_finite() {
-        return Err(value_error(
-            py,
-            format!("{key}: expected a finite number, got {x}"),
-        ));
-    }
-    Ok(x)
-}
-
-fn flag(py: Python<'_>, d: &Bound<'_, PyDict>, key: &str) -> PyResult<bool> {
-    let v = item(py, d, key)?;
-    v.extract::<bool>()
-        .map_err(|_| type_error(py, format!("{key}: expected a bool, got {}", type_name(&v))))
-}
-
-fn four(py: Python<'_>, d: &Bound<'_, PyDict>, key: &str) -> PyResult<[f64; 4]> {
-    let v = item(py, d, key)?;
-    let xs: Vec<f64> = v.extract().map_err(|_| {
-        type_error(
-            py,
-            format!("{key}: expected 4 numbers, got {}", type_name(&v)),
-        )
-    })?;
-    <[f64; 4]>::try_from(xs.as_slice())
-        .map_err(|_| value_error(py, format!("{key}: expected 4 numbers, got {}", xs.len())))
-}
-
-fn choice(py: Python<'_>, d: &Bound<'_, PyDict>, key: &str) -> PyResult<Option<String>> {
-    let v = item(py, d, key)?;
-    if v.is_none() {
-        return Ok(None);
-    }
-    v.extract::<String>().map(Some).map_err(|_| {
-        type_error(
-            py,
-            format!("{key}: expected None or a str, got {}", type_name(&v)),
-        )
-    })
-}
-
-fn interface(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Interface> {
-    let nominal = match choice(py, d, "nominal")?.as_deref() {
-        None => None,
-        Some("speed") => Some(NominalMap::Speed),
-        Some("thrust") => Some(NominalMap::Thrust),
-        Some(other) => {
-            return Err(value_error(
-                py,
-                format!("nominal: expected None, 'speed' or 'thrust', got {other:?}"),
-            ))
-        }
-    };
-    let acceleration = match choice(py, d, "acceleration")?.as_deref() {
-        None => None,
-        Some("measured") => Some(Acceleration::Measured),
-        Some("external") => Some(Acceleration::External),
-        Some(other) => {
-            return Err(value_error(
-                py,
-                format!("acceleration: expected None, 'measured' or 'external', got {other:?}"),
-            ))
-        }
-    };
-    let to_f32 = |xs: [f64; 4]| xs.map(|x| x as f32);
-    Ok(Interface {
-        nominal,
-        w_hover: real(py, d, "w_hover")?,
-        w_max: real(py, d, "w_max")?,
-        spins: four(py, d, "spins")?,
-        heading_frame: flag(py, d, "heading_frame")?,
-        acceleration,
-        k2_over_mass: real(py, d, "k2_over_mass")?,
-        gravity: real(py, d, "gravity")?,
-        error_integral: real(py, d, "error_integral")?,
-        control_dt: real(py, d, "control_dt")?,
-        error_clip: real(py, d, "error_clip")?,
-        integral_radius: real(py, d, "integral_radius")?,
-        precision_bonus: real(py, d, "precision_bonus")?,
-        precision_radius: real(py, d, "precision_radius")?,
-        heading_hold: real(py, d, "heading_hold")?,
-        heading_target: real(py, d, "heading_target")?,
-        low: to_f32(four(py, d, "low")?),
-        high: to_f32(four(py, d, "high")?),
-    })
-}
-
 fn normalizer(
     py: Python<'_>,
     d: Option<&Bound<'_, PyDict>>,
@@ -198,42 +104,6 @@ fn normalizer(
     norm.clip_reward = real(py, d, "clip_reward")?;
     norm.epsilon = real(py, d, "epsilon")?;
     Ok(norm)
-}
-
-/// A float32 C-contiguous array of `shape`, named `key` in errors.
-fn input<'py, D: numpy::ndarray::Dimension>(
-    py: Python<'py>,
-    key: &str,
-    v: &Bound<'py, PyAny>,
-    shape: &[usize],
-) -> PyResult<PyReadonlyArray<'py, f32, D>> {
-    let want = match shape {
-        [n] => format!("({n},)"),
-        _ => format!(
-            "({})",
-            shape
-                .iter()
-                .map(|d| d.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-    };
-    let a = v.cast::<PyArray<f32, D>>().map_err(|_| {
-        type_error(
-            py,
-            format!(
-                "{key}: expected a float32 array of shape {want}, got {}",
-                type_name(v)
-            ),
-        )
-    })?;
-    if a.shape() != shape || !a.is_c_contiguous() {
-        return Err(value_error(
-            py,
-            format!("{key}: expected a C-contiguous {want} array"),
-        ));
-    }
-    Ok(a.readonly())
 }
 
 /// A writable float32 C-contiguous array of `len` values, named `key` in errors.
@@ -264,13 +134,6 @@ fn buffer<'py>(
     arr.try_readwrite().map_err(|_| bad())
 }
 
-fn rows<'py>(py: Python<'py>, v: &[f32], d: usize) -> Bound<'py, PyArray2<f32>> {
-    let n = v.len() / d.max(1);
-    numpy::ndarray::Array::from_shape_vec(Ix2(n, d), v.to_vec())
-        .expect("length is rows * d")
-        .into_pyarray(py)
-}
-
 #[pymethods]
 impl PyCollector {
     #[new]
@@ -289,7 +152,7 @@ impl PyCollector {
         let n = integer_in(py, "num_envs", num_envs, 1, 1 << 24)? as usize;
         let env_dim = integer_in(py, "env_dim", env_dim, 1, 1 << 10)? as usize;
         let seed = integer_in(py, "seed", seed, 0, i64::MAX)? as u64;
-        let iface = self::interface(py, interface)?;
+        let iface = settings(py, interface)?;
         let dim = env_dim + iface.extra_dims();
         let norm = normalizer(py, normalize, n, dim)?;
         let inner = Collector::new(
@@ -326,7 +189,7 @@ impl PyCollector {
     /// The current normalised policy observations, a fresh float32 (num_envs, dim) array.
     #[getter]
     fn obs<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f32>> {
-        rows(py, self.inner.observations(), self.inner.dim())
+        f32_rows(py, self.inner.observations(), self.inner.dim())
     }
 
     /// Every instance starts an episode with ``obs``, float32 (num_envs, env_dim), just
@@ -337,11 +200,11 @@ impl PyCollector {
     ) -> PyResult<Bound<'py, PyArray2<f32>>> {
         let py = slf.py();
         entry_mut(slf, "Collector.start", |s| {
-            let ro = input::<Ix2>(py, "obs", obs, &[s.n, s.env_dim])?;
+            let ro = input::<f32, Ix2>(py, "obs", obs, &[s.n, s.env_dim])?;
             let raw = ro.as_slice().expect("checked C-contiguous");
             let d = s.inner.dim();
             let out = s.inner.start(raw).map_err(|e| value_error(py, e))?;
-            Ok(rows(py, out, d))
+            Ok(f32_rows(py, out, d))
         })
     }
 
@@ -364,7 +227,7 @@ impl PyCollector {
             .try_borrow_mut()
             .map_err(|_| value_error(py, "core: in use"))?;
         entry_mut(slf, "Collector.step", |s| {
-            let ro = input::<Ix2>(py, "actions", actions, &[s.n, 4])?;
+            let ro = input::<f32, Ix2>(py, "actions", actions, &[s.n, 4])?;
             let acts = ro.as_slice().expect("checked C-contiguous");
             let d = s.inner.dim();
             let mut env = CoreEnv {
@@ -377,11 +240,11 @@ impl PyCollector {
                 .map_err(|e| value_error(py, e))?;
             let cut: Vec<i64> = step.cut.iter().map(|&i| i as i64).collect();
             Ok((
-                rows(py, step.obs, d),
+                f32_rows(py, step.obs, d),
                 step.rewards.to_vec().into_pyarray(py),
                 step.dones.to_vec().into_pyarray(py),
                 cut.into_pyarray(py),
-                rows(py, step.final_obs, d),
+                f32_rows(py, step.final_obs, d),
             ))
         })
     }
@@ -426,7 +289,7 @@ impl PyCollector {
             let (n, d) = (s.n, s.inner.dim());
             let r = steps * n;
             let n_params = l.learner_mut().net().n_params();
-            let pro = input::<Ix1>(py, "params", params, &[n_params])?;
+            let pro = input::<f32, Ix1>(py, "params", params, &[n_params])?;
             let params = pro.as_slice().expect("checked C-contiguous");
             let mut arrays = [
                 buffer(py, "obs", obs, r * d)?,

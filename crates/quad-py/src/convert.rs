@@ -4,7 +4,11 @@
 //! argument, the expected and the received value.
 
 use crate::errors::{memory_error, type_error, value_error};
-use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use numpy::ndarray::Ix2;
+use numpy::{
+    IntoPyArray, PyArray, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray,
+    PyReadonlyArrayDyn, PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyFloat, PyInt, PyList, PyString, PyTuple};
 use pyo3::Borrowed;
@@ -394,4 +398,67 @@ pub fn env_ids(
         }
     }
     Ok(Some(out))
+}
+
+/// The numpy name of an element type, for messages.
+pub trait Dtype {
+    /// As numpy spells it.
+    const NAME: &'static str;
+}
+
+impl Dtype for f32 {
+    const NAME: &'static str = "float32";
+}
+
+impl Dtype for f64 {
+    const NAME: &'static str = "float64";
+}
+
+impl Dtype for bool {
+    const NAME: &'static str = "bool";
+}
+
+/// A C-contiguous array of `T` (float32, float64 or bool) of `shape`, named `key` in errors.
+pub fn input<'py, T: numpy::Element + Dtype, D: numpy::ndarray::Dimension>(
+    py: Python<'py>,
+    key: &str,
+    v: &Bound<'py, PyAny>,
+    shape: &[usize],
+) -> PyResult<PyReadonlyArray<'py, T, D>> {
+    let want = match shape {
+        [n] => format!("({n},)"),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    };
+    let a = v.cast::<PyArray<T, D>>().map_err(|_| {
+        type_error(
+            py,
+            format!(
+                "{key}: expected a {} array of shape {want}, got {}",
+                T::NAME,
+                type_name(v)
+            ),
+        )
+    })?;
+    if a.shape() != shape || !a.is_c_contiguous() {
+        return Err(value_error(
+            py,
+            format!("{key}: expected a C-contiguous {want} array"),
+        ));
+    }
+    Ok(a.readonly())
+}
+
+/// A fresh (len / d, d) float32 array of `v`.
+pub fn f32_rows<'py>(py: Python<'py>, v: &[f32], d: usize) -> Bound<'py, PyArray2<f32>> {
+    let n = v.len() / d.max(1);
+    numpy::ndarray::Array::from_shape_vec(Ix2(n, d), v.to_vec())
+        .expect("length is rows * d")
+        .into_pyarray(py)
 }

@@ -9,6 +9,7 @@ mod collect;
 mod convert;
 mod env;
 mod errors;
+mod interface;
 mod learn;
 mod params;
 mod sim;
@@ -21,6 +22,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<env::PyVecCore>()?;
     m.add_class::<learn::PyPpoLearner>()?;
     m.add_class::<collect::PyCollector>()?;
+    m.add_class::<interface::PyInterface>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("LANES", quad_sim::lanes::LANES)?;
     // The model's conventions, defined in the core, so that Python reads rather than repeats them.
