@@ -78,12 +78,13 @@ def test_c_pipeline_reproduces_policy_predict(flown, tmp_path):
     # The network inputs agree to float32 rounding (m, m/s, m/s^2, m s) ...
     inputs = built.fly(episodes, observe=True)
     assert np.max(np.abs(inputs - episodes.inputs)) <= 1e-5
-    # ... and so the commands, within 1e-3 of the full speed (docs/deployment.md: the
-    # heading-frame R21 input is rounding noise with a tiny training variance).
+    # ... and so the commands, within 1e-5 of the full speed: the heading turn rounds as
+    # the training interface's (docs/deployment.md: the heading-frame R21 input is rounding
+    # noise with a tiny training variance, which normalisation amplifies).
     commands = built.fly(episodes)
     w_max = policy.interface.w_max
-    assert np.max(np.abs(commands - episodes.commands)) <= 1e-3 * w_max
-    assert np.median(np.abs(commands - episodes.commands)) <= 1e-6 * w_max
+    assert np.max(np.abs(commands - episodes.commands)) <= 1e-5 * w_max
+    assert np.median(np.abs(commands - episodes.commands)) <= 1e-7 * w_max
 
 
 def test_c_pipeline_state_matters(flown, tmp_path):
