@@ -11,8 +11,9 @@ env:
   # The heading loop (docs/environment.md) commands the yaw rate 1 * (0 - psi) in place of
   # the action's: the heading-frame policy does not see its heading, so it cannot hold it.
   heading_gain: 1.0
-  # Steady wind to 6 m/s: with the larger integral below the policy learns to hold it.
-  wind_speed: [0.0, 6.0]
+  # Steady wind to 8 m/s: with the larger integral below the policy learns to hold it, and
+  # holds 6 m/s as well as the geometric controller does only when trained past it.
+  wind_speed: [0.0, 8.0]
   # A proportional-integral rate loop, as a flight controller's: a steady torque (a weak
   # rotor) leaves no steady rate for the policy to lean against. k^2 / 16 per axis, well
   # damped, so that a motor lag the policy never saw does not make it ring.

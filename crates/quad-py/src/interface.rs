@@ -3,7 +3,7 @@
 //! fast trainer's collector and deployment compute them once, in Rust.
 
 use numpy::ndarray::{Ix1, Ix2};
-use numpy::{IntoPyArray, PyArray2, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use quad_learn::{Acceleration, Interface, Memory, NominalMap};
@@ -149,20 +149,8 @@ impl PyInterface {
     fn shaping<'py>(
         slf: &Bound<'py, Self>,
         obs: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
-        let py = slf.py();
-        entry(slf, "PolicyInterface.shaping", |s| {
-            let (n, d) = dims(obs).unwrap_or((0, 0));
-            let ro = input::<f32, Ix2>(py, "obs", obs, &[n, d])?;
-            s.inner.validate(d).map_err(|e| value_error(py, e))?;
-            let raw = ro.as_slice().expect("checked C-contiguous");
-            let out: Vec<f64> = raw
-                .chunks(d.max(1))
-                .take(n)
-                .map(|r| s.inner.shaping(r))
-                .collect();
-            Ok(out.into_pyarray(py))
-        })
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        per_row(slf, "PolicyInterface.shaping", obs, Interface::shaping)
     }
 
     /// ``psi - heading_target``, rad, float64 (n,), not wrapped, for env observations
@@ -170,21 +158,36 @@ impl PyInterface {
     fn heading_error<'py>(
         slf: &Bound<'py, Self>,
         obs: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
-        let py = slf.py();
-        entry(slf, "PolicyInterface.heading_error", |s| {
-            let (n, d) = dims(obs).unwrap_or((0, 0));
-            let ro = input::<f32, Ix2>(py, "obs", obs, &[n, d])?;
-            s.inner.validate(d).map_err(|e| value_error(py, e))?;
-            let raw = ro.as_slice().expect("checked C-contiguous");
-            let out: Vec<f64> = raw
-                .chunks(d.max(1))
-                .take(n)
-                .map(|r| s.inner.heading_error(r))
-                .collect();
-            Ok(out.into_pyarray(py))
-        })
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        per_row(
+            slf,
+            "PolicyInterface.heading_error",
+            obs,
+            Interface::heading_error,
+        )
     }
+}
+
+/// `f` of each row of the env observations `obs`, float32 (n, env_dim), as float64 (n,).
+fn per_row<'py>(
+    slf: &Bound<'py, PyInterface>,
+    method: &'static str,
+    obs: &Bound<'py, PyAny>,
+    f: fn(&Interface, &[f32]) -> f64,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let py = slf.py();
+    entry(slf, method, |s| {
+        let (n, d) = dims(obs).unwrap_or((0, 0));
+        let ro = input::<f32, Ix2>(py, "obs", obs, &[n, d])?;
+        s.inner.validate(d).map_err(|e| value_error(py, e))?;
+        let raw = ro.as_slice().expect("checked C-contiguous");
+        let out: Vec<f64> = raw
+            .chunks(d.max(1))
+            .take(n)
+            .map(|r| f(&s.inner, r))
+            .collect();
+        Ok(out.into_pyarray(py))
+    })
 }
 
 fn item<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, key: &str) -> PyResult<Bound<'py, PyAny>> {
