@@ -668,7 +668,7 @@ def test_shipped_waypoint_policy_flies_the_square():
 @needs_core
 @pytest.mark.skipif(not (MODELS / "hover_ctbr" / "policy.pt").is_file(), reason="no shipped policy")
 def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes():
-    """models/hover_ctbr (`train/configs/hover_ctbr.yaml`, seed 0), the policy flying alone
+    """models/hover_ctbr (`train/configs/hover_ctbr.yaml`, seed 4), the policy flying alone
     in ctbr mode, trained on `generic` only: on the criterion's 1000 starts (seed 20000)
     it ends 100% (calm) and 100% (2 m/s wind) within 5 cm on `generic`, and 100% in wind
     on the crazyflie, 37 times lighter, without a crash (docs/experiments.md). The policy
@@ -682,6 +682,7 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
     assert tuple(policy.action_config["rate_integral_gain"]) == (25.0, 25.0, 6.25)
     assert "setpoint_delay" not in policy.action_config
     assert tuple(policy.env_kwargs["setpoint_delay"]) == (0, 18)
+    assert tuple(policy.env_kwargs["wind_speed"]) == (0.0, 8.0)
     rates = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
     assert rates["nominal"] >= 0.995 and rates["wind2"] >= 0.995, rates
     groups = AIRFRAME_SCENARIOS["hover"]["wind 2 m/s"]
@@ -694,24 +695,27 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
 @pytest.mark.parametrize(
     "scenario,floor",
     [
-        ("wind 4.5 m/s", 0.85),
-        ("wind step 0 -> 4 m/s at 2 s", 0.86),
-        ("wind 2 + gusts 0.8", 0.76),
-        ("motor lag 60 ms", 0.95),
-        ("motor lag 80 ms", 0.90),
+        ("wind 4.5 m/s", 0.97),
+        ("wind 6 m/s", 0.95),
+        ("wind step 0 -> 4 m/s at 2 s", 0.97),
+        ("wind 2 + gusts 0.8", 0.82),
+        ("motor lag 60 ms", 0.97),
+        ("motor lag 80 ms", 0.97),
         ("one rotor 15% weaker", 0.97),
         ("latency 40 ms + noise", 0.94),
         ("sensor latency 40 ms", 0.95),
+        ("push 0.5 weight x 0.2 s at 2 s", 0.97),
     ],
 )
 def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, floor):
-    """models/hover_ctbr (trained in steady wind to 6 m/s with an error integral that can
+    """models/hover_ctbr (trained in steady wind to 8 m/s with an error integral that can
     grow to what it needs, behind a proportional-integral rate loop, with 0-36 ms of
     setpoint latency) on the robustness suite's cases where the geometric controller holds
     or loses (results/robustness/robustness.md, 1000 episodes): 200 episodes each, seed
     40000, success at its measured level within sampling slack; no crash. With the
     proportional rate loop alone the weak rotor left a steady 7-11 cm offset in every
-    episode; without the latency in training 40 ms of latency held 24-66% per seed."""
+    episode; without the latency in training 40 ms of latency held 24-66% per seed; trained
+    in wind to 6 m/s only, it held 22% at 6 m/s."""
     from train.robust import ROBUST_SCENARIOS
 
     policy = load_policy(MODELS / "hover_ctbr")
