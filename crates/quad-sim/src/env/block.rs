@@ -141,7 +141,7 @@ fn pre_block(
             return Ok(());
         }
     }
-    ctx.pre_each(batch, ext, b, block, actions)?;
+    ctx.pre_each(batch, ext, b, block, actions, None)?;
     let (mut a, mut a_prev) = ([[0.0; LANES]; 4], [[0.0; LANES]; 4]);
     for (l, slot) in block.iter().enumerate() {
         for q in 0..4 {

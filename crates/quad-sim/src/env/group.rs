@@ -11,6 +11,7 @@
 use super::rows::{row_of, split_rows, Cut, Rows, StepOut};
 use super::slot::{Ctx, Slot};
 use super::start::GivenStart;
+use super::task::Contact;
 use crate::batch::{QuadBatch, Quantity};
 use crate::dynamics::State;
 use crate::error::Result;
@@ -132,6 +133,8 @@ struct Scratch {
     v: Vec<f64>,
     rot: Vec<f64>,
     w: Vec<f64>,
+    /// What the floor did to each instance during the step (tasks with a floor).
+    contacts: Vec<Contact>,
 }
 
 thread_local! {
@@ -140,6 +143,7 @@ thread_local! {
         v: vec![0.0; 3 * GROUP],
         rot: vec![0.0; 9 * GROUP],
         w: vec![0.0; 3 * GROUP],
+        contacts: vec![Contact::NONE; GROUP],
     });
 }
 
@@ -149,7 +153,13 @@ fn step_with(
     mut r: StepRows<'_>,
     scratch: &mut Scratch,
 ) -> Result<()> {
-    let Scratch { p, v, rot, w } = scratch;
+    let Scratch {
+        p,
+        v,
+        rot,
+        w,
+        contacts,
+    } = scratch;
     for (g, batch) in r.batches.iter_mut().enumerate() {
         let lo = g * GROUP;
         let m = batch.len();
@@ -169,12 +179,32 @@ fn step_with(
             super::block::step_blocks(ctx, batch, lo, ext, slots, actions, rows)?;
             continue;
         }
+        // The floor acts after every physics step, so the step runs block by block.
+        let floor = ctx.task.has_floor();
+        let contacts = &mut contacts[..m];
+        if floor {
+            for (c, slot) in contacts.iter_mut().zip(slots.iter()) {
+                *c = Contact {
+                    on_floor: slot.on_floor,
+                    ..Contact::NONE
+                };
+            }
+        }
         for (b, block) in slots.chunks_mut(LANES).enumerate() {
             let j0 = b * LANES;
             let rows = &actions[4 * j0..4 * (j0 + block.len())];
-            ctx.pre_each(batch, ext, b, block, rows)?;
+            let c = floor.then(|| &mut contacts[j0..j0 + block.len()]);
+            ctx.pre_each(batch, ext, b, block, rows, c)?;
         }
         if ctx.action.steps_physics() {
+            batch.advance_time(ctx.cfg.substeps);
+        } else if floor {
+            for (b, c) in contacts.chunks_mut(LANES).enumerate() {
+                for _ in 0..ctx.cfg.substeps {
+                    batch.step_block(b, 1);
+                    ctx.floor_substep(batch, b, c)?;
+                }
+            }
             batch.advance_time(ctx.cfg.substeps);
         } else {
             batch.step(ctx.cfg.substeps);
@@ -192,7 +222,7 @@ fn step_with(
                 w: v3(w, j),
                 m: [0.0; 4],
             };
-            let out = ctx.post(&s, batch, j, slot, &mut rows, k)?;
+            let out = ctx.post(&s, batch, j, slot, &mut rows, k, floor.then(|| contacts[j]))?;
             rows.put(k, out, &slot.info);
         }
     }

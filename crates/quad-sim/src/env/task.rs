@@ -290,6 +290,13 @@ pub(crate) trait TaskModel: Sized {
         None
     }
 
+    /// The task has a floor ([`TaskModel::floor_contact`] answers): the core then applies it
+    /// after every physics step, not only at the end of an env step.
+    #[inline(always)]
+    fn has_floor(&self) -> bool {
+        false
+    }
+
     /// Current target at episode step `step` with `reached` of `waypoints` reached: by
     /// default the waypoint being flown to, held at the last once all are reached.
     #[inline(always)]

@@ -184,6 +184,7 @@ pub(super) fn fly_block<const KEEP: bool>(
     lanes: usize,
     substeps: usize,
     state: &mut [LoopState; LANES],
+    mut after: Option<&mut dyn FnMut(&mut QuadBatch)>,
 ) {
     let mut wrench = [[0.0; LANES]; 4];
     wrench[0] = sp[0];
@@ -211,6 +212,9 @@ pub(super) fn fly_block<const KEEP: bool>(
         alloc.speeds_block(&wrench, lanes, &mut cmd);
         batch.set_command_block(b, &cmd, lanes);
         batch.step_block(b, 1);
+        if let Some(f) = after.as_deref_mut() {
+            f(batch);
+        }
     }
     if KEEP {
         for (l, st) in state.iter_mut().enumerate().take(lanes) {

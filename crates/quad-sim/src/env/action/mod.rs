@@ -282,8 +282,9 @@ impl ActionMap {
     /// ctbr: the rate loop flies the first `lanes` instances of block `b` of `batch` through
     /// the block's `substeps` physics steps from their lane-major setpoints `x` (after the
     /// delay line), setting the commands at every one, with each lane's [`LoopState`] in
-    /// `state`.
+    /// `state`; `after` runs after each physics step (a task's floor).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn fly_block(
         &self,
         batch: &mut QuadBatch,
@@ -292,6 +293,7 @@ impl ActionMap {
         lanes: usize,
         substeps: usize,
         state: &mut [LoopState; LANES],
+        after: Option<&mut dyn FnMut(&mut QuadBatch)>,
     ) {
         // Without an integral or a delay in this block nothing is kept: the loop then
         // neither reads nor writes the state.
@@ -305,6 +307,7 @@ impl ActionMap {
                 lanes,
                 substeps,
                 state,
+                after,
             )
         } else {
             ctbr::fly_block::<false>(
@@ -316,6 +319,7 @@ impl ActionMap {
                 lanes,
                 substeps,
                 state,
+                after,
             )
         }
     }

@@ -96,7 +96,8 @@ impl Ctx<'_> {
     /// set), its commands and forces (wind plus the external force) written into the batch: for
     /// what the block path's lane-wise map (`block.rs`) does not cover, and for the scalar path
     /// (`group.rs`), which steps the whole batch afterwards. In ctbr mode the rate loop steps the
-    /// block's physics here ([`ActionMap::fly_block`]).
+    /// block's physics here ([`ActionMap::fly_block`]), with the task's floor after each
+    /// physics step when `contacts` holds the block's contacts ([`Ctx::floor_substep`]).
     pub(in crate::env) fn pre_each(
         &self,
         batch: &mut QuadBatch,
@@ -104,6 +105,7 @@ impl Ctx<'_> {
         b: usize,
         block: &mut [Slot],
         actions: &[f32],
+        contacts: Option<&mut [Contact]>,
     ) -> Result<()> {
         let wind = self.wind.enabled();
         let mut cmd = [[0.0; LANES]; 4];
@@ -139,8 +141,20 @@ impl Ctx<'_> {
                 *st = *s;
             }
         }
+        let mut failed = Ok(());
+        let mut floor = contacts.map(|c| {
+            let failed = &mut failed;
+            move |batch: &mut QuadBatch| {
+                if let Err(e) = self.floor_substep(batch, b, c) {
+                    *failed = Err(e);
+                }
+            }
+        });
+        let after = floor.as_mut().map(|f| f as &mut dyn FnMut(&mut QuadBatch));
+        let lanes = block.len();
         self.action
-            .fly_block(batch, b, &cmd, block.len(), self.cfg.substeps, &mut state);
+            .fly_block(batch, b, &cmd, lanes, self.cfg.substeps, &mut state, after);
+        failed?;
         for (st, slot) in state.iter().zip(block.iter_mut()) {
             if let Some(s) = slot.rate_loop.as_deref_mut() {
                 *s = *st;
@@ -149,10 +163,50 @@ impl Ctx<'_> {
         Ok(())
     }
 
+    /// The task's floor after one physics step of block `b` of `batch`, for its lanes'
+    /// `contacts` (each the step's so far, `on_floor` from the last physics step): a lane at
+    /// or below it is put on it, and its contact keeps the step's fastest touchdown, whether
+    /// any physics step was clamped, and whether the latest ended on the floor. So no
+    /// physics step starts below the floor, and a touchdown is measured at the physics step
+    /// that meets it.
+    pub(in crate::env) fn floor_substep(
+        &self,
+        batch: &mut QuadBatch,
+        b: usize,
+        contacts: &mut [Contact],
+    ) -> Result<()> {
+        for (l, acc) in contacts.iter_mut().enumerate() {
+            let blk = batch.state_block(b);
+            let at = |x: &[f64], c: usize| x[c * LANES + l];
+            let s = State {
+                p: std::array::from_fn(|c| at(blk.p, c)),
+                v: std::array::from_fn(|c| at(blk.v, c)),
+                r: std::array::from_fn(|c| at(blk.r, c)),
+                w: std::array::from_fn(|c| at(blk.w, c)),
+                m: [0.0; 4],
+            };
+            let Some((f, c)) = self.task.floor_contact(&s, acc.on_floor) else {
+                return Ok(());
+            };
+            if c.clamped {
+                Self::put_on_floor(batch, b * LANES + l, &f)?;
+            }
+            *acc = Contact {
+                on_floor: c.on_floor,
+                clamped: acc.clamped || c.clamped,
+                touchdown: acc.touchdown.max(c.touchdown),
+            };
+        }
+        Ok(())
+    }
+
     /// After physics: scores instance `j` of `batch` (row `k` of `rows`) from its state `s`
     /// (motor speeds unused), writes its observation row and handles the end of its episode
-    /// ([`Ctx::finish`]). Returns `(reward, terminated, truncated)`.
+    /// ([`Ctx::finish`]). `contact`: what the task's floor did during the step
+    /// ([`Ctx::floor_substep`]; None without a floor). Returns `(reward, terminated,
+    /// truncated)`.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     pub(in crate::env) fn post(
         &self,
         s: &State<f64>,
@@ -161,25 +215,12 @@ impl Ctx<'_> {
         slot: &mut Slot,
         rows: &mut Rows<'_, '_>,
         k: usize,
+        contact: Option<Contact>,
     ) -> Result<(f64, bool, bool)> {
-        // Only a task with a floor copies the state, to put it on the floor.
-        let floored;
-        let contact = if slot.info.reset {
-            None
-        } else {
-            self.task.floor_contact(s, slot.on_floor)
-        };
-        let (s, contact) = match contact {
-            Some((f, c)) => {
-                if c.clamped {
-                    Self::put_on_floor(batch, j, &f)?;
-                }
-                slot.on_floor = c.on_floor;
-                floored = f;
-                (&floored, Some(c))
-            }
-            None => (s, None),
-        };
+        let contact = contact.filter(|_| !slot.info.reset);
+        if let Some(c) = contact {
+            slot.on_floor = c.on_floor;
+        }
         self.finish(batch, j, slot, rows, k, |slot, rows| {
             let wps = waypoints(self.task, &slot.waypoints);
             let step = slot.step;

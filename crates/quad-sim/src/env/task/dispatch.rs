@@ -189,9 +189,16 @@ impl Task {
         each_model!(&self.model, m => m.target(waypoints, reached, step))
     }
 
-    /// What the task's floor does to `s`, the state at the end of a step (`on_floor`: the
-    /// last step ended on it): the corrected state and the contact; `None` on the tasks
-    /// without a floor (all but takeoff_landing).
+    /// Whether the task has a floor (takeoff_landing), which the core applies after every
+    /// physics step ([`Task::floor_contact`]).
+    #[inline(always)]
+    pub(crate) fn has_floor(&self) -> bool {
+        each_model!(&self.model, m => m.has_floor())
+    }
+
+    /// What the task's floor does to `s`, the state after a physics step (`on_floor`: the
+    /// last physics step ended on it): the corrected state and the contact; `None` on the
+    /// tasks without a floor (all but takeoff_landing).
     #[inline(always)]
     pub(crate) fn floor_contact(
         &self,

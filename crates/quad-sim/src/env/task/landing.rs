@@ -9,13 +9,13 @@
 //! `h (1 - s((t - Tc - Th) / Tl))` while landing and 0 after `T = Tc + Th + Tl`; x and y
 //! stay at the start, the origin. Velocity and acceleration are its exact derivatives.
 //!
-//! The floor (`z = 0`) is rigid with full friction, applied after each env step: a step
-//! that ends at or below it puts the vehicle on it (height 0, velocity and body rates zero,
-//! attitude kept), so nothing rests below the floor and a vehicle with too little thrust
-//! lies still on it. The physics substeps of one env step know no floor, so within a step
-//! the vehicle may dip below it by at most one step's fall before the step's end puts it
-//! back. A touchdown is the first step on the floor after one above it; its speed is the
-//! descent speed `-v_z` at that step's end.
+//! The floor (`z = 0`) is rigid with full friction, applied after each physics step (the
+//! core calls [`Landing::floor`] between substeps): a physics step that ends at or below it
+//! puts the vehicle on it (height 0, velocity and body rates zero, attitude kept), so no
+//! physics step starts below the floor and a vehicle with too little thrust lies still on
+//! it. A touchdown is the first physics step on the floor after one above it; its speed is
+//! the descent speed `-v_z` at that physics step's end, and an env step's touchdown is the
+//! fastest of its physics steps'.
 //!
 //! Its [`TaskModel`] scores with [`Landing::score`], the floor's contact in the episode.
 
@@ -320,6 +320,10 @@ impl TaskModel for Landing {
         let mut f = *s;
         let c = self.floor(&mut f, on_floor);
         Some((f, c))
+    }
+
+    fn has_floor(&self) -> bool {
+        true
     }
 
     fn obs_columns(&self, out: &mut Vec<ObsColumns>) {

@@ -59,11 +59,13 @@ fn a_vehicle_with_motors_off_falls_and_rests_on_the_floor() {
     assert_eq!(s.p[2], 0.0);
     assert_eq!(s.v, [0.0; 3]);
     assert_eq!((s.p[0], s.p[1]), (0.2, -0.1));
-    // The touchdown: the free-fall speed from 0.3 m, sqrt(2 g h), within one step's fall.
+    // The touchdown: the free-fall speed from 0.3 m, sqrt(2 g h), within one physics step's
+    // fall (the floor acts after every physics step, not only at the end of an env step).
     let g = c.config().params.gravity;
     let v = (2.0 * g * 0.3f64).sqrt();
     let td = touchdown(&c) as f64;
-    assert!(td >= v - 1e-6 && td <= v + g / 100.0 + 1e-6, "{td} vs {v}");
+    let dt = c.config().physics_dt();
+    assert!(td >= v - 1e-6 && td <= v + g * dt + 1e-6, "{td} vs {v}");
     // No state on any step is below the floor.
     for _ in 0..50 {
         run(&mut c, [0.0; 4], 1);
@@ -312,4 +314,63 @@ fn bad_options_name_their_key() {
         ..d()
     };
     inf.validate().unwrap();
+}
+
+/// A drop from 0.3 m with the motors off, then a thrust above the weight that lifts off:
+/// the states after every `k` physics steps and the fastest touchdown of an env at
+/// `substeps` k, and of one with a physics step per env step holding each action k times.
+fn drop_and_lift(mode: crate::env::config::ActionMode, k: usize) -> (Vec<[f64; 6]>, f32) {
+    use crate::env::config::ActionMode;
+    let cfg = EnvConfig {
+        action_mode: mode,
+        control_hz: 500.0 / k as f64,
+        substeps: k,
+        max_episode_steps: Some(100_000),
+        ..config()
+    };
+    let mut c = core(cfg);
+    let mut obs = vec![0.0f32; c.obs_dim()];
+    let lifted = crate::env::GivenStart {
+        position: Some(&[0.2, -0.1, 0.3]),
+        ..Default::default()
+    };
+    c.reset_from(Some(3), None, &lifted, &mut obs).unwrap();
+    let wh = c.config().params.hover_speed() as f32;
+    let (off, lift) = match mode {
+        ActionMode::Ctbr => ([-1.0, 0.0, 0.0, 0.0], [0.1, 0.0, 0.0, 0.0]),
+        _ => ([0.0; 4], [wh * 1.05, -wh * 1.05, wh * 1.05, -wh * 1.05]),
+    };
+    let mut states = Vec::new();
+    for step in 0..(1200 / k) {
+        let a = if step * k < 1000 { off } else { lift };
+        let (terminated, truncated) = run(&mut c, a, 1);
+        assert!(!terminated && !truncated, "ended at step {step}");
+        let s = c.state(0);
+        states.push([s.p[0], s.p[1], s.p[2], s.v[0], s.v[1], s.v[2]]);
+    }
+    (states, touchdown(&c))
+}
+
+#[test]
+fn the_floor_acts_after_every_physics_step_whatever_the_substeps() {
+    use crate::env::config::ActionMode;
+    for mode in [ActionMode::RadS, ActionMode::Ctbr] {
+        let (fine, td_fine) = drop_and_lift(mode, 1);
+        for k in [2, 5, 10] {
+            let (coarse, td) = drop_and_lift(mode, k);
+            let sampled: Vec<_> = fine.iter().skip(k - 1).step_by(k).copied().collect();
+            assert_eq!(coarse, sampled, "{mode:?}, {k} substeps");
+            assert_eq!(td, td_fine, "{mode:?}, {k} substeps: the touchdown");
+        }
+        assert!(fine.iter().all(|s| s[2] >= 0.0));
+        let (rest, end) = (fine[999][2], fine.last().unwrap()[2]);
+        assert!(
+            rest == 0.0 && end > 0.02,
+            "{mode:?}: rests ({rest}), then lifts off ({end})"
+        );
+        assert!(
+            td_fine > 2.0,
+            "the drop's touchdown was measured: {td_fine}"
+        );
+    }
 }
