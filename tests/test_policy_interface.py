@@ -119,6 +119,11 @@ def test_a_single_row_and_a_batch_of_one_agree():
     batch, m2 = iface.observe(obs)
     np.testing.assert_array_equal(row, batch[0])
     np.testing.assert_array_equal(m1.state, m2.state)
+    # Any array-like of numbers: float64, a list, a Fortran-ordered or strided array.
+    for other in (obs.astype(np.float64), obs.tolist(), np.asfortranarray(obs), obs[:, ::1]):
+        np.testing.assert_array_equal(iface.observe(other)[0], batch)
+    wide = np.repeat(obs, 2, axis=1)[:, ::2]
+    np.testing.assert_array_equal(iface.observe(wide)[0], batch)
     np.testing.assert_array_equal(iface.act(np.full(4, 0.2)), iface.act(np.full((1, 4), 0.2))[0])
 
 

@@ -447,7 +447,8 @@ class Interface:
 
 def _rows(obs: np.ndarray) -> np.ndarray:
     """``obs`` as a C-contiguous float32 (n, d) array (a (d,) row becomes (1, d))."""
-    return np.ascontiguousarray(np.array(obs, dtype=np.float32, ndmin=2, copy=False))
+    rows = np.asarray(obs, dtype=np.float32)
+    return np.ascontiguousarray(rows[None] if rows.ndim == 1 else rows)
 
 
 def _number(key: str, value: Any) -> float:
