@@ -44,8 +44,8 @@ POSITION, VELOCITY, ROTATION, BODY_RATES, PREV_ACTION, NEXT_WAYPOINT = (
         ("waypoint", "next_waypoint_offset"),
     ]
 )
-#: Gain of the first-order low-pass on the external-acceleration estimate, per step
-#: (time constant about 4 steps = 40 ms at 100 Hz), as the native interface applies it.
+#: Gain of the first-order low-pass on the external-acceleration estimate, per step, as the
+#: native interface applies it.
 _DISTURBANCE_GAIN = _native.PolicyInterface.DISTURBANCE_GAIN
 #: Flight spin direction of motors 1-4 (docs/conventions.md), as the simulator defines it.
 SPINS = MOTOR_SPINS

@@ -172,9 +172,9 @@ class NativeRollout:
         self.interface = Interface.from_config(config)
         self.norm = find_normalize(venv)
         n, env_dim = self.core.num_envs, int(self.qvec.observation_space.shape[0])
-        self.collector = Collector(
-            n, env_dim, _settings(self.interface, self.qvec), _norm(self.norm), gamma, lam, seed
-        )
+        space = self.qvec.action_space
+        settings = self.interface.settings(space.low, space.high)
+        self.collector = Collector(n, env_dim, settings, _norm(self.norm), gamma, lam, seed)
         if self.norm is not None:
             self.collector.set_stats(_stats(self.norm))
         d = self.collector.dim
@@ -227,12 +227,6 @@ class NativeRollout:
             norm.ret_rms.var = np.array(stats["ret_var"][0])
             norm.ret_rms.count = stats["ret_count"]
         norm.returns = stats["returns"]
-
-
-def _settings(interface: Interface, qvec: Any) -> dict[str, Any]:
-    """``Collector``'s interface settings for ``interface`` on ``qvec``'s action space."""
-    space = qvec.action_space
-    return interface.settings(space.low, space.high)
 
 
 def _norm(norm: Any) -> dict[str, Any] | None:

@@ -400,48 +400,20 @@ pub fn env_ids(
     Ok(Some(out))
 }
 
-/// The numpy name of an element type, for messages.
-pub trait Dtype {
-    /// As numpy spells it.
-    const NAME: &'static str;
-}
-
-impl Dtype for f32 {
-    const NAME: &'static str = "float32";
-}
-
-impl Dtype for f64 {
-    const NAME: &'static str = "float64";
-}
-
-impl Dtype for bool {
-    const NAME: &'static str = "bool";
-}
-
 /// A C-contiguous array of `T` (float32, float64 or bool) of `shape`, named `key` in errors.
-pub fn input<'py, T: numpy::Element + Dtype, D: numpy::ndarray::Dimension>(
+pub fn input<'py, T: numpy::Element, D: numpy::ndarray::Dimension>(
     py: Python<'py>,
     key: &str,
     v: &Bound<'py, PyAny>,
     shape: &[usize],
 ) -> PyResult<PyReadonlyArray<'py, T, D>> {
-    let want = match shape {
-        [n] => format!("({n},)"),
-        _ => format!(
-            "({})",
-            shape
-                .iter()
-                .map(|d| d.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-    };
+    let want = shape_str(shape);
     let a = v.cast::<PyArray<T, D>>().map_err(|_| {
         type_error(
             py,
             format!(
                 "{key}: expected a {} array of shape {want}, got {}",
-                T::NAME,
+                numpy::dtype::<T>(py),
                 type_name(v)
             ),
         )

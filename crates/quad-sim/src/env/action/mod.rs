@@ -297,30 +297,26 @@ impl ActionMap {
     ) {
         // Without an integral or a delay in this block nothing is kept: the loop then
         // neither reads nor writes the state.
+        // Two direct calls, each inlined: a call through a chosen fn pointer is slower.
+        macro_rules! fly {
+            ($keep:literal) => {
+                ctbr::fly_block::<$keep>(
+                    &self.rates,
+                    &self.alloc,
+                    batch,
+                    b,
+                    x,
+                    lanes,
+                    substeps,
+                    state,
+                    after,
+                )
+            };
+        }
         if self.rates.integrates() || state[..lanes].iter().any(|s| s.delay > 0) {
-            ctbr::fly_block::<true>(
-                &self.rates,
-                &self.alloc,
-                batch,
-                b,
-                x,
-                lanes,
-                substeps,
-                state,
-                after,
-            )
+            fly!(true)
         } else {
-            ctbr::fly_block::<false>(
-                &self.rates,
-                &self.alloc,
-                batch,
-                b,
-                x,
-                lanes,
-                substeps,
-                state,
-                after,
-            )
+            fly!(false)
         }
     }
 }
