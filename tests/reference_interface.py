@@ -37,6 +37,7 @@ class Settings:
     precision_radius: float = 0.05
     heading_hold: float = 0.0
     heading_target: float = 0.0
+    thrust_command: bool = False
 
 
 def act(s: Settings, actions: np.ndarray) -> np.ndarray:
@@ -88,6 +89,11 @@ def observe(s: Settings, obs: np.ndarray, state: dict | None, fresh: np.ndarray)
         else:
             a = np.where(speed >= wh, (speed - wh) / (wm - wh), speed / wh - 1.0)
         obs[:, PREV_ACTION] = np.clip(a, -1.0, 1.0)
+    elif s.thrust_command:
+        # docs/environment.md, ctbr: T = M g (1 + a) below hover, up to 4 k2 w_max^2 above.
+        a = obs[:, PREV_ACTION.start].astype(np.float64)
+        top = 4.0 * s.k2_over_mass * s.w_max**2
+        thrust_acc = np.where(a < 0.0, s.gravity * (1.0 + a), s.gravity + a * (top - s.gravity))
     if state is None:
         state = {k: np.zeros((n, 3)) for k in ("velocity", "integral", "acceleration", "b3")}
         fresh = np.ones(n, dtype=bool)

@@ -297,3 +297,37 @@ def test_a_ctbr_policys_export_names_its_heading_loop(tmp_path):
     cfg = report["action_config"]
     assert cfg["action_mode"] == "ctbr" and cfg["heading_gain"] == 1.0
     assert cfg["heading_target"] == 0.0 and len(cfg["max_body_rate"]) == 3
+
+
+def test_a_ctbr_policy_with_the_external_acceleration_exports_its_observer(tmp_path):
+    """In ctbr mode the external-acceleration input predicts from the commanded collective
+    thrust: the C policy_observe reproduces the interface's inputs on the policy's own
+    episodes, acceleration columns included."""
+    import torch
+    from gymnasium import spaces
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    from train.config import load_config
+    from train.policy import policy_kwargs
+
+    config = load_config("hover_ctbr", {"acceleration": "external"})
+    dim = 22 + 6
+    torch.manual_seed(0)
+    net = ActorCriticPolicy(
+        spaces.Box(-np.inf, np.inf, (dim,), np.float32),
+        spaces.Box(-1.0, 1.0, (4,), np.float32),
+        lambda _: 0.0,
+        **policy_kwargs(config.get("policy", {})),
+    )
+    with torch.no_grad():
+        net.action_net.weight.mul_(20.0)
+    net.set_training_mode(False)
+    policy = Policy(net, np.zeros(dim), np.ones(dim), config=config)
+    assert policy.interface.thrust_command and policy.interface.external
+    episodes = ex.episode_inputs(policy, 1000, num_envs=20, seed=7)
+    accel = episodes.inputs[..., 22:25]
+    assert np.ptp(accel) > 0.5, "the thrust commands vary, and so does the estimate"
+    c_path, _, info = ex.to_c(policy, tmp_path)
+    assert info["obs_dim"] == dim
+    observed = ex.CPolicy(c_path, tmp_path).fly(episodes, observe=True)
+    assert np.max(np.abs(observed - episodes.inputs)) <= 1e-4

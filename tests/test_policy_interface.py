@@ -34,6 +34,12 @@ OPTIONS = {
         "precision_radius": 0.2,
     },
     "env_actions": {"heading_frame": True, "error_integral": 0.2},
+    "thrust_command_external": {
+        "thrust_command": True,
+        "acceleration": "external",
+        "error_integral": 0.3,
+        "heading_frame": True,
+    },
 }
 
 
@@ -56,6 +62,7 @@ def _interface(options: dict) -> tuple[Interface, ref.Settings]:
         precision_radius=options.get("precision_radius", 0.05),
         heading_hold=options.get("heading_hold", 0.0),
         heading_target=options.get("heading_target", 0.0),
+        thrust_command=bool(options.get("thrust_command")),
     )
     return iface, settings
 
@@ -89,6 +96,9 @@ def test_observe_act_and_shaping_equal_the_numpy_reference(name, d):
     memory, state = None, None
     for step in range(12):
         obs = _observations(rng, n, d, iface.w_max)
+        if iface.thrust_command:
+            # Collective-thrust actions either side of hover.
+            obs[:, 18] = rng.uniform(-1.0, 1.0, n)
         starts = rng.random(n) < 0.2 if step else None
         got, memory = iface.observe(obs, memory, starts)
         fresh = np.ones(n, bool) if starts is None else starts

@@ -242,6 +242,15 @@ def _pipeline_c(policy: Any, dim: int) -> list[str]:
             )
         c += ["        x[18 + i] = clampf(a, -1.0f, 1.0f);", "    }"]
         c.append("    thrust_acc *= K2_OVER_MASS;")
+    elif f.thrust_command:
+        # The env's collective-thrust map, per unit mass of the nominal airframe.
+        c += [
+            "    {",
+            "        float a = env_obs[18], top = 4.0f * K2_OVER_MASS * W_MAX * W_MAX;",
+            "        thrust_acc = a >= 0.0f ? GRAVITY + a * (top - GRAVITY)",
+            "                               : GRAVITY * (1.0f + a);",
+            "    }",
+        ]
     if f.stateful:
         c += [
             "    {",

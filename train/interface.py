@@ -44,6 +44,8 @@ POSITION, VELOCITY, ROTATION, BODY_RATES, PREV_ACTION, NEXT_WAYPOINT = (
         ("waypoint", "next_waypoint_offset"),
     ]
 )
+#: Env action modes whose action column 0 is a collective thrust.
+THRUST_COMMAND_MODES = ("ctbr", "thrust_torque")
 #: Gain of the first-order low-pass on the external-acceleration estimate, per step, as the
 #: native interface applies it.
 _DISTURBANCE_GAIN = _native.PolicyInterface.DISTURBANCE_GAIN
@@ -163,10 +165,10 @@ class Interface:
         nominal_actions: Map actions through the nominal airframe (env in rad_s mode).
         heading_frame: Express the observation in the heading frame.
         acceleration: Append an acceleration, m/s^2: true or ``"measured"``, the finite
-            difference of the velocity; ``"external"`` (needs ``nominal_actions``), the
-            low-passed difference between it and the acceleration the nominal model
-            predicts from the last command: an estimate of the wind and model-error
-            acceleration.
+            difference of the velocity; ``"external"`` (needs ``nominal_actions`` or
+            ``thrust_command``), the low-passed difference between it and the
+            acceleration the nominal model predicts from the last command: an estimate of
+            the wind and model-error acceleration.
         error_integral: Append the integrated position error, clipped to this, m s
             (0 = off).
         control_dt: Env step, s (for the acceleration and the integral).
@@ -191,6 +193,9 @@ class Interface:
             heading-error columns and, in training, add ``-W (1 - cos(psi - psi_t))``
             per step to the reward.
         heading_target: The heading to hold ``psi_t``, rad (0: b1 along world +x).
+        thrust_command: The env's action column 0 is a collective thrust (action modes
+            ``ctbr`` and ``thrust_torque``; :meth:`from_config` sets it from the env's
+            mode): the ``"external"`` acceleration predicts the thrust from it.
     """
 
     def __init__(
@@ -209,6 +214,7 @@ class Interface:
         residual_scale: float = 0.1,
         heading_hold: float = 0.0,
         heading_target: float = 0.0,
+        thrust_command: bool = False,
     ) -> None:
         """Read the nominal hover and maximum motor speeds (rad/s)."""
         from quad_gym.baselines import as_params
@@ -233,6 +239,7 @@ class Interface:
             )
         self.acceleration = bool(acceleration)
         self.external = acceleration == "external"
+        self.thrust_command = bool(thrust_command) and not self.nominal_actions
         self.k2_over_mass = float(p.k2 / p.mass)
         self.gravity = float(p.gravity)
         self.error_integral = float(error_integral or 0.0)
@@ -288,6 +295,7 @@ class Interface:
             "spins": [float(x) for x in SPINS],
             "heading_frame": self.heading_frame,
             "acceleration": acceleration,
+            "thrust_command": self.thrust_command,
             "k2_over_mass": self.k2_over_mass,
             "gravity": self.gravity,
             "error_integral": self.error_integral,
@@ -321,6 +329,7 @@ class Interface:
             config.get("residual_scale", 0.1),
             config.get("heading_hold", 0.0),
             config.get("heading_target", 0.0),
+            env.get("action_mode") in THRUST_COMMAND_MODES,
         )
 
     @property

@@ -51,6 +51,9 @@ pub struct Interface {
     pub heading_frame: bool,
     /// Acceleration input, if any.
     pub acceleration: Option<Acceleration>,
+    /// The env's action column 0 is a collective thrust (the `ctbr` and `thrust_torque`
+    /// modes, without `nominal`): the external-acceleration input predicts from it.
+    pub thrust_command: bool,
     /// Nominal rotor thrust coefficient over mass, m / rad^2.
     pub k2_over_mass: f64,
     /// Gravity, m/s^2.
@@ -130,8 +133,15 @@ impl Interface {
                 "obs_dim: expected at least {MIN_ENV_DIM} env columns, got {env_dim}"
             ));
         }
-        if self.acceleration == Some(Acceleration::External) && self.nominal.is_none() {
-            return Err("acceleration: 'external' needs nominal_actions (rad_s commands)".into());
+        if self.acceleration == Some(Acceleration::External)
+            && self.nominal.is_none()
+            && !self.thrust_command
+        {
+            return Err(
+                "acceleration: 'external' needs nominal_actions (rad_s commands) or a \
+                 collective-thrust action (action_mode 'ctbr' or 'thrust_torque')"
+                    .into(),
+            );
         }
         let positive = [
             ("w_hover", self.w_hover),
@@ -256,6 +266,8 @@ impl Interface {
             }
             // Nominal thrust per unit mass of the command applied during the last step.
             thrust_acc = self.k2_over_mass * sum;
+        } else if self.thrust_command {
+            thrust_acc = self.commanded_thrust_acc(f64::from(env_obs[PREV_ACTION]));
         }
         if self.stateful() {
             let extra = self.advance(env_obs, memory, fresh, thrust_acc);
@@ -282,6 +294,13 @@ impl Interface {
         if self.heading_frame {
             self.turn(out, d);
         }
+    }
+
+    /// Thrust per unit mass, m/s^2, of the collective-thrust action `a` on the nominal
+    /// airframe, by the env's map.
+    fn commanded_thrust_acc(&self, a: f64) -> f64 {
+        let top = 4.0 * self.k2_over_mass * self.w_max * self.w_max;
+        quad_sim::env::collective_thrust(a, self.gravity, top)
     }
 
     /// Inverse of the action map for a signed motor speed, clipped to [-1, 1].
@@ -393,6 +412,7 @@ mod tests {
             spins: [1.0, -1.0, 1.0, -1.0],
             heading_frame: true,
             acceleration: Some(Acceleration::External),
+            thrust_command: false,
             k2_over_mass: 1e-5,
             gravity: 9.81,
             error_integral: 0.3,
@@ -517,5 +537,47 @@ mod tests {
         i.observe(&o, &mut m, true, &mut out);
         assert!((m.integral[0] - f64::from(0.03f32) * 0.05).abs() < 1e-12);
         assert_eq!(m.acceleration, [0.0; 3], "no acceleration on a first step");
+    }
+
+    #[test]
+    fn a_thrust_command_predicts_the_thrust_it_asks_for() {
+        let i = Interface {
+            nominal: None,
+            heading_frame: false,
+            error_integral: 0.0,
+            thrust_command: true,
+            ..interface()
+        };
+        assert_eq!(i.validate(22), Ok(()));
+        let without = Interface {
+            thrust_command: false,
+            ..i.clone()
+        };
+        assert!(without
+            .validate(22)
+            .unwrap_err()
+            .starts_with("acceleration: 'external'"));
+        assert_eq!(i.commanded_thrust_acc(0.0), 9.81);
+        assert_eq!(i.commanded_thrust_acc(-1.0), 0.0);
+        assert!((i.commanded_thrust_acc(1.0) - 4.0 * 1e-5 * 800.0 * 800.0).abs() < 1e-12);
+        // Level, at rest, commanding hover: the measured acceleration is zero and the
+        // prediction is zero, so the estimate stays at zero; commanding a = 0.5 predicts
+        // an upward acceleration the (unchanged) velocity does not show: a disturbance
+        // of the opposite sign.
+        let mut o = obs(0.0);
+        o[3..6].copy_from_slice(&[0.0; 3]);
+        o[18..22].copy_from_slice(&[0.0; 4]);
+        let (mut m, mut out) = (Memory::default(), vec![0.0; 25]);
+        i.observe(&o, &mut m, true, &mut out);
+        i.observe(&o, &mut m, false, &mut out);
+        assert_eq!(m.acceleration, [0.0; 3]);
+        o[18] = 0.5;
+        i.observe(&o, &mut m, false, &mut out);
+        let up = i.commanded_thrust_acc(0.5) - 9.81;
+        assert!(
+            (m.acceleration[2] + DISTURBANCE_GAIN * up).abs() < 1e-9,
+            "{m:?}"
+        );
+        assert_eq!(out[22..25], m.acceleration.map(|x| x as f32));
     }
 }

@@ -268,6 +268,7 @@ pub(crate) fn settings(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Interf
         spins: four(py, d, "spins")?,
         heading_frame: flag(py, d, "heading_frame")?,
         acceleration,
+        thrust_command: flag(py, d, "thrust_command")?,
         k2_over_mass: real(py, d, "k2_over_mass")?,
         gravity: real(py, d, "gravity")?,
         error_integral: real(py, d, "error_integral")?,

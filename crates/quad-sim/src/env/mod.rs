@@ -34,7 +34,7 @@ mod slot;
 mod start;
 pub mod task;
 
-pub use action::ActionOptions;
+pub use action::{collective_thrust, ActionOptions};
 pub use config::{
     ActionMode, AutoReset, DomainRandomization, EnvConfig, GustBurst, ObsNoise, RewardWeights,
     WindKnot,

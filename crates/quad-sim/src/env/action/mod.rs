@@ -205,6 +205,18 @@ pub(super) struct ActionMap {
     rates: RateController,
 }
 
+/// The collective thrust of the `ctbr` and `thrust_torque` action `a` in [-1, 1] (module
+/// docs): piecewise linear through 0 at -1, `hover` at 0 and `max` at +1, in the units of
+/// `hover` and `max` (N, or N/kg for a thrust per unit mass).
+#[inline(always)]
+pub fn collective_thrust(a: f64, hover: f64, max: f64) -> f64 {
+    if a >= 0.0 {
+        hover + a * (max - hover)
+    } else {
+        hover * (1.0 + a)
+    }
+}
+
 impl ActionMap {
     /// The map of `mode` with `options` for the nominal airframe `params` under rotational
     /// model `model`, physics step `physics_dt` (s).
@@ -235,12 +247,7 @@ impl ActionMap {
     #[inline(always)]
     pub(super) fn setpoint(&self, k: usize, a: f64) -> f64 {
         if k == 0 {
-            let th = self.hover_thrust;
-            if a >= 0.0 {
-                th + a * (self.max_thrust - th)
-            } else {
-                th * (1.0 + a)
-            }
+            collective_thrust(a, self.hover_thrust, self.max_thrust)
         } else {
             a * self.scale[k - 1]
         }
