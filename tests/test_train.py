@@ -391,6 +391,28 @@ def test_hover_metrics_on_synthetic_flights():
     assert m["final_error_m"] == pytest.approx(0.0, abs=1e-6)
 
 
+def test_the_settling_time_counts_an_overshoot_and_the_first_pass_does_not():
+    """Flights from 1 m at 1 m/s: one stops on the target, one passes through it to 19.5 cm
+    beyond and comes back. Both first come within 10 cm at 0.91 s; they settle within 5 cm
+    at 0.96 s and 1.35 s; one that ends outside never settles."""
+    t = np.arange(201) * 0.01
+    x_stop = np.maximum(1.005 - t, 0.0)
+    x_over = np.where(t < 1.2, 1.005 - t, -0.195 + (t - 1.2))
+    x_over = np.where(t >= 1.4, 0.0, x_over)
+    x_out = np.where(t < 1.5, x_stop, 0.3)
+    target = np.array([0.0, 0.0, 2.0])
+    paths = [np.stack([x, 0 * t, 2.0 + 0 * t], axis=-1) for x in (x_stop, x_over, x_out)]
+    m = ev.hover_metrics(_flight(np.stack(paths, axis=1), target))
+    assert m["time_to_reach_s"] == pytest.approx(0.91)
+    assert m["settled_rate"] == pytest.approx(2 / 3)
+    settle = metrics.settling_time(
+        np.abs(np.stack([x_stop, x_over, x_out], axis=1)), np.full(3, 200), 0.05
+    )
+    np.testing.assert_allclose(settle[:2], [0.96, 1.35])
+    assert settle[2] == np.inf
+    assert m["settling_time_s"] == pytest.approx(np.median(settle[:2]))
+
+
 def test_corner_passes_respect_the_order():
     corners = np.array([[1.0, 0.0, 1.0], [0.0, 0.0, 1.0]])
     # Start at the last corner, go to the first, come back: both passed exactly.

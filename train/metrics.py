@@ -91,10 +91,14 @@ def _summary(
 
 
 def hover_metrics(flight: Flight, radius: float = HOVER_RADIUS) -> dict[str, float]:
-    """Success (no crash, final distance < ``radius``), errors, time to reach 0.1 m.
+    """Success (no crash, final distance < ``radius``), errors, time to reach 0.1 m, time
+    to settle within ``radius``.
 
     Final error: distance at the last step; RMS error: over the whole episode; time to
-    reach: first time within 0.1 m of the target (medians over episodes without a crash).
+    reach: first time within 0.1 m of the target; time to settle: the time from which the
+    distance stays below ``radius`` to the episode's end, so an overshoot after the first
+    pass counts (medians over episodes without a crash; ``settled_rate``: the fraction of
+    those that settle).
     """
     dist = np.linalg.norm(flight.position - flight.target, axis=-1).astype(np.float64)
     n = dist.shape[1]
@@ -104,7 +108,24 @@ def hover_metrics(flight: Flight, radius: float = HOVER_RADIUS) -> dict[str, flo
     within = (dist < CORNER_RADIUS) & alive
     reach = np.where(within.any(axis=0), within.argmax(axis=0) * CONTROL_DT, np.inf)
     success = ~flight.crashed & (final < radius)
-    return _summary(success, flight.crashed, final, rms, reach, _effort(flight))
+    settle = settling_time(dist, flight.end, radius)
+    ok = ~flight.crashed
+    extra = {
+        "settling_time_s": float(np.median(settle[ok & np.isfinite(settle)]))
+        if (ok & np.isfinite(settle)).any()
+        else float("nan"),
+        "settled_rate": float(np.isfinite(settle[ok]).mean()) if ok.any() else float("nan"),
+    }
+    return _summary(success, flight.crashed, final, rms, reach, _effort(flight), extra)
+
+
+def settling_time(dist: np.ndarray, end: np.ndarray, radius: float) -> np.ndarray:
+    """Per episode, the time (s) from which ``dist`` (T + 1, n) stays below ``radius``
+    through step ``end``: 0 if it never leaves, inf if it is outside at ``end``."""
+    steps = np.arange(dist.shape[0])[:, None]
+    outside = (dist >= radius) & (steps <= end[None, :])
+    last = np.where(outside.any(axis=0), dist.shape[0] - 1 - outside[::-1].argmax(axis=0), -1)
+    return np.where(last < end, (last + 1) * CONTROL_DT, np.inf)
 
 
 def path_distance(points: np.ndarray, path: np.ndarray) -> np.ndarray:

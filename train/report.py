@@ -21,6 +21,7 @@ _COLUMNS = (
     ("time to reach (s)", "time_to_reach_s", lambda v: f"{v:.2f}"),
     ("effort", "motor_effort", lambda v: f"{v:.3f}"),
 )
+_HOVER_COLUMNS = (("time to settle (s)", "settling_time_s", lambda v: f"{v:.2f}"),)
 _SQUARE_COLUMNS = (("max corner err (cm)", "max_corner_error_m", lambda v: f"{100 * v:.1f}"),)
 
 
@@ -32,7 +33,8 @@ def markdown(results: dict[str, Any], meta: dict[str, Any]) -> str:
             f"Hover at (0, 0, 2) for 5 s, {meta['hover_episodes']} episodes per scenario. "
             f"Success: no crash and final error < {100 * meta['hover_radius_m']:.0f} cm. "
             "Errors are medians over episodes without a crash; time to reach: first time "
-            "within 10 cm."
+            "within 10 cm; time to settle: the time from which it stays within "
+            f"{100 * meta['hover_radius_m']:.0f} cm, over the episodes that do."
         ),
         "square": (
             f"The paper's square (1 m, 17 s), {meta['square_episodes']} flights per scenario. "
@@ -43,13 +45,17 @@ def markdown(results: dict[str, Any], meta: dict[str, Any]) -> str:
         ),
     }
     for task, scenarios in results.items():
-        columns = _COLUMNS + (_SQUARE_COLUMNS if task == "square" else ())
+        columns = _COLUMNS + (_SQUARE_COLUMNS if task == "square" else _HOVER_COLUMNS)
         lines += [f"## {task}", "", notes.get(task, ""), ""]
         lines.append("| scenario | controller | " + " | ".join(c[0] for c in columns) + " |")
         lines.append("|---|---|" + "---:|" * len(columns))
         for scenario, by_ctrl in scenarios.items():
             for name, m in by_ctrl.items():
-                cells = [fmt(m[key]) if np.isfinite(m[key]) else "-" for _, key, fmt in columns]
+                values = [m.get(key, np.nan) for _, key, _ in columns]
+                cells = [
+                    fmt(v) if np.isfinite(v) else "-"
+                    for v, (_, _, fmt) in zip(values, columns, strict=True)
+                ]
                 lines.append(f"| {scenario} | {name} | " + " | ".join(cells) + " |")
         lines.append("")
     lines.append(

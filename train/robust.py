@@ -285,8 +285,10 @@ def markdown(
         f"# {title}",
         "",
         "Success as in the evaluation (hover: no crash and within 5 cm at 5 s; square: every "
-        "corner within 10 cm, in order), with its 95% Wilson interval. Errors and time to "
-        f"reach: medians over episodes without a crash. Seed {meta['seed']}; "
+        "corner within 10 cm, in order), with its 95% Wilson interval. Errors and times: "
+        "medians over episodes without a crash; time to reach: first time within 10 cm; "
+        "time to settle (hover): the time from which the vehicle stays within 5 cm, over "
+        f"the episodes that do. Seed {meta['seed']}; "
         f"{meta['hover_episodes']} hover episodes and {meta['square_episodes']} square "
         f"flights per scenario and controller; scenarios in {source}.",
     ]
@@ -296,8 +298,8 @@ def markdown(
             f"## {task}",
             "",
             "| scenario | controller | success (95% CI) | crash | final err (cm) "
-            "| RMS err (cm) | time to reach (s) |",
-            "|---|---|---:|---:|---:|---:|---:|",
+            "| RMS err (cm) | time to reach (s) | time to settle (s) |",
+            "|---|---|---:|---:|---:|---:|---:|---:|",
         ]
         for scenario, by_ctrl in scenarios.items():
             for name, m in by_ctrl.items():
@@ -306,7 +308,7 @@ def markdown(
                     f"| {scenario} | {name} | {100 * m['success_rate']:.1f}% "
                     f"({100 * lo:.1f}-{100 * hi:.1f}) | {100 * m['crash_rate']:.1f}% "
                     f"| {_cm(m['final_error_m'])} | {_cm(m['rms_error_m'])} "
-                    f"| {_s(m['time_to_reach_s'])} |"
+                    f"| {_s(m['time_to_reach_s'])} | {_s(m.get('settling_time_s', float('nan')))} |"
                 )
     return "\n".join(lines) + "\n"
 
