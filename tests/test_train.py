@@ -690,7 +690,7 @@ def test_shipped_waypoint_policy_flies_the_square():
 @needs_core
 @pytest.mark.skipif(not (MODELS / "hover_ctbr" / "policy.pt").is_file(), reason="no shipped policy")
 def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes():
-    """models/hover_ctbr (`train/configs/hover_ctbr.yaml`, seed 4), the policy flying alone
+    """models/hover_ctbr (`train/configs/hover_ctbr.yaml`, seed 2), the policy flying alone
     in ctbr mode, trained on `generic` only: on the criterion's 1000 starts (seed 20000)
     it ends 100% (calm) and 100% (2 m/s wind) within 5 cm on `generic`, and 100% in wind
     on the crazyflie, 37 times lighter, without a crash (docs/experiments.md). The policy
@@ -718,26 +718,30 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
     "scenario,floor",
     [
         ("wind 4.5 m/s", 0.97),
-        ("wind 6 m/s", 0.95),
+        ("wind 6 m/s", 0.97),
         ("wind step 0 -> 4 m/s at 2 s", 0.97),
-        ("wind 2 + gusts 0.8", 0.82),
+        ("wind 2 + gusts 0.8", 0.97),
+        ("mass/k2 +-40%", 0.95),
+        ("inertia/k1 +-20%", 0.97),
         ("motor lag 60 ms", 0.97),
         ("motor lag 80 ms", 0.97),
         ("one rotor 15% weaker", 0.97),
-        ("latency 40 ms + noise", 0.94),
-        ("sensor latency 40 ms", 0.95),
+        ("latency 40 ms + noise", 0.97),
+        ("sensor latency 40 ms", 0.97),
         ("push 0.5 weight x 0.2 s at 2 s", 0.97),
+        ("starts 2 m / 60 deg / 2 m/s", 0.97),
     ],
 )
 def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, floor):
-    """models/hover_ctbr (trained in steady wind to 8 m/s with an error integral that can
-    grow to what it needs, behind a proportional-integral rate loop, with 0-36 ms of
-    setpoint latency) on the robustness suite's cases where the geometric controller holds
-    or loses (results/robustness/robustness.md, 1000 episodes): 200 episodes each, seed
-    40000, success at its measured level within sampling slack; no crash. With the
-    proportional rate loop alone the weak rotor left a steady 7-11 cm offset in every
-    episode; without the latency in training 40 ms of latency held 24-66% per seed; trained
-    in wind to 6 m/s only, it held 22% at 6 m/s."""
+    """models/hover_ctbr (a 128-128 network trained from starts up to 2 m / 60 deg / 2 m/s,
+    in steady wind to 8 m/s, with an error integral that can grow to what it needs, behind
+    a proportional-integral rate loop, with 0-36 ms of setpoint latency) on every case of
+    the robustness suite (results/robustness/robustness.md, 1000 episodes): 200 episodes
+    each, seed 40000, success at its measured level (99.5-100%) within sampling slack; no
+    crash. With the proportional rate loop alone the weak rotor left a steady 7-11 cm
+    offset in every episode; without the latency in training 40 ms of latency held 24-66%
+    per seed; with the 64-64 network the large starts held 65-85% per seed, with up to
+    27% crashes; with the rate cost of 0.25 gusts held 66-76% (docs/experiments.md)."""
     from train.robust import ROBUST_SCENARIOS
 
     policy = load_policy(MODELS / "hover_ctbr")
@@ -795,8 +799,8 @@ def _wrapped_deg(angle: np.ndarray) -> np.ndarray:
 def test_shipped_ctbr_hover_policy_holds_its_heading():
     """models/hover_ctbr flies with the env's heading loop (`heading_gain` 1 1/s in
     hover_ctbr.yaml): from the criterion's random-yaw starts it faces `heading_target`
-    within a few degrees by 5 s and stays there for a minute (measured: 0.84 deg at most
-    at 5 s and over 5-60 s), still near the target; the previous policy without the loop
+    within a few degrees by 5 s and stays there for a minute (measured: 1.4 deg at most
+    at 5 s and over 5-60 s), still near the target; the first policy without the loop
     turned 21 deg (median) over the same minute (docs/experiments.md)."""
     policy = load_policy(MODELS / "hover_ctbr")
     assert policy.action_config["heading_gain"] > 0.0

@@ -21,12 +21,26 @@ env:
   # Latency within the step, drawn per episode: 0-18 physics steps of 2 ms (0-36 ms), so
   # that the policy holds with a link or sensor latency it never saw in full.
   setpoint_delay: [0, 18]
+  # Starts up to 2 m away, tilted up to 60 deg, at up to 2 m/s (with hover_fast's body rates
+  # to 1 rad/s and any yaw): the policy learns to recover from what a throw or a bad
+  # take-off leaves, which the 64-64 network could not learn beside the wind and latency
+  # cases (docs/experiments.md).
+  init_pos_range: 2.0
+  init_tilt_deg: 60.0
+  init_vel_range: 2.0
+  # hover_observer's rate cost at a fifth: the policy may turn as fast as holding the
+  # target needs, which gusts, large starts and latency reward.
+  reward: {alive: 2.0, rate: 0.05}
 
-# The nominal thrust map and the external-acceleration input need rad/s commands; the
-# measured acceleration is the observer input here.
+# No nominal motor map: the env's rate loop turns thrust and rates into motor speeds. The
+# measured acceleration is the observer input (`external` is docs/experiments.md's trial).
 nominal_actions: false
 acceleration: measured
 # An integral that can grow to what strong wind needs, and fast enough to reach it within
 # an episode: hover_fast's saturates in strong wind (docs/experiments.md).
 error_integral: 1.0
 error_clip: 0.3
+
+# Two layers of 128 for both networks: room for the large starts beside the rest.
+policy:
+  net_arch: [128, 128]
