@@ -186,7 +186,7 @@ def test_onnx_without_onnx_installed_names_the_fix(tmp_path, monkeypatch):
 
 
 @pytest.mark.skipif(ex.arm_compiler() is None, reason=f"no {ex.ARM_CC} (gcc-arm-none-eabi)")
-@pytest.mark.parametrize("name", ["hover", "waypoint", "hover_residual"])
+@pytest.mark.parametrize("name", ["hover", "waypoint", "hover_residual", "hover_ctbr"])
 def test_c_cross_compiles_for_the_crazyflies_cortex_m4_and_fits(name, tmp_path):
     """The exported C builds warning-free for the STM32F405's Cortex-M4F (hard float), and
     the shipped policies fit it with room to spare: flash, static RAM and the deepest stack

@@ -208,6 +208,8 @@ def export(run: Path, out: Path | None = None, fmt: str = "all", count: int = 10
             if built.has_step:
                 cmd = built.fly(episodes)
                 info["pipeline_max_abs_diff_rad_s"] = float(np.max(np.abs(cmd - episodes.commands)))
+                # Commands are motor speeds only with the nominal map, else the env's actions.
+                info["pipeline_unit"] = "rad/s" if policy.interface.nominal_actions else "action"
             sizes = c_sizes(c_path, Path(tmp))
             if arm_compiler() is not None:
                 info["sizes_cortex_m4"] = c_sizes(c_path, Path(tmp), "cortex-m4")
@@ -248,7 +250,8 @@ def summary(report: dict[str, Any]) -> str:
         lines.append(
             f"policy.c: max |C - torch| = {c['max_abs_diff']:.2e}"
             + (
-                f", policy_step vs Policy.predict: {c['pipeline_max_abs_diff_rad_s']:.2e} rad/s"
+                f", policy_step vs Policy.predict: {c['pipeline_max_abs_diff_rad_s']:.2e} "
+                f"{c.get('pipeline_unit', 'rad/s')}"
                 if "pipeline_max_abs_diff_rad_s" in c
                 else " (residual policy: policy_eval only, the base controller is not exported)"
             )
