@@ -214,28 +214,36 @@ def test_c_sizes_names_its_target_and_the_missing_cross_compiler(tmp_path, monke
         ex.c_sizes(tmp_path / "policy.c", tmp_path, "cortex-m4")
 
 
+def _untrained_net(config: dict, dim: int):
+    """A seeded, untrained SB3 policy network of ``config`` for ``dim`` inputs."""
+    import torch
+    from gymnasium import spaces
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    from train.policy import policy_kwargs
+
+    torch.manual_seed(0)
+    return ActorCriticPolicy(
+        spaces.Box(-np.inf, np.inf, (dim,), np.float32),
+        spaces.Box(-1.0, 1.0, (4,), np.float32),
+        lambda _: 0.0,
+        **policy_kwargs(config.get("policy", {})),
+    )
+
+
 @pytest.fixture(scope="module")
 def held():
     """An untrained hover_fast policy with heading hold (heading frame on, target 1.2 rad),
     its first layer scaled on the heading columns so that they move the commands, and
     2,000 observations of its own episodes."""
     import torch
-    from gymnasium import spaces
-    from stable_baselines3.common.policies import ActorCriticPolicy
 
     from train.config import load_config
-    from train.policy import policy_kwargs
 
     config = load_config("hover_fast", {"heading_hold": 0.5, "heading_target": 1.2})
     assert config["heading_frame"]
     dim = 22 + 8
-    torch.manual_seed(0)
-    net = ActorCriticPolicy(
-        spaces.Box(-np.inf, np.inf, (dim,), np.float32),
-        spaces.Box(-1.0, 1.0, (4,), np.float32),
-        lambda _: 0.0,
-        **policy_kwargs(config.get("policy", {})),
-    )
+    net = _untrained_net(config, dim)
     with torch.no_grad():
         net.mlp_extractor.policy_net[0].weight[:, -2:] *= 20.0
         net.action_net.weight.mul_(50.0)
@@ -304,21 +312,12 @@ def test_a_ctbr_policy_with_the_external_acceleration_exports_its_observer(tmp_p
     thrust: the C policy_observe reproduces the interface's inputs on the policy's own
     episodes, acceleration columns included."""
     import torch
-    from gymnasium import spaces
-    from stable_baselines3.common.policies import ActorCriticPolicy
 
     from train.config import load_config
-    from train.policy import policy_kwargs
 
     config = load_config("hover_ctbr", {"acceleration": "external"})
     dim = 22 + 6
-    torch.manual_seed(0)
-    net = ActorCriticPolicy(
-        spaces.Box(-np.inf, np.inf, (dim,), np.float32),
-        spaces.Box(-1.0, 1.0, (4,), np.float32),
-        lambda _: 0.0,
-        **policy_kwargs(config.get("policy", {})),
-    )
+    net = _untrained_net(config, dim)
     with torch.no_grad():
         net.action_net.weight.mul_(20.0)
     net.set_training_mode(False)

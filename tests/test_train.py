@@ -61,6 +61,7 @@ pytestmark = pytest.mark.usefixtures("one_torch_thread")
 CONFIGS = [
     "hover",
     "hover_ctbr",
+    "hover_ctbr_transfer",
     "hover_fast",
     "hover_long",
     "hover_observer",
@@ -844,6 +845,32 @@ def test_shipped_transfer_policy_holds_with_a_real_flights_effects_at_once():
     assert m["success_rate"] >= 0.965 and m["crash_rate"] <= 0.01, m
     rates = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
     assert rates["nominal"] >= 0.993 and rates["wind2"] >= 0.981, rates
+
+
+@needs_core
+@pytest.mark.skipif(
+    not (MODELS / "hover_ctbr_transfer" / "policy.pt").is_file(), reason="no shipped policy"
+)
+def test_shipped_ctbr_transfer_policy_holds_at_one_and_a_half_times_its_training_range():
+    """models/hover_ctbr_transfer (`hover_ctbr_transfer.yaml`, seed 0: hover_ctbr trained
+    over hover_transfer's range of every effect, with the external-acceleration input that
+    reads its thrust command) within 5 cm and without a crash in the transfer case and in
+    train.transfer.BEYOND, every effect at 1.5x the top of its training range (200
+    episodes, seed 20000; measured 100% and 100% of 1000, where models/hover_ctbr holds
+    94.9% at 1.5x), and on the Crazyflie with its battery anywhere in a 5-minute flight
+    (docs/deployment.md)."""
+    from train.transfer import BEYOND, FLIGHT_MINUTES, crazyflie_scenarios
+
+    policy = load_policy(MODELS / "hover_ctbr_transfer")
+    assert policy.interface.external and policy.interface.thrust_command
+    beyond = [{**ev._HOVER_STARTS, "wind_speed": 2.0, **BEYOND}]
+    for groups in (ev.TRANSFER_SCENARIOS["hover"]["transfer"], beyond):
+        m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 20_000))
+        assert m["success_rate"] >= 0.97 and m["crash_rate"] == 0.0, m
+    case = f"wind 2 + transfer + battery over {FLIGHT_MINUTES:g} min"
+    groups = crazyflie_scenarios("hover")[case]
+    m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 20_000, "crazyflie_full"))
+    assert m["success_rate"] >= 0.95, m
 
 
 @needs_core

@@ -118,5 +118,7 @@ def test_the_command_line_reaches_the_suite(monkeypatch, tmp_path):
     assert policies["hover"]["ctbr"].as_posix() == "x/y"
     assert policies["hover"]["learned"].as_posix() == "models/hover"
     assert policies["hover"]["transfer-trained"].as_posix() == "models/hover_transfer"
+    want = "models/hover_ctbr_transfer"
+    assert policies["hover"]["ctbr transfer-trained"].as_posix() == want
     assert policies["square"]["ctbr"].as_posix() == "models/waypoint_ctbr"
     assert (out, episodes, seed, tasks) == (tmp_path, 7, 20_000, ("hover",))

@@ -52,6 +52,7 @@ _TRANSFER_POLICY_ARGS = (
     ("--hover", "hover", "learned", "hover"),
     ("--hover-ctbr", "hover", "ctbr", "hover_ctbr"),
     ("--hover-transfer", "hover", "transfer-trained", "hover_transfer"),
+    ("--hover-ctbr-transfer", "hover", "ctbr transfer-trained", "hover_ctbr_transfer"),
     ("--waypoint", "square", "learned", "waypoint"),
     ("--waypoint-ctbr", "square", "ctbr", "waypoint_ctbr"),
 )

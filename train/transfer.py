@@ -182,6 +182,7 @@ POLICIES: dict[str, dict[str, str | Path | None]] = {
         "learned": "models/hover",
         "ctbr": "models/hover_ctbr",
         "transfer-trained": "models/hover_transfer",
+        "ctbr transfer-trained": "models/hover_ctbr_transfer",
     },
     "square": {"learned": "models/waypoint", "ctbr": "models/waypoint_ctbr"},
 }
