@@ -214,6 +214,7 @@ def _collector(**changes):
         "spins": [1.0, -1.0, 1.0, -1.0],
         "heading_frame": True,
         "acceleration": "external",
+        "thrust_command": False,
         "k2_over_mass": 1e-5,
         "gravity": 9.81,
         "error_integral": 0.3,
