@@ -705,7 +705,7 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
     assert tuple(policy.action_config["rate_integral_gain"]) == (25.0, 25.0, 6.25)
     assert "setpoint_delay" not in policy.action_config
     assert tuple(policy.env_kwargs["setpoint_delay"]) == (0, 18)
-    assert tuple(policy.env_kwargs["wind_speed"]) == (0.0, 8.0)
+    assert tuple(policy.env_kwargs["wind_speed"]) == (0.0, 12.0)
     rates = ev.check_criterion(policy, {**HOVER_SPEC, "radius": 0.05})["success"]
     assert rates["nominal"] >= 0.995 and rates["wind2"] >= 0.995, rates
     groups = AIRFRAME_SCENARIOS["hover"]["wind 2 m/s"]
@@ -720,6 +720,7 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
     [
         ("wind 4.5 m/s", 0.97),
         ("wind 6 m/s", 0.97),
+        ("wind 10 m/s", 0.97),
         ("wind step 0 -> 4 m/s at 2 s", 0.97),
         ("wind 2 + gusts 0.8", 0.97),
         ("mass/k2 +-40%", 0.95),
@@ -735,20 +736,35 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
 )
 def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, floor):
     """models/hover_ctbr (a 128-128 network trained from starts up to 2 m / 60 deg / 2 m/s,
-    in steady wind to 8 m/s, with an error integral that can grow to what it needs, behind
+    in steady wind to 12 m/s, with an error integral that can grow to what it needs, behind
     a proportional-integral rate loop, with 0-36 ms of setpoint latency) on every case of
     the robustness suite (results/robustness/robustness.md, 1000 episodes): 200 episodes
     each, seed 40000, success at its measured level (99.5-100%) within sampling slack; no
     crash. With the proportional rate loop alone the weak rotor left a steady 7-11 cm
     offset in every episode; without the latency in training 40 ms of latency held 24-66%
     per seed; with the 64-64 network the large starts held 65-85% per seed, with up to
-    27% crashes; with the rate cost of 0.25 gusts held 66-76% (docs/experiments.md)."""
+    27% crashes; with the rate cost of 0.25 gusts held 66-76%; trained in wind to 8 m/s
+    with the integral limit of 1 m s, it held 10 m/s in 41.5% (docs/experiments.md)."""
     from train.robust import ROBUST_SCENARIOS
 
     policy = load_policy(MODELS / "hover_ctbr")
     groups = ROBUST_SCENARIOS["hover"][scenario]
     m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 40_000))
     assert m["success_rate"] >= floor and m["crash_rate"] == 0.0, m
+
+
+@needs_core
+@pytest.mark.skipif(not (MODELS / "hover_ctbr" / "policy.pt").is_file(), reason="no shipped policy")
+def test_shipped_ctbr_hover_policy_at_mass_and_k2_errors_of_half():
+    """models/hover_ctbr with mass and k2 +-50%, 2.5x its training range and past what it
+    holds as well as the geometric controller (74.2% of 1000 episodes): measured 70% of 200
+    episodes at seed 40000, with 2.5% crashes."""
+    from train.robust import ROBUST_SCENARIOS
+
+    policy = load_policy(MODELS / "hover_ctbr")
+    groups = ROBUST_SCENARIOS["hover"]["mass/k2 +-50%"]
+    m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 40_000))
+    assert m["success_rate"] >= 0.62 and m["crash_rate"] <= 0.05, m
 
 
 @needs_core
@@ -857,7 +873,7 @@ def test_shipped_ctbr_transfer_policy_holds_at_one_and_a_half_times_its_training
     reads its thrust command) within 5 cm and without a crash in the transfer case and in
     train.transfer.BEYOND, every effect at 1.5x the top of its training range (200
     episodes, seed 20000; measured 100% and 100% of 1000, where models/hover_ctbr holds
-    94.9% at 1.5x), and on the Crazyflie with its battery anywhere in a 5-minute flight
+    93.0% at 1.5x), and on the Crazyflie with its battery anywhere in a 5-minute flight
     (docs/deployment.md)."""
     from train.transfer import BEYOND, FLIGHT_MINUTES, crazyflie_scenarios
 

@@ -11,9 +11,9 @@ env:
   # The heading loop (docs/environment.md) commands the yaw rate 1 * (0 - psi) in place of
   # the action's: the heading-frame policy does not see its heading, so it cannot hold it.
   heading_gain: 1.0
-  # Steady wind to 8 m/s: with the larger integral below the policy learns to hold it, and
-  # holds 6 m/s as well as the geometric controller does only when trained past it.
-  wind_speed: [0.0, 8.0]
+  # Steady wind to 12 m/s: with the larger integral below the policy learns to hold it, and
+  # holds a wind as well as the geometric controller does only when trained past it.
+  wind_speed: [0.0, 12.0]
   # A proportional-integral rate loop, as a flight controller's: a steady torque (a weak
   # rotor) leaves no steady rate for the policy to lean against. k^2 / 16 per axis, well
   # damped, so that a motor lag the policy never saw does not make it ring.
@@ -37,8 +37,8 @@ env:
 nominal_actions: false
 acceleration: measured
 # An integral that can grow to what strong wind needs, and fast enough to reach it within
-# an episode: hover_fast's saturates in strong wind (docs/experiments.md).
-error_integral: 1.0
+# an episode: a smaller limit saturates in strong wind (docs/experiments.md).
+error_integral: 2.0
 error_clip: 0.3
 
 # Two layers of 128 for both networks: room for the large starts beside the rest.

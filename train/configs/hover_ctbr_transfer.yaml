@@ -8,6 +8,8 @@ base: hover_ctbr
 env:
   # 0-10 physics steps of 2 ms into the step: 0-20 ms, hover_transfer's latency range.
   setpoint_delay: [0, 10]
+  # The wind of the hover_ctbr recipe it was trained from.
+  wind_speed: [0.0, 8.0]
   params:
     preset: generic
     ground_effect: 1.0
@@ -23,3 +25,4 @@ env:
 # With sensor noise the finite-difference acceleration is mostly noise; the low-passed
 # external estimate, which reads the commanded thrust, is the observer input instead.
 acceleration: external
+error_integral: 1.0
