@@ -56,6 +56,12 @@ def _effort(flight: Flight) -> np.ndarray:
     return (per_step * alive).sum(axis=0) / np.maximum(alive.sum(axis=0), 1)
 
 
+def _finite_median(values: np.ndarray) -> float:
+    """The median of the finite ``values`` (nan if none)."""
+    values = values[np.isfinite(values)]
+    return float(np.median(values)) if values.size else float("nan")
+
+
 def _summary(
     success: np.ndarray,
     crashed: np.ndarray,
@@ -71,18 +77,14 @@ def _summary(
         values = values[np.isfinite(values)]
         return float(values.mean()) if values.size else float("nan")
 
-    def median(values: np.ndarray) -> float:
-        values = values[np.isfinite(values)]
-        return float(np.median(values)) if values.size else float("nan")
-
     out = {
         "episodes": int(success.size),
         "success_rate": float(success.mean()),
         "crash_rate": float(crashed.mean()),
-        "final_error_m": median(final[ok]),
+        "final_error_m": _finite_median(final[ok]),
         "final_error_p95_m": float(np.percentile(final[ok], 95)) if ok.any() else float("nan"),
-        "rms_error_m": median(rms[ok]),
-        "time_to_reach_s": median(reach[ok]),
+        "rms_error_m": _finite_median(rms[ok]),
+        "time_to_reach_s": _finite_median(reach[ok]),
         "reached_rate": float(np.isfinite(reach).mean()),
         "motor_effort": mean(effort[ok]),
     }
@@ -111,9 +113,7 @@ def hover_metrics(flight: Flight, radius: float = HOVER_RADIUS) -> dict[str, flo
     settle = settling_time(dist, flight.end, radius)
     ok = ~flight.crashed
     extra = {
-        "settling_time_s": float(np.median(settle[ok & np.isfinite(settle)]))
-        if (ok & np.isfinite(settle)).any()
-        else float("nan"),
+        "settling_time_s": _finite_median(settle[ok]),
         "settled_rate": float(np.isfinite(settle[ok]).mean()) if ok.any() else float("nan"),
     }
     return _summary(success, flight.crashed, final, rms, reach, _effort(flight), extra)
