@@ -38,7 +38,7 @@ RECORD_KEYS = ("run", "best")
 #: The ``fast`` section: keys of this config that the fast trainer (train/fast.py) uses
 #: instead, merged over the rest; its ``ppo`` may also hold the keys below.
 FAST_SECTION = "fast"
-FAST_PPO_KEYS = ("desired_kl", "learner", "rollout")
+FAST_PPO_KEYS = ("desired_kl", "learner", "rollout", "privileged_critic")
 #: The ``criterion`` section: :func:`train.evaluate.check_criterion`'s spec, plus when it
 #: runs during training (``every`` env steps; ``always``, not only with
 #: ``--stop-on-criterion``).

@@ -20,7 +20,8 @@ loads exactly like an SB3 run (:func:`train.ppo.load_policy`):
 The config's ``ppo`` section keeps SB3's meanings (``n_steps`` per env and rollout,
 ``batch_size`` per minibatch, ``n_epochs`` ...); a ``fast`` section, when present,
 overrides keys of ``ppo``, ``num_envs`` and ``criterion`` for this trainer only. One key is
-this trainer's own: ``ppo.desired_kl`` adapts the learning rate after every minibatch to
+this trainer's own (with ``ppo.privileged_critic``, :mod:`train.privileged`'s asymmetric
+critic): ``ppo.desired_kl`` adapts the learning rate after every minibatch to
 keep the policy's KL step near it (divided by 1.5 above twice it, multiplied by 1.5 below
 half of it, within [1e-5, 1e-2]), the schedule of Rudin et al., "Learning to walk in
 minutes using massively parallel deep reinforcement learning" (CoRL 2021), in place of
@@ -76,6 +77,7 @@ PPO_DEFAULTS: dict[str, Any] = {
     "desired_kl": None,
     "learner": None,
     "rollout": None,
+    "privileged_critic": False,
 }
 
 
@@ -190,17 +192,20 @@ def train_fast(args: TrainArgs) -> Path:
     if args.init is not None:
         start_from(model, venv, Path(args.init), args.trust_pickle)
     policy = model.policy
+    threads = args.torch_threads or _cores()
+    native = _native_learner(policy, ppo.get("learner"), threads)
+    critic = _critic(config, ppo, venv, policy, native, threads)
+    extra = list(critic.parameters()) if isinstance(critic, torch.nn.Module) else []
     # SB3's Adam settings (eps 1e-5) with the fused step, a few kernels instead of
     # several per parameter tensor.
     policy.optimizer = torch.optim.Adam(
-        policy.parameters(), lr=float(ppo["learning_rate"]), eps=1e-5, fused=True
+        list(policy.parameters()) + extra, lr=float(ppo["learning_rate"]), eps=1e-5, fused=True
     )
     policy.set_training_mode(False)
-    native = _native_learner(policy, ppo.get("learner"), args.torch_threads or _cores())
     if native is not None:
         # torch then only evaluates the criterion; its threads would wait on the learner's.
         torch.set_num_threads(args.torch_threads or 1)
-    rollouts = _rollouts(venv, config, ppo, policy, native, gamma, lam, args.seed)
+    rollouts = _rollouts(venv, config, ppo, policy, native, gamma, lam, args.seed, critic)
     (out / CONFIG_FILE).write_text(yaml.safe_dump(plain(config), sort_keys=False))
 
     criterion = _Criterion(config, args, out) if _criterion_on(config, args) else None
@@ -228,10 +233,19 @@ def train_fast(args: TrainArgs) -> Path:
         rollout_seconds += t1 - t0
         if ppo.get("desired_kl") is None:
             lr = _lr(ppo, steps / timesteps)
-        if native is not None:
+        if native is not None and critic is not None:
+            # The actor's update alone (its own value head unused); then the critic's.
+            actor_ppo = {**ppo, "vf_coef": 0.0}
+            stats = native.update(actor_ppo, lr, batch, *rollout[:5], seed=(args.seed, iteration))
+            mix = np.random.SeedSequence([args.seed, iteration, 1]).generate_state(1, np.uint64)
+            value_seed = int(mix[0] >> np.uint64(1))
+            stats["value"] = critic.update(
+                ppo, lr, batch, rollout[0], rollout[5], rollout[4], value_seed
+            )
+        elif native is not None:
             stats = native.update(ppo, lr, batch, *rollout, seed=(args.seed, iteration))
         else:
-            stats = _update(policy, ppo, lr, batch, *rollout)
+            stats = _update(policy, ppo, lr, batch, *rollout, critic=critic)
         lr = stats["learning_rate"]
         update_seconds += time.perf_counter() - t1
         iteration += 1
@@ -259,6 +273,9 @@ def train_fast(args: TrainArgs) -> Path:
     if criterion is not None:
         run.update(criterion_record(criterion, wall))
     config["run"] = run
+    if critic is not None:
+        # The saved optimiser is the policy's own, as SB3 loads it.
+        policy.optimizer = torch.optim.Adam(policy.parameters(), lr=lr, eps=1e-5)
     save_policy(out, model, venv, config)
     if writer is not None:
         writer.close()
@@ -279,9 +296,53 @@ def _cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
 
 
-def _update(policy, ppo, lr, batch, obs, actions, logp_old, advantages, returns) -> dict:
-    """``n_epochs`` passes of clipped-surrogate minibatch steps over the rollout."""
+def _critic(
+    config: dict[str, Any],
+    ppo: dict[str, Any],
+    venv: Any,
+    policy: Any,
+    native: Any,
+    threads: int,
+) -> Any:
+    """The asymmetric critic when ``ppo.privileged_critic`` (else None): a
+    :class:`train.privileged.NativeCritic` beside the native learner, a torch module beside
+    torch's. It runs on the Python rollout."""
+    if not ppo["privileged_critic"]:
+        return None
+    if ppo.get("rollout") not in (None, "python"):
+        raise ValueError(
+            "ppo.rollout: the privileged critic runs with 'python' only; set "
+            "ppo.rollout: python or leave it out"
+        )
+    ppo["rollout"] = "python"
+    from train.privileged import NativeCritic, critic_arch, make_critic
+
+    obs_dim = int(np.prod(venv.observation_space.shape))
+    arch = critic_arch(config.get("policy", {}))
+    if native is not None:
+        return NativeCritic(obs_dim, arch, threads)
+    return make_critic(obs_dim, arch, policy.device, fast_tanh_module())
+
+
+def _update(
+    policy,
+    ppo,
+    lr,
+    batch,
+    obs,
+    actions,
+    logp_old,
+    advantages,
+    returns,
+    privileged=None,
+    critic=None,
+) -> dict:
+    """``n_epochs`` passes of clipped-surrogate minibatch steps over the rollout; with a
+    ``critic``, its values of the observations and ``privileged`` in place of the
+    policy's."""
     import torch
+
+    params = [p for group in policy.optimizer.param_groups for p in group["params"]]
 
     for group in policy.optimizer.param_groups:
         group["lr"] = lr
@@ -294,6 +355,7 @@ def _update(policy, ppo, lr, batch, obs, actions, logp_old, advantages, returns)
         advantages.reshape(n),
         returns.reshape(n),
     )
+    extra = None if critic is None else privileged.reshape(n, -1)
     clip = float(ppo["clip_range"])
     ent_coef, vf_coef = float(ppo["ent_coef"]), float(ppo["vf_coef"])
     max_norm = float(ppo["max_grad_norm"])
@@ -307,6 +369,8 @@ def _update(policy, ppo, lr, batch, obs, actions, logp_old, advantages, returns)
             idx = order[first : first + batch]
             o, a, lp_old, adv, ret = (x[idx] for x in flat)
             values, logp, entropy = policy.evaluate_actions(o, a)
+            if critic is not None:
+                values = critic(torch.cat([o, extra[idx]], dim=1))
             if ppo["normalize_advantage"] and batch > 1:
                 adv = (adv - adv.mean()) / (adv.std() + 1e-8)
             ratio = torch.exp(logp - lp_old)
@@ -331,7 +395,7 @@ def _update(policy, ppo, lr, batch, obs, actions, logp_old, advantages, returns)
                     group["lr"] = lr
             policy.optimizer.zero_grad()
             loss.backward()
-            torch.nn.utils.clip_grad_norm_(policy.parameters(), max_norm)
+            torch.nn.utils.clip_grad_norm_(params, max_norm)
             policy.optimizer.step()
             losses["policy"].append(policy_loss.item())
             losses["value"].append(value_loss.item())
@@ -413,7 +477,9 @@ def _progress(args: TrainArgs, total: int) -> Any:
     return tqdm(total=total, unit="steps", unit_scale=True)
 
 
-def _rollouts(venv, config, ppo, policy, native, gamma: float, lam: float, seed: int) -> Any:
+def _rollouts(
+    venv, config, ppo, policy, native, gamma: float, lam: float, seed: int, critic=None
+) -> Any:
     """The run's rollouts: native (:class:`NativeRollout`) unless ``ppo.rollout`` says
     ``python``, the learner is torch's, or the interface is one the collector lacks."""
     mode = ppo.get("rollout")
@@ -429,7 +495,7 @@ def _rollouts(venv, config, ppo, policy, native, gamma: float, lam: float, seed:
     if usable and mode != "python":
         mix = np.random.SeedSequence([seed, 2]).generate_state(1, np.uint64)
         return NativeRollout(venv, config, native, n_steps, gamma, lam, int(mix[0] >> 1))
-    return PythonRollout(venv, config, policy, native, n_steps, gamma, lam, seed)
+    return PythonRollout(venv, config, policy, native, n_steps, gamma, lam, seed, critic)
 
 
 def _summary(rollouts: Any, stats: dict, steps: int) -> dict[str, Any]:

@@ -258,7 +258,12 @@ def _stats(norm: Any) -> dict[str, Any]:
 
 class PythonRollout:
     """Rollouts of ``n_steps`` steps through :class:`Stepper`, the policy acting by torch
-    or by the native learner (``learner``, None: torch); any interface, any device."""
+    or by the native learner (``learner``, None: torch); any interface, any device.
+
+    With a ``critic`` (:func:`train.privileged.make_critic`) the values are the critic's,
+    of the observation and the privileged inputs (:class:`train.privileged.Privileged`),
+    which :meth:`collect` returns as a sixth tensor.
+    """
 
     def __init__(
         self,
@@ -270,12 +275,20 @@ class PythonRollout:
         gamma: float,
         lam: float,
         seed: int,
+        critic: Any = None,
     ) -> None:
         import torch
 
         self.stepper = Stepper(venv, config, gamma)
         self.policy, self.learner = policy, learner
         self.values_of = policy.predict_values if learner is None else learner.values
+        self.critic = critic
+        self.privileged = None
+        if critic is not None:
+            from train.privileged import DIM, Privileged
+
+            core = self.stepper.core
+            self.privileged = Privileged(core, core.config["params"])
         self.noise = np.random.default_rng(np.random.SeedSequence([seed, 1]))
         self.gamma, self.lam, self.n_steps = gamma, lam, n_steps
         device = self.device = policy.device
@@ -288,6 +301,8 @@ class PythonRollout:
             **{k: torch.zeros(shape, device=device) for k in ("logp", "values", "rewards")},
             "starts": torch.zeros(shape, device=device),
         }
+        if critic is not None:
+            self.buffers["privileged"] = torch.zeros((*shape, DIM), device=device)
         self.obs = self.starts = None
 
     @property
@@ -301,18 +316,37 @@ class PythonRollout:
 
         self.obs = torch.as_tensor(self.stepper.reset(), device=self.device)
         self.starts = torch.ones(self.stepper.core.num_envs, device=self.device)
+        if self.privileged is not None:
+            self.privileged.refresh(np.arange(self.stepper.core.num_envs))
+
+    def _privileged(self) -> Any:
+        import torch
+
+        return torch.as_tensor(self.privileged.features(), device=self.device)
+
+    def _values(self, obs: Any, privileged: Any) -> Any:
+        if self.critic is None:
+            return self.values_of(obs)
+        import torch
+
+        return self.critic(torch.cat([obs, privileged], dim=1))
 
     def collect(self) -> tuple[Any, ...]:
-        """One rollout: ``(obs, actions, logp, advantages, returns)`` tensors."""
+        """One rollout: ``(obs, actions, logp, advantages, returns)`` tensors, and the
+        privileged inputs with a critic."""
         import torch
 
         b, device, obs, starts = self.buffers, self.device, self.obs, self.starts
+        priv = self._privileged() if self.critic is not None else None
         with torch.no_grad():
             for t in range(self.n_steps):
                 if self.learner is not None:
                     actions, values, logp = self.learner.act(obs, self.noise)
                 else:
                     actions, values, logp = self.policy(obs)
+                if priv is not None:
+                    values = self._values(obs, priv)
+                    b["privileged"][t] = priv
                 b["obs"][t] = obs
                 b["actions"][t] = actions
                 b["values"][t] = values.flatten()
@@ -321,16 +355,23 @@ class PythonRollout:
                 nxt, rewards, dones, cut, final = self.stepper.step(actions.cpu().numpy())
                 rewards_t = torch.as_tensor(rewards, device=device)
                 if cut.size:
-                    # Time limits are not failures: bootstrap from the final observation.
-                    tail = self.values_of(torch.as_tensor(final, device=device))
-                    rewards_t[torch.as_tensor(cut, device=device)] += self.gamma * tail.flatten()
+                    # Time limits are not failures: bootstrap from the final observation
+                    # (the critic's inputs: the ended episode's, as of its last step).
+                    cut_t = torch.as_tensor(cut, device=device)
+                    tail_priv = None if priv is None else priv[cut_t]
+                    tail = self._values(torch.as_tensor(final, device=device), tail_priv)
+                    rewards_t[cut_t] += self.gamma * tail.flatten()
                 b["rewards"][t] = rewards_t
                 obs = torch.as_tensor(nxt, device=device)
                 starts = torch.as_tensor(dones, dtype=torch.float32, device=device)
-            last_values = self.values_of(obs).flatten()
+                if priv is not None:
+                    self.privileged.refresh(np.flatnonzero(dones))
+                    priv = self._privileged()
+            last_values = self._values(obs, priv).flatten()
             advantages = gae(
                 b["rewards"], b["values"], b["starts"], starts, last_values, self.gamma, self.lam
             )
             returns = advantages + b["values"]
         self.obs, self.starts = obs, starts
-        return b["obs"], b["actions"], b["logp"], advantages, returns
+        out = (b["obs"], b["actions"], b["logp"], advantages, returns)
+        return out if priv is None else (*out, b["privileged"])

@@ -8,15 +8,25 @@ env:
   # The heading loop (docs/environment.md) commands the yaw rate 1 * (0 - psi) in place of
   # the action's: the heading-frame policy does not see its heading, so it cannot hold it.
   heading_gain: 1.0
-  # Steady wind to 6 m/s, with the larger integral below (as hover_ctbr.yaml).
-  wind_speed: [0.0, 6.0]
+  # Steady wind to 12 m/s with the larger integral below, as hover_ctbr.yaml: a policy holds
+  # a wind as well as the geometric controller does only when trained past it.
+  wind_speed: [0.0, 12.0]
   # hover_ctbr.yaml's proportional-integral rate loop.
   rate_integral_gain: [25.0, 25.0, 6.25]
+  # hover_ctbr.yaml's latency within the step: 0-18 physics steps of 2 ms (0-36 ms).
+  setpoint_delay: [0, 18]
+  # waypoint_observer's weights with hover_ctbr.yaml's rate cost: turning as fast as a
+  # corner or a gust needs is not priced above the error it saves.
+  reward: {alive: 3.0, pos: 1.0, rate: 0.05, waypoint_bonus: 100.0}
 
 # The nominal thrust map and the external-acceleration input need rad/s commands; the
 # measured acceleration is the observer input here.
 nominal_actions: false
 acceleration: measured
-# An integral that can grow to what strong wind needs (hover_ctbr.yaml).
-error_integral: 1.0
+# An integral that can grow to what strong wind needs, as hover_ctbr.yaml's.
+error_integral: 2.0
 error_clip: 0.3
+
+# hover_ctbr.yaml's two layers of 128 for both networks.
+policy:
+  net_arch: [128, 128]
