@@ -126,3 +126,19 @@ def test_geometric_measures_through_sensor_latency_across_waypoint_switches():
     assert len({tuple(t[0]) for t in targets}) > 1, "the target should move"
     for step, position in enumerate(seen):
         np.testing.assert_allclose(position, truth[max(step - k, 0)], atol=1e-5, err_msg=step)
+
+
+def test_geometric_corner_to_corner_flies_to_the_envs_waypoints():
+    """``corners``: the set point is the env's current waypoint, stepping at each corner:
+    every corner passed, in order, sooner than along the timed reference, and further
+    from the path between them (it cuts towards each next corner)."""
+    timed = ctl.Geometric("square")
+    corners = ctl.Geometric("square", corners=True)
+    assert corners.name == "geometric, corners" and corners.pattern is None
+    results = ev.fly_scenarios(
+        "square", {"nominal": ev.SCENARIOS["square"]["nominal"]}, [timed, corners], 4, 11
+    )["nominal"]
+    a, b = results["geometric"], results["geometric, corners"]
+    assert a["success_rate"] == b["success_rate"] == 1.0
+    assert b["time_to_reach_s"] < 0.75 * a["time_to_reach_s"]
+    assert b["rms_error_m"] > 10 * a["rms_error_m"]

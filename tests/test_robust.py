@@ -78,7 +78,7 @@ def test_a_run_reports_rates_with_intervals(tmp_path, monkeypatch):
         square_episodes=2,
         verbose=False,
     )
-    assert set(results["square"]["wind 4 m/s"]) == {"geometric", "learned"}
+    assert set(results["square"]["wind 4 m/s"]) == {"geometric", "geometric, corners", "learned"}
     assert set(results["hover"]["wind 6 m/s"]) == {"geometric", "transfer-trained"}
     # A motor-speed policy of the generic airframe is not flown on the others.
     assert set(results["hover airframes"]["crazyflie, calm"]) == {"geometric"}

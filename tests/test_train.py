@@ -38,6 +38,9 @@ from train.ppo import (
     make_vec_env,
     train,
 )
+from train.robust import ROBUST_SCENARIOS
+
+ROBUST_SQUARE = ROBUST_SCENARIOS["square"]
 
 ROOT = Path(__file__).resolve().parents[1]
 MODELS = ROOT / "models"
@@ -509,7 +512,7 @@ def test_evaluate_writes_table_json_and_plots(tmp_path):
     for name in ("evaluation.md", "evaluation.json", "square_3d.png", "error_vs_time.png"):
         assert (tmp_path / name).is_file()
     assert set(results) == {"hover", "square"}
-    assert set(results["square"]["nominal"]) == {"open-loop", "geometric"}
+    assert set(results["square"]["nominal"]) == {"open-loop", "geometric", "geometric, corners"}
 
 
 def test_evaluate_writes_outside_the_committed_results_by_default():
@@ -771,16 +774,18 @@ def test_shipped_ctbr_hover_policy_at_mass_and_k2_errors_of_half():
 @pytest.mark.skipif(
     not (MODELS / "waypoint_ctbr" / "policy.pt").is_file(), reason="no shipped policy"
 )
-@pytest.mark.parametrize("scenario", ["wind 4 m/s", "wind 3 + mass +25%"])
-def test_shipped_ctbr_waypoint_policy_flies_the_square_in_strong_wind(scenario):
-    """models/waypoint_ctbr (steady wind to 6 m/s and the larger error integral in
-    waypoint_ctbr.yaml) passes every corner within 10 cm in the robustness suite's strong-wind
-    squares, as the geometric controller does (measured: 100 of 100 flights each, seed
-    40000; the recipe's five seeds 92-100% at 4 m/s)."""
-    from train.robust import ROBUST_SCENARIOS
-
+@pytest.mark.parametrize("scenario", list(ROBUST_SQUARE))
+def test_shipped_ctbr_waypoint_policy_flies_the_square_beyond_its_training_range(scenario):
+    """models/waypoint_ctbr (waypoint_ctbr.yaml: steady wind to 12 m/s, the error integral
+    to 2 m s, 0-36 ms of setpoint latency, the rate cost of 0.05, two layers of 128; seed 0,
+    stopped at the square criterion) passes every corner within 10 cm, without a crash, in
+    every square case of the robustness suite (results/robustness/robustness.md: 100 of 100
+    flights each at seed 40000, the geometric controller 75% with mass and k2 +-40%). The
+    previous policy (wind to 6 m/s, the integral to 1 m s, 64-64, the rate cost of 0.25)
+    held 65% in 6 m/s and 22% in 10 m/s of wind; the same recipe trained on for 6 M env
+    steps flew faster and crashed in 94% with 40 ms of latency (docs/experiments.md)."""
     controller = ev.Learned(load_policy(MODELS / "waypoint_ctbr"))
-    groups = ROBUST_SCENARIOS["square"][scenario]
+    groups = ROBUST_SQUARE[scenario]
     m = ev.square_metrics(ev.fly(controller, "square", groups, 100, 40_000))
     assert m["success_rate"] >= 0.97 and m["crash_rate"] == 0.0, m
 

@@ -113,7 +113,9 @@ class Geometric(Controller):
 
     Hover: set point at the env's target. Track: the reference of the observation
     (:func:`track_reference`). Square: tracks the pattern's reference
-    trajectory (position, velocity and acceleration feed-forward) in time.
+    trajectory (position, velocity and acceleration feed-forward) in time; or, with
+    ``corners``, flies to the env's current waypoint (a set point that steps to the next
+    corner once this one is reached), the task the waypoint policies fly.
 
     The default gains place the closed position loop ``s^3 + kv s^2 + kx s + ki`` at a
     pair of poles with natural frequency 2.5 rad/s and damping 0.9 and a real pole at
@@ -131,14 +133,20 @@ class Geometric(Controller):
         self,
         task: str,
         params: Any = "generic",
+        corners: bool = False,
         **gains: float,
     ) -> None:
-        """Controller for the nominal airframe ``params``; ``gains`` (kx, kv, ki,
-        integral_limit, kR, kOmega) override :data:`quad_gym.baselines.TUNED_GAINS`."""
+        """Controller for the nominal airframe ``params``; ``corners``: set points at the
+        env's waypoints in place of a pattern's timed reference (named
+        ``"geometric, corners"``); ``gains`` (kx, kv, ki, integral_limit, kR, kOmega)
+        override :data:`quad_gym.baselines.TUNED_GAINS`."""
         from quad_gym.baselines import TUNED_GAINS, GeometricController, get_pattern
 
         self.task = task
-        self.pattern = None if task in ("hover", "track") else get_pattern(task)
+        timed = task not in ("hover", "track") and not corners
+        self.pattern = get_pattern(task) if timed else None
+        if corners:
+            self.name = "geometric, corners"
         self.ctrl = GeometricController(params, dt=CONTROL_DT, **{**TUNED_GAINS, **gains})
         self._targets: deque[np.ndarray] | None = None
 

@@ -418,7 +418,8 @@ def evaluate(
         )
         if verbose and not any(c.name == "learned" for c in learned):
             print(f"{task}: no learned policy at {policy_path}, skipping it")
-        controllers = [OpenLoop(task), Geometric(task), *learned]
+        corners = [Geometric(task, corners=True)] if task == "square" else []
+        controllers = [OpenLoop(task), Geometric(task), *corners, *learned]
         episodes = hover_episodes if task == "hover" else square_episodes
         flights[task] = {}
         results[task] = fly_scenarios(

@@ -26,9 +26,11 @@ between them (:func:`airframe`), each in calm air and in 2 m/s wind. The geometr
 controller is built for the airframe it flies, as a flight controller is configured for its
 vehicle; a policy gets nothing but its observations.
 
-The square gets wind of 4 m/s, 3 m/s wind with 25% more mass, a 60 ms motor lag, the
-40 ms latency with noise, the 40 ms sensor latency, a wind step from calm to 3 m/s at 5 s
-and the weak rotor. Each success rate comes with its 95% Wilson interval.
+The square gets steady wind of 4, 6 and 10 m/s, 2 m/s with gusts of 0.8 m/s, 3 m/s wind
+with 25% more mass, mass and k2 +-40%, inertia and k1 +-20%, motor lags of 60 and 80 ms,
+the 40 ms latency with noise, the 40 ms sensor latency, a wind step from calm to 3 m/s at
+5 s, the push (at 3 s, in each flight's own direction) and the weak rotor. Each success
+rate comes with its 95% Wilson interval.
 
 Run ``python -m train robustness --help``; results go to ``runs/robustness/`` (``--out``)
 as ``robustness.md`` and ``robustness.json``.
@@ -101,11 +103,20 @@ ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
     },
     "square": {
         "wind 4 m/s": [{"wind_speed": 4.0}],
+        "wind 6 m/s": [{"wind_speed": 6.0}],
+        "wind 10 m/s": [{"wind_speed": 10.0}],
+        "wind 2 + gusts 0.8": [{"wind_speed": 2.0, "gust_std": 0.8}],
         "wind 3 + mass +25%": [{"wind_speed": 3.0, "params_scale": {"mass": 1.25}}],
+        "mass/k2 +-40%": _both_ends({}, "mass", 0.4) + _both_ends({}, "k2", 0.4),
+        "inertia/k1 +-20%": _both_ends({}, "inertia", 0.2) + _both_ends({}, "k1", 0.2),
         "motor lag 60 ms": [{"motor_time_constant": 0.06}],
+        "motor lag 80 ms": [{"motor_time_constant": 0.08}],
         "latency 40 ms + noise": [{"action_delay": 4, **_NOISE}],
         "sensor latency 40 ms": [{"obs_delay": 4}],
         "wind step 0 -> 3 m/s at 5 s": _wind_step({}, 5.0, 3.0),
+        "push 0.5 weight x 0.2 s at 3 s": [
+            {"push": {"start": 3.0, "duration": 0.2, "weight": 0.5}}
+        ],
         "one rotor 15% weaker": _weak_rotor({}, 0.85),
     },
 }
@@ -181,6 +192,14 @@ def fly_airframes(
     return results
 
 
+def _geometric(task: str) -> list[Geometric]:
+    """The geometric controller on its timed reference; on the square also flying corner
+    to corner, as the waypoint policies do."""
+    if task == "square":
+        return [Geometric(task), Geometric(task, corners=True)]
+    return [Geometric(task)]
+
+
 def robustness(
     hover_policy: str | Path | None = "models/hover",
     waypoint_policy: str | Path | None = "models/waypoint",
@@ -239,7 +258,7 @@ def robustness(
         learned = learned_controllers(policies)
         episodes = hover_episodes if task == "hover" else square_episodes
         results[task] = fly_scenarios(
-            task, ROBUST_SCENARIOS[task], [Geometric(task), *learned], episodes, seed, num_threads
+            task, ROBUST_SCENARIOS[task], [*_geometric(task), *learned], episodes, seed, num_threads
         )
         alone = [c for c in learned if c.name not in ("residual", "transfer-trained")]
         results[f"{task} airframes"] = fly_airframes(task, alone, episodes, seed, num_threads)
