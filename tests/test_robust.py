@@ -16,7 +16,7 @@ from train.metrics import wilson
 pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
-@pytest.mark.parametrize("task", ["hover", "square"])
+@pytest.mark.parametrize("task", ["hover", "square", "waypoint"])
 def test_every_scenario_builds_an_env(task):
     from quad_gym import _native
 
@@ -62,6 +62,7 @@ def test_a_run_reports_rates_with_intervals(tmp_path, monkeypatch):
     scenarios = {
         "hover": {"wind 6 m/s": robust.ROBUST_SCENARIOS["hover"]["wind 6 m/s"]},
         "square": {"wind 4 m/s": robust.ROBUST_SCENARIOS["square"]["wind 4 m/s"]},
+        "waypoint": {"calm": robust.ROBUST_SCENARIOS["waypoint"]["calm"]},
     }
     monkeypatch.setattr(robust, "ROBUST_SCENARIOS", scenarios)
     monkeypatch.setattr(robust, "AIRFRAMES", {"crazyflie": "crazyflie"})
@@ -83,6 +84,10 @@ def test_a_run_reports_rates_with_intervals(tmp_path, monkeypatch):
     # A motor-speed policy of the generic airframe is not flown on the others.
     assert set(results["hover airframes"]["crazyflie, calm"]) == {"geometric"}
     assert set(results["square airframes"]) == {"crazyflie, calm", "crazyflie, wind 2 m/s"}
+    # The waypoint task: the geometric controller steps its set point as the env does.
+    assert set(results["waypoint"]["calm"]) == {"geometric", "learned"}
+    assert results["waypoint"]["calm"]["geometric"]["success_rate"] == 1.0
+    assert set(results["waypoint airframes"]) == {"crazyflie, calm", "crazyflie, wind 2 m/s"}
     for by_scenario in results.values():
         for metrics in by_scenario.values():
             for m in metrics.values():

@@ -417,6 +417,36 @@ def test_the_settling_time_counts_an_overshoot_and_the_first_pass_does_not():
     assert m["settling_time_s"] == pytest.approx(np.median(settle[:2]))
 
 
+def test_waypoint_metrics_read_each_flights_own_waypoints():
+    """Two waypoints per flight, given as the env gives them (the target steps to the next
+    one once the vehicle is within 10 cm): flight 0 flies straight through both; flight 1
+    passes the first, then bows 30 cm off the path and ends 20 cm short of the second;
+    flight 2 is flight 0 ended by a crash."""
+    u = np.linspace(0.0, 1.0, 51)[:, None]
+    start, w1, w2 = np.array([0.0, 0, 2]), np.array([1.0, 0, 2]), np.array([1.0, 1, 2])
+    short = w2 - np.array([0.0, 0.2, 0.0])
+    straight = np.vstack([start + (w1 - start) * u, (w1 + (w2 - w1) * u)[1:]])
+    bow = np.vstack([start + (w1 - start) * u, (w1 + (short - w1) * u)[1:]])
+    bow[51:, 2] += 0.3 * np.sin(np.pi * u[1:, 0])
+    pos = np.stack([straight, bow, straight], axis=1)
+    # w1 until the first step within 10 cm of it (the same for all three), then w2.
+    switch = int(np.argmax(np.linalg.norm(straight - w1, axis=1) <= 0.1))
+    target = np.where(np.arange(101)[:, None, None] < switch, w1, w2)
+    flight = _flight(pos, w1, crashed=[False, False, True])
+    flight.target = np.broadcast_to(target, pos.shape).astype(np.float32)
+    m = metrics.waypoint_metrics(flight, count=2)
+    assert m["success_rate"] == pytest.approx(1 / 3) and m["crash_rate"] == pytest.approx(1 / 3)
+    # Flight 0 comes within 10 cm of w2 five steps of 2 cm before it, at about 0.95 s.
+    assert m["time_to_reach_s"] == pytest.approx(0.95, abs=0.011)
+    # Median RMS over the flights without a crash: 0 (straight) and the bow's.
+    bow_rms = np.sqrt(np.mean(metrics.path_distance(bow, np.vstack([start, w1, w2])) ** 2))
+    assert bow_rms > 0.1
+    assert m["rms_error_m"] == pytest.approx(bow_rms / 2, rel=1e-4)
+    # A flight given only one of its two waypoints is not a success.
+    one = metrics.waypoint_metrics(_flight(straight[:51, None, :], w1), count=2)
+    assert one["success_rate"] == 0.0 and one["final_error_m"] == pytest.approx(0.0, abs=1e-6)
+
+
 def test_corner_passes_respect_the_order():
     corners = np.array([[1.0, 0.0, 1.0], [0.0, 0.0, 1.0]])
     # Start at the last corner, go to the first, come back: both passed exactly.

@@ -66,14 +66,18 @@ def _transfer_policies(ns: argparse.Namespace) -> dict[str, dict[str, Path]]:
     return policies
 
 
-def _add_tasks_arg(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--tasks", nargs="+", default=["hover", "square"], choices=["hover", "square"])
+def _add_tasks_arg(
+    p: argparse.ArgumentParser, tasks: tuple[str, ...] = ("hover", "square")
+) -> None:
+    p.add_argument("--tasks", nargs="+", default=list(tasks), choices=list(tasks))
 
 
-def _add_policy_args(p: argparse.ArgumentParser) -> None:
+def _add_policy_args(
+    p: argparse.ArgumentParser, tasks: tuple[str, ...] = ("hover", "square")
+) -> None:
     for flag, name, text in _POLICY_ARGS:
         p.add_argument(flag, type=Path, default=Path("models") / name, help=text)
-    _add_tasks_arg(p)
+    _add_tasks_arg(p, tasks)
 
 
 def _add_eval_args(
@@ -85,7 +89,12 @@ def _add_eval_args(
 ) -> None:
     p.add_argument("--out", type=Path, default=Path(out), help=f"results dir (default {out})")
     p.add_argument("--episodes", type=int, default=1000, help="episodes per hover scenario")
-    p.add_argument("--square-episodes", type=int, default=100, help="flights per square scenario")
+    p.add_argument(
+        "--square-episodes",
+        type=int,
+        default=100,
+        help="flights per square (and waypoint) scenario",
+    )
     p.add_argument(
         seed, dest="eval_seed", type=int, default=default_seed, help="base seed of the scenarios"
     )
@@ -103,7 +112,7 @@ def _add_eval_parsers(sub: Any) -> None:
     robust = sub.add_parser(
         "robustness", help="geometric vs learned beyond the training range (train/robust.py)"
     )
-    _add_policy_args(robust)
+    _add_policy_args(robust, ("hover", "square", "waypoint"))
     robust.add_argument(
         "--hover-transfer",
         type=Path,

@@ -111,7 +111,7 @@ class OpenLoop(Controller):
 class Geometric(Controller):
     """:class:`quad_gym.baselines.GeometricController` with an integral term (a PID).
 
-    Hover: set point at the env's target. Track: the reference of the observation
+    Hover and waypoint: set point at the env's target. Track: the reference of the observation
     (:func:`track_reference`). Square: tracks the pattern's reference
     trajectory (position, velocity and acceleration feed-forward) in time; or, with
     ``corners``, flies to the env's current waypoint (a set point that steps to the next
@@ -140,10 +140,10 @@ class Geometric(Controller):
         env's waypoints in place of a pattern's timed reference (named
         ``"geometric, corners"``); ``gains`` (kx, kv, ki, integral_limit, kR, kOmega)
         override :data:`quad_gym.baselines.TUNED_GAINS`."""
-        from quad_gym.baselines import TUNED_GAINS, GeometricController, get_pattern
+        from quad_gym.baselines import PATTERNS, TUNED_GAINS, GeometricController, get_pattern
 
         self.task = task
-        timed = task not in ("hover", "track") and not corners
+        timed = task in PATTERNS and not corners
         self.pattern = get_pattern(task) if timed else None
         if corners:
             self.name = "geometric, corners"

@@ -55,6 +55,7 @@ from train.metrics import (
     Flight,
     hover_metrics,
     square_metrics,
+    waypoint_metrics,
 )
 from train.report import markdown, plot
 
@@ -485,11 +486,12 @@ def fly_scenarios(
     nominal airframe ``params`` (preset name or dict).
 
     Returns:
-        ``{scenario: {controller name: metrics}}`` (:func:`hover_metrics` or
-        :func:`square_metrics`); with ``flights``, each :class:`Flight` is also put there
-        as ``flights[scenario][name]`` (kept only when asked: they are large).
+        ``{scenario: {controller name: metrics}}`` (:func:`hover_metrics`,
+        :func:`waypoint_metrics` or :func:`square_metrics`); with ``flights``, each
+        :class:`Flight` is also put there as ``flights[scenario][name]`` (kept only when
+        asked: they are large).
     """
-    metric = hover_metrics if task == "hover" else square_metrics
+    metric = {"hover": hover_metrics, "waypoint": waypoint_metrics}.get(task, square_metrics)
     results: dict[str, dict[str, dict[str, float]]] = {}
     for scenario, groups in scenarios.items():
         results[scenario] = {}

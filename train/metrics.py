@@ -202,6 +202,38 @@ def square_metrics(flight: Flight, pattern: str = "square") -> dict[str, float]:
     return _summary(success, flight.crashed, final, rms, reach, _effort(flight), extra)
 
 
+def waypoint_metrics(flight: Flight, count: int = 4) -> dict[str, float]:
+    """Task waypoint, random waypoints per episode: success (no crash, all ``count``
+    waypoints reached, in order), errors, time to finish.
+
+    An episode's waypoints are the targets it was given, in order: the env moves the
+    target on once the vehicle is within the waypoint radius (10 cm by default, the
+    square's corner radius), so the last one is reached when it comes within
+    :data:`CORNER_RADIUS` of it. Final error: distance to the episode's last target at its
+    end; RMS error: distance to the path start -> waypoints, over the flight; time to
+    reach: first time within :data:`CORNER_RADIUS` of the last waypoint (successful
+    flights).
+    """
+    pos = flight.position.astype(np.float64)
+    tgt = flight.target.astype(np.float64)
+    n = pos.shape[1]
+    success = np.zeros(n, dtype=bool)
+    final, rms = np.empty(n), np.empty(n)
+    reach = np.full(n, np.inf)
+    for j in range(n):
+        end = int(flight.end[j])
+        p, t = pos[: end + 1, j], tgt[: end + 1, j]
+        starts = np.concatenate([[0], np.flatnonzero(np.any(t[1:] != t[:-1], axis=1)) + 1])
+        waypoints = t[starts]
+        rms[j] = np.sqrt(np.mean(path_distance(p, np.vstack([p[0], waypoints])) ** 2))
+        final[j] = np.linalg.norm(p[-1] - waypoints[-1])
+        inside = np.linalg.norm(p[starts[-1] :] - waypoints[-1], axis=-1) <= CORNER_RADIUS
+        if len(waypoints) >= count and inside.any() and not flight.crashed[j]:
+            success[j] = True
+            reach[j] = (starts[-1] + int(inside.argmax())) * CONTROL_DT
+    return _summary(success, flight.crashed, final, rms, reach, _effort(flight))
+
+
 #: The standard normal quantile of a two-sided 95% interval.
 Z95 = 1.959963984540054
 

@@ -120,6 +120,17 @@ ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
         "one rotor 15% weaker": _weak_rotor({}, 0.85),
     },
 }
+# Task waypoint: four random waypoints in the box of half-width 1.5 m about (0, 0, 2) per
+# flight (the waypoint policies' training range, which keeps them 0.5 m above the ground),
+# from the criterion's starts, with the square's disturbances.
+_WAYPOINTS = {**_STARTS, "waypoint_range": 1.5}
+ROBUST_SCENARIOS["waypoint"] = {
+    "calm": [dict(_WAYPOINTS)],
+    **{
+        name: [{**_WAYPOINTS, **group} for group in groups]
+        for name, groups in ROBUST_SCENARIOS["square"].items()
+    },
+}
 
 
 #: Airframe fields that :func:`airframe` places on the line between the presets.
@@ -164,6 +175,7 @@ AIRFRAMES: dict[str, Any] = {
 AIRFRAME_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
     "hover": {"calm": [dict(_STARTS)], "wind 2 m/s": [{**_STARTS, "wind_speed": 2.0}]},
     "square": {"calm": [{}], "wind 2 m/s": [{"wind_speed": 2.0}]},
+    "waypoint": {"calm": [dict(_WAYPOINTS)], "wind 2 m/s": [{**_WAYPOINTS, "wind_speed": 2.0}]},
 }
 
 
@@ -212,7 +224,7 @@ def robustness(
     hover_episodes: int = 1000,
     square_episodes: int = 100,
     seed: int = 40_000,
-    tasks: tuple[str, ...] = ("hover", "square"),
+    tasks: tuple[str, ...] = ("hover", "square", "waypoint"),
     num_threads: int | None = None,
     verbose: bool = True,
 ) -> dict[str, Any]:
@@ -232,8 +244,8 @@ def robustness(
         square_episodes: Flights per square scenario.
         seed: Base seed of the scenarios, the same for every controller (another range
             than the evaluation's 20000 and the criterion's 10000 and 30000).
-        tasks: Which of ``"hover"``, ``"square"`` to run; each also runs on the airframe
-            family (results under ``"<task> airframes"``).
+        tasks: Which of ``"hover"``, ``"square"``, ``"waypoint"`` to run; each also runs
+            on the airframe family (results under ``"<task> airframes"``).
         num_threads: Rust worker threads.
         verbose: Print the table.
 
@@ -306,12 +318,16 @@ def markdown(
         f"# {title}",
         "",
         "Success as in the evaluation (hover: no crash and within 5 cm at 5 s; square: every "
-        "corner within 10 cm, in order), with its 95% Wilson interval. Errors and times: "
+        "corner within 10 cm, in order; waypoint: four random waypoints in the box of "
+        "half-width 1.5 m about (0, 0, 2) per flight, each within 10 cm, in order, within "
+        "17 s), with its 95% Wilson "
+        "interval. Errors and times: "
         "medians over episodes without a crash; time to reach: first time within 10 cm; "
         "time to settle (hover): the time from which the vehicle stays within 5 cm, over "
         f"the episodes that do. Seed {meta['seed']}; "
-        f"{meta['hover_episodes']} hover episodes and {meta['square_episodes']} square "
-        f"flights per scenario and controller; scenarios in {source}.",
+        f"{meta['hover_episodes']} hover episodes and {meta['square_episodes']} square and "
+        f"waypoint flights per scenario and controller; scenarios in {source}. RMS error: "
+        "hover, to the target; square and waypoint, to the path through the corners.",
     ]
     for task, scenarios in results.items():
         lines += [

@@ -78,9 +78,9 @@ run:
   args:
     task: waypoint_ctbr
     timesteps: null
-    seed: 0
+    seed: 2
     num_envs: null
-    out: /tmp/h/runs/wpA0
+    out: /tmp/h/runs/wpA2
     torch_threads: null
     env_threads: null
     checkpoint_every: null
@@ -96,173 +96,173 @@ run:
   trainer: fast
   learner: native
   env_steps: 507904
-  wall_seconds: 31.19
-  env_steps_per_second: 16282.6
-  rollout_seconds: 3.92
-  update_seconds: 26.16
+  wall_seconds: 26.81
+  env_steps_per_second: 18944.3
+  rollout_seconds: 2.82
+  update_seconds: 22.81
   history:
   - steps: 16384
     learning_rate: 0.0004986619460396469
-    ep_rew_mean: -6.9205
-    ep_len_mean: 39.52
+    ep_rew_mean: -7.7576
+    ep_len_mean: 40.85
     success_rate: 0.0
   - steps: 32768
     learning_rate: 0.000497323926538229
-    ep_rew_mean: -7.937
-    ep_len_mean: 41.88
+    ep_rew_mean: -7.1468
+    ep_len_mean: 43.62
     success_rate: 0.0
   - steps: 49152
     learning_rate: 0.0004959859070368111
-    ep_rew_mean: -6.5002
-    ep_len_mean: 45.29
+    ep_rew_mean: -10.7337
+    ep_len_mean: 44.67
     success_rate: 0.0
   - steps: 65536
     learning_rate: 0.0004946478875353932
-    ep_rew_mean: -9.811
-    ep_len_mean: 49.29
+    ep_rew_mean: -7.7328
+    ep_len_mean: 46.78
     success_rate: 0.0
   - steps: 81920
     learning_rate: 0.0004933098680339754
-    ep_rew_mean: -4.9548
-    ep_len_mean: 49.34
+    ep_rew_mean: -10.3235
+    ep_len_mean: 49.09
     success_rate: 0.0
   - steps: 98304
     learning_rate: 0.0004919718485325575
-    ep_rew_mean: -8.9684
-    ep_len_mean: 51.73
+    ep_rew_mean: -9.8377
+    ep_len_mean: 53.55
     success_rate: 0.0
   - steps: 114688
     learning_rate: 0.0004906338290311396
-    ep_rew_mean: -6.3507
-    ep_len_mean: 52.86
+    ep_rew_mean: -11.7578
+    ep_len_mean: 56.65
     success_rate: 0.0
   - steps: 131072
     learning_rate: 0.0004892958095297217
-    ep_rew_mean: -7.292
-    ep_len_mean: 58.94
+    ep_rew_mean: -9.2102
+    ep_len_mean: 61.17
     success_rate: 0.0
   - steps: 147456
     learning_rate: 0.0004879577609244734
-    ep_rew_mean: -1.6645
-    ep_len_mean: 63.8
+    ep_rew_mean: -8.4607
+    ep_len_mean: 64.97
     success_rate: 0.0
   - steps: 163840
     learning_rate: 0.00048661974142305553
-    ep_rew_mean: -1.7854
-    ep_len_mean: 70.7
+    ep_rew_mean: -3.657
+    ep_len_mean: 69.88
     success_rate: 0.0
   - steps: 180224
     learning_rate: 0.0004852816928178072
-    ep_rew_mean: 8.369
-    ep_len_mean: 74.87
+    ep_rew_mean: 4.8046
+    ep_len_mean: 72.49
     success_rate: 0.0
   - steps: 196608
     learning_rate: 0.0004839436733163893
-    ep_rew_mean: 8.405
-    ep_len_mean: 95.22
+    ep_rew_mean: 4.4639
+    ep_len_mean: 85.3
     success_rate: 0.0
   - steps: 212992
     learning_rate: 0.00048260565381497145
-    ep_rew_mean: 55.815
-    ep_len_mean: 107.0
+    ep_rew_mean: 38.4235
+    ep_len_mean: 88.61
     success_rate: 0.0
   - steps: 229376
     learning_rate: 0.00048126763431355357
-    ep_rew_mean: 19.6649
-    ep_len_mean: 139.22
+    ep_rew_mean: 49.5588
+    ep_len_mean: 104.12
     success_rate: 0.0
   - steps: 245760
     learning_rate: 0.00047992958570830524
-    ep_rew_mean: 220.0622
-    ep_len_mean: 272.79
+    ep_rew_mean: 60.3146
+    ep_len_mean: 169.68
     success_rate: 0.0
   - steps: 262144
     learning_rate: 0.00047859156620688736
-    ep_rew_mean: 408.4143
-    ep_len_mean: 330.59
+    ep_rew_mean: 309.7029
+    ep_len_mean: 304.8
     success_rate: 0.0
   - steps: 278528
     learning_rate: 0.0004772535467054695
-    ep_rew_mean: 574.8256
-    ep_len_mean: 357.32
+    ep_rew_mean: 497.1322
+    ep_len_mean: 348.02
     success_rate: 0.0
   - steps: 294912
     learning_rate: 0.0004759155272040516
-    ep_rew_mean: 638.8835
-    ep_len_mean: 348.75
+    ep_rew_mean: 667.9234
+    ep_len_mean: 369.36
     success_rate: 0.0
   - steps: 311296
     learning_rate: 0.00047457750770263374
-    ep_rew_mean: 713.6777
-    ep_len_mean: 348.26
+    ep_rew_mean: 666.4732
+    ep_len_mean: 352.4
     success_rate: 0.0
   - steps: 327680
     learning_rate: 0.0004732394590973854
-    ep_rew_mean: 860.2175
-    ep_len_mean: 359.67
+    ep_rew_mean: 780.8199
+    ep_len_mean: 351.23
     success_rate: 0.0
   - steps: 344064
     learning_rate: 0.00047190143959596753
-    ep_rew_mean: 936.8634
-    ep_len_mean: 365.57
-    success_rate: 0.0811
+    ep_rew_mean: 864.4053
+    ep_len_mean: 347.68
+    success_rate: 0.0
   - steps: 360448
     learning_rate: 0.00047056342009454966
-    ep_rew_mean: 976.4749
-    ep_len_mean: 363.15
-    success_rate: 0.0256
+    ep_rew_mean: 893.7015
+    ep_len_mean: 353.76
+    success_rate: 0.027
   - steps: 376832
     learning_rate: 0.0004692254005931318
-    ep_rew_mean: 1068.5071
-    ep_len_mean: 372.81
-    success_rate: 0.1176
+    ep_rew_mean: 1000.9606
+    ep_len_mean: 367.89
+    success_rate: 0.0566
   - steps: 393216
     learning_rate: 0.00046788735198788345
-    ep_rew_mean: 1087.335
-    ep_len_mean: 368.24
-    success_rate: 0.2353
+    ep_rew_mean: 1037.9769
+    ep_len_mean: 369.28
+    success_rate: 0.1333
   - steps: 409600
     learning_rate: 0.0004665493324864656
-    ep_rew_mean: 1130.9175
-    ep_len_mean: 370.62
-    success_rate: 0.381
+    ep_rew_mean: 1120.1717
+    ep_len_mean: 375.0
+    success_rate: 0.2143
   - steps: 425984
     learning_rate: 0.0004652113129850477
-    ep_rew_mean: 1120.6023
-    ep_len_mean: 361.12
-    success_rate: 0.4118
+    ep_rew_mean: 1089.0237
+    ep_len_mean: 350.98
+    success_rate: 0.3636
   - steps: 442368
     learning_rate: 0.0004638732934836298
-    ep_rew_mean: 1177.6644
-    ep_len_mean: 361.87
-    success_rate: 0.7
+    ep_rew_mean: 1095.155
+    ep_len_mean: 350.78
+    success_rate: 0.4062
   - steps: 458752
     learning_rate: 0.0004625352448783815
-    ep_rew_mean: 1244.5699
-    ep_len_mean: 372.07
-    success_rate: 0.8261
+    ep_rew_mean: 1186.5173
+    ep_len_mean: 371.59
+    success_rate: 0.5366
   - steps: 475136
     learning_rate: 0.0004611972253769636
-    ep_rew_mean: 1228.1435
-    ep_len_mean: 366.01
-    success_rate: 0.7857
+    ep_rew_mean: 1246.548
+    ep_len_mean: 375.0
+    success_rate: 0.6042
   - steps: 491520
     learning_rate: 0.00045985920587554574
-    ep_rew_mean: 1249.5494
-    ep_len_mean: 368.0
-    success_rate: 0.7907
+    ep_rew_mean: 1230.0062
+    ep_len_mean: 369.25
+    success_rate: 0.7167
   - steps: 507904
     learning_rate: 0.00045852118637412786
-    ep_rew_mean: 1276.7845
-    ep_len_mean: 371.31
-    success_rate: 0.9048
+    ep_rew_mean: 1233.7331
+    ep_len_mean: 374.07
+    success_rate: 0.7561
   criterion_met_at_steps: 507904
-  criterion_eval_seconds: 1.01
-  train_seconds_without_eval: 30.18
+  criterion_eval_seconds: 1.11
+  train_seconds_without_eval: 25.7
   criterion_history:
   - success:
       nominal: 1.0
       wind2_mass20: 1.0
     passed: true
-    train_seconds: 30.11
+    train_seconds: 25.66
     timesteps: 507904
