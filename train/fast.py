@@ -19,9 +19,9 @@ loads exactly like an SB3 run (:func:`train.ppo.load_policy`):
 
 The config's ``ppo`` section keeps SB3's meanings (``n_steps`` per env and rollout,
 ``batch_size`` per minibatch, ``n_epochs`` ...); a ``fast`` section, when present,
-overrides keys of ``ppo``, ``num_envs`` and ``criterion`` for this trainer only. One key is
-this trainer's own (with ``ppo.privileged_critic``, :mod:`train.privileged`'s asymmetric
-critic): ``ppo.desired_kl`` adapts the learning rate after every minibatch to
+overrides keys of ``ppo``, ``num_envs`` and ``criterion`` for this trainer only. Two keys
+are this trainer's own: ``ppo.privileged_critic`` switches on :mod:`train.privileged`'s
+asymmetric critic, and ``ppo.desired_kl`` adapts the learning rate after every minibatch to
 keep the policy's KL step near it (divided by 1.5 above twice it, multiplied by 1.5 below
 half of it, within [1e-5, 1e-2]), the schedule of Rudin et al., "Learning to walk in
 minutes using massively parallel deep reinforcement learning" (CoRL 2021), in place of

@@ -314,20 +314,27 @@ def markdown(
 ) -> str:
     """One table per task: success (95% interval), crashes, final and RMS error, time to
     reach, per scenario and controller; ``source`` names where the scenarios are."""
+    waypoint = "waypoint" in results
     lines = [
         f"# {title}",
         "",
         "Success as in the evaluation (hover: no crash and within 5 cm at 5 s; square: every "
-        "corner within 10 cm, in order; waypoint: four random waypoints in the box of "
-        "half-width 1.5 m about (0, 0, 2) per flight, each within 10 cm, in order, within "
-        "17 s), with its 95% Wilson "
-        "interval. Errors and times: "
-        "medians over episodes without a crash; time to reach: first time within 10 cm; "
-        "time to settle (hover): the time from which the vehicle stays within 5 cm, over "
-        f"the episodes that do. Seed {meta['seed']}; "
-        f"{meta['hover_episodes']} hover episodes and {meta['square_episodes']} square and "
-        f"waypoint flights per scenario and controller; scenarios in {source}. RMS error: "
-        "hover, to the target; square and waypoint, to the path through the corners.",
+        "corner within 10 cm, in order"
+        + (
+            "; waypoint: four random waypoints in the box of half-width 1.5 m about (0, 0, 2) "
+            "per flight, each within 10 cm, in order, within 17 s"
+            if waypoint
+            else ""
+        )
+        + "), with its 95% Wilson interval. Errors and times: medians over episodes without "
+        "a crash; time to reach: first time within 10 cm; time to settle (hover): the time "
+        "from which the vehicle stays within 5 cm, over the episodes that do. RMS error: "
+        "hover, to the target; "
+        + ("square and waypoint" if waypoint else "square")
+        + f", to the path through the corners. Seed {meta['seed']}; "
+        f"{meta['hover_episodes']} hover episodes and {meta['square_episodes']} square "
+        + ("and waypoint " if waypoint else "")
+        + f"flights per scenario and controller; scenarios in {source}.",
     ]
     for task, scenarios in results.items():
         lines += [
