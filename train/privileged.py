@@ -7,8 +7,9 @@ the actor learns from are less noisy (Pinto et al., "Asymmetric actor critic for
 robot learning", RSS 2018). The actor, and so the saved and exported policy, is unchanged:
 only training reads these inputs, and SB3's own value head is left untrained.
 
-Runs with the torch learner and the Python rollout (the native ones have one input for both
-networks).
+Runs on the Python rollout (the native collector gives both networks one input), beside
+either learner: torch's trains :func:`make_critic`'s module with the actor, the native
+learner's runs train a :class:`NativeCritic`.
 """
 
 from __future__ import annotations
