@@ -419,8 +419,7 @@ def evaluate(
         )
         if verbose and not any(c.name == "learned" for c in learned):
             print(f"{task}: no learned policy at {policy_path}, skipping it")
-        corners = [Geometric(task, corners=True)] if task == "square" else []
-        controllers = [OpenLoop(task), Geometric(task), *corners, *learned]
+        controllers = [OpenLoop(task), *geometric_controllers(task), *learned]
         episodes = hover_episodes if task == "hover" else square_episodes
         flights[task] = {}
         results[task] = fly_scenarios(
@@ -444,6 +443,14 @@ def evaluate(
         print(table)
         print(f"wrote {out / 'evaluation.md'}, evaluation.json and plots in {elapsed:.0f} s")
     return results
+
+
+def geometric_controllers(task: str) -> list[Geometric]:
+    """The geometric controller on the task's reference; on the square also corner to
+    corner (set-point steps), the task the waypoint policies fly."""
+    if task == "square":
+        return [Geometric(task), Geometric(task, corners=True)]
+    return [Geometric(task)]
 
 
 def task_policies(

@@ -314,7 +314,6 @@ def _critic(
             "ppo.rollout: the privileged critic runs with 'python' only; set "
             "ppo.rollout: python or leave it out"
         )
-    ppo["rollout"] = "python"
     from train.privileged import NativeCritic, critic_arch, make_critic
 
     obs_dim = int(np.prod(venv.observation_space.shape))
@@ -481,12 +480,17 @@ def _rollouts(
     venv, config, ppo, policy, native, gamma: float, lam: float, seed: int, critic=None
 ) -> Any:
     """The run's rollouts: native (:class:`NativeRollout`) unless ``ppo.rollout`` says
-    ``python``, the learner is torch's, or the interface is one the collector lacks."""
+    ``python``, the learner is torch's, the interface is one the collector lacks, or there
+    is a privileged ``critic`` (the collector gives both networks one input)."""
     mode = ppo.get("rollout")
     if mode not in (None, "native", "python"):
         raise ValueError(f"ppo.rollout: expected null, 'native' or 'python', got {mode!r}")
     n_steps = int(ppo["n_steps"])
-    usable = native is not None and NativeRollout.supports(Interface.from_config(config))
+    usable = (
+        critic is None
+        and native is not None
+        and NativeRollout.supports(Interface.from_config(config))
+    )
     if mode == "native" and not usable:
         raise ValueError(
             "ppo.rollout: 'native' needs the native learner and an interface without "

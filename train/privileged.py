@@ -63,24 +63,19 @@ class Privileged:
 
 
 def make_critic(obs_dim: int, net_arch: list[int], device: Any, activation: Any = None) -> Any:
-    """A tanh MLP ``(obs_dim + DIM) -> net_arch -> 1``, initialised as SB3's value net
-    (orthogonal, gain sqrt 2 in the hidden layers and 1 at the output); ``activation``:
-    the tanh module class (None: ``torch.nn.Tanh``)."""
+    """A tanh MLP ``(obs_dim + DIM) -> net_arch -> 1`` (SB3's ``create_mlp``), initialised
+    as SB3 initialises its value net (``ActorCriticPolicy.init_weights``: orthogonal, gain
+    sqrt 2 in the hidden layers and 1 at the output); ``activation``: the tanh module
+    class (None: ``torch.nn.Tanh``)."""
     import torch
+    from stable_baselines3.common.policies import ActorCriticPolicy
+    from stable_baselines3.common.torch_layers import create_mlp
 
-    activation = activation or torch.nn.Tanh
-    layers: list[Any] = []
-    width = obs_dim + DIM
-    for size in net_arch:
-        layers += [torch.nn.Linear(width, size), activation()]
-        width = size
-    layers.append(torch.nn.Linear(width, 1))
+    layers = create_mlp(obs_dim + DIM, 1, net_arch, activation or torch.nn.Tanh)
     critic = torch.nn.Sequential(*layers)
-    for layer in critic:
-        if isinstance(layer, torch.nn.Linear):
-            gain = 1.0 if layer.out_features == 1 else float(np.sqrt(2))
-            torch.nn.init.orthogonal_(layer.weight, gain=gain)
-            torch.nn.init.zeros_(layer.bias)
+    for layer in layers[:-1]:
+        ActorCriticPolicy.init_weights(layer, gain=float(np.sqrt(2)))
+    ActorCriticPolicy.init_weights(layers[-1], gain=1.0)
     return critic.to(device)
 
 

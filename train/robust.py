@@ -46,7 +46,13 @@ from typing import Any
 import numpy as np
 
 from train.controllers import Geometric
-from train.evaluate import TRANSFER, fly_scenarios, learned_controllers, task_policies
+from train.evaluate import (
+    TRANSFER,
+    fly_scenarios,
+    geometric_controllers,
+    learned_controllers,
+    task_policies,
+)
 from train.metrics import wilson
 
 _STARTS = {
@@ -204,14 +210,6 @@ def fly_airframes(
     return results
 
 
-def _geometric(task: str) -> list[Geometric]:
-    """The geometric controller on its timed reference; on the square also flying corner
-    to corner, as the waypoint policies do."""
-    if task == "square":
-        return [Geometric(task), Geometric(task, corners=True)]
-    return [Geometric(task)]
-
-
 def robustness(
     hover_policy: str | Path | None = "models/hover",
     waypoint_policy: str | Path | None = "models/waypoint",
@@ -270,7 +268,12 @@ def robustness(
         learned = learned_controllers(policies)
         episodes = hover_episodes if task == "hover" else square_episodes
         results[task] = fly_scenarios(
-            task, ROBUST_SCENARIOS[task], [*_geometric(task), *learned], episodes, seed, num_threads
+            task,
+            ROBUST_SCENARIOS[task],
+            [*geometric_controllers(task), *learned],
+            episodes,
+            seed,
+            num_threads,
         )
         alone = [c for c in learned if c.name not in ("residual", "transfer-trained")]
         results[f"{task} airframes"] = fly_airframes(task, alone, episodes, seed, num_threads)
