@@ -116,6 +116,13 @@ def test_shipped_configs_pass_the_key_check(task):
             r"^criterion.scenarios.gusty: unknown key 'gust_sd' \(did you mean 'gust_std'\?\)",
         ),
         ({"ppo": 1}, r"^ppo: expected a mapping of keys, got 1$"),
+        ({"criterion": {"also": [{"epsiodes": 8}]}}, r"^criterion.also\[0\]: unknown key 'eps"),
+        (
+            {"criterion": {"also": [{"scenarios": {"w": {"wind_sped": 1}}}]}},
+            r"^criterion.also\[0\].scenarios.w: unknown key 'wind_sped'",
+        ),
+        ({"criterion": {"also": {"task": "square"}}}, r"^criterion.also: expected a list"),
+        ({"criterion": {"also": [3]}}, r"^criterion.also\[0\]: expected a mapping"),
     ],
 )
 def test_config_typos_are_rejected_with_a_suggestion(overrides, message):
@@ -673,6 +680,34 @@ def test_criterion_confirmation_runs_only_after_the_screen_and_decides():
         policy, {**screen, "confirm": {**confirm, "radius": 0.001, "above": 0.0}}
     )
     assert min(strict["confirm"].values()) < 0.9 and not strict["passed"]
+
+
+@needs_core
+@pytest.mark.skipif(
+    not (MODELS / "waypoint_ctbr" / "policy.pt").is_file(), reason="no shipped policy"
+)
+def test_criterion_also_holds_a_policy_to_each_task():
+    """`also` adds further specs, here the waypoint task (scored by `waypoint_metrics`), to
+    the main one: their rates join under `<task>/<scenario>`, each exactly what that spec
+    gives alone, and any part that fails fails the whole."""
+    policy = load_policy(MODELS / "waypoint_ctbr")
+    square = {"task": "square", "episodes": 8, "seed": 3, "success_rate": 0.5}
+    square["scenarios"] = {"nominal": {}}
+    calm = {"waypoint_range": 1.5, "init_pos_range": 1.0}
+    waypoint = {"task": "waypoint", "episodes": 16, "seed": 5, "success_rate": 0.5}
+    waypoint["scenarios"] = {"calm": calm, "heavy": {**calm, "params_scale": {"mass": 2.9}}}
+    alone = ev.check_criterion(policy, waypoint)["success"]
+    # At 2.9 times its nominal mass the vehicle barely hovers: no flight reaches all four.
+    assert alone["calm"] >= 0.9 and alone["heavy"] == 0.0, alone
+    both = ev.check_criterion(policy, {**square, "also": [waypoint]})
+    assert both["success"] == {
+        **ev.check_criterion(policy, square)["success"],
+        "waypoint/calm": alone["calm"],
+        "waypoint/heavy": alone["heavy"],
+    }
+    assert not both["passed"]
+    easy = {**waypoint, "scenarios": {"calm": calm}}
+    assert ev.check_criterion(policy, {**square, "also": [easy]})["passed"]
 
 
 @needs_core

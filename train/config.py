@@ -42,10 +42,21 @@ FAST_PPO_KEYS = ("desired_kl", "learner", "rollout", "privileged_critic")
 #: The ``criterion`` section: :func:`train.evaluate.check_criterion`'s spec, plus when it
 #: runs during training (``every`` env steps; ``always``, not only with
 #: ``--stop-on-criterion``).
-CRITERION_KEYS = ("task", "episodes", "success_rate", "radius", "seed", "scenarios", "confirm")
+CRITERION_KEYS = (
+    "task",
+    "episodes",
+    "success_rate",
+    "radius",
+    "seed",
+    "scenarios",
+    "confirm",
+    "also",
+)
 CRITERION_RUN_KEYS = ("every", "always")
 #: ``criterion.confirm``: the spec's keys for the second evaluation, and its threshold.
 CONFIRM_KEYS = ("above", "task", "episodes", "success_rate", "radius", "seed", "scenarios")
+#: Each spec of ``criterion.also``: a further criterion, for another task.
+ALSO_KEYS = ("task", "episodes", "success_rate", "radius", "seed", "scenarios")
 #: Set by :func:`train.ppo.train` itself (from the arguments), so not config keys.
 _PPO_SET_BY_TRAIN = ("self", "policy", "env", "policy_kwargs", "tensorboard_log", "verbose")
 _PPO_SET_BY_TRAIN += ("seed", "device", "_init_setup_model")
@@ -193,6 +204,7 @@ def section_keys() -> dict[str, frozenset[str]]:
         "policy": frozenset(policy),
         "criterion": frozenset({*CRITERION_KEYS, *CRITERION_RUN_KEYS}),
         "criterion.confirm": frozenset(CONFIRM_KEYS),
+        "criterion.also": frozenset(ALSO_KEYS),
         # Scenario overrides are env config keys, plus a scale of the nominal airframe's
         # fields or values set on it.
         "scenario": frozenset({*config_keys(), "params_scale", "params_set"}),
@@ -262,7 +274,18 @@ def _errors(config: Mapping[str, Any], fast: bool) -> list[str]:
         confirm = criterion.get("confirm")
         if isinstance(confirm, Mapping):
             errors += _unknown("criterion.confirm", confirm, keys["criterion.confirm"])
-        for where, spec in (("criterion", criterion), ("criterion.confirm", confirm)):
+        specs = [("criterion", criterion), ("criterion.confirm", confirm)]
+        also = criterion.get("also")
+        if also is not None and not isinstance(also, list):
+            errors.append(f"criterion.also: expected a list of criterion specs, got {also!r}")
+            also = None
+        for k, part in enumerate(also or []):
+            if not isinstance(part, Mapping):
+                errors.append(f"criterion.also[{k}]: expected a mapping of keys, got {part!r}")
+                continue
+            errors += _unknown(f"criterion.also[{k}]", part, keys["criterion.also"])
+            specs.append((f"criterion.also[{k}]", part))
+        for where, spec in specs:
             scenarios = spec.get("scenarios") if isinstance(spec, Mapping) else None
             for name, groups in (scenarios or {}).items():
                 for group in groups if isinstance(groups, list) else [groups or {}]:

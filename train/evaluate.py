@@ -285,8 +285,9 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
 
     Args:
         policy: Anything :class:`Learned` accepts.
-        spec: ``task`` (``"hover"``, default, ``"square"``, or ``"takeoff_landing"``:
-            :func:`train.landing.check_criterion`, the task's own success), ``episodes`` (per
+        spec: ``task`` (``"hover"``, default, ``"square"``, ``"waypoint"``, or
+            ``"takeoff_landing"``: :func:`train.landing.check_criterion`, the task's own
+            success), ``episodes`` (per
             scenario), ``success_rate``, ``radius`` (hover success radius, m), ``seed``
             (default 10_000) and ``scenarios``: name -> env config overrides, or a list
             of them (config groups, as in :data:`SCENARIOS`). Hover overrides go on top
@@ -298,6 +299,10 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
             cheaply; the confirmation measures the criterion at its full size (1000
             episodes), since 256 episodes at a 99% bar pass a policy just above it only
             about half the time.
+            Optionally ``also``: a list of further specs (each with its own ``task``,
+            ``scenarios``, ``episodes``, ...), all of which must pass too; their rates are
+            named ``"<task>/<scenario>"``. A policy for several tasks is then held to each
+            (the waypoint policies: the square and random waypoints).
 
     Returns:
         ``{"success": {scenario: rate}, "passed": bool}``: passed = all rates >=
@@ -313,6 +318,14 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
         full = {k: v for k, v in {**spec, **confirm}.items() if k not in ("confirm", "above")}
         second = check_criterion(policy, full)
         return {**screen, "confirm": second["success"], "passed": second["passed"]}
+    if spec.get("also"):
+        result = check_criterion(policy, {k: v for k, v in spec.items() if k != "also"})
+        for part in spec["also"]:
+            extra = check_criterion(policy, part)
+            task = part.get("task", "hover")
+            result["success"].update({f"{task}/{k}": v for k, v in extra["success"].items()})
+            result["passed"] = result["passed"] and extra["passed"]
+        return result
     task = spec.get("task", "hover")
     if task == "takeoff_landing":
         from train.landing import check_criterion as landing_criterion
@@ -333,6 +346,8 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
         )
         if task == "hover":
             metrics = hover_metrics(flight, float(spec.get("radius", HOVER_RADIUS)))
+        elif task == "waypoint":
+            metrics = waypoint_metrics(flight)
         else:
             metrics = square_metrics(flight, task)
         rates[name] = metrics["success_rate"]
