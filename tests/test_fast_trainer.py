@@ -70,13 +70,16 @@ def test_advantages_equal_sb3_rollout_buffers():
     np.testing.assert_allclose(ours.numpy(), buf.advantages, rtol=1e-5, atol=1e-5)
 
 
-@pytest.mark.parametrize("task", ["hover_fast", "waypoint"])
-def test_the_stepper_sees_what_sb3s_wrappers_give(task):
+@pytest.mark.parametrize(
+    ("task", "extra"), [("hover_fast", {}), ("waypoint", {}), ("hover_ctbr", {"history": 2})]
+)
+def test_the_stepper_sees_what_sb3s_wrappers_give(task, extra):
     """Same actions into the SB3 chain (QuadVecEnv, interface, VecMonitor, VecNormalize)
     and into the fast trainer's stepper: equal observations, rewards, dones and final
     observations of truncated episodes, over episode ends of both kinds. (The SB3 chain's
-    terminal observations once were the new episodes' first ones.)"""
-    config = fast_config(task, {"env": {"max_episode_steps": 7}})
+    terminal observations once were the new episodes' first ones.) With a history, the
+    rows of new episodes restart theirs in both."""
+    config = fast_config(task, {"env": {"max_episode_steps": 7}, **extra})
     n, gamma = 16, 0.96
     chain = make_vec_env(config, n, 5)
     fast_venv = make_vec_env(config, n, 5)
@@ -98,7 +101,7 @@ def test_the_stepper_sees_what_sb3s_wrappers_give(task):
         ended += int(dones.sum())
         truncated_seen += len(cut)
     assert truncated_seen > 0
-    if task == "hover_fast":
+    if task != "waypoint":
         assert ended > truncated_seen, "crashes too were exercised"
     np.testing.assert_allclose(
         find_normalize(fast_venv).ret_rms.var, find_normalize(chain).ret_rms.var, rtol=1e-6

@@ -253,7 +253,8 @@ def summary(report: dict[str, Any]) -> str:
                 f", policy_step vs Policy.predict: {c['pipeline_max_abs_diff_rad_s']:.2e} "
                 f"{c.get('pipeline_unit', 'rad/s')}"
                 if "pipeline_max_abs_diff_rad_s" in c
-                else " (residual policy: policy_eval only, the base controller is not exported)"
+                else " (policy_eval only: a residual policy's base controller or an observation "
+                "history is not exported)"
             )
         )
         lines.append(

@@ -493,8 +493,8 @@ def _rollouts(
     )
     if mode == "native" and not usable:
         raise ValueError(
-            "ppo.rollout: 'native' needs the native learner and an interface without "
-            "residual; set ppo.rollout: python"
+            "ppo.rollout: 'native' needs the native learner, no privileged critic and an "
+            "interface without residual or history; set ppo.rollout: python"
         )
     if usable and mode != "python":
         mix = np.random.SeedSequence([seed, 2]).generate_state(1, np.uint64)

@@ -10,6 +10,8 @@ network, switched on by top-level keys of a training config (docs/training.md):
 * ``precision_bonus``: training reward shaping, a bonus for being within a few cm;
 * ``heading_hold``: the observation gains the heading error, and training rewards a
   heading;
+* ``history``: the observation gains the velocity, body rates and previous action of the
+  last few steps;
 * ``residual``: the policy's action corrects the geometric controller's command.
 
 The acceleration, the integral and the residual need the previous step, so the interface
@@ -51,6 +53,11 @@ THRUST_COMMAND_MODES = ("ctbr", "thrust_torque")
 _DISTURBANCE_GAIN = _native.PolicyInterface.DISTURBANCE_GAIN
 #: Flight spin direction of motors 1-4 (docs/conventions.md), as the simulator defines it.
 SPINS = MOTOR_SPINS
+#: The longest observation history (:class:`Interface`), steps.
+MAX_HISTORY = 16
+#: Policy-observation columns an observation history keeps of each earlier step: velocity
+#: (3), body rates (3) and previous action (4), what relates a command to its effect.
+HISTORY_COLUMNS = np.r_[VELOCITY, BODY_RATES, PREV_ACTION]
 
 
 @dataclass
@@ -65,11 +72,14 @@ class Memory:
         raw: The latest env observation (residual mode: the base controller's input),
             (n, obs_dim), float64.
         base_integral: The base controller's integrated position error, m s, (n, 3).
+        history: The :data:`HISTORY_COLUMNS` of the policy observations of the last
+            ``history`` steps, newest first, (n, 10 history), float32.
     """
 
     state: np.ndarray
     raw: np.ndarray | None = None
     base_integral: np.ndarray | None = None
+    history: np.ndarray | None = None
 
     @property
     def velocity(self) -> np.ndarray:
@@ -153,6 +163,15 @@ class Interface:
     heading when its interface's ``heading_target`` is set (``policy.interface
     .heading_target = 1.57``); the trained one is the config's.
 
+    **History** (``history = k > 0``) appends, after every other column, the
+    :data:`HISTORY_COLUMNS` (velocity, body rates, previous action; heading frame if on) of
+    the policy observations of the ``k`` previous steps, newest first: ``10 k`` columns. At
+    an episode's start the earlier steps repeat its first observation. From a command and
+    the motion that followed over several steps a policy can estimate thrust and drag
+    where the acceleration input is one noisy sample (rapid motor adaptation, Kumar et al.,
+    RSS 2021). Computed here in Python, so only the Python rollout trains with it and the
+    C and ONNX exports refuse it.
+
     **Acceleration** ``(v_t - v_{t-1}) / dt`` (zero on an episode's first step) and the
     **error integral** ``sum_k clip(e_k, +-error_clip) dt`` (clipped to
     ``+-error_integral`` m s per axis)
@@ -196,6 +215,8 @@ class Interface:
         thrust_command: The env's action column 0 is a collective thrust (action modes
             ``ctbr`` and ``thrust_torque``; :meth:`from_config` sets it from the env's
             mode): the ``"external"`` acceleration predicts the thrust from it.
+        history: Earlier steps appended to the observation (0 = off), at most
+            :data:`MAX_HISTORY`.
     """
 
     def __init__(
@@ -215,6 +236,7 @@ class Interface:
         heading_hold: float = 0.0,
         heading_target: float = 0.0,
         thrust_command: bool = False,
+        history: int = 0,
     ) -> None:
         """Read the nominal hover and maximum motor speeds (rad/s)."""
         from quad_gym.baselines import as_params
@@ -262,6 +284,11 @@ class Interface:
 
             self.base = GeometricController(p, dt=self.control_dt, **TUNED_GAINS)
         self.heading_hold = _number("heading_hold", heading_hold)
+        if isinstance(history, bool) or not isinstance(history, int | np.integer):
+            raise TypeError(f"history: expected a whole number of steps, got {history!r}")
+        if not 0 <= history <= MAX_HISTORY:
+            raise ValueError(f"history: expected 0 to {MAX_HISTORY} steps, got {history}")
+        self.history = int(history)
         # Builds the native interface, which checks the settings.
         self.heading_target = heading_target
 
@@ -330,6 +357,7 @@ class Interface:
             config.get("heading_hold", 0.0),
             config.get("heading_target", 0.0),
             env.get("action_mode") in THRUST_COMMAND_MODES,
+            config.get("history", 0),
         )
 
     @property
@@ -346,12 +374,18 @@ class Interface:
     @property
     def stateful(self) -> bool:
         """True when observations or actions depend on earlier steps (acceleration,
-        integral, the residual's base controller)."""
-        return self.acceleration or self.error_integral > 0.0 or self.residual is not None
+        integral, the residual's base controller, a history)."""
+        return (
+            self.acceleration
+            or self.error_integral > 0.0
+            or self.residual is not None
+            or self.history > 0
+        )
 
     def extra_dims(self) -> int:
         """Columns appended after the env's observation."""
-        return self._vector_dims() + 2 * int(self.heading_hold > 0.0)
+        native = self._vector_dims() + 2 * int(self.heading_hold > 0.0)
+        return native + len(HISTORY_COLUMNS) * self.history
 
     def _vector_dims(self) -> int:
         """The appended columns that are world-frame 3-vectors (the heading frame turns
@@ -448,10 +482,27 @@ class Interface:
                     integral[restart] = 0.0
                 new.raw = rows.astype(np.float64)
                 new.base_integral = integral
+            if self.history:
+                out = self._stack(out, memory, fresh, new)
             memory = new
         else:
             memory = None
         return (out[0] if single else out), memory
+
+    def _stack(
+        self, out: np.ndarray, memory: Memory | None, fresh: np.ndarray | None, new: Memory
+    ) -> np.ndarray:
+        """``out`` with the history appended; ``new.history`` advanced by one step."""
+        now = out[:, HISTORY_COLUMNS]
+        start = np.tile(now, (1, self.history))
+        if memory is None or memory.history is None:
+            past = start
+        else:
+            past = memory.history.copy()
+            if fresh is not None:
+                past[fresh] = start[fresh]
+        new.history = np.concatenate([now, past[:, : -len(HISTORY_COLUMNS)]], axis=1)
+        return np.concatenate([out, past], axis=1).astype(np.float32)
 
 
 def _rows(obs: np.ndarray) -> np.ndarray:

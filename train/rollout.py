@@ -187,8 +187,9 @@ class NativeRollout:
 
     @staticmethod
     def supports(interface: Interface) -> bool:
-        """Whether the collector computes this interface (not the residual one)."""
-        return interface.residual is None
+        """Whether the collector computes this interface (not the residual one, nor a
+        history)."""
+        return interface.residual is None and not interface.history
 
     def reset(self) -> None:
         """Reset every env and start its episode."""
