@@ -100,6 +100,32 @@ def test_shipped_configs_pass_the_key_check(task):
     check_config(load_config(task))
 
 
+#: Shipped policies whose recorded config is not their committed recipe, and why.
+_RETRAINED_BEFORE_A_RECIPE_CHANGE = {
+    "hover_residual": "trained for 3 M env steps, before the recipe's budget became 1 M",
+    "landing_ctbr": "its record names the policy it started from (`trained`)",
+    "track_ctbr": "trained before its base hover_ctbr gained the heading and PI rate loops, "
+    "the 60 deg starts and the 128-128 network",
+}
+
+
+@pytest.mark.parametrize(
+    "model", sorted(p.name for p in MODELS.iterdir() if (p / "config.yaml").is_file())
+)
+def test_a_shipped_policy_was_trained_from_its_committed_recipe(model):
+    """Each models/<name>/config.yaml (what the run resolved, less its record) equals its
+    committed config resolved today: a base config's change that would alter a shipped
+    recipe is pinned in the configs that inherit it."""
+    import yaml
+
+    recorded = yaml.safe_load((MODELS / model / "config.yaml").read_text())
+    if model in _RETRAINED_BEFORE_A_RECIPE_CHANGE:
+        pytest.skip(_RETRAINED_BEFORE_A_RECIPE_CHANGE[model])
+    got = {k: v for k, v in recorded.items() if k not in ("run", "best")}
+    want = load_config(recorded["name"])
+    assert got == want, sorted(k for k in {*got, *want} if got.get(k) != want.get(k))
+
+
 @pytest.mark.parametrize(
     ("overrides", "message"),
     [

@@ -7,8 +7,9 @@ lag, no latency and starts within 1 m / 30 deg / 0.5 m/s; the suite goes 1.5-2x 
 each, one at a time, on the hover criterion's starts:
 
 * steady wind of 4.5, 6 and 10 m/s, and 2 m/s with gusts of 0.8 m/s;
-* mass and k2 +-40% and +-50%, inertia and k1 +-20% (a quarter of the episodes at each end
-  of each);
+* mass and k2 +-40%, +-50% and +-60%, inertia and k1 +-20% (a quarter of the episodes at
+  each end of each; the ctbr hover policy trains with mass and k2 within +-40%, so +-60%
+  is 1.5x past its range);
 * a first-order motor lag of 60 and 80 ms;
 * 40 ms of latency (4 steps at 100 Hz) with the transfer scenario's sensor noise;
 * 40 ms of sensor latency alone (``obs_delay``: every controller measures the state of 4
@@ -93,6 +94,7 @@ ROBUST_SCENARIOS: dict[str, dict[str, list[dict[str, Any]]]] = {
         "wind 2 + gusts 0.8": [{**_STARTS, "wind_speed": 2.0, "gust_std": 0.8}],
         "mass/k2 +-40%": _both_ends(_STARTS, "mass", 0.4) + _both_ends(_STARTS, "k2", 0.4),
         "mass/k2 +-50%": _both_ends(_STARTS, "mass", 0.5) + _both_ends(_STARTS, "k2", 0.5),
+        "mass/k2 +-60%": _both_ends(_STARTS, "mass", 0.6) + _both_ends(_STARTS, "k2", 0.6),
         "inertia/k1 +-20%": _both_ends(_STARTS, "inertia", 0.2) + _both_ends(_STARTS, "k1", 0.2),
         "motor lag 60 ms": [{**_STARTS, "motor_time_constant": 0.06}],
         "motor lag 80 ms": [{**_STARTS, "motor_time_constant": 0.08}],

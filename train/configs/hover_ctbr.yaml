@@ -31,6 +31,9 @@ env:
   # hover_observer's rate cost at a fifth: the policy may turn as fast as holding the
   # target needs, which gusts, large starts and latency reward.
   reward: {alive: 2.0, rate: 0.05}
+  # Mass and k2 within +-40% (hover_fast's +-20%): a half-mass vehicle hovers at a thrust
+  # command of -0.5, which a policy that never went below -0.2 does not give.
+  domain_randomization: {mass: 0.4, k2: 0.4, inertia: 0.1, k1: 0.1, arm_length: 0.05}
 
 # No nominal motor map: the env's rate loop turns thrust and rates into motor speeds. The
 # measured acceleration is the observer input (`external` is docs/experiments.md's trial).

@@ -18,6 +18,9 @@ env:
   motor_time_constant: 0.02
   obs_noise: {position: 0.005, velocity: 0.02, rotation: 0.005, body_rates: 0.02}
   domain_randomization:
+    # hover_fast's airframe range, as this policy was trained (hover_ctbr's is wider).
+    mass: 0.2
+    k2: 0.2
     ground_effect: 0.5
     rotor_drag: 0.5
     motor_time_constant: 0.99

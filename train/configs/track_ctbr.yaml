@@ -19,6 +19,8 @@ env:
   wind_speed: [0.0, 3.0]
   rate_integral_gain: 0.0
   setpoint_delay: 0
+  # hover_fast's airframe range, as this policy was trained (hover_ctbr's is wider).
+  domain_randomization: {mass: 0.2, k2: 0.2}
 
 heading_frame: false
 error_integral: 0.3
