@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from small_runs import small_run_args
 
 from train import evaluate as ev
 from train.config import ConfigError
@@ -118,16 +119,12 @@ def _run(
 ) -> Path:
     fast = {"num_envs": 32, "ppo": {"n_steps": 16, "batch_size": 256, "n_epochs": 2}}
     fast.update(overrides.pop("fast", {}))
-    args = TrainArgs(
-        task="hover_fast",
-        trainer="fast",
+    args = small_run_args(
+        out,
         timesteps=timesteps,
         seed=seed,
-        out=out,
-        progress_bar=False,
-        tensorboard=False,
-        verbose=0,
-        overrides={"fast": fast, "criterion": {"always": False}, **overrides},
+        fast=fast,
+        overrides=overrides,
         init=init,
         torch_threads=torch_threads,
     )

@@ -7,9 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from small_runs import small_run_args
 
 from train.interface import HISTORY_COLUMNS, MAX_HISTORY, Interface
-from train.ppo import TrainArgs
 
 torch = pytest.importorskip("torch")
 
@@ -95,16 +95,8 @@ def _run(out, **overrides):
 
     fast = {"num_envs": 16, "ppo": {"n_steps": 16, "batch_size": 256, "n_epochs": 1}}
     fast.update(overrides.pop("fast", {}))
-    args = TrainArgs(
-        task="hover_ctbr",
-        trainer="fast",
-        timesteps=512,
-        seed=0,
-        out=out,
-        progress_bar=False,
-        tensorboard=False,
-        verbose=0,
-        overrides={"fast": fast, "criterion": {"always": False}, "history": 2, **overrides},
+    args = small_run_args(
+        out, "hover_ctbr", timesteps=512, fast=fast, overrides={"history": 2, **overrides}
     )
     return train_fast(args)
 

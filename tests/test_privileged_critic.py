@@ -6,10 +6,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from small_runs import small_run_args
 
 from train.fast import _update, train_fast
 from train.policy import POLICY_FILE, load_policy, load_weights
-from train.ppo import TrainArgs, make_vec_env, run_record
+from train.ppo import make_vec_env, run_record
 from train.privileged import (
     AIRFRAME_FIELDS,
     DIM,
@@ -126,17 +127,7 @@ def test_the_update_trains_the_critic_and_not_the_policys_value_head():
 
 def _args(tmp_path, **ppo):
     fast = {"num_envs": 16, "ppo": {"n_steps": 16, "batch_size": 128, "n_epochs": 2, **ppo}}
-    return TrainArgs(
-        task="hover_fast",
-        trainer="fast",
-        timesteps=1024,
-        seed=1,
-        out=tmp_path,
-        progress_bar=False,
-        tensorboard=False,
-        verbose=0,
-        overrides={"fast": fast, "criterion": {"always": False}},
-    )
+    return small_run_args(tmp_path, seed=1, fast=fast)
 
 
 @pytest.mark.parametrize("learner", ["native", "torch"])
