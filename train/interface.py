@@ -169,8 +169,8 @@ class Interface:
     an episode's start the earlier steps repeat its first observation. From a command and
     the motion that followed over several steps a policy can estimate thrust and drag
     where the acceleration input is one noisy sample (rapid motor adaptation, Kumar et al.,
-    RSS 2021). Computed here in Python, so only the Python rollout trains with it and the
-    C and ONNX exports refuse it.
+    RSS 2021). Computed here in Python, so only the Python rollout trains with it, and the
+    C export writes ``policy_eval`` alone (the caller keeps the history), as for a residual.
 
     **Acceleration** ``(v_t - v_{t-1}) / dt`` (zero on an episode's first step) and the
     **error integral** ``sum_k clip(e_k, +-error_clip) dt`` (clipped to
