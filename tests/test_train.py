@@ -820,13 +820,13 @@ def test_shipped_ctbr_hover_policy_holds_on_the_generic_and_crazyflie_airframes(
         ("mass/k2 +-40%", 0.95),
         ("inertia/k1 +-20%", 0.97),
         ("motor lag 60 ms", 0.97),
-        ("motor lag 80 ms", 0.94),
+        ("motor lag 80 ms", 0.95),
         ("one rotor 15% weaker", 0.97),
         ("latency 40 ms + noise", 0.97),
         ("sensor latency 40 ms", 0.97),
         ("push 0.5 weight x 0.2 s at 2 s", 0.97),
         ("starts 2 m / 60 deg / 2 m/s", 0.97),
-        ("mass/k2 +-50%", 0.92),
+        ("mass/k2 +-50%", 0.96),
     ],
 )
 def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, floor):
@@ -835,27 +835,26 @@ def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, flo
     proportional-integral rate loop, with 0-36 ms of setpoint latency, with mass and k2
     within +-40%) on every case of the robustness suite (results/robustness/robustness.md,
     1000 episodes) but +-60%: 200 episodes each, seed 40000, success at its measured level
-    (99-100%; 96.5% with the 80 ms motor lag, 95.5% with mass and k2 +-50%) within sampling
-    slack; no crash (at +-50%, 1%). With the proportional rate loop alone the weak rotor
-    left a steady 7-11 cm offset in every episode; without the latency in training 40 ms of
-    latency held 24-66% per seed; with the 64-64 network the large starts held 65-85% per
-    seed, with up to 27% crashes; with the rate cost of 0.25 gusts held 66-76%; trained in
-    wind to 8 m/s with the integral limit of 1 m s, it held 10 m/s in 41.5%
-    (docs/experiments.md)."""
+    (98.5-100%; 97.5% with the 80 ms motor lag) within sampling slack; no crash (at mass and
+    k2 +-50%, 0.5%). With the proportional rate loop alone the weak rotor left a steady 7-11
+    cm offset in every episode; without the latency in training 40 ms of latency held 24-66%
+    per seed; with the 64-64 network the large starts held 65-85% per seed, with up to 27%
+    crashes; with the rate cost of 0.25 gusts held 66-76%; trained in wind to 8 m/s with the
+    integral limit of 1 m s, it held 10 m/s in 41.5% (docs/experiments.md)."""
     from train.robust import ROBUST_SCENARIOS
 
     policy = load_policy(MODELS / "hover_ctbr")
     groups = ROBUST_SCENARIOS["hover"][scenario]
     m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 40_000))
-    crashes = 0.03 if scenario == "mass/k2 +-50%" else 0.0
+    crashes = 0.02 if scenario == "mass/k2 +-50%" else 0.0
     assert m["success_rate"] >= floor and m["crash_rate"] <= crashes, m
 
 
 @needs_core
 @pytest.mark.skipif(not (MODELS / "hover_ctbr" / "policy.pt").is_file(), reason="no shipped policy")
 def test_shipped_ctbr_hover_policy_at_mass_and_k2_errors_of_sixty_percent():
-    """models/hover_ctbr with mass and k2 +-60%, 1.5x its training range: measured 58% of
-    200 episodes at seed 40000, with 26% crashes, nearly all at k2 -40%, where the rotors
+    """models/hover_ctbr with mass and k2 +-60%, 1.5x its training range: measured 79.5% of
+    200 episodes at seed 40000, with 20.5% crashes, nearly all at k2 -40%, where the rotors
     at full speed lift 1.14 times the weight. On the validation seed (50000) the geometric
     controller holds 25%, and the policy trained with mass and k2 +-20% 48%."""
     from train.robust import ROBUST_SCENARIOS
@@ -863,7 +862,7 @@ def test_shipped_ctbr_hover_policy_at_mass_and_k2_errors_of_sixty_percent():
     policy = load_policy(MODELS / "hover_ctbr")
     groups = ROBUST_SCENARIOS["hover"]["mass/k2 +-60%"]
     m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 40_000))
-    assert m["success_rate"] >= 0.50 and m["crash_rate"] <= 0.32, m
+    assert m["success_rate"] >= 0.72 and m["crash_rate"] <= 0.27, m
 
 
 @needs_core

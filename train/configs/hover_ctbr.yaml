@@ -4,7 +4,9 @@
 # rates, so the policy does not depend on the airframe's size, and one policy flies the
 # `generic` and `crazyflie` presets and the airframes between them.
 base: hover_fast
-timesteps: 6000000
+# 10 M env steps: with mass and k2 within +-40% (below), 6 M left strong wind and the 80 ms
+# motor lag to chance in some seeds (docs/experiments.md).
+timesteps: 10000000
 
 env:
   action_mode: ctbr

@@ -4,6 +4,8 @@
 # thrust curve, ground effect and rotor drag within +-50%, each motor's lag in [0.2, 40) ms,
 # 0-20 ms of latency and sensor noise (docs/experiments.md).
 base: hover_ctbr
+# The 6 M env steps this policy was trained for (hover_ctbr's are 10 M).
+timesteps: 6000000
 
 env:
   # 0-10 physics steps of 2 ms into the step: 0-20 ms, hover_transfer's latency range.
