@@ -841,8 +841,6 @@ def test_shipped_ctbr_hover_policy_holds_beyond_its_training_range(scenario, flo
     per seed; with the 64-64 network the large starts held 65-85% per seed, with up to 27%
     crashes; with the rate cost of 0.25 gusts held 66-76%; trained in wind to 8 m/s with the
     integral limit of 1 m s, it held 10 m/s in 41.5% (docs/experiments.md)."""
-    from train.robust import ROBUST_SCENARIOS
-
     policy = load_policy(MODELS / "hover_ctbr")
     groups = ROBUST_SCENARIOS["hover"][scenario]
     m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 40_000))
@@ -857,8 +855,6 @@ def test_shipped_ctbr_hover_policy_at_mass_and_k2_errors_of_sixty_percent():
     200 episodes at seed 40000, with 20.5% crashes, nearly all at k2 -40%, where the rotors
     at full speed lift 1.14 times the weight. On the validation seed (50000) the geometric
     controller holds 25%, and the policy trained with mass and k2 +-20% 48%."""
-    from train.robust import ROBUST_SCENARIOS
-
     policy = load_policy(MODELS / "hover_ctbr")
     groups = ROBUST_SCENARIOS["hover"]["mass/k2 +-60%"]
     m = ev.hover_metrics(ev.fly(ev.Learned(policy), "hover", groups, 200, 40_000))
@@ -917,8 +913,6 @@ def test_shipped_ctbr_waypoint_policy_on_random_waypoints(scenario, floor, crash
     slack, and its crash rate (0-3%) likewise. The geometric controller, its set point
     stepping from waypoint to waypoint, holds 54% with the 80 ms motor lag and 67% with mass
     and k2 +-40%."""
-    from train.robust import ROBUST_SCENARIOS
-
     controller = ev.Learned(load_policy(MODELS / "waypoint_ctbr"))
     groups = ROBUST_SCENARIOS["waypoint"][scenario]
     m = metrics.waypoint_metrics(ev.fly(controller, "waypoint", groups, 100, 40_000))

@@ -42,21 +42,13 @@ FAST_PPO_KEYS = ("desired_kl", "learner", "rollout", "privileged_critic")
 #: The ``criterion`` section: :func:`train.evaluate.check_criterion`'s spec, plus when it
 #: runs during training (``every`` env steps; ``always``, not only with
 #: ``--stop-on-criterion``).
-CRITERION_KEYS = (
-    "task",
-    "episodes",
-    "success_rate",
-    "radius",
-    "seed",
-    "scenarios",
-    "confirm",
-    "also",
-)
+#: The keys of one evaluation of the criterion; each spec of ``criterion.also`` (a further
+#: criterion, for another task) has these.
+ALSO_KEYS = ("task", "episodes", "success_rate", "radius", "seed", "scenarios")
+CRITERION_KEYS = (*ALSO_KEYS, "confirm", "also")
 CRITERION_RUN_KEYS = ("every", "always")
 #: ``criterion.confirm``: the spec's keys for the second evaluation, and its threshold.
-CONFIRM_KEYS = ("above", "task", "episodes", "success_rate", "radius", "seed", "scenarios")
-#: Each spec of ``criterion.also``: a further criterion, for another task.
-ALSO_KEYS = ("task", "episodes", "success_rate", "radius", "seed", "scenarios")
+CONFIRM_KEYS = ("above", *ALSO_KEYS)
 #: Set by :func:`train.ppo.train` itself (from the arguments), so not config keys.
 _PPO_SET_BY_TRAIN = ("self", "policy", "env", "policy_kwargs", "tensorboard_log", "verbose")
 _PPO_SET_BY_TRAIN += ("seed", "device", "_init_setup_model")

@@ -344,12 +344,7 @@ def check_criterion(policy: Any, spec: dict[str, Any]) -> dict[str, Any]:
             int(spec.get("seed", 10_000)),
             params=getattr(policy, "env_kwargs", {}).get("params", "generic"),
         )
-        if task == "hover":
-            metrics = hover_metrics(flight, float(spec.get("radius", HOVER_RADIUS)))
-        elif task == "waypoint":
-            metrics = waypoint_metrics(flight)
-        else:
-            metrics = square_metrics(flight, task)
+        metrics = task_metrics(task, flight, float(spec.get("radius", HOVER_RADIUS)))
         rates[name] = metrics["success_rate"]
     passed = all(r >= float(spec.get("success_rate", 0.99)) for r in rates.values())
     return {"success": rates, "passed": bool(passed)}
@@ -494,6 +489,16 @@ def learned_controllers(
     ]
 
 
+def task_metrics(task: str, flight: Flight, radius: float = HOVER_RADIUS) -> dict[str, float]:
+    """A flight's metrics for its task: :func:`hover_metrics` (success within ``radius``
+    m), :func:`waypoint_metrics`, or :func:`square_metrics` of the task's pattern."""
+    if task == "hover":
+        return hover_metrics(flight, radius)
+    if task == "waypoint":
+        return waypoint_metrics(flight)
+    return square_metrics(flight, task)
+
+
 def fly_scenarios(
     task: str,
     scenarios: dict[str, list[dict[str, Any]]],
@@ -513,13 +518,12 @@ def fly_scenarios(
         :class:`Flight` is also put there as ``flights[scenario][name]`` (kept only when
         asked: they are large).
     """
-    metric = {"hover": hover_metrics, "waypoint": waypoint_metrics}.get(task, square_metrics)
     results: dict[str, dict[str, dict[str, float]]] = {}
     for scenario, groups in scenarios.items():
         results[scenario] = {}
         for ctrl in controllers:
             flight = fly(ctrl, task, groups, episodes, seed, params, num_threads=num_threads)
-            results[scenario][ctrl.name] = metric(flight)
+            results[scenario][ctrl.name] = task_metrics(task, flight)
             if flights is not None:
                 flights.setdefault(scenario, {})[ctrl.name] = flight
     return results

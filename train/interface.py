@@ -502,7 +502,7 @@ class Interface:
             if fresh is not None:
                 past[fresh] = start[fresh]
         new.history = np.concatenate([now, past[:, : -len(HISTORY_COLUMNS)]], axis=1)
-        return np.concatenate([out, past], axis=1).astype(np.float32)
+        return np.concatenate([out, past], axis=1)
 
 
 def _rows(obs: np.ndarray) -> np.ndarray:
