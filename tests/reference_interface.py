@@ -33,6 +33,8 @@ class Settings:
     control_dt: float = 0.05
     error_clip: float = 0.1
     integral_radius: float = 0.0
+    target_clip: float = 0.0
+    hover_inputs: bool = False
     precision_bonus: float = 0.0
     precision_radius: float = 0.05
     heading_hold: float = 0.0
@@ -75,6 +77,8 @@ def observe(s: Settings, obs: np.ndarray, state: dict | None, fresh: np.ndarray)
     """Env observations float32 (n, d) to policy observations, and the new state (a dict
     of float64 (n, 3) arrays ``velocity``, ``integral``, ``acceleration``, ``b3``)."""
     obs = np.array(obs, dtype=np.float32)
+    if s.hover_inputs:
+        obs = obs[:, : NEXT_WAYPOINT.start]
     n = obs.shape[0]
     velocity = obs[:, VELOCITY].astype(np.float64)
     error = obs[:, POSITION].astype(np.float64)
@@ -128,6 +132,9 @@ def observe(s: Settings, obs: np.ndarray, state: dict | None, fresh: np.ndarray)
         e = heading_error(s, obs)
         extra.append(np.stack([np.sin(e), np.cos(e)], axis=1))
     out = np.concatenate([obs.astype(np.float64), *extra], axis=1)
+    if s.target_clip > 0.0:
+        norm = np.linalg.norm(out[:, POSITION], axis=1, keepdims=True)
+        out[:, POSITION] *= np.minimum(1.0, s.target_clip / np.maximum(norm, 1e-300))
     if s.heading_frame:
         psi = np.arctan2(out[:, 9], out[:, 6])
         c, si = np.cos(psi)[:, None], np.sin(psi)[:, None]

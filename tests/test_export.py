@@ -330,3 +330,27 @@ def test_a_ctbr_policy_with_the_external_acceleration_exports_its_observer(tmp_p
     assert info["obs_dim"] == dim
     observed = ex.CPolicy(c_path, tmp_path).fly(episodes, observe=True)
     assert np.max(np.abs(observed - episodes.inputs)) <= 1e-4
+
+
+def test_a_target_clip_policys_pipeline_clips_as_the_interface(tmp_path):
+    """With `target_clip` (waypoint_ctbr.yaml's 1 m) the C policy_observe shortens the
+    position error as the interface does, on the policy's own episodes from starts up to
+    2 m away."""
+    import torch
+
+    from train.config import load_config
+
+    config = load_config("waypoint_ctbr")
+    dim = 22 + 6
+    net = _untrained_net(config, dim)
+    with torch.no_grad():
+        net.action_net.weight.mul_(20.0)
+    net.set_training_mode(False)
+    policy = Policy(net, np.zeros(dim), np.ones(dim), config=config)
+    assert policy.interface.target_clip == 1.0
+    episodes = ex.episode_inputs(policy, 300, num_envs=20, seed=3)
+    seen = np.linalg.norm(episodes.inputs[..., :3], axis=-1)
+    assert seen.max() <= 1.0 + 1e-6 and np.mean(seen > 1.0 - 1e-6) > 0.05
+    c_path, _, _ = ex.to_c(policy, tmp_path)
+    observed = ex.CPolicy(c_path, tmp_path).fly(episodes, observe=True)
+    assert np.max(np.abs(observed - episodes.inputs)) <= 1e-4

@@ -52,6 +52,8 @@ VARIANTS = {
         },
     ),
     "heading_hold_waypoint": ("waypoint_fast", {"heading_hold": 1.0, "heading_target": -1.0}),
+    # ctbr, the target clip (its starts reach 2 m) and the hover inputs.
+    "waypoint_ctbr": ("waypoint_ctbr", {}),
 }
 
 
@@ -221,6 +223,7 @@ def _collector(**changes):
         "control_dt": 0.05,
         "error_clip": 0.1,
         "integral_radius": 0.0,
+        "target_clip": 0.0,
         "precision_bonus": 0.0,
         "precision_radius": 0.05,
         "heading_hold": 0.0,
@@ -238,6 +241,7 @@ def _collector(**changes):
         ({"nominal": "thrusts"}, ValueError, "^nominal: expected None, 'speed' or 'thrust'"),
         ({"acceleration": 1}, TypeError, "^acceleration: expected None or a str"),
         ({"w_hover": 900.0}, ValueError, "^w_hover: expected below w_max"),
+        ({"target_clip": -1.0}, ValueError, "^target_clip: expected a finite distance"),
         ({"control_dt": 0.0}, ValueError, "^control_dt: expected a finite value > 0"),
         ({"spins": [1.0, -1.0]}, ValueError, "^spins: expected 4 numbers, got 2"),
         ({"gravity": float("nan")}, ValueError, "^gravity: expected a finite number"),

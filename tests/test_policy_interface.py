@@ -40,6 +40,15 @@ OPTIONS = {
         "error_integral": 0.3,
         "heading_frame": True,
     },
+    "target_clip_hover_inputs": {
+        "thrust_command": True,
+        "acceleration": "measured",
+        "error_integral": 2.0,
+        "error_clip": 0.3,
+        "heading_frame": True,
+        "target_clip": 0.4,
+        "hover_inputs": True,
+    },
 }
 
 
@@ -57,7 +66,10 @@ def _interface(options: dict) -> tuple[Interface, ref.Settings]:
         acceleration=acceleration,
         error_integral=options.get("error_integral", 0.0),
         control_dt=0.05,
+        error_clip=options.get("error_clip", 0.1),
         integral_radius=options.get("integral_radius", 0.0),
+        target_clip=options.get("target_clip", 0.0),
+        hover_inputs=bool(options.get("hover_inputs")),
         precision_bonus=options.get("precision_bonus", 0.0),
         precision_radius=options.get("precision_radius", 0.05),
         heading_hold=options.get("heading_hold", 0.0),
@@ -103,7 +115,8 @@ def test_observe_act_and_shaping_equal_the_numpy_reference(name, d):
         got, memory = iface.observe(obs, memory, starts)
         fresh = np.ones(n, bool) if starts is None else starts
         want, state = ref.observe(settings, obs, state, fresh)
-        assert got.dtype == np.float32 and got.shape == (n, d + iface.extra_dims())
+        width = 22 if iface.hover_inputs else d
+        assert got.dtype == np.float32 and got.shape == (n, width + iface.extra_dims())
         np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-5)
         if iface.stateful:
             np.testing.assert_allclose(memory.integral, state["integral"], atol=1e-12)

@@ -78,6 +78,7 @@ CONFIGS = [
     "waypoint_fast",
     "waypoint_observer",
     "waypoint_residual",
+    "waypoint_task_ctbr",
 ]
 
 

@@ -229,6 +229,17 @@ def _pipeline_c(policy: Any, dim: int) -> list[str]:
         "    (void)clampf;",
         "    for (i = 0; i < POLICY_ENV_OBS_DIM; ++i) x[i] = env_obs[i];",
     ]
+    if f.target_clip > 0.0:
+        clip = repr(float(f.target_clip))
+        # In double, as the training interface, so that a clipped error rounds the same.
+        c += [
+            "    {",
+            "        double n = sqrt((double)x[0] * x[0] + (double)x[1] * x[1]",
+            "                        + (double)x[2] * x[2]);",
+            f"        if (n > {clip})",
+            f"            for (i = 0; i < 3; ++i) x[i] = (float)(x[i] * ({clip} / n));",
+            "    }",
+        ]
     if f.nominal_actions:
         c += [
             "    for (i = 0; i < 4; ++i) {",

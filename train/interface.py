@@ -12,6 +12,8 @@ network, switched on by top-level keys of a training config (docs/training.md):
   heading;
 * ``history``: the observation gains the velocity, body rates and previous action of the
   last few steps;
+* ``target_clip``: the position error the network sees is shortened to at most a length;
+* ``hover_inputs``: on the waypoint tasks the network reads the hover task's columns only;
 * ``residual``: the policy's action corrects the geometric controller's command.
 
 The acceleration, the integral and the residual need the previous step, so the interface
@@ -53,6 +55,9 @@ THRUST_COMMAND_MODES = ("ctbr", "thrust_torque")
 _DISTURBANCE_GAIN = _native.PolicyInterface.DISTURBANCE_GAIN
 #: Flight spin direction of motors 1-4 (docs/conventions.md), as the simulator defines it.
 SPINS = MOTOR_SPINS
+#: Env observation columns of task hover, the start of every task's layout: what a policy
+#: with ``hover_inputs`` reads.
+HOVER_COLUMNS = _native.PolicyInterface.MIN_ENV_DIM
 #: The longest observation history (:class:`Interface`), steps.
 MAX_HISTORY = 16
 #: Policy-observation columns an observation history keeps of each earlier step: velocity
@@ -172,6 +177,18 @@ class Interface:
     RSS 2021). Computed here in Python, so only the Python rollout trains with it, and the
     C export writes ``policy_eval`` alone (the caller keeps the history), as for a residual.
 
+    **Target clip** (``target_clip = r > 0``, m) shortens the position-error columns to at
+    most ``r``, keeping their direction: ``e -> e min(1, r / |e|)``, the carrot of
+    pure-pursuit guidance. A waypoint 3 m away then looks like one ``r`` away, which a hover
+    policy trained on starts farther than ``r`` knows how to fly to; the error integral
+    still integrates the true error.
+
+    **Hover inputs** (``hover_inputs``) makes the network read the hover task's columns
+    only (:data:`HOVER_COLUMNS`): on the waypoint tasks the next-waypoint offset is
+    dropped and the current waypoint is the target, so a policy trained on task hover
+    flies waypoint, square and takeoff-forward one waypoint at a time. The C export reads
+    the same first columns of the env's observation.
+
     **Acceleration** ``(v_t - v_{t-1}) / dt`` (zero on an episode's first step) and the
     **error integral** ``sum_k clip(e_k, +-error_clip) dt`` (clipped to
     ``+-error_integral`` m s per axis)
@@ -217,6 +234,8 @@ class Interface:
             mode): the ``"external"`` acceleration predicts the thrust from it.
         history: Earlier steps appended to the observation (0 = off), at most
             :data:`MAX_HISTORY`.
+        target_clip: The longest position error the network sees, m (0 = off).
+        hover_inputs: Read only the hover task's observation columns on every task.
     """
 
     def __init__(
@@ -237,6 +256,8 @@ class Interface:
         heading_target: float = 0.0,
         thrust_command: bool = False,
         history: int = 0,
+        target_clip: float = 0.0,
+        hover_inputs: bool = False,
     ) -> None:
         """Read the nominal hover and maximum motor speeds (rad/s)."""
         from quad_gym.baselines import as_params
@@ -289,6 +310,10 @@ class Interface:
         if not 0 <= history <= MAX_HISTORY:
             raise ValueError(f"history: expected 0 to {MAX_HISTORY} steps, got {history}")
         self.history = int(history)
+        self.target_clip = _number("target_clip", target_clip)
+        if not isinstance(hover_inputs, bool | np.bool_):
+            raise TypeError(f"hover_inputs: expected true or false, got {hover_inputs!r}")
+        self.hover_inputs = bool(hover_inputs)
         # Builds the native interface, which checks the settings.
         self.heading_target = heading_target
 
@@ -329,6 +354,7 @@ class Interface:
             "control_dt": self.control_dt,
             "error_clip": self.error_clip,
             "integral_radius": self.integral_radius,
+            "target_clip": self.target_clip,
             "precision_bonus": self.precision_bonus,
             "precision_radius": self.precision_radius,
             "heading_hold": self.heading_hold,
@@ -358,6 +384,8 @@ class Interface:
             config.get("heading_target", 0.0),
             env.get("action_mode") in THRUST_COMMAND_MODES,
             config.get("history", 0),
+            config.get("target_clip", 0.0),
+            config.get("hover_inputs", False),
         )
 
     @property
@@ -369,6 +397,8 @@ class Interface:
             or self.stateful
             or self.precision_bonus
             or self.heading_hold
+            or self.target_clip
+            or self.hover_inputs
         )
 
     @property
@@ -467,6 +497,8 @@ class Interface:
         """
         single = np.ndim(obs) == 1
         rows = _rows(obs)
+        if self.hover_inputs:
+            rows = np.ascontiguousarray(rows[:, :HOVER_COLUMNS])
         n = rows.shape[0]
         fresh = None if starts is None else np.ascontiguousarray(starts, dtype=bool)
         state = None if memory is None else memory.state

@@ -13,7 +13,7 @@ from typing import Any
 import yaml
 
 from train.config import env_kwargs, env_seed
-from train.interface import Interface, interface_wrapper
+from train.interface import HOVER_COLUMNS, Interface, interface_wrapper
 from train.policy import (
     CONFIG_FILE,
     find_normalize,
@@ -144,6 +144,12 @@ def make_vec_env(
     venv = QuadVecEnv(num_envs=num_envs, **kwargs)
     venv.seed(None if seed is None else env_seed(seed, num_envs))
     interface = Interface.from_config(config)
+    if interface.hover_inputs and venv.observation_space.shape[0] > HOVER_COLUMNS:
+        task = config.get("env", {}).get("task")
+        raise ValueError(
+            f"hover_inputs: trains on env.task 'hover' and lets the policy fly the waypoint "
+            f"tasks; got env.task {task!r}, whose extra inputs it would drop"
+        )
     if not interface.identity:
         venv = interface_wrapper(venv, interface)
     venv = VecMonitor(venv, info_keywords=("is_success",))

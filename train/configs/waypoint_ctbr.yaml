@@ -1,32 +1,13 @@
-# waypoint_fast.yaml flown in the env's `ctbr` action mode, as hover_ctbr.yaml is for hover:
-# collective thrust relative to the weight and body rates, which the env's rate loop turns
-# into motor speeds for the airframe it flies.
-base: waypoint_fast
+# The waypoint tasks flown by a hover policy: hover_ctbr.yaml's recipe, trained on task
+# hover, that sees its target at most 1 m away and reads the hover task's inputs on every
+# task. On waypoint, square and takeoff-forward it flies to one waypoint at a time, each
+# like a hover start 1 m away, and holds strong wind and the latencies as the hover policy
+# does; the policies trained on the waypoint task itself learned to race and sat 10-15 cm
+# off a waypoint in 10 m/s of wind (docs/experiments.md).
+base: hover_ctbr
 
-env:
-  action_mode: ctbr
-  # The heading loop (docs/environment.md) commands the yaw rate 1 * (0 - psi) in place of
-  # the action's: the heading-frame policy does not see its heading, so it cannot hold it.
-  heading_gain: 1.0
-  # Steady wind to 12 m/s with the larger integral below, as hover_ctbr.yaml: a policy holds
-  # a wind as well as the geometric controller does only when trained past it.
-  wind_speed: [0.0, 12.0]
-  # hover_ctbr.yaml's proportional-integral rate loop.
-  rate_integral_gain: [25.0, 25.0, 6.25]
-  # hover_ctbr.yaml's latency within the step: 0-18 physics steps of 2 ms (0-36 ms).
-  setpoint_delay: [0, 18]
-  # waypoint_observer's weights with hover_ctbr.yaml's rate cost: turning as fast as a
-  # corner or a gust needs is not priced above the error it saves.
-  reward: {alive: 3.0, pos: 1.0, rate: 0.05, waypoint_bonus: 100.0}
-
-# The nominal thrust map and the external-acceleration input need rad/s commands; the
-# measured acceleration is the observer input here.
-nominal_actions: false
-acceleration: measured
-# An integral that can grow to what strong wind needs, as hover_ctbr.yaml's.
-error_integral: 2.0
-error_clip: 0.3
-
-# hover_ctbr.yaml's two layers of 128 for both networks.
-policy:
-  net_arch: [128, 128]
+# The position error seen is at most 1 m (a pure-pursuit carrot), within the training
+# starts of up to 2 m, so a waypoint 4 m away is flown to as the starts are.
+target_clip: 1.0
+# The next-waypoint offset is not an input: the hover task has none.
+hover_inputs: true

@@ -66,6 +66,10 @@ pub struct Interface {
     pub error_clip: f64,
     /// Integrate only within this distance of the target, m (0 = always).
     pub integral_radius: f64,
+    /// The position error the network sees is shortened to at most this length, m
+    /// (0 = off): a far target looks as near as this, within a hover policy's training
+    /// starts, so it flies to any waypoint as from such a start.
+    pub target_clip: f64,
     /// Reward bonus at the target per step (0 = off).
     pub precision_bonus: f64,
     /// Width of that bonus, m.
@@ -167,6 +171,12 @@ impl Interface {
                 self.precision_radius
             ));
         }
+        if !(self.target_clip.is_finite() && self.target_clip >= 0.0) {
+            return Err(format!(
+                "target_clip: expected a finite distance >= 0 m (0 = off), got {}",
+                self.target_clip
+            ));
+        }
         if !(self.heading_hold.is_finite() && self.heading_hold >= 0.0) {
             return Err(format!(
                 "heading_hold: expected a finite weight >= 0, got {}",
@@ -256,6 +266,9 @@ impl Interface {
     pub fn observe(&self, env_obs: &[f32], memory: &mut Memory, fresh: bool, out: &mut [f32]) {
         let d = env_obs.len();
         out[..d].copy_from_slice(env_obs);
+        if self.target_clip > 0.0 {
+            self.clip_target(&mut out[..3]);
+        }
         let mut thrust_acc = 0.0;
         if self.nominal.is_some() {
             let mut sum = 0.0;
@@ -293,6 +306,18 @@ impl Interface {
         }
         if self.heading_frame {
             self.turn(out, d);
+        }
+    }
+
+    /// Shortens the position error `e` (3) in place to at most `target_clip`, keeping its
+    /// direction.
+    fn clip_target(&self, e: &mut [f32]) {
+        let norm = e.iter().map(|&x| f64::from(x).powi(2)).sum::<f64>().sqrt();
+        if norm > self.target_clip {
+            let scale = self.target_clip / norm;
+            for x in e {
+                *x = (f64::from(*x) * scale) as f32;
+            }
         }
     }
 
@@ -419,6 +444,7 @@ mod tests {
             control_dt: 0.05,
             error_clip: 0.1,
             integral_radius: 0.0,
+            target_clip: 0.0,
             precision_bonus: 0.0,
             precision_radius: 0.05,
             heading_hold: 0.0,
@@ -502,6 +528,28 @@ mod tests {
             ..interface()
         };
         assert!(bad.validate(22).unwrap_err().starts_with("heading_hold:"));
+    }
+
+    #[test]
+    fn the_target_clip_shortens_a_far_error_and_keeps_its_direction() {
+        let mut i = interface();
+        i.nominal = None;
+        i.heading_frame = false;
+        i.acceleration = None;
+        i.error_integral = 0.0;
+        i.target_clip = 1.0;
+        let mut far = obs(0.0);
+        far[..3].copy_from_slice(&[3.0, -4.0, 0.0]);
+        let mut out = vec![0.0f32; 22];
+        i.observe(&far, &mut Memory::default(), true, &mut out);
+        assert!((out[0] - 0.6).abs() < 1e-6 && (out[1] + 0.8).abs() < 1e-6 && out[2] == 0.0);
+        assert_eq!(out[3..], far[3..]);
+        // Within the clip the error passes unchanged.
+        let near = obs(0.0);
+        i.observe(&near, &mut Memory::default(), true, &mut out);
+        assert_eq!(out[..], near[..]);
+        i.target_clip = -1.0;
+        assert!(i.validate(22).unwrap_err().contains("target_clip"));
     }
 
     #[test]

@@ -66,7 +66,7 @@ impl BatchEnv for CoreEnv<'_> {
 /// attributes: ``nominal`` None, "speed" or "thrust"; ``w_hover``, ``w_max`` rad/s;
 /// ``spins``; ``heading_frame``; ``acceleration`` None, "measured" or "external";
 /// ``k2_over_mass``; ``gravity``; ``error_integral``; ``control_dt`` s; ``error_clip``;
-/// ``integral_radius``; ``precision_bonus``; ``precision_radius``; ``heading_hold``;
+/// ``integral_radius``; ``target_clip`` m; ``precision_bonus``; ``precision_radius``; ``heading_hold``;
 /// ``heading_target`` rad; ``low`` and ``high``, the action bounds), ``normalize`` None or a dict of ``VecNormalize``'s settings
 /// (``norm_obs``, ``norm_reward``, ``gamma``, ``clip_obs``, ``clip_reward``, ``epsilon``).
 #[pyclass(name = "Collector", module = "quad_gym._native")]

@@ -36,6 +36,10 @@ impl PyInterface {
     #[classattr]
     const DISTURBANCE_GAIN: f64 = quad_learn::interface::DISTURBANCE_GAIN;
 
+    /// The fewest env observation columns an interface reads: the hover task's layout.
+    #[classattr]
+    const MIN_ENV_DIM: usize = quad_learn::interface::MIN_ENV_DIM;
+
     /// Columns of the per-instance state.
     #[classattr]
     const STATE_WIDTH: usize = Memory::WIDTH;
@@ -275,6 +279,7 @@ pub(crate) fn settings(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<Interf
         control_dt: real(py, d, "control_dt")?,
         error_clip: real(py, d, "error_clip")?,
         integral_radius: real(py, d, "integral_radius")?,
+        target_clip: real(py, d, "target_clip")?,
         precision_bonus: real(py, d, "precision_bonus")?,
         precision_radius: real(py, d, "precision_radius")?,
         heading_hold: real(py, d, "heading_hold")?,
