@@ -868,14 +868,13 @@ def test_shipped_ctbr_hover_policy_at_mass_and_k2_errors_of_sixty_percent():
 )
 @pytest.mark.parametrize("scenario", list(ROBUST_SQUARE))
 def test_shipped_ctbr_waypoint_policy_flies_the_square_beyond_its_training_range(scenario):
-    """models/waypoint_ctbr (waypoint_ctbr.yaml: steady wind to 12 m/s, the error integral
-    to 2 m s, 0-36 ms of setpoint latency, the rate cost of 0.05, two layers of 128; seed 2,
-    stopped at the square criterion) passes every corner within 10 cm, without a crash, in
-    every square case of the robustness suite (results/robustness/robustness.md: 100 of 100
-    flights each at seed 40000, the geometric controller 75% with mass and k2 +-40%). The
-    previous policy (wind to 6 m/s, the integral to 1 m s, 64-64, the rate cost of 0.25)
-    held 65% in 6 m/s and 22% in 10 m/s of wind; the same recipe trained on for 6 M env
-    steps flew faster and crashed in 94% with 40 ms of latency (docs/experiments.md)."""
+    """models/waypoint_ctbr (waypoint_ctbr.yaml: hover_ctbr.yaml's recipe with the target
+    seen at most 1 m away and the hover task's inputs, seed 0, 10 M env steps on task hover)
+    passes every corner within 10 cm, without a crash, in every square case of the
+    robustness suite (100 of 100 flights each at seed 40000 when measured; the geometric
+    controller 75% with mass and k2 +-40%). The recipe trained on the waypoint task before it
+    held these too but, trained past its criterion, raced and crashed in 94% with 40 ms of
+    latency (docs/experiments.md)."""
     controller = ev.Learned(load_policy(MODELS / "waypoint_ctbr"))
     groups = ROBUST_SQUARE[scenario]
     m = ev.square_metrics(ev.fly(controller, "square", groups, 100, 40_000))
@@ -892,15 +891,15 @@ def test_shipped_ctbr_waypoint_policy_flies_the_square_beyond_its_training_range
         ("calm", 0.97, 0.0),
         ("wind 4 m/s", 0.97, 0.0),
         ("wind 6 m/s", 0.97, 0.0),
-        ("wind 10 m/s", 0.86, 0.04),
+        ("wind 10 m/s", 0.96, 0.0),
         ("wind 2 + gusts 0.8", 0.97, 0.0),
         ("wind 3 + mass +25%", 0.97, 0.0),
-        ("mass/k2 +-40%", 0.84, 0.06),
+        ("mass/k2 +-40%", 0.94, 0.04),
         ("inertia/k1 +-20%", 0.97, 0.0),
-        ("motor lag 60 ms", 0.95, 0.03),
-        ("motor lag 80 ms", 0.91, 0.06),
-        ("latency 40 ms + noise", 0.93, 0.04),
-        ("sensor latency 40 ms", 0.94, 0.03),
+        ("motor lag 60 ms", 0.97, 0.0),
+        ("motor lag 80 ms", 0.97, 0.0),
+        ("latency 40 ms + noise", 0.97, 0.0),
+        ("sensor latency 40 ms", 0.97, 0.0),
         ("wind step 0 -> 3 m/s at 5 s", 0.97, 0.0),
         ("push 0.5 weight x 0.2 s at 3 s", 0.97, 0.0),
         ("one rotor 15% weaker", 0.97, 0.0),
@@ -908,12 +907,13 @@ def test_shipped_ctbr_waypoint_policy_flies_the_square_beyond_its_training_range
 )
 def test_shipped_ctbr_waypoint_policy_on_random_waypoints(scenario, floor, crashes):
     """models/waypoint_ctbr on the robustness suite's waypoint task (four random waypoints
-    per flight in its training box, from the criterion's starts): 100 flights at seed 40000
-    as in results/robustness/robustness.md, success at its measured level (90-100%; 92% in
-    10 m/s of wind, where the geometric controller holds 99%) within a few flights of
-    slack, and its crash rate (0-3%) likewise. The geometric controller, its set point
-    stepping from waypoint to waypoint, holds 54% with the 80 ms motor lag and 67% with mass
-    and k2 +-40%."""
+    per flight in its training box, from the criterion's starts), flying to one waypoint at
+    a time with its target clipped to 1 m: 100 flights at seed 40000, success at its
+    measured level (100% but 99% in 10 m/s of wind and 97% with 2% crashes with mass and k2
+    +-40%) within a few flights of slack. The policy trained on the waypoint task before it
+    held 92% in 10 m/s of wind, where the geometric controller holds 99%; the geometric
+    controller, its set point stepping from waypoint to waypoint, holds 54% with the 80 ms
+    motor lag and 67% with mass and k2 +-40%."""
     controller = ev.Learned(load_policy(MODELS / "waypoint_ctbr"))
     groups = ROBUST_SCENARIOS["waypoint"][scenario]
     m = metrics.waypoint_metrics(ev.fly(controller, "waypoint", groups, 100, 40_000))
@@ -969,8 +969,9 @@ def test_shipped_ctbr_hover_policy_holds_its_heading():
 def test_shipped_ctbr_waypoint_policy_holds_its_heading_round_the_square():
     """models/waypoint_ctbr (`heading_gain` 1 1/s in waypoint_ctbr.yaml) flies the square
     in gusty wind facing `heading_target`: within a few degrees while it manoeuvres
-    (measured: 5.6 at most; 2.1 for the slower 64-64 policy before it) and within a degree
-    once it holds the last corner."""
+    (measured: 5.2 at most; 5.6 for the policy trained on the waypoint task before it, 2.1
+    for the slower 64-64 one before that) and within a degree once it holds the last
+    corner."""
     policy = load_policy(MODELS / "waypoint_ctbr")
     assert policy.action_config["heading_gain"] > 0.0
     groups = ev.SCENARIOS["square"]["wind"][0]
