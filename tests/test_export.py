@@ -231,6 +231,18 @@ def _untrained_net(config: dict, dim: int):
     )
 
 
+def _lively_policy(config: dict, dim: int) -> Policy:
+    """:func:`_untrained_net` with its action head scaled up, so that its commands vary
+    and its episodes move, unnormalized, in eval mode."""
+    import torch
+
+    net = _untrained_net(config, dim)
+    with torch.no_grad():
+        net.action_net.weight.mul_(20.0)
+    net.set_training_mode(False)
+    return Policy(net, np.zeros(dim), np.ones(dim), config=config)
+
+
 @pytest.fixture(scope="module")
 def held():
     """An untrained hover_fast policy with heading hold (heading frame on, target 1.2 rad),
@@ -311,17 +323,10 @@ def test_a_ctbr_policy_with_the_external_acceleration_exports_its_observer(tmp_p
     """In ctbr mode the external-acceleration input predicts from the commanded collective
     thrust: the C policy_observe reproduces the interface's inputs on the policy's own
     episodes, acceleration columns included."""
-    import torch
-
     from train.config import load_config
 
-    config = load_config("hover_ctbr", {"acceleration": "external"})
     dim = 22 + 6
-    net = _untrained_net(config, dim)
-    with torch.no_grad():
-        net.action_net.weight.mul_(20.0)
-    net.set_training_mode(False)
-    policy = Policy(net, np.zeros(dim), np.ones(dim), config=config)
+    policy = _lively_policy(load_config("hover_ctbr", {"acceleration": "external"}), dim)
     assert policy.interface.thrust_command and policy.interface.external
     episodes = ex.episode_inputs(policy, 1000, num_envs=20, seed=7)
     accel = episodes.inputs[..., 22:25]
@@ -336,17 +341,9 @@ def test_a_target_clip_policys_pipeline_clips_as_the_interface(tmp_path):
     """With `target_clip` (waypoint_ctbr.yaml's 1 m) the C policy_observe shortens the
     position error as the interface does, on the policy's own episodes from starts up to
     2 m away."""
-    import torch
-
     from train.config import load_config
 
-    config = load_config("waypoint_ctbr")
-    dim = 22 + 6
-    net = _untrained_net(config, dim)
-    with torch.no_grad():
-        net.action_net.weight.mul_(20.0)
-    net.set_training_mode(False)
-    policy = Policy(net, np.zeros(dim), np.ones(dim), config=config)
+    policy = _lively_policy(load_config("waypoint_ctbr"), 22 + 6)
     assert policy.interface.target_clip == 1.0
     episodes = ex.episode_inputs(policy, 300, num_envs=20, seed=3)
     seen = np.linalg.norm(episodes.inputs[..., :3], axis=-1)
