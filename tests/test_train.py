@@ -623,6 +623,28 @@ def test_render_writes_a_video_of_the_policy_flying(tmp_path, capsys):
 
 
 @needs_core
+@pytest.mark.skipif(
+    not (MODELS / "waypoint_ctbr" / "policy.pt").is_file(), reason="no shipped policy"
+)
+def test_render_flies_another_task_when_asked(tmp_path, capsys):
+    """`render --task waypoint` films models/waypoint_ctbr (trained on task hover) flying to
+    its waypoints: the same seed's film differs from the training task's, whose target
+    never moves."""
+    import imageio.v2 as imageio
+
+    from train.__main__ import main
+
+    films = {}
+    for task in (None, "waypoint"):
+        out = tmp_path / f"{task}.gif"
+        args = ["render", str(MODELS / "waypoint_ctbr"), "--out", str(out), "--seconds", "1"]
+        assert main(args + (["--task", task] if task else [])) == 0
+        assert f"wrote {out} (21 frames)" in capsys.readouterr().out
+        films[task] = np.stack(imageio.mimread(out))
+    assert not np.array_equal(films[None], films["waypoint"])
+
+
+@needs_core
 def test_scenarios_are_identical_across_controllers():
     """The same seed gives the same starts in rad_s and normalized mode."""
     from quad_gym import _native

@@ -5,6 +5,8 @@ that would train on inputs it then drops is refused."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -98,3 +100,18 @@ def test_training_hover_inputs_on_a_waypoint_task_is_refused_by_name():
     venv = make_vec_env(load_config("waypoint_ctbr"), num_envs=2, seed=0)
     assert venv.observation_space.shape[0] == HOVER_COLUMNS + 6
     venv.close()
+
+
+def test_a_policy_given_more_columns_than_it_reads_names_the_fix():
+    """models/hover_ctbr on a waypoint-task row is refused by name; models/waypoint_ctbr (the
+    same recipe with `hover_inputs`) flies the same row as its hover columns."""
+    from train.policy import has_policy, load_policy
+
+    root = Path(__file__).resolve().parents[1] / "models"
+    if not (has_policy(root / "hover_ctbr") and has_policy(root / "waypoint_ctbr")):
+        pytest.skip("no shipped policy")
+    obs = _waypoint_rows(3, 2, 1.0)
+    with pytest.raises(ValueError, match=r"^obs: the policy reads 22 env .* got 25.*hover_inputs"):
+        load_policy(root / "hover_ctbr").predict(obs)
+    follower = load_policy(root / "waypoint_ctbr")
+    np.testing.assert_array_equal(follower.predict(obs)[0], follower.predict(obs[:, :22])[0])

@@ -56,6 +56,10 @@ def build_parser(tasks: list[str] | None = None) -> argparse.ArgumentParser:
     )
     render.add_argument("--seed", type=int, default=0, help="seed of start, airframe and wind")
     render.add_argument("--fps", type=float, help="frame rate (default: the control rate)")
+    render.add_argument(
+        "--task",
+        help="fly this task instead of the training one (waypoint: models/waypoint_ctbr)",
+    )
     _add_trust_arg(render)
 
     export = sub.add_parser("export", help="write a policy as ONNX and C99, checked against torch")
@@ -194,7 +198,7 @@ def _run(ns: argparse.Namespace, tasks: list[str]) -> int:
         from train.video import render_policy
 
         frames = render_policy(
-            ns.policy, ns.out, ns.seconds, ns.seed, ns.fps, trusted=ns.trust_pickle
+            ns.policy, ns.out, ns.seconds, ns.seed, ns.fps, trusted=ns.trust_pickle, task=ns.task
         )
         print(f"wrote {ns.out} ({frames} frames)")
         return 0

@@ -174,6 +174,15 @@ class Policy:
             state to pass to the next call.
         """
         inputs, state = self.interface.observe(obs, state, episode_start)
+        space = getattr(self.model, "observation_space", None)
+        width = None if space is None else int(np.prod(space.shape))
+        if width is not None and inputs.shape[-1] != width:
+            extra = self.interface.extra_dims()
+            raise ValueError(
+                f"obs: the policy reads {width - extra} env observation columns and got "
+                f"{np.shape(obs)[-1]}: fly it on the task it was trained on, or (a hover "
+                f"policy on the waypoint tasks) train it with `hover_inputs: true`"
+            )
         if deterministic and _mean_path(self.model):
             actions = _mean_actions(self.model, self.normalize(inputs))
         else:

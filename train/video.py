@@ -1,7 +1,8 @@
 """Watch a trained policy fly: one flight rendered to a video (``python -m train render``).
 
 The policy flies the env it was trained on (``quad_gym.sb3.QuadVecEnv`` with its
-``env_kwargs``: airframe randomization and wind included), one instance, seeded, acting
+``env_kwargs``: airframe randomization and wind included; another task if asked, such as
+``waypoint`` for ``models/waypoint_ctbr``), one instance, seeded, acting
 deterministically; each control step is one frame of ``quad_gym.render`` (the airframe,
 rotors with their thrust, the target and the recent path). The file type follows the name:
 ``.mp4`` (ffmpeg, from the ``imageio-ffmpeg`` package) or ``.gif``.
@@ -20,6 +21,7 @@ def render_policy(
     seed: int = 0,
     fps: float | None = None,
     trusted: bool = False,
+    task: str | None = None,
 ) -> int:
     """Fly the policy at ``policy_path`` once and write the frames to ``out``.
 
@@ -31,6 +33,7 @@ def render_policy(
         fps: Frames per second of the video; default the policy's control rate (real
             time).
         trusted: Allow a policy in the pickle format (see ``train.policy``).
+        task: The env's task in place of the training one (None: the training one).
 
     Returns:
         The number of frames written (the start plus one per control step).
@@ -44,7 +47,10 @@ def render_policy(
     if seconds is not None and not seconds > 0:
         raise ValueError(f"seconds: expected a flight time > 0 s, got {seconds!r}")
     policy = load_policy(policy_path, trusted=trusted)
-    venv = QuadVecEnv(num_envs=1, render_mode="rgb_array", **policy.env_kwargs)
+    kwargs = dict(policy.env_kwargs)
+    if task is not None:
+        kwargs["task"] = task
+    venv = QuadVecEnv(num_envs=1, render_mode="rgb_array", **kwargs)
     control_hz = float(venv.core.config["control_hz"])
     steps = venv.core.config["max_episode_steps"] or int(10 * control_hz)
     if seconds is not None:
