@@ -7,7 +7,7 @@
 base: hover_ctbr
 
 # The position error seen is at most 1 m (a pure-pursuit carrot), within the training
-# starts of up to 2 m, so a waypoint 4 m away is flown to as the starts are.
+# starts of up to 2 m, so a waypoint 5 m away is flown to as the starts are.
 target_clip: 1.0
 # The next-waypoint offset is not an input: the hover task has none.
 hover_inputs: true
