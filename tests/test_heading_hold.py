@@ -11,7 +11,8 @@ pytest.importorskip("stable_baselines3")
 pytest.importorskip("yaml")
 
 from train.config import env_kwargs, load_config
-from train.interface import Interface, interface_wrapper
+from train.interface import Interface
+from train.session import interface_wrapper
 
 #: hover_fast has every vector column (external acceleration, error integral) and the
 #: heading frame, so the appended scalars must be told from the vectors.

@@ -10,10 +10,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from train.config import env_kwargs, env_seed
-from train.interface import HOVER_COLUMNS, Interface, interface_wrapper
+from train.interface import HOVER_COLUMNS, Interface, Memory
 from train.policy import (
     CONFIG_FILE,
     find_normalize,
@@ -157,6 +158,59 @@ def make_vec_env(
         gamma = float(config.get("ppo", {}).get("gamma", 0.99))
         venv = VecNormalize(venv, gamma=gamma, **config["normalize"])
     return venv
+
+
+def interface_wrapper(venv: Any, interface: Interface) -> Any:
+    """Wrap a ``QuadVecEnv`` (or any SB3 VecEnv with its spaces) in ``interface``."""
+    from gymnasium import spaces
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    class InterfaceWrapper(VecEnvWrapper):
+        """A ``QuadVecEnv`` seen through an :class:`Interface` (terminal obs included)."""
+
+        def __init__(self) -> None:
+            action_space = venv.action_space
+            if interface.nominal_actions:
+                action_space = spaces.Box(-1.0, 1.0, (4,), np.float32)
+            high = venv.observation_space.high
+            if interface.extra_dims():
+                big = np.full(interface.extra_dims(), np.finfo(np.float32).max, np.float32)
+                high = np.concatenate([high, big])
+            super().__init__(
+                venv,
+                observation_space=spaces.Box(-high, high, dtype=np.float32),
+                action_space=action_space,
+            )
+            self.interface = interface
+            self.memory: Memory | None = None
+
+        def reset(self) -> np.ndarray:
+            obs, self.memory = self.interface.observe(self.venv.reset())
+            return obs
+
+        def step_async(self, actions: np.ndarray) -> None:
+            self.venv.step_async(self.interface.act(actions, self.memory))
+
+        def step_wait(self) -> tuple:
+            obs, rewards, dones, infos = self.venv.step_wait()
+            done = np.flatnonzero(dones)
+            last = obs.copy()
+            for i in done:
+                last[i] = infos[i]["terminal_observation"]
+            rewards = self.interface.shape_rewards(rewards, last)
+            out, self.memory = self.interface.observe(last, self.memory)
+            if done.size:
+                for i in done:
+                    # A copy: the row is overwritten with the new episode's start below.
+                    infos[i]["terminal_observation"] = out[i].copy()
+                # The returned rows of ended instances start new episodes.
+                fresh, memory = self.interface.observe(obs[done])
+                out[done] = fresh
+                if self.memory is not None and memory is not None:
+                    self.memory.set_rows(done, memory)
+            return out, rewards, dones, infos
+
+    return InterfaceWrapper()
 
 
 # ----------------------------------------------------------------------------- runs
